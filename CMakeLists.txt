@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(vmsim VERSION 0.1.0 DESCRIPTION "Real-time simulator of large vehicle manipulators" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(VMSIM_WERROR "Treat warnings on project code as errors" ON)
+set(VMSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(VMSIM_BUILD_TESTS "Build the tests" ON)
+option(VMSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# --- flags for project code ----------------------------------------------------------------------
+add_library(vmsim_warnings INTERFACE)
+target_compile_options(vmsim_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+  -Wmisleading-indentation -Wduplicated-cond -Wlogical-op
+  $<$<BOOL:${VMSIM_WERROR}>:-Werror>)
+
+if(VMSIM_SANITIZE)
+  add_compile_options(-fsanitize=${VMSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${VMSIM_SANITIZE})
+endif()
+
+# Generated model code: the same warnings, always optimised (straight-line numerics are slow at -O0).
+add_library(vmsim_generated_flags INTERFACE)
+target_link_libraries(vmsim_generated_flags INTERFACE vmsim_warnings)
+target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno)
+
+# --- the model generator --------------------------------------------------------------------------
+# A normal build needs no Python: generated/ is checked in. `regenerate` rewrites it from codegen_in/.
+find_program(VMSIM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(VMSIM_GENERATE ${CMAKE_CURRENT_SOURCE_DIR}/codegen_in/generate.py)
+if(VMSIM_PYTHON)
+  add_custom_target(regenerate
+    COMMAND ${VMSIM_PYTHON} ${VMSIM_GENERATE}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "Regenerating generated/ from codegen_in/ (Debian's python3-sympy)"
+    USES_TERMINAL)
+else()
+  add_custom_target(regenerate COMMAND ${CMAKE_COMMAND} -E echo "regenerate needs /usr/bin/python3 with python3-sympy (run ci/setup)" COMMAND false)
+endif()
+
+add_subdirectory(generated)
+add_subdirectory(runtime)
+
+if(VMSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

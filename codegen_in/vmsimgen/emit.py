@@ -1,0 +1,546 @@
+"""C++ emission: Embedded-Coder-like structs and entry points, common subexpressions eliminated.
+
+Output is a pure function of the model description: no dates, no host names, no SymPy version,
+no iteration over unordered containers. emit() returns {relative path: text}.
+"""
+
+import sympy as sp
+from sympy.printing.cxx import CXX17CodePrinter
+
+from . import GENERATOR
+
+# Butcher tableaus of the fixed-step solvers a model may bake into its step() (Simulink names).
+TABLEAUS = {
+    "ode1": ([], [1], [0]),
+    "ode2": ([[1]], [sp.Rational(1, 2), sp.Rational(1, 2)], [0, 1]),
+    "ode3": (
+        [[sp.Rational(1, 2)], [0, sp.Rational(3, 4)], [sp.Rational(2, 9), sp.Rational(1, 3), sp.Rational(4, 9)]],
+        [sp.Rational(2, 9), sp.Rational(1, 3), sp.Rational(4, 9), 0],
+        [0, sp.Rational(1, 2), sp.Rational(3, 4), 1],
+    ),
+    "ode4": (
+        [[sp.Rational(1, 2)], [0, sp.Rational(1, 2)], [0, 0, 1]],
+        [sp.Rational(1, 6), sp.Rational(1, 3), sp.Rational(1, 3), sp.Rational(1, 6)],
+        [0, sp.Rational(1, 2), sp.Rational(1, 2), 1],
+    ),
+    "ode5": (
+        [
+            [sp.Rational(1, 5)],
+            [sp.Rational(3, 40), sp.Rational(9, 40)],
+            [sp.Rational(44, 45), sp.Rational(-56, 15), sp.Rational(32, 9)],
+            [sp.Rational(19372, 6561), sp.Rational(-25360, 2187), sp.Rational(64448, 6561), sp.Rational(-212, 729)],
+            [sp.Rational(9017, 3168), sp.Rational(-355, 33), sp.Rational(46732, 5247), sp.Rational(49, 176),
+             sp.Rational(-5103, 18656)],
+        ],
+        [sp.Rational(35, 384), 0, sp.Rational(500, 1113), sp.Rational(125, 192), sp.Rational(-2187, 6784),
+         sp.Rational(11, 84)],
+        [0, sp.Rational(1, 5), sp.Rational(3, 10), sp.Rational(4, 5), sp.Rational(8, 9), 1],
+    ),
+}
+
+
+class _Printer(CXX17CodePrinter):
+    """Plain doubles; small integer powers as products; no std::pow for squares."""
+
+    def _print_Pow(self, expr):
+        b, e = expr.base, expr.exp
+        if e.is_Integer and 1 < abs(int(e)) <= 4:
+            bs = self.parenthesize(b, 100)
+            prod = "*".join([bs] * abs(int(e)))
+            return f"({prod})" if e > 0 else f"(1.0/({prod}))"
+        if e == -1:
+            return f"(1.0/{self.parenthesize(b, 100)})"
+        if e == sp.Rational(1, 2):
+            return f"std::sqrt({self._print(b)})"
+        if e == sp.Rational(-1, 2):
+            return f"(1.0/std::sqrt({self._print(b)}))"
+        if e == sp.Rational(3, 2):
+            return f"({self.parenthesize(b, 100)}*std::sqrt({self._print(b)}))"
+        return f"std::pow({self._print(b)}, {self._print(e)})"
+
+    def _print_Rational(self, expr):
+        p, q = int(expr.p), int(expr.q)
+        if q == 1:
+            return f"{p}.0"
+        if q & (q - 1) == 0 and q <= 1024 and abs(p) < 2**20:  # dyadic: an exact, short decimal literal
+            return repr(p / q)
+        return f"({p}.0/{q}.0)"
+
+    def _print_Integer(self, expr):
+        return f"{int(expr)}.0"
+
+    def _print_Zero(self, expr):
+        return "0.0"
+
+    def _print_One(self, expr):
+        return "1.0"
+
+    def _print_NegativeOne(self, expr):
+        return "-1.0"
+
+    def _print_Half(self, expr):
+        return "0.5"
+
+    def _print_Float(self, expr):
+        raise ValueError(f"floating-point literal {expr} in a model equation: use a parameter or a Rational")
+
+
+_PR = _Printer()
+
+
+def cxx(expr):
+    return _PR.doprint(expr)
+
+
+def _cstr(s):
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ") + '"'
+
+
+def _num(v):
+    r = repr(float(v))
+    return r if ("e" in r or "." in r or "inf" in r or "nan" in r) else r + ".0"
+
+
+def banner(model_or_none, comment="//"):
+    lines = ["-" * 96, "GENERATED FILE: do NOT modify by hand.", f"Generator: {GENERATOR}"]
+    if model_or_none is not None:
+        lines.append("Sources:   " + ", ".join(model_or_none.source_files))
+    lines.append("Regenerate with: cmake --build <build dir> --target regenerate  (see codegen_in/README.md)")
+    lines.append("-" * 96)
+    return "\n".join(f"{comment} {l}".rstrip() for l in lines) + "\n"
+
+
+# --- straight-line code with CSE ---------------------------------------------------------------
+
+class _Block:
+    """Emits `const double` definitions for a list of target expressions, sharing subexpressions.
+
+    lets are named intermediates of the model (atoms for the CSE, emitted under their names);
+    everything reachable from the targets is emitted once, in dependency order.
+    """
+
+    def __init__(self, model, loads):
+        self.model = model
+        self.loads = loads  # symbol -> C++ source expression (e.g. "x[3]")
+
+    def build(self, targets, indent="  "):
+        lets = self.model.lets
+        let_syms = [s for s, _, _, _ in lets]
+        exprs = [e for _, e, _, _ in lets] + list(targets)
+        repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("cse"), order="canonical")
+        let_val = dict(zip(let_syms, reduced[: len(lets)]))
+        let_info = {s: (u, c) for s, _, u, c in lets}
+        tmp_val = dict(repl)
+        tmp_order = {s: i for i, (s, _) in enumerate(repl)}
+        out_exprs = reduced[len(lets):]
+        lines = []
+        done = set()
+
+        def dep_syms(e):
+            return sorted(e.free_symbols, key=lambda s: s.name)
+
+        def emit(sym):
+            # iterative DFS: dependencies before the symbol, deterministic (sorted) order
+            stack = [(sym, False)]
+            while stack:
+                s, expanded = stack.pop()
+                if s in done:
+                    continue
+                if s in self.loads:
+                    done.add(s)
+                    lines.append(f"{indent}const double {s.name} = {self.loads[s]};")
+                    continue
+                if s in tmp_val:
+                    val = tmp_val[s]
+                elif s in let_val:
+                    val = let_val[s]
+                else:
+                    continue  # t and other function arguments
+                if expanded:
+                    done.add(s)
+                    if s in let_val:
+                        u, c = let_info[s]
+                        note = "  // " + " ".join(x for x in (f"[{u}]" if u else "", c) if x)
+                        lines.append(f"{indent}const double {s.name} = {cxx(val)};" + (note if note.strip() != "//" else ""))
+                    else:
+                        lines.append(f"{indent}const double {s.name} = {cxx(val)};")
+                    continue
+                stack.append((s, True))
+                deps = [d for d in dep_syms(val) if d not in done]
+                # push in reverse so the first dependency (by CSE order, then name) is emitted first
+                deps.sort(key=lambda d: (tmp_order.get(d, -1), d.name))
+                for d in reversed(deps):
+                    stack.append((d, False))
+
+        for e in out_exprs:
+            for d in sorted(e.free_symbols, key=lambda d: (tmp_order.get(d, -1), d.name)):
+                emit(d)
+        return lines, out_exprs
+
+
+def _sparse_ldlt_solve(k, entries, rhs):
+    """Straight-line LDL^T solve of M acc = rhs for a symmetric positive definite k x k matrix
+    whose structurally non-zero lower-triangle entries are entries[(i, j)] (i >= j, C++ source).
+
+    Eliminates the last generalised coordinate first: for a kinematic tree numbered parents-first
+    this is Featherstone's LTL order, which creates no fill-in outside the ancestors of each joint
+    (the floating base block is dense). Structural zeros are never touched.
+    """
+    lines = [f"  // LDL^T solve of the {k} x {k} mass matrix, leaves first (no fill-in outside the tree's ancestors)"]
+    key = lambda i, j: (max(i, j), min(i, j))
+    a = {}
+    for (i, j), src in sorted(entries.items()):
+        lines.append(f"  double mm{i}_{j} = {src};")
+        a[key(i, j)] = f"mm{i}_{j}"
+    for i in range(k):
+        if (i, i) not in a:
+            raise ValueError(f"mass matrix diagonal entry {i} is structurally zero")
+        lines.append(f"  double acc{i} = {rhs[i]};")
+    seq = list(reversed(range(k)))
+    pos = {v: t for t, v in enumerate(seq)}
+    nbrs = {}
+    for step, kk in enumerate(seq):
+        later = [i for i in seq[step + 1:] if key(i, kk) in a]
+        nbrs[kk] = later
+        lines.append(f"  const double inv_d{kk} = 1.0 / mm{kk}_{kk};")
+        for i in later:
+            lines.append(f"  const double l{i}_{kk} = {a[key(i, kk)]} * inv_d{kk};")
+        for i in later:
+            for j in later:
+                if pos[j] > pos[i]:
+                    continue
+                kij = key(i, j)
+                upd = f"l{i}_{kk} * {a[key(j, kk)]}"
+                if kij in a:
+                    lines.append(f"  {a[kij]} -= {upd};")
+                else:
+                    name = f"mm{kij[0]}_{kij[1]}"
+                    lines.append(f"  double {name} = -({upd});  // fill-in")
+                    a[kij] = name
+    for kk in seq:  # forward substitution
+        for i in nbrs[kk]:
+            lines.append(f"  acc{i} -= l{i}_{kk} * acc{kk};")
+    for kk in seq:
+        lines.append(f"  acc{kk} *= inv_d{kk};")
+    for kk in reversed(seq):  # back substitution
+        for i in nbrs[kk]:
+            lines.append(f"  acc{kk} -= l{i}_{kk} * acc{i};")
+    return lines
+
+
+def _loads(model, arrays):
+    loads = {}
+    for arr, sigs in arrays:
+        for i, s in enumerate(sigs):
+            loads[s.symbol] = f"{arr}[{i}]"
+    return loads
+
+
+def _struct(name, doc, sigs, default_attr=None, extra_doc=None):
+    lines = [f"/// {doc}", f"struct {name} {{"]
+    for s in sigs:
+        d = _num(getattr(s, default_attr)) if default_attr else "0.0"
+        note = s.description
+        if extra_doc:
+            note += extra_doc(s)
+        lines.append(f"  double {s.name} = {d};  ///< [{s.unit}] {note}")
+    lines.append("};")
+    lines.append(f"static_assert(sizeof({name}) == {max(len(sigs), 0)} * sizeof(double) || {len(sigs)} == 0);")
+    return lines
+
+
+def _sig_table(cname, sigs, params=False):
+    if not sigs:
+        return [f"constexpr {'ParamInfo' if params else 'SignalInfo'}* {cname} = nullptr;"]
+    typ = "ParamInfo" if params else "SignalInfo"
+    lines = [f"constexpr {typ} {cname}[] = {{"]
+    for s in sigs:
+        if params:
+            lines.append(f"    {{{_cstr(s.name)}, {_cstr(s.unit)}, {_cstr(s.description)}, {_cstr(s.source)}, {_num(s.default)}}},")
+        else:
+            lines.append(f"    {{{_cstr(s.name)}, {_cstr(s.unit)}, {_cstr(s.description)}}},")
+    lines.append("};")
+    return lines
+
+
+def emit_model(model):
+    model.validate()
+    n, ni, no, npar = len(model.states), len(model.inputs), len(model.outputs), len(model.params)
+    ns = f"vmsim::gen::{model.name}"
+    arrays = [("x", model.states), ("u", model.inputs), ("p", model.params)]
+    loads = _loads(model, arrays)
+
+    # ---- derivatives
+    targets = []
+    mech_lines = []
+    if model.mech:
+        M, rhs, mstates = model.mech
+        k = len(mstates)
+        lower = [(i, j) for i in range(k) for j in range(i + 1)]
+        targets += [M[i, j] for i, j in lower] + list(rhs)
+    order = [s.symbol for s in model.states if s.symbol in model.ders]
+    targets += [model.ders[s] for s in order]
+    body, outs = _Block(model, loads).build(targets)
+    idx = {s.symbol: i for i, s in enumerate(model.states)}
+    if model.mech:
+        mm = outs[: len(lower)]
+        rr = outs[len(lower): len(lower) + k]
+        rest = outs[len(lower) + k:]
+        entries = {}
+        for (i, j), e in zip(lower, mm):
+            if e != 0:
+                entries[(i, j)] = cxx(e)
+        mech_lines += _sparse_ldlt_solve(k, entries, [cxx(e) for e in rr])
+        for i, s in enumerate(mstates):
+            mech_lines.append(f"  dx[{idx[s]}] = acc{i};  // d/dt {s.name}")
+    else:
+        rest = outs
+    der_lines = [f"  dx[{idx[s]}] = {cxx(e)};  // d/dt {s.name}" for s, e in zip(order, rest)]
+
+    # ---- outputs
+    dots = sorted({d for o in model.outputs for d in o.expr.free_symbols if d.name.startswith("d_")},
+                  key=lambda d: d.name)
+    out_loads = dict(loads)
+    for s in model.states:
+        d = model._dot.get(s.symbol)
+        if d in dots:
+            out_loads[d] = f"dx[{idx[s.symbol]}]"
+    obody, oouts = _Block(model, out_loads).build([o.expr for o in model.outputs])
+    out_lines = [f"  y[{i}] = {cxx(e)};  // {o.name}" for i, (o, e) in enumerate(zip(model.outputs, oouts))]
+
+    # ---- initial states
+    par_loads = _loads(model, [("p", model.params)])
+    init_exprs = [model.initial[s.symbol] for s in model.states]
+    ibody, iouts = _Block(_NoLets(model), par_loads).build(init_exprs)
+    init_lines = [f"  x[{i}] = {cxx(e)};  // {s.name}" for i, (s, e) in enumerate(zip(model.states, iouts))]
+
+    # ---- header
+    h = [banner(model), "#pragma once", "", "#include <cstdint>", "", '#include "vmsim_model.h"', "",
+         f"/// {model.description}", f"namespace {ns} {{", "",
+         f"inline constexpr int kNumStates = {n};", f"inline constexpr int kNumInputs = {ni};",
+         f"inline constexpr int kNumOutputs = {no};", f"inline constexpr int kNumParams = {npar};",
+         f"/// Fixed step of the solver baked into step() ({model.solver}), as Embedded Coder bakes one in.",
+         f"inline constexpr double kBakedStep_s = {_num(model.step_s)};",
+         f"inline constexpr const char* kBakedSolver = {_cstr(model.solver)};", ""]
+    h += _struct("States", "Continuous states (Embedded Coder: X_model_T).", model.states)
+    h += [""] + _struct("Inputs", "Root inputs with their defaults (Embedded Coder: ExtU_model_T).", model.inputs, "default")
+    h += [""] + _struct("Outputs", "Root outputs (Embedded Coder: ExtY_model_T).", model.outputs)
+    h += [""] + _struct("Params", "Tunable parameters with the defaults of the parameter file (Embedded Coder: P_model_T).",
+                        model.params, "default", lambda s: f" ({s.source})")
+    h += ["", "/// One model instance (Embedded Coder: RT_MODEL_model_T) with its data and model time.",
+          "struct Model {", "  Params P;", "  States X;", "  Inputs U;", "  Outputs Y;",
+          "  double t_s = 0.0;              ///< [s] model time (tick * kBakedStep_s)",
+          "  std::uint64_t tick = 0;        ///< base-rate steps taken by step()",
+          "  const char* error_status = nullptr;  ///< non-null after a non-finite state in step()",
+          "};", "",
+          "/// States to their initial values (from P), time to 0, outputs at t = 0.",
+          "void initialize(Model& m) noexcept;",
+          "/// Outputs Y from X, U and P at the current time.",
+          "void outputs(Model& m) noexcept;",
+          "/// State derivatives at the current X, U, P and time.",
+          "void derivatives(const Model& m, States& dX) noexcept;",
+          f"/// One base step with the baked-in {model.solver} at kBakedStep_s: outputs at t, then the states",
+          "/// advance to t + h with U held. Sets error_status and stops advancing when a state turns non-finite.",
+          "void step(Model& m) noexcept;",
+          "/// Nothing to release; present for the Embedded Coder life cycle.",
+          "void terminate(Model& m) noexcept;", "",
+          "/// Array forms (states, inputs, parameters as double arrays in declaration order), for the runtime.",
+          "void initial_states_raw(const double* p, double* x) noexcept;",
+          "void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept;",
+          "void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept;", "",
+          "/// Names, units and descriptions of every signal and parameter, and the entry points.",
+          "const ModelInfo& info() noexcept;", "",
+          f"}}  // namespace {ns}", ""]
+
+    # ---- source
+    A, b, c = TABLEAUS[model.solver]
+    st = len(b)
+    step_lines = ["void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;", "  outputs(m);",
+                  "  const double h = kBakedStep_s;", "  const double t = m.t_s;",
+                  "  double* x = reinterpret_cast<double*>(&m.X);",
+                  "  const double* u = reinterpret_cast<const double*>(&m.U);",
+                  "  const double* p = reinterpret_cast<const double*>(&m.P);",
+                  f"  double k[{st}][kNumStates];", "  double xs[kNumStates];"]
+    for i in range(st):
+        if i == 0:
+            step_lines.append("  derivatives_raw(t, x, u, p, k[0]);")
+            continue
+        terms = " + ".join(f"{cxx(sp.sympify(a))} * k[{j}][i]" for j, a in enumerate(A[i - 1]) if a != 0)
+        step_lines.append(f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});")
+        step_lines.append(f"  derivatives_raw(t + {cxx(sp.sympify(c[i]))} * h, xs, u, p, k[{i}]);")
+    terms = " + ".join(f"{cxx(sp.sympify(bb))} * k[{j}][i]" for j, bb in enumerate(b) if bb != 0)
+    step_lines += [f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});",
+                   "  for (int i = 0; i < kNumStates; ++i) {",
+                   "    if (!std::isfinite(xs[i])) {",
+                   "      m.error_status = \"non-finite state\";",
+                   "      return;",
+                   "    }",
+                   "  }",
+                   "  for (int i = 0; i < kNumStates; ++i) x[i] = xs[i];",
+                   "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * h;", "}"]
+
+    cpp = [banner(model), f'#include "{model.name}/{model.name}.h"', "", "#include <algorithm>", "#include <cmath>",
+           "", f"namespace {ns} {{", "", "namespace {", ""]
+    cpp += _sig_table("kStateInfo", model.states) + [""] + _sig_table("kInputInfo", model.inputs) + [""]
+    cpp += _sig_table("kOutputInfo", model.outputs) + [""] + _sig_table("kParamInfo", model.params, True) + [""]
+    cpp += ["constexpr double kDefaultInputs[] = {" + ", ".join(_num(s.default) for s in model.inputs) + "};" if ni
+            else "constexpr double* kDefaultInputs = nullptr;", "",
+            "}  // namespace", ""]
+    cpp += ["void initial_states_raw(const double* p, double* x) noexcept {"] + ibody + init_lines + ["}", ""]
+    cpp += ["void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {",
+            "  (void)t;"] + body + mech_lines + der_lines + ["}", ""]
+    cpp += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {",
+            "  (void)t;"]
+    if dots:
+        cpp += ["  double dx[kNumStates];", "  derivatives_raw(t, x, u, p, dx);"]
+    cpp += obody + out_lines + ["}", ""]
+    cpp += ["void initialize(Model& m) noexcept {",
+            "  initial_states_raw(reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&m.X));",
+            "  m.t_s = 0.0;", "  m.tick = 0;", "  m.error_status = nullptr;", "  outputs(m);", "}", "",
+            "void outputs(Model& m) noexcept {",
+            "  outputs_raw(m.t_s, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),",
+            "              reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&m.Y));", "}", "",
+            "void derivatives(const Model& m, States& dX) noexcept {",
+            "  derivatives_raw(m.t_s, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),",
+            "                  reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&dX));", "}", ""]
+    cpp += step_lines + ["", "void terminate(Model& m) noexcept { (void)m; }", ""]
+    cpp += ["const ModelInfo& info() noexcept {", "  static constexpr ModelInfo kInfo{",
+            f"      {_cstr(model.name)},", f"      {_cstr(model.description)},",
+            f"      {_cstr(', '.join(model.source_files))},", f"      {_cstr(GENERATOR)},",
+            "      kBakedSolver,", "      kBakedStep_s,",
+            "      kNumStates,", "      kNumInputs,", "      kNumOutputs,", "      kNumParams,",
+            "      kStateInfo,", "      kInputInfo,", "      kOutputInfo,", "      kParamInfo,", "      kDefaultInputs,",
+            "      &initial_states_raw,", "      &derivatives_raw,", "      &outputs_raw,", "  };", "  return kInfo;", "}",
+            "", f"}}  // namespace {ns}", ""]
+
+    md = [f"<!-- {GENERATOR}; sources: {', '.join(model.source_files)}. GENERATED FILE: do NOT modify by hand. -->", "",
+          f"# Model `{model.name}`", "", model.description, "",
+          f"{n} continuous states, {ni} inputs, {no} outputs, {npar} parameters. Baked-in solver: "
+          f"{model.solver} at {model.step_s} s.", ""]
+    for title, sigs in (("States", model.states), ("Inputs", model.inputs), ("Outputs", model.outputs)):
+        md += [f"## {title}", "", "| # | name | unit | description |", "|---|---|---|---|"]
+        md += [f"| {i} | `{s.name}` | {s.unit} | {s.description} |" for i, s in enumerate(sigs)] + [""]
+    md += ["## Parameters", "", "Values tagged [A] are assumptions and [R] reconstructions: defaults to tune, not facts.", "",
+           "| # | name | default | unit | description | source |", "|---|---|---|---|---|---|"]
+    md += [f"| {i} | `{s.name}` | {_num(s.default)} | {s.unit} | {s.description} | {s.source} |"
+           for i, s in enumerate(model.params)] + [""]
+    d = model.name
+    return {f"{d}/{d}.h": "\n".join(h), f"{d}/{d}.cpp": "\n".join(cpp), f"{d}/SIGNALS.md": "\n".join(md)}
+
+
+class _NoLets:
+    """A model view without lets (initial values depend on parameters only)."""
+
+    def __init__(self, model):
+        self.lets = []
+
+
+COMMON_HEADER = r'''#pragma once
+
+#include <cmath>
+
+/// Interface shared by every generated model: signal tables and raw entry points.
+namespace vmsim::gen {
+
+/// Name (with its unit as a suffix), unit and description of a state, input or output.
+struct SignalInfo {
+  const char* name;
+  const char* unit;
+  const char* description;
+};
+
+/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...).
+struct ParamInfo {
+  const char* name;
+  const char* unit;
+  const char* description;
+  const char* source;
+  double default_value;
+};
+
+using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
+using DerivativesFn = void (*)(double t, const double* x, const double* u, const double* p, double* dx) noexcept;
+using OutputsFn = void (*)(double t, const double* x, const double* u, const double* p, double* y) noexcept;
+
+/// Everything the runtime needs to wrap a generated model without knowing its C++ types.
+struct ModelInfo {
+  const char* name;
+  const char* description;
+  const char* sources;       ///< model sources in codegen_in/
+  const char* generator;     ///< generator name and version
+  const char* baked_solver;  ///< solver of the model's own step() ("ode4" ...)
+  double baked_step_s;       ///< [s] fixed step of the model's own step()
+  int num_states;
+  int num_inputs;
+  int num_outputs;
+  int num_params;
+  const SignalInfo* states;
+  const SignalInfo* inputs;
+  const SignalInfo* outputs;
+  const ParamInfo* params;
+  const double* default_inputs;
+  InitialStatesFn initial_states;
+  DerivativesFn derivatives;
+  OutputsFn outputs_fn;
+};
+
+namespace detail {
+
+/// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower
+/// triangle read and overwritten by its Cholesky factor); b becomes x. No allocation, no branches
+/// on data: a matrix that is not positive definite gives non-finite results that callers detect.
+template <int N>
+inline void cholesky_solve(double* A, double* b) noexcept {
+  for (int j = 0; j < N; ++j) {
+    double d = A[j * N + j];
+    for (int k = 0; k < j; ++k) d -= A[j * N + k] * A[j * N + k];
+    d = std::sqrt(d);
+    A[j * N + j] = d;
+    const double inv = 1.0 / d;
+    for (int i = j + 1; i < N; ++i) {
+      double s = A[i * N + j];
+      for (int k = 0; k < j; ++k) s -= A[i * N + k] * A[j * N + k];
+      A[i * N + j] = s * inv;
+    }
+  }
+  for (int i = 0; i < N; ++i) {
+    double s = b[i];
+    for (int k = 0; k < i; ++k) s -= A[i * N + k] * b[k];
+    b[i] = s / A[i * N + i];
+  }
+  for (int i = N - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int k = i + 1; k < N; ++k) s -= A[k * N + i] * b[k];
+    b[i] = s / A[i * N + i];
+  }
+}
+
+}  // namespace detail
+}  // namespace vmsim::gen
+'''
+
+
+def emit_common(models):
+    files = {"vmsim_model.h": banner(None) + COMMON_HEADER}
+    cm = [banner(None, "#").rstrip(), "",
+          "# The generated models, one static library each plus an aggregate target.",
+          "add_library(vmsim_generated INTERFACE)",
+          "target_include_directories(vmsim_generated INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})"]
+    for m in models:
+        cm += [f"add_library(vmsim_model_{m.name} STATIC {m.name}/{m.name}.cpp)",
+               f"target_include_directories(vmsim_model_{m.name} PUBLIC ${{CMAKE_CURRENT_SOURCE_DIR}})",
+               f"target_link_libraries(vmsim_model_{m.name} PRIVATE vmsim_generated_flags)",
+               f"target_link_libraries(vmsim_generated INTERFACE vmsim_model_{m.name})"]
+    files["CMakeLists.txt"] = "\n".join(cm) + "\n"
+    reg = [banner(None), "#pragma once", ""] + [f'#include "{m.name}/{m.name}.h"' for m in models] + [
+        "", "namespace vmsim::gen {", "", "/// Number of generated models linked into vmsim_generated.",
+        f"inline constexpr int kNumModels = {len(models)};", "",
+        "/// Signal tables and entry points of generated model i (0 <= i < kNumModels).",
+        "inline const ModelInfo& model_info(int i) noexcept {", "  switch (i) {"]
+    reg += [f"    case {i}: return {m.name}::info();" for i, m in enumerate(models[:-1])]
+    reg += [f"    default: return {models[-1].name}::info();", "  }", "}", "", "}  // namespace vmsim::gen", ""]
+    files["all_models.h"] = "\n".join(reg)
+    files["MODELS.md"] = "\n".join([f"<!-- {GENERATOR}. GENERATED FILE: do NOT modify by hand. -->", "",
+                                    "# Generated models", ""] +
+                                   [f"- [`{m.name}`]({m.name}/SIGNALS.md): {m.description}" for m in models]) + "\n"
+    return files

@@ -1,0 +1,153 @@
+"""The model description that a file in codegen_in/models/ builds, and that emit.py turns into C++.
+
+A model has parameters (from its parameter file), continuous states, inputs and outputs, each with
+a name that carries its unit, a unit string and a description. Its equations are SymPy expressions:
+- der(state, expr): an explicit first-order equation;
+- mechanics(M, rhs, states): d(states)/dt = M^-1 rhs, with M symmetric positive definite
+  (the generated code solves it with a fixed-size Cholesky factorisation);
+- let(name, expr): a named intermediate (evaluated once, visible in the generated code);
+- output(name, unit, description, expr): outputs may use states, inputs, parameters, lets and the
+  state derivatives (dot(state)).
+"""
+
+import sympy as sp
+
+from . import params as params_mod
+
+
+class Signal:
+    def __init__(self, name, unit, description, symbol, default=0.0):
+        self.name = name
+        self.unit = unit
+        self.description = description
+        self.symbol = symbol
+        self.default = default
+
+
+class ModelError(Exception):
+    pass
+
+
+class Model:
+    def __init__(self, name, description, params_files, source_files, solver="ode4", step_s=0.0005):
+        self.name = name
+        self.description = description
+        self.source_files = list(source_files)  # repository-relative, for the banner
+        self.params_files = list(params_files)  # absolute paths
+        if solver not in ("ode1", "ode2", "ode3", "ode4", "ode5"):
+            raise ModelError(f"{name}: unknown baked-in solver {solver!r}")
+        self.solver = solver
+        self.step_s = step_s
+        plist = []
+        for f in self.params_files:
+            plist += params_mod.load(f)[1]
+        self.params = []
+        self._param_by_name = {}
+        for p in plist:
+            if p.name in self._param_by_name:
+                raise ModelError(f"{name}: parameter {p.name} is defined in more than one parameter file")
+            s = Signal(p.name, p.unit, p.description, sp.Symbol(p.name, real=True), p.value)
+            s.source = p.source
+            self.params.append(s)
+            self._param_by_name[p.name] = s
+        self._used_params = set()
+        self.states = []
+        self.inputs = []
+        self.outputs = []
+        self.lets = []  # (symbol, expr, unit, comment)
+        self.ders = {}  # state symbol -> expr
+        self.initial = {}  # state symbol -> expr of parameters
+        self.mech = None
+        self._names = set(self._param_by_name)
+        self._dot = {}
+
+    # --- declarations -------------------------------------------------------------------------
+    def _check_name(self, name):
+        if name in self._names:
+            raise ModelError(f"{self.name}: duplicate name {name!r}")
+        if not name.replace("_", "").isalnum() or not name[0].isalpha():
+            raise ModelError(f"{self.name}: bad name {name!r}")
+        self._names.add(name)
+
+    def p(self, name):
+        """The symbol of a parameter from the parameter file."""
+        if name not in self._param_by_name:
+            raise ModelError(f"{self.name}: parameter {name!r} is not in {', '.join(self.params_files)}")
+        self._used_params.add(name)
+        return self._param_by_name[name].symbol
+
+    def state(self, name, unit, description, initial=0):
+        self._check_name(name)
+        s = Signal(name, unit, description, sp.Symbol(name, real=True))
+        self.states.append(s)
+        self.initial[s.symbol] = sp.sympify(initial)
+        return s.symbol
+
+    def input(self, name, unit, description, default=0.0):
+        self._check_name(name)
+        s = Signal(name, unit, description, sp.Symbol(name, real=True), default)
+        self.inputs.append(s)
+        return s.symbol
+
+    def let(self, name, expr, unit="", comment=""):
+        self._check_name(name)
+        sym = sp.Symbol(name, real=True)
+        self.lets.append((sym, sp.sympify(expr), unit, comment))
+        return sym
+
+    def der(self, state, expr):
+        if state in self.ders or (self.mech and state in self.mech[2]):
+            raise ModelError(f"{self.name}: derivative of {state} given twice")
+        self.ders[state] = sp.sympify(expr)
+
+    def mechanics(self, M, rhs, states):
+        if self.mech is not None:
+            raise ModelError(f"{self.name}: mechanics() given twice")
+        for s in states:
+            if s in self.ders:
+                raise ModelError(f"{self.name}: derivative of {s} given twice")
+        self.mech = (sp.Matrix(M), sp.Matrix(rhs), list(states))
+
+    def dot(self, state):
+        """Symbol for d(state)/dt, usable in outputs."""
+        if state not in self._dot:
+            self._dot[state] = sp.Symbol("d_" + state.name, real=True)
+        return self._dot[state]
+
+    def output(self, name, unit, description, expr):
+        # outputs have their own namespace: an output may carry a state's name when it is that state
+        if any(o.name == name for o in self.outputs):
+            raise ModelError(f"{self.name}: duplicate output {name!r}")
+        s = Signal(name, unit, description, sp.Symbol("y_" + name, real=True))
+        s.expr = sp.sympify(expr)
+        self.outputs.append(s)
+        return s.symbol
+
+    # --- checks -------------------------------------------------------------------------------
+    def validate(self):
+        have = set(self.ders) | (set(self.mech[2]) if self.mech else set())
+        for s in self.states:
+            if s.symbol not in have:
+                raise ModelError(f"{self.name}: state {s.name} has no derivative")
+        unused = [p.name for p in self.params if p.name not in self._used_params]
+        if unused:
+            raise ModelError(f"{self.name}: parameters never used by the model: {', '.join(unused)}")
+        known = {s.symbol for s in self.states + self.inputs + self.params}
+        known |= {sym for sym, _, _, _ in self.lets}
+        known.add(sp.Symbol("t", real=True))
+        dots = set(self._dot.values())
+        exprs = list(self.ders.values()) + [e for _, e, _, _ in self.lets]
+        if self.mech:
+            exprs += list(self.mech[0]) + list(self.mech[1])
+        for e in exprs:
+            bad = e.free_symbols - known
+            if bad:
+                raise ModelError(f"{self.name}: unknown symbols {sorted(map(str, bad))} in equations")
+        for o in self.outputs:
+            bad = o.expr.free_symbols - known - dots
+            if bad:
+                raise ModelError(f"{self.name}: unknown symbols {sorted(map(str, bad))} in output {o.name}")
+        for s, e in self.initial.items():
+            bad = e.free_symbols - {p.symbol for p in self.params}
+            if bad:
+                raise ModelError(f"{self.name}: initial value of {s} uses non-parameters {sorted(map(str, bad))}")

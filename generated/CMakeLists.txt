@@ -1,0 +1,13 @@
+# ------------------------------------------------------------------------------------------------
+# GENERATED FILE: do NOT modify by hand.
+# Generator: vmsimgen 0.1.0 (codegen_in/generate.py)
+# Regenerate with: cmake --build <build dir> --target regenerate  (see codegen_in/README.md)
+# ------------------------------------------------------------------------------------------------
+
+# The generated models, one static library each plus an aggregate target.
+add_library(vmsim_generated INTERFACE)
+target_include_directories(vmsim_generated INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(vmsim_model_vehicle STATIC vehicle/vehicle.cpp)
+target_include_directories(vmsim_model_vehicle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vmsim_model_vehicle PRIVATE vmsim_generated_flags)
+target_link_libraries(vmsim_generated INTERFACE vmsim_model_vehicle)

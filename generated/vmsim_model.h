@@ -1,0 +1,87 @@
+// ------------------------------------------------------------------------------------------------
+// GENERATED FILE: do NOT modify by hand.
+// Generator: vmsimgen 0.1.0 (codegen_in/generate.py)
+// Regenerate with: cmake --build <build dir> --target regenerate  (see codegen_in/README.md)
+// ------------------------------------------------------------------------------------------------
+#pragma once
+
+#include <cmath>
+
+/// Interface shared by every generated model: signal tables and raw entry points.
+namespace vmsim::gen {
+
+/// Name (with its unit as a suffix), unit and description of a state, input or output.
+struct SignalInfo {
+  const char* name;
+  const char* unit;
+  const char* description;
+};
+
+/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...).
+struct ParamInfo {
+  const char* name;
+  const char* unit;
+  const char* description;
+  const char* source;
+  double default_value;
+};
+
+using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
+using DerivativesFn = void (*)(double t, const double* x, const double* u, const double* p, double* dx) noexcept;
+using OutputsFn = void (*)(double t, const double* x, const double* u, const double* p, double* y) noexcept;
+
+/// Everything the runtime needs to wrap a generated model without knowing its C++ types.
+struct ModelInfo {
+  const char* name;
+  const char* description;
+  const char* sources;       ///< model sources in codegen_in/
+  const char* generator;     ///< generator name and version
+  const char* baked_solver;  ///< solver of the model's own step() ("ode4" ...)
+  double baked_step_s;       ///< [s] fixed step of the model's own step()
+  int num_states;
+  int num_inputs;
+  int num_outputs;
+  int num_params;
+  const SignalInfo* states;
+  const SignalInfo* inputs;
+  const SignalInfo* outputs;
+  const ParamInfo* params;
+  const double* default_inputs;
+  InitialStatesFn initial_states;
+  DerivativesFn derivatives;
+  OutputsFn outputs_fn;
+};
+
+namespace detail {
+
+/// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower
+/// triangle read and overwritten by its Cholesky factor); b becomes x. No allocation, no branches
+/// on data: a matrix that is not positive definite gives non-finite results that callers detect.
+template <int N>
+inline void cholesky_solve(double* A, double* b) noexcept {
+  for (int j = 0; j < N; ++j) {
+    double d = A[j * N + j];
+    for (int k = 0; k < j; ++k) d -= A[j * N + k] * A[j * N + k];
+    d = std::sqrt(d);
+    A[j * N + j] = d;
+    const double inv = 1.0 / d;
+    for (int i = j + 1; i < N; ++i) {
+      double s = A[i * N + j];
+      for (int k = 0; k < j; ++k) s -= A[i * N + k] * A[j * N + k];
+      A[i * N + j] = s * inv;
+    }
+  }
+  for (int i = 0; i < N; ++i) {
+    double s = b[i];
+    for (int k = 0; k < i; ++k) s -= A[i * N + k] * b[k];
+    b[i] = s / A[i * N + i];
+  }
+  for (int i = N - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int k = i + 1; k < N; ++k) s -= A[k * N + i] * b[k];
+    b[i] = s / A[i * N + i];
+  }
+}
+
+}  // namespace detail
+}  // namespace vmsim::gen

@@ -1,0 +1,14 @@
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+
+# The core runtime: model wrappers, integrators, logs. No DDS, no devices.
+add_library(vmsim_runtime STATIC
+  integrate/integrator.cpp
+  model/model_instance.cpp
+  model/stepper.cpp
+  log/csv_log.cpp)
+target_include_directories(vmsim_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vmsim_runtime PUBLIC vmsim_generated Eigen3::Eigen PRIVATE vmsim_warnings)
+
+add_executable(vmsim cli/main.cpp cli/maneuver.cpp)
+target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 vmsim_warnings)

@@ -1,0 +1,151 @@
+#include "runtime/model/model_instance.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "all_models.h"
+
+namespace vmsim {
+namespace {
+
+size_t sz(int n) { return static_cast<size_t>(n); }
+
+template <typename Info>
+int find(const Info* table, int n, std::string_view name) noexcept {
+  for (int i = 0; i < n; ++i) {
+    if (name == table[i].name) return i;
+  }
+  return -1;
+}
+
+// Edit distance, for "did you mean" hints.
+size_t distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+template <typename Info>
+[[noreturn]] void unknown(std::string_view model, const char* kind, std::string_view name, const Info* table,
+                          int n) {
+  std::vector<std::pair<size_t, std::string_view>> c;
+  for (int i = 0; i < n; ++i) c.emplace_back(distance(name, table[i].name), table[i].name);
+  std::sort(c.begin(), c.end());
+  std::ostringstream os;
+  os << "model '" << model << "' has no " << kind << " '" << name << "'";
+  if (!c.empty()) {
+    os << "; closest:";
+    for (size_t i = 0; i < std::min<size_t>(3, c.size()); ++i) os << (i ? ", " : " ") << c[i].second;
+  }
+  throw std::invalid_argument(os.str());
+}
+
+}  // namespace
+
+ModelInstance::ModelInstance(const gen::ModelInfo& info)
+    : info_(&info),
+      x_(sz(info.num_states)),
+      u_(sz(info.num_inputs)),
+      p_(sz(info.num_params)),
+      y_(sz(info.num_outputs)) {
+  for (int i = 0; i < info.num_params; ++i) p_[sz(i)] = info.params[i].default_value;
+  for (int i = 0; i < info.num_inputs; ++i) u_[sz(i)] = info.default_inputs[i];
+  reset();
+}
+
+void ModelInstance::reset() noexcept {
+  info_->initial_states(p_.data(), x_.data());
+  t_ = 0.0;
+  compute_outputs();
+}
+
+void ModelInstance::compute_outputs() noexcept {
+  info_->outputs_fn(t_, x_.data(), u_.data(), p_.data(), y_.data());
+}
+
+void ModelInstance::derivatives(double t, const double* x, double* dx) noexcept {
+  info_->derivatives(t, x, u_.data(), p_.data(), dx);
+}
+
+int ModelInstance::state_index(std::string_view n) const noexcept {
+  return find(info_->states, info_->num_states, n);
+}
+int ModelInstance::input_index(std::string_view n) const noexcept {
+  return find(info_->inputs, info_->num_inputs, n);
+}
+int ModelInstance::output_index(std::string_view n) const noexcept {
+  return find(info_->outputs, info_->num_outputs, n);
+}
+int ModelInstance::param_index(std::string_view n) const noexcept {
+  return find(info_->params, info_->num_params, n);
+}
+
+int ModelInstance::require_state(std::string_view n) const {
+  const int i = state_index(n);
+  if (i < 0) unknown(name(), "state", n, info_->states, info_->num_states);
+  return i;
+}
+int ModelInstance::require_input(std::string_view n) const {
+  const int i = input_index(n);
+  if (i < 0) unknown(name(), "input", n, info_->inputs, info_->num_inputs);
+  return i;
+}
+int ModelInstance::require_output(std::string_view n) const {
+  const int i = output_index(n);
+  if (i < 0) unknown(name(), "output", n, info_->outputs, info_->num_outputs);
+  return i;
+}
+int ModelInstance::require_param(std::string_view n) const {
+  const int i = param_index(n);
+  if (i < 0) unknown(name(), "parameter", n, info_->params, info_->num_params);
+  return i;
+}
+
+int ModelInstance::first_nonfinite_state() const noexcept {
+  for (size_t i = 0; i < x_.size(); ++i) {
+    if (!std::isfinite(x_[i])) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string describe_signals(const gen::SignalInfo* s, int n) {
+  std::ostringstream os;
+  size_t w = 0;
+  for (int i = 0; i < n; ++i) w = std::max(w, std::string_view(s[i].name).size());
+  for (int i = 0; i < n; ++i) {
+    std::string name = s[i].name;
+    name.resize(w, ' ');
+    std::string unit = std::string("[") + s[i].unit + "]";
+    unit.resize(10, ' ');
+    os << "  " << name << "  " << unit << " " << s[i].description << "\n";
+  }
+  return os.str();
+}
+
+std::span<const gen::ModelInfo* const> builtin_models() noexcept {
+  static const auto kModels = [] {
+    std::array<const gen::ModelInfo*, gen::kNumModels> a{};
+    for (int i = 0; i < gen::kNumModels; ++i) a[sz(i)] = &gen::model_info(i);
+    return a;
+  }();
+  return kModels;
+}
+
+const gen::ModelInfo* find_model(std::string_view name) noexcept {
+  for (const auto* m : builtin_models()) {
+    if (name == m->name) return m;
+  }
+  return nullptr;
+}
+
+}  // namespace vmsim

@@ -1,0 +1,49 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
+
+# One test binary per folder of unit, physics and integration tests.
+function(vmsim_add_gtest name)
+  cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE vmsim_runtime GTest::gtest_main vmsim_warnings ${A_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(NOT A_TIMEOUT)
+    set(A_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
+endfunction()
+
+vmsim_add_gtest(unit_tests SOURCES
+  unit/integrator_test.cpp
+  unit/model_instance_test.cpp
+  unit/csv_log_test.cpp
+  LABELS unit)
+
+vmsim_add_gtest(physics_vehicle_tests SOURCES
+  physics/vehicle_test.cpp
+  physics/support.cpp
+  LABELS physics)
+
+# The generator: drift of generated/ against codegen_in/, under two hash seeds (determinism).
+if(VMSIM_PYTHON)
+  foreach(seed 0 4242)
+    add_test(NAME codegen.generated_is_current_seed${seed}
+      COMMAND ${CMAKE_COMMAND} -E env PYTHONHASHSEED=${seed} ${VMSIM_PYTHON} ${VMSIM_GENERATE} --check --quiet
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(codegen.generated_is_current_seed${seed} PROPERTIES LABELS codegen TIMEOUT 600)
+  endforeach()
+  add_test(NAME codegen.generator_unit_tests
+    COMMAND ${VMSIM_PYTHON} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/codegen -p "test_*.py" -v
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(codegen.generator_unit_tests PROPERTIES LABELS codegen TIMEOUT 300)
+else()
+  add_test(NAME codegen.python_missing COMMAND ${CMAKE_COMMAND} -E echo
+    "FAIL: /usr/bin/python3 with python3-sympy is needed for the generator tests; run ci/setup")
+  set_tests_properties(codegen.python_missing PROPERTIES WILL_FAIL ON)
+endif()
+
+if(VMSIM_BUILD_BENCHMARKS)
+  add_executable(model_bench bench/model_bench.cpp)
+  target_link_libraries(model_bench PRIVATE vmsim_generated benchmark::benchmark vmsim_warnings)
+endif()

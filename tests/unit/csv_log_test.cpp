@@ -1,0 +1,75 @@
+// CSV logs: header with units, full precision, and no complete-looking file after a failure.
+#include "runtime/log/csv_log.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace vmsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+fs::path temp_dir() {
+  auto d = fs::temp_directory_path() / ("vmsim_csv_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(CsvLog, WritesHeaderWithUnitsAndRenamesOnClose) {
+  const auto dir = temp_dir();
+  const auto path = (dir / "a.csv").string();
+  CsvLog log;
+  const CsvLog::Column cols[] = {{"t", "s"}, {"roll_rad", "rad"}};
+  log.open(path, cols);
+  EXPECT_TRUE(fs::exists(path + ".part"));
+  EXPECT_FALSE(fs::exists(path));
+  const double r1[] = {0.0, 0.1};
+  const double r2[] = {0.5, std::nan("")};
+  log.write_row(r1);
+  log.write_row(r2);
+  log.close();
+  EXPECT_FALSE(fs::exists(path + ".part"));
+  EXPECT_EQ(slurp(path), "t [s],roll_rad [rad]\n0,0.10000000000000001\n0.5,nan\n");
+  fs::remove_all(dir);
+}
+
+TEST(CsvLog, WithoutCloseOnlyThePartFileRemains) {
+  const auto dir = temp_dir();
+  const auto path = (dir / "b.csv").string();
+  {
+    CsvLog log;
+    const CsvLog::Column cols[] = {{"t", "s"}};
+    log.open(path, cols);
+    const double r[] = {1.0};
+    log.write_row(r);
+  }  // destroyed as after a failure: flushed, not renamed
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_EQ(slurp(path + ".part"), "t [s]\n1\n");
+  fs::remove_all(dir);
+}
+
+TEST(CsvLog, OpenFailureNamesThePath) {
+  CsvLog log;
+  const CsvLog::Column cols[] = {{"t", "s"}};
+  try {
+    log.open("/nonexistent_dir_vmsim/x.csv", cols);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_vmsim/x.csv.part"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace vmsim
