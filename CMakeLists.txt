@@ -47,6 +47,9 @@ endif()
 
 add_subdirectory(generated)
 add_subdirectory(runtime)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hal/CMakeLists.txt)
+  add_subdirectory(hal)
+endif()
 
 if(VMSIM_BUILD_TESTS)
   enable_testing()

@@ -12,3 +12,8 @@ target_link_libraries(vmsim_runtime PUBLIC vmsim_generated Eigen3::Eigen PRIVATE
 
 add_executable(vmsim cli/main.cpp cli/maneuver.cpp)
 target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 vmsim_warnings)
+
+# DDS publishing is a library of its own (the core builds and tests without it).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
+  add_subdirectory(dds)
+endif()

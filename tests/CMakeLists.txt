@@ -25,6 +25,13 @@ vmsim_add_gtest(physics_vehicle_tests SOURCES
   physics/support.cpp
   LABELS physics)
 
+# Test folders of the other areas, each with its own CMakeLists.txt.
+foreach(area runtime hal dds control plant integration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
 # The generator: drift of generated/ against codegen_in/, under two hash seeds (determinism).
 if(VMSIM_PYTHON)
   foreach(seed 0 4242)
