@@ -1,0 +1,63 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+/// The operator's side of vmsim: device-independent operator inputs and the feedback the
+/// operator feels, and the one interface every source of them implements (evdev wheel and
+/// joystick, SocketCAN joystick, the simulated human, replay of a recorded log).
+namespace vmsim::hal {
+
+/// Normalised operator inputs, sampled at the HAL rate. Neutral is all zero (buttons released).
+struct OperatorInputs {
+  double steering_wheel_angle_rad = 0.0;  ///< [rad] steering-wheel angle, positive to the left
+  double throttle = 0.0;                  ///< [1] accelerator pedal, 0..1
+  double brake = 0.0;                     ///< [1] brake pedal, 0..1
+  double clutch = 0.0;                    ///< [1] clutch pedal, 0..1
+  /// [1] joystick axes, -1..1, after mapping, inversion, dead zone, calibration and filtering.
+  /// By convention for the arm: 0 reach (+ out), 1 height (+ up), 2 slew (+ left), 3 tool (+ up).
+  std::array<double, 8> axes{};
+  std::uint32_t buttons = 0;  ///< bit i: button i pressed
+  bool valid = false;  ///< false: no fresh data (timeout, disconnected, error values): treat as neutral
+};
+
+/// What the operator feels: wheel torque and rumble. Devices without force feedback ignore it.
+struct OperatorFeedback {
+  double steering_torque = 0.0;  ///< [1] -1..1 of the device's full force, positive turns the wheel left
+  double centring_gain = 0.0;    ///< [1] 0..1 device auto-centre spring (0 when the runtime centres itself)
+  double rumble = 0.0;           ///< [1] 0..1
+};
+
+/// Health of a source, for status topics and the run summary.
+struct SourceStatus {
+  bool connected = false;
+  bool fault = false;            ///< latched until the source is healthy again
+  std::uint64_t frames = 0;      ///< input frames/events accepted
+  std::uint64_t rejected = 0;    ///< frames/events rejected (bad values, error codes, garbage)
+  std::uint64_t timeouts = 0;    ///< times the input went neutral because nothing arrived in time
+  std::uint64_t reconnects = 0;  ///< times the device was taken up again
+  const char* last_fault = "";   ///< static string naming the last fault
+};
+
+/// One source of operator inputs. Lifecycle: construct (configure, may throw with a clear message)
+/// -> open() (non-RT; may fail, then poll() keeps trying to reopen at a bounded rate) -> poll() at
+/// the HAL rate from the real-time loop -> close().
+///
+/// poll() and apply_feedback() are real-time safe: they never block and never allocate.
+class OperatorSource {
+ public:
+  virtual ~OperatorSource() = default;
+  virtual std::string_view name() const noexcept = 0;
+  /// Opens the device (non-RT). Returns false, with status().last_fault set, when it is not there.
+  virtual bool open() = 0;
+  /// Reads whatever is pending without blocking and updates `out` for time now_s (monotonic or
+  /// virtual seconds). Returns the status after the poll.
+  virtual const SourceStatus& poll(double now_s, OperatorInputs& out) noexcept = 0;
+  /// Sends feedback to the device (no-op without force feedback). Never blocks.
+  virtual void apply_feedback(const OperatorFeedback& fb) noexcept { (void)fb; }
+  virtual const SourceStatus& status() const noexcept = 0;
+  virtual void close() noexcept {}
+};
+
+}  // namespace vmsim::hal
