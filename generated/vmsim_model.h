@@ -29,6 +29,11 @@ struct ParamInfo {
 using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
 using DerivativesFn = void (*)(double t, const double* x, const double* u, const double* p, double* dx) noexcept;
 using OutputsFn = void (*)(double t, const double* x, const double* u, const double* p, double* y) noexcept;
+using UpdateFn = void (*)(double t, const double* x, const double* u, const double* p, double* x_next) noexcept;
+
+/// Continuous models have derivatives (integrated by the runtime or their baked-in step);
+/// discrete models have an update at their sample time (baked_step_s).
+enum class ModelKind { kContinuous, kDiscrete };
 
 /// Everything the runtime needs to wrap a generated model without knowing its C++ types.
 struct ModelInfo {
@@ -48,8 +53,10 @@ struct ModelInfo {
   const ParamInfo* params;
   const double* default_inputs;
   InitialStatesFn initial_states;
-  DerivativesFn derivatives;
+  DerivativesFn derivatives;  ///< nullptr for discrete models
   OutputsFn outputs_fn;
+  ModelKind kind;
+  UpdateFn update;  ///< nullptr for continuous models
 };
 
 namespace detail {

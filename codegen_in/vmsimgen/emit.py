@@ -263,39 +263,42 @@ def _sig_table(cname, sigs, params=False):
     return lines
 
 
+def _mech_solve(model, outs, lower, k, mstates, idx, target="dx"):
+    mm = outs[: len(lower)]
+    rr = outs[len(lower): len(lower) + k]
+    entries = {(i, j): cxx(e) for (i, j), e in zip(lower, mm) if e != 0}
+    lines = _sparse_ldlt_solve(k, entries, [cxx(e) for e in rr])
+    for i, s in enumerate(mstates):
+        lines.append(f"  {target}[{idx[s]}] = acc{i};  // d/dt {s.name}")
+    return lines, outs[len(lower) + k:]
+
+
 def emit_model(model):
     model.validate()
+    discrete = model.kind == "discrete"
     n, ni, no, npar = len(model.states), len(model.inputs), len(model.outputs), len(model.params)
     ns = f"vmsim::gen::{model.name}"
     arrays = [("x", model.states), ("u", model.inputs), ("p", model.params)]
     loads = _loads(model, arrays)
+    idx = {s.symbol: i for i, s in enumerate(model.states)}
+    order = [s.symbol for s in model.states if s.symbol in model.ders]
 
-    # ---- derivatives
-    targets = []
-    mech_lines = []
+    # ---- derivatives (continuous) or the state update (discrete)
+    targets, lower, k, mstates = [], [], 0, []
     if model.mech:
         M, rhs, mstates = model.mech
         k = len(mstates)
         lower = [(i, j) for i in range(k) for j in range(i + 1)]
         targets += [M[i, j] for i, j in lower] + list(rhs)
-    order = [s.symbol for s in model.states if s.symbol in model.ders]
     targets += [model.ders[s] for s in order]
     body, outs = _Block(model, loads).build(targets)
-    idx = {s.symbol: i for i, s in enumerate(model.states)}
     if model.mech:
-        mm = outs[: len(lower)]
-        rr = outs[len(lower): len(lower) + k]
-        rest = outs[len(lower) + k:]
-        entries = {}
-        for (i, j), e in zip(lower, mm):
-            if e != 0:
-                entries[(i, j)] = cxx(e)
-        mech_lines += _sparse_ldlt_solve(k, entries, [cxx(e) for e in rr])
-        for i, s in enumerate(mstates):
-            mech_lines.append(f"  dx[{idx[s]}] = acc{i};  // d/dt {s.name}")
+        mech_lines, rest = _mech_solve(model, outs, lower, k, mstates, idx)
     else:
-        rest = outs
-    der_lines = [f"  dx[{idx[s]}] = {cxx(e)};  // d/dt {s.name}" for s, e in zip(order, rest)]
+        mech_lines, rest = [], outs
+    arr = "xn" if discrete else "dx"
+    what = "next" if discrete else "d/dt"
+    der_lines = [f"  {arr}[{idx[s]}] = {cxx(e)};  // {what} {s.name}" for s, e in zip(order, rest)]
 
     # ---- outputs
     dots = sorted({d for o in model.outputs for d in o.expr.free_symbols if d.name.startswith("d_")},
@@ -314,15 +317,38 @@ def emit_model(model):
     ibody, iouts = _Block(_NoLets(model), par_loads).build(init_exprs)
     init_lines = [f"  x[{i}] = {cxx(e)};  // {s.name}" for i, (s, e) in enumerate(zip(model.states, iouts))]
 
+    # ---- rigid-body functions (for cross-checks against an independent engine)
+    rb_decl, rb_def = [], []
+    if model.export_rigid_body and model.mech:
+        M, _, mstates = model.mech
+        tree = model.tree
+        bias = tree.bias(external=False)
+        full = [M[i, j] for i in range(k) for j in range(k)]
+        mb, mo = _Block(model, loads).build(full)
+        bb, bo = _Block(model, loads).build(list(bias))
+        rb_decl = [f"/// The {k} x {k} mass matrix M(q) (row-major) of the rigid-body tree, generalised velocities",
+                   "/// in state order of the mechanics (floating base: body-frame twist [omega; v]).",
+                   "void mass_matrix_raw(double t, const double* x, const double* u, const double* p, double* M) noexcept;",
+                   "/// Rigid-body bias C(q, u): gravity and velocity products, no applied forces (M u_dot = tau - C).",
+                   "void rigid_bias_raw(double t, const double* x, const double* u, const double* p, double* c) noexcept;",
+                   f"inline constexpr int kNumDof = {k};"]
+        rb_def = (["void mass_matrix_raw(double t, const double* x, const double* u, const double* p, double* M) noexcept {",
+                   "  (void)t;"] + mb + [f"  M[{i}] = {cxx(e)};" for i, e in enumerate(mo)] + ["}", "",
+                  "void rigid_bias_raw(double t, const double* x, const double* u, const double* p, double* c) noexcept {",
+                   "  (void)t;"] + bb + [f"  c[{i}] = {cxx(e)};" for i, e in enumerate(bo)] + ["}", ""])
+
     # ---- header
+    kind_doc = (f"a discrete model sampled every {model.sample_time_s} s" if discrete else
+                f"a continuous model; fixed step of the solver baked into step() ({model.solver})")
     h = [banner(model), "#pragma once", "", "#include <cstdint>", "", '#include "vmsim_model.h"', "",
          f"/// {model.description}", f"namespace {ns} {{", "",
          f"inline constexpr int kNumStates = {n};", f"inline constexpr int kNumInputs = {ni};",
          f"inline constexpr int kNumOutputs = {no};", f"inline constexpr int kNumParams = {npar};",
-         f"/// Fixed step of the solver baked into step() ({model.solver}), as Embedded Coder bakes one in.",
-         f"inline constexpr double kBakedStep_s = {_num(model.step_s)};",
-         f"inline constexpr const char* kBakedSolver = {_cstr(model.solver)};", ""]
-    h += _struct("States", "Continuous states (Embedded Coder: X_model_T).", model.states)
+         f"/// Base step: {kind_doc}, as Embedded Coder bakes one in.",
+         f"inline constexpr double kBakedStep_s = {_num(model.sample_time_s if discrete else model.step_s)};",
+         f"inline constexpr const char* kBakedSolver = {_cstr('discrete' if discrete else model.solver)};", ""]
+    h += _struct("States", ("Discrete states (Embedded Coder: DW_model_T)." if discrete else
+                            "Continuous states (Embedded Coder: X_model_T)."), model.states)
     h += [""] + _struct("Inputs", "Root inputs with their defaults (Embedded Coder: ExtU_model_T).", model.inputs, "default")
     h += [""] + _struct("Outputs", "Root outputs (Embedded Coder: ExtY_model_T).", model.outputs)
     h += [""] + _struct("Params", "Tunable parameters with the defaults of the parameter file (Embedded Coder: P_model_T).",
@@ -336,48 +362,74 @@ def emit_model(model):
           "/// States to their initial values (from P), time to 0, outputs at t = 0.",
           "void initialize(Model& m) noexcept;",
           "/// Outputs Y from X, U and P at the current time.",
-          "void outputs(Model& m) noexcept;",
-          "/// State derivatives at the current X, U, P and time.",
-          "void derivatives(const Model& m, States& dX) noexcept;",
-          f"/// One base step with the baked-in {model.solver} at kBakedStep_s: outputs at t, then the states",
-          "/// advance to t + h with U held. Sets error_status and stops advancing when a state turns non-finite.",
-          "void step(Model& m) noexcept;",
-          "/// Nothing to release; present for the Embedded Coder life cycle.",
+          "void outputs(Model& m) noexcept;"]
+    if discrete:
+        h += ["/// States to their next values from X, U and P (the discrete update).",
+              "void update(Model& m) noexcept;",
+              "/// One sample: outputs from the current states, then the update; time advances by kBakedStep_s.",
+              "void step(Model& m) noexcept;"]
+    else:
+        h += ["/// State derivatives at the current X, U, P and time.",
+              "void derivatives(const Model& m, States& dX) noexcept;",
+              f"/// One base step with the baked-in {model.solver} at kBakedStep_s: outputs at t, then the states",
+              "/// advance to t + h with U held. Sets error_status and stops advancing when a state turns non-finite.",
+              "void step(Model& m) noexcept;"]
+    h += ["/// Nothing to release; present for the Embedded Coder life cycle.",
           "void terminate(Model& m) noexcept;", "",
           "/// Array forms (states, inputs, parameters as double arrays in declaration order), for the runtime.",
-          "void initial_states_raw(const double* p, double* x) noexcept;",
-          "void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept;",
-          "void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept;", "",
-          "/// Names, units and descriptions of every signal and parameter, and the entry points.",
-          "const ModelInfo& info() noexcept;", "",
-          f"}}  // namespace {ns}", ""]
+          "void initial_states_raw(const double* p, double* x) noexcept;"]
+    h += (["void update_raw(double t, const double* x, const double* u, const double* p, double* xn) noexcept;"]
+          if discrete else
+          ["void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept;"])
+    h += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept;", ""]
+    h += rb_decl + ([""] if rb_decl else [])
+    h += ["/// Names, units and descriptions of every signal and parameter, and the entry points.",
+          "const ModelInfo& info() noexcept;", "", f"}}  // namespace {ns}", ""]
 
     # ---- source
-    A, b, c = TABLEAUS[model.solver]
-    st = len(b)
-    step_lines = ["void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;", "  outputs(m);",
-                  "  const double h = kBakedStep_s;", "  const double t = m.t_s;",
-                  "  double* x = reinterpret_cast<double*>(&m.X);",
-                  "  const double* u = reinterpret_cast<const double*>(&m.U);",
-                  "  const double* p = reinterpret_cast<const double*>(&m.P);",
-                  f"  double k[{st}][kNumStates];", "  double xs[kNumStates];"]
-    for i in range(st):
-        if i == 0:
-            step_lines.append("  derivatives_raw(t, x, u, p, k[0]);")
-            continue
-        terms = " + ".join(f"{cxx(sp.sympify(a))} * k[{j}][i]" for j, a in enumerate(A[i - 1]) if a != 0)
-        step_lines.append(f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});")
-        step_lines.append(f"  derivatives_raw(t + {cxx(sp.sympify(c[i]))} * h, xs, u, p, k[{i}]);")
-    terms = " + ".join(f"{cxx(sp.sympify(bb))} * k[{j}][i]" for j, bb in enumerate(b) if bb != 0)
-    step_lines += [f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});",
-                   "  for (int i = 0; i < kNumStates; ++i) {",
-                   "    if (!std::isfinite(xs[i])) {",
-                   "      m.error_status = \"non-finite state\";",
-                   "      return;",
-                   "    }",
-                   "  }",
-                   "  for (int i = 0; i < kNumStates; ++i) x[i] = xs[i];",
-                   "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * h;", "}"]
+    if discrete:
+        step_lines = ["void update(Model& m) noexcept {",
+                      "  double xn[kNumStates > 0 ? kNumStates : 1];",
+                      "  update_raw(m.t_s, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),",
+                      "             reinterpret_cast<const double*>(&m.P), xn);",
+                      "  double* x = reinterpret_cast<double*>(&m.X);",
+                      "  for (int i = 0; i < kNumStates; ++i) {",
+                      "    if (!std::isfinite(xn[i])) {",
+                      "      m.error_status = \"non-finite state\";",
+                      "      return;",
+                      "    }",
+                      "  }",
+                      "  for (int i = 0; i < kNumStates; ++i) x[i] = xn[i];",
+                      "}", "",
+                      "void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;", "  outputs(m);",
+                      "  update(m);", "  if (m.error_status != nullptr) return;",
+                      "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * kBakedStep_s;", "}"]
+    else:
+        A, bt, c = TABLEAUS[model.solver]
+        st = len(bt)
+        step_lines = ["void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;", "  outputs(m);",
+                      "  const double h = kBakedStep_s;", "  const double t = m.t_s;",
+                      "  double* x = reinterpret_cast<double*>(&m.X);",
+                      "  const double* u = reinterpret_cast<const double*>(&m.U);",
+                      "  const double* p = reinterpret_cast<const double*>(&m.P);",
+                      f"  double k[{st}][kNumStates];", "  double xs[kNumStates];"]
+        for i in range(st):
+            if i == 0:
+                step_lines.append("  derivatives_raw(t, x, u, p, k[0]);")
+                continue
+            terms = " + ".join(f"{cxx(sp.sympify(a))} * k[{j}][i]" for j, a in enumerate(A[i - 1]) if a != 0)
+            step_lines.append(f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});")
+            step_lines.append(f"  derivatives_raw(t + {cxx(sp.sympify(c[i]))} * h, xs, u, p, k[{i}]);")
+        terms = " + ".join(f"{cxx(sp.sympify(bb))} * k[{j}][i]" for j, bb in enumerate(bt) if bb != 0)
+        step_lines += [f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});",
+                       "  for (int i = 0; i < kNumStates; ++i) {",
+                       "    if (!std::isfinite(xs[i])) {",
+                       "      m.error_status = \"non-finite state\";",
+                       "      return;",
+                       "    }",
+                       "  }",
+                       "  for (int i = 0; i < kNumStates; ++i) x[i] = xs[i];",
+                       "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * h;", "}"]
 
     cpp = [banner(model), f'#include "{model.name}/{model.name}.h"', "", "#include <algorithm>", "#include <cmath>",
            "", f"namespace {ns} {{", "", "namespace {", ""]
@@ -386,23 +438,30 @@ def emit_model(model):
     cpp += ["constexpr double kDefaultInputs[] = {" + ", ".join(_num(s.default) for s in model.inputs) + "};" if ni
             else "constexpr double* kDefaultInputs = nullptr;", "",
             "}  // namespace", ""]
-    cpp += ["void initial_states_raw(const double* p, double* x) noexcept {"] + ibody + init_lines + ["}", ""]
-    cpp += ["void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {",
-            "  (void)t;"] + body + mech_lines + der_lines + ["}", ""]
+    cpp += ["void initial_states_raw(const double* p, double* x) noexcept {", "  (void)p;", "  (void)x;"] + ibody + \
+        init_lines + ["}", ""]
+    if discrete:
+        cpp += ["void update_raw(double t, const double* x, const double* u, const double* p, double* xn) noexcept {",
+                "  (void)t;", "  (void)x;", "  (void)u;", "  (void)xn;"] + body + der_lines + ["}", ""]
+    else:
+        cpp += ["void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {",
+                "  (void)t;"] + body + mech_lines + der_lines + ["}", ""]
     cpp += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {",
-            "  (void)t;"]
+            "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;"]
     if dots:
         cpp += ["  double dx[kNumStates];", "  derivatives_raw(t, x, u, p, dx);"]
     cpp += obody + out_lines + ["}", ""]
+    cpp += rb_def
     cpp += ["void initialize(Model& m) noexcept {",
             "  initial_states_raw(reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&m.X));",
             "  m.t_s = 0.0;", "  m.tick = 0;", "  m.error_status = nullptr;", "  outputs(m);", "}", "",
             "void outputs(Model& m) noexcept {",
             "  outputs_raw(m.t_s, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),",
-            "              reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&m.Y));", "}", "",
-            "void derivatives(const Model& m, States& dX) noexcept {",
-            "  derivatives_raw(m.t_s, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),",
-            "                  reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&dX));", "}", ""]
+            "              reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&m.Y));", "}", ""]
+    if not discrete:
+        cpp += ["void derivatives(const Model& m, States& dX) noexcept {",
+                "  derivatives_raw(m.t_s, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),",
+                "                  reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&dX));", "}", ""]
     cpp += step_lines + ["", "void terminate(Model& m) noexcept { (void)m; }", ""]
     cpp += ["const ModelInfo& info() noexcept {", "  static constexpr ModelInfo kInfo{",
             f"      {_cstr(model.name)},", f"      {_cstr(model.description)},",
@@ -410,13 +469,20 @@ def emit_model(model):
             "      kBakedSolver,", "      kBakedStep_s,",
             "      kNumStates,", "      kNumInputs,", "      kNumOutputs,", "      kNumParams,",
             "      kStateInfo,", "      kInputInfo,", "      kOutputInfo,", "      kParamInfo,", "      kDefaultInputs,",
-            "      &initial_states_raw,", "      &derivatives_raw,", "      &outputs_raw,", "  };", "  return kInfo;", "}",
+            "      &initial_states_raw,", "      nullptr," if discrete else "      &derivatives_raw,",
+            "      &outputs_raw,",
+            "      ModelKind::kDiscrete," if discrete else "      ModelKind::kContinuous,",
+            "      &update_raw," if discrete else "      nullptr,",
+            "  };", "  return kInfo;", "}",
             "", f"}}  // namespace {ns}", ""]
 
     md = [f"<!-- {GENERATOR}; sources: {', '.join(model.source_files)}. GENERATED FILE: do NOT modify by hand. -->", "",
-          f"# Model `{model.name}`", "", model.description, "",
-          f"{n} continuous states, {ni} inputs, {no} outputs, {npar} parameters. Baked-in solver: "
-          f"{model.solver} at {model.step_s} s.", ""]
+          f"# Model `{model.name}`", "", model.description, ""]
+    if discrete:
+        md += [f"{n} discrete states, {ni} inputs, {no} outputs, {npar} parameters. Sample time {model.sample_time_s} s.", ""]
+    else:
+        md += [f"{n} continuous states, {ni} inputs, {no} outputs, {npar} parameters. Baked-in solver: "
+               f"{model.solver} at {model.step_s} s.", ""]
     for title, sigs in (("States", model.states), ("Inputs", model.inputs), ("Outputs", model.outputs)):
         md += [f"## {title}", "", "| # | name | unit | description |", "|---|---|---|---|"]
         md += [f"| {i} | `{s.name}` | {s.unit} | {s.description} |" for i, s in enumerate(sigs)] + [""]
@@ -461,6 +527,11 @@ struct ParamInfo {
 using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
 using DerivativesFn = void (*)(double t, const double* x, const double* u, const double* p, double* dx) noexcept;
 using OutputsFn = void (*)(double t, const double* x, const double* u, const double* p, double* y) noexcept;
+using UpdateFn = void (*)(double t, const double* x, const double* u, const double* p, double* x_next) noexcept;
+
+/// Continuous models have derivatives (integrated by the runtime or their baked-in step);
+/// discrete models have an update at their sample time (baked_step_s).
+enum class ModelKind { kContinuous, kDiscrete };
 
 /// Everything the runtime needs to wrap a generated model without knowing its C++ types.
 struct ModelInfo {
@@ -480,8 +551,10 @@ struct ModelInfo {
   const ParamInfo* params;
   const double* default_inputs;
   InitialStatesFn initial_states;
-  DerivativesFn derivatives;
+  DerivativesFn derivatives;  ///< nullptr for discrete models
   OutputsFn outputs_fn;
+  ModelKind kind;
+  UpdateFn update;  ///< nullptr for continuous models
 };
 
 namespace detail {

@@ -29,7 +29,20 @@ class ModelError(Exception):
 
 
 class Model:
-    def __init__(self, name, description, params_files, source_files, solver="ode4", step_s=0.0005):
+    def __init__(self, name, description, params_files, source_files, solver="ode4", step_s=0.0005,
+                 kind="continuous", sample_time_s=None, drop_unused_params=False):
+        """kind "continuous" (states with derivatives, a baked-in `solver` at `step_s`) or "discrete"
+        (states with next values, updated every `sample_time_s`). drop_unused_params: a model that
+        shares another's parameter files keeps only the parameters it uses."""
+        if kind not in ("continuous", "discrete"):
+            raise ModelError(f"{name}: kind must be continuous or discrete, not {kind!r}")
+        if kind == "discrete" and not sample_time_s:
+            raise ModelError(f"{name}: a discrete model needs sample_time_s")
+        self.kind = kind
+        self.sample_time_s = sample_time_s
+        self.drop_unused_params = drop_unused_params
+        self.export_rigid_body = False
+        self.tree = None
         self.name = name
         self.description = description
         self.source_files = list(source_files)  # repository-relative, for the banner
@@ -95,6 +108,12 @@ class Model:
         self.lets.append((sym, sp.sympify(expr), unit, comment))
         return sym
 
+    def next(self, state, expr):
+        """Discrete models: the state's value at the next sample."""
+        if self.kind != "discrete":
+            raise ModelError(f"{self.name}: next() is for discrete models; use der()")
+        self.der(state, expr)
+
     def der(self, state, expr):
         if state in self.ders or (self.mech and state in self.mech[2]):
             raise ModelError(f"{self.name}: derivative of {state} given twice")
@@ -130,6 +149,9 @@ class Model:
             if s.symbol not in have:
                 raise ModelError(f"{self.name}: state {s.name} has no derivative")
         unused = [p.name for p in self.params if p.name not in self._used_params]
+        if unused and self.drop_unused_params:
+            self.params = [p for p in self.params if p.name in self._used_params]
+            unused = []
         if unused:
             raise ModelError(f"{self.name}: parameters never used by the model: {', '.join(unused)}")
         known = {s.symbol for s in self.states + self.inputs + self.params}

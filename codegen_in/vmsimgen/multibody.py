@@ -135,7 +135,8 @@ class Tree:
     def add_body(self, name, parent, joint, axis, q, u, inertia, E_tree=None, r_tree=None, cs=None):
         """Add body `name` on `parent` through a joint placed at r_tree (parent coordinates) with
         orientation E_tree (parent->joint). joint: "revolute" or "prismatic" about/along axis
-        "x"/"y"/"z" of the joint frame, or "fixed". For a revolute joint cs = (cos q, sin q) symbols."""
+        "x", "y", "z" (or "-x", "-y", "-z") of the joint frame, or "fixed". For a revolute joint
+        cs = (cos q, sin q) symbols."""
         E_tree = sp.eye(3) if E_tree is None else sp.Matrix(E_tree)
         r_tree = Z3 if r_tree is None else sp.Matrix(r_tree)
         b = Body(name, parent, joint, axis, q, [] if joint == "fixed" else [u], E_tree, r_tree, inertia)
@@ -152,11 +153,12 @@ class Tree:
     # --- kinematics -------------------------------------------------------------------------
     def _joint(self, b):
         """(E, r) of the joint: coordinate rotation parent-joint -> child, and child origin in joint coordinates."""
+        sign, ax = (-1, b.axis[1]) if b.axis and b.axis.startswith("-") else (1, b.axis)
         if b.joint == "revolute":
             c, s = b.cs
-            return _ROT[b.axis](c, s).T, Z3
+            return _ROT[ax](c, sign * s).T, Z3
         if b.joint == "prismatic":
-            return sp.eye(3), _UNIT[b.axis] * b.q
+            return sp.eye(3), _UNIT[ax] * sign * b.q
         return sp.eye(3), Z3
 
     def _motion_subspace(self, b):
@@ -165,8 +167,9 @@ class Tree:
         if b.joint == "fixed":
             return sp.zeros(6, 0)
         S = sp.zeros(6, 1)
-        k = {"x": 0, "y": 1, "z": 2}[b.axis]
-        S[k if b.joint == "revolute" else 3 + k, 0] = 1
+        sign, ax = (-1, b.axis[1]) if b.axis.startswith("-") else (1, b.axis)
+        k = {"x": 0, "y": 1, "z": 2}[ax]
+        S[k if b.joint == "revolute" else 3 + k, 0] = sign
         return S
 
     def _prepare(self):
@@ -314,9 +317,10 @@ class Tree:
                         M[ic, jr] = blk[r, c]
         return M
 
-    def bias(self):
+    def bias(self, external=True):
         """Recursive Newton-Euler with zero joint accelerations: C(q, u) - Q_ext, the generalised
-        force needed to hold u_dot = 0 against gravity, velocity products and applied forces."""
+        force needed to hold u_dot = 0 against gravity, velocity products and applied forces
+        (external=False: gravity and velocity products only)."""
         self._prepare()
         nb = len(self.bodies)
         a = [None] * nb
@@ -329,7 +333,7 @@ class Tree:
                 vj = b.S * sp.Matrix(b.u) if b.u else sp.zeros(6, 1)
                 a[i] = self._named(b.X * a[b.parent] + _cross_motion(b.v) * vj, f"a_{b.name}")
             f[i] = b.inertia * a[i] + _cross_force(b.v) * b.inertia * b.v
-            for fe in b.ext_forces:
+            for fe in (b.ext_forces if external else []):
                 f[i] = f[i] - fe
         C = sp.zeros(self.n, 1)
         for i in reversed(range(nb)):
@@ -342,6 +346,39 @@ class Tree:
                 f[i] = self._named(f[i], f"f_{b.name}")
                 f[b.parent] = f[b.parent] + b.X.T * f[i]
         return C
+
+    def transmitted_wrench(self, body, u_dot):
+        """Spatial force [moment; force] that the parent exerts on `body` through its joint, in
+        body coordinates at the body origin, for generalised accelerations u_dot (symbols, in
+        u_symbols() order): Newton-Euler over the subtree of `body`, gravity and applied forces
+        included."""
+        self._prepare()
+        nb = len(self.bodies)
+        root = self._idx(body)
+        ud = dict(zip(self.u_symbols(), u_dot))
+        a = [None] * nb
+        for i, b in enumerate(self.bodies):
+            acc = sp.Matrix([ud[s] for s in b.u]) if b.u else sp.zeros(0, 1)
+            if b.parent < 0:
+                a[i] = sp.Matrix(acc) + sp.Matrix.vstack(Z3, -b.R_WB.T * self.gravity_W)
+            else:
+                vj = b.S * sp.Matrix(b.u) if b.u else sp.zeros(6, 1)
+                a[i] = b.X * a[b.parent] + _cross_motion(b.v) * vj + (b.S * acc if b.u else sp.zeros(6, 1))
+        sub = {root}
+        for i in range(root + 1, nb):
+            if self.bodies[i].parent in sub:
+                sub.add(i)
+        f = {}
+        for i in sorted(sub, reverse=True):
+            b = self.bodies[i]
+            fi = b.inertia * a[i] + _cross_force(b.v) * b.inertia * b.v
+            for fe in b.ext_forces:
+                fi = fi - fe
+            for j in sub:
+                if self.bodies[j].parent == i:
+                    fi = fi + self.bodies[j].X.T * f[j]
+            f[i] = fi
+        return f[root]
 
     def kinetic_energy(self):
         """0.5 * sum v_i^T I_i v_i (for tests of the generated code)."""

@@ -223,6 +223,8 @@ constexpr double kDefaultInputs[] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
 }  // namespace
 
 void initial_states_raw(const double* p, double* x) noexcept {
+  (void)p;
+  (void)x;
   const double cog_height_m = p[9];
   x[0] = 0.0;  // x_W_m
   x[1] = 0.0;  // y_W_m
@@ -1207,6 +1209,9 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
 
 void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {
   (void)t;
+  (void)x;
+  (void)u;
+  (void)p;
   double dx[kNumStates];
   derivatives_raw(t, x, u, p, dx);
   const double x_W_m = x[0];
@@ -1820,6 +1825,8 @@ const ModelInfo& info() noexcept {
       &initial_states_raw,
       &derivatives_raw,
       &outputs_raw,
+      ModelKind::kContinuous,
+      nullptr,
   };
   return kInfo;
 }

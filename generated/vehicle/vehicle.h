@@ -18,7 +18,7 @@ inline constexpr int kNumStates = 37;
 inline constexpr int kNumInputs = 15;
 inline constexpr int kNumOutputs = 84;
 inline constexpr int kNumParams = 56;
-/// Fixed step of the solver baked into step() (ode4), as Embedded Coder bakes one in.
+/// Base step: a continuous model; fixed step of the solver baked into step() (ode4), as Embedded Coder bakes one in.
 inline constexpr double kBakedStep_s = 0.0005;
 inline constexpr const char* kBakedSolver = "ode4";
 
