@@ -30,6 +30,9 @@ using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
 using DerivativesFn = void (*)(double t, const double* x, const double* u, const double* p, double* dx) noexcept;
 using OutputsFn = void (*)(double t, const double* x, const double* u, const double* p, double* y) noexcept;
 using UpdateFn = void (*)(double t, const double* x, const double* u, const double* p, double* x_next) noexcept;
+using DerivedFn = void (*)(double* p) noexcept;
+using OutputsDxFn = void (*)(double t, const double* x, const double* u, const double* p, const double* dx,
+                             double* y) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -57,6 +60,13 @@ struct ModelInfo {
   OutputsFn outputs_fn;
   ModelKind kind;
   UpdateFn update;  ///< nullptr for continuous models
+  /// Length of every parameter array p: num_params tunable values, then derived values that
+  /// update_derived(p) computes from them. Call it after changing a parameter, before using p.
+  int num_param_slots;
+  DerivedFn update_derived;
+  /// Continuous models: outputs from derivatives dx already evaluated at (t, x, u), e.g. the first
+  /// Runge-Kutta stage of the next step (nullptr for discrete models).
+  OutputsDxFn outputs_dx;
 };
 
 namespace detail {

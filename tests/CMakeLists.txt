@@ -52,5 +52,5 @@ endif()
 
 if(VMSIM_BUILD_BENCHMARKS)
   add_executable(model_bench bench/model_bench.cpp)
-  target_link_libraries(model_bench PRIVATE vmsim_generated benchmark::benchmark vmsim_warnings)
+  target_link_libraries(model_bench PRIVATE vmsim_runtime benchmark::benchmark vmsim_warnings)
 endif()

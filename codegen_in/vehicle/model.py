@@ -56,8 +56,11 @@ class Vehicle:
     body before calling finish().
     """
 
-    def __init__(self, m: Model):
+    def __init__(self, m: Model, sprung_extra=None):
+        """sprung_extra: (mass, x) of further sprung mass carried by the chassis at chassis x
+        (the arm), included in the design position's static spring and tire loads."""
         self.m = m
+        self.potentials = []  # potential energies of the conservative elements, for the energy output
         p = m.p
         self.g = p("gravity_mps2")
         mc = p("chassis_mass_kg")
@@ -130,11 +133,14 @@ class Vehicle:
             m_a = p(f"{a}_axle_mass_kg")
             h_rc = p(f"roll_centre_height_{a}_m")
             x_a = lf if a == "front" else -lr
-            share = lr / L if a == "front" else lf / L
             # static loads at the design position on flat ground: springs carry the sprung share,
             # tires the sprung share plus the axle
-            f_spring = let(f"{a}_spring_static_N", mc * self.g * share / 2, "N", "static load of one spring")
-            f_tire = let(f"{a}_tire_static_N", (mc * share + m_a) * self.g / 2, "N", "static load of one tire")
+            if a == "front":
+                sprung = mc * lr / L + (sprung_extra[0] * (lr + sprung_extra[1]) / L if sprung_extra else 0)
+            else:
+                sprung = mc * lf / L + (sprung_extra[0] * (lf - sprung_extra[1]) / L if sprung_extra else 0)
+            f_spring = let(f"{a}_spring_static_N", sprung * self.g / 2, "N", "static load of one spring")
+            f_tire = let(f"{a}_tire_static_N", (sprung + m_a) * self.g / 2, "N", "static load of one tire")
             r_design = p("tire_radius_m") - f_tire / p("tire_vertical_stiffness_npm")
             z_wc = r_design - h_rc  # wheel centre below the roll centre, axle coordinates
             c_phi = let(f"c_{a}_axle_roll", sp.cos(ax["phi"]))
@@ -175,6 +181,9 @@ class Vehicle:
                 on = smooth.step(travel_rate, EPS_DAMPER_MPS)
                 av = smooth.abs_(travel_rate, EPS_DAMPER_MPS)
                 damper = travel_rate * (on * cc / (1 + kc * av) + (1 - on) * ce / (1 + ke * av))
+                self.potentials.append(k1 * d**2 / 2 + k2 * smooth.abs_spring_integral(d, R(1, 10000)) +
+                                       kb * smooth.pos_sq_integral(travel - tc, R(1, 1000)) +
+                                       kb * smooth.pos_sq_integral(-travel - tr, R(1, 1000)))
                 F = m.let(f"{a}_spring_{side}_N", spring + stops + damper, "N",
                           f"{a} {side} suspension force (spring, stops, damper), pushing chassis and axle apart")
                 self.spring_force[(a, side)] = F
@@ -218,6 +227,7 @@ class Vehicle:
             hdot = m.let(f"wheel_height_rate_{w}_mps", tree.velocity_W(body, pw)[2], "m/s")
             Fz = m.let(f"Fz_{w}_N", smooth.pos(cz * (r0 - h) - dz * hdot, EPS_FZ_N), "N",
                        f"{WHEEL_NAMES[w]} wheel load (lift-off at 0)")
+            self.potentials.append(smooth.pos_integral(cz * (r0 - h), EPS_FZ_N) / cz)
             # contact point below the wheel centre, in axle coordinates, and its velocity
             R_WA = tree.rotation_W(body)
             pc = pw + R_WA.T * sp.Matrix([0, 0, -h])
@@ -243,7 +253,8 @@ class Vehicle:
             F0x, F0y = ks * Fz * sx, ka * Fz * sy
             F0 = sp.sqrt(F0x**2 + F0y**2 + EPS_FORCE_N**2)
             rho = F0 / (mu * Fz + EPS_FORCE_N)
-            kappa = m.let(f"friction_factor_{w}", sp.tanh(rho) / rho, "1", "saturation of the linear force at mu F_z")
+            # smooth saturation: the force F0 kappa = mu F_z rho / sqrt(1 + rho^2) tends to mu F_z
+            kappa = m.let(f"friction_factor_{w}", 1 / sp.sqrt(1 + rho**2), "1", "saturation of the linear force at mu F_z")
             Cx, Cy = kappa * ks * Fz, kappa * ka * Fz
             vv = (vx**2 + vy**2) / vlow**2
             dxx = dx0 + dlow / (1 + vv)
@@ -253,6 +264,7 @@ class Vehicle:
             yed = m.let(f"tire_defl_rate_y_{w}_mps", (-vstar * cyy * ye - Cy * vy) / (vstar * dyy + Cy), "m/s")
             m.der(xe, xed)
             m.der(ye, yed)
+            self.potentials.append(cx * xe**2 / 2 + cyy * ye**2 / 2)
             Fx = m.let(f"Fx_{w}_N", cx * xe + dxx * xed, "N", f"{WHEEL_NAMES[w]} tire force along the wheel heading")
             Fy = m.let(f"Fy_{w}_N", cyy * ye + dyy * yed, "N", f"{WHEEL_NAMES[w]} tire force to the wheel's left")
             self.Fz[w], self.Fx[w], self.Fy[w], self.sx[w], self.sy[w] = Fz, Fx, Fy, sx, sy
@@ -263,6 +275,7 @@ class Vehicle:
             zbd = m.let(f"brake_bristle_rate_{w}_radps",
                         om - smooth.abs_(om, EPS_BRISTLE_RADPS) * zb / phis, "rad/s")
             m.der(zb, zbd)
+            self.potentials.append(Mb / phis * zb**2 / 2)
             Tb = m.let(f"brake_acting_torque_{w}_Nm", Mb / phis * (zb + taub * zbd), "N m",
                        f"{WHEEL_NAMES[w]} brake torque (against positive spin)")
             Trr = frr * Fz * rD * smooth.sign(om, EPS_ROLL_RADPS)
@@ -341,6 +354,19 @@ class Vehicle:
         for i, ax in enumerate("xyz"):
             O(f"slew_bearing_{ax}_W_m", "m", f"slew bearing centre, world {ax}", Ps[i])
 
+    def wheel_spin_energy(self):
+        return sum(self.m.p("wheel_spin_inertia_kgm2") * w**2 / 2 for w in self.omega.values())
+
+    def energy_outputs(self):
+        """Kinetic, potential and total mechanical energy (for conservation tests and power budgets)."""
+        tree, O = self.tree, self.m.output
+        kinetic = tree.kinetic_energy() + self.wheel_spin_energy()
+        potential = tree.gravity_potential() + sum(self.potentials)
+        O("energy_kinetic_J", "J", "kinetic energy of all bodies and the wheels' spin", kinetic)
+        O("energy_potential_J", "J", "gravity potential (zero at the road) plus the elastic energy of springs, stops, "
+          "tires and bristles", potential)
+        O("energy_mechanical_J", "J", "kinetic + potential energy", kinetic + potential)
+
     def slew_bearing_C(self):
         p = self.m.p
         return sp.Matrix([p("slew_bearing_x_m"), p("slew_bearing_y_m"), p("slew_bearing_z_m")])
@@ -362,4 +388,5 @@ def build(repo):
           for a in "xyz"]
     veh.tree.apply_force_B("chassis", veh.slew_bearing_C(), F, Mo)
     veh.finish()
+    veh.energy_outputs()
     return m

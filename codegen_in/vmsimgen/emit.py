@@ -56,6 +56,12 @@ class _Printer(CXX17CodePrinter):
             return f"(1.0/std::sqrt({self._print(b)}))"
         if e == sp.Rational(3, 2):
             return f"({self.parenthesize(b, 100)}*std::sqrt({self._print(b)}))"
+        if e == sp.Rational(1, 4):
+            return f"std::sqrt(std::sqrt({self._print(b)}))"
+        if e == sp.Rational(-1, 4):
+            return f"(1.0/std::sqrt(std::sqrt({self._print(b)})))"
+        if e == sp.Rational(3, 4):
+            return f"({self._print(sp.Pow(b, sp.Rational(1, 2), evaluate=False))}*std::sqrt(std::sqrt({self._print(b)})))"
         return f"std::pow({self._print(b)}, {self._print(e)})"
 
     def _print_Rational(self, expr):
@@ -111,6 +117,58 @@ def banner(model_or_none, comment="//"):
 
 
 # --- straight-line code with CSE ---------------------------------------------------------------
+
+class _Hoist:
+    """Moves parameter-only subexpressions (cos of a linkage angle, a valve coefficient, a static
+    load) out of the per-call code into derived parameters, computed once by update_derived()
+    when the parameters change, as Embedded Coder does for tunable parameters' expressions."""
+
+    def __init__(self, model):
+        self.params = {p.symbol for p in model.params}
+        self.items = []  # (symbol, expression)
+        self._map = {}
+
+    def _cheap(self, e):
+        if e.is_Atom:
+            return True
+        if isinstance(e, sp.Mul) and len(e.args) == 2 and any(a.is_number for a in e.args):
+            return all(a.is_Atom for a in e.args)
+        return False
+
+    def _sym(self, e):
+        if e not in self._map:
+            sym = sp.Symbol(f"derived{len(self.items)}", real=True)
+            self._map[e] = sym
+            self.items.append((sym, e))
+        return self._map[e]
+
+    def __call__(self, e):
+        if not isinstance(e, sp.Expr) and not isinstance(e, (sp.logic.boolalg.Boolean, sp.core.relational.Relational)):
+            return e
+        if getattr(e, "is_Atom", False) or not e.args:
+            return e
+        if isinstance(e, sp.Piecewise):
+            return sp.Piecewise(*[(self(ex), self(c)) for ex, c in e.args])
+        fs = e.free_symbols
+        if not fs:
+            return e
+        if fs <= self.params:
+            return e if self._cheap(e) else self._sym(e)
+        if isinstance(e, (sp.Add, sp.Mul)):
+            pargs = [a for a in e.args if a.free_symbols and a.free_symbols <= self.params]
+            rest = [self(a) for a in e.args if a not in pargs]
+            if len(pargs) >= 2:
+                rest.append(self(e.func(*pargs)))
+            else:
+                rest += [self(a) for a in pargs]
+            return e.func(*rest)
+        return e.func(*[self(a) for a in e.args])
+
+
+class _LetView:
+    def __init__(self, lets):
+        self.lets = lets
+
 
 class _Block:
     """Emits `const double` definitions for a list of target expressions, sharing subexpressions.
@@ -236,7 +294,7 @@ def _loads(model, arrays):
     return loads
 
 
-def _struct(name, doc, sigs, default_attr=None, extra_doc=None):
+def _struct(name, doc, sigs, default_attr=None, extra_doc=None, derived=0):
     lines = [f"/// {doc}", f"struct {name} {{"]
     for s in sigs:
         d = _num(getattr(s, default_attr)) if default_attr else "0.0"
@@ -244,8 +302,11 @@ def _struct(name, doc, sigs, default_attr=None, extra_doc=None):
         if extra_doc:
             note += extra_doc(s)
         lines.append(f"  double {s.name} = {d};  ///< [{s.unit}] {note}")
+    if derived:
+        lines.append(f"  /// Derived from the values above by update_derived() (initialize() calls it): not parameters.")
+        lines.append(f"  double derived[{derived}] = {{}};")
     lines.append("};")
-    lines.append(f"static_assert(sizeof({name}) == {max(len(sigs), 0)} * sizeof(double) || {len(sigs)} == 0);")
+    lines.append(f"static_assert(sizeof({name}) == {len(sigs) + derived} * sizeof(double) || {len(sigs) + derived} == 0);")
     return lines
 
 
@@ -282,6 +343,14 @@ def emit_model(model):
     loads = _loads(model, arrays)
     idx = {s.symbol: i for i, s in enumerate(model.states)}
     order = [s.symbol for s in model.states if s.symbol in model.ders]
+    hoist = _Hoist(model)
+    view = _LetView([(sym, hoist(e), u, c) for sym, e, u, c in model.lets])
+
+    def with_derived(ld):
+        """Loads of the derived parameters found so far: they follow the tunable ones in p."""
+        for i, (sym, _) in enumerate(hoist.items):
+            ld[sym] = f"p[{npar + i}]"
+        return ld
 
     # ---- derivatives (continuous) or the state update (discrete)
     targets, lower, k, mstates = [], [], 0, []
@@ -291,7 +360,8 @@ def emit_model(model):
         lower = [(i, j) for i in range(k) for j in range(i + 1)]
         targets += [M[i, j] for i, j in lower] + list(rhs)
     targets += [model.ders[s] for s in order]
-    body, outs = _Block(model, loads).build(targets)
+    targets = [hoist(e) for e in targets]
+    body, outs = _Block(view, with_derived(loads)).build(targets)
     if model.mech:
         mech_lines, rest = _mech_solve(model, outs, lower, k, mstates, idx)
     else:
@@ -308,7 +378,8 @@ def emit_model(model):
         d = model._dot.get(s.symbol)
         if d in dots:
             out_loads[d] = f"dx[{idx[s.symbol]}]"
-    obody, oouts = _Block(model, out_loads).build([o.expr for o in model.outputs])
+    out_targets = [hoist(o.expr) for o in model.outputs]
+    obody, oouts = _Block(view, with_derived(out_loads)).build(out_targets)
     out_lines = [f"  y[{i}] = {cxx(e)};  // {o.name}" for i, (o, e) in enumerate(zip(model.outputs, oouts))]
 
     # ---- initial states
@@ -319,23 +390,44 @@ def emit_model(model):
 
     # ---- rigid-body functions (for cross-checks against an independent engine)
     rb_decl, rb_def = [], []
-    if model.export_rigid_body and model.mech:
+    if model.rigid_bias is not None and model.mech:
         M, _, mstates = model.mech
-        tree = model.tree
-        bias = tree.bias(external=False)
-        full = [M[i, j] for i in range(k) for j in range(k)]
-        mb, mo = _Block(model, loads).build(full)
-        bb, bo = _Block(model, loads).build(list(bias))
+        bias = model.rigid_bias
+        full = [hoist(M[i, j]) for i in range(k) for j in range(k)]
+        mb, mo = _Block(view, with_derived(dict(loads))).build(full)
+        bias_h = [hoist(e) for e in bias]
+        bb, bo = _Block(view, with_derived(dict(loads))).build(bias_h)
         rb_decl = [f"/// The {k} x {k} mass matrix M(q) (row-major) of the rigid-body tree, generalised velocities",
                    "/// in state order of the mechanics (floating base: body-frame twist [omega; v]).",
                    "void mass_matrix_raw(double t, const double* x, const double* u, const double* p, double* M) noexcept;",
                    "/// Rigid-body bias C(q, u): gravity and velocity products, no applied forces (M u_dot = tau - C).",
                    "void rigid_bias_raw(double t, const double* x, const double* u, const double* p, double* c) noexcept;",
                    f"inline constexpr int kNumDof = {k};"]
-        rb_def = (["void mass_matrix_raw(double t, const double* x, const double* u, const double* p, double* M) noexcept {",
-                   "  (void)t;"] + mb + [f"  M[{i}] = {cxx(e)};" for i, e in enumerate(mo)] + ["}", "",
+        if model.rigid_wrench is not None:
+            wname, wrench, ud = model.rigid_wrench
+            wl = with_derived(dict(loads))
+            for i, sym in enumerate(ud):
+                wl[sym] = f"ud[{i}]"
+            wb, wo = _Block(view, wl).build([hoist(e) for e in wrench])
+            rb_decl += [f"/// Wrench [moment; force] the parent exerts on body '{wname}' through its joint, in the body's",
+                        "/// coordinates at its origin, for generalised accelerations ud (gravity and inertia; applied",
+                        "/// forces of the subtree included).",
+                        f"void {wname}_wrench_raw(double t, const double* x, const double* u, const double* p, const double* ud,",
+                        "                      double* w) noexcept;"]
+            rb_wrench = ([f"void {wname}_wrench_raw(double t, const double* x, const double* u, const double* p, const double* ud,",
+                          "                      double* w) noexcept {", "  (void)t;", "  (void)u;", "  (void)ud;"] + wb +
+                         [f"  w[{i}] = {cxx(e)};" for i, e in enumerate(wo)] + ["}", ""])
+        else:
+            rb_wrench = []
+        rb_def = rb_wrench + (["void mass_matrix_raw(double t, const double* x, const double* u, const double* p, double* M) noexcept {",
+                   "  (void)t;", "  (void)u;"] + mb + [f"  M[{i}] = {cxx(e)};" for i, e in enumerate(mo)] + ["}", "",
                   "void rigid_bias_raw(double t, const double* x, const double* u, const double* p, double* c) noexcept {",
-                   "  (void)t;"] + bb + [f"  c[{i}] = {cxx(e)};" for i, e in enumerate(bo)] + ["}", ""])
+                   "  (void)t;", "  (void)u;"] + bb + [f"  c[{i}] = {cxx(e)};" for i, e in enumerate(bo)] + ["}", ""])
+
+    # ---- derived parameters
+    nder = len(hoist.items)
+    dbody, douts = _Block(_NoLets(model), _loads(model, [("p", model.params)])).build([e for _, e in hoist.items])
+    derived_lines = [f"  p[{npar + i}] = {cxx(e)};  // {sym.name}" for i, ((sym, _), e) in enumerate(zip(hoist.items, douts))]
 
     # ---- header
     kind_doc = (f"a discrete model sampled every {model.sample_time_s} s" if discrete else
@@ -344,6 +436,8 @@ def emit_model(model):
          f"/// {model.description}", f"namespace {ns} {{", "",
          f"inline constexpr int kNumStates = {n};", f"inline constexpr int kNumInputs = {ni};",
          f"inline constexpr int kNumOutputs = {no};", f"inline constexpr int kNumParams = {npar};",
+         "/// Doubles in Params: the parameters, then the derived values update_derived() computes from them.",
+         f"inline constexpr int kNumParamSlots = {npar + nder};",
          f"/// Base step: {kind_doc}, as Embedded Coder bakes one in.",
          f"inline constexpr double kBakedStep_s = {_num(model.sample_time_s if discrete else model.step_s)};",
          f"inline constexpr const char* kBakedSolver = {_cstr('discrete' if discrete else model.solver)};", ""]
@@ -352,14 +446,16 @@ def emit_model(model):
     h += [""] + _struct("Inputs", "Root inputs with their defaults (Embedded Coder: ExtU_model_T).", model.inputs, "default")
     h += [""] + _struct("Outputs", "Root outputs (Embedded Coder: ExtY_model_T).", model.outputs)
     h += [""] + _struct("Params", "Tunable parameters with the defaults of the parameter file (Embedded Coder: P_model_T).",
-                        model.params, "default", lambda s: f" ({s.source})")
+                        model.params, "default", lambda s: f" ({s.source})", derived=nder)
     h += ["", "/// One model instance (Embedded Coder: RT_MODEL_model_T) with its data and model time.",
           "struct Model {", "  Params P;", "  States X;", "  Inputs U;", "  Outputs Y;",
           "  double t_s = 0.0;              ///< [s] model time (tick * kBakedStep_s)",
           "  std::uint64_t tick = 0;        ///< base-rate steps taken by step()",
           "  const char* error_status = nullptr;  ///< non-null after a non-finite state in step()",
           "};", "",
-          "/// States to their initial values (from P), time to 0, outputs at t = 0.",
+          "/// Derived values of P (P.derived) from its parameters: call after changing P (initialize() does).",
+          "void update_derived(Model& m) noexcept;",
+          "/// Derived values, then the states to their initial values (from P), time to 0, outputs at t = 0.",
           "void initialize(Model& m) noexcept;",
           "/// Outputs Y from X, U and P at the current time.",
           "void outputs(Model& m) noexcept;"]
@@ -377,11 +473,18 @@ def emit_model(model):
     h += ["/// Nothing to release; present for the Embedded Coder life cycle.",
           "void terminate(Model& m) noexcept;", "",
           "/// Array forms (states, inputs, parameters as double arrays in declaration order), for the runtime.",
+          "/// p holds kNumParamSlots values: the parameters, then the derived values update_derived_raw() writes.",
+          "void update_derived_raw(double* p) noexcept;",
           "void initial_states_raw(const double* p, double* x) noexcept;"]
     h += (["void update_raw(double t, const double* x, const double* u, const double* p, double* xn) noexcept;"]
           if discrete else
           ["void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept;"])
-    h += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept;", ""]
+    h += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept;"]
+    if not discrete:
+        h += ["/// Outputs when the derivatives dx at (t, x, u) are at hand (saves evaluating them again).",
+              "void outputs_dx_raw(double t, const double* x, const double* u, const double* p, const double* dx,",
+              "                    double* y) noexcept;"]
+    h += [""]
     h += rb_decl + ([""] if rb_decl else [])
     h += ["/// Names, units and descriptions of every signal and parameter, and the entry points.",
           "const ModelInfo& info() noexcept;", "", f"}}  // namespace {ns}", ""]
@@ -407,7 +510,7 @@ def emit_model(model):
     else:
         A, bt, c = TABLEAUS[model.solver]
         st = len(bt)
-        step_lines = ["void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;", "  outputs(m);",
+        step_lines = ["void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;",
                       "  const double h = kBakedStep_s;", "  const double t = m.t_s;",
                       "  double* x = reinterpret_cast<double*>(&m.X);",
                       "  const double* u = reinterpret_cast<const double*>(&m.U);",
@@ -415,7 +518,9 @@ def emit_model(model):
                       f"  double k[{st}][kNumStates];", "  double xs[kNumStates];"]
         for i in range(st):
             if i == 0:
-                step_lines.append("  derivatives_raw(t, x, u, p, k[0]);")
+                step_lines += ["  derivatives_raw(t, x, u, p, k[0]);",
+                               "  // outputs at t from the first stage's derivatives (no second evaluation)",
+                               "  outputs_dx_raw(t, x, u, p, k[0], reinterpret_cast<double*>(&m.Y));"]
                 continue
             terms = " + ".join(f"{cxx(sp.sympify(a))} * k[{j}][i]" for j, a in enumerate(A[i - 1]) if a != 0)
             step_lines.append(f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});")
@@ -438,6 +543,7 @@ def emit_model(model):
     cpp += ["constexpr double kDefaultInputs[] = {" + ", ".join(_num(s.default) for s in model.inputs) + "};" if ni
             else "constexpr double* kDefaultInputs = nullptr;", "",
             "}  // namespace", ""]
+    cpp += ["void update_derived_raw(double* p) noexcept {", "  (void)p;"] + dbody + derived_lines + ["}", ""]
     cpp += ["void initial_states_raw(const double* p, double* x) noexcept {", "  (void)p;", "  (void)x;"] + ibody + \
         init_lines + ["}", ""]
     if discrete:
@@ -446,13 +552,23 @@ def emit_model(model):
     else:
         cpp += ["void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {",
                 "  (void)t;"] + body + mech_lines + der_lines + ["}", ""]
-    cpp += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {",
-            "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;"]
-    if dots:
-        cpp += ["  double dx[kNumStates];", "  derivatives_raw(t, x, u, p, dx);"]
-    cpp += obody + out_lines + ["}", ""]
+    if discrete:
+        cpp += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {",
+                "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;"] + obody + out_lines + ["}", ""]
+    else:
+        cpp += ["void outputs_dx_raw(double t, const double* x, const double* u, const double* p, const double* dx,",
+                "                    double* y) noexcept {",
+                "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;", "  (void)dx;"] + obody + out_lines + ["}", "",
+                "void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {"]
+        if dots:
+            cpp += ["  double dx[kNumStates];", "  derivatives_raw(t, x, u, p, dx);", "  outputs_dx_raw(t, x, u, p, dx, y);"]
+        else:
+            cpp += ["  outputs_dx_raw(t, x, u, p, nullptr, y);"]
+        cpp += ["}", ""]
     cpp += rb_def
-    cpp += ["void initialize(Model& m) noexcept {",
+    cpp += ["void update_derived(Model& m) noexcept { update_derived_raw(reinterpret_cast<double*>(&m.P)); }", "",
+            "void initialize(Model& m) noexcept {",
+            "  update_derived(m);",
             "  initial_states_raw(reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&m.X));",
             "  m.t_s = 0.0;", "  m.tick = 0;", "  m.error_status = nullptr;", "  outputs(m);", "}", "",
             "void outputs(Model& m) noexcept {",
@@ -473,6 +589,8 @@ def emit_model(model):
             "      &outputs_raw,",
             "      ModelKind::kDiscrete," if discrete else "      ModelKind::kContinuous,",
             "      &update_raw," if discrete else "      nullptr,",
+            "      kNumParamSlots,", "      &update_derived_raw,",
+            "      nullptr," if discrete else "      &outputs_dx_raw,",
             "  };", "  return kInfo;", "}",
             "", f"}}  // namespace {ns}", ""]
 
@@ -528,6 +646,9 @@ using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
 using DerivativesFn = void (*)(double t, const double* x, const double* u, const double* p, double* dx) noexcept;
 using OutputsFn = void (*)(double t, const double* x, const double* u, const double* p, double* y) noexcept;
 using UpdateFn = void (*)(double t, const double* x, const double* u, const double* p, double* x_next) noexcept;
+using DerivedFn = void (*)(double* p) noexcept;
+using OutputsDxFn = void (*)(double t, const double* x, const double* u, const double* p, const double* dx,
+                             double* y) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -555,6 +676,13 @@ struct ModelInfo {
   OutputsFn outputs_fn;
   ModelKind kind;
   UpdateFn update;  ///< nullptr for continuous models
+  /// Length of every parameter array p: num_params tunable values, then derived values that
+  /// update_derived(p) computes from them. Call it after changing a parameter, before using p.
+  int num_param_slots;
+  DerivedFn update_derived;
+  /// Continuous models: outputs from derivatives dx already evaluated at (t, x, u), e.g. the first
+  /// Runge-Kutta stage of the next step (nullptr for discrete models).
+  OutputsDxFn outputs_dx;
 };
 
 namespace detail {

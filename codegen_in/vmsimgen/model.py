@@ -41,8 +41,8 @@ class Model:
         self.kind = kind
         self.sample_time_s = sample_time_s
         self.drop_unused_params = drop_unused_params
-        self.export_rigid_body = False
-        self.tree = None
+        self.rigid_bias = None  # set to tree.bias(external=False) to export mass_matrix_raw / rigid_bias_raw
+        self.rigid_wrench = None  # (body, tree.transmitted_wrench(body, ud), ud) to export <body>_wrench_raw
         self.name = name
         self.description = description
         self.source_files = list(source_files)  # repository-relative, for the banner

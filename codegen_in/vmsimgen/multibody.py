@@ -65,6 +65,15 @@ def _cross_force(v):
     return -_cross_motion(v).T
 
 
+def _symmetric(M):
+    """The upper triangle mirrored: a symmetric product computed once per pair of entries."""
+    M = sp.Matrix(M)
+    for i in range(M.shape[0]):
+        for j in range(i):
+            M[i, j] = M[j, i]
+    return M
+
+
 def spatial_inertia(mass, com, inertia_com):
     """Spatial inertia about the body origin for a mass with its centre at `com` (body frame) and
     3x3 rotational inertia `inertia_com` about the centre of mass."""
@@ -110,16 +119,27 @@ class Tree:
     def _named(self, M, name):
         if self._let is None:
             return M
+        self._names = getattr(self, "_names", {})
+        if name in self._names:  # a second pass (e.g. bias without applied forces): a fresh name
+            self._names[name] += 1
+            name = f"{name}_v{self._names[name]}"
+        else:
+            self._names[name] = 1
         M = sp.Matrix(M)
         out = sp.zeros(*M.shape)
+        done = {}
         for i in range(M.shape[0]):
             for j in range(M.shape[1]):
                 e = M[i, j]
+                if e in done:  # identical entries (a symmetric matrix) share one name
+                    out[i, j] = done[e]
+                    continue
                 if e.is_number or e.is_Symbol or (e.is_Mul and len(e.args) == 2 and e.args[0].is_number
                                                   and e.args[1].is_Symbol):
                     out[i, j] = e
                 else:
                     out[i, j] = self._let(f"{name}_{i}{j}" if M.shape[1] > 1 else f"{name}_{i}", e)
+                    done[e] = out[i, j]
         return out
 
     # --- construction -----------------------------------------------------------------------
@@ -139,6 +159,7 @@ class Tree:
         cs = (cos q, sin q) symbols."""
         E_tree = sp.eye(3) if E_tree is None else sp.Matrix(E_tree)
         r_tree = Z3 if r_tree is None else sp.Matrix(r_tree)
+        parent = self._idx(parent)
         b = Body(name, parent, joint, axis, q, [] if joint == "fixed" else [u], E_tree, r_tree, inertia)
         b.cs = cs
         self.bodies.append(b)
@@ -173,11 +194,12 @@ class Tree:
         return S
 
     def _prepare(self):
-        if getattr(self, "_prepared", False):
+        """Kinematics of the bodies added since the last call (bodies may be added at any time)."""
+        start = getattr(self, "_n_prepared", 0)
+        if start == len(self.bodies):
             return
-        self._prepared = True
-        n = 0
-        for b in self.bodies:
+        n = sum(len(b.u) for b in self.bodies[:start])
+        for b in self.bodies[start:]:
             b.S = self._motion_subspace(b)
             b.u_index = list(range(n, n + len(b.u)))
             n += len(b.u)
@@ -193,7 +215,7 @@ class Tree:
             b.X = _xform(b.E_total, b.r_total)
         self.n = n
         # world poses and spatial velocities (body coordinates)
-        for b in self.bodies:
+        for b in self.bodies[start:]:
             u = sp.Matrix(b.u) if b.u else sp.zeros(0, 1)
             if b.parent < 0:
                 b.v = u
@@ -202,6 +224,7 @@ class Tree:
             b.R_WB = self._named(p.R_WB * b.E_total.T, f"R_W_{b.name}")
             b.p_W = self._named(p.p_W + p.R_WB * b.r_total, f"p_W_{b.name}")
             b.v = self._named(b.X * p.v + (b.S * u if b.u else sp.zeros(6, 1)), f"v_{b.name}")
+        self._n_prepared = len(self.bodies)
 
     def u_symbols(self):
         self._prepare()
@@ -293,7 +316,7 @@ class Tree:
         for i in reversed(range(len(self.bodies))):
             b = self.bodies[i]
             if b.parent >= 0:
-                Ic[b.parent] = Ic[b.parent] + self._named(b.X.T * Ic[i] * b.X, f"Ic_{b.name}_in_parent")
+                Ic[b.parent] = Ic[b.parent] + self._named(_symmetric(b.X.T * Ic[i] * b.X), f"Ic_{b.name}_in_parent")
         for i in reversed(range(len(self.bodies))):
             b = self.bodies[i]
             if not b.u:
@@ -379,6 +402,19 @@ class Tree:
                     fi = fi + self.bodies[j].X.T * f[j]
             f[i] = fi
         return f[root]
+
+    def gravity_potential(self):
+        """-sum m_i g_W . p_com_i: the potential energy of gravity (zero at the world origin)."""
+        self._prepare()
+        total = 0
+        for b in self.bodies:
+            mass = b.inertia[3, 3]
+            if mass == 0:
+                continue
+            C = b.inertia[0:3, 3:6]
+            com = sp.Matrix([C[2, 1], C[0, 2], C[1, 0]]) / mass
+            total += -mass * (self.gravity_W.T * (b.p_W + b.R_WB * com))[0, 0]
+        return total
 
     def kinetic_energy(self):
         """0.5 * sum v_i^T I_i v_i (for tests of the generated code)."""

@@ -94,6 +94,12 @@ def load(path):
             if key not in spec:
                 raise ParamError(f"{where}: missing '{key}'")
         value = spec["value"]
+        if isinstance(value, str):
+            # PyYAML (YAML 1.1) reads 1.0e7 without an exponent sign as a string
+            try:
+                value = float(value)
+            except ValueError:
+                pass
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
             raise ParamError(f"{where}.value: expected a finite number, got {value!r}")
         for key in ("unit", "description", "source"):

@@ -31,3 +31,21 @@ def step(x, eps):
 def max_(a, b, eps):
     """max(a, b) ~ (a + b + sqrt((a - b)^2 + eps^2)) / 2 (exceeds the larger by at most eps/2)."""
     return (a + b + sp.sqrt((a - b) ** 2 + eps**2)) / 2
+
+
+# Potentials of the smoothed elastic laws, for energy outputs (d/de of each is the force law).
+def pos_integral(e, eps):
+    """Integral of pos(s, eps) ds from -infinity to e (the potential of a one-sided spring of unit rate)."""
+    r = sp.sqrt(e**2 + eps**2)
+    return (e**2 + e * r + eps**2 * sp.asinh(e / eps)) / 4
+
+
+def pos_sq_integral(e, eps):
+    """Integral of pos(s, eps)^2 ds from -infinity to e (the potential of a quadratic one-sided stop)."""
+    r = sp.sqrt(e**2 + eps**2)
+    return (2 * e**3 / 3 + eps**2 * e + 2 * r**3 / 3) / 4
+
+
+def abs_spring_integral(d, eps):
+    """Integral of s * abs_(s, eps) ds from 0 to d (progressive spring term k2 d |d|)."""
+    return ((d**2 + eps**2) ** sp.Rational(3, 2) - eps**3) / 3

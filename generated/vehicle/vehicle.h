@@ -16,8 +16,10 @@ namespace vmsim::gen::vehicle {
 
 inline constexpr int kNumStates = 37;
 inline constexpr int kNumInputs = 15;
-inline constexpr int kNumOutputs = 84;
+inline constexpr int kNumOutputs = 87;
 inline constexpr int kNumParams = 56;
+/// Doubles in Params: the parameters, then the derived values update_derived() computes from them.
+inline constexpr int kNumParamSlots = 92;
 /// Base step: a continuous model; fixed step of the solver baked into step() (ode4), as Embedded Coder bakes one in.
 inline constexpr double kBakedStep_s = 0.0005;
 inline constexpr const char* kBakedSolver = "ode4";
@@ -170,8 +172,11 @@ struct Outputs {
   double slew_bearing_x_W_m = 0.0;  ///< [m] slew bearing centre, world x
   double slew_bearing_y_W_m = 0.0;  ///< [m] slew bearing centre, world y
   double slew_bearing_z_W_m = 0.0;  ///< [m] slew bearing centre, world z
+  double energy_kinetic_J = 0.0;  ///< [J] kinetic energy of all bodies and the wheels' spin
+  double energy_potential_J = 0.0;  ///< [J] gravity potential (zero at the road) plus the elastic energy of springs, stops, tires and bristles
+  double energy_mechanical_J = 0.0;  ///< [J] kinetic + potential energy
 };
-static_assert(sizeof(Outputs) == 84 * sizeof(double) || 84 == 0);
+static_assert(sizeof(Outputs) == 87 * sizeof(double) || 87 == 0);
 
 /// Tunable parameters with the defaults of the parameter file (Embedded Coder: P_model_T).
 struct Params {
@@ -231,8 +236,10 @@ struct Params {
   double slew_bearing_x_m = 0.5;  ///< [m] slew bearing centre ahead of the chassis centre of gravity (chassis x) ([A] arm mounted behind the cab)
   double slew_bearing_y_m = 0.0;  ///< [m] slew bearing centre left of the chassis centre of gravity (chassis y) ([A] on the centre line)
   double slew_bearing_z_m = 0.3;  ///< [m] slew bearing centre above the chassis centre of gravity (chassis z) ([A] on top of the frame)
+  /// Derived from the values above by update_derived() (initialize() calls it): not parameters.
+  double derived[36] = {};
 };
-static_assert(sizeof(Params) == 56 * sizeof(double) || 56 == 0);
+static_assert(sizeof(Params) == 92 * sizeof(double) || 92 == 0);
 
 /// One model instance (Embedded Coder: RT_MODEL_model_T) with its data and model time.
 struct Model {
@@ -245,7 +252,9 @@ struct Model {
   const char* error_status = nullptr;  ///< non-null after a non-finite state in step()
 };
 
-/// States to their initial values (from P), time to 0, outputs at t = 0.
+/// Derived values of P (P.derived) from its parameters: call after changing P (initialize() does).
+void update_derived(Model& m) noexcept;
+/// Derived values, then the states to their initial values (from P), time to 0, outputs at t = 0.
 void initialize(Model& m) noexcept;
 /// Outputs Y from X, U and P at the current time.
 void outputs(Model& m) noexcept;
@@ -258,9 +267,14 @@ void step(Model& m) noexcept;
 void terminate(Model& m) noexcept;
 
 /// Array forms (states, inputs, parameters as double arrays in declaration order), for the runtime.
+/// p holds kNumParamSlots values: the parameters, then the derived values update_derived_raw() writes.
+void update_derived_raw(double* p) noexcept;
 void initial_states_raw(const double* p, double* x) noexcept;
 void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept;
 void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept;
+/// Outputs when the derivatives dx at (t, x, u) are at hand (saves evaluating them again).
+void outputs_dx_raw(double t, const double* x, const double* u, const double* p, const double* dx,
+                    double* y) noexcept;
 
 /// Names, units and descriptions of every signal and parameter, and the entry points.
 const ModelInfo& info() noexcept;

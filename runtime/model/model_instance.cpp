@@ -56,14 +56,17 @@ ModelInstance::ModelInstance(const gen::ModelInfo& info)
     : info_(&info),
       x_(sz(info.num_states)),
       u_(sz(info.num_inputs)),
-      p_(sz(info.num_params)),
+      p_(sz(info.num_param_slots)),
       y_(sz(info.num_outputs)) {
   for (int i = 0; i < info.num_params; ++i) p_[sz(i)] = info.params[i].default_value;
   for (int i = 0; i < info.num_inputs; ++i) u_[sz(i)] = info.default_inputs[i];
   reset();
 }
 
+void ModelInstance::params_changed() noexcept { info_->update_derived(p_.data()); }
+
 void ModelInstance::reset() noexcept {
+  params_changed();
   info_->initial_states(p_.data(), x_.data());
   t_ = 0.0;
   compute_outputs();

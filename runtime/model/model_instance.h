@@ -27,8 +27,15 @@ class ModelInstance final : public OdeRhs {
   std::span<const double> states() const noexcept { return x_; }
   std::span<double> inputs() noexcept { return u_; }
   std::span<const double> inputs() const noexcept { return u_; }
-  std::span<double> params() noexcept { return p_; }
-  std::span<const double> params() const noexcept { return p_; }
+  /// The tunable parameters. After writing into them call params_changed() (set_param() does).
+  std::span<double> params() noexcept {
+    return std::span<double>(p_).first(static_cast<size_t>(info_->num_params));
+  }
+  std::span<const double> params() const noexcept {
+    return std::span<const double>(p_).first(static_cast<size_t>(info_->num_params));
+  }
+  /// Recomputes the derived parameter values the generated code uses (non-RT).
+  void params_changed() noexcept;
   /// Outputs as of the last compute_outputs().
   std::span<const double> outputs() const noexcept { return y_; }
 
@@ -59,7 +66,10 @@ class ModelInstance final : public OdeRhs {
   double output(std::string_view name) const { return y_[static_cast<size_t>(require_output(name))]; }
   double state(std::string_view name) const { return x_[static_cast<size_t>(require_state(name))]; }
   void set_input(std::string_view name, double v) { u_[static_cast<size_t>(require_input(name))] = v; }
-  void set_param(std::string_view name, double v) { p_[static_cast<size_t>(require_param(name))] = v; }
+  void set_param(std::string_view name, double v) {
+    p_[static_cast<size_t>(require_param(name))] = v;
+    params_changed();
+  }
   void set_state(std::string_view name, double v) { x_[static_cast<size_t>(require_state(name))] = v; }
 
   /// Index of the first non-finite state, or -1.

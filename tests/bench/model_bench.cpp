@@ -1,56 +1,134 @@
-// Step cost of the generated models: one derivatives() call, one baked RK4 step, one outputs() call.
+// Step cost of the generated models: one derivatives() call, one RK4 step (four derivative
+// evaluations, the runtime integrator), the baked step() (outputs + RK4) and one outputs() call.
 #include <benchmark/benchmark.h>
 
+#include "plant/plant.h"
+#include "runtime/integrate/integrator.h"
 #include "vehicle/vehicle.h"
 
 namespace {
 
 namespace veh = vmsim::gen::vehicle;
+namespace pl = vmsim::gen::plant;
 
-veh::Model rolling_vehicle() {
-  veh::Model m;
-  veh::initialize(m);
-  // a representative rolling state: 10 m/s with spinning wheels and a little steer
-  m.X.vx_B_mps = 10.0;
+// A representative rolling state: 10 m/s with spinning wheels and a little steer.
+template <typename M>
+M rolling(double v) {
+  M m;
+  initialize(m);
+  m.X.vx_B_mps = v;
   for (double* w : {&m.X.wheel_speed_fl_radps, &m.X.wheel_speed_fr_radps, &m.X.wheel_speed_rl_radps,
                     &m.X.wheel_speed_rr_radps}) {
-    *w = 10.0 / m.P.tire_rolling_radius_m;
+    *w = v / m.P.tire_rolling_radius_m;
   }
   m.U.steering_wheel_angle_rad = 0.3;
   m.X.road_wheel_angle_rad = 0.015;
   return m;
 }
 
-void BM_VehicleDerivatives(benchmark::State& state) {
-  veh::Model m = rolling_vehicle();
-  veh::States dx;
+veh::Model vehicle_state() { return rolling<veh::Model>(10.0); }
+
+pl::Model plant_state() {
+  pl::Model m = rolling<pl::Model>(5.0);
+  m.U.valve_cmd_boom = 0.4;  // the arm moving: valves open, flows through the orifices
+  m.X.valve_boom = 0.4;
+  m.U.valve_cmd_slew = -0.2;
+  m.X.valve_slew = -0.2;
+  m.X.joint_boom_rate_radps = 0.1;
+  return m;
+}
+
+template <typename Ns, typename M>
+class Rhs final : public vmsim::OdeRhs {
+ public:
+  explicit Rhs(M& m) : m_(m) {}
+  int size() const noexcept override { return Ns::kNumStates; }
+  void derivatives(double t, const double* x, double* dx) noexcept override {
+    Ns::derivatives_raw(t, x, reinterpret_cast<const double*>(&m_.U), reinterpret_cast<const double*>(&m_.P),
+                        dx);
+  }
+
+ private:
+  M& m_;
+};
+
+struct VehicleNs {
+  static constexpr int kNumStates = veh::kNumStates;
+  static void derivatives_raw(double t, const double* x, const double* u, const double* p,
+                              double* dx) noexcept {
+    veh::derivatives_raw(t, x, u, p, dx);
+  }
+};
+struct PlantNs {
+  static constexpr int kNumStates = pl::kNumStates;
+  static void derivatives_raw(double t, const double* x, const double* u, const double* p,
+                              double* dx) noexcept {
+    pl::derivatives_raw(t, x, u, p, dx);
+  }
+};
+
+template <typename M, typename S>
+void derivatives_bench(benchmark::State& state, M m) {
+  S dx;
   for (auto _ : state) {
-    veh::derivatives(m, dx);
+    derivatives(m, dx);
     benchmark::DoNotOptimize(dx);
     benchmark::ClobberMemory();
   }
 }
-BENCHMARK(BM_VehicleDerivatives);
 
-void BM_VehicleRk4Step(benchmark::State& state) {
-  veh::Model m = rolling_vehicle();
+template <typename Ns, typename M>
+void rk4_bench(benchmark::State& state, M m, double h) {
+  Rhs<Ns, M> rhs(m);
+  vmsim::Integrator rk4(vmsim::Method::kRk4, Ns::kNumStates);
+  double* x = reinterpret_cast<double*>(&m.X);
+  double t = 0.0;
   for (auto _ : state) {
-    veh::step(m);
+    rk4.step(rhs, t, h, x);
+    t += h;
     benchmark::DoNotOptimize(m.X);
   }
-  state.counters["real_time_factor"] = benchmark::Counter(
-      veh::kBakedStep_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] =
+      benchmark::Counter(h * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_VehicleRk4Step);
 
-void BM_VehicleOutputs(benchmark::State& state) {
-  veh::Model m = rolling_vehicle();
+template <typename M>
+void baked_bench(benchmark::State& state, M m, double h) {
   for (auto _ : state) {
-    veh::outputs(m);
+    step(m);
+    benchmark::DoNotOptimize(m.X);
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(h * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+template <typename M>
+void outputs_bench(benchmark::State& state, M m) {
+  for (auto _ : state) {
+    outputs(m);
     benchmark::DoNotOptimize(m.Y);
   }
 }
+
+void BM_VehicleDerivatives(benchmark::State& s) {
+  derivatives_bench<veh::Model, veh::States>(s, vehicle_state());
+}
+void BM_VehicleRk4Step(benchmark::State& s) { rk4_bench<VehicleNs>(s, vehicle_state(), veh::kBakedStep_s); }
+void BM_VehicleBakedStep(benchmark::State& s) { baked_bench(s, vehicle_state(), veh::kBakedStep_s); }
+void BM_VehicleOutputs(benchmark::State& s) { outputs_bench(s, vehicle_state()); }
+void BM_PlantDerivatives(benchmark::State& s) { derivatives_bench<pl::Model, pl::States>(s, plant_state()); }
+void BM_PlantRk4Step(benchmark::State& s) { rk4_bench<PlantNs>(s, plant_state(), pl::kBakedStep_s); }
+void BM_PlantBakedStep(benchmark::State& s) { baked_bench(s, plant_state(), pl::kBakedStep_s); }
+void BM_PlantOutputs(benchmark::State& s) { outputs_bench(s, plant_state()); }
+
+BENCHMARK(BM_VehicleDerivatives);
+BENCHMARK(BM_VehicleRk4Step);
+BENCHMARK(BM_VehicleBakedStep);
 BENCHMARK(BM_VehicleOutputs);
+BENCHMARK(BM_PlantDerivatives);
+BENCHMARK(BM_PlantRk4Step);
+BENCHMARK(BM_PlantBakedStep);
+BENCHMARK(BM_PlantOutputs);
 
 }  // namespace
 

@@ -18,7 +18,8 @@ TEST(ModelInstance, DefaultsMatchTheGeneratedStructs) {
   ModelInstance m(veh::info());
   const veh::Params p;
   const veh::Inputs u;
-  ASSERT_EQ(m.params().size(), sizeof(veh::Params) / sizeof(double));
+  ASSERT_EQ(m.params().size(), static_cast<size_t>(veh::kNumParams));
+  ASSERT_EQ(static_cast<size_t>(veh::kNumParamSlots), sizeof(veh::Params) / sizeof(double));
   ASSERT_EQ(m.inputs().size(), sizeof(veh::Inputs) / sizeof(double));
   EXPECT_EQ(m.params()[static_cast<size_t>(m.require_param("chassis_mass_kg"))], p.chassis_mass_kg);
   EXPECT_EQ(m.inputs()[static_cast<size_t>(m.require_input("steering_wheel_angle_rad"))],

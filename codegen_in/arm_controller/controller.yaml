@@ -1,0 +1,85 @@
+# The machine's own arm controller: velocity-based inverse kinematics and the valve controllers
+# (physics.md 3.4 and 3.5). All values are [A] tuning choices unless noted.
+model: arm_controller
+description: resolved-rate IK (damped least squares) and flow feed-forward + position feedback valve control
+parameters:
+  ik_damping_max:
+    value: 0.15
+    unit: m
+    description: damping lambda of the damped least squares at the singularity (grows as sigma_min falls)
+    source: "[A] Buss' adaptive damping (physics.md 3.5)"
+  ik_singular_threshold:
+    value: 0.3
+    unit: m
+    description: smallest singular value of the 2x3 reach/height Jacobian below which damping sets in
+    source: "[A]"
+  ik_tool_pitch_gain_ps:
+    value: 1.0
+    unit: 1/s
+    description: null-space gain holding the tool pitch at its reference
+    source: "[A]"
+  ik_limit_margin_rad:
+    value: 0.15
+    unit: rad
+    description: distance from a joint limit where the null-space avoidance starts
+    source: "[A]"
+  ik_limit_gain_ps:
+    value: 2.0
+    unit: 1/s
+    description: null-space gain pushing joints away from their limits
+    source: "[A]"
+  rate_limit_slew_radps:
+    value: 0.3
+    unit: rad/s
+    description: joint rate limit, slew
+    source: "[A] physics.md 3.4"
+  rate_limit_boom_radps:
+    value: 0.3
+    unit: rad/s
+    description: joint rate limit, boom
+    source: "[A] physics.md 3.4"
+  rate_limit_arm_radps:
+    value: 0.4
+    unit: rad/s
+    description: joint rate limit, arm
+    source: "[A] physics.md 3.4"
+  rate_limit_tool_radps:
+    value: 0.5
+    unit: rad/s
+    description: joint rate limit, tool
+    source: "[A] physics.md 3.4"
+  flow_margin:
+    value: 0.9
+    unit: "1"
+    description: share of the pump's flow the controller plans to use
+    source: "[A]"
+  position_gain_slew:
+    value: 1.0
+    unit: 1/rad
+    description: valve command per radian of slew position error
+    source: "[A]"
+  position_gain_boom:
+    value: 2.0
+    unit: 1/rad
+    description: valve command per radian of boom position error
+    source: "[A]"
+  position_gain_arm:
+    value: 2.0
+    unit: 1/rad
+    description: valve command per radian of arm position error
+    source: "[A]"
+  position_gain_tool:
+    value: 2.0
+    unit: 1/rad
+    description: valve command per radian of tool position error
+    source: "[A]"
+  tracking_error_max_rad:
+    value: 0.05
+    unit: rad
+    description: the integrated position reference stays within this of the measured angle (anti-windup)
+    source: "[A]"
+  valve_min_pressure_drop_Pa:
+    value: 1.0e6
+    unit: Pa
+    description: floor of the valve pressure drop in the flow feed-forward
+    source: "[A] physics.md 3.5 (p_min)"

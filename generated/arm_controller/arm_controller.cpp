@@ -1,0 +1,683 @@
+// ------------------------------------------------------------------------------------------------
+// GENERATED FILE: do NOT modify by hand.
+// Generator: vmsimgen 0.1.0 (codegen_in/generate.py)
+// Sources:   codegen_in/arm_controller/model.py, codegen_in/arm_controller/controller.yaml, codegen_in/plant/arm_road_maintenance.yaml, codegen_in/plant/hydraulics.yaml
+// Regenerate with: cmake --build <build dir> --target regenerate  (see codegen_in/README.md)
+// ------------------------------------------------------------------------------------------------
+
+#include "arm_controller/arm_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vmsim::gen::arm_controller {
+
+namespace {
+
+constexpr SignalInfo kStateInfo[] = {
+    {"started", "1", "0 until the first sample has taken over the measured pose"},
+    {"joint_slew_ref_rad", "rad", "slew position reference (integrated desired rate)"},
+    {"joint_boom_ref_rad", "rad", "boom position reference (integrated desired rate)"},
+    {"joint_arm_ref_rad", "rad", "arm position reference (integrated desired rate)"},
+    {"joint_tool_ref_rad", "rad", "tool position reference (integrated desired rate)"},
+    {"tool_pitch_ref_rad", "rad", "reference of the tool pitch (boom + arm + tool angles)"},
+};
+
+constexpr SignalInfo kInputInfo[] = {
+    {"cmd_reach_mps", "m/s", "commanded tool-tip speed away from the slew axis (arm plane)"},
+    {"cmd_height_mps", "m/s", "commanded tool-tip speed upwards"},
+    {"cmd_slew_radps", "rad/s", "commanded slew rate, + to the left"},
+    {"cmd_tool_pitch_radps", "rad/s", "commanded rate of the tool pitch, + up"},
+    {"joint_slew_rad", "rad", "measured slew joint angle"},
+    {"joint_boom_rad", "rad", "measured boom joint angle"},
+    {"joint_arm_rad", "rad", "measured arm joint angle"},
+    {"joint_tool_rad", "rad", "measured tool joint angle"},
+    {"p_A_slew_Pa", "Pa", "measured slew chamber A pressure"},
+    {"p_A_boom_Pa", "Pa", "measured boom chamber A pressure"},
+    {"p_A_arm_Pa", "Pa", "measured arm chamber A pressure"},
+    {"p_A_tool_Pa", "Pa", "measured tool chamber A pressure"},
+    {"p_B_slew_Pa", "Pa", "measured slew chamber B pressure"},
+    {"p_B_boom_Pa", "Pa", "measured boom chamber B pressure"},
+    {"p_B_arm_Pa", "Pa", "measured arm chamber B pressure"},
+    {"p_B_tool_Pa", "Pa", "measured tool chamber B pressure"},
+    {"p_supply_Pa", "Pa", "measured supply pressure"},
+};
+
+constexpr SignalInfo kOutputInfo[] = {
+    {"valve_cmd_slew", "1", "slew valve command"},
+    {"valve_cmd_boom", "1", "boom valve command"},
+    {"valve_cmd_arm", "1", "arm valve command"},
+    {"valve_cmd_tool", "1", "tool valve command"},
+    {"rate_ref_slew_radps", "rad/s", "slew desired joint rate (after scaling)"},
+    {"rate_ref_boom_radps", "rad/s", "boom desired joint rate (after scaling)"},
+    {"rate_ref_arm_radps", "rad/s", "arm desired joint rate (after scaling)"},
+    {"rate_ref_tool_radps", "rad/s", "tool desired joint rate (after scaling)"},
+    {"joint_slew_ref_rad", "rad", "slew position reference"},
+    {"joint_boom_ref_rad", "rad", "boom position reference"},
+    {"joint_arm_ref_rad", "rad", "arm position reference"},
+    {"joint_tool_ref_rad", "rad", "tool position reference"},
+    {"ik_scale", "1", "common scale factor of the joint rates"},
+    {"ik_sigma_min", "m", "smallest singular value of the reach/height Jacobian"},
+    {"tool_pitch_ref_rad", "rad", "tool pitch reference"},
+};
+
+constexpr ParamInfo kParamInfo[] = {
+    {"ik_damping_max", "m", "damping lambda of the damped least squares at the singularity (grows as sigma_min falls)", "[A] Buss' adaptive damping (physics.md 3.5)", 0.15},
+    {"ik_singular_threshold", "m", "smallest singular value of the 2x3 reach/height Jacobian below which damping sets in", "[A]", 0.3},
+    {"ik_tool_pitch_gain_ps", "1/s", "null-space gain holding the tool pitch at its reference", "[A]", 1.0},
+    {"ik_limit_margin_rad", "rad", "distance from a joint limit where the null-space avoidance starts", "[A]", 0.15},
+    {"ik_limit_gain_ps", "1/s", "null-space gain pushing joints away from their limits", "[A]", 2.0},
+    {"rate_limit_slew_radps", "rad/s", "joint rate limit, slew", "[A] physics.md 3.4", 0.3},
+    {"rate_limit_boom_radps", "rad/s", "joint rate limit, boom", "[A] physics.md 3.4", 0.3},
+    {"rate_limit_arm_radps", "rad/s", "joint rate limit, arm", "[A] physics.md 3.4", 0.4},
+    {"rate_limit_tool_radps", "rad/s", "joint rate limit, tool", "[A] physics.md 3.4", 0.5},
+    {"flow_margin", "1", "share of the pump's flow the controller plans to use", "[A]", 0.9},
+    {"position_gain_slew", "1/rad", "valve command per radian of slew position error", "[A]", 1.0},
+    {"position_gain_boom", "1/rad", "valve command per radian of boom position error", "[A]", 2.0},
+    {"position_gain_arm", "1/rad", "valve command per radian of arm position error", "[A]", 2.0},
+    {"position_gain_tool", "1/rad", "valve command per radian of tool position error", "[A]", 2.0},
+    {"tracking_error_max_rad", "rad", "the integrated position reference stays within this of the measured angle (anti-windup)", "[A]", 0.05},
+    {"valve_min_pressure_drop_Pa", "Pa", "floor of the valve pressure drop in the flow feed-forward", "[A] physics.md 3.5 (p_min)", 1000000.0},
+    {"boom_length_m", "m", "boom, pivot to elbow", "[A] physics.md 3.3", 3.5},
+    {"arm_length_m", "m", "arm (stick), elbow to tool joint", "[A] physics.md 3.3", 3.0},
+    {"tool_length_m", "m", "tool link, tool joint to tool tip (the end effector)", "[A] physics.md 3.3", 1.0},
+    {"boom_min_rad", "rad", "boom lowest elevation (cylinder retracted)", "[A]", -0.6},
+    {"boom_max_rad", "rad", "boom highest elevation (cylinder extended)", "[A]", 1.2},
+    {"arm_min_rad", "rad", "arm folded down relative to the boom (cylinder retracted)", "[A]", -2.2},
+    {"arm_max_rad", "rad", "arm over-stretched relative to the boom (cylinder extended)", "[A]", 0.25},
+    {"tool_min_rad", "rad", "tool down relative to the arm (cylinder retracted)", "[A]", -1.2},
+    {"tool_max_rad", "rad", "tool up relative to the arm (cylinder extended)", "[A]", 1.2},
+    {"boom_cyl_a_m", "m", "boom cylinder, joint axis to the base pin", "[A] lever arm 0.26-0.45 m over the range (physics.md 2.9, 3.3: r about 0.35 m)", 0.45},
+    {"boom_cyl_c_m", "m", "boom cylinder, joint axis to the rod pin", "[A]", 1.6},
+    {"boom_cyl_gamma0_rad", "rad", "boom cylinder, linkage angle at joint angle 0", "[A]", 1.15},
+    {"arm_cyl_a_m", "m", "arm cylinder, joint axis to the base pin", "[A] lever arm 0.18 m stretched, 0.33 m folded", 0.4},
+    {"arm_cyl_c_m", "m", "arm cylinder, joint axis to the rod pin", "[A]", 1.3},
+    {"arm_cyl_gamma0_rad", "rad", "arm cylinder, linkage angle at joint angle 0", "[A]", 2.55},
+    {"tool_cyl_a_m", "m", "tool cylinder, joint axis to the base pin", "[A] lever arm 0.05-0.19 m", 0.2},
+    {"tool_cyl_c_m", "m", "tool cylinder, joint axis to the rod pin", "[A]", 0.7},
+    {"tool_cyl_gamma0_rad", "rad", "tool cylinder, linkage angle at joint angle 0", "[A]", 1.6},
+    {"boom_bore_m", "m", "boom cylinder bore", "[D] physics.md 3.3 sizing: 110-125 mm for 61 kN m at 200 bar", 0.125},
+    {"boom_rod_m", "m", "boom cylinder rod diameter", "[A]", 0.07},
+    {"arm_bore_m", "m", "arm cylinder bore", "[A] holds the stretched arm (23 kN m at r = 0.18 m) below 120 bar", 0.125},
+    {"arm_rod_m", "m", "arm cylinder rod diameter", "[A]", 0.07},
+    {"tool_bore_m", "m", "tool cylinder bore", "[A]", 0.08},
+    {"tool_rod_m", "m", "tool cylinder rod diameter", "[A]", 0.045},
+    {"slew_motor_displacement_m3prad", "m^3/rad", "slew motor displacement (50 cm^3/rev)", "[A] physics.md 2.6", 7.96e-06},
+    {"slew_gear_ratio", "1", "slew gear ratio, motor to slew ring", "[A] physics.md 2.6", 100.0},
+    {"pump_displacement_m3prad", "m^3/rad", "pump displacement (100 cm^3/rev); 150 L/min at 1500 rpm", "[A] physics.md 2.6 (60-120 L/min per function)", 1.59e-05},
+    {"pump_volumetric_efficiency", "1", "volumetric efficiency of the pump", "[A]", 0.95},
+    {"motor_nominal_speed_radps", "rad/s", "nominal speed of the electric motor driving the pump (1500 rpm)", "[A]", 157.0},
+    {"valve_flow_boom_m3ps", "m^3/s", "nominal flow of the boom valve per edge at full opening and 35 bar (100 L/min)", "[A] physics.md 2.3: 60-200 L/min per function", 0.001667},
+    {"valve_flow_arm_m3ps", "m^3/s", "nominal flow of the arm valve (100 L/min at 35 bar)", "[A]", 0.001667},
+    {"valve_flow_tool_m3ps", "m^3/s", "nominal flow of the tool valve (40 L/min at 35 bar)", "[A]", 0.000667},
+    {"valve_flow_slew_m3ps", "m^3/s", "nominal flow of the slew valve (40 L/min at 35 bar)", "[A]", 0.000667},
+    {"valve_nominal_pressure_Pa", "Pa", "pressure drop per edge at which the nominal flows are given (35 bar)", "[S] Chrono and PATU data sheets (physics.md 2.3)", 3500000.0},
+};
+
+constexpr double kDefaultInputs[] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 20000000.0};
+
+}  // namespace
+
+void update_derived_raw(double* p) noexcept {
+  (void)p;
+  const double ik_singular_threshold = p[1];
+  const double ik_damping_max = p[0];
+  const double arm_max_rad = p[22];
+  const double ik_limit_margin_rad = p[3];
+  const double cse0 = -ik_limit_margin_rad;
+  const double arm_min_rad = p[21];
+  const double boom_max_rad = p[20];
+  const double boom_min_rad = p[19];
+  const double tool_max_rad = p[24];
+  const double tool_min_rad = p[23];
+  const double boom_cyl_a_m = p[25];
+  const double boom_cyl_c_m = p[26];
+  const double arm_cyl_a_m = p[28];
+  const double arm_cyl_c_m = p[29];
+  const double tool_cyl_a_m = p[31];
+  const double tool_cyl_c_m = p[32];
+  const double arm_bore_m = p[36];
+  const double cse1 = (arm_bore_m*arm_bore_m);
+  const double cse2 = M_PI_4;
+  const double arm_rod_m = p[37];
+  const double boom_bore_m = p[34];
+  const double cse3 = (boom_bore_m*boom_bore_m);
+  const double boom_rod_m = p[35];
+  const double slew_gear_ratio = p[41];
+  const double slew_motor_displacement_m3prad = p[40];
+  const double cse4 = slew_gear_ratio*slew_motor_displacement_m3prad;
+  const double tool_bore_m = p[38];
+  const double cse5 = (tool_bore_m*tool_bore_m);
+  const double tool_rod_m = p[39];
+  const double flow_margin = p[9];
+  const double motor_nominal_speed_radps = p[44];
+  const double pump_displacement_m3prad = p[42];
+  const double pump_volumetric_efficiency = p[43];
+  const double valve_flow_slew_m3ps = p[48];
+  const double valve_nominal_pressure_Pa = p[49];
+  const double cse6 = std::sqrt(valve_nominal_pressure_Pa);
+  const double valve_flow_boom_m3ps = p[45];
+  const double valve_flow_arm_m3ps = p[46];
+  const double valve_flow_tool_m3ps = p[47];
+  p[50] = (1.0/(ik_singular_threshold*ik_singular_threshold));  // derived0
+  p[51] = (ik_damping_max*ik_damping_max);  // derived1
+  p[52] = -arm_max_rad - cse0;  // derived2
+  p[53] = arm_min_rad + ik_limit_margin_rad;  // derived3
+  p[54] = -boom_max_rad - cse0;  // derived4
+  p[55] = boom_min_rad + ik_limit_margin_rad;  // derived5
+  p[56] = ik_limit_margin_rad - tool_max_rad;  // derived6
+  p[57] = ik_limit_margin_rad + tool_min_rad;  // derived7
+  p[58] = boom_cyl_a_m*boom_cyl_c_m;  // derived8
+  p[59] = (boom_cyl_a_m*boom_cyl_a_m) + (boom_cyl_c_m*boom_cyl_c_m);  // derived9
+  p[60] = arm_cyl_a_m*arm_cyl_c_m;  // derived10
+  p[61] = (arm_cyl_a_m*arm_cyl_a_m) + (arm_cyl_c_m*arm_cyl_c_m);  // derived11
+  p[62] = tool_cyl_a_m*tool_cyl_c_m;  // derived12
+  p[63] = (tool_cyl_a_m*tool_cyl_a_m) + (tool_cyl_c_m*tool_cyl_c_m);  // derived13
+  p[64] = cse1*cse2;  // derived14
+  p[65] = cse2*(-(arm_rod_m*arm_rod_m) + cse1);  // derived15
+  p[66] = cse2*cse3;  // derived16
+  p[67] = cse2*(-(boom_rod_m*boom_rod_m) + cse3);  // derived17
+  p[68] = cse4;  // derived18
+  p[69] = cse2*cse5;  // derived19
+  p[70] = cse2*(cse5 - (tool_rod_m*tool_rod_m));  // derived20
+  p[71] = flow_margin*motor_nominal_speed_radps*pump_displacement_m3prad*pump_volumetric_efficiency;  // derived21
+  p[72] = cse4*cse6/valve_flow_slew_m3ps;  // derived22
+  p[73] = cse6/valve_flow_boom_m3ps;  // derived23
+  p[74] = cse6/valve_flow_arm_m3ps;  // derived24
+  p[75] = cse6/valve_flow_tool_m3ps;  // derived25
+}
+
+void initial_states_raw(const double* p, double* x) noexcept {
+  (void)p;
+  (void)x;
+  x[0] = 0.0;  // started
+  x[1] = 0.0;  // joint_slew_ref_rad
+  x[2] = 0.0;  // joint_boom_ref_rad
+  x[3] = 0.0;  // joint_arm_ref_rad
+  x[4] = 0.0;  // joint_tool_ref_rad
+  x[5] = 0.0;  // tool_pitch_ref_rad
+}
+
+void update_raw(double t, const double* x, const double* u, const double* p, double* xn) noexcept {
+  (void)t;
+  (void)x;
+  (void)u;
+  (void)xn;
+  const double joint_slew_rad = u[4];
+  const double joint_slew_ref_rad = x[1];
+  const double cmd_slew_radps = u[2];
+  const double derived10 = p[60];
+  const double derived11 = p[61];
+  const double arm_cyl_gamma0_rad = p[30];
+  const double joint_arm_rad = u[6];
+  const double cse31 = arm_cyl_gamma0_rad + joint_arm_rad;
+  const double arm_lever_m = derived10*std::sin(cse31)/std::sqrt(-2.0*derived10*std::cos(cse31) + derived11);  // [m] cylinder lever arm
+  const double derived8 = p[58];
+  const double derived9 = p[59];
+  const double boom_cyl_gamma0_rad = p[27];
+  const double joint_boom_rad = u[5];
+  const double cse30 = boom_cyl_gamma0_rad + joint_boom_rad;
+  const double boom_lever_m = derived8*std::sin(cse30)/std::sqrt(-2.0*derived8*std::cos(cse30) + derived9);  // [m] cylinder lever arm
+  const double derived14 = p[64];
+  const double derived15 = p[65];
+  const double derived16 = p[66];
+  const double derived17 = p[67];
+  const double derived18 = p[68];
+  const double derived19 = p[69];
+  const double derived20 = p[70];
+  const double derived21 = p[71];
+  const double cmd_height_mps = u[1];
+  const double cmd_reach_mps = u[0];
+  const double boom_length_m = p[16];
+  const double s_th2 = std::sin(joint_boom_rad);
+  const double arm_length_m = p[17];
+  const double cse0 = joint_arm_rad + joint_boom_rad;
+  const double s_th3 = std::sin(cse0);
+  const double joint_tool_rad = u[7];
+  const double cse1 = cse0 + joint_tool_rad;
+  const double s_th4 = std::sin(cse1);
+  const double tool_length_m = p[18];
+  const double cse2 = s_th4*tool_length_m;
+  const double cse3 = arm_length_m*s_th3 + cse2;
+  const double jac_00 = -boom_length_m*s_th2 - cse3;
+  const double jac_01 = -cse3;
+  const double jac_02 = -cse2;
+  const double c_th2 = std::cos(joint_boom_rad);
+  const double c_th3 = std::cos(cse0);
+  const double c_th4 = std::cos(cse1);
+  const double cse4 = c_th4*tool_length_m;
+  const double cse5 = arm_length_m*c_th3 + cse4;
+  const double jac_10 = boom_length_m*c_th2 + cse5;
+  const double jac_11 = cse5;
+  const double jac_12 = cse4;
+  const double derived0 = p[50];
+  const double derived1 = p[51];
+  const double cse6 = (jac_00*jac_00);
+  const double cse7 = (jac_01*jac_01);
+  const double cse8 = (jac_02*jac_02);
+  const double cse9 = (jac_10*jac_10);
+  const double cse10 = (jac_11*jac_11);
+  const double cse11 = (jac_12*jac_12);
+  const double cse12 = jac_00*jac_10 + jac_01*jac_11 + jac_02*jac_12;
+  const double cse13 = (cse12*cse12);
+  const double cse14 = cse6 + cse7 + cse8;
+  const double cse15 = cse10 + cse11 + cse9;
+  const double ik_sigma_min_sq = (0.5)*cse10 + (0.5)*cse11 + (0.5)*cse6 + (0.5)*cse7 + (0.5)*cse8 + (0.5)*cse9 - 0.5*std::sqrt(std::max(0.0, 4.0*cse13 - 4.0*cse14*cse15 + ((cse14 + cse15)*(cse14 + cse15))));  // [m^2] smallest squared singular value of the reach/height Jacobian
+  const double ik_damping_sq = derived1*std::max(0.0, -derived0*ik_sigma_min_sq + 1.0);  // [m^2] damped least squares lambda^2
+  const double cse17 = cse15 + ik_damping_sq;
+  const double cse20 = -cse12;
+  const double cse16 = cse14 + ik_damping_sq;
+  const double ik_det = -cse13 + cse16*cse17;
+  const double cse18 = (1.0/ik_det);
+  const double cse22 = cse18*jac_01;
+  const double cse23 = cse18*jac_11;
+  const double jpinv_10 = cse17*cse22 + cse20*cse23;
+  const double jpinv_11 = cse16*cse23 + cse20*cse22;
+  const double derived2 = p[52];
+  const double derived3 = p[53];
+  const double ik_limit_gain_ps = p[4];
+  const double ik_tool_pitch_gain_ps = p[2];
+  const double tool_pitch_ref_rad = x[5];
+  const double cse26 = ((1.0/3.0))*ik_tool_pitch_gain_ps*(-cse1 + tool_pitch_ref_rad);
+  const double cse27 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived2 + joint_arm_rad) + std::max(0.0, derived3 - joint_arm_rad));
+  const double derived6 = p[56];
+  const double derived7 = p[57];
+  const double cse28 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived6 + joint_tool_rad) + std::max(0.0, derived7 - joint_tool_rad));
+  const double derived4 = p[54];
+  const double derived5 = p[55];
+  const double cse29 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived4 + joint_boom_rad) + std::max(0.0, derived5 - joint_boom_rad));
+  const double ik_rate_arm_radps = cmd_height_mps*jpinv_11 + cmd_reach_mps*jpinv_10 + cse27*(-jac_01*jpinv_10 - jac_11*jpinv_11 + 1.0) + cse28*(-jac_02*jpinv_10 - jac_12*jpinv_11) + cse29*(-jac_00*jpinv_10 - jac_10*jpinv_11);  // [rad/s] arm rate from the IK, before scaling
+  const double cse19 = cse18*jac_00;
+  const double cse21 = cse18*jac_10;
+  const double jpinv_00 = cse17*cse19 + cse20*cse21;
+  const double jpinv_01 = cse16*cse21 + cse19*cse20;
+  const double ik_rate_boom_radps = cmd_height_mps*jpinv_01 + cmd_reach_mps*jpinv_00 + cse27*(-jac_01*jpinv_00 - jac_11*jpinv_01) + cse28*(-jac_02*jpinv_00 - jac_12*jpinv_01) + cse29*(-jac_00*jpinv_00 - jac_10*jpinv_01 + 1.0);  // [rad/s] boom rate from the IK, before scaling
+  const double cse24 = cse18*jac_02;
+  const double cse25 = cse18*jac_12;
+  const double jpinv_20 = cse17*cse24 + cse20*cse25;
+  const double jpinv_21 = cse16*cse25 + cse20*cse24;
+  const double ik_rate_tool_radps = cmd_height_mps*jpinv_21 + cmd_reach_mps*jpinv_20 + cse27*(-jac_01*jpinv_20 - jac_11*jpinv_21) + cse28*(-jac_02*jpinv_20 - jac_12*jpinv_21 + 1.0) + cse29*(-jac_00*jpinv_20 - jac_10*jpinv_21);  // [rad/s] tool rate from the IK, before scaling
+  const double rate_limit_arm_radps = p[7];
+  const double rate_limit_boom_radps = p[6];
+  const double rate_limit_slew_radps = p[5];
+  const double rate_limit_tool_radps = p[8];
+  const double derived12 = p[62];
+  const double derived13 = p[63];
+  const double tool_cyl_gamma0_rad = p[33];
+  const double cse32 = joint_tool_rad + tool_cyl_gamma0_rad;
+  const double tool_lever_m = derived12*std::sin(cse32)/std::sqrt(-2.0*derived12*std::cos(cse32) + derived13);  // [m] cylinder lever arm
+  const double cse33 = std::fabs(ik_rate_arm_radps);
+  const double cse34 = std::fabs(ik_rate_boom_radps);
+  const double cse35 = std::fabs(cmd_slew_radps);
+  const double cse36 = std::fabs(ik_rate_tool_radps);
+  const double ik_scale = std::min(1.0, std::min(rate_limit_arm_radps/std::max((1.0/1000000000.0), cse33), std::min(rate_limit_boom_radps/std::max((1.0/1000000000.0), cse34), std::min(rate_limit_slew_radps/std::max((1.0/1000000000.0), cse35), std::min(rate_limit_tool_radps/std::max((1.0/1000000000.0), cse36), derived21/std::max((1.0/1000000000000.0), arm_lever_m*cse33*((ik_rate_arm_radps >= 0.0) ? (
+   derived14
+)
+: (
+   derived15
+)) + boom_lever_m*cse34*((ik_rate_boom_radps >= 0.0) ? (
+   derived16
+)
+: (
+   derived17
+)) + cse35*derived18 + cse36*tool_lever_m*((ik_rate_tool_radps >= 0.0) ? (
+   derived19
+)
+: (
+   derived20
+))))))));  // [1] common scale factor of the joint rates (<= 1)
+  const double rate_ref_slew_radps = cmd_slew_radps*ik_scale;  // [rad/s] slew desired rate
+  const double tracking_error_max_rad = p[14];
+  const double started = x[0];
+  const double cse37 = started == 0.0;
+  const double cse38 = -tracking_error_max_rad;
+  const double joint_boom_ref_rad = x[2];
+  const double rate_ref_boom_radps = ik_rate_boom_radps*ik_scale;  // [rad/s] boom desired rate
+  const double joint_arm_ref_rad = x[3];
+  const double rate_ref_arm_radps = ik_rate_arm_radps*ik_scale;  // [rad/s] arm desired rate
+  const double joint_tool_ref_rad = x[4];
+  const double rate_ref_tool_radps = ik_rate_tool_radps*ik_scale;  // [rad/s] tool desired rate
+  const double cmd_tool_pitch_radps = u[3];
+  xn[0] = 1.0;  // next started
+  xn[1] = ((cse37) ? (
+   joint_slew_rad
+)
+: (
+   std::max(cse38 + joint_slew_rad, std::min(joint_slew_rad + tracking_error_max_rad, joint_slew_ref_rad + ((1.0/1000.0))*rate_ref_slew_radps))
+));  // next joint_slew_ref_rad
+  xn[2] = ((cse37) ? (
+   joint_boom_rad
+)
+: (
+   std::max(cse38 + joint_boom_rad, std::min(joint_boom_rad + tracking_error_max_rad, joint_boom_ref_rad + ((1.0/1000.0))*rate_ref_boom_radps))
+));  // next joint_boom_ref_rad
+  xn[3] = ((cse37) ? (
+   joint_arm_rad
+)
+: (
+   std::max(cse38 + joint_arm_rad, std::min(joint_arm_rad + tracking_error_max_rad, joint_arm_ref_rad + ((1.0/1000.0))*rate_ref_arm_radps))
+));  // next joint_arm_ref_rad
+  xn[4] = ((cse37) ? (
+   joint_tool_rad
+)
+: (
+   std::max(cse38 + joint_tool_rad, std::min(joint_tool_rad + tracking_error_max_rad, joint_tool_ref_rad + ((1.0/1000.0))*rate_ref_tool_radps))
+));  // next joint_tool_ref_rad
+  xn[5] = ((cse37) ? (
+   cse1
+)
+: (
+   ((1.0/1000.0))*cmd_tool_pitch_radps + tool_pitch_ref_rad
+));  // next tool_pitch_ref_rad
+}
+
+void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {
+  (void)t;
+  (void)x;
+  (void)u;
+  (void)p;
+  const double derived22 = p[72];
+  const double joint_slew_rad = u[4];
+  const double p_A_slew_Pa = u[8];
+  const double p_B_slew_Pa = u[12];
+  const double p_supply_Pa = u[16];
+  const double position_gain_slew = p[10];
+  const double cmd_slew_radps = u[2];
+  const double derived10 = p[60];
+  const double derived11 = p[61];
+  const double arm_cyl_gamma0_rad = p[30];
+  const double joint_arm_rad = u[6];
+  const double cse31 = arm_cyl_gamma0_rad + joint_arm_rad;
+  const double arm_lever_m = derived10*std::sin(cse31)/std::sqrt(-2.0*derived10*std::cos(cse31) + derived11);  // [m] cylinder lever arm
+  const double derived8 = p[58];
+  const double derived9 = p[59];
+  const double boom_cyl_gamma0_rad = p[27];
+  const double joint_boom_rad = u[5];
+  const double cse30 = boom_cyl_gamma0_rad + joint_boom_rad;
+  const double boom_lever_m = derived8*std::sin(cse30)/std::sqrt(-2.0*derived8*std::cos(cse30) + derived9);  // [m] cylinder lever arm
+  const double derived14 = p[64];
+  const double derived15 = p[65];
+  const double derived16 = p[66];
+  const double derived17 = p[67];
+  const double derived18 = p[68];
+  const double derived19 = p[69];
+  const double derived20 = p[70];
+  const double derived21 = p[71];
+  const double cmd_height_mps = u[1];
+  const double cmd_reach_mps = u[0];
+  const double boom_length_m = p[16];
+  const double s_th2 = std::sin(joint_boom_rad);
+  const double arm_length_m = p[17];
+  const double cse0 = joint_arm_rad + joint_boom_rad;
+  const double s_th3 = std::sin(cse0);
+  const double joint_tool_rad = u[7];
+  const double cse1 = cse0 + joint_tool_rad;
+  const double s_th4 = std::sin(cse1);
+  const double tool_length_m = p[18];
+  const double cse2 = s_th4*tool_length_m;
+  const double cse3 = arm_length_m*s_th3 + cse2;
+  const double jac_00 = -boom_length_m*s_th2 - cse3;
+  const double jac_01 = -cse3;
+  const double jac_02 = -cse2;
+  const double c_th2 = std::cos(joint_boom_rad);
+  const double c_th3 = std::cos(cse0);
+  const double c_th4 = std::cos(cse1);
+  const double cse4 = c_th4*tool_length_m;
+  const double cse5 = arm_length_m*c_th3 + cse4;
+  const double jac_10 = boom_length_m*c_th2 + cse5;
+  const double jac_11 = cse5;
+  const double jac_12 = cse4;
+  const double derived0 = p[50];
+  const double derived1 = p[51];
+  const double cse6 = (jac_00*jac_00);
+  const double cse7 = (jac_01*jac_01);
+  const double cse8 = (jac_02*jac_02);
+  const double cse9 = (jac_10*jac_10);
+  const double cse10 = (jac_11*jac_11);
+  const double cse11 = (jac_12*jac_12);
+  const double cse12 = jac_00*jac_10 + jac_01*jac_11 + jac_02*jac_12;
+  const double cse13 = (cse12*cse12);
+  const double cse14 = cse6 + cse7 + cse8;
+  const double cse15 = cse10 + cse11 + cse9;
+  const double ik_sigma_min_sq = (0.5)*cse10 + (0.5)*cse11 + (0.5)*cse6 + (0.5)*cse7 + (0.5)*cse8 + (0.5)*cse9 - 0.5*std::sqrt(std::max(0.0, 4.0*cse13 - 4.0*cse14*cse15 + ((cse14 + cse15)*(cse14 + cse15))));  // [m^2] smallest squared singular value of the reach/height Jacobian
+  const double ik_damping_sq = derived1*std::max(0.0, -derived0*ik_sigma_min_sq + 1.0);  // [m^2] damped least squares lambda^2
+  const double cse17 = cse15 + ik_damping_sq;
+  const double cse20 = -cse12;
+  const double cse16 = cse14 + ik_damping_sq;
+  const double ik_det = -cse13 + cse16*cse17;
+  const double cse18 = (1.0/ik_det);
+  const double cse22 = cse18*jac_01;
+  const double cse23 = cse18*jac_11;
+  const double jpinv_10 = cse17*cse22 + cse20*cse23;
+  const double jpinv_11 = cse16*cse23 + cse20*cse22;
+  const double derived2 = p[52];
+  const double derived3 = p[53];
+  const double ik_limit_gain_ps = p[4];
+  const double ik_tool_pitch_gain_ps = p[2];
+  const double tool_pitch_ref_rad = x[5];
+  const double cse26 = ((1.0/3.0))*ik_tool_pitch_gain_ps*(-cse1 + tool_pitch_ref_rad);
+  const double cse27 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived2 + joint_arm_rad) + std::max(0.0, derived3 - joint_arm_rad));
+  const double derived6 = p[56];
+  const double derived7 = p[57];
+  const double cse28 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived6 + joint_tool_rad) + std::max(0.0, derived7 - joint_tool_rad));
+  const double derived4 = p[54];
+  const double derived5 = p[55];
+  const double cse29 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived4 + joint_boom_rad) + std::max(0.0, derived5 - joint_boom_rad));
+  const double ik_rate_arm_radps = cmd_height_mps*jpinv_11 + cmd_reach_mps*jpinv_10 + cse27*(-jac_01*jpinv_10 - jac_11*jpinv_11 + 1.0) + cse28*(-jac_02*jpinv_10 - jac_12*jpinv_11) + cse29*(-jac_00*jpinv_10 - jac_10*jpinv_11);  // [rad/s] arm rate from the IK, before scaling
+  const double cse19 = cse18*jac_00;
+  const double cse21 = cse18*jac_10;
+  const double jpinv_00 = cse17*cse19 + cse20*cse21;
+  const double jpinv_01 = cse16*cse21 + cse19*cse20;
+  const double ik_rate_boom_radps = cmd_height_mps*jpinv_01 + cmd_reach_mps*jpinv_00 + cse27*(-jac_01*jpinv_00 - jac_11*jpinv_01) + cse28*(-jac_02*jpinv_00 - jac_12*jpinv_01) + cse29*(-jac_00*jpinv_00 - jac_10*jpinv_01 + 1.0);  // [rad/s] boom rate from the IK, before scaling
+  const double cse24 = cse18*jac_02;
+  const double cse25 = cse18*jac_12;
+  const double jpinv_20 = cse17*cse24 + cse20*cse25;
+  const double jpinv_21 = cse16*cse25 + cse20*cse24;
+  const double ik_rate_tool_radps = cmd_height_mps*jpinv_21 + cmd_reach_mps*jpinv_20 + cse27*(-jac_01*jpinv_20 - jac_11*jpinv_21) + cse28*(-jac_02*jpinv_20 - jac_12*jpinv_21 + 1.0) + cse29*(-jac_00*jpinv_20 - jac_10*jpinv_21);  // [rad/s] tool rate from the IK, before scaling
+  const double rate_limit_arm_radps = p[7];
+  const double rate_limit_boom_radps = p[6];
+  const double rate_limit_slew_radps = p[5];
+  const double rate_limit_tool_radps = p[8];
+  const double derived12 = p[62];
+  const double derived13 = p[63];
+  const double tool_cyl_gamma0_rad = p[33];
+  const double cse32 = joint_tool_rad + tool_cyl_gamma0_rad;
+  const double tool_lever_m = derived12*std::sin(cse32)/std::sqrt(-2.0*derived12*std::cos(cse32) + derived13);  // [m] cylinder lever arm
+  const double cse33 = std::fabs(ik_rate_arm_radps);
+  const double cse34 = std::fabs(ik_rate_boom_radps);
+  const double cse35 = std::fabs(cmd_slew_radps);
+  const double cse36 = std::fabs(ik_rate_tool_radps);
+  const double ik_scale = std::min(1.0, std::min(rate_limit_arm_radps/std::max((1.0/1000000000.0), cse33), std::min(rate_limit_boom_radps/std::max((1.0/1000000000.0), cse34), std::min(rate_limit_slew_radps/std::max((1.0/1000000000.0), cse35), std::min(rate_limit_tool_radps/std::max((1.0/1000000000.0), cse36), derived21/std::max((1.0/1000000000000.0), arm_lever_m*cse33*((ik_rate_arm_radps >= 0.0) ? (
+   derived14
+)
+: (
+   derived15
+)) + boom_lever_m*cse34*((ik_rate_boom_radps >= 0.0) ? (
+   derived16
+)
+: (
+   derived17
+)) + cse35*derived18 + cse36*tool_lever_m*((ik_rate_tool_radps >= 0.0) ? (
+   derived19
+)
+: (
+   derived20
+))))))));  // [1] common scale factor of the joint rates (<= 1)
+  const double rate_ref_slew_radps = cmd_slew_radps*ik_scale;  // [rad/s] slew desired rate
+  const double valve_min_pressure_drop_Pa = p[15];
+  const double joint_slew_ref_rad = x[1];
+  const double started = x[0];
+  const double cse37 = started == 0.0;
+  const double cse38 = ((cse37) ? (
+   joint_slew_rad
+)
+: (
+   joint_slew_ref_rad
+));
+  const double derived23 = p[73];
+  const double p_A_boom_Pa = u[9];
+  const double p_B_boom_Pa = u[13];
+  const double position_gain_boom = p[11];
+  const double rate_ref_boom_radps = ik_rate_boom_radps*ik_scale;  // [rad/s] boom desired rate
+  const double joint_boom_ref_rad = x[2];
+  const double cse39 = ((cse37) ? (
+   joint_boom_rad
+)
+: (
+   joint_boom_ref_rad
+));
+  const double cse40 = rate_ref_boom_radps >= 0.0;
+  const double derived24 = p[74];
+  const double p_A_arm_Pa = u[10];
+  const double p_B_arm_Pa = u[14];
+  const double position_gain_arm = p[12];
+  const double rate_ref_arm_radps = ik_rate_arm_radps*ik_scale;  // [rad/s] arm desired rate
+  const double joint_arm_ref_rad = x[3];
+  const double cse41 = ((cse37) ? (
+   joint_arm_rad
+)
+: (
+   joint_arm_ref_rad
+));
+  const double cse42 = rate_ref_arm_radps >= 0.0;
+  const double derived25 = p[75];
+  const double p_A_tool_Pa = u[11];
+  const double p_B_tool_Pa = u[15];
+  const double position_gain_tool = p[13];
+  const double rate_ref_tool_radps = ik_rate_tool_radps*ik_scale;  // [rad/s] tool desired rate
+  const double joint_tool_ref_rad = x[4];
+  const double cse43 = ((cse37) ? (
+   joint_tool_rad
+)
+: (
+   joint_tool_ref_rad
+));
+  const double cse44 = rate_ref_tool_radps >= 0.0;
+  y[0] = std::max(-1.0, std::min(1.0, derived22*rate_ref_slew_radps/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((rate_ref_slew_radps >= 0.0) ? (
+   p_A_slew_Pa
+)
+: (
+   p_B_slew_Pa
+)))) + position_gain_slew*(cse38 - joint_slew_rad)));  // valve_cmd_slew
+  y[1] = std::max(-1.0, std::min(1.0, boom_lever_m*derived23*rate_ref_boom_radps*((cse40) ? (
+   derived16
+)
+: (
+   derived17
+))/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse40) ? (
+   p_A_boom_Pa
+)
+: (
+   p_B_boom_Pa
+)))) + position_gain_boom*(cse39 - joint_boom_rad)));  // valve_cmd_boom
+  y[2] = std::max(-1.0, std::min(1.0, arm_lever_m*derived24*rate_ref_arm_radps*((cse42) ? (
+   derived14
+)
+: (
+   derived15
+))/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse42) ? (
+   p_A_arm_Pa
+)
+: (
+   p_B_arm_Pa
+)))) + position_gain_arm*(cse41 - joint_arm_rad)));  // valve_cmd_arm
+  y[3] = std::max(-1.0, std::min(1.0, derived25*rate_ref_tool_radps*tool_lever_m*((cse44) ? (
+   derived19
+)
+: (
+   derived20
+))/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse44) ? (
+   p_A_tool_Pa
+)
+: (
+   p_B_tool_Pa
+)))) + position_gain_tool*(cse43 - joint_tool_rad)));  // valve_cmd_tool
+  y[4] = rate_ref_slew_radps;  // rate_ref_slew_radps
+  y[5] = rate_ref_boom_radps;  // rate_ref_boom_radps
+  y[6] = rate_ref_arm_radps;  // rate_ref_arm_radps
+  y[7] = rate_ref_tool_radps;  // rate_ref_tool_radps
+  y[8] = cse38;  // joint_slew_ref_rad
+  y[9] = cse39;  // joint_boom_ref_rad
+  y[10] = cse41;  // joint_arm_ref_rad
+  y[11] = cse43;  // joint_tool_ref_rad
+  y[12] = ik_scale;  // ik_scale
+  y[13] = std::sqrt(std::max(0.0, ik_sigma_min_sq));  // ik_sigma_min
+  y[14] = ((cse37) ? (
+   cse1
+)
+: (
+   tool_pitch_ref_rad
+));  // tool_pitch_ref_rad
+}
+
+void update_derived(Model& m) noexcept { update_derived_raw(reinterpret_cast<double*>(&m.P)); }
+
+void initialize(Model& m) noexcept {
+  update_derived(m);
+  initial_states_raw(reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&m.X));
+  m.t_s = 0.0;
+  m.tick = 0;
+  m.error_status = nullptr;
+  outputs(m);
+}
+
+void outputs(Model& m) noexcept {
+  outputs_raw(m.t_s, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),
+              reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&m.Y));
+}
+
+void update(Model& m) noexcept {
+  double xn[kNumStates > 0 ? kNumStates : 1];
+  update_raw(m.t_s, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),
+             reinterpret_cast<const double*>(&m.P), xn);
+  double* x = reinterpret_cast<double*>(&m.X);
+  for (int i = 0; i < kNumStates; ++i) {
+    if (!std::isfinite(xn[i])) {
+      m.error_status = "non-finite state";
+      return;
+    }
+  }
+  for (int i = 0; i < kNumStates; ++i) x[i] = xn[i];
+}
+
+void step(Model& m) noexcept {
+  if (m.error_status != nullptr) return;
+  outputs(m);
+  update(m);
+  if (m.error_status != nullptr) return;
+  ++m.tick;
+  m.t_s = static_cast<double>(m.tick) * kBakedStep_s;
+}
+
+void terminate(Model& m) noexcept { (void)m; }
+
+const ModelInfo& info() noexcept {
+  static constexpr ModelInfo kInfo{
+      "arm_controller",
+      "The machine's arm controller: velocity IK (damped least squares, null-space tool pitch and joint limits, common scaling) and per-actuator valve control (flow feed-forward + position feedback)",
+      "codegen_in/arm_controller/model.py, codegen_in/arm_controller/controller.yaml, codegen_in/plant/arm_road_maintenance.yaml, codegen_in/plant/hydraulics.yaml",
+      "vmsimgen 0.1.0 (codegen_in/generate.py)",
+      kBakedSolver,
+      kBakedStep_s,
+      kNumStates,
+      kNumInputs,
+      kNumOutputs,
+      kNumParams,
+      kStateInfo,
+      kInputInfo,
+      kOutputInfo,
+      kParamInfo,
+      kDefaultInputs,
+      &initial_states_raw,
+      nullptr,
+      &outputs_raw,
+      ModelKind::kDiscrete,
+      &update_raw,
+      kNumParamSlots,
+      &update_derived_raw,
+      nullptr,
+  };
+  return kInfo;
+}
+
+}  // namespace vmsim::gen::arm_controller
