@@ -74,12 +74,52 @@ parameters:
     description: valve command per radian of tool position error
     source: "[A]"
   tracking_error_max_rad:
-    value: 0.05
+    value: 0.01
     unit: rad
     description: the integrated position reference stays within this of the measured angle (anti-windup)
-    source: "[A]"
+    source: "[A] small: a lagging heavy joint must not build up an error that makes it overshoot"
   valve_min_pressure_drop_Pa:
     value: 1.0e6
     unit: Pa
     description: floor of the valve pressure drop in the flow feed-forward
     source: "[A] physics.md 3.5 (p_min)"
+  accel_limit_slew_radps2:
+    value: 0.08
+    unit: rad/s^2
+    description: ramp of the desired slew rate (acceleration limit); the slew's oil-spring mode (about 1 Hz) must not be excited
+    source: "[A] industrial crane controllers ramp joystick commands"
+  accel_limit_boom_radps2:
+    value: 0.5
+    unit: rad/s^2
+    description: ramp of the desired boom rate
+    source: "[A]"
+  accel_limit_arm_radps2:
+    value: 0.5
+    unit: rad/s^2
+    description: ramp of the desired arm rate
+    source: "[A]"
+  accel_limit_tool_radps2:
+    value: 1.0
+    unit: rad/s^2
+    description: ramp of the desired tool rate
+    source: "[A]"
+  rate_gain_slew:
+    value: 5.0
+    unit: s/rad
+    description: valve command per rad/s of slew rate error (damps the slew on its oil springs, about 1 Hz)
+    source: "[A] tuned: 2 % overshoot for a 0.1 rad/s slew command"
+  rate_gain_boom:
+    value: 0.0
+    unit: s/rad
+    description: valve command per rad/s of boom rate error
+    source: "[A] off: the valve's 30 ms lag turns rate feedback at the boom's 10 Hz oil-spring mode into a phase problem"
+  rate_gain_arm:
+    value: 0.0
+    unit: s/rad
+    description: valve command per rad/s of arm rate error
+    source: "[A] off, as for the boom"
+  rate_gain_tool:
+    value: 0.0
+    unit: s/rad
+    description: valve command per rad/s of tool rate error
+    source: "[A] off, as for the boom (the tool's oil-spring mode is near 20 Hz)"

@@ -6,9 +6,11 @@
    resolved in the null space (hold the tool pitch at its reference, push away from joint limits)
    and the damping growing near the stretched-arm singularity;
 2. one common scale factor when a joint rate limit or the pump's flow would be exceeded, so the
-   commanded direction is kept;
+   commanded direction is kept; then a ramp (acceleration limit) per joint, so the heavy arm's
+   oil-spring modes are not kicked;
 3. the integrated joint-position reference phi_d (with anti-windup) and per actuator a valve
-   command: flow feed-forward Q_d / (C_v sqrt(dp)) plus position feedback K_p (phi_d - phi).
+   command: flow feed-forward Q_d / (C_v sqrt(dp)) (plus the spool overlap), position feedback
+   K_p (phi_d - phi) and rate feedback K_v (dphi_d - dphi), which damps the joints' oil springs.
    With a zero command phi_d stays put and the position loop holds the load.
 
 Input and output names match the plant's outputs and inputs, so the runtime wires them by name.
@@ -82,6 +84,7 @@ def build(repo):
            "slew": I("cmd_slew_radps", "rad/s", "commanded slew rate, + to the left"),
            "tool": I("cmd_tool_pitch_radps", "rad/s", "commanded rate of the tool pitch, + up")}
     q = {j: I(f"joint_{j}_rad", "rad", f"measured {j} joint angle") for j in JOINTS}
+    qd = {j: I(f"joint_{j}_rate_radps", "rad/s", f"measured {j} joint rate") for j in JOINTS}
     pA = {j: I(f"p_A_{j}_Pa", "Pa", f"measured {j} chamber A pressure", default=2e6) for j in JOINTS}
     pB = {j: I(f"p_B_{j}_Pa", "Pa", f"measured {j} chamber B pressure", default=2e6) for j in JOINTS}
     pS = I("p_supply_Pa", "Pa", "measured supply pressure", default=2e7)
@@ -112,10 +115,17 @@ def build(repo):
     ratios = [limits[j] / sp.Max(sp.Abs(raw[j]), R(1, 10**9)) for j in JOINTS]
     ratios.append(q_pump / sp.Max(sum(flow.values()), R(1, 10**12)))
     scale = m.let("ik_scale", sp.Min(1, *ratios), "1", "common scale factor of the joint rates (<= 1)")
-    rate = {j: m.let(f"rate_ref_{j}_radps", scale * raw[j], "rad/s", f"{j} desired rate") for j in JOINTS}
+    # ramped desired rates: each follows the scaled IK rate with a bounded acceleration
+    ramp = {j: S(f"rate_ramp_{j}_radps", "rad/s", f"{j} desired rate after the acceleration ramp") for j in JOINTS}
+    T = sp.nsimplify(m.sample_time_s)
+    rate = {}
+    for j in JOINTS:
+        target = scale * raw[j]
+        step = p(f"accel_limit_{j}_radps2") * T
+        m.next(ramp[j], sp.Piecewise((0, first), (ramp[j] + sp.Max(-step, sp.Min(step, target - ramp[j])), True)))
+        rate[j] = m.let(f"rate_ref_{j}_radps", ramp[j], "rad/s", f"{j} desired rate")
 
     # ---- discrete states: take over the pose on the first sample, then integrate with anti-windup
-    T = sp.nsimplify(m.sample_time_s)
     m.next(started, 1)
     emax = p("tracking_error_max_rad")
     for j in JOINTS:
@@ -134,11 +144,17 @@ def build(repo):
         else:
             Q_d = sp.Piecewise((sp.pi * p(f"{j}_bore_m") ** 2 / 4, rate[j] >= 0),
                                (sp.pi * (p(f"{j}_bore_m") ** 2 - p(f"{j}_rod_m") ** 2) / 4, True)) * lever[j] * rate[j]
-        u_ff = Q_d / (K[j] * sp.sqrt(sp.Max(dp_min, pS - p_in)))
-        u = sp.Max(-1, sp.Min(1, u_ff + p(f"position_gain_{j}") * (ref[j] - q[j])))
+        # flow feed-forward, past the spool's overlap (dead-band compensation, ramped in near zero flow)
+        q_small = R(1, 1000) * p(f"valve_flow_{j}_m3ps")
+        u_ff = Q_d / (K[j] * sp.sqrt(sp.Max(dp_min, pS - p_in))) + p("valve_overlap") * Q_d / (sp.Abs(Q_d) + q_small)
+        fb = p(f"position_gain_{j}") * (ref[j] - q[j]) + p(f"rate_gain_{j}") * (rate[j] - qd[j])
+        u = sp.Max(-1, sp.Min(1, u_ff + fb))
         m.output(f"valve_cmd_{j}", "1", f"{j} valve command", u)
     for j in JOINTS:
-        m.output(f"rate_ref_{j}_radps", "rad/s", f"{j} desired joint rate (after scaling)", rate[j])
+        m.output(f"rate_ref_{j}_radps", "rad/s", f"{j} desired joint rate (after scaling and the ramp)", rate[j])
+    for j in JOINTS:
+        m.output(f"ik_rate_{j}_radps", "rad/s", f"{j} joint rate from the IK after scaling, before the ramp",
+                 scale * raw[j])
     for j in JOINTS:
         m.output(f"joint_{j}_ref_rad", "rad", f"{j} position reference", ref[j])
     m.output("ik_scale", "1", "common scale factor of the joint rates", scale)

@@ -25,10 +25,15 @@ EPS_W_RADPS = R(1, 10000)  # |omega| in LuGre, rad/s
 def lugre(m, name, v, z, fc, fs, vs, sigma0, sigma1, sigma2, eps):
     """LuGre friction (Canudas de Wit 1995; physics.md 2.8) on velocity v with bristle state z:
     dz/dt = v - sigma0 |v| z / g(v), g = F_c + (F_s - F_c) exp(-(v/v_s)^2),
-    F = sigma0 z + sigma1 dz/dt + sigma2 v (opposes v). Returns (force, dz/dt, bristle energy)."""
+    F = sigma0 z + sigma1(v) dz/dt + sigma2 v (opposes v). Returns (force, dz/dt, bristle energy)."""
     g = fc + (fs - fc) * sp.exp(-(v / vs) ** 2)
-    zd = m.let(f"{name}_bristle_rate", v - sigma0 * smooth.abs_(v, eps) * z / g)
-    F = m.let(f"{name}_friction", sigma0 * z + sigma1 * zd + sigma2 * v)
+    av = smooth.abs_(v, eps)
+    zd = m.let(f"{name}_bristle_rate", v - sigma0 * av * z / g)
+    # LuGre is passive only while sigma1 <= 4 g(v) / |v| (Barabanov and Ortega 2000); the bristle
+    # damping therefore fades with speed, sigma1 4 g / (4 g + sigma1 |v|), keeping it at its value
+    # in the stick regime and the model from creating energy when sliding fast
+    s1 = sigma1 * 4 * g / (4 * g + sigma1 * av)
+    F = m.let(f"{name}_friction", sigma0 * z + s1 * zd + sigma2 * v)
     return F, zd, sigma0 * z**2 / 2
 
 

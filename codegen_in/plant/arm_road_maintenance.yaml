@@ -285,10 +285,10 @@ parameters:
     description: viscous friction sigma_2 of a cylinder
     source: "[A] physics.md 2.8: 2e3-2e4 N s/m"
   cyl_bristle_stiffness_npm:
-    value: 1.0e7
+    value: 2.0e6
     unit: N/m
     description: LuGre bristle stiffness sigma_0 of a cylinder
-    source: "[A] physics.md 2.8: F_c / sigma_0 of about 0.15 mm"
+    source: "[A] below physics.md 2.8's 1e7-1e8 N/m: the bristle pole -sigma_0 |v| / g must stay inside RK4's region at 2 kHz up to |v| of about 1 m/s (pre-sliding F_c / sigma_0 = 0.75 mm)"
   cyl_bristle_damping_nspm:
     value: 1.0e5
     unit: N s/m
@@ -315,10 +315,10 @@ parameters:
     description: viscous friction of the slew drive
     source: "[A]"
   slew_bristle_stiffness_Nmprad:
-    value: 1.0e6
+    value: 2.0e5
     unit: N m/rad
     description: LuGre bristle stiffness of the slew drive
-    source: "[A]"
+    source: "[A] bristle pole -sigma_0 |w| / g inside RK4's region at 2 kHz up to |w| of about 2 rad/s"
   slew_bristle_damping_Nmsprad:
     value: 2.0e4
     unit: N m s/rad

@@ -11,7 +11,7 @@ import sympy as sp
 from vmsimgen import smooth
 
 R = sp.Rational
-EPS_SPOOL = R(1, 1000)  # smoothing of the spool's port switching, 1 = full opening
+EPS_SPOOL = R(1, 10000)  # smoothing of the edges opening past the overlap, 1 = full stroke
 EPS_P_PA = R(1000)  # smoothing of pressure kinks, Pa
 
 
@@ -34,6 +34,7 @@ class Hydraulics:
         p_tr = p("valve_laminar_pressure_Pa")
         dpN = p("valve_nominal_pressure_Pa")
         leak = p("valve_leak_opening")
+        overlap = p("valve_overlap")
         V0 = p("chamber_dead_volume_m3")
         C_li, C_le = p("cylinder_internal_leakage_m3psPa"), p("cylinder_external_leakage_m3psPa")
 
@@ -63,8 +64,9 @@ class Hydraulics:
             cmd = sp.Max(-1, sp.Min(1, self.valve_cmd[j]))
             m.der(u, (cmd - u) / p("valve_time_constant_s"))
             K = p(f"valve_flow_{j}_m3ps") / sp.sqrt(dpN)
-            o_plus = smooth.pos(u, EPS_SPOOL) + leak
-            o_minus = smooth.pos(-u, EPS_SPOOL) + leak
+            # the edges open beyond the overlap; closed, only the centre leakage remains
+            o_plus = smooth.pos(u - overlap, EPS_SPOOL) + leak
+            o_minus = smooth.pos(-u - overlap, EPS_SPOOL) + leak
             Q_PA = orifice(K, o_plus, self.pS - pA, p_tr)
             Q_AT = orifice(K, o_minus, pA - pT, p_tr)
             Q_PB = orifice(K, o_minus, self.pS - pB, p_tr)

@@ -108,10 +108,15 @@ parameters:
     description: transition pressure of the regularised orifice Q = K x dp / (dp^2 + p_tr^2)^(1/4)
     source: "[S] Chrono 2 bar (physics.md 2.3); sets the stiffest pressure pole (physics.md 4.2)"
   valve_leak_opening:
-    value: 1.0e-4
+    value: 1.0e-6
     unit: "1"
     description: centre leakage of a closed valve as a fraction of full opening, on every edge
-    source: "[A] physics.md 2.5"
+    source: "[A] physics.md 2.5; a closed-centre spool with load-holding valves leaks little"
+  valve_overlap:
+    value: 0.05
+    unit: "1"
+    description: spool overlap (dead band) as a fraction of the stroke; the edges open beyond it
+    source: "[A] closed-centre proportional valves have a few per cent overlap"
 
   # --- chambers and leakage ------------------------------------------------------------------------
   chamber_dead_volume_m3:
@@ -120,12 +125,12 @@ parameters:
     description: dead volume of every chamber incl. its hose (V_A0, V_B0; never 0)
     source: "[A] physics.md 2.10: 0.2-0.3 L dead + hoses; physics.md 4.2 keep V_min >= 1 L"
   cylinder_internal_leakage_m3psPa:
-    value: 5.0e-13
+    value: 1.0e-14
     unit: m^3/(s Pa)
     description: internal (across piston) leakage coefficient
-    source: "[A] physics.md 2.5: 1e-13-1e-12"
+    source: "[A] below physics.md 2.5's 1e-13-1e-12 (new seals); 1e-13 lets the stretched boom sink about 10 mrad per minute"
   cylinder_external_leakage_m3psPa:
-    value: 1.0e-14
+    value: 1.0e-15
     unit: m^3/(s Pa)
     description: external (rod seal) leakage coefficient per chamber
     source: "[A]"

@@ -132,4 +132,17 @@ def outputs(m, veh, arm, hyd):
     for i, a in enumerate("xyz"):
         O(f"base_moment_{a}_C_Nm", "N m", f"moment of the arm on the chassis about the slew bearing, chassis {a}",
           M_C[i])
+    # centre of gravity of the whole machine (tipping: compare with the wheel contact polygon)
+    mass = 0
+    first = sp.zeros(3, 1)
+    for b in tree.bodies:
+        mb = b.inertia[3, 3]
+        if mb == 0:
+            continue
+        C = b.inertia[0:3, 3:6]
+        com = sp.Matrix([C[2, 1], C[0, 2], C[1, 0]]) / mb
+        first = first + mb * (b.p_W + b.R_WB * com)
+        mass = mass + mb
+    for i, a in enumerate("xyz"):
+        O(f"machine_com_{a}_W_m", "m", f"centre of gravity of the whole machine, world {a}", first[i] / mass)
     veh.energy_outputs()

@@ -21,6 +21,10 @@ constexpr SignalInfo kStateInfo[] = {
     {"joint_arm_ref_rad", "rad", "arm position reference (integrated desired rate)"},
     {"joint_tool_ref_rad", "rad", "tool position reference (integrated desired rate)"},
     {"tool_pitch_ref_rad", "rad", "reference of the tool pitch (boom + arm + tool angles)"},
+    {"rate_ramp_slew_radps", "rad/s", "slew desired rate after the acceleration ramp"},
+    {"rate_ramp_boom_radps", "rad/s", "boom desired rate after the acceleration ramp"},
+    {"rate_ramp_arm_radps", "rad/s", "arm desired rate after the acceleration ramp"},
+    {"rate_ramp_tool_radps", "rad/s", "tool desired rate after the acceleration ramp"},
 };
 
 constexpr SignalInfo kInputInfo[] = {
@@ -32,6 +36,10 @@ constexpr SignalInfo kInputInfo[] = {
     {"joint_boom_rad", "rad", "measured boom joint angle"},
     {"joint_arm_rad", "rad", "measured arm joint angle"},
     {"joint_tool_rad", "rad", "measured tool joint angle"},
+    {"joint_slew_rate_radps", "rad/s", "measured slew joint rate"},
+    {"joint_boom_rate_radps", "rad/s", "measured boom joint rate"},
+    {"joint_arm_rate_radps", "rad/s", "measured arm joint rate"},
+    {"joint_tool_rate_radps", "rad/s", "measured tool joint rate"},
     {"p_A_slew_Pa", "Pa", "measured slew chamber A pressure"},
     {"p_A_boom_Pa", "Pa", "measured boom chamber A pressure"},
     {"p_A_arm_Pa", "Pa", "measured arm chamber A pressure"},
@@ -48,10 +56,14 @@ constexpr SignalInfo kOutputInfo[] = {
     {"valve_cmd_boom", "1", "boom valve command"},
     {"valve_cmd_arm", "1", "arm valve command"},
     {"valve_cmd_tool", "1", "tool valve command"},
-    {"rate_ref_slew_radps", "rad/s", "slew desired joint rate (after scaling)"},
-    {"rate_ref_boom_radps", "rad/s", "boom desired joint rate (after scaling)"},
-    {"rate_ref_arm_radps", "rad/s", "arm desired joint rate (after scaling)"},
-    {"rate_ref_tool_radps", "rad/s", "tool desired joint rate (after scaling)"},
+    {"rate_ref_slew_radps", "rad/s", "slew desired joint rate (after scaling and the ramp)"},
+    {"rate_ref_boom_radps", "rad/s", "boom desired joint rate (after scaling and the ramp)"},
+    {"rate_ref_arm_radps", "rad/s", "arm desired joint rate (after scaling and the ramp)"},
+    {"rate_ref_tool_radps", "rad/s", "tool desired joint rate (after scaling and the ramp)"},
+    {"ik_rate_slew_radps", "rad/s", "slew joint rate from the IK after scaling, before the ramp"},
+    {"ik_rate_boom_radps", "rad/s", "boom joint rate from the IK after scaling, before the ramp"},
+    {"ik_rate_arm_radps", "rad/s", "arm joint rate from the IK after scaling, before the ramp"},
+    {"ik_rate_tool_radps", "rad/s", "tool joint rate from the IK after scaling, before the ramp"},
     {"joint_slew_ref_rad", "rad", "slew position reference"},
     {"joint_boom_ref_rad", "rad", "boom position reference"},
     {"joint_arm_ref_rad", "rad", "arm position reference"},
@@ -76,8 +88,16 @@ constexpr ParamInfo kParamInfo[] = {
     {"position_gain_boom", "1/rad", "valve command per radian of boom position error", "[A]", 2.0},
     {"position_gain_arm", "1/rad", "valve command per radian of arm position error", "[A]", 2.0},
     {"position_gain_tool", "1/rad", "valve command per radian of tool position error", "[A]", 2.0},
-    {"tracking_error_max_rad", "rad", "the integrated position reference stays within this of the measured angle (anti-windup)", "[A]", 0.05},
+    {"tracking_error_max_rad", "rad", "the integrated position reference stays within this of the measured angle (anti-windup)", "[A] small: a lagging heavy joint must not build up an error that makes it overshoot", 0.01},
     {"valve_min_pressure_drop_Pa", "Pa", "floor of the valve pressure drop in the flow feed-forward", "[A] physics.md 3.5 (p_min)", 1000000.0},
+    {"accel_limit_slew_radps2", "rad/s^2", "ramp of the desired slew rate (acceleration limit); the slew's oil-spring mode (about 1 Hz) must not be excited", "[A] industrial crane controllers ramp joystick commands", 0.08},
+    {"accel_limit_boom_radps2", "rad/s^2", "ramp of the desired boom rate", "[A]", 0.5},
+    {"accel_limit_arm_radps2", "rad/s^2", "ramp of the desired arm rate", "[A]", 0.5},
+    {"accel_limit_tool_radps2", "rad/s^2", "ramp of the desired tool rate", "[A]", 1.0},
+    {"rate_gain_slew", "s/rad", "valve command per rad/s of slew rate error (damps the slew on its oil springs, about 1 Hz)", "[A] tuned: 2 % overshoot for a 0.1 rad/s slew command", 5.0},
+    {"rate_gain_boom", "s/rad", "valve command per rad/s of boom rate error", "[A] off: the valve's 30 ms lag turns rate feedback at the boom's 10 Hz oil-spring mode into a phase problem", 0.0},
+    {"rate_gain_arm", "s/rad", "valve command per rad/s of arm rate error", "[A] off, as for the boom", 0.0},
+    {"rate_gain_tool", "s/rad", "valve command per rad/s of tool rate error", "[A] off, as for the boom (the tool's oil-spring mode is near 20 Hz)", 0.0},
     {"boom_length_m", "m", "boom, pivot to elbow", "[A] physics.md 3.3", 3.5},
     {"arm_length_m", "m", "arm (stick), elbow to tool joint", "[A] physics.md 3.3", 3.0},
     {"tool_length_m", "m", "tool link, tool joint to tool tip (the end effector)", "[A] physics.md 3.3", 1.0},
@@ -112,9 +132,10 @@ constexpr ParamInfo kParamInfo[] = {
     {"valve_flow_tool_m3ps", "m^3/s", "nominal flow of the tool valve (40 L/min at 35 bar)", "[A]", 0.000667},
     {"valve_flow_slew_m3ps", "m^3/s", "nominal flow of the slew valve (40 L/min at 35 bar)", "[A]", 0.000667},
     {"valve_nominal_pressure_Pa", "Pa", "pressure drop per edge at which the nominal flows are given (35 bar)", "[S] Chrono and PATU data sheets (physics.md 2.3)", 3500000.0},
+    {"valve_overlap", "1", "spool overlap (dead band) as a fraction of the stroke; the edges open beyond it", "[A] closed-centre proportional valves have a few per cent overlap", 0.05},
 };
 
-constexpr double kDefaultInputs[] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 20000000.0};
+constexpr double kDefaultInputs[] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 20000000.0};
 
 }  // namespace
 
@@ -122,69 +143,71 @@ void update_derived_raw(double* p) noexcept {
   (void)p;
   const double ik_singular_threshold = p[1];
   const double ik_damping_max = p[0];
-  const double arm_max_rad = p[22];
+  const double arm_max_rad = p[30];
   const double ik_limit_margin_rad = p[3];
   const double cse0 = -ik_limit_margin_rad;
-  const double arm_min_rad = p[21];
-  const double boom_max_rad = p[20];
-  const double boom_min_rad = p[19];
-  const double tool_max_rad = p[24];
-  const double tool_min_rad = p[23];
-  const double boom_cyl_a_m = p[25];
-  const double boom_cyl_c_m = p[26];
-  const double arm_cyl_a_m = p[28];
-  const double arm_cyl_c_m = p[29];
-  const double tool_cyl_a_m = p[31];
-  const double tool_cyl_c_m = p[32];
-  const double arm_bore_m = p[36];
+  const double arm_min_rad = p[29];
+  const double boom_max_rad = p[28];
+  const double boom_min_rad = p[27];
+  const double tool_max_rad = p[32];
+  const double tool_min_rad = p[31];
+  const double boom_cyl_a_m = p[33];
+  const double boom_cyl_c_m = p[34];
+  const double arm_cyl_a_m = p[36];
+  const double arm_cyl_c_m = p[37];
+  const double tool_cyl_a_m = p[39];
+  const double tool_cyl_c_m = p[40];
+  const double arm_bore_m = p[44];
   const double cse1 = (arm_bore_m*arm_bore_m);
   const double cse2 = M_PI_4;
-  const double arm_rod_m = p[37];
-  const double boom_bore_m = p[34];
+  const double arm_rod_m = p[45];
+  const double boom_bore_m = p[42];
   const double cse3 = (boom_bore_m*boom_bore_m);
-  const double boom_rod_m = p[35];
-  const double slew_gear_ratio = p[41];
-  const double slew_motor_displacement_m3prad = p[40];
+  const double boom_rod_m = p[43];
+  const double slew_gear_ratio = p[49];
+  const double slew_motor_displacement_m3prad = p[48];
   const double cse4 = slew_gear_ratio*slew_motor_displacement_m3prad;
-  const double tool_bore_m = p[38];
+  const double tool_bore_m = p[46];
   const double cse5 = (tool_bore_m*tool_bore_m);
-  const double tool_rod_m = p[39];
+  const double tool_rod_m = p[47];
   const double flow_margin = p[9];
-  const double motor_nominal_speed_radps = p[44];
-  const double pump_displacement_m3prad = p[42];
-  const double pump_volumetric_efficiency = p[43];
-  const double valve_flow_slew_m3ps = p[48];
-  const double valve_nominal_pressure_Pa = p[49];
+  const double motor_nominal_speed_radps = p[52];
+  const double pump_displacement_m3prad = p[50];
+  const double pump_volumetric_efficiency = p[51];
+  const double valve_overlap = p[58];
+  const double valve_flow_slew_m3ps = p[56];
+  const double valve_nominal_pressure_Pa = p[57];
   const double cse6 = std::sqrt(valve_nominal_pressure_Pa);
-  const double valve_flow_boom_m3ps = p[45];
-  const double valve_flow_arm_m3ps = p[46];
-  const double valve_flow_tool_m3ps = p[47];
-  p[50] = (1.0/(ik_singular_threshold*ik_singular_threshold));  // derived0
-  p[51] = (ik_damping_max*ik_damping_max);  // derived1
-  p[52] = -arm_max_rad - cse0;  // derived2
-  p[53] = arm_min_rad + ik_limit_margin_rad;  // derived3
-  p[54] = -boom_max_rad - cse0;  // derived4
-  p[55] = boom_min_rad + ik_limit_margin_rad;  // derived5
-  p[56] = ik_limit_margin_rad - tool_max_rad;  // derived6
-  p[57] = ik_limit_margin_rad + tool_min_rad;  // derived7
-  p[58] = boom_cyl_a_m*boom_cyl_c_m;  // derived8
-  p[59] = (boom_cyl_a_m*boom_cyl_a_m) + (boom_cyl_c_m*boom_cyl_c_m);  // derived9
-  p[60] = arm_cyl_a_m*arm_cyl_c_m;  // derived10
-  p[61] = (arm_cyl_a_m*arm_cyl_a_m) + (arm_cyl_c_m*arm_cyl_c_m);  // derived11
-  p[62] = tool_cyl_a_m*tool_cyl_c_m;  // derived12
-  p[63] = (tool_cyl_a_m*tool_cyl_a_m) + (tool_cyl_c_m*tool_cyl_c_m);  // derived13
-  p[64] = cse1*cse2;  // derived14
-  p[65] = cse2*(-(arm_rod_m*arm_rod_m) + cse1);  // derived15
-  p[66] = cse2*cse3;  // derived16
-  p[67] = cse2*(-(boom_rod_m*boom_rod_m) + cse3);  // derived17
-  p[68] = cse4;  // derived18
-  p[69] = cse2*cse5;  // derived19
-  p[70] = cse2*(cse5 - (tool_rod_m*tool_rod_m));  // derived20
-  p[71] = flow_margin*motor_nominal_speed_radps*pump_displacement_m3prad*pump_volumetric_efficiency;  // derived21
-  p[72] = cse4*cse6/valve_flow_slew_m3ps;  // derived22
-  p[73] = cse6/valve_flow_boom_m3ps;  // derived23
-  p[74] = cse6/valve_flow_arm_m3ps;  // derived24
-  p[75] = cse6/valve_flow_tool_m3ps;  // derived25
+  const double valve_flow_boom_m3ps = p[53];
+  const double valve_flow_arm_m3ps = p[54];
+  const double valve_flow_tool_m3ps = p[55];
+  p[59] = (1.0/(ik_singular_threshold*ik_singular_threshold));  // derived0
+  p[60] = (ik_damping_max*ik_damping_max);  // derived1
+  p[61] = -arm_max_rad - cse0;  // derived2
+  p[62] = arm_min_rad + ik_limit_margin_rad;  // derived3
+  p[63] = -boom_max_rad - cse0;  // derived4
+  p[64] = boom_min_rad + ik_limit_margin_rad;  // derived5
+  p[65] = ik_limit_margin_rad - tool_max_rad;  // derived6
+  p[66] = ik_limit_margin_rad + tool_min_rad;  // derived7
+  p[67] = boom_cyl_a_m*boom_cyl_c_m;  // derived8
+  p[68] = (boom_cyl_a_m*boom_cyl_a_m) + (boom_cyl_c_m*boom_cyl_c_m);  // derived9
+  p[69] = arm_cyl_a_m*arm_cyl_c_m;  // derived10
+  p[70] = (arm_cyl_a_m*arm_cyl_a_m) + (arm_cyl_c_m*arm_cyl_c_m);  // derived11
+  p[71] = tool_cyl_a_m*tool_cyl_c_m;  // derived12
+  p[72] = (tool_cyl_a_m*tool_cyl_a_m) + (tool_cyl_c_m*tool_cyl_c_m);  // derived13
+  p[73] = cse1*cse2;  // derived14
+  p[74] = cse2*(-(arm_rod_m*arm_rod_m) + cse1);  // derived15
+  p[75] = cse2*cse3;  // derived16
+  p[76] = cse2*(-(boom_rod_m*boom_rod_m) + cse3);  // derived17
+  p[77] = cse4;  // derived18
+  p[78] = cse2*cse5;  // derived19
+  p[79] = cse2*(cse5 - (tool_rod_m*tool_rod_m));  // derived20
+  p[80] = flow_margin*motor_nominal_speed_radps*pump_displacement_m3prad*pump_volumetric_efficiency;  // derived21
+  p[81] = cse4*valve_overlap;  // derived22
+  p[82] = cse4*cse6/valve_flow_slew_m3ps;  // derived23
+  p[83] = cse6/valve_flow_boom_m3ps;  // derived24
+  p[84] = cse6/valve_flow_arm_m3ps;  // derived25
+  p[85] = cse6/valve_flow_tool_m3ps;  // derived26
 }
 
 void initial_states_raw(const double* p, double* x) noexcept {
@@ -196,6 +219,10 @@ void initial_states_raw(const double* p, double* x) noexcept {
   x[3] = 0.0;  // joint_arm_ref_rad
   x[4] = 0.0;  // joint_tool_ref_rad
   x[5] = 0.0;  // tool_pitch_ref_rad
+  x[6] = 0.0;  // rate_ramp_slew_radps
+  x[7] = 0.0;  // rate_ramp_boom_radps
+  x[8] = 0.0;  // rate_ramp_arm_radps
+  x[9] = 0.0;  // rate_ramp_tool_radps
 }
 
 void update_raw(double t, const double* x, const double* u, const double* p, double* xn) noexcept {
@@ -205,38 +232,55 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
   (void)xn;
   const double joint_slew_rad = u[4];
   const double joint_slew_ref_rad = x[1];
-  const double cmd_slew_radps = u[2];
-  const double derived10 = p[60];
-  const double derived11 = p[61];
-  const double arm_cyl_gamma0_rad = p[30];
+  const double rate_ramp_slew_radps = x[6];
+  const double rate_ref_slew_radps = rate_ramp_slew_radps;  // [rad/s] slew desired rate
+  const double tracking_error_max_rad = p[14];
+  const double started = x[0];
+  const double cse37 = started == 0.0;
+  const double cse38 = -tracking_error_max_rad;
+  const double joint_boom_rad = u[5];
+  const double joint_boom_ref_rad = x[2];
+  const double rate_ramp_boom_radps = x[7];
+  const double rate_ref_boom_radps = rate_ramp_boom_radps;  // [rad/s] boom desired rate
   const double joint_arm_rad = u[6];
+  const double joint_arm_ref_rad = x[3];
+  const double rate_ramp_arm_radps = x[8];
+  const double rate_ref_arm_radps = rate_ramp_arm_radps;  // [rad/s] arm desired rate
+  const double joint_tool_rad = u[7];
+  const double joint_tool_ref_rad = x[4];
+  const double rate_ramp_tool_radps = x[9];
+  const double rate_ref_tool_radps = rate_ramp_tool_radps;  // [rad/s] tool desired rate
+  const double cmd_tool_pitch_radps = u[3];
+  const double tool_pitch_ref_rad = x[5];
+  const double cse0 = joint_arm_rad + joint_boom_rad;
+  const double cse1 = cse0 + joint_tool_rad;
+  const double cmd_slew_radps = u[2];
+  const double derived10 = p[69];
+  const double derived11 = p[70];
+  const double arm_cyl_gamma0_rad = p[38];
   const double cse31 = arm_cyl_gamma0_rad + joint_arm_rad;
   const double arm_lever_m = derived10*std::sin(cse31)/std::sqrt(-2.0*derived10*std::cos(cse31) + derived11);  // [m] cylinder lever arm
-  const double derived8 = p[58];
-  const double derived9 = p[59];
-  const double boom_cyl_gamma0_rad = p[27];
-  const double joint_boom_rad = u[5];
+  const double derived8 = p[67];
+  const double derived9 = p[68];
+  const double boom_cyl_gamma0_rad = p[35];
   const double cse30 = boom_cyl_gamma0_rad + joint_boom_rad;
   const double boom_lever_m = derived8*std::sin(cse30)/std::sqrt(-2.0*derived8*std::cos(cse30) + derived9);  // [m] cylinder lever arm
-  const double derived14 = p[64];
-  const double derived15 = p[65];
-  const double derived16 = p[66];
-  const double derived17 = p[67];
-  const double derived18 = p[68];
-  const double derived19 = p[69];
-  const double derived20 = p[70];
-  const double derived21 = p[71];
+  const double derived14 = p[73];
+  const double derived15 = p[74];
+  const double derived16 = p[75];
+  const double derived17 = p[76];
+  const double derived18 = p[77];
+  const double derived19 = p[78];
+  const double derived20 = p[79];
+  const double derived21 = p[80];
   const double cmd_height_mps = u[1];
   const double cmd_reach_mps = u[0];
-  const double boom_length_m = p[16];
+  const double boom_length_m = p[24];
   const double s_th2 = std::sin(joint_boom_rad);
-  const double arm_length_m = p[17];
-  const double cse0 = joint_arm_rad + joint_boom_rad;
+  const double arm_length_m = p[25];
   const double s_th3 = std::sin(cse0);
-  const double joint_tool_rad = u[7];
-  const double cse1 = cse0 + joint_tool_rad;
   const double s_th4 = std::sin(cse1);
-  const double tool_length_m = p[18];
+  const double tool_length_m = p[26];
   const double cse2 = s_th4*tool_length_m;
   const double cse3 = arm_length_m*s_th3 + cse2;
   const double jac_00 = -boom_length_m*s_th2 - cse3;
@@ -250,8 +294,8 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
   const double jac_10 = boom_length_m*c_th2 + cse5;
   const double jac_11 = cse5;
   const double jac_12 = cse4;
-  const double derived0 = p[50];
-  const double derived1 = p[51];
+  const double derived0 = p[59];
+  const double derived1 = p[60];
   const double cse6 = (jac_00*jac_00);
   const double cse7 = (jac_01*jac_01);
   const double cse8 = (jac_02*jac_02);
@@ -273,18 +317,17 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
   const double cse23 = cse18*jac_11;
   const double jpinv_10 = cse17*cse22 + cse20*cse23;
   const double jpinv_11 = cse16*cse23 + cse20*cse22;
-  const double derived2 = p[52];
-  const double derived3 = p[53];
+  const double derived2 = p[61];
+  const double derived3 = p[62];
   const double ik_limit_gain_ps = p[4];
   const double ik_tool_pitch_gain_ps = p[2];
-  const double tool_pitch_ref_rad = x[5];
   const double cse26 = ((1.0/3.0))*ik_tool_pitch_gain_ps*(-cse1 + tool_pitch_ref_rad);
   const double cse27 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived2 + joint_arm_rad) + std::max(0.0, derived3 - joint_arm_rad));
-  const double derived6 = p[56];
-  const double derived7 = p[57];
+  const double derived6 = p[65];
+  const double derived7 = p[66];
   const double cse28 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived6 + joint_tool_rad) + std::max(0.0, derived7 - joint_tool_rad));
-  const double derived4 = p[54];
-  const double derived5 = p[55];
+  const double derived4 = p[63];
+  const double derived5 = p[64];
   const double cse29 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived4 + joint_boom_rad) + std::max(0.0, derived5 - joint_boom_rad));
   const double ik_rate_arm_radps = cmd_height_mps*jpinv_11 + cmd_reach_mps*jpinv_10 + cse27*(-jac_01*jpinv_10 - jac_11*jpinv_11 + 1.0) + cse28*(-jac_02*jpinv_10 - jac_12*jpinv_11) + cse29*(-jac_00*jpinv_10 - jac_10*jpinv_11);  // [rad/s] arm rate from the IK, before scaling
   const double cse19 = cse18*jac_00;
@@ -301,9 +344,9 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
   const double rate_limit_boom_radps = p[6];
   const double rate_limit_slew_radps = p[5];
   const double rate_limit_tool_radps = p[8];
-  const double derived12 = p[62];
-  const double derived13 = p[63];
-  const double tool_cyl_gamma0_rad = p[33];
+  const double derived12 = p[71];
+  const double derived13 = p[72];
+  const double tool_cyl_gamma0_rad = p[41];
   const double cse32 = joint_tool_rad + tool_cyl_gamma0_rad;
   const double tool_lever_m = derived12*std::sin(cse32)/std::sqrt(-2.0*derived12*std::cos(cse32) + derived13);  // [m] cylinder lever arm
   const double cse33 = std::fabs(ik_rate_arm_radps);
@@ -326,18 +369,14 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
 : (
    derived20
 ))))))));  // [1] common scale factor of the joint rates (<= 1)
-  const double rate_ref_slew_radps = cmd_slew_radps*ik_scale;  // [rad/s] slew desired rate
-  const double tracking_error_max_rad = p[14];
-  const double started = x[0];
-  const double cse37 = started == 0.0;
-  const double cse38 = -tracking_error_max_rad;
-  const double joint_boom_ref_rad = x[2];
-  const double rate_ref_boom_radps = ik_rate_boom_radps*ik_scale;  // [rad/s] boom desired rate
-  const double joint_arm_ref_rad = x[3];
-  const double rate_ref_arm_radps = ik_rate_arm_radps*ik_scale;  // [rad/s] arm desired rate
-  const double joint_tool_ref_rad = x[4];
-  const double rate_ref_tool_radps = ik_rate_tool_radps*ik_scale;  // [rad/s] tool desired rate
-  const double cmd_tool_pitch_radps = u[3];
+  const double accel_limit_slew_radps2 = p[16];
+  const double cse39 = ((1.0/1000.0))*accel_limit_slew_radps2;
+  const double accel_limit_boom_radps2 = p[17];
+  const double cse40 = ((1.0/1000.0))*accel_limit_boom_radps2;
+  const double accel_limit_arm_radps2 = p[18];
+  const double cse41 = ((1.0/1000.0))*accel_limit_arm_radps2;
+  const double accel_limit_tool_radps2 = p[19];
+  const double cse42 = ((1.0/1000.0))*accel_limit_tool_radps2;
   xn[0] = 1.0;  // next started
   xn[1] = ((cse37) ? (
    joint_slew_rad
@@ -369,6 +408,30 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
 : (
    ((1.0/1000.0))*cmd_tool_pitch_radps + tool_pitch_ref_rad
 ));  // next tool_pitch_ref_rad
+  xn[6] = ((cse37) ? (
+   0.0
+)
+: (
+   rate_ramp_slew_radps + std::max(-cse39, std::min(cse39, cmd_slew_radps*ik_scale - rate_ramp_slew_radps))
+));  // next rate_ramp_slew_radps
+  xn[7] = ((cse37) ? (
+   0.0
+)
+: (
+   rate_ramp_boom_radps + std::max(-cse40, std::min(cse40, ik_rate_boom_radps*ik_scale - rate_ramp_boom_radps))
+));  // next rate_ramp_boom_radps
+  xn[8] = ((cse37) ? (
+   0.0
+)
+: (
+   rate_ramp_arm_radps + std::max(-cse41, std::min(cse41, ik_rate_arm_radps*ik_scale - rate_ramp_arm_radps))
+));  // next rate_ramp_arm_radps
+  xn[9] = ((cse37) ? (
+   0.0
+)
+: (
+   rate_ramp_tool_radps + std::max(-cse42, std::min(cse42, ik_rate_tool_radps*ik_scale - rate_ramp_tool_radps))
+));  // next rate_ramp_tool_radps
 }
 
 void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {
@@ -376,44 +439,135 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   (void)x;
   (void)u;
   (void)p;
-  const double derived22 = p[72];
+  const double derived18 = p[77];
+  const double derived22 = p[81];
+  const double derived23 = p[82];
   const double joint_slew_rad = u[4];
-  const double p_A_slew_Pa = u[8];
-  const double p_B_slew_Pa = u[12];
-  const double p_supply_Pa = u[16];
+  const double joint_slew_rate_radps = u[8];
+  const double p_A_slew_Pa = u[12];
+  const double p_B_slew_Pa = u[16];
+  const double p_supply_Pa = u[20];
   const double position_gain_slew = p[10];
-  const double cmd_slew_radps = u[2];
-  const double derived10 = p[60];
-  const double derived11 = p[61];
-  const double arm_cyl_gamma0_rad = p[30];
-  const double joint_arm_rad = u[6];
-  const double cse31 = arm_cyl_gamma0_rad + joint_arm_rad;
-  const double arm_lever_m = derived10*std::sin(cse31)/std::sqrt(-2.0*derived10*std::cos(cse31) + derived11);  // [m] cylinder lever arm
-  const double derived8 = p[58];
-  const double derived9 = p[59];
-  const double boom_cyl_gamma0_rad = p[27];
+  const double rate_gain_slew = p[20];
+  const double rate_ramp_slew_radps = x[6];
+  const double rate_ref_slew_radps = rate_ramp_slew_radps;  // [rad/s] slew desired rate
+  const double valve_flow_slew_m3ps = p[56];
+  const double valve_min_pressure_drop_Pa = p[15];
+  const double joint_slew_ref_rad = x[1];
+  const double started = x[0];
+  const double cse37 = started == 0.0;
+  const double cse38 = ((cse37) ? (
+   joint_slew_rad
+)
+: (
+   joint_slew_ref_rad
+));
+  const double derived24 = p[83];
   const double joint_boom_rad = u[5];
+  const double joint_boom_rate_radps = u[9];
+  const double p_A_boom_Pa = u[13];
+  const double p_B_boom_Pa = u[17];
+  const double position_gain_boom = p[11];
+  const double rate_gain_boom = p[21];
+  const double rate_ramp_boom_radps = x[7];
+  const double rate_ref_boom_radps = rate_ramp_boom_radps;  // [rad/s] boom desired rate
+  const double valve_flow_boom_m3ps = p[53];
+  const double valve_overlap = p[58];
+  const double joint_boom_ref_rad = x[2];
+  const double cse39 = ((cse37) ? (
+   joint_boom_rad
+)
+: (
+   joint_boom_ref_rad
+));
+  const double cse40 = rate_ref_boom_radps >= 0.0;
+  const double derived8 = p[67];
+  const double derived9 = p[68];
+  const double boom_cyl_gamma0_rad = p[35];
   const double cse30 = boom_cyl_gamma0_rad + joint_boom_rad;
   const double boom_lever_m = derived8*std::sin(cse30)/std::sqrt(-2.0*derived8*std::cos(cse30) + derived9);  // [m] cylinder lever arm
-  const double derived14 = p[64];
-  const double derived15 = p[65];
-  const double derived16 = p[66];
-  const double derived17 = p[67];
-  const double derived18 = p[68];
-  const double derived19 = p[69];
-  const double derived20 = p[70];
-  const double derived21 = p[71];
+  const double derived16 = p[75];
+  const double derived17 = p[76];
+  const double cse41 = boom_lever_m*rate_ref_boom_radps*((cse40) ? (
+   derived16
+)
+: (
+   derived17
+));
+  const double derived25 = p[84];
+  const double joint_arm_rad = u[6];
+  const double joint_arm_rate_radps = u[10];
+  const double p_A_arm_Pa = u[14];
+  const double p_B_arm_Pa = u[18];
+  const double position_gain_arm = p[12];
+  const double rate_gain_arm = p[22];
+  const double rate_ramp_arm_radps = x[8];
+  const double rate_ref_arm_radps = rate_ramp_arm_radps;  // [rad/s] arm desired rate
+  const double valve_flow_arm_m3ps = p[54];
+  const double joint_arm_ref_rad = x[3];
+  const double cse42 = ((cse37) ? (
+   joint_arm_rad
+)
+: (
+   joint_arm_ref_rad
+));
+  const double cse43 = rate_ref_arm_radps >= 0.0;
+  const double derived10 = p[69];
+  const double derived11 = p[70];
+  const double arm_cyl_gamma0_rad = p[38];
+  const double cse31 = arm_cyl_gamma0_rad + joint_arm_rad;
+  const double arm_lever_m = derived10*std::sin(cse31)/std::sqrt(-2.0*derived10*std::cos(cse31) + derived11);  // [m] cylinder lever arm
+  const double derived14 = p[73];
+  const double derived15 = p[74];
+  const double cse44 = arm_lever_m*rate_ref_arm_radps*((cse43) ? (
+   derived14
+)
+: (
+   derived15
+));
+  const double derived26 = p[85];
+  const double joint_tool_rad = u[7];
+  const double joint_tool_rate_radps = u[11];
+  const double p_A_tool_Pa = u[15];
+  const double p_B_tool_Pa = u[19];
+  const double position_gain_tool = p[13];
+  const double rate_gain_tool = p[23];
+  const double rate_ramp_tool_radps = x[9];
+  const double rate_ref_tool_radps = rate_ramp_tool_radps;  // [rad/s] tool desired rate
+  const double valve_flow_tool_m3ps = p[55];
+  const double joint_tool_ref_rad = x[4];
+  const double cse45 = ((cse37) ? (
+   joint_tool_rad
+)
+: (
+   joint_tool_ref_rad
+));
+  const double cse46 = rate_ref_tool_radps >= 0.0;
+  const double derived19 = p[78];
+  const double derived20 = p[79];
+  const double derived12 = p[71];
+  const double derived13 = p[72];
+  const double tool_cyl_gamma0_rad = p[41];
+  const double cse32 = joint_tool_rad + tool_cyl_gamma0_rad;
+  const double tool_lever_m = derived12*std::sin(cse32)/std::sqrt(-2.0*derived12*std::cos(cse32) + derived13);  // [m] cylinder lever arm
+  const double cse47 = rate_ref_tool_radps*tool_lever_m*((cse46) ? (
+   derived19
+)
+: (
+   derived20
+));
+  const double cmd_slew_radps = u[2];
+  const double derived21 = p[80];
   const double cmd_height_mps = u[1];
   const double cmd_reach_mps = u[0];
-  const double boom_length_m = p[16];
+  const double boom_length_m = p[24];
   const double s_th2 = std::sin(joint_boom_rad);
-  const double arm_length_m = p[17];
+  const double arm_length_m = p[25];
   const double cse0 = joint_arm_rad + joint_boom_rad;
   const double s_th3 = std::sin(cse0);
-  const double joint_tool_rad = u[7];
   const double cse1 = cse0 + joint_tool_rad;
   const double s_th4 = std::sin(cse1);
-  const double tool_length_m = p[18];
+  const double tool_length_m = p[26];
   const double cse2 = s_th4*tool_length_m;
   const double cse3 = arm_length_m*s_th3 + cse2;
   const double jac_00 = -boom_length_m*s_th2 - cse3;
@@ -427,8 +581,8 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double jac_10 = boom_length_m*c_th2 + cse5;
   const double jac_11 = cse5;
   const double jac_12 = cse4;
-  const double derived0 = p[50];
-  const double derived1 = p[51];
+  const double derived0 = p[59];
+  const double derived1 = p[60];
   const double cse6 = (jac_00*jac_00);
   const double cse7 = (jac_01*jac_01);
   const double cse8 = (jac_02*jac_02);
@@ -450,18 +604,18 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double cse23 = cse18*jac_11;
   const double jpinv_10 = cse17*cse22 + cse20*cse23;
   const double jpinv_11 = cse16*cse23 + cse20*cse22;
-  const double derived2 = p[52];
-  const double derived3 = p[53];
+  const double derived2 = p[61];
+  const double derived3 = p[62];
   const double ik_limit_gain_ps = p[4];
   const double ik_tool_pitch_gain_ps = p[2];
   const double tool_pitch_ref_rad = x[5];
   const double cse26 = ((1.0/3.0))*ik_tool_pitch_gain_ps*(-cse1 + tool_pitch_ref_rad);
   const double cse27 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived2 + joint_arm_rad) + std::max(0.0, derived3 - joint_arm_rad));
-  const double derived6 = p[56];
-  const double derived7 = p[57];
+  const double derived6 = p[65];
+  const double derived7 = p[66];
   const double cse28 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived6 + joint_tool_rad) + std::max(0.0, derived7 - joint_tool_rad));
-  const double derived4 = p[54];
-  const double derived5 = p[55];
+  const double derived4 = p[63];
+  const double derived5 = p[64];
   const double cse29 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived4 + joint_boom_rad) + std::max(0.0, derived5 - joint_boom_rad));
   const double ik_rate_arm_radps = cmd_height_mps*jpinv_11 + cmd_reach_mps*jpinv_10 + cse27*(-jac_01*jpinv_10 - jac_11*jpinv_11 + 1.0) + cse28*(-jac_02*jpinv_10 - jac_12*jpinv_11) + cse29*(-jac_00*jpinv_10 - jac_10*jpinv_11);  // [rad/s] arm rate from the IK, before scaling
   const double cse19 = cse18*jac_00;
@@ -478,11 +632,6 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double rate_limit_boom_radps = p[6];
   const double rate_limit_slew_radps = p[5];
   const double rate_limit_tool_radps = p[8];
-  const double derived12 = p[62];
-  const double derived13 = p[63];
-  const double tool_cyl_gamma0_rad = p[33];
-  const double cse32 = joint_tool_rad + tool_cyl_gamma0_rad;
-  const double tool_lever_m = derived12*std::sin(cse32)/std::sqrt(-2.0*derived12*std::cos(cse32) + derived13);  // [m] cylinder lever arm
   const double cse33 = std::fabs(ik_rate_arm_radps);
   const double cse34 = std::fabs(ik_rate_boom_radps);
   const double cse35 = std::fabs(cmd_slew_radps);
@@ -503,106 +652,45 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
 : (
    derived20
 ))))))));  // [1] common scale factor of the joint rates (<= 1)
-  const double rate_ref_slew_radps = cmd_slew_radps*ik_scale;  // [rad/s] slew desired rate
-  const double valve_min_pressure_drop_Pa = p[15];
-  const double joint_slew_ref_rad = x[1];
-  const double started = x[0];
-  const double cse37 = started == 0.0;
-  const double cse38 = ((cse37) ? (
-   joint_slew_rad
-)
-: (
-   joint_slew_ref_rad
-));
-  const double derived23 = p[73];
-  const double p_A_boom_Pa = u[9];
-  const double p_B_boom_Pa = u[13];
-  const double position_gain_boom = p[11];
-  const double rate_ref_boom_radps = ik_rate_boom_radps*ik_scale;  // [rad/s] boom desired rate
-  const double joint_boom_ref_rad = x[2];
-  const double cse39 = ((cse37) ? (
-   joint_boom_rad
-)
-: (
-   joint_boom_ref_rad
-));
-  const double cse40 = rate_ref_boom_radps >= 0.0;
-  const double derived24 = p[74];
-  const double p_A_arm_Pa = u[10];
-  const double p_B_arm_Pa = u[14];
-  const double position_gain_arm = p[12];
-  const double rate_ref_arm_radps = ik_rate_arm_radps*ik_scale;  // [rad/s] arm desired rate
-  const double joint_arm_ref_rad = x[3];
-  const double cse41 = ((cse37) ? (
-   joint_arm_rad
-)
-: (
-   joint_arm_ref_rad
-));
-  const double cse42 = rate_ref_arm_radps >= 0.0;
-  const double derived25 = p[75];
-  const double p_A_tool_Pa = u[11];
-  const double p_B_tool_Pa = u[15];
-  const double position_gain_tool = p[13];
-  const double rate_ref_tool_radps = ik_rate_tool_radps*ik_scale;  // [rad/s] tool desired rate
-  const double joint_tool_ref_rad = x[4];
-  const double cse43 = ((cse37) ? (
-   joint_tool_rad
-)
-: (
-   joint_tool_ref_rad
-));
-  const double cse44 = rate_ref_tool_radps >= 0.0;
-  y[0] = std::max(-1.0, std::min(1.0, derived22*rate_ref_slew_radps/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((rate_ref_slew_radps >= 0.0) ? (
+  y[0] = std::max(-1.0, std::min(1.0, derived22*rate_ref_slew_radps/(((1.0/1000.0))*valve_flow_slew_m3ps + std::fabs(derived18*rate_ref_slew_radps)) + derived23*rate_ref_slew_radps/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((rate_ref_slew_radps >= 0.0) ? (
    p_A_slew_Pa
 )
 : (
    p_B_slew_Pa
-)))) + position_gain_slew*(cse38 - joint_slew_rad)));  // valve_cmd_slew
-  y[1] = std::max(-1.0, std::min(1.0, boom_lever_m*derived23*rate_ref_boom_radps*((cse40) ? (
-   derived16
-)
-: (
-   derived17
-))/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse40) ? (
+)))) + position_gain_slew*(cse38 - joint_slew_rad) + rate_gain_slew*(-joint_slew_rate_radps + rate_ref_slew_radps)));  // valve_cmd_slew
+  y[1] = std::max(-1.0, std::min(1.0, cse41*derived24/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse40) ? (
    p_A_boom_Pa
 )
 : (
    p_B_boom_Pa
-)))) + position_gain_boom*(cse39 - joint_boom_rad)));  // valve_cmd_boom
-  y[2] = std::max(-1.0, std::min(1.0, arm_lever_m*derived24*rate_ref_arm_radps*((cse42) ? (
-   derived14
-)
-: (
-   derived15
-))/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse42) ? (
+)))) + cse41*valve_overlap/(((1.0/1000.0))*valve_flow_boom_m3ps + std::fabs(cse41)) + position_gain_boom*(cse39 - joint_boom_rad) + rate_gain_boom*(-joint_boom_rate_radps + rate_ref_boom_radps)));  // valve_cmd_boom
+  y[2] = std::max(-1.0, std::min(1.0, cse44*derived25/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse43) ? (
    p_A_arm_Pa
 )
 : (
    p_B_arm_Pa
-)))) + position_gain_arm*(cse41 - joint_arm_rad)));  // valve_cmd_arm
-  y[3] = std::max(-1.0, std::min(1.0, derived25*rate_ref_tool_radps*tool_lever_m*((cse44) ? (
-   derived19
-)
-: (
-   derived20
-))/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse44) ? (
+)))) + cse44*valve_overlap/(((1.0/1000.0))*valve_flow_arm_m3ps + std::fabs(cse44)) + position_gain_arm*(cse42 - joint_arm_rad) + rate_gain_arm*(-joint_arm_rate_radps + rate_ref_arm_radps)));  // valve_cmd_arm
+  y[3] = std::max(-1.0, std::min(1.0, cse47*derived26/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse46) ? (
    p_A_tool_Pa
 )
 : (
    p_B_tool_Pa
-)))) + position_gain_tool*(cse43 - joint_tool_rad)));  // valve_cmd_tool
+)))) + cse47*valve_overlap/(((1.0/1000.0))*valve_flow_tool_m3ps + std::fabs(cse47)) + position_gain_tool*(cse45 - joint_tool_rad) + rate_gain_tool*(-joint_tool_rate_radps + rate_ref_tool_radps)));  // valve_cmd_tool
   y[4] = rate_ref_slew_radps;  // rate_ref_slew_radps
   y[5] = rate_ref_boom_radps;  // rate_ref_boom_radps
   y[6] = rate_ref_arm_radps;  // rate_ref_arm_radps
   y[7] = rate_ref_tool_radps;  // rate_ref_tool_radps
-  y[8] = cse38;  // joint_slew_ref_rad
-  y[9] = cse39;  // joint_boom_ref_rad
-  y[10] = cse41;  // joint_arm_ref_rad
-  y[11] = cse43;  // joint_tool_ref_rad
-  y[12] = ik_scale;  // ik_scale
-  y[13] = std::sqrt(std::max(0.0, ik_sigma_min_sq));  // ik_sigma_min
-  y[14] = ((cse37) ? (
+  y[8] = cmd_slew_radps*ik_scale;  // ik_rate_slew_radps
+  y[9] = ik_rate_boom_radps*ik_scale;  // ik_rate_boom_radps
+  y[10] = ik_rate_arm_radps*ik_scale;  // ik_rate_arm_radps
+  y[11] = ik_rate_tool_radps*ik_scale;  // ik_rate_tool_radps
+  y[12] = cse38;  // joint_slew_ref_rad
+  y[13] = cse39;  // joint_boom_ref_rad
+  y[14] = cse42;  // joint_arm_ref_rad
+  y[15] = cse45;  // joint_tool_ref_rad
+  y[16] = ik_scale;  // ik_scale
+  y[17] = std::sqrt(std::max(0.0, ik_sigma_min_sq));  // ik_sigma_min
+  y[18] = ((cse37) ? (
    cse1
 )
 : (

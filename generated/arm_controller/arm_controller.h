@@ -14,12 +14,12 @@
 /// The machine's arm controller: velocity IK (damped least squares, null-space tool pitch and joint limits, common scaling) and per-actuator valve control (flow feed-forward + position feedback)
 namespace vmsim::gen::arm_controller {
 
-inline constexpr int kNumStates = 6;
-inline constexpr int kNumInputs = 17;
-inline constexpr int kNumOutputs = 15;
-inline constexpr int kNumParams = 50;
+inline constexpr int kNumStates = 10;
+inline constexpr int kNumInputs = 21;
+inline constexpr int kNumOutputs = 19;
+inline constexpr int kNumParams = 59;
 /// Doubles in Params: the parameters, then the derived values update_derived() computes from them.
-inline constexpr int kNumParamSlots = 76;
+inline constexpr int kNumParamSlots = 86;
 /// Base step: a discrete model sampled every 0.001 s, as Embedded Coder bakes one in.
 inline constexpr double kBakedStep_s = 0.001;
 inline constexpr const char* kBakedSolver = "discrete";
@@ -32,8 +32,12 @@ struct States {
   double joint_arm_ref_rad = 0.0;  ///< [rad] arm position reference (integrated desired rate)
   double joint_tool_ref_rad = 0.0;  ///< [rad] tool position reference (integrated desired rate)
   double tool_pitch_ref_rad = 0.0;  ///< [rad] reference of the tool pitch (boom + arm + tool angles)
+  double rate_ramp_slew_radps = 0.0;  ///< [rad/s] slew desired rate after the acceleration ramp
+  double rate_ramp_boom_radps = 0.0;  ///< [rad/s] boom desired rate after the acceleration ramp
+  double rate_ramp_arm_radps = 0.0;  ///< [rad/s] arm desired rate after the acceleration ramp
+  double rate_ramp_tool_radps = 0.0;  ///< [rad/s] tool desired rate after the acceleration ramp
 };
-static_assert(sizeof(States) == 6 * sizeof(double) || 6 == 0);
+static_assert(sizeof(States) == 10 * sizeof(double) || 10 == 0);
 
 /// Root inputs with their defaults (Embedded Coder: ExtU_model_T).
 struct Inputs {
@@ -45,6 +49,10 @@ struct Inputs {
   double joint_boom_rad = 0.0;  ///< [rad] measured boom joint angle
   double joint_arm_rad = 0.0;  ///< [rad] measured arm joint angle
   double joint_tool_rad = 0.0;  ///< [rad] measured tool joint angle
+  double joint_slew_rate_radps = 0.0;  ///< [rad/s] measured slew joint rate
+  double joint_boom_rate_radps = 0.0;  ///< [rad/s] measured boom joint rate
+  double joint_arm_rate_radps = 0.0;  ///< [rad/s] measured arm joint rate
+  double joint_tool_rate_radps = 0.0;  ///< [rad/s] measured tool joint rate
   double p_A_slew_Pa = 2000000.0;  ///< [Pa] measured slew chamber A pressure
   double p_A_boom_Pa = 2000000.0;  ///< [Pa] measured boom chamber A pressure
   double p_A_arm_Pa = 2000000.0;  ///< [Pa] measured arm chamber A pressure
@@ -55,7 +63,7 @@ struct Inputs {
   double p_B_tool_Pa = 2000000.0;  ///< [Pa] measured tool chamber B pressure
   double p_supply_Pa = 20000000.0;  ///< [Pa] measured supply pressure
 };
-static_assert(sizeof(Inputs) == 17 * sizeof(double) || 17 == 0);
+static_assert(sizeof(Inputs) == 21 * sizeof(double) || 21 == 0);
 
 /// Root outputs (Embedded Coder: ExtY_model_T).
 struct Outputs {
@@ -63,10 +71,14 @@ struct Outputs {
   double valve_cmd_boom = 0.0;  ///< [1] boom valve command
   double valve_cmd_arm = 0.0;  ///< [1] arm valve command
   double valve_cmd_tool = 0.0;  ///< [1] tool valve command
-  double rate_ref_slew_radps = 0.0;  ///< [rad/s] slew desired joint rate (after scaling)
-  double rate_ref_boom_radps = 0.0;  ///< [rad/s] boom desired joint rate (after scaling)
-  double rate_ref_arm_radps = 0.0;  ///< [rad/s] arm desired joint rate (after scaling)
-  double rate_ref_tool_radps = 0.0;  ///< [rad/s] tool desired joint rate (after scaling)
+  double rate_ref_slew_radps = 0.0;  ///< [rad/s] slew desired joint rate (after scaling and the ramp)
+  double rate_ref_boom_radps = 0.0;  ///< [rad/s] boom desired joint rate (after scaling and the ramp)
+  double rate_ref_arm_radps = 0.0;  ///< [rad/s] arm desired joint rate (after scaling and the ramp)
+  double rate_ref_tool_radps = 0.0;  ///< [rad/s] tool desired joint rate (after scaling and the ramp)
+  double ik_rate_slew_radps = 0.0;  ///< [rad/s] slew joint rate from the IK after scaling, before the ramp
+  double ik_rate_boom_radps = 0.0;  ///< [rad/s] boom joint rate from the IK after scaling, before the ramp
+  double ik_rate_arm_radps = 0.0;  ///< [rad/s] arm joint rate from the IK after scaling, before the ramp
+  double ik_rate_tool_radps = 0.0;  ///< [rad/s] tool joint rate from the IK after scaling, before the ramp
   double joint_slew_ref_rad = 0.0;  ///< [rad] slew position reference
   double joint_boom_ref_rad = 0.0;  ///< [rad] boom position reference
   double joint_arm_ref_rad = 0.0;  ///< [rad] arm position reference
@@ -75,7 +87,7 @@ struct Outputs {
   double ik_sigma_min = 0.0;  ///< [m] smallest singular value of the reach/height Jacobian
   double tool_pitch_ref_rad = 0.0;  ///< [rad] tool pitch reference
 };
-static_assert(sizeof(Outputs) == 15 * sizeof(double) || 15 == 0);
+static_assert(sizeof(Outputs) == 19 * sizeof(double) || 19 == 0);
 
 /// Tunable parameters with the defaults of the parameter file (Embedded Coder: P_model_T).
 struct Params {
@@ -93,8 +105,16 @@ struct Params {
   double position_gain_boom = 2.0;  ///< [1/rad] valve command per radian of boom position error ([A])
   double position_gain_arm = 2.0;  ///< [1/rad] valve command per radian of arm position error ([A])
   double position_gain_tool = 2.0;  ///< [1/rad] valve command per radian of tool position error ([A])
-  double tracking_error_max_rad = 0.05;  ///< [rad] the integrated position reference stays within this of the measured angle (anti-windup) ([A])
+  double tracking_error_max_rad = 0.01;  ///< [rad] the integrated position reference stays within this of the measured angle (anti-windup) ([A] small: a lagging heavy joint must not build up an error that makes it overshoot)
   double valve_min_pressure_drop_Pa = 1000000.0;  ///< [Pa] floor of the valve pressure drop in the flow feed-forward ([A] physics.md 3.5 (p_min))
+  double accel_limit_slew_radps2 = 0.08;  ///< [rad/s^2] ramp of the desired slew rate (acceleration limit); the slew's oil-spring mode (about 1 Hz) must not be excited ([A] industrial crane controllers ramp joystick commands)
+  double accel_limit_boom_radps2 = 0.5;  ///< [rad/s^2] ramp of the desired boom rate ([A])
+  double accel_limit_arm_radps2 = 0.5;  ///< [rad/s^2] ramp of the desired arm rate ([A])
+  double accel_limit_tool_radps2 = 1.0;  ///< [rad/s^2] ramp of the desired tool rate ([A])
+  double rate_gain_slew = 5.0;  ///< [s/rad] valve command per rad/s of slew rate error (damps the slew on its oil springs, about 1 Hz) ([A] tuned: 2 % overshoot for a 0.1 rad/s slew command)
+  double rate_gain_boom = 0.0;  ///< [s/rad] valve command per rad/s of boom rate error ([A] off: the valve's 30 ms lag turns rate feedback at the boom's 10 Hz oil-spring mode into a phase problem)
+  double rate_gain_arm = 0.0;  ///< [s/rad] valve command per rad/s of arm rate error ([A] off, as for the boom)
+  double rate_gain_tool = 0.0;  ///< [s/rad] valve command per rad/s of tool rate error ([A] off, as for the boom (the tool's oil-spring mode is near 20 Hz))
   double boom_length_m = 3.5;  ///< [m] boom, pivot to elbow ([A] physics.md 3.3)
   double arm_length_m = 3.0;  ///< [m] arm (stick), elbow to tool joint ([A] physics.md 3.3)
   double tool_length_m = 1.0;  ///< [m] tool link, tool joint to tool tip (the end effector) ([A] physics.md 3.3)
@@ -129,10 +149,11 @@ struct Params {
   double valve_flow_tool_m3ps = 0.000667;  ///< [m^3/s] nominal flow of the tool valve (40 L/min at 35 bar) ([A])
   double valve_flow_slew_m3ps = 0.000667;  ///< [m^3/s] nominal flow of the slew valve (40 L/min at 35 bar) ([A])
   double valve_nominal_pressure_Pa = 3500000.0;  ///< [Pa] pressure drop per edge at which the nominal flows are given (35 bar) ([S] Chrono and PATU data sheets (physics.md 2.3))
+  double valve_overlap = 0.05;  ///< [1] spool overlap (dead band) as a fraction of the stroke; the edges open beyond it ([A] closed-centre proportional valves have a few per cent overlap)
   /// Derived from the values above by update_derived() (initialize() calls it): not parameters.
-  double derived[26] = {};
+  double derived[27] = {};
 };
-static_assert(sizeof(Params) == 76 * sizeof(double) || 76 == 0);
+static_assert(sizeof(Params) == 86 * sizeof(double) || 86 == 0);
 
 /// One model instance (Embedded Coder: RT_MODEL_model_T) with its data and model time.
 struct Model {

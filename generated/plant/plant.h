@@ -16,10 +16,10 @@ namespace vmsim::gen::plant {
 
 inline constexpr int kNumStates = 63;
 inline constexpr int kNumInputs = 17;
-inline constexpr int kNumOutputs = 163;
-inline constexpr int kNumParams = 146;
+inline constexpr int kNumOutputs = 166;
+inline constexpr int kNumParams = 147;
 /// Doubles in Params: the parameters, then the derived values update_derived() computes from them.
-inline constexpr int kNumParamSlots = 248;
+inline constexpr int kNumParamSlots = 251;
 /// Base step: a continuous model; fixed step of the solver baked into step() (ode4), as Embedded Coder bakes one in.
 inline constexpr double kBakedStep_s = 0.0005;
 inline constexpr const char* kBakedSolver = "ode4";
@@ -276,11 +276,14 @@ struct Outputs {
   double base_moment_x_C_Nm = 0.0;  ///< [N m] moment of the arm on the chassis about the slew bearing, chassis x
   double base_moment_y_C_Nm = 0.0;  ///< [N m] moment of the arm on the chassis about the slew bearing, chassis y
   double base_moment_z_C_Nm = 0.0;  ///< [N m] moment of the arm on the chassis about the slew bearing, chassis z
+  double machine_com_x_W_m = 0.0;  ///< [m] centre of gravity of the whole machine, world x
+  double machine_com_y_W_m = 0.0;  ///< [m] centre of gravity of the whole machine, world y
+  double machine_com_z_W_m = 0.0;  ///< [m] centre of gravity of the whole machine, world z
   double energy_kinetic_J = 0.0;  ///< [J] kinetic energy of all bodies and the wheels' spin
   double energy_potential_J = 0.0;  ///< [J] gravity potential (zero at the road) plus the elastic energy of springs, stops, tires and bristles
   double energy_mechanical_J = 0.0;  ///< [J] kinetic + potential energy
 };
-static_assert(sizeof(Outputs) == 163 * sizeof(double) || 163 == 0);
+static_assert(sizeof(Outputs) == 166 * sizeof(double) || 166 == 0);
 
 /// Tunable parameters with the defaults of the parameter file (Embedded Coder: P_model_T).
 struct Params {
@@ -393,13 +396,13 @@ struct Params {
   double cyl_stiction_N = 2200.0;  ///< [N] static friction F_s of a cylinder ([A] physics.md 2.8: 1.3-1.6 F_c)
   double cyl_stribeck_speed_mps = 0.01;  ///< [m/s] Stribeck velocity v_s of a cylinder ([A] physics.md 2.8: 5-20 mm/s)
   double cyl_viscous_nspm = 5000.0;  ///< [N s/m] viscous friction sigma_2 of a cylinder ([A] physics.md 2.8: 2e3-2e4 N s/m)
-  double cyl_bristle_stiffness_npm = 10000000.0;  ///< [N/m] LuGre bristle stiffness sigma_0 of a cylinder ([A] physics.md 2.8: F_c / sigma_0 of about 0.15 mm)
+  double cyl_bristle_stiffness_npm = 2000000.0;  ///< [N/m] LuGre bristle stiffness sigma_0 of a cylinder ([A] below physics.md 2.8's 1e7-1e8 N/m: the bristle pole -sigma_0 |v| / g must stay inside RK4's region at 2 kHz up to |v| of about 1 m/s (pre-sliding F_c / sigma_0 = 0.75 mm))
   double cyl_bristle_damping_nspm = 100000.0;  ///< [N s/m] LuGre bristle damping sigma_1 of a cylinder ([A] well below the micro-damping rule's 2 sqrt(sigma_0 m) on these heavy loads)
   double slew_coulomb_Nm = 400.0;  ///< [N m] Coulomb friction of the slew drive ([A])
   double slew_stiction_Nm = 600.0;  ///< [N m] static friction of the slew drive ([A])
   double slew_stribeck_speed_radps = 0.01;  ///< [rad/s] Stribeck velocity of the slew drive ([A])
   double slew_viscous_Nmsprad = 2000.0;  ///< [N m s/rad] viscous friction of the slew drive ([A])
-  double slew_bristle_stiffness_Nmprad = 1000000.0;  ///< [N m/rad] LuGre bristle stiffness of the slew drive ([A])
+  double slew_bristle_stiffness_Nmprad = 200000.0;  ///< [N m/rad] LuGre bristle stiffness of the slew drive ([A] bristle pole -sigma_0 |w| / g inside RK4's region at 2 kHz up to |w| of about 2 rad/s)
   double slew_bristle_damping_Nmsprad = 20000.0;  ///< [N m s/rad] LuGre bristle damping of the slew drive ([A])
   double initial_slew_rad = -1.5708;  ///< [rad] initial slew angle (-pi/2 = arm to the right, over the verge) ([A] working pose of a verge mower)
   double initial_boom_rad = 0.5;  ///< [rad] initial boom elevation ([A])
@@ -426,14 +429,15 @@ struct Params {
   double valve_flow_slew_m3ps = 0.000667;  ///< [m^3/s] nominal flow of the slew valve (40 L/min at 35 bar) ([A])
   double valve_nominal_pressure_Pa = 3500000.0;  ///< [Pa] pressure drop per edge at which the nominal flows are given (35 bar) ([S] Chrono and PATU data sheets (physics.md 2.3))
   double valve_laminar_pressure_Pa = 200000.0;  ///< [Pa] transition pressure of the regularised orifice Q = K x dp / (dp^2 + p_tr^2)^(1/4) ([S] Chrono 2 bar (physics.md 2.3); sets the stiffest pressure pole (physics.md 4.2))
-  double valve_leak_opening = 0.0001;  ///< [1] centre leakage of a closed valve as a fraction of full opening, on every edge ([A] physics.md 2.5)
+  double valve_leak_opening = 1e-06;  ///< [1] centre leakage of a closed valve as a fraction of full opening, on every edge ([A] physics.md 2.5; a closed-centre spool with load-holding valves leaks little)
+  double valve_overlap = 0.05;  ///< [1] spool overlap (dead band) as a fraction of the stroke; the edges open beyond it ([A] closed-centre proportional valves have a few per cent overlap)
   double chamber_dead_volume_m3 = 0.001;  ///< [m^3] dead volume of every chamber incl. its hose (V_A0, V_B0; never 0) ([A] physics.md 2.10: 0.2-0.3 L dead + hoses; physics.md 4.2 keep V_min >= 1 L)
-  double cylinder_internal_leakage_m3psPa = 5e-13;  ///< [m^3/(s Pa)] internal (across piston) leakage coefficient ([A] physics.md 2.5: 1e-13-1e-12)
-  double cylinder_external_leakage_m3psPa = 1e-14;  ///< [m^3/(s Pa)] external (rod seal) leakage coefficient per chamber ([A])
+  double cylinder_internal_leakage_m3psPa = 1e-14;  ///< [m^3/(s Pa)] internal (across piston) leakage coefficient ([A] below physics.md 2.5's 1e-13-1e-12 (new seals); 1e-13 lets the stretched boom sink about 10 mrad per minute)
+  double cylinder_external_leakage_m3psPa = 1e-15;  ///< [m^3/(s Pa)] external (rod seal) leakage coefficient per chamber ([A])
   /// Derived from the values above by update_derived() (initialize() calls it): not parameters.
-  double derived[102] = {};
+  double derived[104] = {};
 };
-static_assert(sizeof(Params) == 248 * sizeof(double) || 248 == 0);
+static_assert(sizeof(Params) == 251 * sizeof(double) || 251 == 0);
 
 /// One model instance (Embedded Coder: RT_MODEL_model_T) with its data and model time.
 struct Model {
