@@ -27,9 +27,22 @@ if(VMSIM_SANITIZE)
 endif()
 
 # Generated model code: the same warnings, always optimised (straight-line numerics are slow at -O0).
+# With AVX2 and FMA (x86-64-v3, any x86 PC since 2013) the straight-line code needs a third fewer
+# instructions; "auto" uses them when the building machine has them, "none" keeps the baseline.
+set(VMSIM_GENERATED_ARCH "auto" CACHE STRING "Target for generated model code: auto, none, or a -march value")
+if(VMSIM_GENERATED_ARCH STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                        VMSIM_HOST_HAS_X86_64_V3)
+  set(_vmsim_march $<$<BOOL:${VMSIM_HOST_HAS_X86_64_V3}>:-march=x86-64-v3>)
+elseif(VMSIM_GENERATED_ARCH STREQUAL "none")
+  set(_vmsim_march "")
+else()
+  set(_vmsim_march -march=${VMSIM_GENERATED_ARCH})
+endif()
 add_library(vmsim_generated_flags INTERFACE)
 target_link_libraries(vmsim_generated_flags INTERFACE vmsim_warnings)
-target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno)
+target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=fast ${_vmsim_march})
 
 # --- the model generator --------------------------------------------------------------------------
 # A normal build needs no Python: generated/ is checked in. `regenerate` rewrites it from codegen_in/.

@@ -12,7 +12,8 @@ Structure (a rigid-body tree, dynamics by CRBA + RNEA in vmsimgen.multibody):
 - per wheel: spin dynamics theta dw/dt = M_drive - r_D F_x - M_brake - M_roll; a linear tire
   (vertical spring-damper with lift-off; longitudinal and lateral force linear in the slip
   s = -(v - w r_D)/max(|v|, r_D |w|, v_N), the paper's slip with its threshold v_N, saturating smoothly
-  at mu F_z; the denominator is the paper's max(|v|, |w r|, v_N) with the threshold v_N); and Rill's first-order contact-patch deflection states x_e, y_e (physics.md 1.6) so
+  at mu F_z; the denominator is the paper's max(|v|, |w r|, v_N), smoothed as
+  sqrt(max(v^2, (w r)^2) + v_N^2)); and Rill's first-order contact-patch deflection states x_e, y_e (physics.md 1.6) so
   that the truck stands still at v = 0 and on slopes without drift;
 - brakes: a bristle state per wheel (LuGre without Stribeck) whose stiffness scales with the
   commanded brake torque, so a held brake is a stiff torsion spring and a sliding one gives the
@@ -42,7 +43,6 @@ WHEEL_NAMES = {"fl": "front left", "fr": "front right", "rl": "rear left", "rr":
 # Smoothing widths of kinks inside the Runge-Kutta stages (physics.md 4.2 rule 3) [A]
 EPS_FZ_N = R(100)  # wheel-load lift-off, N
 EPS_FORCE_N = R(1)  # force magnitudes, N
-EPS_OMEGA_RADPS = R(1, 1000)  # |omega| in the slip speed
 EPS_BRISTLE_RADPS = R(1, 100000)  # |omega| in the brake bristle (tiny: sets the brake's creep)
 EPS_ROLL_RADPS = R(1, 10)  # rolling-resistance sign
 EPS_DAMPER_MPS = R(1, 1000)  # damper compression/expansion switch
@@ -242,11 +242,12 @@ class Vehicle:
             vx = m.let(f"contact_vx_{w}_mps", vc[0] * ex + vc[1] * ey, "m/s", "contact point speed along the wheel")
             vy = m.let(f"contact_vy_{w}_mps", -vc[0] * ey + vc[1] * ex, "m/s", "contact point speed to the wheel's left")
             om = self.omega[w]
-            # the paper's slip denominator max(|v|, |w r|, v_N): |slip| <= 1 when braking, also locked
+            # the paper's slip denominator max(|v|, |w r|, v_N), |slip| <= 1 when braking (also locked),
+            # as sqrt(max(v^2, (w r)^2) + v_N^2): the same for |v| >> v_N, smooth, two square roots
+            vr2 = (rD * om) ** 2
             vstar = m.let(f"slip_speed_{w}_mps",
-                          smooth.max_(smooth.max_(smooth.abs_(vx, EPS_SPEED_MPS), rD * smooth.abs_(om, EPS_OMEGA_RADPS),
-                                                  EPS_SPEED_MPS), vN, EPS_SPEED_MPS),
-                          "m/s", "slip denominator max(|v|, r_D |w|, v_N)")
+                          sp.sqrt(smooth.max_(vx**2, vr2, EPS_SPEED_MPS**2) + vN**2),
+                          "m/s", "slip denominator ~ max(|v|, r_D |w|, v_N)")
             vsx = vx - rD * om  # longitudinal slip velocity
             sx = m.let(f"slip_x_{w}", -vsx / vstar, "1", "longitudinal slip (> 0 driving)")
             sy = m.let(f"slip_y_{w}", -vy / vstar, "1", "lateral slip (~ -tan alpha)")
