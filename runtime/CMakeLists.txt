@@ -17,3 +17,8 @@ target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 vmsim_warnings)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
+
+# Control design (LQR, LQ games) for the simulated human and the automation.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
+  add_subdirectory(control)
+endif()
