@@ -40,6 +40,7 @@ def build_models(names=None, verbose=True):
         t0 = time.monotonic()
         mod = importlib.import_module(f"{d}.model")
         m = mod.build(REPO)
+        m.validate()
         if verbose:
             print(f"generate: {m.name}: {len(m.states)} states, {len(m.inputs)} inputs, "
                   f"{len(m.outputs)} outputs, {len(m.params)} parameters "
