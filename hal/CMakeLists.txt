@@ -1,3 +1,33 @@
 # Operator devices behind one interface (hal/operator.h).
 add_library(vmsim_hal_interface INTERFACE)
 target_include_directories(vmsim_hal_interface INTERFACE ${PROJECT_SOURCE_DIR})
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET libevdev)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The backends (evdev, SocketCAN, replay), the mapping, the rig config and the composite rig.
+add_library(vmsim_hal STATIC
+  mapping.cpp
+  feedback.cpp
+  rig.cpp
+  rig_config.cpp
+  can/j1939.cpp
+  can/can_source.cpp
+  evdev/event_state.cpp
+  evdev/evdev_source.cpp
+  evdev/device_list.cpp
+  replay/replay_source.cpp)
+target_link_libraries(vmsim_hal
+  PUBLIC vmsim_hal_interface PkgConfig::LIBEVDEV Threads::Threads
+  PRIVATE yaml-cpp vmsim_warnings)
+
+# `vmsim devices`: add_devices_command(CLI::App&), for the runtime's vmsim CLI.
+add_library(vmsim_hal_cli STATIC cli/devices_command.cpp)
+target_link_libraries(vmsim_hal_cli PUBLIC vmsim_hal CLI11::CLI11 PRIVATE vmsim_warnings)
+
+# The same subcommand standalone, for tests and for a rig PC without the full vmsim.
+add_executable(vmsim-devices cli/vmsim_devices_main.cpp)
+target_link_libraries(vmsim-devices PRIVATE vmsim_hal_cli vmsim_warnings)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -32,17 +33,63 @@ struct OperatorFeedback {
 /// Health of a source, for status topics and the run summary.
 struct SourceStatus {
   bool connected = false;
-  bool fault = false;            ///< latched until the source is healthy again
-  std::uint64_t frames = 0;      ///< input frames/events accepted
-  std::uint64_t rejected = 0;    ///< frames/events rejected (bad values, error codes, garbage)
-  std::uint64_t timeouts = 0;    ///< times the input went neutral because nothing arrived in time
-  std::uint64_t reconnects = 0;  ///< times the device was taken up again
-  const char* last_fault = "";   ///< static string naming the last fault
+  bool fault = false;              ///< latched until the source is healthy again
+  std::uint64_t frames = 0;        ///< input frames/events accepted
+  std::uint64_t rejected = 0;      ///< frames/events rejected (bad values, error codes, garbage)
+  std::uint64_t timeouts = 0;      ///< times the input went neutral because nothing arrived in time
+  std::uint64_t reconnects = 0;    ///< times the device was taken up again
+  std::uint64_t error_frames = 0;  ///< CAN error frames (bus errors, error-passive, bus-off) seen
+  std::uint64_t resyncs = 0;       ///< evdev SYN_DROPPED: events lost, state re-read from the device
+  const char* last_fault = "";     ///< static string naming the last fault
+};
+
+/// The analog channels of OperatorInputs, by index (for mapping targets, channel sets, logs).
+enum class Channel : std::uint8_t {
+  steering_wheel_angle = 0,
+  throttle,
+  brake,
+  clutch,
+  axis0,  ///< axis i is axis0 + i, up to axis7
+  axis1,
+  axis2,
+  axis3,
+  axis4,
+  axis5,
+  axis6,
+  axis7,
+};
+inline constexpr int kNumChannels = 12;
+
+/// Reads / writes one analog channel of `in` (steering in rad, the others normalised).
+inline double& channel_ref(OperatorInputs& in, Channel c) noexcept {
+  switch (c) {
+    case Channel::steering_wheel_angle:
+      return in.steering_wheel_angle_rad;
+    case Channel::throttle:
+      return in.throttle;
+    case Channel::brake:
+      return in.brake;
+    case Channel::clutch:
+      return in.clutch;
+    default:
+      return in.axes[static_cast<std::size_t>(static_cast<int>(c) - static_cast<int>(Channel::axis0))];
+  }
+}
+
+/// Which parts of OperatorInputs a source provides. A composite of several sources (hal/rig.h)
+/// takes each channel from the one source that provides it.
+struct ChannelSet {
+  std::uint32_t analog = 0;   ///< bit i: Channel i
+  std::uint32_t buttons = 0;  ///< bit i: OperatorInputs::buttons bit i
+  static constexpr ChannelSet all() noexcept { return {(1u << kNumChannels) - 1u, 0xFFFFFFFFu}; }
+  constexpr bool has(Channel c) const noexcept { return (analog >> static_cast<int>(c)) & 1u; }
+  constexpr void add(Channel c) noexcept { analog |= 1u << static_cast<int>(c); }
 };
 
 /// One source of operator inputs. Lifecycle: construct (configure, may throw with a clear message)
-/// -> open() (non-RT; may fail, then poll() keeps trying to reopen at a bounded rate) -> poll() at
-/// the HAL rate from the real-time loop -> close().
+/// -> open() (non-RT; may fail, then the source keeps trying to reopen at a bounded rate, from
+/// poll() or from a helper thread of its own) -> poll() at the HAL rate from the real-time loop
+/// -> close(). A source that loses its device sets its channels to neutral in that same poll().
 ///
 /// poll() and apply_feedback() are real-time safe: they never block and never allocate.
 class OperatorSource {
@@ -58,6 +105,8 @@ class OperatorSource {
   virtual void apply_feedback(const OperatorFeedback& fb) noexcept { (void)fb; }
   virtual const SourceStatus& status() const noexcept = 0;
   virtual void close() noexcept {}
+  /// The channels poll() writes; the others in `out` are left as they were. Default: all of them.
+  virtual ChannelSet channels() const noexcept { return ChannelSet::all(); }
 };
 
 }  // namespace vmsim::hal

@@ -1,0 +1,182 @@
+#include "hal/replay/replay_source.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+#include "hal/mapping.h"
+
+namespace vmsim::hal::replay {
+
+namespace {
+
+constexpr std::size_t kCols = kOperatorLogColumns.size();
+constexpr int kColT = 0;
+constexpr int kColButtons = 13;
+constexpr int kColValid = 14;
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  for (;;) {
+    const auto comma = line.find(',', start);
+    cells.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+[[noreturn]] void fail(const std::string& path, int line, const std::string& what) {
+  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+}
+
+}  // namespace
+
+void operator_log_row(double t_s, const OperatorInputs& in, std::span<double, kCols> row) noexcept {
+  row[0] = t_s;
+  row[1] = in.steering_wheel_angle_rad;
+  row[2] = in.throttle;
+  row[3] = in.brake;
+  row[4] = in.clutch;
+  for (std::size_t i = 0; i < 8; ++i) row[5 + i] = in.axes[i];
+  row[kColButtons] = static_cast<double>(in.buttons);
+  row[kColValid] = in.valid ? 1.0 : 0.0;
+}
+
+bool OperatorLog::has(int column) const noexcept {
+  for (int c : columns)
+    if (c == column) return true;
+  return false;
+}
+
+OperatorLog load_operator_log(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the operator-input log");
+  OperatorLog log;
+  log.path = path;
+  std::string line;
+  int lineno = 0;
+  if (!std::getline(in, line)) fail(path, 1, "empty file: expected a header \"t [s],...\"");
+  ++lineno;
+  for (const auto& cell : split(line)) {
+    const auto open = cell.find(" [");
+    if (open == std::string::npos || cell.back() != ']')
+      fail(path, lineno, "header cell \"" + cell + "\" is not \"name [unit]\"");
+    const std::string name = cell.substr(0, open), unit = cell.substr(open + 2, cell.size() - open - 3);
+    int found = -1;
+    for (std::size_t i = 0; i < kCols; ++i)
+      if (name == kOperatorLogColumns[i].name) found = static_cast<int>(i);
+    if (found < 0)
+      fail(path, lineno,
+           "unknown column \"" + name +
+               "\" (known: t, steering_wheel_angle_rad, throttle, brake, clutch, axis0..axis7, buttons, "
+               "valid)");
+    if (unit != kOperatorLogColumns[static_cast<std::size_t>(found)].unit)
+      fail(path, lineno,
+           "column \"" + name + "\" has unit [" + unit + "], expected [" +
+               kOperatorLogColumns[static_cast<std::size_t>(found)].unit + "]");
+    if (log.has(found)) fail(path, lineno, "column \"" + name + "\" appears twice");
+    log.columns.push_back(found);
+  }
+  if (!log.has(kColT)) fail(path, lineno, "no time column \"t [s]\"");
+
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (trim(line).empty()) continue;
+    const auto cells = split(line);
+    if (cells.size() != log.columns.size())
+      fail(path, lineno,
+           std::to_string(cells.size()) + " cells, the header has " + std::to_string(log.columns.size()));
+    std::array<double, kCols> row{};
+    row[kColValid] = 1.0;  // a log without a valid column is valid throughout
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const int col = log.columns[i];
+      const char* name = kOperatorLogColumns[static_cast<std::size_t>(col)].name;
+      char* end = nullptr;
+      const double v = std::strtod(cells[i].c_str(), &end);
+      if (cells[i].empty() || *end != '\0' || !std::isfinite(v))
+        fail(path, lineno,
+             std::string("column \"") + name + "\": \"" + cells[i] + "\" is not a finite number");
+      if (col == kColButtons && (v < 0.0 || v > 4294967295.0 || v != std::floor(v)))
+        fail(path, lineno, "column \"buttons\": \"" + cells[i] + "\" is not a 32-bit unsigned integer");
+      if (col == kColValid && v != 0.0 && v != 1.0)
+        fail(path, lineno, "column \"valid\": \"" + cells[i] + "\" is neither 0 nor 1");
+      row[static_cast<std::size_t>(col)] = v;
+    }
+    if (!log.t_s.empty() && !(row[kColT] > log.t_s.back()))
+      fail(path, lineno,
+           "column \"t\": " + cells[0] + " does not increase (previous row " +
+               std::to_string(log.t_s.back()) + ")");
+    log.t_s.push_back(row[kColT]);
+    log.values.insert(log.values.end(), row.begin(), row.end());
+  }
+  if (log.t_s.empty()) fail(path, lineno, "no data rows");
+  return log;
+}
+
+ReplaySource::ReplaySource(ReplayConfig config)
+    : config_(std::move(config)), log_(load_operator_log(config_.path)) {
+  for (int c : log_.columns) {
+    if (c >= 1 && c <= 12) channels_.add(static_cast<Channel>(c - 1));
+    if (c == kColButtons) channels_.buttons = 0xFFFFFFFFu;
+  }
+}
+
+bool ReplaySource::open() {
+  started_ = false;
+  finished_ = false;
+  cursor_ = 0;
+  status_.connected = true;
+  status_.fault = false;
+  return true;
+}
+
+const SourceStatus& ReplaySource::poll(double now_s, OperatorInputs& out) noexcept {
+  const auto& t = log_.t_s;
+  if (!started_) {
+    started_ = true;
+    start_now_s_ = now_s;
+    start_log_s_ = config_.start_at_s > -1e299 ? config_.start_at_s : t.front();
+  }
+  double lt = start_log_s_ + (now_s - start_now_s_);
+  const double span = t.back() - t.front();
+  if (config_.loop && span > 0.0 && lt > t.back()) lt = t.front() + std::fmod(lt - t.front(), span);
+  if (lt > t.back() || lt < t.front()) {
+    set_neutral(out, channels_);
+    out.valid = false;
+    if (lt > t.back() && !finished_) {
+      finished_ = true;
+      status_.connected = false;
+      status_.last_fault = "replay finished";
+    }
+    return status_;
+  }
+  if (cursor_ >= t.size() || t[cursor_] > lt) cursor_ = 0;  // time went back (loop or a new start)
+  while (cursor_ + 1 < t.size() && t[cursor_ + 1] <= lt) ++cursor_;
+  const double* a = &log_.values[cursor_ * kCols];
+  const double* b = cursor_ + 1 < t.size() ? &log_.values[(cursor_ + 1) * kCols] : a;
+  const double w = (config_.interpolate && b != a) ? (lt - t[cursor_]) / (t[cursor_ + 1] - t[cursor_]) : 0.0;
+  if (a[kColValid] == 0.0) {
+    set_neutral(out, channels_);
+    out.valid = false;
+  } else {
+    for (int c = 0; c < kNumChannels; ++c) {
+      if (channels_.has(static_cast<Channel>(c)))
+        channel_ref(out, static_cast<Channel>(c)) = a[c + 1] + w * (b[c + 1] - a[c + 1]);
+    }
+    if (channels_.buttons) out.buttons = static_cast<std::uint32_t>(a[kColButtons]);
+    out.valid = true;
+  }
+  ++status_.frames;
+  return status_;
+}
+
+}  // namespace vmsim::hal::replay

@@ -1,0 +1,95 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hal/operator.h"
+
+/// Replay of a recorded operator-input log, and the log's format.
+namespace vmsim::hal::replay {
+
+/// One column of an operator-input log: the CSV header cell is "name [unit]" (runtime/log/csv_log.h).
+struct LogColumn {
+  const char* name;
+  const char* unit;
+};
+
+/// The columns of an operator-input log, in the order the recorder writes them. A replayed file
+/// needs "t [s]" and any subset of the others, in any order.
+inline constexpr std::array<LogColumn, 15> kOperatorLogColumns{{
+    {"t", "s"},
+    {"steering_wheel_angle_rad", "rad"},
+    {"throttle", "1"},
+    {"brake", "1"},
+    {"clutch", "1"},
+    {"axis0", "1"},
+    {"axis1", "1"},
+    {"axis2", "1"},
+    {"axis3", "1"},
+    {"axis4", "1"},
+    {"axis5", "1"},
+    {"axis6", "1"},
+    {"axis7", "1"},
+    {"buttons", "1"},  ///< the bit mask as an integer
+    {"valid", "1"},    ///< 1 or 0
+}};
+
+/// Fills one log row (kOperatorLogColumns order) for time t_s; allocation-free, for the recorder.
+void operator_log_row(double t_s, const OperatorInputs& in,
+                      std::span<double, kOperatorLogColumns.size()> row) noexcept;
+
+/// A loaded log: time column and the channels present.
+struct OperatorLog {
+  std::string path;
+  std::vector<int> columns;    ///< index into kOperatorLogColumns of each file column
+  std::vector<double> t_s;     ///< strictly increasing
+  std::vector<double> values;  ///< row-major, rows x kOperatorLogColumns.size() (absent columns 0)
+  bool has(int column) const noexcept;
+};
+
+/// Reads and checks a log. Throws std::runtime_error "PATH:LINE: ..." naming the column and the
+/// value at fault: unknown column or unit, missing t, a row with too few or too many cells, a
+/// non-numeric or non-finite cell, time not strictly increasing, buttons not a 32-bit integer,
+/// valid not 0 or 1, no rows.
+OperatorLog load_operator_log(const std::string& path);
+
+struct ReplayConfig {
+  std::string name = "replay";
+  std::string path;
+  /// [s] log time at the first poll: playback starts there (default: the first row's time).
+  double start_at_s = -1e300;
+  bool loop = false;        ///< start again at the end; otherwise neutral and not valid after it
+  bool interpolate = true;  ///< linear between rows for the analog channels; else hold the previous row
+};
+
+/// Plays a log back by time: the first poll's now_s maps to start_at_s, later polls advance with
+/// now_s. Buttons and valid hold the previous row's value. A file that does not load throws in
+/// the constructor. After the end (without loop): neutral, not valid, connected false.
+class ReplaySource final : public OperatorSource {
+ public:
+  explicit ReplaySource(ReplayConfig config);
+  std::string_view name() const noexcept override { return config_.name; }
+  bool open() override;
+  const SourceStatus& poll(double now_s, OperatorInputs& out) noexcept override;
+  const SourceStatus& status() const noexcept override { return status_; }
+  ChannelSet channels() const noexcept override { return channels_; }
+  bool finished() const noexcept { return finished_; }
+  const OperatorLog& log() const noexcept { return log_; }
+
+ private:
+  ReplayConfig config_;
+  OperatorLog log_;
+  ChannelSet channels_;
+  SourceStatus status_;
+  bool started_ = false;
+  bool finished_ = false;
+  double start_now_s_ = 0.0;
+  double start_log_s_ = 0.0;
+  std::size_t cursor_ = 0;
+};
+
+}  // namespace vmsim::hal::replay

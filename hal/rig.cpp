@@ -1,0 +1,92 @@
+#include "hal/rig.h"
+
+#include <stdexcept>
+
+#include "hal/mapping.h"
+
+namespace vmsim::hal {
+
+std::unique_ptr<OperatorSource> make_source(const SourceConfig& config) {
+  return std::visit(
+      [](const auto& c) -> std::unique_ptr<OperatorSource> {
+        using T = std::decay_t<decltype(c)>;
+        if constexpr (std::is_same_v<T, evdev::EvdevSourceConfig>) {
+          return std::make_unique<evdev::EvdevSource>(c);
+        } else if constexpr (std::is_same_v<T, can::CanSourceConfig>) {
+          return std::make_unique<can::CanSource>(c);
+        } else {
+          return std::make_unique<replay::ReplaySource>(c);
+        }
+      },
+      config);
+}
+
+const std::string& source_name(const SourceConfig& config) noexcept {
+  return std::visit([](const auto& c) -> const std::string& { return c.name; }, config);
+}
+
+Rig::Rig(std::vector<std::unique_ptr<OperatorSource>> sources) : sources_(std::move(sources)) {
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    const ChannelSet s = sources_[i]->channels();
+    for (std::size_t j = 0; j < i; ++j) {
+      const ChannelSet o = sources_[j]->channels();
+      if ((s.analog & o.analog) || (s.buttons & o.buttons)) {
+        throw std::invalid_argument("rig: sources '" + std::string(sources_[j]->name()) + "' and '" +
+                                    std::string(sources_[i]->name()) +
+                                    "' provide the same channel or button bit");
+      }
+    }
+    channels_.analog |= s.analog;
+    channels_.buttons |= s.buttons;
+  }
+}
+
+bool Rig::open() {
+  bool all = true;
+  for (auto& s : sources_) all = s->open() && all;
+  return all;
+}
+
+const SourceStatus& Rig::poll(double now_s, OperatorInputs& out) noexcept {
+  SourceStatus agg;
+  agg.connected = true;
+  out.valid = true;
+  for (auto& s : sources_) {
+    OperatorInputs scratch;
+    const SourceStatus& st = s->poll(now_s, scratch);
+    const ChannelSet set = s->channels();
+    for (int c = 0; c < kNumChannels; ++c) {
+      const auto ch = static_cast<Channel>(c);
+      if (set.has(ch)) channel_ref(out, ch) = scratch.valid ? channel_ref(scratch, ch) : 0.0;
+    }
+    out.buttons = (out.buttons & ~set.buttons) | (scratch.valid ? scratch.buttons & set.buttons : 0u);
+    out.valid = out.valid && scratch.valid;
+    agg.connected = agg.connected && st.connected;
+    if (st.fault && !agg.fault) agg.last_fault = st.last_fault;
+    agg.fault = agg.fault || st.fault;
+    agg.frames += st.frames;
+    agg.rejected += st.rejected;
+    agg.timeouts += st.timeouts;
+    agg.reconnects += st.reconnects;
+    agg.error_frames += st.error_frames;
+    agg.resyncs += st.resyncs;
+  }
+  status_ = agg;
+  return status_;
+}
+
+void Rig::apply_feedback(const OperatorFeedback& fb) noexcept {
+  for (auto& s : sources_) s->apply_feedback(fb);
+}
+
+void Rig::close() noexcept {
+  for (auto& s : sources_) s->close();
+}
+
+std::unique_ptr<Rig> make_rig(const RigConfig& config) {
+  std::vector<std::unique_ptr<OperatorSource>> v;
+  for (const auto& c : config.sources) v.push_back(make_source(c));
+  return std::make_unique<Rig>(std::move(v));
+}
+
+}  // namespace vmsim::hal

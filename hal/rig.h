@@ -1,0 +1,71 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "hal/can/can_source.h"
+#include "hal/evdev/evdev_source.h"
+#include "hal/feedback.h"
+#include "hal/operator.h"
+#include "hal/replay/replay_source.h"
+
+/// A rig: the operator devices of one simulator set-up, configured from a YAML file, combined
+/// into one OperatorSource for the runtime.
+namespace vmsim::hal {
+
+/// One configured source: which backend, with its settings.
+using SourceConfig = std::variant<evdev::EvdevSourceConfig, can::CanSourceConfig, replay::ReplayConfig>;
+
+struct RigConfig {
+  std::string path;  ///< the file it came from ("" when built in code)
+  std::vector<SourceConfig> sources;
+  SteeringFeel steering_feel;  ///< for steering_torque_command()
+};
+
+/// Reads a rig config (format in docs/hal.md). Throws std::runtime_error "FILE:LINE:COLUMN: KEY:
+/// message" naming the value at fault: unknown keys, wrong types, values out of range, unknown
+/// axis/button names, two sources feeding one channel or button bit. Relative replay paths are
+/// taken from the config file's folder.
+RigConfig load_rig_config(const std::string& path);
+/// The same from YAML text; `origin` names it in messages; relative paths from `base_dir`.
+RigConfig parse_rig_config(const std::string& yaml_text, const std::string& origin,
+                           const std::string& base_dir = ".");
+
+/// Builds one source (throws std::invalid_argument / std::runtime_error on a bad config or log).
+std::unique_ptr<OperatorSource> make_source(const SourceConfig& config);
+/// The name of a configured source.
+const std::string& source_name(const SourceConfig& config) noexcept;
+
+/// Several sources as one. Each channel and button bit comes from the one source that provides
+/// it; a source that is not valid contributes neutral. `valid` is true only when every source
+/// is valid. Allocates only in the constructor.
+class Rig final : public OperatorSource {
+ public:
+  /// Throws std::invalid_argument when two sources provide the same channel or button bit.
+  explicit Rig(std::vector<std::unique_ptr<OperatorSource>> sources);
+  std::string_view name() const noexcept override { return "rig"; }
+  /// Opens every source; true when all opened (the others keep trying on their own).
+  bool open() override;
+  const SourceStatus& poll(double now_s, OperatorInputs& out) noexcept override;
+  void apply_feedback(const OperatorFeedback& fb) noexcept override;
+  /// Connected: all; fault: any; counters: sums; last_fault: of the first source with a fault.
+  const SourceStatus& status() const noexcept override { return status_; }
+  void close() noexcept override;
+  ChannelSet channels() const noexcept override { return channels_; }
+
+  std::size_t size() const noexcept { return sources_.size(); }
+  OperatorSource& source(std::size_t i) noexcept { return *sources_[i]; }
+
+ private:
+  std::vector<std::unique_ptr<OperatorSource>> sources_;
+  ChannelSet channels_;
+  SourceStatus status_;
+};
+
+/// All sources of a config as one Rig.
+std::unique_ptr<Rig> make_rig(const RigConfig& config);
+
+}  // namespace vmsim::hal
