@@ -1,0 +1,17 @@
+# hal/ tests: unit tests anywhere (socketpair CAN frames, recorded input events), and the qemu test
+# bed that runs the real HAL code on Debian's kernel with vcan and uinput.
+vmsim_add_gtest(hal_unit_tests SOURCES
+  alloc_counter.cpp
+  mapping_test.cpp
+  j1939_test.cpp
+  can_source_test.cpp
+  event_state_test.cpp
+  replay_test.cpp
+  feedback_test.cpp
+  rig_config_test.cpp
+  LIBS vmsim_hal
+  LABELS unit hal)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/qemu/CMakeLists.txt)
+  add_subdirectory(qemu)
+endif()
