@@ -15,3 +15,8 @@ vmsim_add_gtest(hal_unit_tests SOURCES
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/qemu/CMakeLists.txt)
   add_subdirectory(qemu)
 endif()
+
+if(VMSIM_BUILD_BENCHMARKS)
+  add_executable(hal_bench hal_bench.cpp)
+  target_link_libraries(hal_bench PRIVATE vmsim_hal benchmark::benchmark vmsim_warnings)
+endif()
