@@ -11,6 +11,7 @@ vmsim_add_gtest(hal_unit_tests SOURCES
   rig_config_test.cpp
   LIBS vmsim_hal
   LABELS unit hal)
+target_compile_definitions(hal_unit_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/qemu/CMakeLists.txt)
   add_subdirectory(qemu)

@@ -228,6 +228,12 @@ TEST(Rig, RefusesTwoSourcesOnOneChannel) {
   EXPECT_THROW(Rig{std::move(v)}, std::invalid_argument);
 }
 
+TEST(RigConfig, TheShippedExampleIsValid) {
+  const RigConfig cfg = load_rig_config(VMSIM_SOURCE_DIR "/hal/rig_example.yaml");
+  EXPECT_EQ(cfg.sources.size(), 3u);
+  EXPECT_NO_THROW(make_rig(cfg));
+}
+
 TEST(Rig, BuildsFromAConfig) {
   const RigConfig cfg = parse_rig_config(kRig, "rig.yaml");
   auto rig = make_rig(cfg);

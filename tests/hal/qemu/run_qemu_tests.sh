@@ -34,7 +34,7 @@ done
 start=$(date +%s)
 
 # --- tools (ci/setup installs them from ci/packages/hal.txt) ----------------------------------
-for tool in qemu-system-x86_64 cpio gzip dpkg-deb tar cansend canplayer candump ldd; do
+for tool in qemu-system-x86_64 cpio gzip dpkg-deb tar flock cansend canplayer candump ldd; do
   command -v "$tool" >/dev/null || die "'$tool' not found: run ci/setup (ci/packages/hal.txt)"
 done
 busybox=/bin/busybox
@@ -45,6 +45,8 @@ busybox=/bin/busybox
 # --- the kernel: cached, else downloaded once ---------------------------------------------------
 cache="${VMSIM_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/vmsim}/qemu-kernel"
 mkdir -p "$cache"
+exec 9>"$cache/.lock"
+flock 9 || die "cannot lock $cache"  # two builds (release, asan) may fill the cache at once
 deb="${VMSIM_QEMU_KERNEL_DEB:-}"
 if [ -z "$deb" ]; then
   deb=$(ls -1 "$cache"/linux-image-6.1.0-*-amd64_*.deb 2>/dev/null | sort -V | tail -n 1 || true)
@@ -96,6 +98,8 @@ if [ ! -f "$kdir/vmlinuz" ]; then
   mv "$tmp/out" "$kdir"
   rm -rf "$tmp"
 fi
+
+flock -u 9
 
 # --- the initramfs ------------------------------------------------------------------------------
 root="$work/root"
