@@ -65,6 +65,15 @@ def _cross_force(v):
     return -_cross_motion(v).T
 
 
+def _symmetric(M):
+    """The upper triangle mirrored: a symmetric product computed once per pair of entries."""
+    M = sp.Matrix(M)
+    for i in range(M.shape[0]):
+        for j in range(i):
+            M[i, j] = M[j, i]
+    return M
+
+
 def spatial_inertia(mass, com, inertia_com):
     """Spatial inertia about the body origin for a mass with its centre at `com` (body frame) and
     3x3 rotational inertia `inertia_com` about the centre of mass."""
@@ -110,16 +119,27 @@ class Tree:
     def _named(self, M, name):
         if self._let is None:
             return M
+        self._names = getattr(self, "_names", {})
+        if name in self._names:  # a second pass (e.g. bias without applied forces): a fresh name
+            self._names[name] += 1
+            name = f"{name}_v{self._names[name]}"
+        else:
+            self._names[name] = 1
         M = sp.Matrix(M)
         out = sp.zeros(*M.shape)
+        done = {}
         for i in range(M.shape[0]):
             for j in range(M.shape[1]):
                 e = M[i, j]
+                if e in done:  # identical entries (a symmetric matrix) share one name
+                    out[i, j] = done[e]
+                    continue
                 if e.is_number or e.is_Symbol or (e.is_Mul and len(e.args) == 2 and e.args[0].is_number
                                                   and e.args[1].is_Symbol):
                     out[i, j] = e
                 else:
                     out[i, j] = self._let(f"{name}_{i}{j}" if M.shape[1] > 1 else f"{name}_{i}", e)
+                    done[e] = out[i, j]
         return out
 
     # --- construction -----------------------------------------------------------------------
@@ -135,9 +155,11 @@ class Tree:
     def add_body(self, name, parent, joint, axis, q, u, inertia, E_tree=None, r_tree=None, cs=None):
         """Add body `name` on `parent` through a joint placed at r_tree (parent coordinates) with
         orientation E_tree (parent->joint). joint: "revolute" or "prismatic" about/along axis
-        "x"/"y"/"z" of the joint frame, or "fixed". For a revolute joint cs = (cos q, sin q) symbols."""
+        "x", "y", "z" (or "-x", "-y", "-z") of the joint frame, or "fixed". For a revolute joint
+        cs = (cos q, sin q) symbols."""
         E_tree = sp.eye(3) if E_tree is None else sp.Matrix(E_tree)
         r_tree = Z3 if r_tree is None else sp.Matrix(r_tree)
+        parent = self._idx(parent)
         b = Body(name, parent, joint, axis, q, [] if joint == "fixed" else [u], E_tree, r_tree, inertia)
         b.cs = cs
         self.bodies.append(b)
@@ -152,11 +174,12 @@ class Tree:
     # --- kinematics -------------------------------------------------------------------------
     def _joint(self, b):
         """(E, r) of the joint: coordinate rotation parent-joint -> child, and child origin in joint coordinates."""
+        sign, ax = (-1, b.axis[1]) if b.axis and b.axis.startswith("-") else (1, b.axis)
         if b.joint == "revolute":
             c, s = b.cs
-            return _ROT[b.axis](c, s).T, Z3
+            return _ROT[ax](c, sign * s).T, Z3
         if b.joint == "prismatic":
-            return sp.eye(3), _UNIT[b.axis] * b.q
+            return sp.eye(3), _UNIT[ax] * sign * b.q
         return sp.eye(3), Z3
 
     def _motion_subspace(self, b):
@@ -165,16 +188,18 @@ class Tree:
         if b.joint == "fixed":
             return sp.zeros(6, 0)
         S = sp.zeros(6, 1)
-        k = {"x": 0, "y": 1, "z": 2}[b.axis]
-        S[k if b.joint == "revolute" else 3 + k, 0] = 1
+        sign, ax = (-1, b.axis[1]) if b.axis.startswith("-") else (1, b.axis)
+        k = {"x": 0, "y": 1, "z": 2}[ax]
+        S[k if b.joint == "revolute" else 3 + k, 0] = sign
         return S
 
     def _prepare(self):
-        if getattr(self, "_prepared", False):
+        """Kinematics of the bodies added since the last call (bodies may be added at any time)."""
+        start = getattr(self, "_n_prepared", 0)
+        if start == len(self.bodies):
             return
-        self._prepared = True
-        n = 0
-        for b in self.bodies:
+        n = sum(len(b.u) for b in self.bodies[:start])
+        for b in self.bodies[start:]:
             b.S = self._motion_subspace(b)
             b.u_index = list(range(n, n + len(b.u)))
             n += len(b.u)
@@ -190,7 +215,7 @@ class Tree:
             b.X = _xform(b.E_total, b.r_total)
         self.n = n
         # world poses and spatial velocities (body coordinates)
-        for b in self.bodies:
+        for b in self.bodies[start:]:
             u = sp.Matrix(b.u) if b.u else sp.zeros(0, 1)
             if b.parent < 0:
                 b.v = u
@@ -199,6 +224,7 @@ class Tree:
             b.R_WB = self._named(p.R_WB * b.E_total.T, f"R_W_{b.name}")
             b.p_W = self._named(p.p_W + p.R_WB * b.r_total, f"p_W_{b.name}")
             b.v = self._named(b.X * p.v + (b.S * u if b.u else sp.zeros(6, 1)), f"v_{b.name}")
+        self._n_prepared = len(self.bodies)
 
     def u_symbols(self):
         self._prepare()
@@ -290,7 +316,7 @@ class Tree:
         for i in reversed(range(len(self.bodies))):
             b = self.bodies[i]
             if b.parent >= 0:
-                Ic[b.parent] = Ic[b.parent] + self._named(b.X.T * Ic[i] * b.X, f"Ic_{b.name}_in_parent")
+                Ic[b.parent] = Ic[b.parent] + self._named(_symmetric(b.X.T * Ic[i] * b.X), f"Ic_{b.name}_in_parent")
         for i in reversed(range(len(self.bodies))):
             b = self.bodies[i]
             if not b.u:
@@ -314,9 +340,10 @@ class Tree:
                         M[ic, jr] = blk[r, c]
         return M
 
-    def bias(self):
+    def bias(self, external=True):
         """Recursive Newton-Euler with zero joint accelerations: C(q, u) - Q_ext, the generalised
-        force needed to hold u_dot = 0 against gravity, velocity products and applied forces."""
+        force needed to hold u_dot = 0 against gravity, velocity products and applied forces
+        (external=False: gravity and velocity products only)."""
         self._prepare()
         nb = len(self.bodies)
         a = [None] * nb
@@ -329,7 +356,7 @@ class Tree:
                 vj = b.S * sp.Matrix(b.u) if b.u else sp.zeros(6, 1)
                 a[i] = self._named(b.X * a[b.parent] + _cross_motion(b.v) * vj, f"a_{b.name}")
             f[i] = b.inertia * a[i] + _cross_force(b.v) * b.inertia * b.v
-            for fe in b.ext_forces:
+            for fe in (b.ext_forces if external else []):
                 f[i] = f[i] - fe
         C = sp.zeros(self.n, 1)
         for i in reversed(range(nb)):
@@ -342,6 +369,52 @@ class Tree:
                 f[i] = self._named(f[i], f"f_{b.name}")
                 f[b.parent] = f[b.parent] + b.X.T * f[i]
         return C
+
+    def transmitted_wrench(self, body, u_dot):
+        """Spatial force [moment; force] that the parent exerts on `body` through its joint, in
+        body coordinates at the body origin, for generalised accelerations u_dot (symbols, in
+        u_symbols() order): Newton-Euler over the subtree of `body`, gravity and applied forces
+        included."""
+        self._prepare()
+        nb = len(self.bodies)
+        root = self._idx(body)
+        ud = dict(zip(self.u_symbols(), u_dot))
+        a = [None] * nb
+        for i, b in enumerate(self.bodies):
+            acc = sp.Matrix([ud[s] for s in b.u]) if b.u else sp.zeros(0, 1)
+            if b.parent < 0:
+                a[i] = sp.Matrix(acc) + sp.Matrix.vstack(Z3, -b.R_WB.T * self.gravity_W)
+            else:
+                vj = b.S * sp.Matrix(b.u) if b.u else sp.zeros(6, 1)
+                a[i] = b.X * a[b.parent] + _cross_motion(b.v) * vj + (b.S * acc if b.u else sp.zeros(6, 1))
+        sub = {root}
+        for i in range(root + 1, nb):
+            if self.bodies[i].parent in sub:
+                sub.add(i)
+        f = {}
+        for i in sorted(sub, reverse=True):
+            b = self.bodies[i]
+            fi = b.inertia * a[i] + _cross_force(b.v) * b.inertia * b.v
+            for fe in b.ext_forces:
+                fi = fi - fe
+            for j in sub:
+                if self.bodies[j].parent == i:
+                    fi = fi + self.bodies[j].X.T * f[j]
+            f[i] = fi
+        return f[root]
+
+    def gravity_potential(self):
+        """-sum m_i g_W . p_com_i: the potential energy of gravity (zero at the world origin)."""
+        self._prepare()
+        total = 0
+        for b in self.bodies:
+            mass = b.inertia[3, 3]
+            if mass == 0:
+                continue
+            C = b.inertia[0:3, 3:6]
+            com = sp.Matrix([C[2, 1], C[0, 2], C[1, 0]]) / mass
+            total += -mass * (self.gravity_W.T * (b.p_W + b.R_WB * com))[0, 0]
+        return total
 
     def kinetic_energy(self):
         """0.5 * sum v_i^T I_i v_i (for tests of the generated code)."""
