@@ -357,6 +357,7 @@ const SourceStatus& CanSource::poll(double now_s, OperatorInputs& out) noexcept 
     status_.connected = true;
     status_.fault = false;
     was_valid_ = true;
+    startup_timeout_counted_ = true;  // frames came: later gaps are ordinary timeouts
   } else {
     mapper_.neutral(out);
     out.valid = false;

@@ -134,6 +134,22 @@ TEST(CanSource, NoFrameAtAllSinceOpenIsATimeoutToo) {
   EXPECT_EQ(src.status().timeouts, 1u);
 }
 
+TEST(CanSource, AFaultAfterValidFramesIsNotReportedAsNoFrameSinceOpen) {
+  FakeBus bus;
+  CanSource src(bjm_config(), bus.opener());
+  ASSERT_TRUE(src.open());
+  OperatorInputs in;
+  bus.send_bjm(0.5, 0.0, 0);
+  src.poll(0.0, in);
+  auto d = encode_bjm(0.5, 0.0, 0);
+  encode_axis(d.data(), 0.0, 1022);
+  bus.send(CAN_EFF_FLAG | j1939_id(kPgnBjm1, 0x33), d.data(), 8);
+  for (double t = 0.01; t < 1.0; t += 0.01) src.poll(t, in);
+  EXPECT_FALSE(in.valid);
+  EXPECT_STREQ(src.status().last_fault, "joystick axis reports an error (1022)");
+  EXPECT_EQ(src.status().timeouts, 0u) << "the device said what is wrong: that is not a timeout";
+}
+
 TEST(CanSource, ErrorAndNotAvailableValuesGoNeutralAtOnce) {
   FakeBus bus;
   CanSource src(bjm_config(), bus.opener());

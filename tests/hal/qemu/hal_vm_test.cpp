@@ -194,7 +194,7 @@ TEST(VmCan, CanFdFramesOnAnFdInterface) {
 }
 
 TEST(VmCan, InterfaceDownIsSurvivedOnTheSameSocket) {
-  can::CanSource src(bjm_config());
+  can::CanSource src(bjm_config(0.1));
   ASSERT_TRUE(src.open());
   OperatorInputs in;
   ASSERT_EQ(sh("cansend vcan0 " + bjm_frame(0.4, 0.0, 0)), 0);
@@ -204,6 +204,10 @@ TEST(VmCan, InterfaceDownIsSurvivedOnTheSameSocket) {
   EXPECT_DOUBLE_EQ(in.axes[2], 0.0);
   EXPECT_STREQ(src.status().last_fault, "CAN interface down (ENETDOWN)");
   EXPECT_FALSE(src.status().connected);
+  const auto timeouts = src.status().timeouts;
+  poll_until(src, in, 0.3, [] { return false; });  // down for longer than timeout_s
+  EXPECT_STREQ(src.status().last_fault, "CAN interface down (ENETDOWN)") << "the cause stays visible";
+  EXPECT_EQ(src.status().timeouts, timeouts) << "a down interface is its own fault, not a timeout";
   ASSERT_EQ(sh("ip link set vcan0 up"), 0);
   ASSERT_EQ(sh("cansend vcan0 " + bjm_frame(0.6, 0.0, 0)), 0);
   ASSERT_TRUE(poll_until(src, in, 5.0, [&] { return in.valid; }));
