@@ -7,17 +7,36 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+#include <utility>
+
+#include "runtime/cli/commands.h"
+#include "runtime/cli/extension.h"
 #include "runtime/cli/maneuver.h"
 #include "runtime/model/model_instance.h"
+#include "runtime/scenario/registry.h"
+
+// Entry points of the libraries linked in with vmsim_add_extension() (runtime/CMakeLists.txt).
+#define VMSIM_EXTENSION(name) void vmsim_extension_##name(vmsim::Extension& ext);
+#include "vmsim_extensions.inc"
+#undef VMSIM_EXTENSION
 
 namespace {
 
-// Exit codes (documented in `vmsim --help` and the README).
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;  // the simulation failed (non-finite state, I/O error)
-constexpr int kExitUsage = 2;    // bad command line
+using vmsim::cli::kExitFailure;
+using vmsim::cli::kExitOk;
+using vmsim::cli::kExitUsage;
 
-const char* kExitCodes = "Exit codes: 0 success, 1 simulation or I/O failure, 2 bad command line or input.";
+const char* kExitCodes =
+    "Exit codes: 0 success (also a run stopped by SIGINT/SIGTERM), 1 simulation or I/O failure "
+    "(non-finite state, overrun with policy stop, write error), 2 bad command line or input (scenario "
+    "errors).";
+
+vmsim::OverrunPolicy parse_overrun(const std::string& s) {
+  if (s == "stop") return vmsim::OverrunPolicy::kStop;
+  if (s == "catch_up") return vmsim::OverrunPolicy::kCatchUp;
+  return vmsim::OverrunPolicy::kSkip;
+}
 
 int list_models(const std::string& name) {
   for (const auto* m : vmsim::builtin_models()) {
@@ -92,6 +111,79 @@ int main(int argc, char** argv) {
   models->add_option("model", model_name, "model name");
   models->footer(kExitCodes);
 
+  // vmsim run SCENARIO
+  vmsim::cli::RunArgs ra;
+  std::string mode, overrun;
+  double duration = 0, speed = 0;
+  std::uint64_t seed = 0;
+  std::string out_dir;
+  int fifo = 0, cpu = -1;
+  bool mlock = false;
+  auto* run = app.add_subcommand("run", "run a scenario (scenarios/*.yaml) in SIL or in real time");
+  run->add_option("scenario", ra.scenario, "scenario file")->required();
+  auto* o_mode = run->add_option("--mode", mode, "sil (virtual time, as fast as possible) or realtime")
+                     ->check(CLI::IsMember({"sil", "realtime"}));
+  auto* o_speed =
+      run->add_option("--speed", speed, "real-time mode: simulated seconds per wall second (0.5, 2 ...)")
+          ->check(CLI::Range(0.01, 100.0));
+  auto* o_out =
+      run->add_option("--out", out_dir, "output folder (logs, summary.json); default from the scenario");
+  auto* o_dur = run->add_option("--duration", duration, "simulated time [s], instead of the scenario's")
+                    ->check(CLI::Range(0.0, 1e7));
+  auto* o_seed = run->add_option("--seed", seed, "seed of every random source, instead of the scenario's");
+  auto* o_over =
+      run->add_option("--overrun", overrun, "real-time overrun policy: skip (default), catch_up, stop")
+          ->check(CLI::IsMember({"skip", "catch_up", "stop"}));
+  auto* o_fifo = run->add_option("--fifo", fifo, "real-time mode: SCHED_FIFO priority 1..99 for the loop")
+                     ->check(CLI::Range(1, 99));
+  auto* o_cpu =
+      run->add_option("--cpu", cpu, "real-time mode: pin the loop to this CPU")->check(CLI::Range(0, 1023));
+  auto* o_mlock = run->add_flag("--mlock", mlock, "real-time mode: mlockall() before the loop");
+  run->add_flag("--progress", ra.progress,
+                "print a progress line to stderr (default: on a terminal, for SIL runs of 60 s or more)");
+  run->add_flag("-q,--quiet", ra.quiet, "print no statistics (the summary is still written)");
+  run->footer(std::string("SIGINT/SIGTERM finish the tick, flush the logs, print the statistics and exit 0; "
+                          "SIGUSR1 prints the statistics without stopping.\n") +
+              kExitCodes);
+
+  // vmsim validate SCENARIO...
+  std::vector<std::string> vfiles;
+  bool verbose = false;
+  auto* val = app.add_subcommand("validate", "check scenario files against the schema; nothing runs");
+  val->add_option("scenarios", vfiles, "scenario files")->required();
+  val->add_flag("-v,--verbose", verbose, "also print the rate table, the model wiring and the outputs");
+  val->footer(kExitCodes);
+
+  // vmsim bench
+  vmsim::cli::BenchArgs ba;
+  auto* bench =
+      app.add_subcommand("bench", "benchmarks: model step cost, SIL real-time factor, wake-up latency");
+  bench->add_option("--scenario", ba.scenario, "scenario for the SIL and real-time parts")
+      ->capture_default_str();
+  bench->add_option("--sil-duration", ba.sil_duration_s, "simulated seconds of the SIL run")
+      ->check(CLI::Range(0.1, 1e5))
+      ->capture_default_str();
+  bench->add_option("--rt-seconds", ba.rt_seconds, "seconds of the real-time and cyclictest runs")
+      ->check(CLI::Range(0.1, 3600.0))
+      ->capture_default_str();
+  bench
+      ->add_option("--fifo", ba.fifo_priority, "SCHED_FIFO priority for both real-time runs (0: SCHED_OTHER)")
+      ->check(CLI::Range(0, 99));
+  bench->add_flag("--no-realtime", ba.skip_realtime, "skip the real-time and cyclictest runs");
+  bench->add_flag("--no-cyclictest", ba.skip_cyclictest, "skip cyclictest");
+  bench->add_option("--json", ba.json_path, "also write the results to this JSON file");
+  bench->footer(kExitCodes);
+
+  // Subcommands and registry entries of the libraries linked in.
+  std::vector<std::pair<CLI::App*, std::function<int()>>> ext_commands;
+  vmsim::Extension ext{app, vmsim::default_registry(), [&](CLI::App* sub, std::function<int()> fn) {
+                         ext_commands.emplace_back(sub, std::move(fn));
+                       }};
+#define VMSIM_EXTENSION(name) vmsim_extension_##name(ext);
+#include "vmsim_extensions.inc"
+#undef VMSIM_EXTENSION
+  (void)ext;
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -101,6 +193,24 @@ int main(int argc, char** argv) {
 
   try {
     if (*models) return list_models(model_name);
+    if (*run) {
+      auto& ov = ra.overrides;
+      if (*o_mode) ov.mode = mode == "sil" ? vmsim::RunMode::kSil : vmsim::RunMode::kRealtime;
+      if (*o_speed) ov.speed = speed;
+      if (*o_out) ov.out_dir = out_dir;
+      if (*o_dur) ov.duration_s = duration;
+      if (*o_seed) ov.seed = seed;
+      if (*o_over) ov.overrun = parse_overrun(overrun);
+      if (*o_fifo) ov.fifo_priority = fifo;
+      if (*o_cpu) ov.cpu = cpu;
+      if (*o_mlock) ov.lock_memory = mlock;
+      return vmsim::cli::run_scenario(ra);
+    }
+    if (*val) return vmsim::cli::validate_scenarios(vfiles, verbose);
+    if (*bench) return vmsim::cli::run_bench(ba);
+    for (auto& [sub, fn] : ext_commands) {
+      if (*sub) return fn();
+    }
     if (*man) {
       auto method = vmsim::parse_method(solver);
       if (!method) {

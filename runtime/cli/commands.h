@@ -1,0 +1,42 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/scenario/simulation.h"
+
+// The built-in subcommands of `vmsim` (internal to the CLI).
+namespace vmsim::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;  // the simulation failed (non-finite state, overrun stop, I/O error)
+inline constexpr int kExitUsage = 2;    // bad command line or input (scenario errors included)
+
+struct RunArgs {
+  std::string scenario;
+  ScenarioOverrides overrides;
+  bool progress = false;
+  bool quiet = false;
+};
+int run_scenario(const RunArgs& args);
+int validate_scenarios(const std::vector<std::string>& files, bool verbose);
+
+struct BenchArgs {
+  std::string scenario = "scenarios/vehicle_demo.yaml";
+  double sil_duration_s = 20.0;
+  double rt_seconds = 10.0;
+  int fifo_priority = 0;
+  bool skip_realtime = false;
+  bool skip_cyclictest = false;
+  std::string json_path;
+};
+int run_bench(const BenchArgs& args);
+
+/// Installs SIGINT/SIGTERM (stop after the tick) and SIGUSR1 (statistics now) handlers.
+void install_signal_handlers();
+const std::atomic<bool>* stop_flag();
+std::atomic<bool>* dump_flag();
+
+}  // namespace vmsim::cli

@@ -1,0 +1,104 @@
+// `vmsim run` and `vmsim validate`.
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <exception>
+
+#include "runtime/cli/commands.h"
+#include "runtime/scenario/config_node.h"
+#include "runtime/sched/clock.h"
+
+namespace vmsim::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+std::atomic<bool> g_dump{false};
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop.load()) {
+    // A second Ctrl-C: the run did not stop in time; leave the default way.
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+  g_stop.store(true);
+}
+extern "C" void on_dump_signal(int) { g_dump.store(true); }
+
+}  // namespace
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: the loop's sleep returns at once and sees the flag
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  struct sigaction su {};
+  su.sa_handler = on_dump_signal;
+  sigemptyset(&su.sa_mask);
+  su.sa_flags = SA_RESTART;
+  sigaction(SIGUSR1, &su, nullptr);
+}
+const std::atomic<bool>* stop_flag() { return &g_stop; }
+std::atomic<bool>* dump_flag() { return &g_dump; }
+
+int run_scenario(const RunArgs& args) {
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = Simulation::load(args.scenario, default_registry(), args.overrides);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "vmsim run: %s\n", e.what());
+    return kExitUsage;
+  }
+  install_signal_handlers();
+  MonotonicClock clock;
+  RunControl ctl;
+  ctl.stop = stop_flag();
+  ctl.dump = dump_flag();
+  ctl.progress = args.progress || (sim->mode() == RunMode::kSil && !args.quiet &&
+                                   isatty(STDERR_FILENO) != 0 && sim->duration_s() >= 60.0);
+  if (args.progress && args.quiet) ctl.progress = true;
+  if (!args.quiet) {
+    std::fprintf(stderr, "vmsim run %s: %.3f s %s, seed %llu, output in %s/\n", sim->name().c_str(),
+                 sim->duration_s(), sim->mode() == RunMode::kSil ? "in SIL (virtual time)" : "in real time",
+                 static_cast<unsigned long long>(sim->seed()), sim->out_dir().c_str());
+  }
+  FILE* null_out = nullptr;
+  if (args.quiet) {
+    null_out = std::fopen("/dev/null", "w");
+    ctl.report = null_out != nullptr ? null_out : stderr;
+  }
+  RunReport rep;
+  try {
+    rep = sim->run(clock, ctl);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vmsim run: %s\n", e.what());
+    if (null_out != nullptr) std::fclose(null_out);
+    return kExitFailure;
+  }
+  if (null_out != nullptr) std::fclose(null_out);
+  if (args.quiet && !rep.failure.empty())
+    std::fprintf(stderr, "vmsim run: FAILED: %s\n", rep.failure.c_str());
+  for (const auto& l : rep.logs) std::printf("log: %s\n", l.c_str());
+  if (!rep.summary_path.empty()) std::printf("summary: %s\n", rep.summary_path.c_str());
+  std::printf("status: %s\n", rep.status.c_str());
+  return rep.exit_code;
+}
+
+int validate_scenarios(const std::vector<std::string>& files, bool verbose) {
+  int bad = 0;
+  for (const auto& f : files) {
+    try {
+      const auto sim = Simulation::load(f);
+      std::printf("%s: OK\n", f.c_str());
+      if (verbose) std::printf("%s", sim->describe().c_str());
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      ++bad;
+    }
+  }
+  return bad == 0 ? kExitOk : kExitUsage;
+}
+
+}  // namespace vmsim::cli

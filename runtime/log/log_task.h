@@ -1,0 +1,67 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "runtime/log/csv_log.h"
+#include "runtime/log/spsc_ring.h"
+#include "runtime/sched/task.h"
+
+namespace vmsim {
+
+/// Logs bus signals to a CSV file (an observer task: it sees each tick's values after the latch).
+/// The first column is `t [s]`; the header carries every signal's unit. Rows are written to
+/// `FILE.part`, renamed to FILE only by a completed or stopped run; a failed run leaves the
+/// flushed `.part`.
+///
+/// Two ways to write: `kDirect` writes rows from the loop (SIL: lossless, deterministic);
+/// `kThreaded` pushes them into a preallocated ring that a writer thread drains, so the real-time
+/// loop never waits for the disk (a full ring drops the row and counts it).
+class LogTask final : public Task {
+ public:
+  enum class Writing { kDirect, kThreaded };
+
+  /// `name` is the task's name ("log", "log2" ...); `patterns` are signal names or prefixes
+  /// with '*' ("operator.*"), "*" logs everything.
+  LogTask(std::string name, std::string path, std::vector<std::string> patterns, Writing writing,
+          size_t ring_rows = 16384);
+  ~LogTask() override;
+
+  std::string_view name() const noexcept override { return name_; }
+  void connect(const SignalBus& bus) override;
+  void start() override;
+  void step(TaskIo& io) noexcept override;
+  void finish() noexcept override;
+
+  /// Ends the log: rename to the final path when `complete`, else flush and keep `.part`.
+  /// Returns an error message, or empty. Call after the run (finish() only stops the thread).
+  std::string close(bool complete);
+
+  const std::string& path() const noexcept { return path_; }
+  long rows() const noexcept { return written_.load(); }
+  std::uint64_t dropped() const noexcept { return dropped_.load(); }
+  int columns() const noexcept { return static_cast<int>(ids_.size()) + 1; }
+
+ private:
+  void writer_main();
+
+  std::string name_, path_;
+  std::vector<std::string> patterns_;
+  Writing writing_;
+  size_t ring_rows_;
+  std::vector<CsvLog::Column> columns_;
+  std::vector<SignalId> ids_;
+  std::vector<double> row_;
+  CsvLog log_;
+  std::unique_ptr<SpscRing> ring_;
+  std::thread writer_;
+  std::atomic<bool> stop_writer_{false};
+  std::atomic<long> written_{0};
+  std::atomic<std::uint64_t> dropped_{0};
+  bool closed_ = false;
+};
+
+}  // namespace vmsim

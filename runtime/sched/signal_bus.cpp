@@ -1,0 +1,65 @@
+#include "runtime/sched/signal_bus.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace vmsim {
+
+SignalId SignalBus::add(std::string name, std::string unit, std::string writer, double initial) {
+  if (const SignalId old = find(name); old >= 0) {
+    throw std::invalid_argument("signal '" + name + "' of task '" + writer +
+                                "' is already written by task '" + writers_[static_cast<size_t>(old)] + "'");
+  }
+  names_.push_back(std::move(name));
+  units_.push_back(std::move(unit));
+  writers_.push_back(std::move(writer));
+  current_.push_back(initial);
+  next_.push_back(initial);
+  return static_cast<SignalId>(names_.size() - 1);
+}
+
+SignalId SignalBus::find(std::string_view name) const noexcept {
+  for (size_t i = 0; i < names_.size(); ++i) {
+    if (names_[i] == name) return static_cast<SignalId>(i);
+  }
+  return -1;
+}
+
+SignalId SignalBus::require(std::string_view name, std::string_view who) const {
+  const SignalId id = find(name);
+  if (id >= 0) return id;
+  // Hints: names sharing the longest prefix with the one asked for.
+  std::vector<std::pair<size_t, std::string_view>> c;
+  for (const auto& n : names_) {
+    size_t k = 0;
+    while (k < n.size() && k < name.size() && n[k] == name[k]) ++k;
+    c.emplace_back(n.size() + name.size() - 2 * k, n);
+  }
+  std::sort(c.begin(), c.end());
+  std::ostringstream os;
+  os << who << ": no signal '" << name << "'";
+  if (!c.empty()) {
+    os << " (closest:";
+    for (size_t i = 0; i < std::min<size_t>(4, c.size()); ++i) os << (i ? ", " : " ") << c[i].second;
+    os << ")";
+  }
+  throw std::invalid_argument(os.str());
+}
+
+void SignalBus::latch() noexcept { std::copy(next_.begin(), next_.end(), current_.begin()); }
+
+std::vector<SignalId> SignalBus::match(std::string_view pattern) const {
+  std::vector<SignalId> out;
+  if (!pattern.empty() && pattern.back() == '*') {
+    const auto prefix = pattern.substr(0, pattern.size() - 1);
+    for (size_t i = 0; i < names_.size(); ++i) {
+      if (names_[i].compare(0, prefix.size(), prefix) == 0) out.push_back(static_cast<SignalId>(i));
+    }
+  } else if (const SignalId id = find(pattern); id >= 0) {
+    out.push_back(id);
+  }
+  return out;
+}
+
+}  // namespace vmsim

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "runtime/sched/signal_bus.h"
+
+/// The scheduler's task contract: what the plant, controllers, operator input, logging and the
+/// other libraries' tasks (HAL polling, DDS publishing) implement.
+namespace vmsim {
+
+/// What a task sees while it runs. Everything here is real-time safe.
+class TaskIo {
+ public:
+  TaskIo(SignalBus& bus, double base_period_s) noexcept : bus_(&bus), base_period_s_(base_period_s) {}
+
+  /// [s] time of this tick (tick * base period): virtual in SIL, the schedule's time in real time.
+  double t_s() const noexcept { return static_cast<double>(tick_) * base_period_s_; }
+  /// Base ticks since the start.
+  std::uint64_t tick() const noexcept { return tick_; }
+  /// [s] this task's period (its rate divisor times the base period).
+  double period_s() const noexcept { return period_s_; }
+
+  /// Values as of the end of the previous base tick (computing tasks) or of this tick (observers).
+  double read(SignalId id) const noexcept { return bus_->read(id); }
+  /// Visible to every task from the next base tick on. Observers must not write.
+  void write(SignalId id, double v) noexcept { bus_->write(id, v); }
+
+  /// Stops the run at the end of this tick as a failure; the scheduler then asks the task's
+  /// failure() for the diagnosis (so nothing is formatted here).
+  void fail() noexcept { failed_ = true; }
+  /// Stops the run at the end of this tick as a normal end (e.g. a replay that ran out).
+  void request_stop() noexcept { stop_ = true; }
+
+ private:
+  friend class Scheduler;
+  SignalBus* bus_;
+  double base_period_s_;
+  double period_s_ = 0.0;
+  std::uint64_t tick_ = 0;
+  bool failed_ = false;
+  bool stop_ = false;
+};
+
+/// One periodic piece of work. Lifecycle: construct (may throw on bad configuration) ->
+/// declare() then connect() once each, non-RT (every task declares before any connects, so the
+/// order of tasks does not matter) -> start() once, non-RT, when a run begins (`vmsim validate` stops
+/// before it) -> step() at its rate from the loop thread, real-time safe -> finish() once,
+/// non-RT, also after a failure or a stop (flush and close here).
+class Task {
+ public:
+  virtual ~Task() = default;
+  /// Short unique name: the key of the task in the rate table and the statistics.
+  virtual std::string_view name() const noexcept = 0;
+  /// Adds the signals the task writes (bus.add). May allocate and throw.
+  virtual void declare(SignalBus& bus) { (void)bus; }
+  /// Looks up the signals the task reads (bus.require). May allocate and throw (std::exception
+  /// with a message naming what is wrong).
+  virtual void connect(const SignalBus& bus) = 0;
+  /// Opens devices and files, starts helper threads. May throw.
+  virtual void start() {}
+  /// One period. Never blocks, never allocates, never throws.
+  virtual void step(TaskIo& io) noexcept = 0;
+  /// After the last tick. Non-RT.
+  virtual void finish() noexcept {}
+  /// Why the task called io.fail() (non-RT, after the run).
+  virtual std::string failure() const { return {}; }
+};
+
+}  // namespace vmsim
