@@ -44,6 +44,8 @@ void LogTask::connect(const SignalBus& bus) {
 void LogTask::start() {
   const auto dir = std::filesystem::path(path_).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
+  // A log of an earlier run must not stand beside this run's .part as if it were its result.
+  std::filesystem::remove(path_);
   log_.open(path_, columns_);
   if (writing_ == Writing::kThreaded) {
     ring_ = std::make_unique<SpscRing>(ring_rows_, columns_.size());

@@ -15,8 +15,11 @@ std::string fmt(double v) {
   return os.str();
 }
 
-std::string with_unit(double v, std::string_view unit) {
-  return unit.empty() ? fmt(v) : fmt(v) + " " + std::string(unit);
+// "[lo, hi] unit"; dimensionless ("1" or "") values get no unit.
+std::string range(double lo, double hi, std::string_view unit) {
+  std::string s = "[" + fmt(lo) + ", " + fmt(hi) + "]";
+  if (!unit.empty() && unit != "1") s += " " + std::string(unit);
+  return s;
 }
 
 }  // namespace
@@ -148,7 +151,7 @@ double ConfigNode::as_number(double lo, double hi, std::string_view unit) const 
   if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
     fail("expected a number, got '" + s + "'");
   if (v < lo || v > hi) {
-    fail(s + " is out of range: must be in [" + with_unit(lo, "") + ", " + with_unit(hi, unit) + "]");
+    fail(s + " is out of range: must be in " + range(lo, hi, unit));
   }
   return v;
 }
@@ -161,7 +164,7 @@ long long ConfigNode::as_integer(long long lo, long long hi, std::string_view un
   if (s.empty() || end != s.c_str() + s.size()) fail("expected an integer, got '" + s + "'");
   if (v < lo || v > hi) {
     fail(s + " is out of range: must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" +
-         (unit.empty() ? "" : " " + std::string(unit)));
+         (unit.empty() || unit == "1" ? "" : " " + std::string(unit)));
   }
   return v;
 }

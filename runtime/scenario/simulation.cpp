@@ -550,13 +550,14 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
   RunReport rep;
   const auto ticks = static_cast<std::uint64_t>(std::llround(duration_s_ * sched_->base_rate_hz()));
   fs::create_directories(out_dir_);
+  fs::remove(fs::path(out_dir_) / "summary.json");  // written again at the end; none while running
   for (int i = 0; i < sched_->size(); ++i) sched_->task(i).start();
 
   Loop loop(*sched_, clock, ctl.stop);
   std::atomic<bool> done{false};
   // Non-RT monitor: progress line and on-demand statistics, never touching the loop's data.
   std::thread monitor([&] {
-    const bool tty = isatty(fileno(ctl.report)) != 0;
+    const bool tty = ctl.report != nullptr && isatty(fileno(ctl.report)) != 0;
     const bool progress = ctl.progress && ctl.report != nullptr;
     const auto t0 = std::chrono::steady_clock::now();
     auto last = t0;
@@ -568,7 +569,7 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
         loop.request_snapshot();
         waiting = true;
       }
-      if (waiting && loop.take_snapshot(snap)) {
+      if (waiting && loop.take_snapshot(snap) && ctl.report != nullptr) {
         waiting = false;
         std::fprintf(ctl.report, "\nvmsim: statistics at t = %.3f s\n%s", snap.sim_s,
                      format_stats(snap.loop, snap.tasks).c_str());
@@ -592,7 +593,8 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
     rep.outcome = loop.run_sil(ticks);
   } else {
     warnings = apply_realtime_setup(rt_);
-    for (const auto& w : warnings) std::fprintf(ctl.report, "vmsim: warning: %s\n", w.c_str());
+    for (const auto& w : warnings)
+      std::fprintf(ctl.report != nullptr ? ctl.report : stderr, "vmsim: warning: %s\n", w.c_str());
     rep.outcome = loop.run_realtime(ticks, rt_);
   }
   done = true;

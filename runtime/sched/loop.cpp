@@ -89,14 +89,14 @@ RunOutcome Loop::run_realtime(std::uint64_t ticks, const RealtimeOptions& opt) n
   std::int64_t next = start + period;
   for (std::uint64_t k = 0; k < ticks; ++k) {
     // Wait for the absolute deadline; a signal interrupts the sleep, so check the flag again.
-    const bool slept = clock_.now_ns() < next;
+    const bool late_start = clock_.now_ns() > next;  // a catch-up tick: its deadline has passed
     while (clock_.now_ns() < next && !stop_requested()) clock_.sleep_until_ns(next);
     if (stop_requested()) return outcome(StopReason::kSignal, sched_, clock_.now_ns() - start);
     const std::int64_t wake = clock_.now_ns();
-    if (slept) {
-      stats_.wake_latency.record(wake - next);
-    } else {
+    if (late_start) {
       ++stats_.catchup_ticks;
+    } else {
+      stats_.wake_latency.record(wake - next);
     }
     const auto r = sched_.tick(clock_);
     const std::int64_t end = clock_.now_ns();
@@ -108,7 +108,7 @@ RunOutcome Loop::run_realtime(std::uint64_t ticks, const RealtimeOptions& opt) n
       ++stats_.overruns;
       const std::int64_t late = end - next;
       if (late > stats_.max_lateness_ns) stats_.max_lateness_ns = late;
-      const std::int64_t behind = late / period + 1;  // periods whose deadline has passed
+      const std::int64_t behind = (late + period - 1) / period;  // deadlines that have passed
       switch (opt.overrun) {
         case OverrunPolicy::kStop:
           return outcome(StopReason::kOverrun, sched_, end - start);

@@ -29,13 +29,21 @@ SignalId SignalBus::find(std::string_view name) const noexcept {
 SignalId SignalBus::require(std::string_view name, std::string_view who) const {
   const SignalId id = find(name);
   if (id >= 0) return id;
-  // Hints: names sharing the longest prefix with the one asked for.
+  // Hints: the names closest by edit distance.
+  auto distance = [](std::string_view a, std::string_view b) {
+    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      cur[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      }
+      std::swap(prev, cur);
+    }
+    return prev[b.size()];
+  };
   std::vector<std::pair<size_t, std::string_view>> c;
-  for (const auto& n : names_) {
-    size_t k = 0;
-    while (k < n.size() && k < name.size() && n[k] == name[k]) ++k;
-    c.emplace_back(n.size() + name.size() - 2 * k, n);
-  }
+  for (const auto& n : names_) c.emplace_back(distance(name, n), n);
   std::sort(c.begin(), c.end());
   std::ostringstream os;
   os << who << ": no signal '" << name << "'";

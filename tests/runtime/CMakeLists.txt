@@ -1,0 +1,39 @@
+# Runtime tests (issue 4): scheduler, loop on virtual time, scenarios, logs, the CLI.
+find_package(nlohmann_json 3.10 REQUIRED)
+vmsim_add_gtest(runtime_tests SOURCES
+  support.cpp
+  histogram_test.cpp
+  scheduler_test.cpp
+  loop_test.cpp
+  config_test.cpp
+  model_task_test.cpp
+  simulation_test.cpp
+  log_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS runtime)
+target_compile_definitions(runtime_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Counts heap allocations on the loop thread (operator new/delete replaced, and malloc where no
+# sanitizer owns it): the real-time path must allocate nothing.
+vmsim_add_gtest(runtime_alloc_tests SOURCES alloc_test.cpp support.cpp LABELS runtime)
+target_compile_definitions(runtime_alloc_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The vmsim command line: exit codes, error messages, SIGINT and SIGUSR1 handling.
+add_test(NAME runtime.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vmsim>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
+set_tests_properties(runtime.cli PROPERTIES LABELS runtime TIMEOUT 300)
+
+# Every scenario in scenarios/ is validated and run briefly in SIL.
+file(GLOB vmsim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+if(NOT vmsim_scenarios)
+  message(FATAL_ERROR "no scenarios/*.yaml found for the scenario smoke tests")
+endif()
+foreach(f IN LISTS vmsim_scenarios)
+  get_filename_component(n ${f} NAME_WE)
+  add_test(NAME runtime.scenario_smoke.${n}
+           COMMAND $<TARGET_FILE:vmsim> run ${f} --mode sil --duration 1 --quiet
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/${n}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(runtime.scenario_smoke.${n} PROPERTIES LABELS "runtime;scenario" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "status: completed")
+endforeach()

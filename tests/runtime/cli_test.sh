@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# The vmsim command line as a user runs it: exit codes, error messages, overrides, SIGINT/SIGTERM
+# and SIGUSR1, the progress line, and the commands that existed before (maneuver, models).
+#   cli_test.sh VMSIM SOURCE_DIR WORK_DIR
+set -uo pipefail
+vmsim=$1
+src=$2
+work=$3
+rm -rf "$work" && mkdir -p "$work"
+cd "$src"
+pass=0
+fail=0
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1))
+    echo "FAIL: $name" >&2
+  fi
+}
+contains() { grep -qF -- "$2" "$1"; }
+
+# --help of every subcommand, and a bad command line
+for sub in "" run validate models bench maneuver; do
+  $vmsim $sub --help >"$work/help.txt" 2>&1
+  check "vmsim $sub --help exits 0" test $? -eq 0
+  check "vmsim $sub --help documents the exit codes" contains "$work/help.txt" "Exit codes: 0 success"
+done
+$vmsim frobnicate >/dev/null 2>&1
+check "an unknown subcommand exits 2" test $? -eq 2
+$vmsim run scenarios/vehicle_demo.yaml --mode fast >/dev/null 2>&1
+check "a bad --mode exits 2" test $? -eq 2
+
+# validate
+$vmsim validate scenarios/*.yaml >"$work/validate.txt" 2>&1
+check "every scenario in scenarios/ validates" test $? -eq 0
+check "validate prints OK" contains "$work/validate.txt" "vehicle_demo.yaml: OK"
+printf 'scenario: bad\nduration_s: 1\nmodel:\n  name: vehicle\n  solver: {method: rk4, substeps: -1}\n' >"$work/bad.yaml"
+$vmsim validate scenarios/vehicle_demo.yaml "$work/bad.yaml" >"$work/validate_bad.txt" 2>&1
+check "validate of a bad file exits 2" test $? -eq 2
+check "the error names file, line, column and key" contains "$work/validate_bad.txt" \
+  "$work/bad.yaml:5:35: model.solver.substeps: -1 is out of range: must be in [1, 1000]"
+$vmsim run "$work/bad.yaml" --out "$work/bad_out" >/dev/null 2>&1
+check "run of a bad scenario exits 2" test $? -eq 2
+check "and starts nothing (no output folder)" test ! -e "$work/bad_out"
+
+# a run with overrides
+$vmsim run scenarios/vehicle_demo.yaml --duration 2 --seed 42 --out "$work/short" >"$work/short.txt" 2>&1
+check "a short SIL run exits 0" test $? -eq 0
+check "the duration override holds" contains "$work/short/summary.json" '"sim_time_s": 2.0'
+check "the seed override holds" contains "$work/short/summary.json" '"seed": 42'
+check "the statistics are printed" contains "$work/short.txt" "execution time per task:"
+check "the log is complete" test -f "$work/short/log.csv" -a ! -e "$work/short/log.csv.part"
+
+# a failing run: exit 1, the log kept as .part
+cat >"$work/blow.yaml" <<'YAML'
+scenario: blow
+duration_s: 5
+base_rate_hz: 200
+rates: {plant: 200, operator: 100, log: 200}
+model:
+  name: vehicle
+  solver: euler
+  initial_state: {z_W_m: 1.3}
+  inputs: {brake_torque_fl_Nm: 4000, brake_torque_fr_Nm: 4000, drive_torque_rl_Nm: 500}
+outputs: {logs: [{file: log.csv, signals: [chassis_z_W_m], decimation: 1}]}
+YAML
+$vmsim run "$work/blow.yaml" --out "$work/blow" >"$work/blow.txt" 2>&1
+check "a run whose state turns non-finite exits 1" test $? -eq 1
+check "it says which state turned non-finite" contains "$work/blow.txt" "FAILED: model 'vehicle': state "
+check "the log is kept as .part" test -s "$work/blow/log.csv.part" -a ! -e "$work/blow/log.csv"
+
+# SIGINT in real time: finish the tick, flush, statistics, exit 0
+$vmsim run scenarios/vehicle_demo.yaml --mode realtime --out "$work/rt" >"$work/rt.txt" 2>&1 &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid
+check "SIGINT ends a real-time run with exit 0" test $? -eq 0
+check "it reports the stop" contains "$work/rt.txt" "stopped after"
+check "it prints the wake-up latency" contains "$work/rt.txt" "wake-up latency:"
+check "its log is complete" test -s "$work/rt/log.csv"
+check "its summary says signal" contains "$work/rt/summary.json" '"stop_reason": "signal"'
+
+# SIGTERM works the same way; SIGUSR1 prints the statistics without stopping
+$vmsim run scenarios/vehicle_demo.yaml --mode realtime --speed 2 --out "$work/rt2" >"$work/rt2.txt" 2>&1 &
+pid=$!
+sleep 1
+kill -USR1 $pid
+sleep 0.5
+kill -TERM $pid
+wait $pid
+check "SIGTERM ends a real-time run with exit 0" test $? -eq 0
+check "SIGUSR1 printed the statistics while running" contains "$work/rt2.txt" "vmsim: statistics at t ="
+check "the summary records the speed" contains "$work/rt2/summary.json" '"speed": 2.0'
+
+# the progress line, when asked for (stderr is not a terminal here)
+$vmsim run scenarios/vehicle_demo.yaml --duration 200 --progress --out "$work/prog" >/dev/null 2>"$work/prog.txt"
+check "a long SIL run with --progress exits 0" test $? -eq 0
+check "it printed a progress line" contains "$work/prog.txt" "x real time"
+check "the progress line shows the simulated time" grep -qE '^t = [0-9.]+ / 200.0 s' "$work/prog.txt"
+
+# the commands from before issue 4
+$vmsim maneuver --duration 5 >"$work/man.txt" 2>&1
+check "vmsim maneuver still runs" test $? -eq 0
+check "and prints its summary" contains "$work/man.txt" "final position"
+$vmsim models vehicle >"$work/models.txt" 2>&1
+check "vmsim models vehicle" contains "$work/models.txt" "chassis_vx_B_mps"
+
+echo "cli_test: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

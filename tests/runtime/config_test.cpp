@@ -1,0 +1,166 @@
+// The strict scenario schema: every error names file, line, column and key path, states units,
+// and nothing is created or started.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "runtime/scenario/config_node.h"
+#include "runtime/scenario/registry.h"
+#include "runtime/scenario/simulation.h"
+#include "support.h"
+
+namespace vmsim {
+namespace {
+
+const char* kBase = "scenario: t\nduration_s: 1\nmodel: {name: vehicle}\n";
+
+// Loads `text` as a scenario and returns the error message ("" when it loads).
+std::string error_of(const std::string& text, const Registry& reg = default_registry()) {
+  const auto dir = test::temp_dir("config");
+  const std::string file = test::write_file(dir / "s.yaml", text);
+  try {
+    ScenarioOverrides ov;
+    ov.out_dir = (dir / "out").string();
+    Simulation::load(file, reg, ov);
+  } catch (const ConfigError& e) {
+    std::string m = e.what();
+    // Report relative to the file name so the expectations read well.
+    const auto p = m.find(file);
+    if (p != std::string::npos) m.replace(p, file.size(), "s.yaml");
+    return m;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "load() must not create the output folder";
+  return "";
+}
+
+#define EXPECT_ERROR(text, expected)                                        \
+  do {                                                                      \
+    const std::string m_ = error_of(text);                                  \
+    EXPECT_NE(m_.find(expected), std::string::npos) << "error was: " << m_; \
+  } while (0)
+
+TEST(ScenarioSchema, AValidMinimalScenarioLoads) { EXPECT_EQ(error_of(kBase), ""); }
+
+TEST(ScenarioSchema, UnknownKeysAreRejectedWithLineColumnAndPath) {
+  EXPECT_ERROR(std::string(kBase) + "outptus: {folder: x}\n",
+               "s.yaml:4:1: outptus: unknown key 'outptus' (known here:");
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel:\n  name: vehicle\n  solver: {method: rk4, substep: 2}\n",
+               "s.yaml:5:25: model.solver.substep: unknown key 'substep' (known here: method, substeps)");
+  EXPECT_ERROR(std::string(kBase) + "operator:\n  channels:\n    throttle: {constant: 0.5, nosie_std: 0.1}\n",
+               "s.yaml:6:31: operator.channels.throttle.nosie_std: unknown key 'nosie_std'");
+}
+
+TEST(ScenarioSchema, WrongTypesAndMissingKeys) {
+  EXPECT_ERROR("scenario: t\nduration_s: fast\nmodel: {name: vehicle}\n",
+               "s.yaml:2:13: duration_s: expected a number, got 'fast'");
+  EXPECT_ERROR("scenario: t\nmodel: {name: vehicle}\n", "s.yaml:1:1: (top level): missing key 'duration_s'");
+  EXPECT_ERROR(std::string(kBase) + "outputs: {logs: {file: a.csv}}\n",
+               "outputs.logs: expected a list, got a map");
+  EXPECT_ERROR(std::string(kBase) + "realtime: {lock_memory: yes}\n",
+               "realtime.lock_memory: expected true or false, got 'yes'");
+  EXPECT_ERROR(std::string(kBase) + "mode: fast\n", "mode: expected one of sil, realtime, got 'fast'");
+}
+
+TEST(ScenarioSchema, OutOfRangeValuesStateTheRangeAndUnit) {
+  EXPECT_ERROR("scenario: t\nduration_s: -3\nmodel: {name: vehicle}\n",
+               "s.yaml:2:13: duration_s: -3 is out of range: must be in [0, 1e+07] s");
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicle, solver: {method: rk4, substeps: 0}}\n",
+               "model.solver.substeps: 0 is out of range: must be in [1, 1000]");
+  EXPECT_ERROR(std::string(kBase) + "operator: {channels: {throttle: 1.5}}\n",
+               "s.yaml:4:33: operator.channels.throttle: 1.5 is out of range: must be in [0, 1]");
+  EXPECT_ERROR(
+      std::string(kBase) + "operator: {channels: {steering_wheel_angle_rad: {script: [[0, 0], [1, 20]]}}}\n",
+      "operator.channels.steering_wheel_angle_rad.script[1][1]: 20 is out of range: must be in "
+      "[-12.5664, 12.5664] rad");
+  EXPECT_ERROR(std::string(kBase) + "operator: {channels: {brake: {script: [[0, 0], [0, 1]]}}}\n",
+               "operator.channels.brake.script[1][0]: script times must increase strictly");
+  EXPECT_ERROR(std::string(kBase) + "rates: {controller: 300}\n",
+               "rates.controller: 300 Hz does not divide the base rate 2000 Hz");
+  EXPECT_ERROR(std::string(kBase) + "realtime: {speed: 0}\n",
+               "realtime.speed: 0 is out of range: must be in [0.01, 100] x real time");
+}
+
+TEST(ScenarioSchema, NamesAreCheckedAgainstTheModelAndTheBus) {
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicel}\n",
+               "s.yaml:3:15: model.name: no model 'vehicel' in this build (models: vehicle");
+  EXPECT_ERROR(std::string(kBase).replace(std::string(kBase).find("}"), 1, ", params: {chassis_mas_kg: 3}}"),
+               "model.params.chassis_mas_kg: model 'vehicle' has no parameter 'chassis_mas_kg'; closest: "
+               "chassis_mass_kg");
+  EXPECT_ERROR(std::string(kBase) + "outputs:\n  logs:\n    - {file: a.csv, signals: [chasis_vx_B_mps]}\n",
+               "s.yaml:6:7: outputs.logs[0]: task 'log': log '");
+  EXPECT_ERROR(std::string(kBase) + "outputs:\n  logs:\n    - {file: a.csv, signals: [chasis_vx_B_mps]}\n",
+               "no signal 'chasis_vx_B_mps' (closest: chassis_vx_B_mps");
+  EXPECT_ERROR(std::string(kBase) + "controller: {drive: {mode: speed}}\n",
+               "controller.drive: task 'drive': drive (speed mode): no signal 'ref.speed_mps'");
+  EXPECT_ERROR(std::string(kBase) + "operator: {channels: {axis9: 0}}\n", "unknown operator channel 'axis9'");
+}
+
+TEST(ScenarioSchema, SolverChoices) {
+  EXPECT_EQ(error_of("scenario: t\nduration_s: 1\nmodel: {name: vehicle, solver: baked}\n"), "");
+  EXPECT_EQ(
+      error_of("scenario: t\nduration_s: 1\nrates: {plant: 1000}\nmodel: {name: vehicle, solver: baked}\n"),
+      "");
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nbase_rate_hz: 3000\nmodel: {name: vehicle, solver: baked}\n",
+               "model.solver: model 'vehicle': its baked-in step 0.0005 s does not divide the task period");
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicle, solver: ode9}\n", "unknown solver 'ode9'");
+}
+
+TEST(ScenarioSchema, PluggableKindsNotInThisBuildSayWhere) {
+  EXPECT_ERROR(
+      std::string(kBase) + "operator: {sources: {h: {kind: human}}}\n",
+      "operator.sources.h.kind: unknown operator source kind 'human' in this build (kinds: replay; the "
+      "simulated human comes with issue 5)");
+  EXPECT_ERROR(std::string(kBase) + "automation: {mode: cooperative}\n",
+               "automation.mode: automation mode 'cooperative' is not in this build");
+  EXPECT_ERROR(std::string(kBase) + "automation: {mode: sometimes}\n",
+               "expected one of none, non-cooperative, cooperative, external, got 'sometimes'");
+  EXPECT_ERROR(std::string(kBase) + "tasks: [{kind: dds_publish}]\n", "unknown task kind 'dds_publish'");
+}
+
+TEST(ScenarioSchema, SyntaxErrorsAndDuplicateKeys) {
+  EXPECT_ERROR("scenario: t\nduration_s: [1\n", "s.yaml:3:1: YAML syntax error");
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nduration_s: 2\nmodel: {name: vehicle}\n",
+               "s.yaml:3:1: duration_s: duplicate key 'duration_s'");
+}
+
+// A kind registered by another library: its own keys, checked strictly after its factory returns.
+class FakeSource final : public hal::OperatorSource {
+ public:
+  explicit FakeSource(double gain) : gain_(gain) {}
+  std::string_view name() const noexcept override { return "fake"; }
+  bool open() override { return true; }
+  const hal::SourceStatus& poll(double now_s, hal::OperatorInputs& out) noexcept override {
+    out = {};
+    out.throttle = gain_ * now_s;
+    out.valid = true;
+    return st_;
+  }
+  const hal::SourceStatus& status() const noexcept override { return st_; }
+
+ private:
+  double gain_;
+  hal::SourceStatus st_;
+};
+
+TEST(ScenarioSchema, ExtensionSourceKindsReadTheirOwnKeysStrictly) {
+  Registry reg = default_registry();
+  reg.add_source_kind("fake", "a test source", [](const ConfigNode& c, const BuildContext&) {
+    return std::make_unique<FakeSource>(c.number("gain", 0, 10, "1/s"));
+  });
+  const std::string ok =
+      std::string(kBase) +
+      "operator:\n  sources: {f: {kind: fake, gain: 2}}\n  channels: {throttle: {source: f}}\n";
+  EXPECT_EQ(error_of(ok, reg), "");
+  const std::string m =
+      error_of(std::string(kBase) + "operator:\n  sources: {f: {kind: fake, gain: 2, gian: 3}}\n", reg);
+  EXPECT_NE(m.find("s.yaml:5:38: operator.sources.f.gian: unknown key 'gian' (known here: gain, kind)"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(error_of(std::string(kBase) + "operator:\n  channels: {throttle: {source: nowhere}}\n", reg)
+                .find("no operator source named 'nowhere'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace vmsim
