@@ -34,6 +34,8 @@ class ModelInstance final : public OdeRhs {
   std::span<const double> params() const noexcept {
     return std::span<const double>(p_).first(static_cast<size_t>(info_->num_params));
   }
+  /// All parameter slots (the tunable values, then the derived ones) as the generated code reads them.
+  std::span<const double> param_slots() const noexcept { return p_; }
   /// Recomputes the derived parameter values the generated code uses (non-RT).
   void params_changed() noexcept;
   /// Outputs as of the last compute_outputs().

@@ -9,6 +9,19 @@ namespace vmsim {
 ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, double period_s)
     : model_(info), substeps_(solver.substeps), baked_(solver.baked) {
   Method m = solver.method;
+  bad_inputs_.resize(static_cast<size_t>(info.num_inputs));
+  if (info.kind == gen::ModelKind::kDiscrete) {
+    if (std::abs(period_s - info.baked_step_s) > 1e-9 * info.baked_step_s) {
+      std::ostringstream os;
+      os << "model '" << info.name << "' is discrete with a sample time of " << info.baked_step_s
+         << " s; its task period is " << period_s << " s (set its rate class to " << 1.0 / info.baked_step_s
+         << " Hz)";
+      throw std::invalid_argument(os.str());
+    }
+    substeps_ = 1;
+    x_next_.resize(static_cast<size_t>(info.num_states));
+    return;
+  }
   if (solver.baked) {
     const auto bm = parse_method(info.baked_solver);
     if (!bm) {
@@ -29,11 +42,15 @@ ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, dou
   }
   if (substeps_ < 1) throw std::invalid_argument("substeps must be >= 1, got " + std::to_string(substeps_));
   integrator_ = std::make_unique<Integrator>(m, model_.size());
-  bad_inputs_.resize(static_cast<size_t>(info.num_inputs));
 }
 
-void ModelTask::connect_input(const std::string& input, const std::string& signal) {
-  explicit_inputs_.emplace_back(model_.require_input(input), signal);
+void ModelTask::connect_input(const std::string& input, const std::string& signal, double gain, double offset) {
+  explicit_inputs_.push_back({model_.require_input(input), signal, gain, offset});
+}
+
+std::string ModelTask::solver_name() const {
+  if (discrete()) return "discrete";
+  return (baked_ ? "baked " : "") + std::string(baked_ ? model_.info().baked_solver : method_name(method()));
 }
 
 void ModelTask::declare(SignalBus& bus) {
@@ -50,12 +67,23 @@ void ModelTask::declare(SignalBus& bus) {
 void ModelTask::connect(const SignalBus& bus) {
   const auto& info = model_.info();
   const std::string who = "model '" + std::string(info.name) + "'";
-  in_ids_.assign(static_cast<size_t>(info.num_inputs), -1);
-  for (int i = 0; i < info.num_inputs; ++i) {
-    in_ids_[static_cast<size_t>(i)] = bus.find(std::string("cmd.") + info.inputs[i].name);
+  const size_t n = static_cast<size_t>(info.num_inputs);
+  in_ids_.assign(n, -1);
+  in_gain_.assign(n, 1.0);
+  in_offset_.assign(n, 0.0);
+  for (size_t i = 0; i < n; ++i) {
+    SignalId id = bus.find(std::string("cmd.") + info.inputs[i].name);
+    if (id < 0) {
+      id = bus.find(info.inputs[i].name);
+      if (id >= 0 && bus.writer(id) == info.name) id = -1;  // never its own output
+    }
+    in_ids_[i] = id;
   }
-  for (const auto& [i, signal] : explicit_inputs_) {
-    in_ids_[static_cast<size_t>(i)] = bus.require(signal, who + " input " + info.inputs[i].name);
+  for (const auto& e : explicit_inputs_) {
+    const auto i = static_cast<size_t>(e.input);
+    in_ids_[i] = bus.require(e.signal, who + " input " + info.inputs[e.input].name);
+    in_gain_[i] = e.gain;
+    in_offset_[i] = e.offset;
   }
   in_names_.assign(in_ids_.size(), {});
   for (size_t i = 0; i < in_ids_.size(); ++i) {
@@ -66,7 +94,7 @@ void ModelTask::connect(const SignalBus& bus) {
 void ModelTask::step(TaskIo& io) noexcept {
   auto u = model_.inputs();
   for (size_t i = 0; i < in_ids_.size(); ++i) {
-    if (in_ids_[i] >= 0) u[i] = io.read(in_ids_[i]);
+    if (in_ids_[i] >= 0) u[i] = in_gain_[i] * io.read(in_ids_[i]) + in_offset_[i];
   }
   const double t0 = io.t_s();
   model_.set_time(t0);
@@ -74,9 +102,15 @@ void ModelTask::step(TaskIo& io) noexcept {
   const auto y = model_.outputs();
   for (size_t i = 0; i < out_ids_.size(); ++i) io.write(out_ids_[i], y[i]);
   const double dt = io.period_s();
-  const double h = dt / substeps_;
   double* x = model_.states().data();
-  for (int k = 0; k < substeps_; ++k) integrator_->step(model_, t0 + k * h, h, x);
+  if (integrator_) {
+    const double h = dt / substeps_;
+    for (int k = 0; k < substeps_; ++k) integrator_->step(model_, t0 + k * h, h, x);
+  } else {
+    const auto& info = model_.info();
+    info.update(t0, x, u.data(), model_.param_slots().data(), x_next_.data());
+    for (size_t i = 0; i < x_next_.size(); ++i) x[i] = x_next_[i];
+  }
   model_.set_time(t0 + dt);
   if (const int bad = model_.first_nonfinite_state(); bad >= 0) {
     bad_state_ = bad;
@@ -94,8 +128,8 @@ std::string ModelTask::failure() const {
   os.precision(9);
   os << "model '" << info.name << "': state " << info.states[bad_state_].name << " ["
      << info.states[bad_state_].unit << "] turned " << model_.states()[static_cast<size_t>(bad_state_)]
-     << " at t = " << bad_t1_ << " s (step from " << bad_t0_ << " s, " << method_name(method()) << ", "
-     << substeps_ << " substep(s)); inputs of that step:";
+     << " at t = " << bad_t1_ << " s (step from " << bad_t0_ << " s, " << solver_name() << ", " << substeps_
+     << " substep(s)); inputs of that step:";
   for (int i = 0; i < info.num_inputs; ++i) {
     os << (i ? ", " : " ") << info.inputs[i].name << "=" << bad_inputs_[static_cast<size_t>(i)];
   }
@@ -109,7 +143,12 @@ std::string ModelTask::wiring() const {
     os << "  " << info.inputs[i].name;
     const SignalId id = i < static_cast<int>(in_ids_.size()) ? in_ids_[static_cast<size_t>(i)] : -1;
     if (id >= 0) {
-      os << " <- " << in_names_[static_cast<size_t>(i)] << "\n";
+      os << " <- ";
+      const auto k = static_cast<size_t>(i);
+      if (in_gain_[k] != 1.0) os << in_gain_[k] << " * ";
+      os << in_names_[k];
+      if (in_offset_[k] != 0.0) os << " + " << in_offset_[k];
+      os << "\n";
     } else {
       os << " = " << model_.inputs()[static_cast<size_t>(i)] << " (held)\n";
     }

@@ -19,18 +19,22 @@ struct SolverChoice {
 };
 
 /// A generated model as a scheduler task. Each run, in Embedded Coder's order: read its inputs
-/// from the bus, compute and write its outputs at t, then advance the states to t + period.
+/// from the bus, compute and write its outputs at t, then advance the states to t + period
+/// (continuous models: integrate; discrete models: their update, once per sample time).
 ///
 /// Outputs go on the bus under their own names (e.g. `chassis_vx_B_mps`). An input reads, in
-/// this order: the bus signal connect_input() named, else a signal `cmd.<input name>` when one
-/// exists (what controllers write), else holds its value (the generated default or set_input()).
+/// this order: the bus signal connect_input() named (times a gain, plus an offset), else a signal
+/// `cmd.<input name>` when one exists (what controllers write), else a signal of the input's own
+/// name that another task writes (another model's output: the arm controller's `valve_cmd_boom`
+/// feeds the plant's), else holds its value (the generated default or a value set before).
 ///
 /// Non-finite guard: when a state turns NaN or Inf the task fails the run; failure() names the
 /// state, the time and the inputs of that step.
 class ModelTask final : public Task {
  public:
-  /// `period_s` is the task's period (to check a baked step against). Throws std::invalid_argument
-  /// when the baked step does not divide it or the baked solver is unknown.
+  /// `period_s` is the task's period (to check a baked step or a discrete sample time against).
+  /// Throws std::invalid_argument when the baked step does not divide it, the baked solver is
+  /// unknown, or a discrete model's sample time is not the period.
   ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, double period_s);
 
   std::string_view name() const noexcept override { return model_.name(); }
@@ -41,10 +45,14 @@ class ModelTask final : public Task {
 
   /// The model's data: set parameters, states and held inputs here before connect().
   ModelInstance& model() noexcept { return model_; }
-  /// Feeds model input `input` from bus signal `signal` (checked at connect()).
-  void connect_input(const std::string& input, const std::string& signal);
-  /// Effective solver (after resolving `baked`).
-  Method method() const noexcept { return integrator_->method(); }
+  /// Feeds model input `input` from gain * `signal` + offset (the signal is checked at connect()).
+  void connect_input(const std::string& input, const std::string& signal, double gain = 1.0, double offset = 0.0);
+  /// A discrete model (update at its sample time) rather than a continuous one.
+  bool discrete() const noexcept { return integrator_ == nullptr; }
+  /// Effective solver (after resolving `baked`); meaningless for discrete models.
+  Method method() const noexcept { return integrator_ ? integrator_->method() : Method::kEuler; }
+  /// "rk4", "baked ode4", "discrete".
+  std::string solver_name() const;
   int substeps() const noexcept { return substeps_; }
   /// Where each input comes from, "input <- signal" or "input = value" lines (for validate).
   std::string wiring() const;
@@ -54,9 +62,16 @@ class ModelTask final : public Task {
   std::unique_ptr<Integrator> integrator_;
   int substeps_;
   bool baked_;
-  std::vector<std::pair<int, std::string>> explicit_inputs_;
+  struct ExplicitInput {
+    int input;
+    std::string signal;
+    double gain, offset;
+  };
+  std::vector<ExplicitInput> explicit_inputs_;
   std::vector<SignalId> in_ids_;  // per model input, -1 = held
   std::vector<std::string> in_names_;
+  std::vector<double> in_gain_, in_offset_;
+  std::vector<double> x_next_;  // discrete update
   std::vector<SignalId> out_ids_;  // per model output
   // failure diagnosis, captured in step() without formatting
   int bad_state_ = -1;

@@ -111,6 +111,11 @@ struct Simulation::Builder {
                      "; `vmsim models` lists them)");
     }
     SolverChoice solver;
+    const bool discrete = info->kind == gen::ModelKind::kDiscrete;
+    if (discrete && m.has("solver")) {
+      m.at("solver").fail("model '" + name + "' is discrete (updated every " + std::to_string(info->baked_step_s) +
+                          " s); it has no solver to choose");
+    }
     if (auto s = m.get("solver")) {
       auto method_of = [](const ConfigNode& n) {
         const std::string v = n.as_string();
@@ -134,12 +139,13 @@ struct Simulation::Builder {
         s->done();
       }
     }
-    TaskSpec spec = ctx.rate("plant");
+    // Continuous models run at the plant rate, discrete ones (controllers) at the controller rate.
+    TaskSpec spec = ctx.rate(discrete ? "controller" : "plant");
     std::unique_ptr<ModelTask> task;
     try {
       task = std::make_unique<ModelTask>(*info, solver, spec.divisor / ctx.base_rate_hz);
     } catch (const std::invalid_argument& e) {
-      (m.get("solver") ? *m.get("solver") : m).fail(e.what());
+      (m.get("solver") ? *m.get("solver") : name_node).fail(e.what());
     }
     ModelInstance& mi = task->model();
     if (auto p = m.get("params")) {
@@ -180,7 +186,15 @@ struct Simulation::Builder {
             v.fail(e.what());
           }
         }
-        if (!v.is_scalar()) v.fail("expected a number (held) or a signal name");
+        if (v.is_map()) {
+          const std::string sig = v.string("signal");
+          const double gain = v.number("gain", -1e12, 1e12, "", 1.0);
+          const double offset = v.number("offset", -1e12, 1e12, info->inputs[i].unit, 0.0);
+          v.done();
+          task->connect_input(k, sig, gain, offset);
+          continue;
+        }
+        if (!v.is_scalar()) v.fail("expected a number (held), a signal name or {signal, gain, offset}");
         const std::string s = v.as_string();
         char* end = nullptr;
         const double num = std::strtod(s.c_str(), &end);
@@ -479,7 +493,7 @@ std::string Simulation::describe() const {
   if (!description_.empty()) os << "  " << description_ << "\n";
   os << "rate table (base " << sched_->base_rate_hz() << " Hz):\n" << sched_->table();
   for (const auto* m : models_) {
-    os << "model " << m->name() << ": " << method_name(m->method()) << ", " << m->substeps()
+    os << "model " << m->name() << ": " << m->solver_name() << ", " << m->substeps()
        << " substep(s) per period\n"
        << m->wiring();
   }
@@ -494,13 +508,13 @@ std::string Simulation::format_stats(const LoopStats& loop, const std::vector<Ta
   char line[256];
   for (int i = 0; i < sched_->size() && i < static_cast<int>(tasks.size()); ++i) {
     const auto& s = tasks[static_cast<size_t>(i)];
-    std::snprintf(line, sizeof line, "  %-12s %6.0f Hz  %s, over budget %llu\n",
+    std::snprintf(line, sizeof line, "  %-16s %6.0f Hz  %s, over budget %llu\n",
                   std::string(sched_->task(i).name()).c_str(),
                   sched_->base_rate_hz() / sched_->spec(i).divisor, s.exec.summary_us().c_str(),
                   static_cast<unsigned long long>(s.budget_overruns));
     os << line;
   }
-  os << "  whole tick          " << loop.tick_exec.summary_us() << "\n";
+  os << "  whole tick              " << loop.tick_exec.summary_us() << "\n";
   if (mode_ == RunMode::kRealtime) {
     os << "wake-up latency:      " << loop.wake_latency.summary_us() << "\n";
     std::snprintf(
@@ -687,7 +701,7 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
     nlohmann::json models = nlohmann::json::array();
     for (const auto* m : models_) {
       models.push_back({{"name", std::string(m->name())},
-                        {"solver", std::string(method_name(m->method()))},
+                        {"solver", m->solver_name()},
                         {"substeps", m->substeps()}});
     }
     j["models"] = models;

@@ -1,5 +1,7 @@
 #include "runtime/sched/signal_bus.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -59,10 +61,10 @@ void SignalBus::latch() noexcept { std::copy(next_.begin(), next_.end(), current
 
 std::vector<SignalId> SignalBus::match(std::string_view pattern) const {
   std::vector<SignalId> out;
-  if (!pattern.empty() && pattern.back() == '*') {
-    const auto prefix = pattern.substr(0, pattern.size() - 1);
+  if (pattern.find_first_of("*?[") != std::string_view::npos) {
+    const std::string p(pattern);
     for (size_t i = 0; i < names_.size(); ++i) {
-      if (names_[i].compare(0, prefix.size(), prefix) == 0) out.push_back(static_cast<SignalId>(i));
+      if (fnmatch(p.c_str(), names_[i].c_str(), 0) == 0) out.push_back(static_cast<SignalId>(i));
     }
   } else if (const SignalId id = find(pattern); id >= 0) {
     out.push_back(id);

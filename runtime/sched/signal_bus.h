@@ -40,7 +40,7 @@ class SignalBus {
   const std::string& name(SignalId id) const { return names_[static_cast<size_t>(id)]; }
   const std::string& unit(SignalId id) const { return units_[static_cast<size_t>(id)]; }
   const std::string& writer(SignalId id) const { return writers_[static_cast<size_t>(id)]; }
-  /// Names matching a pattern: an exact name, or a prefix followed by '*' ("operator.*").
+  /// Signals matching a pattern: an exact name, or a shell glob ("operator.*", "joint_*_rad").
   std::vector<SignalId> match(std::string_view pattern) const;
 
  private:

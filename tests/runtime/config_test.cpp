@@ -83,7 +83,8 @@ TEST(ScenarioSchema, OutOfRangeValuesStateTheRangeAndUnit) {
 
 TEST(ScenarioSchema, NamesAreCheckedAgainstTheModelAndTheBus) {
   EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicel}\n",
-               "s.yaml:3:15: model.name: no model 'vehicel' in this build (models: vehicle");
+               "s.yaml:3:15: model.name: no model 'vehicel' in this build (models: ");
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicel}\n", "vehicle; `vmsim models` lists them)");
   EXPECT_ERROR(std::string(kBase).replace(std::string(kBase).find("}"), 1, ", params: {chassis_mas_kg: 3}}"),
                "model.params.chassis_mas_kg: model 'vehicle' has no parameter 'chassis_mas_kg'; closest: "
                "chassis_mass_kg");
@@ -104,6 +105,12 @@ TEST(ScenarioSchema, SolverChoices) {
   EXPECT_ERROR("scenario: t\nduration_s: 1\nbase_rate_hz: 3000\nmodel: {name: vehicle, solver: baked}\n",
                "model.solver: model 'vehicle': its baked-in step 0.0005 s does not divide the task period");
   EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicle, solver: ode9}\n", "unknown solver 'ode9'");
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: arm_controller, solver: rk4}\n",
+               "model.solver: model 'arm_controller' is discrete (updated every 0.001000 s); it has no solver to choose");
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nrates: {controller: 500}\nmodel: {name: arm_controller}\n",
+               "model.name: model 'arm_controller' is discrete with a sample time of 0.001 s; its task period is 0.002 s");
+  // The coupled plant slots in by name, its controller wired by signal names.
+  EXPECT_EQ(error_of("scenario: t\nduration_s: 1\nmodel: [{name: plant, solver: baked}, {name: arm_controller}]\n"), "");
 }
 
 TEST(ScenarioSchema, PluggableKindsNotInThisBuildSayWhere) {

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "runtime/sched/scheduler.h"
+#include "arm_controller/arm_controller.h"
 #include "vehicle/vehicle.h"
 
 namespace vmsim {
@@ -89,6 +90,32 @@ TEST(ModelTask, NonFiniteGuardDiagnosesStateTimeAndInputs) {
   EXPECT_NE(f.find("model 'vehicle': state "), std::string::npos) << f;
   EXPECT_NE(f.find("nan at t = 0.001 s (step from 0.0005 s, rk4, 1 substep(s))"), std::string::npos) << f;
   EXPECT_NE(f.find("brake_torque_fl_Nm=1234.5"), std::string::npos) << f;
+}
+
+TEST(ModelTask, DiscreteModelsUpdateOncePerSampleLikeTheirGeneratedStep) {
+  namespace ac = gen::arm_controller;
+  ac::Model ref;
+  ac::initialize(ref);
+  ref.U.cmd_reach_mps = 0.2;
+  ref.U.cmd_slew_radps = -0.1;
+  for (int k = 0; k < 300; ++k) ac::step(ref);
+  Scheduler s(2000.0);
+  TaskSpec spec;
+  spec.divisor = 2;  // 1 kHz: the controller's sample time
+  auto t = std::make_unique<ModelTask>(ac::info(), SolverChoice{}, 0.001);
+  ModelTask* m = t.get();
+  EXPECT_TRUE(m->discrete());
+  EXPECT_EQ(m->solver_name(), "discrete");
+  m->model().set_input("cmd_reach_mps", 0.2);
+  m->model().set_input("cmd_slew_radps", -0.1);
+  s.add(std::move(t), spec);
+  s.connect();
+  MonotonicClock clock;
+  for (int k = 0; k < 600; ++k) ASSERT_EQ(s.tick(clock), Scheduler::TickResult::kOk);
+  const double* xr = reinterpret_cast<const double*>(&ref.X);
+  for (int i = 0; i < ac::kNumStates; ++i) EXPECT_EQ(m->model().states()[static_cast<size_t>(i)], xr[i]) << i;
+  EXPECT_THROW(ModelTask(ac::info(), SolverChoice{}, 0.0005), std::invalid_argument)
+      << "a discrete model runs at its own sample time";
 }
 
 TEST(ModelTask, BakedStepMustDivideThePeriod) {
