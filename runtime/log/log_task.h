@@ -24,8 +24,8 @@ class LogTask final : public Task {
  public:
   enum class Writing { kDirect, kThreaded };
 
-  /// `name` is the task's name ("log", "log2" ...); `patterns` are signal names or prefixes
-  /// with '*' ("operator.*"), "*" logs everything.
+  /// `name` is the task's name ("log", "log2" ...); `patterns` are signal names or shell globs
+  /// ("operator.*", "joint_*_rad"); "*" logs everything.
   LogTask(std::string name, std::string path, std::vector<std::string> patterns, Writing writing,
           size_t ring_rows = 16384);
   ~LogTask() override;

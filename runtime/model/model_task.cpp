@@ -44,7 +44,8 @@ ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, dou
   integrator_ = std::make_unique<Integrator>(m, model_.size());
 }
 
-void ModelTask::connect_input(const std::string& input, const std::string& signal, double gain, double offset) {
+void ModelTask::connect_input(const std::string& input, const std::string& signal, double gain,
+                              double offset) {
   explicit_inputs_.push_back({model_.require_input(input), signal, gain, offset});
 }
 

@@ -46,7 +46,8 @@ class ModelTask final : public Task {
   /// The model's data: set parameters, states and held inputs here before connect().
   ModelInstance& model() noexcept { return model_; }
   /// Feeds model input `input` from gain * `signal` + offset (the signal is checked at connect()).
-  void connect_input(const std::string& input, const std::string& signal, double gain = 1.0, double offset = 0.0);
+  void connect_input(const std::string& input, const std::string& signal, double gain = 1.0,
+                     double offset = 0.0);
   /// A discrete model (update at its sample time) rather than a continuous one.
   bool discrete() const noexcept { return integrator_ == nullptr; }
   /// Effective solver (after resolving `baked`); meaningless for discrete models.
@@ -71,7 +72,7 @@ class ModelTask final : public Task {
   std::vector<SignalId> in_ids_;  // per model input, -1 = held
   std::vector<std::string> in_names_;
   std::vector<double> in_gain_, in_offset_;
-  std::vector<double> x_next_;  // discrete update
+  std::vector<double> x_next_;     // discrete update
   std::vector<SignalId> out_ids_;  // per model output
   // failure diagnosis, captured in step() without formatting
   int bad_state_ = -1;

@@ -9,17 +9,12 @@
 namespace vmsim {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 // "[lo, hi] unit"; dimensionless ("1" or "") values get no unit.
 std::string range(double lo, double hi, std::string_view unit) {
-  std::string s = "[" + fmt(lo) + ", " + fmt(hi) + "]";
-  if (!unit.empty() && unit != "1") s += " " + std::string(unit);
-  return s;
+  std::ostringstream os;  // (not string concatenation: GCC 12 -O3 warns falsely, -Wrestrict)
+  os << "[" << lo << ", " << hi << "]";
+  if (!unit.empty() && unit != "1") os << " " << unit;
+  return os.str();
 }
 
 }  // namespace

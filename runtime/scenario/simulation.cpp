@@ -113,8 +113,8 @@ struct Simulation::Builder {
     SolverChoice solver;
     const bool discrete = info->kind == gen::ModelKind::kDiscrete;
     if (discrete && m.has("solver")) {
-      m.at("solver").fail("model '" + name + "' is discrete (updated every " + std::to_string(info->baked_step_s) +
-                          " s); it has no solver to choose");
+      m.at("solver").fail("model '" + name + "' is discrete (updated every " +
+                          std::to_string(info->baked_step_s) + " s); it has no solver to choose");
     }
     if (auto s = m.get("solver")) {
       auto method_of = [](const ConfigNode& n) {
@@ -700,9 +700,8 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
                  {"wake_latency", histogram_json(ls.wake_latency)}};
     nlohmann::json models = nlohmann::json::array();
     for (const auto* m : models_) {
-      models.push_back({{"name", std::string(m->name())},
-                        {"solver", m->solver_name()},
-                        {"substeps", m->substeps()}});
+      models.push_back(
+          {{"name", std::string(m->name())}, {"solver", m->solver_name()}, {"substeps", m->substeps()}});
     }
     j["models"] = models;
     nlohmann::json logs = nlohmann::json::array();

@@ -106,11 +106,15 @@ TEST(ScenarioSchema, SolverChoices) {
                "model.solver: model 'vehicle': its baked-in step 0.0005 s does not divide the task period");
   EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicle, solver: ode9}\n", "unknown solver 'ode9'");
   EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: arm_controller, solver: rk4}\n",
-               "model.solver: model 'arm_controller' is discrete (updated every 0.001000 s); it has no solver to choose");
+               "model.solver: model 'arm_controller' is discrete (updated every 0.001000 s); it has no "
+               "solver to choose");
   EXPECT_ERROR("scenario: t\nduration_s: 1\nrates: {controller: 500}\nmodel: {name: arm_controller}\n",
-               "model.name: model 'arm_controller' is discrete with a sample time of 0.001 s; its task period is 0.002 s");
+               "model.name: model 'arm_controller' is discrete with a sample time of 0.001 s; its task "
+               "period is 0.002 s");
   // The coupled plant slots in by name, its controller wired by signal names.
-  EXPECT_EQ(error_of("scenario: t\nduration_s: 1\nmodel: [{name: plant, solver: baked}, {name: arm_controller}]\n"), "");
+  EXPECT_EQ(
+      error_of("scenario: t\nduration_s: 1\nmodel: [{name: plant, solver: baked}, {name: arm_controller}]\n"),
+      "");
 }
 
 TEST(ScenarioSchema, PluggableKindsNotInThisBuildSayWhere) {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "runtime/sched/scheduler.h"
 #include "arm_controller/arm_controller.h"
+#include "runtime/sched/scheduler.h"
 #include "vehicle/vehicle.h"
 
 namespace vmsim {
