@@ -106,33 +106,47 @@ int run_bench(const BenchArgs& a) {
   nlohmann::json out;
   // 1. Step cost per model and solver at the 2 kHz plant period.
   std::printf("vmsim bench: step cost per model (median of 5 repetitions, 0.5 ms step)\n");
-  std::printf("  %-12s %-12s %12s %14s\n", "model", "solver", "us/step", "x real time");
+  std::printf("  %-16s %-12s %12s %14s\n", "model", "solver", "us/step", "x real time");
   nlohmann::json steps = nlohmann::json::array();
   const Method methods[] = {Method::kEuler, Method::kHeun,   Method::kRk3,
                             Method::kRk4,   Method::kDopri5, Method::kRosenbrock};
+  const int n_calls = std::max(1, a.steps);
   for (const auto* info : builtin_models()) {
     ModelInstance m(*info);
-    const double h = 0.0005;
+    const double h = info->kind == gen::ModelKind::kDiscrete ? info->baked_step_s : 0.0005;
+    auto report = [&](const std::string& solver, double us) {
+      std::printf("  %-16s %-12s %12.2f %14.0f\n", info->name, solver.c_str(), us, h * 1e6 / us);
+      steps.push_back({{"model", info->name}, {"solver", solver}, {"us_per_step", us}, {"step_s", h}});
+    };
+    if (info->kind == gen::ModelKind::kDiscrete) {
+      std::vector<double> xn(static_cast<size_t>(info->num_states));
+      double t = 0;
+      report("discrete", median_us(
+                             [&] {
+                               m.compute_outputs();
+                               info->update(t, m.states().data(), m.inputs().data(), m.param_slots().data(),
+                                            xn.data());
+                               std::copy(xn.begin(), xn.end(), m.states().begin());
+                               t += h;
+                             },
+                             n_calls));
+      continue;
+    }
     for (Method meth : methods) {
       Integrator integ(meth, m.size());
       m.reset();
       double t = 0;
-      const double us = median_us(
-          [&] {
-            integ.step(m, t, h, m.states().data());
-            t += h;
-            m.compute_outputs();
-          },
-          meth == Method::kRosenbrock ? 200 : 2000);
-      std::printf("  %-12s %-12s %12.2f %14.0f\n", info->name, std::string(method_name(meth)).c_str(), us,
-                  h * 1e6 / us);
-      steps.push_back(
-          {{"model", info->name}, {"solver", std::string(method_name(meth))}, {"us_per_step", us}});
+      report(std::string(method_name(meth)),
+             median_us(
+                 [&] {
+                   m.compute_outputs();
+                   integ.step(m, t, h, m.states().data());
+                   t += h;
+                 },
+                 meth == Method::kRosenbrock ? std::max(1, n_calls / 10) : n_calls));
     }
     m.reset();
-    const double us_out = median_us([&] { m.compute_outputs(); }, 5000);
-    std::printf("  %-12s %-12s %12.2f\n", info->name, "outputs()", us_out);
-    steps.push_back({{"model", info->name}, {"solver", "outputs_only"}, {"us_per_step", us_out}});
+    report("outputs()", median_us([&] { m.compute_outputs(); }, n_calls));
   }
   out["step_cost"] = steps;
 

@@ -26,6 +26,7 @@ int validate_scenarios(const std::vector<std::string>& files, bool verbose);
 struct BenchArgs {
   std::string scenario = "scenarios/vehicle_demo.yaml";
   double sil_duration_s = 20.0;
+  int steps = 2000;  ///< calls per repetition of each step-cost measurement
   double rt_seconds = 10.0;
   int fifo_priority = 0;
   bool skip_realtime = false;

@@ -163,6 +163,9 @@ int main(int argc, char** argv) {
   bench->add_option("--sil-duration", ba.sil_duration_s, "simulated seconds of the SIL run")
       ->check(CLI::Range(0.1, 1e5))
       ->capture_default_str();
+  bench->add_option("--steps", ba.steps, "model steps per repetition of each step-cost measurement")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
   bench->add_option("--rt-seconds", ba.rt_seconds, "seconds of the real-time and cyclictest runs")
       ->check(CLI::Range(0.1, 3600.0))
       ->capture_default_str();

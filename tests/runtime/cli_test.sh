@@ -102,6 +102,15 @@ check "a long SIL run with --progress exits 0" test $? -eq 0
 check "it printed a progress line" contains "$work/prog.txt" "x real time"
 check "the progress line shows the simulated time" grep -qE '^t = [0-9.]+ / 200.0 s' "$work/prog.txt"
 
+# bench, briefly (its numbers are measured by hand, never asserted)
+$vmsim bench --steps 5 --sil-duration 0.5 --rt-seconds 0.2 --json "$work/bench.json" >"$work/bench.txt" 2>&1
+check "vmsim bench runs" test $? -eq 0
+check "bench reports every model's step cost" contains "$work/bench.txt" "arm_controller"
+check "bench reports the SIL real-time factor" contains "$work/bench.txt" "x real time ("
+check "bench reports the wake-up latency" contains "$work/bench.txt" "vmsim run --mode realtime"
+check "bench reports cyclictest or says why not" grep -qE 'cyclictest( -m|: NOT RUN)' "$work/bench.txt"
+check "bench writes its JSON" contains "$work/bench.json" '"step_cost"'
+
 # the commands from before issue 4
 $vmsim maneuver --duration 5 >"$work/man.txt" 2>&1
 check "vmsim maneuver still runs" test $? -eq 0
