@@ -172,8 +172,10 @@ TEST(RealTimePath, NoAllocationInTheLoopForAnySolverInSilAndRealTime) {
   }
 }
 
-TEST(RealTimePath, NoAllocationInTheDemoScenario) {
+TEST(RealTimePath, NoAllocationInTheDemoScenarios) {
   EXPECT_EQ(allocations_in_loop(test::scenario_path("vehicle_demo.yaml"), RunMode::kRealtime, 2.0), 0);
+  // the coupled plant with the discrete arm controller, wired by name
+  EXPECT_EQ(allocations_in_loop(test::scenario_path("plant_demo.yaml"), RunMode::kRealtime, 0.5), 0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "arm_controller/arm_controller.h"
+#include "plant/plant.h"
 #include "runtime/sched/scheduler.h"
 #include "vehicle/vehicle.h"
 
@@ -50,11 +51,42 @@ TEST(ModelTask, BakedSolverReproducesTheGeneratedStep) {
   double worst = 0.0;
   for (size_t i = 0; i < x.size(); ++i)
     worst = std::max(worst, std::abs(x[i] - xr[i]) / (1.0 + std::abs(xr[i])));
-  EXPECT_LT(worst, 1e-12) << "baked mode must be the generated ode4 at 0.5 ms";
+  EXPECT_EQ(worst, 0.0) << "baked mode must be the generated ode4 at 0.5 ms, bit for bit";
   // At 1 kHz the baked step runs twice per tick, and still equals the generated step.
   const auto x2 = run_task(baked, 1000.0, n / 2);
   for (size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x2[i], xr[i], 1e-9 * (1.0 + std::abs(xr[i]))) << i;
   EXPECT_GT(std::abs(ref.X.x_W_m), 0.1) << "the test drive must move the truck";
+}
+
+TEST(ModelTask, BakedSolverReproducesTheCoupledPlantsGeneratedStep) {
+  namespace pl = gen::plant;
+  pl::Model ref;
+  pl::initialize(ref);
+  ref.U.valve_cmd_boom = 0.4;
+  ref.U.valve_cmd_slew = -0.3;
+  const int n = 1000;
+  for (int k = 0; k < n; ++k) pl::step(ref);
+  ASSERT_EQ(ref.error_status, nullptr);
+  Scheduler s(2000.0);
+  SolverChoice baked;
+  baked.baked = true;
+  auto t = std::make_unique<ModelTask>(pl::info(), baked, 0.0005);
+  ModelTask* m = t.get();
+  m->model().set_input("valve_cmd_boom", 0.4);
+  m->model().set_input("valve_cmd_slew", -0.3);
+  s.add(std::move(t), TaskSpec{});
+  s.connect();
+  MonotonicClock clock;
+  for (int k = 0; k < n; ++k) ASSERT_EQ(s.tick(clock), Scheduler::TickResult::kOk);
+  const double* xr = reinterpret_cast<const double*>(&ref.X);
+  double worst = 0.0;
+  for (int i = 0; i < pl::kNumStates; ++i) {
+    const double x = m->model().states()[static_cast<size_t>(i)];
+    worst = std::max(worst, std::abs(x - xr[i]) / (1.0 + std::abs(xr[i])));
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(std::abs(m->model().state("joint_boom_rad") - pl::Params{}.initial_boom_rad), 1e-3)
+      << "the valve commands must move the boom";
 }
 
 TEST(ModelTask, SubstepsConvergeToTheReference) {
