@@ -62,3 +62,8 @@ cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL vmsim_write_extensions
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
+
+# Control design (LQR, LQ games) for the simulated human and the automation.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
+  add_subdirectory(control)
+endif()
