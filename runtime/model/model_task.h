@@ -1,0 +1,83 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runtime/integrate/integrator.h"
+#include "runtime/model/model_instance.h"
+#include "runtime/sched/task.h"
+
+namespace vmsim {
+
+/// How a model is advanced: the runtime's own integrator with N inner steps per tick, or the
+/// solver the model's code generation baked in (its baked_solver at its baked_step_s).
+struct SolverChoice {
+  bool baked = false;  ///< true: the model's baked-in solver and step; method/substeps unused
+  Method method = Method::kRk4;
+  int substeps = 1;  ///< inner steps per task period (>= 1)
+};
+
+/// A generated model as a scheduler task. Each run, in Embedded Coder's order: read its inputs
+/// from the bus, compute and write its outputs at t, then advance the states to t + period
+/// (continuous models: integrate; discrete models: their update, once per sample time).
+///
+/// Outputs go on the bus under their own names (e.g. `chassis_vx_B_mps`). An input reads, in
+/// this order: the bus signal connect_input() named (times a gain, plus an offset), else a signal
+/// `cmd.<input name>` when one exists (what controllers write), else a signal of the input's own
+/// name that another task writes (another model's output: the arm controller's `valve_cmd_boom`
+/// feeds the plant's), else holds its value (the generated default or a value set before).
+///
+/// Non-finite guard: when a state turns NaN or Inf the task fails the run; failure() names the
+/// state, the time and the inputs of that step.
+class ModelTask final : public Task {
+ public:
+  /// `period_s` is the task's period (to check a baked step or a discrete sample time against).
+  /// Throws std::invalid_argument when the baked step does not divide it, the baked solver is
+  /// unknown, or a discrete model's sample time is not the period.
+  ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, double period_s);
+
+  std::string_view name() const noexcept override { return model_.name(); }
+  void declare(SignalBus& bus) override;
+  void connect(const SignalBus& bus) override;
+  void step(TaskIo& io) noexcept override;
+  std::string failure() const override;
+
+  /// The model's data: set parameters, states and held inputs here before connect().
+  ModelInstance& model() noexcept { return model_; }
+  /// Feeds model input `input` from gain * `signal` + offset (the signal is checked at connect()).
+  void connect_input(const std::string& input, const std::string& signal, double gain = 1.0,
+                     double offset = 0.0);
+  /// A discrete model (update at its sample time) rather than a continuous one.
+  bool discrete() const noexcept { return integrator_ == nullptr; }
+  /// Effective solver (after resolving `baked`); meaningless for discrete models.
+  Method method() const noexcept { return integrator_ ? integrator_->method() : Method::kEuler; }
+  /// "rk4", "baked ode4", "discrete".
+  std::string solver_name() const;
+  int substeps() const noexcept { return substeps_; }
+  /// Where each input comes from, "input <- signal" or "input = value" lines (for validate).
+  std::string wiring() const;
+
+ private:
+  ModelInstance model_;
+  std::unique_ptr<Integrator> integrator_;
+  int substeps_;
+  bool baked_;
+  struct ExplicitInput {
+    int input;
+    std::string signal;
+    double gain, offset;
+  };
+  std::vector<ExplicitInput> explicit_inputs_;
+  std::vector<SignalId> in_ids_;  // per model input, -1 = held
+  std::vector<std::string> in_names_;
+  std::vector<double> in_gain_, in_offset_;
+  std::vector<double> x_next_;     // discrete update
+  std::vector<SignalId> out_ids_;  // per model output
+  // failure diagnosis, captured in step() without formatting
+  int bad_state_ = -1;
+  double bad_t0_ = 0.0, bad_t1_ = 0.0;
+  std::vector<double> bad_inputs_;
+};
+
+}  // namespace vmsim
