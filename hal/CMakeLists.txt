@@ -24,9 +24,10 @@ target_link_libraries(vmsim_hal
   PUBLIC vmsim_hal_interface PkgConfig::LIBEVDEV Threads::Threads
   PRIVATE yaml-cpp vmsim_warnings)
 
-# `vmsim devices`: add_devices_command(CLI::App&), for the runtime's vmsim CLI.
-add_library(vmsim_hal_cli STATIC cli/devices_command.cpp)
-target_link_libraries(vmsim_hal_cli PUBLIC vmsim_hal CLI11::CLI11 PRIVATE vmsim_warnings)
+# `vmsim devices` and the `rig` source kind, plugged into the runtime's vmsim CLI.
+add_library(vmsim_hal_cli STATIC cli/devices_command.cpp cli/extension.cpp)
+target_link_libraries(vmsim_hal_cli PUBLIC vmsim_hal CLI11::CLI11 vmsim_runtime PRIVATE vmsim_warnings)
+vmsim_add_extension(NAME hal TARGET vmsim_hal_cli)
 
 # The same subcommand standalone, for tests and for a rig PC without the full vmsim.
 add_executable(vmsim-devices cli/vmsim_devices_main.cpp)
