@@ -20,7 +20,7 @@ import os
 
 import sympy as sp
 
-from plant.arm import CYLINDERS, JOINTS
+from plant.arm import CYLINDERS, JOINTS, linkage, piston_areas
 from vmsimgen.model import Model
 
 R = sp.Rational
@@ -100,12 +100,8 @@ def build(repo):
     limits = {j: p(f"rate_limit_{j}_radps") for j in JOINTS}
     lever, area_in, flow = {}, {}, {}
     for j in CYLINDERS:
-        a, c, g0 = p(f"{j}_cyl_a_m"), p(f"{j}_cyl_c_m"), p(f"{j}_cyl_gamma0_rad")
-        gam = q[j] + g0
-        L = sp.sqrt(a**2 + c**2 - 2 * a * c * sp.cos(gam))
-        lever[j] = m.let(f"{j}_lever_m", a * c * sp.sin(gam) / L, "m", "cylinder lever arm")
-        A_A = sp.pi * p(f"{j}_bore_m") ** 2 / 4
-        A_B = sp.pi * (p(f"{j}_bore_m") ** 2 - p(f"{j}_rod_m") ** 2) / 4
+        lever[j] = m.let(f"{j}_lever_m", linkage(p, j, sp.cos(q[j]), sp.sin(q[j]))[1], "m", "cylinder lever arm")
+        A_A, A_B = piston_areas(p, j)
         area_in[j] = sp.Piecewise((A_A, raw[j] >= 0), (A_B, True))
         flow[j] = area_in[j] * lever[j] * sp.Abs(raw[j])
     Dg = p("slew_motor_displacement_m3prad") * p("slew_gear_ratio")
@@ -142,8 +138,8 @@ def build(repo):
         if j == "slew":
             Q_d = Dg * rate[j]
         else:
-            Q_d = sp.Piecewise((sp.pi * p(f"{j}_bore_m") ** 2 / 4, rate[j] >= 0),
-                               (sp.pi * (p(f"{j}_bore_m") ** 2 - p(f"{j}_rod_m") ** 2) / 4, True)) * lever[j] * rate[j]
+            A_A, A_B = piston_areas(p, j)
+            Q_d = sp.Piecewise((A_A, rate[j] >= 0), (A_B, True)) * lever[j] * rate[j]
         # flow feed-forward, past the spool's overlap (dead-band compensation, ramped in near zero flow)
         q_small = R(1, 1000) * p(f"valve_flow_{j}_m3ps")
         u_ff = Q_d / (K[j] * sp.sqrt(sp.Max(dp_min, pS - p_in))) + p("valve_overlap") * Q_d / (sp.Abs(Q_d) + q_small)

@@ -22,6 +22,22 @@ EPS_V_MPS = R(1, 10000)  # |v| in LuGre, m/s
 EPS_W_RADPS = R(1, 10000)  # |omega| in LuGre, rad/s
 
 
+def piston_areas(p, j):
+    """(piston-side, rod-side) area of cylinder j, m^2."""
+    bore, rod = p(f"{j}_bore_m"), p(f"{j}_rod_m")
+    return sp.pi * bore**2 / 4, sp.pi * (bore**2 - rod**2) / 4
+
+
+def linkage(p, j, cos_phi, sin_phi):
+    """Pin-to-pin length L and lever arm r = dL/dphi of cylinder j at joint angle phi (given by its
+    cosine and sine): L = sqrt(a^2 + c^2 - 2 a c cos(phi + gamma0)), physics.md 2.9."""
+    a, c, g0 = p(f"{j}_cyl_a_m"), p(f"{j}_cyl_c_m"), p(f"{j}_cyl_gamma0_rad")
+    cos_gamma = cos_phi * sp.cos(g0) - sin_phi * sp.sin(g0)
+    sin_gamma = sin_phi * sp.cos(g0) + cos_phi * sp.sin(g0)
+    L = sp.sqrt(a**2 + c**2 - 2 * a * c * cos_gamma)
+    return L, a * c * sin_gamma / L
+
+
 def lugre(m, name, v, z, fc, fs, vs, sigma0, sigma1, sigma2, eps):
     """LuGre friction (Canudas de Wit 1995; physics.md 2.8) on velocity v with bristle state z:
     dz/dt = v - sigma0 |v| z / g(v), g = F_c + (F_s - F_c) exp(-(v/v_s)^2),
@@ -72,21 +88,18 @@ class Manipulator:
         # ---- cylinder linkages (physics.md 2.9)
         self.cyl = {}
         for j in CYLINDERS:
-            a, c, g0 = p(f"{j}_cyl_a_m"), p(f"{j}_cyl_c_m"), p(f"{j}_cyl_gamma0_rad")
-            length = lambda phi: sp.sqrt(a**2 + c**2 - 2 * a * c * sp.cos(phi + g0))  # noqa: E731
-            L_min = m.let(f"{j}_cyl_length_min_m", length(p(f"{j}_min_rad")), "m", "pin-to-pin length, retracted")
-            stroke = m.let(f"{j}_cyl_stroke_m", length(p(f"{j}_max_rad")) - L_min, "m", "stroke")
-            cq, sq = self.cs[j]
-            cg, sg = sp.cos(g0), sp.sin(g0)
-            cos_gamma = cq * cg - sq * sg
-            sin_gamma = sq * cg + cq * sg
-            L = m.let(f"{j}_cyl_length_m", sp.sqrt(a**2 + c**2 - 2 * a * c * cos_gamma), "m", "pin-to-pin length")
-            r = m.let(f"{j}_lever_m", a * c * sin_gamma / L, "m", "effective lever arm dL/dphi")
+            lo, hi = p(f"{j}_min_rad"), p(f"{j}_max_rad")
+            L_min = m.let(f"{j}_cyl_length_min_m", linkage(p, j, sp.cos(lo), sp.sin(lo))[0], "m",
+                          "pin-to-pin length, retracted")
+            stroke = m.let(f"{j}_cyl_stroke_m", linkage(p, j, sp.cos(hi), sp.sin(hi))[0] - L_min, "m", "stroke")
+            L_expr, r_expr = linkage(p, j, *self.cs[j])
+            L = m.let(f"{j}_cyl_length_m", L_expr, "m", "pin-to-pin length")
+            r = m.let(f"{j}_lever_m", r_expr.subs(L_expr, L), "m", "effective lever arm dL/dphi")
             x = m.let(f"{j}_cyl_position_m", L - L_min, "m", "piston position from fully retracted")
             xd = m.let(f"{j}_cyl_velocity_mps", r * self.qd[j], "m/s", "piston velocity")
-            A_A = m.let(f"{j}_area_A_m2", sp.pi * p(f"{j}_bore_m") ** 2 / 4, "m^2", "piston-side area")
-            A_B = m.let(f"{j}_area_B_m2", sp.pi * (p(f"{j}_bore_m") ** 2 - p(f"{j}_rod_m") ** 2) / 4, "m^2",
-                        "rod-side area")
+            areas = piston_areas(p, j)
+            A_A = m.let(f"{j}_area_A_m2", areas[0], "m^2", "piston-side area")
+            A_B = m.let(f"{j}_area_B_m2", areas[1], "m^2", "rod-side area")
             self.cyl[j] = dict(L_min=L_min, stroke=stroke, L=L, r=r, x=x, xd=xd, A_A=A_A, A_B=A_B)
 
     def slew_motor_volume(self):

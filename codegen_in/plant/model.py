@@ -11,7 +11,7 @@ import os
 
 import sympy as sp
 
-from plant.arm import CYLINDERS, JOINTS, Manipulator
+from plant.arm import CYLINDERS, JOINTS, Manipulator, linkage, piston_areas
 from plant.hydraulics import Hydraulics
 from vehicle.model import Vehicle
 from vmsimgen.model import Model
@@ -38,12 +38,8 @@ def holding_pressures(m, arm):
     order = list(CYLINDERS)
     for k, j in enumerate(order):
         torque = g * sum(mass[i] * (x_com[i] - x_joint[j]) for i in order[k:])
-        a, c, g0 = p(f"{j}_cyl_a_m"), p(f"{j}_cyl_c_m"), p(f"{j}_cyl_gamma0_rad")
-        gam = p(f"initial_{j}_rad") + g0
-        Lc = sp.sqrt(a**2 + c**2 - 2 * a * c * sp.cos(gam))
-        r = a * c * sp.sin(gam) / Lc
-        A_A = sp.pi * p(f"{j}_bore_m") ** 2 / 4
-        A_B = sp.pi * (p(f"{j}_bore_m") ** 2 - p(f"{j}_rod_m") ** 2) / 4
+        _, r = linkage(p, j, sp.cos(p(f"initial_{j}_rad")), sp.sin(p(f"initial_{j}_rad")))
+        A_A, A_B = piston_areas(p, j)
         out[j] = ((torque / r + pB0 * A_B) / A_A, pB0)
     return out
 
@@ -133,16 +129,7 @@ def outputs(m, veh, arm, hyd):
         O(f"base_moment_{a}_C_Nm", "N m", f"moment of the arm on the chassis about the slew bearing, chassis {a}",
           M_C[i])
     # centre of gravity of the whole machine (tipping: compare with the wheel contact polygon)
-    mass = 0
-    first = sp.zeros(3, 1)
-    for b in tree.bodies:
-        mb = b.inertia[3, 3]
-        if mb == 0:
-            continue
-        C = b.inertia[0:3, 3:6]
-        com = sp.Matrix([C[2, 1], C[0, 2], C[1, 0]]) / mb
-        first = first + mb * (b.p_W + b.R_WB * com)
-        mass = mass + mb
+    com = tree.centre_of_mass_W()
     for i, a in enumerate("xyz"):
-        O(f"machine_com_{a}_W_m", "m", f"centre of gravity of the whole machine, world {a}", first[i] / mass)
+        O(f"machine_com_{a}_W_m", "m", f"centre of gravity of the whole machine, world {a}", com[i])
     veh.energy_outputs()

@@ -403,18 +403,28 @@ class Tree:
             f[i] = fi
         return f[root]
 
-    def gravity_potential(self):
-        """-sum m_i g_W . p_com_i: the potential energy of gravity (zero at the world origin)."""
+    def _mass_com_W(self):
+        """(mass, world position of its centre of mass) of every body with mass."""
         self._prepare()
-        total = 0
+        out = []
         for b in self.bodies:
             mass = b.inertia[3, 3]
             if mass == 0:
                 continue
-            C = b.inertia[0:3, 3:6]
+            C = b.inertia[0:3, 3:6]  # = mass * skew(com)
             com = sp.Matrix([C[2, 1], C[0, 2], C[1, 0]]) / mass
-            total += -mass * (self.gravity_W.T * (b.p_W + b.R_WB * com))[0, 0]
-        return total
+            out.append((mass, b.p_W + b.R_WB * com))
+        return out
+
+    def gravity_potential(self):
+        """-sum m_i g_W . p_com_i: the potential energy of gravity (zero at the world origin)."""
+        return sum(-mass * (self.gravity_W.T * p)[0, 0] for mass, p in self._mass_com_W())
+
+    def centre_of_mass_W(self):
+        """World position of the whole tree's centre of mass."""
+        parts = self._mass_com_W()
+        total = sum(mass for mass, _ in parts)
+        return sum((mass * p for mass, p in parts), sp.zeros(3, 1)) / total
 
     def kinetic_energy(self):
         """0.5 * sum v_i^T I_i v_i (for tests of the generated code)."""

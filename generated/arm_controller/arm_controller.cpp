@@ -151,10 +151,13 @@ void update_derived_raw(double* p) noexcept {
   const double boom_min_rad = p[27];
   const double tool_max_rad = p[32];
   const double tool_min_rad = p[31];
+  const double boom_cyl_gamma0_rad = p[35];
   const double boom_cyl_a_m = p[33];
   const double boom_cyl_c_m = p[34];
+  const double arm_cyl_gamma0_rad = p[38];
   const double arm_cyl_a_m = p[36];
   const double arm_cyl_c_m = p[37];
+  const double tool_cyl_gamma0_rad = p[41];
   const double tool_cyl_a_m = p[39];
   const double tool_cyl_c_m = p[40];
   const double arm_bore_m = p[44];
@@ -189,25 +192,31 @@ void update_derived_raw(double* p) noexcept {
   p[64] = boom_min_rad + ik_limit_margin_rad;  // derived5
   p[65] = ik_limit_margin_rad - tool_max_rad;  // derived6
   p[66] = ik_limit_margin_rad + tool_min_rad;  // derived7
-  p[67] = boom_cyl_a_m*boom_cyl_c_m;  // derived8
-  p[68] = (boom_cyl_a_m*boom_cyl_a_m) + (boom_cyl_c_m*boom_cyl_c_m);  // derived9
-  p[69] = arm_cyl_a_m*arm_cyl_c_m;  // derived10
-  p[70] = (arm_cyl_a_m*arm_cyl_a_m) + (arm_cyl_c_m*arm_cyl_c_m);  // derived11
-  p[71] = tool_cyl_a_m*tool_cyl_c_m;  // derived12
-  p[72] = (tool_cyl_a_m*tool_cyl_a_m) + (tool_cyl_c_m*tool_cyl_c_m);  // derived13
-  p[73] = cse1*cse2;  // derived14
-  p[74] = cse2*(-(arm_rod_m*arm_rod_m) + cse1);  // derived15
-  p[75] = cse2*cse3;  // derived16
-  p[76] = cse2*(-(boom_rod_m*boom_rod_m) + cse3);  // derived17
-  p[77] = cse4;  // derived18
-  p[78] = cse2*cse5;  // derived19
-  p[79] = cse2*(cse5 - (tool_rod_m*tool_rod_m));  // derived20
-  p[80] = flow_margin*motor_nominal_speed_radps*pump_displacement_m3prad*pump_volumetric_efficiency;  // derived21
-  p[81] = cse4*valve_overlap;  // derived22
-  p[82] = cse4*cse6/valve_flow_slew_m3ps;  // derived23
-  p[83] = cse6/valve_flow_boom_m3ps;  // derived24
-  p[84] = cse6/valve_flow_arm_m3ps;  // derived25
-  p[85] = cse6/valve_flow_tool_m3ps;  // derived26
+  p[67] = std::cos(boom_cyl_gamma0_rad);  // derived8
+  p[68] = std::sin(boom_cyl_gamma0_rad);  // derived9
+  p[69] = boom_cyl_a_m*boom_cyl_c_m;  // derived10
+  p[70] = (boom_cyl_a_m*boom_cyl_a_m) + (boom_cyl_c_m*boom_cyl_c_m);  // derived11
+  p[71] = std::cos(arm_cyl_gamma0_rad);  // derived12
+  p[72] = std::sin(arm_cyl_gamma0_rad);  // derived13
+  p[73] = arm_cyl_a_m*arm_cyl_c_m;  // derived14
+  p[74] = (arm_cyl_a_m*arm_cyl_a_m) + (arm_cyl_c_m*arm_cyl_c_m);  // derived15
+  p[75] = std::cos(tool_cyl_gamma0_rad);  // derived16
+  p[76] = std::sin(tool_cyl_gamma0_rad);  // derived17
+  p[77] = tool_cyl_a_m*tool_cyl_c_m;  // derived18
+  p[78] = (tool_cyl_a_m*tool_cyl_a_m) + (tool_cyl_c_m*tool_cyl_c_m);  // derived19
+  p[79] = cse1*cse2;  // derived20
+  p[80] = cse2*(-(arm_rod_m*arm_rod_m) + cse1);  // derived21
+  p[81] = cse2*cse3;  // derived22
+  p[82] = cse2*(-(boom_rod_m*boom_rod_m) + cse3);  // derived23
+  p[83] = cse4;  // derived24
+  p[84] = cse2*cse5;  // derived25
+  p[85] = cse2*(cse5 - (tool_rod_m*tool_rod_m));  // derived26
+  p[86] = flow_margin*motor_nominal_speed_radps*pump_displacement_m3prad*pump_volumetric_efficiency;  // derived27
+  p[87] = cse4*valve_overlap;  // derived28
+  p[88] = cse4*cse6/valve_flow_slew_m3ps;  // derived29
+  p[89] = cse6/valve_flow_boom_m3ps;  // derived30
+  p[90] = cse6/valve_flow_arm_m3ps;  // derived31
+  p[91] = cse6/valve_flow_tool_m3ps;  // derived32
 }
 
 void initial_states_raw(const double* p, double* x) noexcept {
@@ -236,8 +245,8 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
   const double rate_ref_slew_radps = rate_ramp_slew_radps;  // [rad/s] slew desired rate
   const double tracking_error_max_rad = p[14];
   const double started = x[0];
-  const double cse37 = started == 0.0;
-  const double cse38 = -tracking_error_max_rad;
+  const double cse40 = started == 0.0;
+  const double cse41 = -tracking_error_max_rad;
   const double joint_boom_rad = u[5];
   const double joint_boom_ref_rad = x[2];
   const double rate_ramp_boom_radps = x[7];
@@ -252,185 +261,191 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
   const double rate_ref_tool_radps = rate_ramp_tool_radps;  // [rad/s] tool desired rate
   const double cmd_tool_pitch_radps = u[3];
   const double tool_pitch_ref_rad = x[5];
-  const double cse0 = joint_arm_rad + joint_boom_rad;
-  const double cse1 = cse0 + joint_tool_rad;
+  const double cse2 = joint_arm_rad + joint_boom_rad;
+  const double cse3 = cse2 + joint_tool_rad;
   const double cmd_slew_radps = u[2];
-  const double derived10 = p[69];
-  const double derived11 = p[70];
-  const double arm_cyl_gamma0_rad = p[38];
-  const double cse31 = arm_cyl_gamma0_rad + joint_arm_rad;
-  const double arm_lever_m = derived10*std::sin(cse31)/std::sqrt(-2.0*derived10*std::cos(cse31) + derived11);  // [m] cylinder lever arm
-  const double derived8 = p[67];
-  const double derived9 = p[68];
-  const double boom_cyl_gamma0_rad = p[35];
-  const double cse30 = boom_cyl_gamma0_rad + joint_boom_rad;
-  const double boom_lever_m = derived8*std::sin(cse30)/std::sqrt(-2.0*derived8*std::cos(cse30) + derived9);  // [m] cylinder lever arm
+  const double derived12 = p[71];
+  const double derived13 = p[72];
   const double derived14 = p[73];
   const double derived15 = p[74];
-  const double derived16 = p[75];
-  const double derived17 = p[76];
-  const double derived18 = p[77];
-  const double derived19 = p[78];
+  const double cse32 = std::sin(joint_arm_rad);
+  const double cse33 = std::cos(joint_arm_rad);
+  const double arm_lever_m = derived14*(cse32*derived12 + cse33*derived13)/std::sqrt(-2.0*derived14*(-cse32*derived13 + cse33*derived12) + derived15);  // [m] cylinder lever arm
+  const double derived10 = p[69];
+  const double derived11 = p[70];
+  const double derived8 = p[67];
+  const double derived9 = p[68];
+  const double cse0 = std::sin(joint_boom_rad);
+  const double cse1 = std::cos(joint_boom_rad);
+  const double boom_lever_m = derived10*(cse0*derived8 + cse1*derived9)/std::sqrt(-2.0*derived10*(-cse0*derived9 + cse1*derived8) + derived11);  // [m] cylinder lever arm
   const double derived20 = p[79];
   const double derived21 = p[80];
+  const double derived22 = p[81];
+  const double derived23 = p[82];
+  const double derived24 = p[83];
+  const double derived25 = p[84];
+  const double derived26 = p[85];
+  const double derived27 = p[86];
   const double cmd_height_mps = u[1];
   const double cmd_reach_mps = u[0];
   const double boom_length_m = p[24];
-  const double s_th2 = std::sin(joint_boom_rad);
+  const double s_th2 = cse0;
   const double arm_length_m = p[25];
-  const double s_th3 = std::sin(cse0);
-  const double s_th4 = std::sin(cse1);
+  const double s_th3 = std::sin(cse2);
+  const double s_th4 = std::sin(cse3);
   const double tool_length_m = p[26];
-  const double cse2 = s_th4*tool_length_m;
-  const double cse3 = arm_length_m*s_th3 + cse2;
-  const double jac_00 = -boom_length_m*s_th2 - cse3;
-  const double jac_01 = -cse3;
-  const double jac_02 = -cse2;
-  const double c_th2 = std::cos(joint_boom_rad);
-  const double c_th3 = std::cos(cse0);
-  const double c_th4 = std::cos(cse1);
-  const double cse4 = c_th4*tool_length_m;
-  const double cse5 = arm_length_m*c_th3 + cse4;
-  const double jac_10 = boom_length_m*c_th2 + cse5;
-  const double jac_11 = cse5;
-  const double jac_12 = cse4;
+  const double cse4 = s_th4*tool_length_m;
+  const double cse5 = arm_length_m*s_th3 + cse4;
+  const double jac_00 = -boom_length_m*s_th2 - cse5;
+  const double jac_01 = -cse5;
+  const double jac_02 = -cse4;
+  const double c_th2 = cse1;
+  const double c_th3 = std::cos(cse2);
+  const double c_th4 = std::cos(cse3);
+  const double cse6 = c_th4*tool_length_m;
+  const double cse7 = arm_length_m*c_th3 + cse6;
+  const double jac_10 = boom_length_m*c_th2 + cse7;
+  const double jac_11 = cse7;
+  const double jac_12 = cse6;
   const double derived0 = p[59];
   const double derived1 = p[60];
-  const double cse6 = (jac_00*jac_00);
-  const double cse7 = (jac_01*jac_01);
-  const double cse8 = (jac_02*jac_02);
-  const double cse9 = (jac_10*jac_10);
-  const double cse10 = (jac_11*jac_11);
-  const double cse11 = (jac_12*jac_12);
-  const double cse12 = jac_00*jac_10 + jac_01*jac_11 + jac_02*jac_12;
-  const double cse13 = (cse12*cse12);
-  const double cse14 = cse6 + cse7 + cse8;
-  const double cse15 = cse10 + cse11 + cse9;
-  const double ik_sigma_min_sq = (0.5)*cse10 + (0.5)*cse11 + (0.5)*cse6 + (0.5)*cse7 + (0.5)*cse8 + (0.5)*cse9 - 0.5*std::sqrt(std::max(0.0, 4.0*cse13 - 4.0*cse14*cse15 + ((cse14 + cse15)*(cse14 + cse15))));  // [m^2] smallest squared singular value of the reach/height Jacobian
+  const double cse8 = (jac_00*jac_00);
+  const double cse9 = (jac_01*jac_01);
+  const double cse10 = (jac_02*jac_02);
+  const double cse11 = (jac_10*jac_10);
+  const double cse12 = (jac_11*jac_11);
+  const double cse13 = (jac_12*jac_12);
+  const double cse14 = jac_00*jac_10 + jac_01*jac_11 + jac_02*jac_12;
+  const double cse15 = (cse14*cse14);
+  const double cse16 = cse10 + cse8 + cse9;
+  const double cse17 = cse11 + cse12 + cse13;
+  const double ik_sigma_min_sq = (0.5)*cse10 + (0.5)*cse11 + (0.5)*cse12 + (0.5)*cse13 + (0.5)*cse8 + (0.5)*cse9 - 0.5*std::sqrt(std::max(0.0, 4.0*cse15 - 4.0*cse16*cse17 + ((cse16 + cse17)*(cse16 + cse17))));  // [m^2] smallest squared singular value of the reach/height Jacobian
   const double ik_damping_sq = derived1*std::max(0.0, -derived0*ik_sigma_min_sq + 1.0);  // [m^2] damped least squares lambda^2
-  const double cse17 = cse15 + ik_damping_sq;
-  const double cse20 = -cse12;
-  const double cse16 = cse14 + ik_damping_sq;
-  const double ik_det = -cse13 + cse16*cse17;
-  const double cse18 = (1.0/ik_det);
-  const double cse22 = cse18*jac_01;
-  const double cse23 = cse18*jac_11;
-  const double jpinv_10 = cse17*cse22 + cse20*cse23;
-  const double jpinv_11 = cse16*cse23 + cse20*cse22;
+  const double cse19 = cse17 + ik_damping_sq;
+  const double cse22 = -cse14;
+  const double cse18 = cse16 + ik_damping_sq;
+  const double ik_det = -cse15 + cse18*cse19;
+  const double cse20 = (1.0/ik_det);
+  const double cse24 = cse20*jac_01;
+  const double cse25 = cse20*jac_11;
+  const double jpinv_10 = cse19*cse24 + cse22*cse25;
+  const double jpinv_11 = cse18*cse25 + cse22*cse24;
   const double derived2 = p[61];
   const double derived3 = p[62];
   const double ik_limit_gain_ps = p[4];
   const double ik_tool_pitch_gain_ps = p[2];
-  const double cse26 = ((1.0/3.0))*ik_tool_pitch_gain_ps*(-cse1 + tool_pitch_ref_rad);
-  const double cse27 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived2 + joint_arm_rad) + std::max(0.0, derived3 - joint_arm_rad));
+  const double cse28 = ((1.0/3.0))*ik_tool_pitch_gain_ps*(-cse3 + tool_pitch_ref_rad);
+  const double cse29 = cse28 + ik_limit_gain_ps*(-std::max(0.0, derived2 + joint_arm_rad) + std::max(0.0, derived3 - joint_arm_rad));
   const double derived6 = p[65];
   const double derived7 = p[66];
-  const double cse28 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived6 + joint_tool_rad) + std::max(0.0, derived7 - joint_tool_rad));
+  const double cse30 = cse28 + ik_limit_gain_ps*(-std::max(0.0, derived6 + joint_tool_rad) + std::max(0.0, derived7 - joint_tool_rad));
   const double derived4 = p[63];
   const double derived5 = p[64];
-  const double cse29 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived4 + joint_boom_rad) + std::max(0.0, derived5 - joint_boom_rad));
-  const double ik_rate_arm_radps = cmd_height_mps*jpinv_11 + cmd_reach_mps*jpinv_10 + cse27*(-jac_01*jpinv_10 - jac_11*jpinv_11 + 1.0) + cse28*(-jac_02*jpinv_10 - jac_12*jpinv_11) + cse29*(-jac_00*jpinv_10 - jac_10*jpinv_11);  // [rad/s] arm rate from the IK, before scaling
-  const double cse19 = cse18*jac_00;
-  const double cse21 = cse18*jac_10;
-  const double jpinv_00 = cse17*cse19 + cse20*cse21;
-  const double jpinv_01 = cse16*cse21 + cse19*cse20;
-  const double ik_rate_boom_radps = cmd_height_mps*jpinv_01 + cmd_reach_mps*jpinv_00 + cse27*(-jac_01*jpinv_00 - jac_11*jpinv_01) + cse28*(-jac_02*jpinv_00 - jac_12*jpinv_01) + cse29*(-jac_00*jpinv_00 - jac_10*jpinv_01 + 1.0);  // [rad/s] boom rate from the IK, before scaling
-  const double cse24 = cse18*jac_02;
-  const double cse25 = cse18*jac_12;
-  const double jpinv_20 = cse17*cse24 + cse20*cse25;
-  const double jpinv_21 = cse16*cse25 + cse20*cse24;
-  const double ik_rate_tool_radps = cmd_height_mps*jpinv_21 + cmd_reach_mps*jpinv_20 + cse27*(-jac_01*jpinv_20 - jac_11*jpinv_21) + cse28*(-jac_02*jpinv_20 - jac_12*jpinv_21 + 1.0) + cse29*(-jac_00*jpinv_20 - jac_10*jpinv_21);  // [rad/s] tool rate from the IK, before scaling
+  const double cse31 = cse28 + ik_limit_gain_ps*(-std::max(0.0, derived4 + joint_boom_rad) + std::max(0.0, derived5 - joint_boom_rad));
+  const double ik_rate_arm_radps = cmd_height_mps*jpinv_11 + cmd_reach_mps*jpinv_10 + cse29*(-jac_01*jpinv_10 - jac_11*jpinv_11 + 1.0) + cse30*(-jac_02*jpinv_10 - jac_12*jpinv_11) + cse31*(-jac_00*jpinv_10 - jac_10*jpinv_11);  // [rad/s] arm rate from the IK, before scaling
+  const double cse21 = cse20*jac_00;
+  const double cse23 = cse20*jac_10;
+  const double jpinv_00 = cse19*cse21 + cse22*cse23;
+  const double jpinv_01 = cse18*cse23 + cse21*cse22;
+  const double ik_rate_boom_radps = cmd_height_mps*jpinv_01 + cmd_reach_mps*jpinv_00 + cse29*(-jac_01*jpinv_00 - jac_11*jpinv_01) + cse30*(-jac_02*jpinv_00 - jac_12*jpinv_01) + cse31*(-jac_00*jpinv_00 - jac_10*jpinv_01 + 1.0);  // [rad/s] boom rate from the IK, before scaling
+  const double cse26 = cse20*jac_02;
+  const double cse27 = cse20*jac_12;
+  const double jpinv_20 = cse19*cse26 + cse22*cse27;
+  const double jpinv_21 = cse18*cse27 + cse22*cse26;
+  const double ik_rate_tool_radps = cmd_height_mps*jpinv_21 + cmd_reach_mps*jpinv_20 + cse29*(-jac_01*jpinv_20 - jac_11*jpinv_21) + cse30*(-jac_02*jpinv_20 - jac_12*jpinv_21 + 1.0) + cse31*(-jac_00*jpinv_20 - jac_10*jpinv_21);  // [rad/s] tool rate from the IK, before scaling
   const double rate_limit_arm_radps = p[7];
   const double rate_limit_boom_radps = p[6];
   const double rate_limit_slew_radps = p[5];
   const double rate_limit_tool_radps = p[8];
-  const double derived12 = p[71];
-  const double derived13 = p[72];
-  const double tool_cyl_gamma0_rad = p[41];
-  const double cse32 = joint_tool_rad + tool_cyl_gamma0_rad;
-  const double tool_lever_m = derived12*std::sin(cse32)/std::sqrt(-2.0*derived12*std::cos(cse32) + derived13);  // [m] cylinder lever arm
-  const double cse33 = std::fabs(ik_rate_arm_radps);
-  const double cse34 = std::fabs(ik_rate_boom_radps);
-  const double cse35 = std::fabs(cmd_slew_radps);
-  const double cse36 = std::fabs(ik_rate_tool_radps);
-  const double ik_scale = std::min(1.0, std::min(rate_limit_arm_radps/std::max((1.0/1000000000.0), cse33), std::min(rate_limit_boom_radps/std::max((1.0/1000000000.0), cse34), std::min(rate_limit_slew_radps/std::max((1.0/1000000000.0), cse35), std::min(rate_limit_tool_radps/std::max((1.0/1000000000.0), cse36), derived21/std::max((1.0/1000000000000.0), arm_lever_m*cse33*((ik_rate_arm_radps >= 0.0) ? (
-   derived14
-)
-: (
-   derived15
-)) + boom_lever_m*cse34*((ik_rate_boom_radps >= 0.0) ? (
-   derived16
-)
-: (
-   derived17
-)) + cse35*derived18 + cse36*tool_lever_m*((ik_rate_tool_radps >= 0.0) ? (
-   derived19
-)
-: (
+  const double derived16 = p[75];
+  const double derived17 = p[76];
+  const double derived18 = p[77];
+  const double derived19 = p[78];
+  const double cse34 = std::sin(joint_tool_rad);
+  const double cse35 = std::cos(joint_tool_rad);
+  const double tool_lever_m = derived18*(cse34*derived16 + cse35*derived17)/std::sqrt(-2.0*derived18*(-cse34*derived17 + cse35*derived16) + derived19);  // [m] cylinder lever arm
+  const double cse36 = std::fabs(ik_rate_arm_radps);
+  const double cse37 = std::fabs(ik_rate_boom_radps);
+  const double cse38 = std::fabs(cmd_slew_radps);
+  const double cse39 = std::fabs(ik_rate_tool_radps);
+  const double ik_scale = std::min(1.0, std::min(rate_limit_arm_radps/std::max((1.0/1000000000.0), cse36), std::min(rate_limit_boom_radps/std::max((1.0/1000000000.0), cse37), std::min(rate_limit_slew_radps/std::max((1.0/1000000000.0), cse38), std::min(rate_limit_tool_radps/std::max((1.0/1000000000.0), cse39), derived27/std::max((1.0/1000000000000.0), arm_lever_m*cse36*((ik_rate_arm_radps >= 0.0) ? (
    derived20
+)
+: (
+   derived21
+)) + boom_lever_m*cse37*((ik_rate_boom_radps >= 0.0) ? (
+   derived22
+)
+: (
+   derived23
+)) + cse38*derived24 + cse39*tool_lever_m*((ik_rate_tool_radps >= 0.0) ? (
+   derived25
+)
+: (
+   derived26
 ))))))));  // [1] common scale factor of the joint rates (<= 1)
   const double accel_limit_slew_radps2 = p[16];
-  const double cse39 = ((1.0/1000.0))*accel_limit_slew_radps2;
+  const double cse42 = ((1.0/1000.0))*accel_limit_slew_radps2;
   const double accel_limit_boom_radps2 = p[17];
-  const double cse40 = ((1.0/1000.0))*accel_limit_boom_radps2;
+  const double cse43 = ((1.0/1000.0))*accel_limit_boom_radps2;
   const double accel_limit_arm_radps2 = p[18];
-  const double cse41 = ((1.0/1000.0))*accel_limit_arm_radps2;
+  const double cse44 = ((1.0/1000.0))*accel_limit_arm_radps2;
   const double accel_limit_tool_radps2 = p[19];
-  const double cse42 = ((1.0/1000.0))*accel_limit_tool_radps2;
+  const double cse45 = ((1.0/1000.0))*accel_limit_tool_radps2;
   xn[0] = 1.0;  // next started
-  xn[1] = ((cse37) ? (
+  xn[1] = ((cse40) ? (
    joint_slew_rad
 )
 : (
-   std::max(cse38 + joint_slew_rad, std::min(joint_slew_rad + tracking_error_max_rad, joint_slew_ref_rad + ((1.0/1000.0))*rate_ref_slew_radps))
+   std::max(cse41 + joint_slew_rad, std::min(joint_slew_rad + tracking_error_max_rad, joint_slew_ref_rad + ((1.0/1000.0))*rate_ref_slew_radps))
 ));  // next joint_slew_ref_rad
-  xn[2] = ((cse37) ? (
+  xn[2] = ((cse40) ? (
    joint_boom_rad
 )
 : (
-   std::max(cse38 + joint_boom_rad, std::min(joint_boom_rad + tracking_error_max_rad, joint_boom_ref_rad + ((1.0/1000.0))*rate_ref_boom_radps))
+   std::max(cse41 + joint_boom_rad, std::min(joint_boom_rad + tracking_error_max_rad, joint_boom_ref_rad + ((1.0/1000.0))*rate_ref_boom_radps))
 ));  // next joint_boom_ref_rad
-  xn[3] = ((cse37) ? (
+  xn[3] = ((cse40) ? (
    joint_arm_rad
 )
 : (
-   std::max(cse38 + joint_arm_rad, std::min(joint_arm_rad + tracking_error_max_rad, joint_arm_ref_rad + ((1.0/1000.0))*rate_ref_arm_radps))
+   std::max(cse41 + joint_arm_rad, std::min(joint_arm_rad + tracking_error_max_rad, joint_arm_ref_rad + ((1.0/1000.0))*rate_ref_arm_radps))
 ));  // next joint_arm_ref_rad
-  xn[4] = ((cse37) ? (
+  xn[4] = ((cse40) ? (
    joint_tool_rad
 )
 : (
-   std::max(cse38 + joint_tool_rad, std::min(joint_tool_rad + tracking_error_max_rad, joint_tool_ref_rad + ((1.0/1000.0))*rate_ref_tool_radps))
+   std::max(cse41 + joint_tool_rad, std::min(joint_tool_rad + tracking_error_max_rad, joint_tool_ref_rad + ((1.0/1000.0))*rate_ref_tool_radps))
 ));  // next joint_tool_ref_rad
-  xn[5] = ((cse37) ? (
-   cse1
+  xn[5] = ((cse40) ? (
+   cse3
 )
 : (
    ((1.0/1000.0))*cmd_tool_pitch_radps + tool_pitch_ref_rad
 ));  // next tool_pitch_ref_rad
-  xn[6] = ((cse37) ? (
+  xn[6] = ((cse40) ? (
    0.0
 )
 : (
-   rate_ramp_slew_radps + std::max(-cse39, std::min(cse39, cmd_slew_radps*ik_scale - rate_ramp_slew_radps))
+   rate_ramp_slew_radps + std::max(-cse42, std::min(cse42, cmd_slew_radps*ik_scale - rate_ramp_slew_radps))
 ));  // next rate_ramp_slew_radps
-  xn[7] = ((cse37) ? (
+  xn[7] = ((cse40) ? (
    0.0
 )
 : (
-   rate_ramp_boom_radps + std::max(-cse40, std::min(cse40, ik_rate_boom_radps*ik_scale - rate_ramp_boom_radps))
+   rate_ramp_boom_radps + std::max(-cse43, std::min(cse43, ik_rate_boom_radps*ik_scale - rate_ramp_boom_radps))
 ));  // next rate_ramp_boom_radps
-  xn[8] = ((cse37) ? (
+  xn[8] = ((cse40) ? (
    0.0
 )
 : (
-   rate_ramp_arm_radps + std::max(-cse41, std::min(cse41, ik_rate_arm_radps*ik_scale - rate_ramp_arm_radps))
+   rate_ramp_arm_radps + std::max(-cse44, std::min(cse44, ik_rate_arm_radps*ik_scale - rate_ramp_arm_radps))
 ));  // next rate_ramp_arm_radps
-  xn[9] = ((cse37) ? (
+  xn[9] = ((cse40) ? (
    0.0
 )
 : (
-   rate_ramp_tool_radps + std::max(-cse42, std::min(cse42, ik_rate_tool_radps*ik_scale - rate_ramp_tool_radps))
+   rate_ramp_tool_radps + std::max(-cse45, std::min(cse45, ik_rate_tool_radps*ik_scale - rate_ramp_tool_radps))
 ));  // next rate_ramp_tool_radps
 }
 
@@ -439,9 +454,9 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   (void)x;
   (void)u;
   (void)p;
-  const double derived18 = p[77];
-  const double derived22 = p[81];
-  const double derived23 = p[82];
+  const double derived24 = p[83];
+  const double derived28 = p[87];
+  const double derived29 = p[88];
   const double joint_slew_rad = u[4];
   const double joint_slew_rate_radps = u[8];
   const double p_A_slew_Pa = u[12];
@@ -455,14 +470,14 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double valve_min_pressure_drop_Pa = p[15];
   const double joint_slew_ref_rad = x[1];
   const double started = x[0];
-  const double cse37 = started == 0.0;
-  const double cse38 = ((cse37) ? (
+  const double cse40 = started == 0.0;
+  const double cse41 = ((cse40) ? (
    joint_slew_rad
 )
 : (
    joint_slew_ref_rad
 ));
-  const double derived24 = p[83];
+  const double derived30 = p[89];
   const double joint_boom_rad = u[5];
   const double joint_boom_rate_radps = u[9];
   const double p_A_boom_Pa = u[13];
@@ -474,27 +489,29 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double valve_flow_boom_m3ps = p[53];
   const double valve_overlap = p[58];
   const double joint_boom_ref_rad = x[2];
-  const double cse39 = ((cse37) ? (
+  const double cse42 = ((cse40) ? (
    joint_boom_rad
 )
 : (
    joint_boom_ref_rad
 ));
-  const double cse40 = rate_ref_boom_radps >= 0.0;
+  const double cse43 = rate_ref_boom_radps >= 0.0;
+  const double derived10 = p[69];
+  const double derived11 = p[70];
   const double derived8 = p[67];
   const double derived9 = p[68];
-  const double boom_cyl_gamma0_rad = p[35];
-  const double cse30 = boom_cyl_gamma0_rad + joint_boom_rad;
-  const double boom_lever_m = derived8*std::sin(cse30)/std::sqrt(-2.0*derived8*std::cos(cse30) + derived9);  // [m] cylinder lever arm
-  const double derived16 = p[75];
-  const double derived17 = p[76];
-  const double cse41 = boom_lever_m*rate_ref_boom_radps*((cse40) ? (
-   derived16
+  const double cse0 = std::sin(joint_boom_rad);
+  const double cse1 = std::cos(joint_boom_rad);
+  const double boom_lever_m = derived10*(cse0*derived8 + cse1*derived9)/std::sqrt(-2.0*derived10*(-cse0*derived9 + cse1*derived8) + derived11);  // [m] cylinder lever arm
+  const double derived22 = p[81];
+  const double derived23 = p[82];
+  const double cse44 = boom_lever_m*rate_ref_boom_radps*((cse43) ? (
+   derived22
 )
 : (
-   derived17
+   derived23
 ));
-  const double derived25 = p[84];
+  const double derived31 = p[90];
   const double joint_arm_rad = u[6];
   const double joint_arm_rate_radps = u[10];
   const double p_A_arm_Pa = u[14];
@@ -505,27 +522,29 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double rate_ref_arm_radps = rate_ramp_arm_radps;  // [rad/s] arm desired rate
   const double valve_flow_arm_m3ps = p[54];
   const double joint_arm_ref_rad = x[3];
-  const double cse42 = ((cse37) ? (
+  const double cse45 = ((cse40) ? (
    joint_arm_rad
 )
 : (
    joint_arm_ref_rad
 ));
-  const double cse43 = rate_ref_arm_radps >= 0.0;
-  const double derived10 = p[69];
-  const double derived11 = p[70];
-  const double arm_cyl_gamma0_rad = p[38];
-  const double cse31 = arm_cyl_gamma0_rad + joint_arm_rad;
-  const double arm_lever_m = derived10*std::sin(cse31)/std::sqrt(-2.0*derived10*std::cos(cse31) + derived11);  // [m] cylinder lever arm
+  const double cse46 = rate_ref_arm_radps >= 0.0;
+  const double derived12 = p[71];
+  const double derived13 = p[72];
   const double derived14 = p[73];
   const double derived15 = p[74];
-  const double cse44 = arm_lever_m*rate_ref_arm_radps*((cse43) ? (
-   derived14
+  const double cse32 = std::sin(joint_arm_rad);
+  const double cse33 = std::cos(joint_arm_rad);
+  const double arm_lever_m = derived14*(cse32*derived12 + cse33*derived13)/std::sqrt(-2.0*derived14*(-cse32*derived13 + cse33*derived12) + derived15);  // [m] cylinder lever arm
+  const double derived20 = p[79];
+  const double derived21 = p[80];
+  const double cse47 = arm_lever_m*rate_ref_arm_radps*((cse46) ? (
+   derived20
 )
 : (
-   derived15
+   derived21
 ));
-  const double derived26 = p[85];
+  const double derived32 = p[91];
   const double joint_tool_rad = u[7];
   const double joint_tool_rate_radps = u[11];
   const double p_A_tool_Pa = u[15];
@@ -536,146 +555,148 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double rate_ref_tool_radps = rate_ramp_tool_radps;  // [rad/s] tool desired rate
   const double valve_flow_tool_m3ps = p[55];
   const double joint_tool_ref_rad = x[4];
-  const double cse45 = ((cse37) ? (
+  const double cse48 = ((cse40) ? (
    joint_tool_rad
 )
 : (
    joint_tool_ref_rad
 ));
-  const double cse46 = rate_ref_tool_radps >= 0.0;
+  const double cse49 = rate_ref_tool_radps >= 0.0;
+  const double derived25 = p[84];
+  const double derived26 = p[85];
+  const double derived16 = p[75];
+  const double derived17 = p[76];
+  const double derived18 = p[77];
   const double derived19 = p[78];
-  const double derived20 = p[79];
-  const double derived12 = p[71];
-  const double derived13 = p[72];
-  const double tool_cyl_gamma0_rad = p[41];
-  const double cse32 = joint_tool_rad + tool_cyl_gamma0_rad;
-  const double tool_lever_m = derived12*std::sin(cse32)/std::sqrt(-2.0*derived12*std::cos(cse32) + derived13);  // [m] cylinder lever arm
-  const double cse47 = rate_ref_tool_radps*tool_lever_m*((cse46) ? (
-   derived19
+  const double cse34 = std::sin(joint_tool_rad);
+  const double cse35 = std::cos(joint_tool_rad);
+  const double tool_lever_m = derived18*(cse34*derived16 + cse35*derived17)/std::sqrt(-2.0*derived18*(-cse34*derived17 + cse35*derived16) + derived19);  // [m] cylinder lever arm
+  const double cse50 = rate_ref_tool_radps*tool_lever_m*((cse49) ? (
+   derived25
 )
 : (
-   derived20
+   derived26
 ));
   const double cmd_slew_radps = u[2];
-  const double derived21 = p[80];
+  const double derived27 = p[86];
   const double cmd_height_mps = u[1];
   const double cmd_reach_mps = u[0];
   const double boom_length_m = p[24];
-  const double s_th2 = std::sin(joint_boom_rad);
+  const double s_th2 = cse0;
   const double arm_length_m = p[25];
-  const double cse0 = joint_arm_rad + joint_boom_rad;
-  const double s_th3 = std::sin(cse0);
-  const double cse1 = cse0 + joint_tool_rad;
-  const double s_th4 = std::sin(cse1);
+  const double cse2 = joint_arm_rad + joint_boom_rad;
+  const double s_th3 = std::sin(cse2);
+  const double cse3 = cse2 + joint_tool_rad;
+  const double s_th4 = std::sin(cse3);
   const double tool_length_m = p[26];
-  const double cse2 = s_th4*tool_length_m;
-  const double cse3 = arm_length_m*s_th3 + cse2;
-  const double jac_00 = -boom_length_m*s_th2 - cse3;
-  const double jac_01 = -cse3;
-  const double jac_02 = -cse2;
-  const double c_th2 = std::cos(joint_boom_rad);
-  const double c_th3 = std::cos(cse0);
-  const double c_th4 = std::cos(cse1);
-  const double cse4 = c_th4*tool_length_m;
-  const double cse5 = arm_length_m*c_th3 + cse4;
-  const double jac_10 = boom_length_m*c_th2 + cse5;
-  const double jac_11 = cse5;
-  const double jac_12 = cse4;
+  const double cse4 = s_th4*tool_length_m;
+  const double cse5 = arm_length_m*s_th3 + cse4;
+  const double jac_00 = -boom_length_m*s_th2 - cse5;
+  const double jac_01 = -cse5;
+  const double jac_02 = -cse4;
+  const double c_th2 = cse1;
+  const double c_th3 = std::cos(cse2);
+  const double c_th4 = std::cos(cse3);
+  const double cse6 = c_th4*tool_length_m;
+  const double cse7 = arm_length_m*c_th3 + cse6;
+  const double jac_10 = boom_length_m*c_th2 + cse7;
+  const double jac_11 = cse7;
+  const double jac_12 = cse6;
   const double derived0 = p[59];
   const double derived1 = p[60];
-  const double cse6 = (jac_00*jac_00);
-  const double cse7 = (jac_01*jac_01);
-  const double cse8 = (jac_02*jac_02);
-  const double cse9 = (jac_10*jac_10);
-  const double cse10 = (jac_11*jac_11);
-  const double cse11 = (jac_12*jac_12);
-  const double cse12 = jac_00*jac_10 + jac_01*jac_11 + jac_02*jac_12;
-  const double cse13 = (cse12*cse12);
-  const double cse14 = cse6 + cse7 + cse8;
-  const double cse15 = cse10 + cse11 + cse9;
-  const double ik_sigma_min_sq = (0.5)*cse10 + (0.5)*cse11 + (0.5)*cse6 + (0.5)*cse7 + (0.5)*cse8 + (0.5)*cse9 - 0.5*std::sqrt(std::max(0.0, 4.0*cse13 - 4.0*cse14*cse15 + ((cse14 + cse15)*(cse14 + cse15))));  // [m^2] smallest squared singular value of the reach/height Jacobian
+  const double cse8 = (jac_00*jac_00);
+  const double cse9 = (jac_01*jac_01);
+  const double cse10 = (jac_02*jac_02);
+  const double cse11 = (jac_10*jac_10);
+  const double cse12 = (jac_11*jac_11);
+  const double cse13 = (jac_12*jac_12);
+  const double cse14 = jac_00*jac_10 + jac_01*jac_11 + jac_02*jac_12;
+  const double cse15 = (cse14*cse14);
+  const double cse16 = cse10 + cse8 + cse9;
+  const double cse17 = cse11 + cse12 + cse13;
+  const double ik_sigma_min_sq = (0.5)*cse10 + (0.5)*cse11 + (0.5)*cse12 + (0.5)*cse13 + (0.5)*cse8 + (0.5)*cse9 - 0.5*std::sqrt(std::max(0.0, 4.0*cse15 - 4.0*cse16*cse17 + ((cse16 + cse17)*(cse16 + cse17))));  // [m^2] smallest squared singular value of the reach/height Jacobian
   const double ik_damping_sq = derived1*std::max(0.0, -derived0*ik_sigma_min_sq + 1.0);  // [m^2] damped least squares lambda^2
-  const double cse17 = cse15 + ik_damping_sq;
-  const double cse20 = -cse12;
-  const double cse16 = cse14 + ik_damping_sq;
-  const double ik_det = -cse13 + cse16*cse17;
-  const double cse18 = (1.0/ik_det);
-  const double cse22 = cse18*jac_01;
-  const double cse23 = cse18*jac_11;
-  const double jpinv_10 = cse17*cse22 + cse20*cse23;
-  const double jpinv_11 = cse16*cse23 + cse20*cse22;
+  const double cse19 = cse17 + ik_damping_sq;
+  const double cse22 = -cse14;
+  const double cse18 = cse16 + ik_damping_sq;
+  const double ik_det = -cse15 + cse18*cse19;
+  const double cse20 = (1.0/ik_det);
+  const double cse24 = cse20*jac_01;
+  const double cse25 = cse20*jac_11;
+  const double jpinv_10 = cse19*cse24 + cse22*cse25;
+  const double jpinv_11 = cse18*cse25 + cse22*cse24;
   const double derived2 = p[61];
   const double derived3 = p[62];
   const double ik_limit_gain_ps = p[4];
   const double ik_tool_pitch_gain_ps = p[2];
   const double tool_pitch_ref_rad = x[5];
-  const double cse26 = ((1.0/3.0))*ik_tool_pitch_gain_ps*(-cse1 + tool_pitch_ref_rad);
-  const double cse27 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived2 + joint_arm_rad) + std::max(0.0, derived3 - joint_arm_rad));
+  const double cse28 = ((1.0/3.0))*ik_tool_pitch_gain_ps*(-cse3 + tool_pitch_ref_rad);
+  const double cse29 = cse28 + ik_limit_gain_ps*(-std::max(0.0, derived2 + joint_arm_rad) + std::max(0.0, derived3 - joint_arm_rad));
   const double derived6 = p[65];
   const double derived7 = p[66];
-  const double cse28 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived6 + joint_tool_rad) + std::max(0.0, derived7 - joint_tool_rad));
+  const double cse30 = cse28 + ik_limit_gain_ps*(-std::max(0.0, derived6 + joint_tool_rad) + std::max(0.0, derived7 - joint_tool_rad));
   const double derived4 = p[63];
   const double derived5 = p[64];
-  const double cse29 = cse26 + ik_limit_gain_ps*(-std::max(0.0, derived4 + joint_boom_rad) + std::max(0.0, derived5 - joint_boom_rad));
-  const double ik_rate_arm_radps = cmd_height_mps*jpinv_11 + cmd_reach_mps*jpinv_10 + cse27*(-jac_01*jpinv_10 - jac_11*jpinv_11 + 1.0) + cse28*(-jac_02*jpinv_10 - jac_12*jpinv_11) + cse29*(-jac_00*jpinv_10 - jac_10*jpinv_11);  // [rad/s] arm rate from the IK, before scaling
-  const double cse19 = cse18*jac_00;
-  const double cse21 = cse18*jac_10;
-  const double jpinv_00 = cse17*cse19 + cse20*cse21;
-  const double jpinv_01 = cse16*cse21 + cse19*cse20;
-  const double ik_rate_boom_radps = cmd_height_mps*jpinv_01 + cmd_reach_mps*jpinv_00 + cse27*(-jac_01*jpinv_00 - jac_11*jpinv_01) + cse28*(-jac_02*jpinv_00 - jac_12*jpinv_01) + cse29*(-jac_00*jpinv_00 - jac_10*jpinv_01 + 1.0);  // [rad/s] boom rate from the IK, before scaling
-  const double cse24 = cse18*jac_02;
-  const double cse25 = cse18*jac_12;
-  const double jpinv_20 = cse17*cse24 + cse20*cse25;
-  const double jpinv_21 = cse16*cse25 + cse20*cse24;
-  const double ik_rate_tool_radps = cmd_height_mps*jpinv_21 + cmd_reach_mps*jpinv_20 + cse27*(-jac_01*jpinv_20 - jac_11*jpinv_21) + cse28*(-jac_02*jpinv_20 - jac_12*jpinv_21 + 1.0) + cse29*(-jac_00*jpinv_20 - jac_10*jpinv_21);  // [rad/s] tool rate from the IK, before scaling
+  const double cse31 = cse28 + ik_limit_gain_ps*(-std::max(0.0, derived4 + joint_boom_rad) + std::max(0.0, derived5 - joint_boom_rad));
+  const double ik_rate_arm_radps = cmd_height_mps*jpinv_11 + cmd_reach_mps*jpinv_10 + cse29*(-jac_01*jpinv_10 - jac_11*jpinv_11 + 1.0) + cse30*(-jac_02*jpinv_10 - jac_12*jpinv_11) + cse31*(-jac_00*jpinv_10 - jac_10*jpinv_11);  // [rad/s] arm rate from the IK, before scaling
+  const double cse21 = cse20*jac_00;
+  const double cse23 = cse20*jac_10;
+  const double jpinv_00 = cse19*cse21 + cse22*cse23;
+  const double jpinv_01 = cse18*cse23 + cse21*cse22;
+  const double ik_rate_boom_radps = cmd_height_mps*jpinv_01 + cmd_reach_mps*jpinv_00 + cse29*(-jac_01*jpinv_00 - jac_11*jpinv_01) + cse30*(-jac_02*jpinv_00 - jac_12*jpinv_01) + cse31*(-jac_00*jpinv_00 - jac_10*jpinv_01 + 1.0);  // [rad/s] boom rate from the IK, before scaling
+  const double cse26 = cse20*jac_02;
+  const double cse27 = cse20*jac_12;
+  const double jpinv_20 = cse19*cse26 + cse22*cse27;
+  const double jpinv_21 = cse18*cse27 + cse22*cse26;
+  const double ik_rate_tool_radps = cmd_height_mps*jpinv_21 + cmd_reach_mps*jpinv_20 + cse29*(-jac_01*jpinv_20 - jac_11*jpinv_21) + cse30*(-jac_02*jpinv_20 - jac_12*jpinv_21 + 1.0) + cse31*(-jac_00*jpinv_20 - jac_10*jpinv_21);  // [rad/s] tool rate from the IK, before scaling
   const double rate_limit_arm_radps = p[7];
   const double rate_limit_boom_radps = p[6];
   const double rate_limit_slew_radps = p[5];
   const double rate_limit_tool_radps = p[8];
-  const double cse33 = std::fabs(ik_rate_arm_radps);
-  const double cse34 = std::fabs(ik_rate_boom_radps);
-  const double cse35 = std::fabs(cmd_slew_radps);
-  const double cse36 = std::fabs(ik_rate_tool_radps);
-  const double ik_scale = std::min(1.0, std::min(rate_limit_arm_radps/std::max((1.0/1000000000.0), cse33), std::min(rate_limit_boom_radps/std::max((1.0/1000000000.0), cse34), std::min(rate_limit_slew_radps/std::max((1.0/1000000000.0), cse35), std::min(rate_limit_tool_radps/std::max((1.0/1000000000.0), cse36), derived21/std::max((1.0/1000000000000.0), arm_lever_m*cse33*((ik_rate_arm_radps >= 0.0) ? (
-   derived14
-)
-: (
-   derived15
-)) + boom_lever_m*cse34*((ik_rate_boom_radps >= 0.0) ? (
-   derived16
-)
-: (
-   derived17
-)) + cse35*derived18 + cse36*tool_lever_m*((ik_rate_tool_radps >= 0.0) ? (
-   derived19
-)
-: (
+  const double cse36 = std::fabs(ik_rate_arm_radps);
+  const double cse37 = std::fabs(ik_rate_boom_radps);
+  const double cse38 = std::fabs(cmd_slew_radps);
+  const double cse39 = std::fabs(ik_rate_tool_radps);
+  const double ik_scale = std::min(1.0, std::min(rate_limit_arm_radps/std::max((1.0/1000000000.0), cse36), std::min(rate_limit_boom_radps/std::max((1.0/1000000000.0), cse37), std::min(rate_limit_slew_radps/std::max((1.0/1000000000.0), cse38), std::min(rate_limit_tool_radps/std::max((1.0/1000000000.0), cse39), derived27/std::max((1.0/1000000000000.0), arm_lever_m*cse36*((ik_rate_arm_radps >= 0.0) ? (
    derived20
+)
+: (
+   derived21
+)) + boom_lever_m*cse37*((ik_rate_boom_radps >= 0.0) ? (
+   derived22
+)
+: (
+   derived23
+)) + cse38*derived24 + cse39*tool_lever_m*((ik_rate_tool_radps >= 0.0) ? (
+   derived25
+)
+: (
+   derived26
 ))))))));  // [1] common scale factor of the joint rates (<= 1)
-  y[0] = std::max(-1.0, std::min(1.0, derived22*rate_ref_slew_radps/(((1.0/1000.0))*valve_flow_slew_m3ps + std::fabs(derived18*rate_ref_slew_radps)) + derived23*rate_ref_slew_radps/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((rate_ref_slew_radps >= 0.0) ? (
+  y[0] = std::max(-1.0, std::min(1.0, derived28*rate_ref_slew_radps/(((1.0/1000.0))*valve_flow_slew_m3ps + std::fabs(derived24*rate_ref_slew_radps)) + derived29*rate_ref_slew_radps/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((rate_ref_slew_radps >= 0.0) ? (
    p_A_slew_Pa
 )
 : (
    p_B_slew_Pa
-)))) + position_gain_slew*(cse38 - joint_slew_rad) + rate_gain_slew*(-joint_slew_rate_radps + rate_ref_slew_radps)));  // valve_cmd_slew
-  y[1] = std::max(-1.0, std::min(1.0, cse41*derived24/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse40) ? (
+)))) + position_gain_slew*(cse41 - joint_slew_rad) + rate_gain_slew*(-joint_slew_rate_radps + rate_ref_slew_radps)));  // valve_cmd_slew
+  y[1] = std::max(-1.0, std::min(1.0, cse44*derived30/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse43) ? (
    p_A_boom_Pa
 )
 : (
    p_B_boom_Pa
-)))) + cse41*valve_overlap/(((1.0/1000.0))*valve_flow_boom_m3ps + std::fabs(cse41)) + position_gain_boom*(cse39 - joint_boom_rad) + rate_gain_boom*(-joint_boom_rate_radps + rate_ref_boom_radps)));  // valve_cmd_boom
-  y[2] = std::max(-1.0, std::min(1.0, cse44*derived25/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse43) ? (
+)))) + cse44*valve_overlap/(((1.0/1000.0))*valve_flow_boom_m3ps + std::fabs(cse44)) + position_gain_boom*(cse42 - joint_boom_rad) + rate_gain_boom*(-joint_boom_rate_radps + rate_ref_boom_radps)));  // valve_cmd_boom
+  y[2] = std::max(-1.0, std::min(1.0, cse47*derived31/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse46) ? (
    p_A_arm_Pa
 )
 : (
    p_B_arm_Pa
-)))) + cse44*valve_overlap/(((1.0/1000.0))*valve_flow_arm_m3ps + std::fabs(cse44)) + position_gain_arm*(cse42 - joint_arm_rad) + rate_gain_arm*(-joint_arm_rate_radps + rate_ref_arm_radps)));  // valve_cmd_arm
-  y[3] = std::max(-1.0, std::min(1.0, cse47*derived26/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse46) ? (
+)))) + cse47*valve_overlap/(((1.0/1000.0))*valve_flow_arm_m3ps + std::fabs(cse47)) + position_gain_arm*(cse45 - joint_arm_rad) + rate_gain_arm*(-joint_arm_rate_radps + rate_ref_arm_radps)));  // valve_cmd_arm
+  y[3] = std::max(-1.0, std::min(1.0, cse50*derived32/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse49) ? (
    p_A_tool_Pa
 )
 : (
    p_B_tool_Pa
-)))) + cse47*valve_overlap/(((1.0/1000.0))*valve_flow_tool_m3ps + std::fabs(cse47)) + position_gain_tool*(cse45 - joint_tool_rad) + rate_gain_tool*(-joint_tool_rate_radps + rate_ref_tool_radps)));  // valve_cmd_tool
+)))) + cse50*valve_overlap/(((1.0/1000.0))*valve_flow_tool_m3ps + std::fabs(cse50)) + position_gain_tool*(cse48 - joint_tool_rad) + rate_gain_tool*(-joint_tool_rate_radps + rate_ref_tool_radps)));  // valve_cmd_tool
   y[4] = rate_ref_slew_radps;  // rate_ref_slew_radps
   y[5] = rate_ref_boom_radps;  // rate_ref_boom_radps
   y[6] = rate_ref_arm_radps;  // rate_ref_arm_radps
@@ -684,14 +705,14 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   y[9] = ik_rate_boom_radps*ik_scale;  // ik_rate_boom_radps
   y[10] = ik_rate_arm_radps*ik_scale;  // ik_rate_arm_radps
   y[11] = ik_rate_tool_radps*ik_scale;  // ik_rate_tool_radps
-  y[12] = cse38;  // joint_slew_ref_rad
-  y[13] = cse39;  // joint_boom_ref_rad
-  y[14] = cse42;  // joint_arm_ref_rad
-  y[15] = cse45;  // joint_tool_ref_rad
+  y[12] = cse41;  // joint_slew_ref_rad
+  y[13] = cse42;  // joint_boom_ref_rad
+  y[14] = cse45;  // joint_arm_ref_rad
+  y[15] = cse48;  // joint_tool_ref_rad
   y[16] = ik_scale;  // ik_scale
   y[17] = std::sqrt(std::max(0.0, ik_sigma_min_sq));  // ik_sigma_min
-  y[18] = ((cse37) ? (
-   cse1
+  y[18] = ((cse40) ? (
+   cse3
 )
 : (
    tool_pitch_ref_rad

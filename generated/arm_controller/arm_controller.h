@@ -19,7 +19,7 @@ inline constexpr int kNumInputs = 21;
 inline constexpr int kNumOutputs = 19;
 inline constexpr int kNumParams = 59;
 /// Doubles in Params: the parameters, then the derived values update_derived() computes from them.
-inline constexpr int kNumParamSlots = 86;
+inline constexpr int kNumParamSlots = 92;
 /// Base step: a discrete model sampled every 0.001 s, as Embedded Coder bakes one in.
 inline constexpr double kBakedStep_s = 0.001;
 inline constexpr const char* kBakedSolver = "discrete";
@@ -151,9 +151,9 @@ struct Params {
   double valve_nominal_pressure_Pa = 3500000.0;  ///< [Pa] pressure drop per edge at which the nominal flows are given (35 bar) ([S] Chrono and PATU data sheets (physics.md 2.3))
   double valve_overlap = 0.05;  ///< [1] spool overlap (dead band) as a fraction of the stroke; the edges open beyond it ([A] closed-centre proportional valves have a few per cent overlap)
   /// Derived from the values above by update_derived() (initialize() calls it): not parameters.
-  double derived[27] = {};
+  double derived[33] = {};
 };
-static_assert(sizeof(Params) == 86 * sizeof(double) || 86 == 0);
+static_assert(sizeof(Params) == 92 * sizeof(double) || 92 == 0);
 
 /// One model instance (Embedded Coder: RT_MODEL_model_T) with its data and model time.
 struct Model {
