@@ -8,9 +8,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# The backends (evdev, SocketCAN, replay), the mapping, the rig config and the composite rig.
+# Channel mapping and replay of recorded operator logs: plain C++, also used by the core runtime.
+add_library(vmsim_hal_replay STATIC mapping.cpp replay/replay_source.cpp)
+target_link_libraries(vmsim_hal_replay PUBLIC vmsim_hal_interface PRIVATE vmsim_warnings)
+
+# The device backends (evdev, SocketCAN), the rig config and the composite rig.
 add_library(vmsim_hal STATIC
-  mapping.cpp
   feedback.cpp
   rig.cpp
   rig_config.cpp
@@ -18,10 +21,9 @@ add_library(vmsim_hal STATIC
   can/can_source.cpp
   evdev/event_state.cpp
   evdev/evdev_source.cpp
-  evdev/device_list.cpp
-  replay/replay_source.cpp)
+  evdev/device_list.cpp)
 target_link_libraries(vmsim_hal
-  PUBLIC vmsim_hal_interface PkgConfig::LIBEVDEV Threads::Threads
+  PUBLIC vmsim_hal_interface vmsim_hal_replay PkgConfig::LIBEVDEV Threads::Threads
   PRIVATE yaml-cpp vmsim_warnings)
 
 # `vmsim devices` and the `rig` source kind, plugged into the runtime's vmsim CLI.

@@ -17,6 +17,7 @@ add_library(vmsim_runtime STATIC
   sched/scheduler.cpp
   sched/loop.cpp
   blocks/operator_task.cpp
+  blocks/operator_channels.cpp
   blocks/drive_controller.cpp
   log/csv_log.cpp
   log/log_task.cpp
@@ -27,7 +28,7 @@ add_library(vmsim_runtime STATIC
   scenario/simulation.cpp)
 target_include_directories(vmsim_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_runtime
-  PUBLIC vmsim_generated vmsim_hal_interface Eigen3::Eigen yaml-cpp Threads::Threads
+  PUBLIC vmsim_generated vmsim_hal_interface vmsim_hal_replay Eigen3::Eigen yaml-cpp Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json vmsim_warnings)
 
 add_executable(vmsim cli/main.cpp cli/maneuver.cpp cli/run_command.cpp cli/bench_command.cpp)

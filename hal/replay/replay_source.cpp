@@ -1,5 +1,6 @@
 #include "hal/replay/replay_source.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -57,7 +58,7 @@ bool OperatorLog::has(int column) const noexcept {
   return false;
 }
 
-OperatorLog load_operator_log(const std::string& path) {
+OperatorLog load_operator_log(const std::string& path, const std::string& column_prefix) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the operator-input log");
   OperatorLog log;
@@ -66,11 +67,24 @@ OperatorLog load_operator_log(const std::string& path) {
   int lineno = 0;
   if (!std::getline(in, line)) fail(path, 1, "empty file: expected a header \"t [s],...\"");
   ++lineno;
+  std::vector<bool> skip;          // columns of a wider log that are not operator inputs
+  std::vector<std::string> names;  // as the file names them, for messages
   for (const auto& cell : split(line)) {
     const auto open = cell.find(" [");
     if (open == std::string::npos || cell.back() != ']')
       fail(path, lineno, "header cell \"" + cell + "\" is not \"name [unit]\"");
-    const std::string name = cell.substr(0, open), unit = cell.substr(open + 2, cell.size() - open - 3);
+    std::string name = cell.substr(0, open);
+    const std::string unit = cell.substr(open + 2, cell.size() - open - 3);
+    names.push_back(name);
+    if (!column_prefix.empty() && name != "t") {
+      if (name.rfind(column_prefix, 0) != 0) {
+        skip.push_back(true);
+        log.columns.push_back(-1);
+        continue;
+      }
+      name = name.substr(column_prefix.size());
+    }
+    skip.push_back(false);
     int found = -1;
     for (std::size_t i = 0; i < kCols; ++i)
       if (name == kOperatorLogColumns[i].name) found = static_cast<int>(i);
@@ -87,6 +101,10 @@ OperatorLog load_operator_log(const std::string& path) {
     log.columns.push_back(found);
   }
   if (!log.has(kColT)) fail(path, lineno, "no time column \"t [s]\"");
+  if (!column_prefix.empty() && std::count(skip.begin(), skip.end(), false) < 2)
+    fail(path, lineno,
+         "no operator-input columns (" + column_prefix + "steering_wheel_angle_rad, " + column_prefix +
+             "axis0, ...)");
 
   while (std::getline(in, line)) {
     ++lineno;
@@ -98,13 +116,13 @@ OperatorLog load_operator_log(const std::string& path) {
     std::array<double, kCols> row{};
     row[kColValid] = 1.0;  // a log without a valid column is valid throughout
     for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (skip[i]) continue;
       const int col = log.columns[i];
-      const char* name = kOperatorLogColumns[static_cast<std::size_t>(col)].name;
+      const std::string& name = names[i];
       char* end = nullptr;
       const double v = std::strtod(cells[i].c_str(), &end);
       if (cells[i].empty() || *end != '\0' || !std::isfinite(v))
-        fail(path, lineno,
-             std::string("column \"") + name + "\": \"" + cells[i] + "\" is not a finite number");
+        fail(path, lineno, "column \"" + name + "\": \"" + cells[i] + "\" is not a finite number");
       if (col == kColButtons && (v < 0.0 || v > 4294967295.0 || v != std::floor(v)))
         fail(path, lineno, "column \"buttons\": \"" + cells[i] + "\" is not a 32-bit unsigned integer");
       if (col == kColValid && v != 0.0 && v != 1.0)
@@ -119,11 +137,12 @@ OperatorLog load_operator_log(const std::string& path) {
     log.values.insert(log.values.end(), row.begin(), row.end());
   }
   if (log.t_s.empty()) fail(path, lineno, "no data rows");
+  std::erase(log.columns, -1);
   return log;
 }
 
 ReplaySource::ReplaySource(ReplayConfig config)
-    : config_(std::move(config)), log_(load_operator_log(config_.path)) {
+    : config_(std::move(config)), log_(load_operator_log(config_.path, config_.column_prefix)) {
   for (int c : log_.columns) {
     if (c >= 1 && c <= 12) channels_.add(static_cast<Channel>(c - 1));
     if (c == kColButtons) channels_.buttons = 0xFFFFFFFFu;
@@ -139,6 +158,9 @@ bool ReplaySource::open() {
   return true;
 }
 
+// A row logged at t is seen at the tick of time t despite rounding in the time arithmetic.
+constexpr double kTimeTolerance_s = 1e-9;
+
 const SourceStatus& ReplaySource::poll(double now_s, OperatorInputs& out) noexcept {
   const auto& t = log_.t_s;
   if (!started_) {
@@ -149,7 +171,8 @@ const SourceStatus& ReplaySource::poll(double now_s, OperatorInputs& out) noexce
   double lt = start_log_s_ + (now_s - start_now_s_);
   const double span = t.back() - t.front();
   if (config_.loop && span > 0.0 && lt > t.back()) lt = t.front() + std::fmod(lt - t.front(), span);
-  if (lt > t.back() || lt < t.front()) {
+  if (config_.hold_at_end && lt > t.back()) lt = t.back();
+  if (lt > t.back() || lt < t.front() - kTimeTolerance_s) {
     set_neutral(out, channels_);
     out.valid = false;
     if (lt > t.back() && !finished_) {
@@ -160,7 +183,7 @@ const SourceStatus& ReplaySource::poll(double now_s, OperatorInputs& out) noexce
     return status_;
   }
   if (cursor_ >= t.size() || t[cursor_] > lt) cursor_ = 0;  // time went back (loop or a new start)
-  while (cursor_ + 1 < t.size() && t[cursor_ + 1] <= lt) ++cursor_;
+  while (cursor_ + 1 < t.size() && t[cursor_ + 1] <= lt + kTimeTolerance_s) ++cursor_;
   const double* a = &log_.values[cursor_ * kCols];
   const double* b = cursor_ + 1 < t.size() ? &log_.values[(cursor_ + 1) * kCols] : a;
   const double w = (config_.interpolate && b != a) ? (lt - t[cursor_]) / (t[cursor_ + 1] - t[cursor_]) : 0.0;

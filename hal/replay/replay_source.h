@@ -55,20 +55,24 @@ struct OperatorLog {
 /// value at fault: unknown column or unit, missing t, a row with too few or too many cells, a
 /// non-numeric or non-finite cell, time not strictly increasing, buttons not a 32-bit integer,
 /// valid not 0 or 1, no rows.
-OperatorLog load_operator_log(const std::string& path);
+OperatorLog load_operator_log(const std::string& path, const std::string& column_prefix = "");
 
 struct ReplayConfig {
   std::string name = "replay";
   std::string path;
   /// [s] log time at the first poll: playback starts there (default: the first row's time).
   double start_at_s = -1e300;
-  bool loop = false;        ///< start again at the end; otherwise neutral and not valid after it
-  bool interpolate = true;  ///< linear between rows for the analog channels; else hold the previous row
+  bool loop = false;         ///< start again at the end; otherwise neutral and not valid after it
+  bool interpolate = true;   ///< linear between rows for the analog channels; else hold the previous row
+  bool hold_at_end = false;  ///< after the last row (without loop): keep it instead of going neutral
+  /// Non-empty: the log is a wider one (a run's signal log): only "t" and the columns named
+  /// PREFIX<channel> are read ("operator." for vmsim run's operator.* signals), the others skipped.
+  std::string column_prefix = "";
 };
 
 /// Plays a log back by time: the first poll's now_s maps to start_at_s, later polls advance with
 /// now_s. Buttons and valid hold the previous row's value. A file that does not load throws in
-/// the constructor. After the end (without loop): neutral, not valid, connected false.
+/// the constructor. After the end (without loop or hold_at_end): neutral, not valid, connected false.
 class ReplaySource final : public OperatorSource {
  public:
   explicit ReplaySource(ReplayConfig config);

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "hal/operator.h"
+#include "runtime/blocks/operator_channels.h"
 #include "runtime/scenario/channel.h"
-#include "runtime/scenario/replay_source.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim {

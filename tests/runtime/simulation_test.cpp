@@ -182,7 +182,8 @@ TEST(Simulation, ReplayRejectsBrokenLogsNamingFileAndLine) {
   } catch (const ConfigError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("operator.sources.r.file: "), std::string::npos) << m;
-    EXPECT_NE(m.find("bad.csv:3: column 'operator.throttle [1]': not a number: 'zero'"), std::string::npos)
+    EXPECT_NE(m.find("bad.csv:3: column \"operator.throttle\": \"zero\" is not a finite number"),
+              std::string::npos)
         << m;
   }
 }
