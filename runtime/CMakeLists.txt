@@ -64,6 +64,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
 
+# Embedded Coder (ERT) models as scenario tasks (docs/ert.md).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ert/CMakeLists.txt)
+  add_subdirectory(ert)
+endif()
+
 # Control design (LQR, LQ games) for the simulated human and the automation.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
   add_subdirectory(control)

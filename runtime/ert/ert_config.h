@@ -1,0 +1,111 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "runtime/scenario/config_node.h"
+
+/// Embedded Coder (ERT) models in the runtime: the description of one model's C interface.
+namespace vmsim::ert {
+
+/// C type of a root inport/outport field (Embedded Coder's rtwtypes.h names in brackets).
+enum class FieldType {
+  kDouble,   ///< real_T, real64_T
+  kSingle,   ///< real32_T
+  kInt8,     ///< int8_T
+  kUint8,    ///< uint8_T
+  kInt16,    ///< int16_T
+  kUint16,   ///< uint16_T
+  kInt32,    ///< int32_T
+  kUint32,   ///< uint32_T
+  kBoolean,  ///< boolean_T (unsigned char)
+};
+
+/// Size (= natural alignment) in bytes.
+std::size_t type_size(FieldType t) noexcept;
+/// The config spelling ("double", "int32" ...).
+const char* type_name(FieldType t) noexcept;
+
+/// One scalar field of ExtU/ExtY (or of the argument list of a custom step prototype).
+struct Field {
+  std::string name;    ///< C field name (Simulink's port name)
+  std::string signal;  ///< bus name (default: the field name), the unit suffix included
+  std::string unit;
+  std::string description;
+  FieldType type = FieldType::kDouble;
+  std::size_t offset = 0;  ///< byte offset in the struct, natural C alignment
+};
+
+/// A root I/O structure: its fields in declaration order, and either a global of the library
+/// (`symbol`, e.g. rtU) or, when empty, a buffer the adapter owns and passes to entry points.
+struct StructLayout {
+  std::string symbol;
+  std::vector<Field> fields;
+  std::size_t size = 0;  ///< sizeof the struct (padded to its alignment)
+  /// Index of the field of that C name or bus signal name, or -1.
+  int find(const std::string& name) const noexcept;
+};
+
+/// One argument of an entry point. All arguments are passed as C passes them (libffi).
+struct Arg {
+  enum class Kind {
+    kInstance,    ///< the RT_MODEL pointer (reusable code), from instance.create
+    kInputs,      ///< pointer to the ExtU structure
+    kOutputs,     ///< pointer to the ExtY structure
+    kTid,         ///< int_T task id: the rate's index (model_step(int_T tid))
+    kInValue,     ///< an input field by value (function prototype control)
+    kInPointer,   ///< pointer to an input field
+    kOutPointer,  ///< pointer to an output field
+  };
+  Kind kind = Kind::kInstance;
+  int field = -1;  ///< for the field kinds
+};
+
+/// What an entry point returns.
+struct Return {
+  enum class Kind { kVoid, kInstance, kOutField };
+  Kind kind = Kind::kVoid;
+  int field = -1;
+};
+
+/// A C entry point of the model library.
+struct EntryPoint {
+  std::string symbol;  ///< empty: absent
+  std::vector<Arg> args;
+  Return returns;
+  std::string where;  ///< config location, for errors found when the library is loaded
+  bool present() const noexcept { return !symbol.empty(); }
+};
+
+/// One rate of the model: its period and the step function that runs it.
+struct Rate {
+  double period_s = 0.0;
+  EntryPoint step;  ///< for a single-rate model with output/update: absent
+  int ratio = 1;    ///< period / base step
+};
+
+/// A model's configuration file (docs/ert.md, "Config reference").
+struct Config {
+  std::string file;         ///< the config file
+  std::string name;         ///< the model's name: task name and writer of its signals
+  std::string description;  ///< free text
+  std::string library;      ///< absolute path of the shared library
+  std::string solver;       ///< the solver baked in ("ode4", "discrete" ...), informational
+  double base_step_s = 0.0;
+  EntryPoint create;      ///< reusable code: returns the RT_MODEL pointer (optional)
+  EntryPoint initialize;  ///< required
+  EntryPoint output;      ///< with update: "Single output/update function" off
+  EntryPoint update;
+  EntryPoint terminate;  ///< optional
+  std::vector<Rate> rates;  ///< rates[0] is the base rate
+  StructLayout inputs, outputs;
+  /// True when the model keeps its data in globals (no instance): one instance per process.
+  bool uses_globals() const noexcept { return !create.present(); }
+};
+
+/// Reads a model config file. Relative paths in it are relative to its folder. Throws ConfigError
+/// ("FILE:LINE:COLUMN: KEY: message") for anything wrong.
+Config load_config(const std::string& path);
+
+}  // namespace vmsim::ert

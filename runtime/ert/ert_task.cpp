@@ -1,0 +1,203 @@
+#include "runtime/ert/ert_task.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace vmsim::ert {
+
+ErtTask::ErtTask(std::unique_ptr<ErtModel> model, std::string name, std::string prefix, double period_s)
+    : model_(std::move(model)), name_(std::move(name)), prefix_(std::move(prefix)) {
+  const Config& c = model_->config();
+  const double ratio = period_s / c.base_step_s;
+  const long n = std::lround(ratio);
+  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
+    std::ostringstream os;
+    os << "model '" << c.name << "': its fixed step " << c.base_step_s * 1e3 << " ms (base_step_s in " << c.file
+       << ") does not divide the task's tick " << period_s * 1e3
+       << " ms, and its solver is compiled in: generate the model at the tick divided by a whole number "
+          "(it then runs several steps per tick), or run it at a rate whose period is a multiple of its step ("
+       << 1.0 / c.base_step_s << " Hz / N)";
+    throw std::invalid_argument(os.str());
+  }
+  substeps_ = static_cast<int>(n);
+  held_.assign(c.inputs.fields.size(), 0.0);
+  for (std::size_t i = 0; i < c.outputs.fields.size(); ++i) {
+    const FieldType t = c.outputs.fields[i].type;
+    if (t == FieldType::kDouble || t == FieldType::kSingle) checked_.push_back(static_cast<int>(i));
+  }
+}
+
+int ErtTask::require_input(const std::string& input) const {
+  const int i = model_->config().inputs.find(input);
+  if (i < 0) {
+    std::string known;
+    for (const auto& f : model_->config().inputs.fields) known += (known.empty() ? "" : ", ") + f.signal;
+    throw std::invalid_argument("model '" + name_ + "' has no input '" + input + "' (inputs: " +
+                                (known.empty() ? "none" : known) + ")");
+  }
+  return i;
+}
+
+void ErtTask::connect_input(const std::string& input, const std::string& signal, double gain, double offset) {
+  wires_.push_back({require_input(input), signal, gain, offset});
+}
+
+void ErtTask::hold_input(const std::string& input, double value) {
+  held_[static_cast<std::size_t>(require_input(input))] = value;
+}
+
+void ErtTask::declare(SignalBus& bus) {
+  const auto& fields = model_->config().outputs.fields;
+  out_ids_.clear();
+  for (const auto& f : fields) out_ids_.push_back(bus.add(prefix_ + f.signal, f.unit, name_, 0.0));
+}
+
+void ErtTask::connect(const SignalBus& bus) {
+  const auto& fields = model_->config().inputs.fields;
+  const std::size_t n = fields.size();
+  in_ids_.assign(n, -1);
+  in_gain_.assign(n, 1.0);
+  in_offset_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string sig = prefix_ + fields[i].signal;
+    SignalId id = bus.find("cmd." + sig);
+    if (id < 0) {
+      id = bus.find(sig);
+      if (id >= 0 && bus.writer(id) == name_) id = -1;  // never its own output
+    }
+    in_ids_[i] = id;
+  }
+  for (const auto& w : wires_) {
+    const auto i = static_cast<std::size_t>(w.input);
+    in_ids_[i] = bus.require(w.signal, "model '" + name_ + "' input " + fields[i].signal);
+    in_gain_[i] = w.gain;
+    in_offset_[i] = w.offset;
+  }
+  in_names_.assign(n, {});
+  for (std::size_t i = 0; i < n; ++i) {
+    if (in_ids_[i] >= 0) in_names_[i] = bus.name(in_ids_[i]);
+  }
+}
+
+void ErtTask::start() {
+  model_->initialize();
+  // The held values replace what initialize() left in ExtU.
+  for (std::size_t i = 0; i < held_.size(); ++i) model_->set_input(static_cast<int>(i), held_[i]);
+}
+
+void ErtTask::step(TaskIo& io) noexcept {
+  for (std::size_t i = 0; i < in_ids_.size(); ++i) {
+    if (in_ids_[i] >= 0) model_->set_input(static_cast<int>(i), in_gain_[i] * io.read(in_ids_[i]) + in_offset_[i]);
+  }
+  for (int k = 0; k < substeps_; ++k) {
+    model_->output_phase();
+    if (k == 0) {
+      for (std::size_t i = 0; i < out_ids_.size(); ++i) io.write(out_ids_[i], model_->output(static_cast<int>(i)));
+      for (int i : checked_) {
+        if (!std::isfinite(model_->output(i)) && bad_output_ < 0) {
+          bad_output_ = i;
+          bad_t_ = io.t_s();
+          io.fail();
+        }
+      }
+    }
+    model_->update_phase();
+  }
+}
+
+void ErtTask::finish() noexcept { model_->terminate(); }
+
+std::string ErtTask::failure() const {
+  if (bad_output_ < 0) return {};
+  const Field& f = model_->config().outputs.fields[static_cast<std::size_t>(bad_output_)];
+  std::ostringstream os;
+  os.precision(9);
+  os << "model '" << name_ << "': output " << prefix_ << f.signal << " [" << f.unit << "] turned "
+     << model_->output(bad_output_) << " at t = " << bad_t_ << " s (Embedded Coder model "
+     << model_->config().file << ", solver " << model_->config().solver << ")";
+  return os.str();
+}
+
+std::string ErtTask::wiring() const {
+  const Config& c = model_->config();
+  std::ostringstream os;
+  os << "model " << name_ << " (Embedded Coder, " << c.library << "): solver " << c.solver << " compiled in, "
+     << "step " << c.base_step_s << " s, " << substeps_ << " step(s) per tick, " << c.rates.size() << " rate(s)\n";
+  for (std::size_t i = 0; i < c.inputs.fields.size(); ++i) {
+    os << "  " << prefix_ << c.inputs.fields[i].signal;
+    const SignalId id = i < in_ids_.size() ? in_ids_[i] : -1;
+    if (id >= 0) {
+      os << " <- ";
+      if (in_gain_[i] != 1.0) os << in_gain_[i] << " * ";
+      os << in_names_[i];
+      if (in_offset_[i] != 0.0) os << " + " << in_offset_[i];
+    } else {
+      os << " = " << held_[i] << " (held)";
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+BuiltTask make_ert_task(const ConfigNode& node, const BuildContext& context) {
+  const ConfigNode cfg_node = node.at("config");
+  std::filesystem::path file = cfg_node.as_string();
+  if (file.is_relative()) file = std::filesystem::path(context.scenario_dir) / file;
+  Config cfg;
+  try {
+    cfg = load_config(file.string());
+  } catch (const ConfigError& e) {
+    cfg_node.fail(e.what());
+  }
+  const std::string name = node.string("name", cfg.name);
+  const std::string prefix = node.string("prefix", "");
+  const ConfigNode rate_node = node.has("rate") ? node.at("rate") : cfg_node;
+  const std::string rate_class = node.string("rate", "plant");
+  BuiltTask bt;
+  try {
+    bt.spec = context.rate(rate_class);
+  } catch (const std::exception& e) {
+    rate_node.fail(e.what());
+  }
+  std::unique_ptr<ErtTask> task;
+  try {
+    auto model = std::make_unique<ErtModel>(std::move(cfg));
+    task = std::make_unique<ErtTask>(std::move(model), name, prefix, bt.spec.divisor / context.base_rate_hz);
+  } catch (const std::invalid_argument& e) {
+    rate_node.fail(e.what());
+  } catch (const std::exception& e) {
+    cfg_node.fail(e.what());
+  }
+  if (auto in = node.get("inputs")) {
+    for (const auto& [k, v] : in->entries()) {
+      try {
+        if (v.is_map()) {
+          const std::string sig = v.string("signal");
+          const double gain = v.number("gain", -1e12, 1e12, "", 1.0);
+          const double offset = v.number("offset", -1e12, 1e12, "", 0.0);
+          v.done();
+          task->connect_input(k, sig, gain, offset);
+          continue;
+        }
+        if (!v.is_scalar()) v.fail("expected a number (held), a signal name or {signal, gain, offset}");
+        const std::string s = v.as_string();
+        char* end = nullptr;
+        std::strtod(s.c_str(), &end);
+        if (!s.empty() && *end == '\0') {
+          task->hold_input(k, v.as_number(-1e300, 1e300, ""));
+        } else {
+          task->connect_input(k, s);
+        }
+      } catch (const std::invalid_argument& e) {
+        v.fail(e.what());
+      }
+    }
+  }
+  bt.task = std::move(task);
+  return bt;
+}
+
+}  // namespace vmsim::ert
