@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -86,6 +87,8 @@ TEST(ErtPhysics, MassSpringDamperOde4MatchesTheAnalyticSolutionToFourthOrder) {
   EXPECT_LT(e10, 1e-5) << "ode4 at omega h = 0.1";
   EXPECT_GT(e10, 1e-12) << "an error this small means the test does not see the solver";
   const double ratio = e10 / e5;
+  std::printf("ode4 mass-spring-damper, max |x - x_exact| over 2 s: h 10 ms %.3g m, h 5 ms %.3g m, ratio %.2f\n", e10,
+              e5, ratio);
   EXPECT_GT(ratio, 13.0) << "e(10 ms) = " << e10 << ", e(5 ms) = " << e5;
   EXPECT_LT(ratio, 19.0) << "e(10 ms) = " << e10 << ", e(5 ms) = " << e5;
 }
@@ -235,7 +238,7 @@ TEST(ErtConfig, ErrorsNameFileLineAndKey) {
   EXPECT_NE(e.find("make 16 bytes"), std::string::npos) << e;
   e = err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
           "[{name: Position, unit: m}, {name: Velocity, unit: m/s}, {name: A, unit: '1', type: int32}]}\n");
-  EXPECT_NE(e.find("make 24 bytes"), std::string::npos) << "natural alignment pads the int32: " << e;
+  EXPECT_EQ(e, "(no error)") << "natural alignment pads the int32 to the struct's 24 bytes";
   e = error_of([&] {
     ErtModel m(load_config(write(d / "n.yaml", "name: m\nlibrary: nowhere.so\nbase_step_s: 0.001\n"
                                                 "entry_points: {initialize: a, step: b}\n")));
@@ -299,7 +302,7 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
 
 int column(const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name) return static_cast<int>(i);
+    if (header[i] == name || header[i].rfind(name + " [", 0) == 0) return static_cast<int>(i);  // "name [unit]"
   }
   ADD_FAILURE() << "no column " << name;
   return 0;
@@ -363,7 +366,7 @@ TEST(ErtScenario, InputsAreWiredCheckedAndSignalsNamedLikeVmsimModels) {
   };
   const Registry reg = registry_with_ert();
   std::string e = error_of([&] { Simulation::load(scenario("{nope: 1}"), reg); });
-  EXPECT_NE(e.find("w.yaml:9:"), std::string::npos) << e;
+  EXPECT_NE(e.find("w.yaml:8:"), std::string::npos) << e;
   EXPECT_NE(e.find("no input 'nope' (inputs: lag_u)"), std::string::npos) << e;
   e = error_of([&] { Simulation::load(scenario("{lag_u: no_such_signal}"), reg); });
   EXPECT_NE(e.find("no_such_signal"), std::string::npos) << e;
