@@ -49,6 +49,7 @@ std::string c_name(const ConfigNode& n, const char* what) {
 StructLayout read_struct(const ConfigNode& node, std::set<std::string>& signals) {
   StructLayout s;
   if (auto sym = node.get("symbol")) s.symbol = c_name(*sym, "a global of the library, e.g. rtU");
+  if (auto sz = node.get("size_symbol")) s.size_symbol = c_name(*sz, "a const size_t of the library");
   const ConfigNode fields = node.at("fields");
   std::size_t offset = 0, align = 1;
   std::set<std::string> names;
@@ -204,6 +205,10 @@ Config load_config(const std::string& path) {
     if (c.create.returns.kind == Return::Kind::kVoid) c.create.returns.kind = Return::Kind::kInstance;
     if (c.create.returns.kind != Return::Kind::kInstance)
       inst->at("create").fail("the create function returns the instance (RT_MODEL pointer)");
+    if (auto d = inst->get("destroy")) {
+      c.destroy = reader.read(*d);
+      if (c.destroy.args.empty()) c.destroy.args.push_back({Arg::Kind::kInstance, -1});
+    }
     inst->done();
   }
   c.initialize = reader.read(ep.at("initialize"));
@@ -251,7 +256,7 @@ Config load_config(const std::string& path) {
         throw ConfigError(e.where + ": argument 'instance' needs instance.create (the function returning the RT_MODEL)");
     }
   };
-  for (const auto* e : {&c.initialize, &c.output, &c.update, &c.terminate}) check_instance(*e);
+  for (const auto* e : {&c.initialize, &c.output, &c.update, &c.terminate, &c.destroy}) check_instance(*e);
   for (const auto& r : c.rates) check_instance(r.step);
   root.done();
   return c;

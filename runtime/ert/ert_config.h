@@ -41,6 +41,9 @@ struct Field {
 /// (`symbol`, e.g. rtU) or, when empty, a buffer the adapter owns and passes to entry points.
 struct StructLayout {
   std::string symbol;
+  /// Optional: a `const size_t` of the library holding sizeof the struct (vmsim_ert_bridge.h's
+  /// VMSIM_ERT_SIZEOF), checked against the fields' layout when the struct is not a global.
+  std::string size_symbol;
   std::vector<Field> fields;
   std::size_t size = 0;  ///< sizeof the struct (padded to its alignment)
   /// Index of the field of that C name or bus signal name, or -1.
@@ -94,6 +97,7 @@ struct Config {
   std::string solver;       ///< the solver baked in ("ode4", "discrete" ...), informational
   double base_step_s = 0.0;
   EntryPoint create;      ///< reusable code: returns the RT_MODEL pointer (optional)
+  EntryPoint destroy;     ///< frees the instance after terminate (optional; e.g. a C++ object)
   EntryPoint initialize;  ///< required
   EntryPoint output;      ///< with update: "Single output/update function" off
   EntryPoint update;

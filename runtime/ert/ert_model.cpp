@@ -156,6 +156,7 @@ ErtModel::ErtModel(Config config) : config_(std::move(config)) {
     in_ = locate(config_.inputs, in_owned_, "inputs");
     out_ = locate(config_.outputs, out_owned_, "outputs");
     if (config_.create.present()) create_ = prepare(config_.create, 0);
+    if (config_.destroy.present()) destroy_ = prepare(config_.destroy, 0);
     initialize_ = prepare(config_.initialize, 0);
     if (config_.output.present()) output_ = prepare(config_.output, 0);
     if (config_.update.present()) update_ = prepare(config_.update, 0);
@@ -183,6 +184,20 @@ ErtModel::~ErtModel() {
 void* ErtModel::symbol(const char* name) const noexcept { return dlsym(handle_, name); }
 
 unsigned char* ErtModel::locate(const StructLayout& s, std::vector<double>& owned, const char* what) {
+  if (!s.size_symbol.empty()) {
+    const void* sz = dlsym(handle_, s.size_symbol.c_str());
+    if (sz == nullptr) {
+      throw std::runtime_error(config_.file + ": " + what + ".size_symbol: no '" + s.size_symbol + "' in " +
+                               config_.library);
+    }
+    std::size_t actual = 0;
+    std::memcpy(&actual, sz, sizeof actual);
+    if (actual != s.size) {
+      throw std::runtime_error(config_.file + ": " + what + ": the library's " + s.size_symbol + " says " +
+                               std::to_string(actual) + " bytes but the fields listed make " +
+                               std::to_string(s.size) + " bytes: a field is missing, extra or of the wrong type");
+    }
+  }
   if (s.symbol.empty()) {
     owned.assign((s.size + sizeof(double) - 1) / sizeof(double) + 1, 0.0);
     return reinterpret_cast<unsigned char*>(owned.data());
@@ -329,6 +344,8 @@ void ErtModel::initialize() {
 void ErtModel::terminate() noexcept {
   if (!initialized_) return;
   if (terminate_) invoke(*terminate_);
+  if (destroy_) invoke(*destroy_);
+  if (create_) instance_ = nullptr;  // freed by terminate or destroy
   initialized_ = false;
 }
 

@@ -28,7 +28,8 @@ class ErtModel {
 
   /// Non-RT: create (reusable code), then initialize. Throws when create returns null.
   void initialize();
-  /// Non-RT: terminate (if the config names it); once, and only after initialize().
+  /// Non-RT: terminate (if the config names it), then destroy (if named); once, only after
+  /// initialize().
   void terminate() noexcept;
   bool initialized() const noexcept { return initialized_; }
 
@@ -62,7 +63,7 @@ class ErtModel {
   std::vector<double> in_owned_, out_owned_;  // 8-byte aligned buffers when not globals
   unsigned char* in_ = nullptr;
   unsigned char* out_ = nullptr;
-  std::unique_ptr<Call> create_, initialize_, output_, update_, terminate_;
+  std::unique_ptr<Call> create_, destroy_, initialize_, output_, update_, terminate_;
   std::vector<std::unique_ptr<Call>> steps_;  // per rate
   std::vector<int> ratios_;
   std::uint64_t base_steps_ = 0;

@@ -26,8 +26,11 @@ vmsim_add_ert_model(ert_lag SOURCES ${fx}/lag/lag.c INCLUDE_DIRS ${fx}/lag
   EXPORTS lag lag_initialize lag_step lag_terminate OUTPUT_DIRECTORY ${fx_out})
 vmsim_add_ert_model(ert_gain SOURCES ${fx}/gain/gain.c ${fx_shared} INCLUDE_DIRS ${fx}/gain ${fx}/shared
   EXPORTS gain_initialize gain_custom OUTPUT_DIRECTORY ${fx_out})
-list(APPEND ert_fixture_targets ert_mr ert_lag ert_gain)
-foreach(m mr lag gain)
+vmsim_add_ert_model(ert_integ SOURCES ${fx}/integ/integ.cpp ${fx}/integ/vmsim_bridge.cpp INCLUDE_DIRS ${fx}/integ
+  EXPORTS integ_new integ_initialize integ_step integ_terminate integ_delete integ_sizeof_ExtU integ_sizeof_ExtY
+  OUTPUT_DIRECTORY ${fx_out})
+list(APPEND ert_fixture_targets ert_mr ert_lag ert_gain ert_integ)
+foreach(m mr lag gain integ)
   configure_file(${fx}/${m}/model.yaml ${fx_out}/${m}.yaml COPYONLY)
 endforeach()
 add_custom_target(ert_fixtures DEPENDS ${ert_fixture_targets})

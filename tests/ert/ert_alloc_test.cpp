@@ -1,5 +1,5 @@
 // The adapter's real-time path allocates nothing: every fixture shape (split output/update with
-// ode4 and sub-steps, multitasking rates, reusable instance, custom prototype through libffi) runs
+// ode4 and sub-steps, multitasking rates, reusable instance, custom prototype, C++ class bridge) runs
 // in a scheduler while the allocation counter of tests/hal is armed on this thread.
 #include <gtest/gtest.h>
 
@@ -26,6 +26,7 @@ TEST(ErtRealtime, StepsAllocateNothing) {
   s.add(task("mr", 0.0005), {1, 0.0, 0, TaskPhase::kCompute});
   s.add(task("lag", 0.001), {2, 0.0, 0, TaskPhase::kCompute});
   s.add(task("gain", 0.0005), {1, 0.0, 0, TaskPhase::kCompute});
+  s.add(task("integ", 0.0005), {1, 0.0, 0, TaskPhase::kCompute});
   s.connect();
   for (int i = 0; i < s.size(); ++i) s.task(i).start();
   VirtualClock clock;

@@ -1,4 +1,4 @@
-# Four Embedded Coder models (five instances) next to vmsim's own generated plant, in one process:
+# Five Embedded Coder models (six instances) next to vmsim's own generated plant, in one process:
 # msd_250us and mr both use Embedded Coder's default global names (rtU, rtY, rtM ...) and carry
 # their own rt_nonfinite; each is isolated in its own shared library.
 scenario: ert_demo
@@ -29,8 +29,11 @@ tasks:
   - kind: ert
     config: gain.yaml
     inputs: {gain_u: 0.5, gain_mode: 1}
+  - kind: ert
+    config: integ.yaml           # C++ class interface
+    inputs: {integ_u: gain_y}
 outputs:
   logs:
     - file: ert.csv
-      signals: [msd_*, mr_*, a.lag_*, b.lag_*, gain_*]
+      signals: [msd_*, mr_*, a.lag_*, b.lag_*, gain_*, integ_*]
       decimation: 1

@@ -173,6 +173,33 @@ TEST(ErtEntryPoints, CustomPrototypeGetsScalarsByValueAndReturnsAnOutput) {
   EXPECT_EQ(m->input(mode), 2147483647.0);
 }
 
+TEST(ErtEntryPoints, CppClassThroughTheBridgeRunsTwoObjects) {
+  auto a = load("integ");
+  auto b = load("integ");
+  const auto& cfg = a->config();
+  const int u = cfg.inputs.find("integ_u"), reset = cfg.inputs.find("integ_reset");
+  const int y = cfg.outputs.find("integ_y"), steps = cfg.outputs.find("integ_steps");
+  a->initialize();
+  b->initialize();
+  a->set_input(u, 1.0);
+  b->set_input(u, -2.0);
+  for (int k = 0; k < 30; ++k) {
+    if (k == 20) a->set_input(reset, 1.0);
+    if (k == 21) a->set_input(reset, 0.0);
+    a->output_phase();
+    b->output_phase();
+    // y[k] = Ts k_gain u k = 0.002 u k; a is reset at step 20
+    const int ka = k >= 20 ? k - 20 : k;
+    EXPECT_NEAR(a->output(y), 0.002 * ka, 1e-12) << "step " << k;
+    EXPECT_NEAR(b->output(y), -0.004 * k, 1e-12) << "step " << k;
+    EXPECT_EQ(a->output(steps), k) << "uint32 output";
+    a->update_phase();
+    b->update_phase();
+  }
+  a->terminate();  // terminate, then the bridge's delete
+  b->terminate();
+}
+
 TEST(ErtIsolation, ModelsWithTheSameGlobalNamesKeepTheirOwn) {
   auto msd = load("msd_5ms");
   auto mr = load("mr");
@@ -239,6 +266,15 @@ TEST(ErtConfig, ErrorsNameFileLineAndKey) {
   e = err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
           "[{name: Position, unit: m}, {name: Velocity, unit: m/s}, {name: A, unit: '1', type: int32}]}\n");
   EXPECT_EQ(e, "(no error)") << "natural alignment pads the int32 to the struct's 24 bytes";
+  // a size_symbol (the C++ bridge's sizeof) that disagrees with the fields
+  e = error_of([&] {
+    ErtModel m(load_config(write(d / "s.yaml", "name: m\nlibrary: " + std::string(VMSIM_ERT_FIXTURES) +
+                                                   "/libert_integ.so\nbase_step_s: 0.001\n"
+                                                   "entry_points: {initialize: integ_new, step: integ_new}\n"
+                                                   "inputs: {size_symbol: integ_sizeof_ExtU, fields: [{name: u, "
+                                                   "unit: '1'}]}\n")));
+  });
+  EXPECT_NE(e.find("integ_sizeof_ExtU says 16 bytes but the fields listed make 8"), std::string::npos) << e;
   e = error_of([&] {
     ErtModel m(load_config(write(d / "n.yaml", "name: m\nlibrary: nowhere.so\nbase_step_s: 0.001\n"
                                                 "entry_points: {initialize: a, step: b}\n")));
