@@ -57,9 +57,9 @@ StructLayout read_struct(const ConfigNode& node, std::set<std::string>& signals)
     Field fld;
     fld.name = c_name(f.at("name"), "the struct's field name");
     if (!names.insert(fld.name).second) f.at("name").fail("a second field named '" + fld.name + "'");
-    std::string type = f.choice("type", {"double", "single", "int8", "uint8", "int16", "uint16", "int32", "uint32",
-                                         "boolean"},
-                                "double");
+    std::string type = f.choice(
+        "type", {"double", "single", "int8", "uint8", "int16", "uint16", "int32", "uint32", "boolean"},
+        "double");
     std::size_t size = 8;
     for (const auto& t : kTypes) {
       if (type == t.name) {
@@ -182,7 +182,8 @@ int StructLayout::find(const std::string& name) const noexcept {
 
 Config load_config(const std::string& path) {
   const ConfigNode root = ConfigNode::parse_file(path);
-  if (!root.is_map()) root.fail("an ERT model config is a map (name, library, base_step_s, entry_points ...)");
+  if (!root.is_map())
+    root.fail("an ERT model config is a map (name, library, base_step_s, entry_points ...)");
   Config c;
   c.file = path;
   c.name = root.string("name");
@@ -216,8 +217,9 @@ Config load_config(const std::string& path) {
   const bool has_step = ep.has("step"), has_rates = ep.has("rates");
   const bool has_split = ep.has("output") || ep.has("update");
   if (int(has_step) + int(has_rates) + int(has_split) != 1) {
-    ep.fail("name the step as exactly one of: step (one rate), output + update (\"Single output/update "
-            "function\" off), or rates (one step function per rate)");
+    ep.fail(
+        "name the step as exactly one of: step (one rate), output + update (\"Single output/update "
+        "function\" off), or rates (one step function per rate)");
   }
   if (has_split) {
     c.output = reader.read(ep.at("output"));
@@ -239,7 +241,8 @@ Config load_config(const std::string& path) {
         pn.fail(os.str());
       }
       rate.ratio = static_cast<int>(n);
-      if (c.rates.empty() && rate.ratio != 1) pn.fail("the first rate is the base rate: its period is base_step_s");
+      if (c.rates.empty() && rate.ratio != 1)
+        pn.fail("the first rate is the base rate: its period is base_step_s");
       if (!c.rates.empty() && rate.ratio <= c.rates.back().ratio)
         pn.fail("list the rates fastest first, each slower than the one before");
       rate.step = reader.read(r.at("step"));
@@ -253,7 +256,8 @@ Config load_config(const std::string& path) {
   auto check_instance = [&](const EntryPoint& e) {
     for (const auto& a : e.args) {
       if (a.kind == Arg::Kind::kInstance && !c.create.present())
-        throw ConfigError(e.where + ": argument 'instance' needs instance.create (the function returning the RT_MODEL)");
+        throw ConfigError(
+            e.where + ": argument 'instance' needs instance.create (the function returning the RT_MODEL)");
     }
   };
   for (const auto* e : {&c.initialize, &c.output, &c.update, &c.terminate, &c.destroy}) check_instance(*e);

@@ -101,7 +101,7 @@ struct Config {
   EntryPoint initialize;  ///< required
   EntryPoint output;      ///< with update: "Single output/update function" off
   EntryPoint update;
-  EntryPoint terminate;  ///< optional
+  EntryPoint terminate;     ///< optional
   std::vector<Rate> rates;  ///< rates[0] is the base rate
   StructLayout inputs, outputs;
   /// True when the model keeps its data in globals (no instance): one instance per process.

@@ -195,7 +195,8 @@ unsigned char* ErtModel::locate(const StructLayout& s, std::vector<double>& owne
     if (actual != s.size) {
       throw std::runtime_error(config_.file + ": " + what + ": the library's " + s.size_symbol + " says " +
                                std::to_string(actual) + " bytes but the fields listed make " +
-                               std::to_string(s.size) + " bytes: a field is missing, extra or of the wrong type");
+                               std::to_string(s.size) +
+                               " bytes: a field is missing, extra or of the wrong type");
     }
   }
   if (s.symbol.empty()) {
@@ -212,8 +213,7 @@ unsigned char* ErtModel::locate(const StructLayout& s, std::vector<double>& owne
   void* entry = nullptr;
   const bool found = dladdr1(p, &info, &entry, RTLD_DL_SYMENT) != 0;
   const auto* sym = static_cast<const ElfW(Sym)*>(entry);
-  if (found && sym != nullptr &&
-      sym->st_size != 0 && sym->st_size != s.size) {
+  if (found && sym != nullptr && sym->st_size != 0 && sym->st_size != s.size) {
     throw std::runtime_error(config_.file + ": " + what + ": '" + s.symbol + "' is " +
                              std::to_string(sym->st_size) + " bytes in " + config_.library +
                              " but the fields listed make " + std::to_string(s.size) +
@@ -275,8 +275,8 @@ std::unique_ptr<ErtModel::Call> ErtModel::prepare(const EntryPoint& e, int tid) 
     c->ret_type = config_.outputs.fields[static_cast<std::size_t>(e.returns.field)].type;
     rtype = ffi_of(c->ret_type);
   }
-  if (ffi_prep_cif(&c->cif, FFI_DEFAULT_ABI, static_cast<unsigned>(n), rtype, n ? c->types.data() : nullptr) !=
-      FFI_OK) {
+  if (ffi_prep_cif(&c->cif, FFI_DEFAULT_ABI, static_cast<unsigned>(n), rtype,
+                   n ? c->types.data() : nullptr) != FFI_OK) {
     throw std::runtime_error(e.where + ": libffi cannot prepare a call of '" + e.symbol + "'");
   }
   return c;

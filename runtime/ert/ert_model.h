@@ -59,7 +59,7 @@ class ErtModel {
 
   Config config_;
   void* handle_ = nullptr;
-  void* instance_ = nullptr;  // RT_MODEL pointer of reusable code
+  void* instance_ = nullptr;                  // RT_MODEL pointer of reusable code
   std::vector<double> in_owned_, out_owned_;  // 8-byte aligned buffers when not globals
   unsigned char* in_ = nullptr;
   unsigned char* out_ = nullptr;

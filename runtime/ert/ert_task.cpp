@@ -15,10 +15,11 @@ ErtTask::ErtTask(std::unique_ptr<ErtModel> model, std::string name, std::string 
   const long n = std::lround(ratio);
   if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
     std::ostringstream os;
-    os << "model '" << c.name << "': its fixed step " << c.base_step_s * 1e3 << " ms (base_step_s in " << c.file
-       << ") does not divide the task's tick " << period_s * 1e3
+    os << "model '" << c.name << "': its fixed step " << c.base_step_s * 1e3 << " ms (base_step_s in "
+       << c.file << ") does not divide the task's tick " << period_s * 1e3
        << " ms, and its solver is compiled in: generate the model at the tick divided by a whole number "
-          "(it then runs several steps per tick), or run it at a rate whose period is a multiple of its step ("
+          "(it then runs several steps per tick), or run it at a rate whose period is a multiple of its step "
+          "("
        << 1.0 / c.base_step_s << " Hz / N)";
     throw std::invalid_argument(os.str());
   }
@@ -35,8 +36,8 @@ int ErtTask::require_input(const std::string& input) const {
   if (i < 0) {
     std::string known;
     for (const auto& f : model_->config().inputs.fields) known += (known.empty() ? "" : ", ") + f.signal;
-    throw std::invalid_argument("model '" + name_ + "' has no input '" + input + "' (inputs: " +
-                                (known.empty() ? "none" : known) + ")");
+    throw std::invalid_argument("model '" + name_ + "' has no input '" + input +
+                                "' (inputs: " + (known.empty() ? "none" : known) + ")");
   }
   return i;
 }
@@ -90,12 +91,14 @@ void ErtTask::start() {
 
 void ErtTask::step(TaskIo& io) noexcept {
   for (std::size_t i = 0; i < in_ids_.size(); ++i) {
-    if (in_ids_[i] >= 0) model_->set_input(static_cast<int>(i), in_gain_[i] * io.read(in_ids_[i]) + in_offset_[i]);
+    if (in_ids_[i] >= 0)
+      model_->set_input(static_cast<int>(i), in_gain_[i] * io.read(in_ids_[i]) + in_offset_[i]);
   }
   for (int k = 0; k < substeps_; ++k) {
     model_->output_phase();
     if (k == 0) {
-      for (std::size_t i = 0; i < out_ids_.size(); ++i) io.write(out_ids_[i], model_->output(static_cast<int>(i)));
+      for (std::size_t i = 0; i < out_ids_.size(); ++i)
+        io.write(out_ids_[i], model_->output(static_cast<int>(i)));
       for (int i : checked_) {
         if (!std::isfinite(model_->output(i)) && bad_output_ < 0) {
           bad_output_ = i;
@@ -125,7 +128,8 @@ std::string ErtTask::wiring() const {
   const Config& c = model_->config();
   std::ostringstream os;
   os << "model " << name_ << " (Embedded Coder, " << c.library << "): solver " << c.solver << " compiled in, "
-     << "step " << c.base_step_s << " s, " << substeps_ << " step(s) per tick, " << c.rates.size() << " rate(s)\n";
+     << "step " << c.base_step_s << " s, " << substeps_ << " step(s) per tick, " << c.rates.size()
+     << " rate(s)\n";
   for (std::size_t i = 0; i < c.inputs.fields.size(); ++i) {
     os << "  " << prefix_ << c.inputs.fields[i].signal;
     const SignalId id = i < in_ids_.size() ? in_ids_[i] : -1;

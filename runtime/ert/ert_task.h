@@ -37,7 +37,8 @@ class ErtTask final : public Task {
 
   /// Feeds input `input` (field or signal name) from gain * `signal` + offset. Throws
   /// std::invalid_argument for an unknown input.
-  void connect_input(const std::string& input, const std::string& signal, double gain = 1.0, double offset = 0.0);
+  void connect_input(const std::string& input, const std::string& signal, double gain = 1.0,
+                     double offset = 0.0);
   /// Holds input `input` at `value` (unless it is wired).
   void hold_input(const std::string& input, double value);
   /// Model base steps per task run.

@@ -36,7 +36,8 @@ TEST(ErtRealtime, StepsAllocateNothing) {
     for (int k = 0; k < 4000; ++k) ASSERT_EQ(s.tick(clock), Scheduler::TickResult::kOk);
     allocations = counting.allocations();
   }
-  EXPECT_EQ(allocations, 0) << (test::counts_malloc() ? "operator new and malloc" : "operator new") << " counted";
+  EXPECT_EQ(allocations, 0) << (test::counts_malloc() ? "operator new and malloc" : "operator new")
+                            << " counted";
   EXPECT_NEAR(s.bus().read(s.bus().find("mr_integral")), 4000 * 0.0005 - 0.0005, 1e-9);
   s.finish();
 }

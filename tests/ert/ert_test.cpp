@@ -24,7 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fixture(const std::string& name) { return std::string(VMSIM_ERT_FIXTURES) + "/" + name + ".yaml"; }
+std::string fixture(const std::string& name) {
+  return std::string(VMSIM_ERT_FIXTURES) + "/" + name + ".yaml";
+}
 
 std::unique_ptr<ErtModel> load(const std::string& name) {
   return std::make_unique<ErtModel>(load_config(fixture(name)));
@@ -57,7 +59,8 @@ double msd_position_m(double t_s, double force_N) {
   const double wn = std::sqrt(k / m), zeta = c / (2.0 * std::sqrt(k * m));
   const double wd = wn * std::sqrt(1.0 - zeta * zeta);
   return force_N / k *
-         (1.0 - std::exp(-zeta * wn * t_s) * (std::cos(wd * t_s) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t_s)));
+         (1.0 - std::exp(-zeta * wn * t_s) *
+                    (std::cos(wd * t_s) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t_s)));
 }
 
 // Largest position error over 2 s of a 10 N step response, sampled at every major step.
@@ -87,8 +90,9 @@ TEST(ErtPhysics, MassSpringDamperOde4MatchesTheAnalyticSolutionToFourthOrder) {
   EXPECT_LT(e10, 1e-5) << "ode4 at omega h = 0.1";
   EXPECT_GT(e10, 1e-12) << "an error this small means the test does not see the solver";
   const double ratio = e10 / e5;
-  std::printf("ode4 mass-spring-damper, max |x - x_exact| over 2 s: h 10 ms %.3g m, h 5 ms %.3g m, ratio %.2f\n", e10,
-              e5, ratio);
+  std::printf(
+      "ode4 mass-spring-damper, max |x - x_exact| over 2 s: h 10 ms %.3g m, h 5 ms %.3g m, ratio %.2f\n", e10,
+      e5, ratio);
   EXPECT_GT(ratio, 13.0) << "e(10 ms) = " << e10 << ", e(5 ms) = " << e5;
   EXPECT_LT(ratio, 19.0) << "e(10 ms) = " << e10 << ", e(5 ms) = " << e5;
 }
@@ -244,11 +248,13 @@ TEST(ErtConfig, ErrorsNameFileLineAndKey) {
   std::string e = err("entry_points: {initialize: msd_initialize, step: msd_output, update: msd_update}\n");
   EXPECT_NE(e.find("m.yaml:4:"), std::string::npos) << e;
   EXPECT_NE(e.find("exactly one of"), std::string::npos) << e;
-  e = err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
+  e =
+      err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
           "[{name: Position, unit: m, typo: 1}]}\n");
   EXPECT_NE(e.find("m.yaml:5:"), std::string::npos) << e;
   EXPECT_NE(e.find("typo"), std::string::npos) << e;
-  e = err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
+  e =
+      err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
           "[{name: Position, unit: m, type: float}]}\n");
   EXPECT_NE(e.find("float"), std::string::npos) << e;
   e = err("entry_points: {initialize: msd_initialize, step: {symbol: msd_output, args: [in.Nope]}}\n");
@@ -259,36 +265,41 @@ TEST(ErtConfig, ErrorsNameFileLineAndKey) {
   e = err("entry_points: {initialize: msd_initialise, step: msd_output}\n");
   EXPECT_NE(e.find("no function 'msd_initialise'"), std::string::npos) << e;
   EXPECT_NE(e.find("m.yaml:4:"), std::string::npos) << e;
-  e = err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
+  e =
+      err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
           "[{name: Position, unit: m}, {name: Velocity, unit: m/s}]}\n");
   EXPECT_NE(e.find("'rtY' is 24 bytes"), std::string::npos) << e;
   EXPECT_NE(e.find("make 16 bytes"), std::string::npos) << e;
-  e = err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
+  e =
+      err("entry_points: {initialize: msd_initialize, step: msd_output}\noutputs: {symbol: rtY, fields: "
           "[{name: Position, unit: m}, {name: Velocity, unit: m/s}, {name: A, unit: '1', type: int32}]}\n");
   EXPECT_EQ(e, "(no error)") << "natural alignment pads the int32 to the struct's 24 bytes";
   // a size_symbol (the C++ bridge's sizeof) that disagrees with the fields
   e = error_of([&] {
-    ErtModel m(load_config(write(d / "s.yaml", "name: m\nlibrary: " + std::string(VMSIM_ERT_FIXTURES) +
-                                                   "/libert_integ.so\nbase_step_s: 0.001\n"
-                                                   "entry_points: {initialize: integ_new, step: integ_new}\n"
-                                                   "inputs: {size_symbol: integ_sizeof_ExtU, fields: [{name: u, "
-                                                   "unit: '1'}]}\n")));
+    ErtModel m(
+        load_config(write(d / "s.yaml", "name: m\nlibrary: " + std::string(VMSIM_ERT_FIXTURES) +
+                                            "/libert_integ.so\nbase_step_s: 0.001\n"
+                                            "entry_points: {initialize: integ_new, step: integ_new}\n"
+                                            "inputs: {size_symbol: integ_sizeof_ExtU, fields: [{name: u, "
+                                            "unit: '1'}]}\n")));
   });
   EXPECT_NE(e.find("integ_sizeof_ExtU says 16 bytes but the fields listed make 8"), std::string::npos) << e;
   e = error_of([&] {
-    ErtModel m(load_config(write(d / "n.yaml", "name: m\nlibrary: nowhere.so\nbase_step_s: 0.001\n"
-                                                "entry_points: {initialize: a, step: b}\n")));
+    ErtModel m(load_config(write(d / "n.yaml",
+                                 "name: m\nlibrary: nowhere.so\nbase_step_s: 0.001\n"
+                                 "entry_points: {initialize: a, step: b}\n")));
   });
   EXPECT_NE(e.find("cannot load"), std::string::npos) << e;
 }
 
 TEST(ErtConfig, LayoutUsesNaturalAlignment) {
   const auto d = temp_dir("layout");
-  const std::string f = write(d / "l.yaml",
-                              "name: l\nlibrary: x.so\nbase_step_s: 0.001\nentry_points: {initialize: a, step: b}\n"
-                              "inputs: {fields: [{name: a, type: boolean, unit: '1'}, {name: b, type: double, unit: "
-                              "'1'}, {name: c, type: int16, unit: '1'}, {name: d, type: single, unit: '1'}, {name: "
-                              "e, type: uint8, unit: '1'}]}\n");
+  const std::string f =
+      write(d / "l.yaml",
+            "name: l\nlibrary: x.so\nbase_step_s: 0.001\nentry_points: {initialize: a, step: b}\n"
+            "inputs: {fields: [{name: a, type: boolean, unit: '1'}, {name: b, type: double, unit: "
+            "'1'}, {name: c, type: int16, unit: '1'}, {name: d, type: single, unit: '1'}, {name: "
+            "e, type: uint8, unit: '1'}]}\n");
   const Config c = load_config(f);
   // struct { boolean_T a; real_T b; int16_T c; real32_T d; uint8_T e; }: 0, 8, 16, 20, 24; size 32
   ASSERT_EQ(c.inputs.fields.size(), 5u);
@@ -338,7 +349,8 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
 
 int column(const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name || header[i].rfind(name + " [", 0) == 0) return static_cast<int>(i);  // "name [unit]"
+    if (header[i] == name || header[i].rfind(name + " [", 0) == 0)
+      return static_cast<int>(i);  // "name [unit]"
   }
   ADD_FAILURE() << "no column " << name;
   return 0;
@@ -351,15 +363,18 @@ TEST(ErtScenario, TwoModelsWithTheSameGlobalsAndThePlantRunInOneProcess) {
   const auto rows = read_csv(out / "ert.csv");
   ASSERT_GT(rows.size(), 3000u);
   const auto& h = rows[0];
-  const int t = 0, x = column(h, "msd_x_m"), hits = column(h, "mr_slow_hits"), integral = column(h, "mr_integral");
+  const int t = 0, x = column(h, "msd_x_m"), hits = column(h, "mr_slow_hits"),
+            integral = column(h, "mr_integral");
   const int la = column(h, "a.lag_y"), gy = column(h, "gain_y");
   double worst = 0.0;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const double ts = std::stod(rows[i][static_cast<std::size_t>(t)]);
     // msd at 0.25 ms runs two steps per 0.5 ms tick; its logged outputs are those at the tick
-    worst = std::max(worst, std::abs(std::stod(rows[i][static_cast<std::size_t>(x)]) - msd_position_m(ts, 10.0)));
+    worst =
+        std::max(worst, std::abs(std::stod(rows[i][static_cast<std::size_t>(x)]) - msd_position_m(ts, 10.0)));
     EXPECT_NEAR(std::stod(rows[i][static_cast<std::size_t>(integral)]), 2.0 * ts, 1e-9) << "t " << ts;
-    EXPECT_EQ(std::stod(rows[i][static_cast<std::size_t>(hits)]), std::floor(ts / 0.005 + 1e-9) + 1) << "t " << ts;
+    EXPECT_EQ(std::stod(rows[i][static_cast<std::size_t>(hits)]), std::floor(ts / 0.005 + 1e-9) + 1)
+        << "t " << ts;
     EXPECT_EQ(std::stod(rows[i][static_cast<std::size_t>(gy)]), -1.5);
   }
   EXPECT_LT(worst, 1e-9) << "ode4 at 0.25 ms, input held from t = 0";
@@ -369,8 +384,9 @@ TEST(ErtScenario, TwoModelsWithTheSameGlobalsAndThePlantRunInOneProcess) {
 TEST(ErtScenario, TheModelStepMustDivideTheTick) {
   const auto d = temp_dir("step");
   auto scenario = [&](const std::string& cfg, const std::string& rate) {
-    return write(d / "s.yaml", "scenario: s\nduration_s: 0.1\nmodel: []\ntasks:\n  - kind: ert\n    config: " +
-                                   std::string(VMSIM_ERT_FIXTURES) + "/" + cfg + ".yaml\n    rate: " + rate + "\n");
+    return write(d / "s.yaml",
+                 "scenario: s\nduration_s: 0.1\nmodel: []\ntasks:\n  - kind: ert\n    config: " +
+                     std::string(VMSIM_ERT_FIXTURES) + "/" + cfg + ".yaml\n    rate: " + rate + "\n");
   };
   const Registry reg = registry_with_ert();
   // 1 ms model, 0.5 ms plant tick: refused, naming the scenario line and both steps
@@ -397,8 +413,9 @@ TEST(ErtScenario, InputsAreWiredCheckedAndSignalsNamedLikeVmsimModels) {
   const auto d = temp_dir("wiring");
   const std::string cfg = std::string(VMSIM_ERT_FIXTURES) + "/lag.yaml";
   auto scenario = [&](const std::string& inputs) {
-    return write(d / "w.yaml", "scenario: w\nduration_s: 0.1\nmodel: []\ntasks:\n  - kind: ert\n    config: " + cfg +
-                                   "\n    rate: controller\n    inputs: " + inputs + "\n");
+    return write(d / "w.yaml",
+                 "scenario: w\nduration_s: 0.1\nmodel: []\ntasks:\n  - kind: ert\n    config: " + cfg +
+                     "\n    rate: controller\n    inputs: " + inputs + "\n");
   };
   const Registry reg = registry_with_ert();
   std::string e = error_of([&] { Simulation::load(scenario("{nope: 1}"), reg); });

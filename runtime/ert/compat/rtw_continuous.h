@@ -17,16 +17,11 @@ typedef enum { MINOR_TIME_STEP, MAJOR_TIME_STEP } SimTimeStep;
 typedef enum { SOLVER_MODE_AUTO, SOLVER_MODE_SINGLETASKING, SOLVER_MODE_MULTITASKING } SolverMode;
 
 /* Mass-matrix kinds (only named by Simscape-style code; vmsim models have none). */
-typedef enum {
-  SS_MATRIX_NONE,
-  SS_MATRIX_CONSTANT,
-  SS_MATRIX_TIMEDEP,
-  SS_MATRIX_STATEDEP
-} ssMatrixType;
+typedef enum { SS_MATRIX_NONE, SS_MATRIX_CONSTANT, SS_MATRIX_TIMEDEP, SS_MATRIX_STATEDEP } ssMatrixType;
 
 /* Opaque in generated ERT code (older GRT code keeps a pointer to it). */
 typedef struct RTWRTModelMethodsInfo_tag {
-  void *rtModelPtr;
+  void* rtModelPtr;
 } RTWRTModelMethodsInfo;
 
 #endif /* VMSIM_ERT_COMPAT_RTW_CONTINUOUS_H */

@@ -13,10 +13,10 @@
 #include "rtw_continuous.h"
 
 typedef struct RTWSolverInfo_tag {
-  void *rtModelPtr;
-  SimTimeStep *simTimeStepPtr;
-  void *solverData;
-  const char_T *solverName;
+  void* rtModelPtr;
+  SimTimeStep* simTimeStepPtr;
+  void* solverData;
+  const char_T* solverName;
   boolean_T isVariableStepSolver;
   boolean_T solverNeedsReset;
   boolean_T isMinorTimeStepWithModeChange;
@@ -25,33 +25,33 @@ typedef struct RTWSolverInfo_tag {
   boolean_T isComputingJacobian;
   SolverMode solverMode;
   time_T solverStopTime;
-  time_T *stepSizePtr;
+  time_T* stepSizePtr;
   time_T minStepSize;
   time_T maxStepSize;
   time_T fixedStepSize;
   int_T solverExtrapolationOrder;
   int_T solverNumberNewtonIterations;
   int_T solverMaxOrder;
-  time_T **tPtr;
-  real_T **dXPtr;
-  real_T **contStatesPtr;
-  int_T *numContStatesPtr;
-  boolean_T **contStateDisabledPtr;
-  int_T *numPeriodicContStatesPtr;
-  int_T **periodicContStateIndicesPtr;
-  real_T **periodicContStateRangesPtr;
-  const char_T **errStatusPtr;
+  time_T** tPtr;
+  real_T** dXPtr;
+  real_T** contStatesPtr;
+  int_T* numContStatesPtr;
+  boolean_T** contStateDisabledPtr;
+  int_T* numPeriodicContStatesPtr;
+  int_T** periodicContStateIndicesPtr;
+  real_T** periodicContStateRangesPtr;
+  const char_T** errStatusPtr;
   ssMatrixType massMatrixType;
   int_T massMatrixNzMax;
-  int_T *massMatrixIr;
-  int_T *massMatrixJc;
-  real_T *massMatrixPr;
+  int_T* massMatrixIr;
+  int_T* massMatrixJc;
+  real_T* massMatrixPr;
 } RTWSolverInfo;
 
 /* the model and the solver's own data */
-#define rtsiSetRTModelPtr(S, rtm) ((S)->rtModelPtr = (void *)(rtm))
+#define rtsiSetRTModelPtr(S, rtm) ((S)->rtModelPtr = (void*)(rtm))
 #define rtsiGetRTModelPtr(S) ((S)->rtModelPtr)
-#define rtsiSetSolverData(S, sd) ((S)->solverData = (void *)(sd))
+#define rtsiSetSolverData(S, sd) ((S)->solverData = (void*)(sd))
 #define rtsiGetSolverData(S) ((S)->solverData)
 #define rtsiSetSolverName(S, sn) ((S)->solverName = (sn))
 #define rtsiGetSolverName(S) ((S)->solverName)

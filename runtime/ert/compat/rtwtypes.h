@@ -36,7 +36,7 @@ typedef unsigned long long ulonglong_T;
 typedef char char_T;
 typedef unsigned char uchar_T;
 typedef char_T byte_T;
-typedef void *pointer_T;
+typedef void* pointer_T;
 
 typedef struct {
   real32_T re, im;

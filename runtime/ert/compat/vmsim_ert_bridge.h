@@ -24,23 +24,25 @@
 
 /// void *fn(void): a new object of Class (null when out of memory).
 #define VMSIM_ERT_CLASS_NEW(fn, Class) \
-  extern "C" __attribute__((visibility("default"))) void *fn(void) { return new (std::nothrow) Class(); }
+  extern "C" __attribute__((visibility("default"))) void* fn(void) { return new (std::nothrow) Class(); }
 
 /// void fn(void *self): deletes the object.
 #define VMSIM_ERT_CLASS_DELETE(fn, Class) \
-  extern "C" __attribute__((visibility("default"))) void fn(void *self) { delete static_cast<Class *>(self); }
+  extern "C" __attribute__((visibility("default"))) void fn(void* self) { delete static_cast<Class*>(self); }
 
 /// void fn(void *self): calls self->method() (initialize, step, step0 ..., terminate; static ones too).
-#define VMSIM_ERT_CLASS_METHOD(fn, Class, method) \
-  extern "C" __attribute__((visibility("default"))) void fn(void *self) { static_cast<Class *>(self)->method(); }
+#define VMSIM_ERT_CLASS_METHOD(fn, Class, method)                         \
+  extern "C" __attribute__((visibility("default"))) void fn(void* self) { \
+    static_cast<Class*>(self)->method();                                  \
+  }
 
 /// void fn(void *self, const void *u, void *y): setExternalInputs(u), method(), y = getExternalOutputs().
-#define VMSIM_ERT_CLASS_STEP_IO(fn, Class, method, ExtU, ExtY)                        \
-  extern "C" __attribute__((visibility("default"))) void fn(void *self, const void *u, void *y) { \
-    Class *object = static_cast<Class *>(self);                                     \
-    object->setExternalInputs(static_cast<const ExtU *>(u));                        \
-    object->method();                                                               \
-    *static_cast<ExtY *>(y) = object->getExternalOutputs();                         \
+#define VMSIM_ERT_CLASS_STEP_IO(fn, Class, method, ExtU, ExtY)                                    \
+  extern "C" __attribute__((visibility("default"))) void fn(void* self, const void* u, void* y) { \
+    Class* object = static_cast<Class*>(self);                                                    \
+    object->setExternalInputs(static_cast<const ExtU*>(u));                                       \
+    object->method();                                                                             \
+    *static_cast<ExtY*>(y) = object->getExternalOutputs();                                        \
   }
 
 /// const size_t name = sizeof(Type): lets the adapter check a struct's field list (size_symbol).
