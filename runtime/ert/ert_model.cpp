@@ -296,34 +296,28 @@ void ErtModel::invoke(Call& c) noexcept {
     instance_ = r.p;
   } else if (c.ret.kind == Return::Kind::kOutField) {
     unsigned char* dst = out_ + config_.outputs.fields[static_cast<std::size_t>(c.ret.field)].offset;
-    // libffi widens integral results to a full ffi_arg.
+    // libffi widens integral results to a full ffi_arg; every supported type fits a double exactly.
+    double v = 0.0;
     switch (c.ret_type) {
       case FieldType::kDouble:
-        put(dst, r.d);
+        v = r.d;
         break;
       case FieldType::kSingle:
-        put(dst, r.f);
+        v = static_cast<double>(r.f);
         break;
       case FieldType::kInt8:
-        put(dst, static_cast<std::int8_t>(r.s));
-        break;
       case FieldType::kInt16:
-        put(dst, static_cast<std::int16_t>(r.s));
-        break;
       case FieldType::kInt32:
-        put(dst, static_cast<std::int32_t>(r.s));
+        v = static_cast<double>(static_cast<std::int32_t>(r.s));
         break;
       case FieldType::kUint8:
       case FieldType::kBoolean:
-        put(dst, static_cast<std::uint8_t>(r.u));
-        break;
       case FieldType::kUint16:
-        put(dst, static_cast<std::uint16_t>(r.u));
-        break;
       case FieldType::kUint32:
-        put(dst, static_cast<std::uint32_t>(r.u));
+        v = static_cast<double>(static_cast<std::uint32_t>(r.u));
         break;
     }
+    store(dst, c.ret_type, v);
   }
 }
 
