@@ -21,7 +21,7 @@ foreach(v IN LISTS msd_variants)
   list(APPEND ert_fixture_targets ${MSD_TARGET})
 endforeach()
 vmsim_add_ert_model(ert_mr SOURCES ${fx}/mr/mr.c ${fx_shared} INCLUDE_DIRS ${fx}/mr ${fx}/shared
-  EXPORTS mr_initialize mr_step0 mr_step1 mr_terminate rtU rtY OUTPUT_DIRECTORY ${fx_out})
+  EXPORTS mr_initialize mr_step0 mr_step1 mr_step mr_terminate rtU rtY OUTPUT_DIRECTORY ${fx_out})
 vmsim_add_ert_model(ert_lag SOURCES ${fx}/lag/lag.c INCLUDE_DIRS ${fx}/lag
   EXPORTS lag lag_initialize lag_step lag_terminate OUTPUT_DIRECTORY ${fx_out})
 vmsim_add_ert_model(ert_gain SOURCES ${fx}/gain/gain.c ${fx_shared} INCLUDE_DIRS ${fx}/gain ${fx}/shared
@@ -33,6 +33,7 @@ list(APPEND ert_fixture_targets ert_mr ert_lag ert_gain ert_integ)
 foreach(m mr lag gain integ)
   configure_file(${fx}/${m}/model.yaml ${fx_out}/${m}.yaml COPYONLY)
 endforeach()
+configure_file(${fx}/mr/model_tid.yaml ${fx_out}/mr_tid.yaml COPYONLY)
 add_custom_target(ert_fixtures DEPENDS ${ert_fixture_targets})
 
 vmsim_add_gtest(ert_tests SOURCES ert_test.cpp LIBS vmsim_ert LABELS ert)

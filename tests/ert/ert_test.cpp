@@ -8,10 +8,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "runtime/ert/ert_config.h"
 #include "runtime/ert/ert_model.h"
@@ -113,8 +116,9 @@ TEST(ErtPhysics, AccelerationOutputIsConsistentWithTheMajorStep) {
   }
 }
 
-TEST(ErtEntryPoints, MultitaskingRatesRunAtTheirPeriodsBaseRateFirst) {
-  auto m = load("mr");
+void check_multitasking(const std::string& fixture_name) {
+  SCOPED_TRACE(fixture_name);
+  auto m = load(fixture_name);
   const auto& cfg = m->config();
   ASSERT_EQ(cfg.rates.size(), 2u);
   EXPECT_EQ(cfg.rates[1].ratio, 10);
@@ -131,6 +135,11 @@ TEST(ErtEntryPoints, MultitaskingRatesRunAtTheirPeriodsBaseRateFirst) {
     EXPECT_EQ(m->output(tick), (k / 10) % 2 == 0 ? 1.0 : 0.0) << "boolean output, step " << k;
     m->update_phase();
   }
+}
+
+TEST(ErtEntryPoints, MultitaskingRatesRunAtTheirPeriodsBaseRateFirst) {
+  check_multitasking("mr");      // mr_step0(), mr_step1()
+  check_multitasking("mr_tid");  // mr_step(int_T tid)
 }
 
 TEST(ErtEntryPoints, ReusableCodeRunsTwoIndependentInstances) {
@@ -429,6 +438,12 @@ TEST(ErtScenario, InputsAreWiredCheckedAndSignalsNamedLikeVmsimModels) {
   ASSERT_GE(y, 0);
   EXPECT_EQ(bus.unit(y), "1");
   EXPECT_EQ(bus.writer(y), "lag");
+  auto* task = dynamic_cast<ErtTask*>(&sim->scheduler().task(sim->scheduler().find("lag")));
+  ASSERT_NE(task, nullptr);
+  EXPECT_NE(task->wiring().find("lag_u = 2 (held)"), std::string::npos) << task->wiring();
+  sim = Simulation::load(scenario("{lag_u: {signal: operator.throttle, gain: 2}}"), reg);
+  task = dynamic_cast<ErtTask*>(&sim->scheduler().task(sim->scheduler().find("lag")));
+  EXPECT_NE(task->wiring().find("lag_u <- 2 * operator.throttle"), std::string::npos) << task->wiring();
 }
 
 }  // namespace
