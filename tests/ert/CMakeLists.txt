@@ -15,7 +15,7 @@ foreach(v IN LISTS msd_variants)
   list(GET parts 2 MSD_STEP)
   vmsim_add_ert_model(${MSD_TARGET} SOURCES ${fx}/msd/msd.c ${fx}/msd/msd_data.c ${fx_shared}
     INCLUDE_DIRS ${fx}/msd ${fx}/shared DEFINITIONS MSD_STEP_SIZE=${MSD_STEP}
-    EXPORTS msd_initialize msd_output msd_update msd_terminate rtU rtY
+    EXPORTS msd_initialize msd_output msd_update msd_step msd_terminate rtU rtY
     OUTPUT_DIRECTORY ${fx_out})
   configure_file(${fx}/msd/model.yaml.in ${fx_out}/${MSD_NAME}.yaml @ONLY)
   list(APPEND ert_fixture_targets ${MSD_TARGET})

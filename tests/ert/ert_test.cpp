@@ -137,6 +137,35 @@ void check_multitasking(const std::string& fixture_name) {
   }
 }
 
+TEST(ErtPhysics, TheCombinedStepLeavesMinorStepValuesInTheOutputs) {
+  // The same model and step through its combined step: after msd_step() returns, rtY holds the
+  // values of the solver's last stage (x + h f2 at t + h), not of a major step.
+  const auto d = temp_dir("combined");
+  const std::string f =
+      write(d / "c.yaml",
+            "name: msd_combined\nlibrary: " + std::string(VMSIM_ERT_FIXTURES) +
+                "/libert_msd_5ms.so\nbase_step_s: 0.005\nentry_points: {initialize: msd_initialize, "
+                "step: msd_step}\ninputs: {symbol: rtU, fields: [{name: Force, unit: N}]}\noutputs: "
+                "{symbol: rtY, fields: [{name: Position, unit: m}, {name: Velocity, unit: m/s}, {name: "
+                "Acceleration, unit: m/s^2}]}\n");
+  auto m = std::make_unique<ErtModel>(load_config(f));
+  m->initialize();
+  m->set_input(0, 10.0);
+  double worst_t = 0.0, worst_t_plus_h = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    m->output_phase();
+    worst_t = std::max(worst_t, std::abs(m->output(0) - msd_position_m(k * 0.005, 10.0)));
+    worst_t_plus_h = std::max(worst_t_plus_h, std::abs(m->output(0) - msd_position_m((k + 1) * 0.005, 10.0)));
+    m->update_phase();
+  }
+  m.reset();  // the library keeps its data in globals: one model at a time
+  const double split = msd_max_error("msd_5ms", 0.005);
+  std::printf("combined step: max |y - x(t)| %.3g m, |y - x(t + h)| %.3g m; split output/update %.3g m\n",
+              worst_t, worst_t_plus_h, split);
+  EXPECT_GT(worst_t_plus_h, 20.0 * split) << "the stage value is not the ode4 solution at t + h";
+  EXPECT_GT(worst_t, 20.0 * split) << "nor the outputs at t";
+}
+
 TEST(ErtEntryPoints, MultitaskingRatesRunAtTheirPeriodsBaseRateFirst) {
   check_multitasking("mr");      // mr_step0(), mr_step1()
   check_multitasking("mr_tid");  // mr_step(int_T tid)
