@@ -25,6 +25,12 @@ vmsim_add_gtest(physics_vehicle_tests SOURCES
   physics/support.cpp
   LABELS physics)
 
+# The allocation counter of the zero-allocation tests (an object library: it must replace the
+# global allocation functions of every program that links it).
+add_library(vmsim_test_alloc OBJECT support/alloc_counter.cpp)
+target_include_directories(vmsim_test_alloc PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vmsim_test_alloc PRIVATE vmsim_warnings)
+
 # Test folders of the other areas, each with its own CMakeLists.txt.
 foreach(area runtime hal dds control plant integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

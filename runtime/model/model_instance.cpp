@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "all_models.h"
+#include "runtime/sched/signal_bus.h"
 
 namespace vmsim {
 namespace {
@@ -21,32 +22,14 @@ int find(const Info* table, int n, std::string_view name) noexcept {
   return -1;
 }
 
-// Edit distance, for "did you mean" hints.
-size_t distance(std::string_view a, std::string_view b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 template <typename Info>
 [[noreturn]] void unknown(std::string_view model, const char* kind, std::string_view name, const Info* table,
                           int n) {
-  std::vector<std::pair<size_t, std::string_view>> c;
-  for (int i = 0; i < n; ++i) c.emplace_back(distance(name, table[i].name), table[i].name);
-  std::sort(c.begin(), c.end());
+  std::vector<std::string_view> candidates;
+  for (int i = 0; i < n; ++i) candidates.emplace_back(table[i].name);
   std::ostringstream os;
   os << "model '" << model << "' has no " << kind << " '" << name << "'";
-  if (!c.empty()) {
-    os << "; closest:";
-    for (size_t i = 0; i < std::min<size_t>(3, c.size()); ++i) os << (i ? ", " : " ") << c[i].second;
-  }
+  if (!candidates.empty()) os << "; closest: " << closest_names(name, candidates, 3);
   throw std::invalid_argument(os.str());
 }
 

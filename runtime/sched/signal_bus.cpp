@@ -8,6 +8,30 @@
 
 namespace vmsim {
 
+std::string closest_names(std::string_view name, const std::vector<std::string_view>& candidates, size_t n) {
+  auto distance = [](std::string_view a, std::string_view b) {
+    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      cur[0] = i;
+      for (size_t j = 1; j <= b.size(); ++j) {
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      }
+      std::swap(prev, cur);
+    }
+    return prev[b.size()];
+  };
+  std::vector<std::pair<size_t, std::string_view>> c;
+  for (const auto candidate : candidates) c.emplace_back(distance(name, candidate), candidate);
+  std::sort(c.begin(), c.end());
+  std::string out;
+  for (size_t i = 0; i < std::min(n, c.size()); ++i) {
+    if (i) out += ", ";
+    out += c[i].second;
+  }
+  return out;
+}
+
 SignalId SignalBus::add(std::string name, std::string unit, std::string writer, double initial) {
   if (const SignalId old = find(name); old >= 0) {
     throw std::invalid_argument("signal '" + name + "' of task '" + writer +
@@ -31,29 +55,10 @@ SignalId SignalBus::find(std::string_view name) const noexcept {
 SignalId SignalBus::require(std::string_view name, std::string_view who) const {
   const SignalId id = find(name);
   if (id >= 0) return id;
-  // Hints: the names closest by edit distance.
-  auto distance = [](std::string_view a, std::string_view b) {
-    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = i;
-      for (size_t j = 1; j <= b.size(); ++j) {
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      }
-      std::swap(prev, cur);
-    }
-    return prev[b.size()];
-  };
-  std::vector<std::pair<size_t, std::string_view>> c;
-  for (const auto& n : names_) c.emplace_back(distance(name, n), n);
-  std::sort(c.begin(), c.end());
+  std::vector<std::string_view> candidates(names_.begin(), names_.end());
   std::ostringstream os;
   os << who << ": no signal '" << name << "'";
-  if (!c.empty()) {
-    os << " (closest:";
-    for (size_t i = 0; i < std::min<size_t>(4, c.size()); ++i) os << (i ? ", " : " ") << c[i].second;
-    os << ")";
-  }
+  if (!candidates.empty()) os << " (closest: " << closest_names(name, candidates, 4) << ")";
   throw std::invalid_argument(os.str());
 }
 

@@ -6,6 +6,10 @@
 
 namespace vmsim {
 
+/// Up to `n` of `candidates`, the closest to `name` by edit distance first, joined by ", ": the
+/// "did you mean" hint of every unknown-name error. Non-RT.
+std::string closest_names(std::string_view name, const std::vector<std::string_view>& candidates, size_t n);
+
 /// Index of a signal on a SignalBus.
 using SignalId = int;
 

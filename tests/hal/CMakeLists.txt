@@ -3,7 +3,6 @@
 # As vmsim_add_gtest() does, but with two labels, "unit" and "hal" (gtest_discover_tests() cannot
 # pass a list-valued property: the labels are set on the discovered tests by a second include file).
 add_executable(hal_unit_tests
-  alloc_counter.cpp
   mapping_test.cpp
   j1939_test.cpp
   can_source_test.cpp
@@ -11,7 +10,7 @@ add_executable(hal_unit_tests
   replay_test.cpp
   feedback_test.cpp
   rig_config_test.cpp)
-target_link_libraries(hal_unit_tests PRIVATE vmsim_hal vmsim_runtime GTest::gtest_main vmsim_warnings)
+target_link_libraries(hal_unit_tests PRIVATE vmsim_test_alloc vmsim_hal vmsim_runtime GTest::gtest_main vmsim_warnings)
 target_include_directories(hal_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(hal_unit_tests DISCOVERY_TIMEOUT 60 TEST_LIST hal_unit_tests_list PROPERTIES TIMEOUT 120)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/hal_unit_tests_labels.cmake

@@ -10,7 +10,7 @@
 
 #include <cstring>
 
-#include "alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 
 namespace vmsim::hal::can {
 namespace {

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "alloc_counter.h"
 #include "runtime/log/csv_log.h"
+#include "tests/support/alloc_counter.h"
 
 namespace vmsim::hal::replay {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "alloc_counter.h"
 #include "hal/rig.h"
+#include "tests/support/alloc_counter.h"
 
 namespace vmsim::hal {
 namespace {

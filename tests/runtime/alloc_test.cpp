@@ -1,83 +1,14 @@
-// The real-time path allocates nothing: operator new/delete (and, outside sanitizer builds,
-// malloc/calloc/realloc) are replaced here by counting versions, and the count is taken on the
-// loop thread only while whole scenarios run: every solver, scripted and noisy channels, replay,
-// the drive controller, and the threaded logger in real-time mode.
+// The real-time path allocates nothing: the allocation counter (tests/support/alloc_counter.h)
+// counts on the loop thread only, while whole scenarios run: every solver, scripted and noisy
+// channels, replay, the drive controller, and the threaded logger in real-time mode.
 #include <gtest/gtest.h>
 
-// These are replacements of the global allocation functions: free() on memory from our own
-// operator new (which calls malloc) is correct, whatever GCC infers after inlining.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-#include <atomic>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
-#include <new>
 
 #include "runtime/scenario/simulation.h"
 #include "support.h"
-
-namespace {
-
-thread_local bool t_counting = false;
-std::atomic<long> g_allocations{0};
-
-void note() noexcept {
-  if (t_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-
-}  // namespace
-
-void* operator new(std::size_t n) {
-  note();
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  note();
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  note();
-  void* p = nullptr;
-  if (posix_memalign(&p, std::max(sizeof(void*), static_cast<std::size_t>(a)), n == 0 ? 1 : n) != 0) {
-    throw std::bad_alloc();
-  }
-  return p;
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kCountsMalloc = false;  // ASan owns malloc; operator new is still counted
-#else
-constexpr bool kCountsMalloc = true;
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t n) {
-  note();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t m) {
-  note();
-  return __libc_calloc(n, m);
-}
-void* realloc(void* p, std::size_t n) {
-  note();
-  return __libc_realloc(p, n);
-}
-}
-#endif
+#include "tests/support/alloc_counter.h"
 
 namespace vmsim {
 namespace {
@@ -99,12 +30,11 @@ long allocations_in_loop(const std::string& file, RunMode mode, double duration_
   Loop loop(s, clock);
   const auto ticks = static_cast<std::uint64_t>(duration_s * s.base_rate_hz());
   loop.request_snapshot();  // the on-demand statistics copy is part of the path
-  g_allocations = 0;
-  t_counting = true;
+  test::Counting counting;
   const RunOutcome o =
       mode == RunMode::kRealtime ? loop.run_realtime(ticks, RealtimeOptions{}) : loop.run_sil(ticks);
-  t_counting = false;
-  const long n = g_allocations.load();
+  counting.stop();
+  const long n = counting.allocations();
   EXPECT_EQ(o.reason, StopReason::kCompleted);
   EXPECT_EQ(o.ticks, ticks);
   s.finish();
@@ -113,13 +43,13 @@ long allocations_in_loop(const std::string& file, RunMode mode, double duration_
 
 TEST(RealTimePath, CountingWorks) {
   std::printf("counting operator new%s\n",
-              kCountsMalloc ? " and malloc/calloc/realloc" : " (ASan build: malloc is ASan's)");
-  g_allocations = 0;
-  t_counting = true;
+              test::counts_malloc() ? " and malloc/calloc/realloc" : " (ASan build: malloc is ASan's)");
+  test::Counting counting;
   auto* p = new std::vector<int>(100);
-  t_counting = false;
+  counting.stop();
   delete p;
-  EXPECT_GE(g_allocations.load(), 2) << "the counter must see allocations, or the tests below prove nothing";
+  EXPECT_GE(counting.allocations(), 2)
+      << "the counter must see allocations, or the tests below prove nothing";
 }
 
 std::string every_feature_scenario(const fs::path& dir, const std::string& solver) {
@@ -156,11 +86,10 @@ TEST(RealTimePath, TheCounterCatchesAnAllocatingTaskInTheLoop) {
   s.connect();
   VirtualClock clock;
   Loop loop(s, clock);
-  g_allocations = 0;
-  t_counting = true;
+  test::Counting counting;
   loop.run_realtime(100, RealtimeOptions{});
-  t_counting = false;
-  EXPECT_GT(g_allocations.load(), 0);
+  counting.stop();
+  EXPECT_GT(counting.allocations(), 0);
 }
 
 TEST(RealTimePath, NoAllocationInTheLoopForAnySolverInSilAndRealTime) {

@@ -1,8 +1,8 @@
 # The qemu test bed: boots Debian's generic kernel (vcan, uinput) with a busybox initramfs holding
 # hal_vm_tests, vmsim-devices and can-utils, and runs the real HAL code there. The binary is not
 # registered on its own: on the host (no vcan, no uinput) it would only fail.
-add_executable(hal_vm_tests hal_vm_test.cpp uinput_device.cpp ../alloc_counter.cpp)
-target_link_libraries(hal_vm_tests PRIVATE vmsim_hal vmsim_hal_cli GTest::gtest_main vmsim_warnings)
+add_executable(hal_vm_tests hal_vm_test.cpp uinput_device.cpp)
+target_link_libraries(hal_vm_tests PRIVATE vmsim_test_alloc vmsim_hal vmsim_hal_cli GTest::gtest_main vmsim_warnings)
 target_include_directories(hal_vm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_test(NAME hal.qemu_vcan_uinput

@@ -15,12 +15,12 @@
 #include <string>
 #include <thread>
 
-#include "../alloc_counter.h"
 #include "hal/can/can_source.h"
 #include "hal/cli/devices_command.h"
 #include "hal/evdev/evdev_source.h"
 #include "hal/feedback.h"
 #include "hal/rig.h"
+#include "tests/support/alloc_counter.h"
 #include "uinput_device.h"
 
 namespace vmsim::hal {
