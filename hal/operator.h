@@ -26,8 +26,12 @@ struct OperatorInputs {
 /// What the operator feels: wheel torque and rumble. Devices without force feedback ignore it.
 struct OperatorFeedback {
   double steering_torque = 0.0;  ///< [1] -1..1 of the device's full force, positive turns the wheel left
-  double centring_gain = 0.0;    ///< [1] 0..1 device auto-centre spring (0 when the runtime centres itself)
-  double rumble = 0.0;           ///< [1] 0..1
+  /// [N m] the automation's shared-control torque the driver should feel, positive to the left. A
+  /// Rig adds its steering feel (centring spring and damping, hal/feedback.h) to it and turns the
+  /// sum into steering_torque for its devices.
+  double automation_torque_Nm = 0.0;
+  double centring_gain = 0.0;  ///< [1] 0..1 device auto-centre spring (0 when the runtime centres itself)
+  double rumble = 0.0;         ///< [1] 0..1
 };
 
 /// Health of a source, for status topics and the run summary.

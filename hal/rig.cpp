@@ -1,5 +1,6 @@
 #include "hal/rig.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "hal/mapping.h"
@@ -25,7 +26,8 @@ const std::string& source_name(const SourceConfig& config) noexcept {
   return std::visit([](const auto& c) -> const std::string& { return c.name; }, config);
 }
 
-Rig::Rig(std::vector<std::unique_ptr<OperatorSource>> sources) : sources_(std::move(sources)) {
+Rig::Rig(std::vector<std::unique_ptr<OperatorSource>> sources, std::optional<SteeringFeel> steering_feel)
+    : sources_(std::move(sources)), feel_(steering_feel) {
   for (std::size_t i = 0; i < sources_.size(); ++i) {
     const ChannelSet s = sources_[i]->channels();
     for (std::size_t j = 0; j < i; ++j) {
@@ -51,10 +53,12 @@ const SourceStatus& Rig::poll(double now_s, OperatorInputs& out) noexcept {
   SourceStatus agg;
   agg.connected = true;
   out.valid = true;
+  bool steering_valid = false;
   for (auto& s : sources_) {
     OperatorInputs scratch;
     const SourceStatus& st = s->poll(now_s, scratch);
     const ChannelSet set = s->channels();
+    if (set.has(Channel::steering_wheel_angle)) steering_valid = scratch.valid;
     for (int c = 0; c < kNumChannels; ++c) {
       const auto ch = static_cast<Channel>(c);
       if (set.has(ch)) channel_ref(out, ch) = scratch.valid ? channel_ref(scratch, ch) : 0.0;
@@ -72,11 +76,25 @@ const SourceStatus& Rig::poll(double now_s, OperatorInputs& out) noexcept {
     agg.resyncs += st.resyncs;
   }
   status_ = agg;
+  if (steering_valid) {
+    wheel_angle_rad_ = out.steering_wheel_angle_rad;
+    wheel_rate_radps_ = wheel_rate_.update(wheel_angle_rad_, now_s);
+  } else {  // no trustworthy angle: no centring force pulling on a wheel we cannot see
+    wheel_rate_.reset();
+    wheel_angle_rad_ = wheel_rate_radps_ = 0.0;
+  }
   return status_;
 }
 
 void Rig::apply_feedback(const OperatorFeedback& fb) noexcept {
-  for (auto& s : sources_) s->apply_feedback(fb);
+  OperatorFeedback device = fb;
+  if (feel_ && channels_.has(Channel::steering_wheel_angle)) {
+    const double feel =
+        steering_torque_command(*feel_, wheel_angle_rad_, wheel_rate_radps_, fb.automation_torque_Nm);
+    device.steering_torque = std::clamp(fb.steering_torque + feel, -1.0, 1.0);
+    device.centring_gain = 0.0;  // the runtime centres the wheel itself
+  }
+  for (auto& s : sources_) s->apply_feedback(device);
 }
 
 void Rig::close() noexcept {
@@ -86,7 +104,7 @@ void Rig::close() noexcept {
 std::unique_ptr<Rig> make_rig(const RigConfig& config) {
   std::vector<std::unique_ptr<OperatorSource>> v;
   for (const auto& c : config.sources) v.push_back(make_source(c));
-  return std::make_unique<Rig>(std::move(v));
+  return std::make_unique<Rig>(std::move(v), config.steering_feel);
 }
 
 }  // namespace vmsim::hal

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -44,12 +45,17 @@ const std::string& source_name(const SourceConfig& config) noexcept;
 /// is valid. Allocates only in the constructor.
 class Rig final : public OperatorSource {
  public:
-  /// Throws std::invalid_argument when two sources provide the same channel or button bit.
-  explicit Rig(std::vector<std::unique_ptr<OperatorSource>> sources);
+  /// Throws std::invalid_argument when two sources provide the same channel or button bit. With
+  /// a steering feel, apply_feedback() synthesises the wheel torque from the polled wheel angle
+  /// and rate plus the feedback's automation torque (steering_torque_command()).
+  explicit Rig(std::vector<std::unique_ptr<OperatorSource>> sources,
+               std::optional<SteeringFeel> steering_feel = std::nullopt);
   std::string_view name() const noexcept override { return "rig"; }
   /// Opens every source; true when all opened (the others keep trying on their own).
   bool open() override;
   const SourceStatus& poll(double now_s, OperatorInputs& out) noexcept override;
+  /// Forwards fb to every source; with a steering feel, steering_torque becomes fb.steering_torque
+  /// plus the centring, damping and automation torque, normalised to the device's full force.
   void apply_feedback(const OperatorFeedback& fb) noexcept override;
   /// Connected: all; fault: any; counters: sums; last_fault: of the first source with a fault.
   const SourceStatus& status() const noexcept override { return status_; }
@@ -63,6 +69,9 @@ class Rig final : public OperatorSource {
   std::vector<std::unique_ptr<OperatorSource>> sources_;
   ChannelSet channels_;
   SourceStatus status_;
+  std::optional<SteeringFeel> feel_;
+  WheelRateEstimator wheel_rate_;
+  double wheel_angle_rad_ = 0.0, wheel_rate_radps_ = 0.0;  // as last polled (0 when not valid)
 };
 
 /// All sources of a config as one Rig.

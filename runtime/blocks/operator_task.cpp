@@ -18,6 +18,10 @@ void OperatorTask::declare(SignalBus& bus) {
   }
 }
 
+void OperatorTask::connect(const SignalBus& bus) {
+  automation_torque_ = bus.find("automation.steering_torque_Nm");
+}
+
 void OperatorTask::start() {
   for (auto& s : sources_) {
     if (!s.source->open()) {
@@ -47,6 +51,9 @@ void OperatorTask::step(TaskIo& io) noexcept {
     io.write(ids_[static_cast<size_t>(i)], v);
   }
   io.write(ids_[kOperatorChannels - 1], all_valid ? 1.0 : 0.0);
+  hal::OperatorFeedback fb;
+  if (automation_torque_ >= 0) fb.automation_torque_Nm = io.read(automation_torque_);
+  for (auto& s : sources_) s.source->apply_feedback(fb);
 }
 
 void OperatorTask::finish() noexcept {

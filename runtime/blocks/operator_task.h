@@ -23,7 +23,9 @@ struct ChannelAssignment {
 /// replay) and writes the channels `operator.steering_wheel_angle_rad`, `operator.throttle`, ...
 /// `operator.axis0..7`, `operator.buttons`, `operator.valid`, each from its assigned source or
 /// function. A channel taken from a source whose inputs are not valid goes neutral (0), as
-/// hal/operator.h asks.
+/// hal/operator.h asks. After polling it sends every source the feedback: the automation's
+/// shared-control wheel torque `automation.steering_torque_Nm` [N m] when some task writes it, to
+/// which a rig adds its centring feel (hal::Rig).
 class OperatorTask final : public Task {
  public:
   struct NamedSource {
@@ -34,7 +36,7 @@ class OperatorTask final : public Task {
 
   std::string_view name() const noexcept override { return "operator"; }
   void declare(SignalBus& bus) override;
-  void connect(const SignalBus&) override {}
+  void connect(const SignalBus& bus) override;
   /// Opens the sources (non-RT); a source that fails to open keeps trying through poll().
   void start() override;
   void step(TaskIo& io) noexcept override;
@@ -48,6 +50,7 @@ class OperatorTask final : public Task {
   std::vector<char> valid_;
   std::array<ChannelAssignment, kOperatorChannels> channels_;
   std::array<SignalId, kOperatorChannels> ids_{};
+  SignalId automation_torque_ = -1;  // optional input
 };
 
 /// Scripted references (`ref.<name>`), e.g. a speed profile for a controller.

@@ -221,6 +221,53 @@ TEST(Rig, TakesEachChannelFromItsSourceAndNeutralFromAnInvalidOne) {
   EXPECT_DOUBLE_EQ(wp->last_fb.steering_torque, 0.4);
 }
 
+TEST(Rig, SynthesisesTheSteeringFeelPlusTheAutomationTorque) {
+  ChannelSet ws;
+  ws.add(Channel::steering_wheel_angle);
+  auto w = std::make_unique<MockSource>("wheel", ws);
+  MockSource* wp = w.get();
+  std::vector<std::unique_ptr<OperatorSource>> v;
+  v.push_back(std::move(w));
+  SteeringFeel feel;
+  feel.stiffness_Nm_per_rad = 0.5;
+  feel.damping_Nm_s_per_rad = 0.0;  // rate-free, so the expected values are exact
+  feel.device_max_torque_Nm = 2.0;
+  Rig rig(std::move(v), feel);
+  wp->next.valid = true;
+  wp->next.steering_wheel_angle_rad = 0.8;  // turned left: the spring pulls right
+  OperatorInputs in;
+  test::Counting guard;
+  rig.poll(0.0, in);
+  OperatorFeedback fb;
+  fb.automation_torque_Nm = 0.1;  // the automation pushes left
+  rig.apply_feedback(fb);
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_NEAR(wp->last_fb.steering_torque, (-0.5 * 0.8 + 0.1) / 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(wp->last_fb.centring_gain, 0.0) << "the runtime centres, not the device";
+  EXPECT_DOUBLE_EQ(wp->last_fb.automation_torque_Nm, 0.1);
+  // the wheel's source goes invalid: no spring on an angle we cannot see, the automation remains
+  wp->next.valid = false;
+  rig.poll(0.001, in);
+  rig.apply_feedback(fb);
+  EXPECT_NEAR(wp->last_fb.steering_torque, 0.1 / 2.0, 1e-12);
+  // damping opposes the wheel's motion
+  SteeringFeel damped = feel;
+  damped.stiffness_Nm_per_rad = 0.0;
+  damped.damping_Nm_s_per_rad = 0.2;
+  auto w2 = std::make_unique<MockSource>("wheel", ws);
+  MockSource* w2p = w2.get();
+  std::vector<std::unique_ptr<OperatorSource>> v2;
+  v2.push_back(std::move(w2));
+  Rig rig2(std::move(v2), damped);
+  w2p->next.valid = true;
+  for (int i = 0; i <= 200; ++i) {  // turning left at 1 rad/s, polled at 1 kHz
+    w2p->next.steering_wheel_angle_rad = 0.001 * i;
+    rig2.poll(0.001 * i, in);
+  }
+  rig2.apply_feedback(OperatorFeedback{});
+  EXPECT_NEAR(w2p->last_fb.steering_torque, -0.2 * 1.0 / 2.0, 1e-3);
+}
+
 TEST(Rig, RefusesTwoSourcesOnOneChannel) {
   std::vector<std::unique_ptr<OperatorSource>> v;
   v.push_back(std::make_unique<MockSource>("a", ChannelSet::all()));

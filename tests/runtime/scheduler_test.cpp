@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "runtime/blocks/operator_task.h"
 #include "runtime/sched/clock.h"
 
 namespace vmsim {
@@ -162,6 +163,49 @@ TEST(Scheduler, StatisticsBudgetsAndFailuresOnVirtualTime) {
   EXPECT_EQ(st.budget_overruns, 4u);
   EXPECT_EQ(s.failed_task(), 0);
   EXPECT_EQ(s.task(0).failure(), "worker gave up");
+}
+
+// A wheel that records the feedback it is sent.
+class FeedbackProbe final : public hal::OperatorSource {
+ public:
+  std::string_view name() const noexcept override { return "probe"; }
+  bool open() override { return true; }
+  const hal::SourceStatus& poll(double, hal::OperatorInputs& out) noexcept override {
+    out.valid = true;
+    return st_;
+  }
+  void apply_feedback(const hal::OperatorFeedback& fb) noexcept override {
+    last = fb;
+    ++calls;
+  }
+  const hal::SourceStatus& status() const noexcept override { return st_; }
+  hal::ChannelSet channels() const noexcept override { return hal::ChannelSet::all(); }
+  hal::OperatorFeedback last;
+  int calls = 0;
+
+ private:
+  hal::SourceStatus st_;
+};
+
+TEST(OperatorFeedback, TheAutomationsWheelTorqueReachesTheSources) {
+  for (const bool with_automation : {false, true}) {
+    Scheduler s;
+    auto probe = std::make_unique<FeedbackProbe>();
+    FeedbackProbe* p = probe.get();
+    std::vector<OperatorTask::NamedSource> sources;
+    sources.push_back({"wheel", std::move(probe)});
+    s.add(std::make_unique<OperatorTask>(std::move(sources),
+                                         std::array<ChannelAssignment, kOperatorChannels>{}),
+          TaskSpec{});
+    if (with_automation)
+      s.add(std::make_unique<Writer>("automation", "automation.steering_torque_Nm"), TaskSpec{});
+    s.connect();
+    VirtualClock clock;
+    for (int i = 0; i < 5; ++i) s.tick(clock);
+    EXPECT_EQ(p->calls, 5) << "feedback every operator period";
+    // the writer's value is its tick number, seen one base tick later
+    EXPECT_DOUBLE_EQ(p->last.automation_torque_Nm, with_automation ? 3.0 : 0.0);
+  }
 }
 
 }  // namespace
