@@ -41,9 +41,7 @@ target_compile_definitions(ert_tests PRIVATE VMSIM_ERT_FIXTURES="${fx_out}")
 add_dependencies(ert_tests ert_fixtures)
 
 # The real-time path (the adapter's step, libffi calls included) allocates nothing.
-vmsim_add_gtest(ert_alloc_tests SOURCES ert_alloc_test.cpp ${PROJECT_SOURCE_DIR}/tests/hal/alloc_counter.cpp
-  LIBS vmsim_ert LABELS ert)
-target_include_directories(ert_alloc_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+vmsim_add_gtest(ert_alloc_tests SOURCES ert_alloc_test.cpp LIBS vmsim_ert vmsim_test_alloc LABELS ert)
 target_compile_definitions(ert_alloc_tests PRIVATE VMSIM_ERT_FIXTURES="${fx_out}")
 add_dependencies(ert_alloc_tests ert_fixtures)
 

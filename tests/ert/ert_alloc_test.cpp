@@ -1,14 +1,14 @@
 // The adapter's real-time path allocates nothing: every fixture shape (split output/update with
 // ode4 and sub-steps, multitasking rates, reusable instance, custom prototype, C++ class bridge) runs
-// in a scheduler while the allocation counter of tests/hal is armed on this thread.
+// in a scheduler while the allocation counter of tests/support is armed on this thread.
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <string>
 
-#include "alloc_counter.h"
 #include "runtime/ert/ert_task.h"
 #include "runtime/sched/scheduler.h"
+#include "tests/support/alloc_counter.h"
 
 namespace vmsim::ert {
 namespace {
