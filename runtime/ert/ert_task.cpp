@@ -1,10 +1,11 @@
 #include "runtime/ert/ert_task.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+
+#include "runtime/scenario/channel.h"
 
 namespace vmsim::ert {
 
@@ -178,22 +179,13 @@ BuiltTask make_ert_task(const ConfigNode& node, const BuildContext& context) {
   if (auto in = node.get("inputs")) {
     for (const auto& [k, v] : in->entries()) {
       try {
-        if (v.is_map()) {
-          const std::string sig = v.string("signal");
-          const double gain = v.number("gain", -1e12, 1e12, "", 1.0);
-          const double offset = v.number("offset", -1e12, 1e12, "", 0.0);
-          v.done();
-          task->connect_input(k, sig, gain, offset);
-          continue;
-        }
-        if (!v.is_scalar()) v.fail("expected a number (held), a signal name or {signal, gain, offset}");
-        const std::string s = v.as_string();
-        char* end = nullptr;
-        std::strtod(s.c_str(), &end);
-        if (!s.empty() && *end == '\0') {
-          task->hold_input(k, v.as_number(-1e300, 1e300, ""));
+        const auto& fields = task->model().config().inputs.fields;
+        const int f = task->model().config().inputs.find(k);
+        const InputSource src = parse_input_source(v, f >= 0 ? fields[static_cast<std::size_t>(f)].unit : "");
+        if (src.held) {
+          task->hold_input(k, src.value);
         } else {
-          task->connect_input(k, s);
+          task->connect_input(k, src.signal, src.gain, src.offset);
         }
       } catch (const std::invalid_argument& e) {
         v.fail(e.what());

@@ -1,6 +1,7 @@
 #include "runtime/scenario/channel.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace vmsim {
@@ -92,6 +93,28 @@ std::uint64_t name_hash(const std::string& s) noexcept {
     h *= 1099511628211ULL;
   }
   return h;
+}
+
+InputSource parse_input_source(const ConfigNode& node, const std::string& unit) {
+  InputSource src;
+  if (node.is_map()) {
+    src.signal = node.string("signal");
+    src.gain = node.number("gain", -1e12, 1e12, "", 1.0);
+    src.offset = node.number("offset", -1e12, 1e12, unit, 0.0);
+    node.done();
+    return src;
+  }
+  if (!node.is_scalar()) node.fail("expected a number (held), a signal name or {signal, gain, offset}");
+  const std::string s = node.as_string();
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  if (!s.empty() && *end == '\0') {
+    src.held = true;
+    src.value = node.as_number(-1e300, 1e300, unit);
+  } else {
+    src.signal = s;
+  }
+  return src;
 }
 
 }  // namespace vmsim

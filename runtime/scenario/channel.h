@@ -42,6 +42,17 @@ class ChannelFunction {
 ChannelFunction parse_channel(const ConfigNode& node, double lo, double hi, const std::string& unit,
                               std::uint64_t seed);
 
+/// Where a model input comes from, as a scenario's `inputs:` entry says: a number (held), a bus
+/// signal name, or `{signal, gain, offset}`.
+struct InputSource {
+  bool held = false;
+  double value = 0.0;  ///< when held
+  std::string signal;  ///< otherwise: gain * signal + offset
+  double gain = 1.0, offset = 0.0;
+};
+/// Reads one `inputs:` entry (`unit` for the messages of numbers in the input's unit).
+InputSource parse_input_source(const ConfigNode& node, const std::string& unit);
+
 /// A stable 64-bit hash of a name (FNV-1a), to derive per-channel seeds from the scenario seed.
 std::uint64_t name_hash(const std::string& s) noexcept;
 

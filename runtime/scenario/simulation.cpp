@@ -186,24 +186,12 @@ struct Simulation::Builder {
             v.fail(e.what());
           }
         }
-        if (v.is_map()) {
-          const std::string sig = v.string("signal");
-          const double gain = v.number("gain", -1e12, 1e12, "", 1.0);
-          const double offset = v.number("offset", -1e12, 1e12, info->inputs[i].unit, 0.0);
-          v.done();
-          task->connect_input(k, sig, gain, offset);
-          continue;
-        }
-        if (!v.is_scalar()) v.fail("expected a number (held), a signal name or {signal, gain, offset}");
-        const std::string s = v.as_string();
-        char* end = nullptr;
-        const double num = std::strtod(s.c_str(), &end);
-        if (!s.empty() && *end == '\0') {
-          mi.inputs()[static_cast<size_t>(i)] = v.as_number(-1e300, 1e300, info->inputs[i].unit);
+        const InputSource src = parse_input_source(v, info->inputs[i].unit);
+        if (src.held) {
+          mi.inputs()[static_cast<size_t>(i)] = src.value;
         } else {
-          task->connect_input(k, s);
+          task->connect_input(k, src.signal, src.gain, src.offset);
         }
-        (void)num;
       }
     }
     m.done();
