@@ -19,6 +19,7 @@ namespace {
 struct Open {
   std::string model;
   bool globals;
+  int users;
 };
 std::mutex g_open_mutex;
 std::map<void*, Open>& open_libraries() {
@@ -150,7 +151,7 @@ ErtModel::ErtModel(Config config) : config_(std::move(config)) {
                                "' and keeps its data in globals, which two instances would share; "
                                "build a second copy of the library, or generate reusable code");
     }
-    open[handle_] = {config_.name, config_.uses_globals()};
+    ++open.try_emplace(handle_, Open{config_.name, config_.uses_globals(), 0}).first->second.users;
   }
   try {
     in_ = locate(config_.inputs, in_owned_, "inputs");
@@ -167,17 +168,22 @@ ErtModel::ErtModel(Config config) : config_(std::move(config)) {
       ratios_.push_back(r.ratio);
     }
   } catch (...) {
-    std::lock_guard lock(g_open_mutex);
-    open_libraries().erase(handle_);
-    dlclose(handle_);
+    release();
     throw;
   }
 }
 
 ErtModel::~ErtModel() {
   terminate();
-  std::lock_guard lock(g_open_mutex);
-  open_libraries().erase(handle_);
+  release();
+}
+
+void ErtModel::release() noexcept {
+  {
+    std::lock_guard lock(g_open_mutex);
+    auto& open = open_libraries();
+    if (auto it = open.find(handle_); it != open.end() && --it->second.users == 0) open.erase(it);
+  }
   dlclose(handle_);
 }
 

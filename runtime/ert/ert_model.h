@@ -56,6 +56,7 @@ class ErtModel {
   std::unique_ptr<Call> prepare(const EntryPoint& e, int tid);
   void invoke(Call& c) noexcept;
   unsigned char* locate(const StructLayout& s, std::vector<double>& owned, const char* what);
+  void release() noexcept;  // forgets this user of the library and closes it
 
   Config config_;
   void* handle_ = nullptr;
