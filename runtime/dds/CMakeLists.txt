@@ -1,0 +1,36 @@
+# DDS publishing and commands (issue 7): Cyclone DDS through its C API, types from IDL.
+# A library of its own; the core runtime builds and tests without it (runtime/CMakeLists.txt adds
+# this folder only when it exists).
+find_package(CycloneDDS REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# The types: ROS 2 messages and vmsim's own, @final (plain CDR) as rmw_cyclonedds expects.
+idlc_generate(TARGET vmsim_dds_idl FILES idl/ros_types.idl idl/vmsim_types.idl
+              INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl DEFAULT_EXTENSIBILITY final)
+# Compiled once, as C without the project's C++ warning flags (idlc's output is not ours).
+add_library(vmsim_dds_types STATIC ${CMAKE_CURRENT_BINARY_DIR}/ros_types.c ${CMAKE_CURRENT_BINARY_DIR}/vmsim_types.c)
+add_dependencies(vmsim_dds_types vmsim_dds_idl_generate)
+target_include_directories(vmsim_dds_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(vmsim_dds_types PUBLIC CycloneDDS::ddsc)
+
+# The bridge: domain configuration, the `dds` publishing task, the command readers, echo/send/bench.
+add_library(vmsim_dds STATIC
+  domain.cpp
+  samples.cpp
+  publish_task.cpp
+  commands.cpp
+  tools.cpp)
+target_include_directories(vmsim_dds PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vmsim_dds
+  PUBLIC vmsim_runtime vmsim_dds_types CycloneDDS::ddsc Threads::Threads
+  PRIVATE vmsim_warnings)
+
+# The `echo`, `dds-send` and `dds-bench` subcommands and the scenario kinds, plugged into vmsim.
+add_library(vmsim_dds_cli STATIC cli/extension.cpp)
+target_link_libraries(vmsim_dds_cli PUBLIC vmsim_dds CLI11::CLI11 PRIVATE vmsim_warnings)
+vmsim_add_extension(NAME dds TARGET vmsim_dds_cli)
+
+# The same tools standalone (a subscriber / commander on another PC, and the test processes).
+add_executable(vmsim-dds cli/vmsim_dds_main.cpp)
+target_link_libraries(vmsim-dds PRIVATE vmsim_dds_cli vmsim_warnings)

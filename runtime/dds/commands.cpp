@@ -1,0 +1,229 @@
+#include "runtime/dds/commands.h"
+
+#include <cmath>
+
+#include "runtime/blocks/operator_channels.h"
+#include "vmsim_types.h"  // idlc
+
+namespace vmsim::dds {
+
+CommandTotals& command_totals() noexcept {
+  static CommandTotals totals;
+  return totals;
+}
+
+// ---- LatestSlot: a seqlock over atomics (no data race, no lock)
+
+void LatestSlot::store(const CommandValues& v) noexcept {
+  const std::uint64_t s = seq_.load(std::memory_order_relaxed);
+  seq_.store(s + 1, std::memory_order_relaxed);
+  std::atomic_thread_fence(std::memory_order_release);
+  for (size_t i = 0; i < kCommandWidth; ++i) v_[i].store(v[i], std::memory_order_relaxed);
+  count_.store(count_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+  seq_.store(s + 2, std::memory_order_release);
+}
+
+std::uint64_t LatestSlot::load(CommandValues& out, std::uint64_t known_count) const noexcept {
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const std::uint64_t s0 = seq_.load(std::memory_order_acquire);
+    if (s0 & 1u) continue;
+    const std::uint64_t count = count_.load(std::memory_order_relaxed);
+    if (count == known_count) return count;  // nothing new: no copy
+    CommandValues tmp;
+    for (size_t i = 0; i < kCommandWidth; ++i) tmp[i] = v_[i].load(std::memory_order_relaxed);
+    std::atomic_thread_fence(std::memory_order_acquire);
+    if (seq_.load(std::memory_order_relaxed) == s0) {
+      out = tmp;
+      return count;
+    }
+  }
+  return known_count;  // the writer kept writing: keep the value we have, try again next period
+}
+
+// ---- checks
+
+namespace {
+
+bool finite_in(double v, double lo, double hi) noexcept { return std::isfinite(v) && v >= lo && v <= hi; }
+
+}  // namespace
+
+bool accept_command(CommandKind kind, const void* sample, const CommandLimits& limits, CommandValues& out) noexcept {
+  out.fill(0.0);
+  const double steer_max = limits.max_steering_wheel_angle_rad;
+  if (kind == CommandKind::kAutomation) {
+    const auto& m = *static_cast<const vmsim_msg_dds__AutomationCommand_*>(sample);
+    if (!finite_in(m.steering_wheel_angle_rad, -steer_max, steer_max) ||
+        !finite_in(m.speed_mps, limits.min_speed_mps, limits.max_speed_mps)) {
+      return false;
+    }
+    out[0] = m.steering_wheel_angle_rad;
+    out[1] = m.speed_mps;
+    out[14] = m.sequence_number;
+    return true;
+  }
+  const auto& m = *static_cast<const vmsim_msg_dds__OperatorInputs_*>(sample);
+  if (!finite_in(m.steering_wheel_angle_rad, -steer_max, steer_max) || !finite_in(m.throttle, 0, 1) ||
+      !finite_in(m.brake, 0, 1) || !finite_in(m.clutch, 0, 1)) {
+    return false;
+  }
+  for (double a : m.axes) {
+    if (!finite_in(a, -1, 1)) return false;
+  }
+  hal::OperatorInputs in;
+  in.steering_wheel_angle_rad = m.steering_wheel_angle_rad;
+  in.throttle = m.throttle;
+  in.brake = m.brake;
+  in.clutch = m.clutch;
+  for (size_t i = 0; i < in.axes.size(); ++i) in.axes[i] = m.axes[i];
+  in.buttons = m.buttons;
+  in.valid = m.valid;
+  for (int i = 0; i < kOperatorChannels; ++i) out[static_cast<size_t>(i)] = get_operator_channel(in, i);
+  out[14] = m.sequence_number;
+  return true;
+}
+
+// ---- CommandReader
+
+CommandReader::CommandReader(CommandKind kind, CommandConfig config) : kind_(kind), config_(std::move(config)) {}
+
+CommandReader::~CommandReader() { stop(); }
+
+void CommandReader::start() {
+  if (thread_.joinable()) return;
+  pp_ = Participant::get(config_.domain);
+  const dds_topic_descriptor_t* type = kind_ == CommandKind::kAutomation ? &vmsim_msg_dds__AutomationCommand__desc
+                                                                         : &vmsim_msg_dds__OperatorInputs__desc;
+  reader_ = make_reader(*pp_, type, config_.topic, TopicQos::kCommand);
+  waitset_ = check(dds_create_waitset(pp_->handle()), "DDS waitset");
+  guard_ = check(dds_create_guardcondition(pp_->handle()), "DDS guard condition");
+  const dds_entity_t rc = check(dds_create_readcondition(reader_, DDS_ANY_STATE), "DDS read condition");
+  check(dds_waitset_attach(waitset_, rc, reader_), "DDS waitset attach");
+  check(dds_waitset_attach(waitset_, guard_, 0), "DDS waitset attach");
+  stop_.store(false);
+  thread_ = std::thread([this] { run(); });
+}
+
+void CommandReader::stop() noexcept {
+  if (thread_.joinable()) {
+    stop_.store(true);
+    dds_set_guardcondition(guard_, true);
+    thread_.join();
+  }
+  if (reader_ > 0) {
+    dds_delete(waitset_);
+    dds_delete(guard_);
+    dds_delete(reader_);
+    reader_ = waitset_ = guard_ = 0;
+  }
+  pp_.reset();
+}
+
+void CommandReader::inject(const void* sample) noexcept {
+  CommandValues v;
+  if (accept_command(kind_, sample, config_.limits, v)) {
+    slot_.store(v);
+    received_.fetch_add(1, std::memory_order_relaxed);
+    command_totals().received.fetch_add(1, std::memory_order_relaxed);
+  } else {
+    rejected_.fetch_add(1, std::memory_order_relaxed);
+    command_totals().rejected.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+void CommandReader::run() noexcept {
+  while (!stop_.load()) {
+    dds_waitset_wait(waitset_, nullptr, 0, DDS_SECS(1));
+    void* samples[1] = {nullptr};
+    dds_sample_info_t info[1];
+    while (!stop_.load() && dds_take(reader_, samples, info, 1, 1) > 0) {
+      if (info[0].valid_data) inject(samples[0]);
+      dds_return_loan(reader_, samples, 1);
+    }
+  }
+}
+
+// ---- Freshness
+
+bool Freshness::update(std::uint64_t count, double now_s) noexcept {
+  if (count != last_count_) {
+    last_count_ = count;
+    last_rx_s_ = now_s;
+  }
+  const bool fresh = count > 0 && now_s - last_rx_s_ <= deadline_s_;
+  // stale_now counts streams that were fresh once and are stale now (one that never started is no fault)
+  if (fresh && stale_) {
+    if (ever_fresh_) command_totals().stale_now.fetch_sub(1, std::memory_order_relaxed);
+    ever_fresh_ = true;
+  } else if (!fresh && !stale_) {
+    ++transitions_;
+    command_totals().stale.fetch_add(1, std::memory_order_relaxed);
+    command_totals().stale_now.fetch_add(1, std::memory_order_relaxed);
+  }
+  stale_ = !fresh;
+  return fresh;
+}
+
+// ---- ExternalAutomation
+
+ExternalAutomation::ExternalAutomation(CommandConfig config, Fallback fallback)
+    : reader_(CommandKind::kAutomation, config), fallback_(fallback), fresh_(config.deadline_s) {}
+
+void ExternalAutomation::declare(SignalBus& bus) {
+  steer_id_ = bus.add("automation.steering_wheel_angle_rad", "rad", "automation");
+  speed_id_ = bus.add("automation.speed_mps", "m/s", "automation");
+  fresh_id_ = bus.add("automation.command_fresh", "1", "automation");
+}
+
+void ExternalAutomation::step(TaskIo& io) noexcept {
+  count_ = reader_.latest(cmd_, count_);
+  const bool fresh = fresh_.update(count_, io.t_s());
+  if (fresh) {
+    steer_ = cmd_[0];
+    speed_ = cmd_[1];
+    io.write(steer_id_, steer_);
+    io.write(speed_id_, speed_);
+  } else {
+    io.write(steer_id_, fallback_ == Fallback::kZero ? 0.0 : steer_);
+    io.write(speed_id_, fallback_ == Fallback::kHold ? speed_ : 0.0);
+  }
+  io.write(fresh_id_, fresh ? 1.0 : 0.0);
+}
+
+// ---- DdsOperatorSource
+
+DdsOperatorSource::DdsOperatorSource(CommandConfig config, std::string name)
+    : name_(std::move(name)), reader_(CommandKind::kOperator, config), fresh_(config.deadline_s) {}
+
+bool DdsOperatorSource::open() {
+  try {
+    reader_.start();
+  } catch (const std::exception&) {
+    status_.last_fault = "DDS reader could not be created";
+    status_.fault = true;
+    return false;
+  }
+  return true;
+}
+
+const hal::SourceStatus& DdsOperatorSource::poll(double now_s, hal::OperatorInputs& out) noexcept {
+  count_ = reader_.latest(cmd_, count_);
+  const bool fresh = fresh_.update(count_, now_s);
+  status_.frames = reader_.received();
+  status_.rejected = reader_.rejected();
+  status_.timeouts = fresh_.stale_transitions();
+  status_.connected = fresh;
+  if (fresh) {
+    for (int i = 0; i < kOperatorChannels; ++i) set_operator_channel(out, i, cmd_[static_cast<size_t>(i)]);
+    status_.fault = false;
+  } else {
+    out = hal::OperatorInputs{};  // neutral, valid false
+    if (count_ > 0) {
+      status_.fault = true;
+      status_.last_fault = "operator command stale (older than deadline_s)";
+    }
+  }
+  return status_;
+}
+
+}  // namespace vmsim::dds

@@ -1,0 +1,167 @@
+#include "runtime/dds/domain.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include "runtime/scenario/config_node.h"
+
+namespace vmsim::dds {
+
+DomainOptions DomainOptions::from_config(const ConfigNode& config, const std::string& base_dir) {
+  DomainOptions o;
+  // Cyclone maps domain ids to UDP ports; 0..232 is the range that fits (RTPS port formula).
+  o.domain_id = static_cast<std::uint32_t>(config.integer("domain", 0, 232, 0));
+  o.loopback = config.boolean("loopback", false);
+  if (auto i = config.get("interfaces")) {
+    for (const auto& item : i->items()) o.interfaces.push_back(item.as_string());
+  }
+  if (auto c = config.get("config")) {
+    std::filesystem::path p = c->as_string();
+    if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
+    if (!std::filesystem::is_regular_file(p)) c->fail("no Cyclone DDS config file '" + p.string() + "'");
+    o.config_file = p.string();
+  }
+  return o;
+}
+
+std::string domain_xml(const DomainOptions& options) {
+  std::ostringstream x;
+  x << "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\">";
+  if (options.loopback) {
+    // Unicast discovery on 127.0.0.1: works without a multicast-capable interface (sandboxes,
+    // network namespaces, CI). Each process on the host takes its own participant index.
+    x << "<General><Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
+         "<AllowMulticast>false</AllowMulticast></General>"
+         "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
+         "<MaxAutoParticipantIndex>30</MaxAutoParticipantIndex>"
+         "<Peers><Peer Address=\"127.0.0.1\"/></Peers></Discovery>";
+  } else if (!options.interfaces.empty()) {
+    x << "<General><Interfaces>";
+    for (const auto& i : options.interfaces) {
+      const bool address = !i.empty() && (std::isdigit(static_cast<unsigned char>(i[0])) != 0);
+      x << "<NetworkInterface " << (address ? "address" : "name") << "=\"" << i << "\"/>";
+    }
+    x << "</Interfaces></General>";
+  }
+  x << "<SharedMemory><Enable>false</Enable></SharedMemory>"
+       "<Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>"
+       "</Domain></CycloneDDS>";
+  return x.str();
+}
+
+dds_return_t check(dds_return_t rc, const std::string& what) {
+  if (rc < 0) throw std::runtime_error(what + ": " + dds_strretcode(rc));
+  return rc;
+}
+
+namespace {
+
+std::mutex g_mutex;
+std::map<std::uint32_t, std::weak_ptr<Participant>>& participants() {
+  static std::map<std::uint32_t, std::weak_ptr<Participant>> m;
+  return m;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read Cyclone DDS config file '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+std::shared_ptr<Participant> Participant::get(const DomainOptions& options) {
+  std::lock_guard lock(g_mutex);
+  auto& slot = participants()[options.domain_id];
+  if (auto p = slot.lock()) {
+    if (!(p->options() == options)) {
+      throw std::runtime_error("DDS domain " + std::to_string(options.domain_id) +
+                               " is already in use in this process with another configuration");
+    }
+    return p;
+  }
+  // The config file first, then our settings (later configurations override earlier ones).
+  std::string config;
+  if (!options.config_file.empty()) config = read_file(options.config_file);
+  config += domain_xml(options);
+  const dds_entity_t domain = dds_create_domain(options.domain_id, config.c_str());
+  check(domain, "DDS domain " + std::to_string(options.domain_id));
+  const dds_entity_t pp = dds_create_participant(options.domain_id, nullptr, nullptr);
+  if (pp < 0) {
+    dds_delete(domain);
+    check(pp, "DDS participant on domain " + std::to_string(options.domain_id));
+  }
+  std::shared_ptr<Participant> p(new Participant(domain, pp, options));
+  slot = p;
+  return p;
+}
+
+Participant::~Participant() {
+  dds_delete(pp_);
+  dds_delete(domain_);
+}
+
+dds_entity_t Participant::topic(const dds_topic_descriptor_t* type, const std::string& name) {
+  std::lock_guard lock(g_mutex);
+  for (const auto& [n, t] : topics_) {
+    if (n == name) return t;
+  }
+  const dds_entity_t t = dds_create_topic(pp_, type, name.c_str(), nullptr, nullptr);
+  check(t, "DDS topic '" + name + "' (" + type->m_typename + ")");
+  topics_.emplace_back(name, t);
+  return t;
+}
+
+dds_qos_t* make_qos(TopicQos kind) {
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  // max_blocking_time 0: a full writer history returns DDS_RETCODE_TIMEOUT at once.
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, 0);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 10);
+  switch (kind) {
+    case TopicQos::kState:
+      break;
+    case TopicQos::kTf:
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 100);
+      break;
+    case TopicQos::kClock:
+      dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+      break;
+    case TopicQos::kDescription:
+      dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+      break;
+    case TopicQos::kCommand:
+      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+      break;
+  }
+  // Plain CDR (XCDR1), as rmw_cyclonedds.
+  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(q, 1, &xcdr1);
+  return q;
+}
+
+dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind) {
+  const dds_entity_t t = pp.topic(type, topic);
+  dds_qos_t* q = make_qos(kind);
+  const dds_entity_t w = dds_create_writer(pp.handle(), t, q, nullptr);
+  dds_delete_qos(q);
+  return check(w, "DDS writer on '" + topic + "'");
+}
+
+dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind) {
+  const dds_entity_t t = pp.topic(type, topic);
+  dds_qos_t* q = make_qos(kind);
+  const dds_entity_t r = dds_create_reader(pp.handle(), t, q, nullptr);
+  dds_delete_qos(q);
+  return check(r, "DDS reader on '" + topic + "'");
+}
+
+}  // namespace vmsim::dds

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <dds/dds.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vmsim {
+class ConfigNode;
+}
+
+/// Cyclone DDS domains and participants for vmsim: configuration (domain id, interfaces, the
+/// loopback-only test configuration), one shared participant per domain and process, and the QoS
+/// of every vmsim topic (docs/dds.md).
+namespace vmsim::dds {
+
+/// Where and how to talk DDS.
+struct DomainOptions {
+  std::uint32_t domain_id = 0;  ///< DDS domain = ROS_DOMAIN_ID
+  /// Unicast on 127.0.0.1 only, shared memory off (tests, one machine); overrides `interfaces`.
+  bool loopback = false;
+  /// Network interfaces by name or address (empty: Cyclone's choice, or the config file's).
+  std::vector<std::string> interfaces;
+  /// A Cyclone DDS XML configuration file (empty: none); applied before the options above.
+  std::string config_file;
+
+  /// Reads the keys `domain`, `loopback`, `interfaces` and `config` of a scenario section or a
+  /// config file's map (relative paths from `base_dir`). Throws ConfigError for bad values.
+  static DomainOptions from_config(const ConfigNode& config, const std::string& base_dir);
+  bool operator==(const DomainOptions&) const = default;
+};
+
+/// The Cyclone XML configuration of these options ("" when Cyclone's defaults apply). Shared
+/// memory (iceoryx) is always off: nothing may try to reach a RouDi daemon.
+std::string domain_xml(const DomainOptions& options);
+
+/// A DDS participant; deleting it deletes its topics, readers and writers.
+class Participant {
+ public:
+  /// The process's participant of that domain, created with `options` on first use. Throws
+  /// std::runtime_error when DDS fails or when the domain is already in use with other options.
+  static std::shared_ptr<Participant> get(const DomainOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  dds_entity_t handle() const noexcept { return pp_; }
+  const DomainOptions& options() const noexcept { return options_; }
+
+  /// The topic of that name and type (created once, shared by readers and writers).
+  dds_entity_t topic(const dds_topic_descriptor_t* type, const std::string& name);
+
+ private:
+  Participant(dds_entity_t domain, dds_entity_t pp, DomainOptions options)
+      : domain_(domain), pp_(pp), options_(std::move(options)) {}
+  dds_entity_t domain_, pp_;
+  DomainOptions options_;
+  std::vector<std::pair<std::string, dds_entity_t>> topics_;
+};
+
+/// How a vmsim topic is delivered (docs/dds.md: the QoS column).
+enum class TopicQos {
+  kState,        ///< reliable, keep last 10, volatile (ROS default publisher)
+  kTf,           ///< reliable, keep last 100, volatile (ROS /tf)
+  kClock,        ///< best effort, keep last 1
+  kDescription,  ///< reliable, transient-local, keep last 1 (late joiners get it; ROS /tf_static)
+  kCommand,      ///< reliable, keep last 1, volatile (only the latest command counts)
+};
+
+/// A new QoS object for that kind (dds_delete_qos it). Writers never block: max_blocking_time 0.
+dds_qos_t* make_qos(TopicQos kind);
+
+/// A writer / reader on `topic` with the QoS of `kind`; throws std::runtime_error naming the topic.
+dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind);
+dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind);
+
+/// Throws std::runtime_error("what: <DDS error text>") when rc < 0; returns rc.
+dds_return_t check(dds_return_t rc, const std::string& what);
+
+}  // namespace vmsim::dds

@@ -1,0 +1,477 @@
+#include "runtime/dds/publish_task.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <stdexcept>
+
+#include "generated/all_models.h"
+#include "runtime/blocks/operator_channels.h"
+#include "runtime/dds/commands.h"
+#include "vmsim_types.h"  // idlc
+
+namespace vmsim::dds {
+
+namespace {
+
+std::int64_t now_ns(clockid_t c) noexcept {
+  timespec ts{};
+  clock_gettime(c, &ts);  // vDSO: no system call, never blocks
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+char* str(const std::string& s) noexcept { return const_cast<char*>(s.c_str()); }
+char* str(const char* s) noexcept { return const_cast<char*>(s); }
+
+template <typename Seq, typename T>
+void point(Seq& seq, std::vector<T>& storage) noexcept {
+  seq._maximum = seq._length = static_cast<std::uint32_t>(storage.size());
+  seq._buffer = storage.data();
+  seq._release = false;
+}
+
+const std::vector<std::string> kOdomSignals = {"chassis_x_W_m",     "chassis_y_W_m",     "chassis_z_W_m",
+                                               "chassis_roll_rad",  "chassis_pitch_rad", "chassis_yaw_rad",
+                                               "chassis_vx_B_mps",  "chassis_vy_B_mps",  "chassis_vz_B_mps",
+                                               "chassis_wx_B_radps", "chassis_wy_B_radps", "chassis_wz_B_radps"};
+constexpr int kActuatorValues = 7;  // p_A, p_B, Q_A, Q_B, valve, valve_cmd, power
+
+}  // namespace
+
+struct PublishTask::Writers {
+  dds_entity_t joints = 0, odom = 0, tf = 0, clock = 0, hydraulics = 0, op = 0, refs = 0, signals = 0, status = 0,
+               description = 0;
+};
+
+struct PublishTask::Messages {
+  sensor_msgs_msg_dds__JointState_ joints{};
+  std::vector<char*> joint_names;
+  std::vector<double> position, velocity, effort;
+  nav_msgs_msg_dds__Odometry_ odom{};
+  tf2_msgs_msg_dds__TFMessage_ tf{};
+  std::vector<geometry_msgs_msg_dds__TransformStamped_> transforms;
+  rosgraph_msgs_msg_dds__Clock_ clock{};
+  vmsim_msg_dds__Hydraulics_ hydraulics{};
+  std::vector<vmsim_msg_dds__ActuatorHydraulics_> actuators;
+  vmsim_msg_dds__OperatorInputs_ op{};
+  vmsim_msg_dds__Signals_ refs{}, signals{};
+  std::vector<double> ref_values, signal_values;
+  vmsim_msg_dds__RunStatus_ status{};
+};
+
+PublishTask::PublishTask(PublishConfig config) : config_(std::move(config)) {
+  for (const auto& t : config_.topics) {
+    if (std::find_if(kTopicKeys.begin(), kTopicKeys.end(), [&](const char* k) { return t == k; }) == kTopicKeys.end()) {
+      throw std::invalid_argument("unknown DDS topic '" + t + "'");
+    }
+  }
+  sem_init(&wake_, 0, 0);
+}
+
+PublishTask::~PublishTask() {
+  finish();
+  sem_destroy(&wake_);
+}
+
+int PublishTask::slot(const SignalBus& bus, const std::string& name, bool required, bool& ok) {
+  const SignalId id = bus.find(name);
+  if (id < 0 && required) ok = false;
+  ids_.push_back(id);
+  return kHead + static_cast<int>(ids_.size()) - 1;
+}
+
+void PublishTask::connect(const SignalBus& bus) {
+  const bool all = config_.topics.empty();
+  auto wanted = [&](const char* key) {
+    return all || std::find(config_.topics.begin(), config_.topics.end(), key) != config_.topics.end();
+  };
+  // Adds the signals of one topic; a topic named explicitly must have them all, an automatic one is
+  // skipped when any is missing.
+  auto add_topic = [&](const char* key, const std::vector<std::string>& names, const std::vector<bool>& optional,
+                       bool force = false) {
+    if (!force && !wanted(key)) return -1;
+    const size_t mark = ids_.size();
+    bool ok = true;
+    int first = -1;
+    for (size_t i = 0; i < names.size(); ++i) {
+      const int s = slot(bus, names[i], optional.empty() || !optional[i], ok);
+      if (first < 0) first = s;
+      if (!ok && !all) {
+        throw std::invalid_argument("DDS topic '" + std::string(key) + "' needs bus signal '" + names[i] +
+                                    "', which this scenario does not have");
+      }
+    }
+    if (!ok) {
+      ids_.resize(mark);
+      return -1;
+    }
+    enabled_.emplace_back(key);
+    return first < 0 ? kHead + static_cast<int>(mark) : first;
+  };
+
+  std::vector<std::string> names;
+  for (const char* j : kJoints) names.push_back(std::string("joint_") + j + "_rad");
+  for (const char* j : kJoints) names.push_back(std::string("joint_") + j + "_rate_radps");
+  for (const char* j : kJoints) names.push_back(std::string(j) + "_joint_torque_Nm");
+  joints_ = add_topic("joint_states", names, {});
+  odom_ = add_topic("odom", kOdomSignals, {});
+  if (wanted("tf")) {
+    // tf needs the chassis pose (from odom's signals) and, when there is an arm, the joints
+    bool ok = true;
+    for (const auto& n : kOdomSignals) ok = ok && bus.find(n) >= 0;
+    if (!ok && !all) throw std::invalid_argument("DDS topic 'tf' needs the chassis pose signals (chassis_*_W_m, chassis_*_rad)");
+    if (ok) {
+      tf_ = true;
+      enabled_.emplace_back("tf");
+      if (odom_ < 0) {
+        odom_ = add_topic("odom_for_tf", kOdomSignals, {}, true);
+        enabled_.pop_back();
+      }
+      arm_tf_ = joints_ >= 0 || bus.find("joint_slew_rad") >= 0;
+      if (arm_tf_ && joints_ < 0) {
+        std::vector<std::string> q;
+        for (const char* j : kJoints) q.push_back(std::string("joint_") + j + "_rad");
+        joints_ = add_topic("joints_for_tf", q, {}, true);
+        enabled_.pop_back();
+      }
+    }
+  }
+  if (wanted("clock")) clock_ = true, enabled_.emplace_back("clock");
+  names = {"p_supply_Pa", "pump_flow_m3ps", "relief_flow_m3ps", "pump_motor_speed_radps"};
+  std::vector<bool> optional(4, false);
+  for (const char* j : kJoints) {
+    const std::string s(j);
+    for (const auto& n : {"p_A_" + s + "_Pa", "p_B_" + s + "_Pa", "Q_A_" + s + "_m3ps", "Q_B_" + s + "_m3ps",
+                          "valve_" + s, "valve_cmd_" + s, "hydraulic_power_" + s + "_W"}) {
+      names.push_back(n);
+      optional.push_back(n.rfind("valve_cmd_", 0) == 0);  // a plant input: on the bus only with a controller
+    }
+  }
+  hydraulics_ = add_topic("hydraulics", names, optional);
+  names.clear();
+  for (int i = 0; i < kOperatorChannels; ++i) names.push_back(std::string("operator.") + operator_channel_name(i));
+  operator_ = add_topic("operator_inputs", names, {});
+  auto globbed = [&](const std::vector<std::string>& globs, std::vector<std::string>& out) {
+    out.clear();
+    for (const auto& g : globs) {
+      for (SignalId id : bus.match(g)) {
+        if (std::find(out.begin(), out.end(), bus.name(id)) == out.end()) out.push_back(bus.name(id));
+      }
+    }
+    return out;
+  };
+  globbed(config_.references, reference_names_);
+  if (!reference_names_.empty() || (!all && wanted("references"))) {
+    refs_ = add_topic("references", reference_names_, {});
+  }
+  globbed(config_.signals, signal_names_);
+  if (!config_.signals.empty() && signal_names_.empty()) {
+    throw std::invalid_argument("DDS signals: no bus signal matches the patterns given");
+  }
+  if (!signal_names_.empty() || (!all && wanted("signals"))) signals_ = add_topic("signals", signal_names_, {});
+  if (wanted("status")) status_ = true, enabled_.emplace_back("status");
+
+  for (int i = 0; i < gen::kNumModels; ++i) {
+    if (config_.model == gen::model_info(i).name) arm_tf_ = arm_.from_model(gen::model_info(i)) && arm_tf_;
+  }
+  row_.assign(static_cast<size_t>(kHead) + ids_.size(), 0.0);
+}
+
+void PublishTask::start() {
+  ring_ = std::make_unique<SpscRing>(config_.ring_rows, row_.size());
+  msgs_ = std::make_unique<Messages>();
+  writers_ = std::make_unique<Writers>();
+  realtime0_ns_ = now_ns(CLOCK_REALTIME);
+  mono0_ns_ = now_ns(CLOCK_MONOTONIC);
+  Messages& m = *msgs_;
+  // The samples' buffers, allocated once here: the publisher thread only fills them in.
+  for (const char* j : kJoints) m.joint_names.push_back(str(j));
+  m.position.assign(kJoints.size(), 0.0);
+  m.velocity.assign(kJoints.size(), 0.0);
+  m.effort.assign(kJoints.size(), 0.0);
+  point(m.joints.name, m.joint_names);
+  point(m.joints.position, m.position);
+  point(m.joints.velocity, m.velocity);
+  point(m.joints.effort, m.effort);
+  m.joints.header.frame_id = str("base_link");
+  m.odom.header.frame_id = str("odom");
+  m.odom.child_frame_id = str("base_link");
+  m.transforms.resize(arm_tf_ ? 1 + kArmFrames : 1);
+  m.transforms[0].header.frame_id = str("odom");
+  m.transforms[0].child_frame_id = str("base_link");
+  if (arm_tf_) {
+    const auto frames = arm_frames(arm_, {0, 0, 0, 0});
+    for (int i = 0; i < kArmFrames; ++i) {
+      m.transforms[static_cast<size_t>(i) + 1].header.frame_id = str(frames[static_cast<size_t>(i)].parent);
+      m.transforms[static_cast<size_t>(i) + 1].child_frame_id = str(frames[static_cast<size_t>(i)].child);
+    }
+  }
+  point(m.tf.transforms, m.transforms);
+  m.actuators.resize(kJoints.size());
+  for (size_t j = 0; j < kJoints.size(); ++j) m.actuators[j].name = str(kJoints[j]);
+  point(m.hydraulics.actuators, m.actuators);
+  m.hydraulics.header.frame_id = str("");
+  m.op.header.frame_id = str("");
+  m.ref_values.assign(reference_names_.size(), 0.0);
+  m.signal_values.assign(signal_names_.size(), 0.0);
+  point(m.refs.values, m.ref_values);
+  point(m.signals.values, m.signal_values);
+  m.refs.header.frame_id = m.signals.header.frame_id = m.status.header.frame_id = str("");
+  m.refs.layout_id = layout_id(reference_names_);
+  m.signals.layout_id = layout_id(signal_names_);
+  m.status.last_fault = str("");
+
+  if (!dry_run_) {
+    pp_ = Participant::get(config_.domain);
+    Participant& pp = *pp_;
+    Writers& w = *writers_;
+    if (joints_ >= 0 && std::find(enabled_.begin(), enabled_.end(), "joint_states") != enabled_.end()) {
+      w.joints = make_writer(pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states", TopicQos::kState);
+    }
+    if (std::find(enabled_.begin(), enabled_.end(), "odom") != enabled_.end()) {
+      w.odom = make_writer(pp, &nav_msgs_msg_dds__Odometry__desc, "rt/odom", TopicQos::kState);
+    }
+    if (tf_) w.tf = make_writer(pp, &tf2_msgs_msg_dds__TFMessage__desc, "rt/tf", TopicQos::kTf);
+    if (clock_) w.clock = make_writer(pp, &rosgraph_msgs_msg_dds__Clock__desc, "rt/clock", TopicQos::kClock);
+    if (hydraulics_ >= 0) {
+      w.hydraulics = make_writer(pp, &vmsim_msg_dds__Hydraulics__desc, "rt/vmsim/hydraulics", TopicQos::kState);
+    }
+    if (operator_ >= 0) {
+      w.op = make_writer(pp, &vmsim_msg_dds__OperatorInputs__desc, "rt/vmsim/operator_inputs", TopicQos::kState);
+    }
+    if (refs_ >= 0) w.refs = make_writer(pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/references", TopicQos::kState);
+    if (signals_ >= 0) w.signals = make_writer(pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/signals", TopicQos::kState);
+    if (status_) w.status = make_writer(pp, &vmsim_msg_dds__RunStatus__desc, "rt/vmsim/status", TopicQos::kState);
+    w.description =
+        make_writer(pp, &vmsim_msg_dds__MachineDescription__desc, "rt/vmsim/description", TopicQos::kDescription);
+
+    // The static description, once: the transient-local writer keeps it for late joiners.
+    vmsim_msg_dds__MachineDescription_ d{};
+    d.header.stamp = to_time(0.0);
+    d.header.frame_id = str("base_link");
+    d.scenario = str(config_.scenario);
+    d.model = str(config_.model);
+    d.publish_rate_hz = config_.rate_hz;
+    d.world_frame = str("odom");
+    d.base_frame = str("base_link");
+    std::vector<vmsim_msg_dds__JointInfo_> joints;
+    if (arm_tf_) {
+      const auto frames = arm_frames(arm_, {0, 0, 0, 0});
+      for (size_t j = 0; j < kJoints.size(); ++j) {
+        vmsim_msg_dds__JointInfo_ ji{};
+        ji.name = str(kJoints[j]);
+        ji.type = str("revolute");
+        ji.parent_frame = str(frames[j].parent);
+        ji.child_frame = str(frames[j].child);
+        ji.origin_m = {frames[j].translation_m[0], frames[j].translation_m[1], frames[j].translation_m[2]};
+        ji.axis = j == 0 ? geometry_msgs_msg_dds__Vector3_{0, 0, 1} : geometry_msgs_msg_dds__Vector3_{0, -1, 0};
+        ji.min_position_rad = arm_.limits_rad[j][0];
+        ji.max_position_rad = arm_.limits_rad[j][1];
+        joints.push_back(ji);
+      }
+    }
+    point(d.joints, joints);
+    std::vector<vmsim_msg_dds__Parameter_> params;
+    for (int i = 0; i < gen::kNumModels; ++i) {
+      const gen::ModelInfo& info = gen::model_info(i);
+      if (config_.model != info.name) continue;
+      for (int k = 0; k < info.num_params; ++k) {
+        params.push_back({str(info.params[k].name), info.params[k].default_value, str(info.params[k].unit)});
+      }
+    }
+    point(d.parameters, params);
+    std::vector<char*> actuators, sig, ref;
+    if (hydraulics_ >= 0) {
+      for (const char* j : kJoints) actuators.push_back(str(j));
+    }
+    for (const auto& s : signal_names_) sig.push_back(str(s));
+    for (const auto& s : reference_names_) ref.push_back(str(s));
+    point(d.actuators, actuators);
+    point(d.signal_names, sig);
+    point(d.reference_names, ref);
+    d.signals_layout_id = layout_id(signal_names_);
+    d.references_layout_id = layout_id(reference_names_);
+    check(dds_write(w.description, &d), "DDS write of rt/vmsim/description");
+  }
+  stop_.store(false);
+  thread_ = std::thread([this] { run(); });
+}
+
+void PublishTask::step(TaskIo& io) noexcept {
+  row_[0] = io.t_s();
+  row_[1] = static_cast<double>(io.tick());
+  row_[2] = static_cast<double>(now_ns(CLOCK_REALTIME) - realtime0_ns_);
+  row_[3] = static_cast<double>(now_ns(CLOCK_MONOTONIC) - mono0_ns_);
+  for (size_t i = 0; i < ids_.size(); ++i) {
+    row_[static_cast<size_t>(kHead) + i] = ids_[i] >= 0 ? io.read(ids_[i]) : std::nan("");
+  }
+  if (ring_->push(row_)) {
+    queued_.fetch_add(1, std::memory_order_relaxed);
+    sem_post(&wake_);  // a futex wake when the thread sleeps: never blocks
+  } else {
+    dropped_.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+void PublishTask::run() noexcept {
+  while (true) {
+    timespec until{};
+    clock_gettime(CLOCK_REALTIME, &until);
+    until.tv_nsec += 100000000;  // 100 ms: notice stop_ without a wake-up
+    if (until.tv_nsec >= 1000000000) until.tv_sec += 1, until.tv_nsec -= 1000000000;
+    while (sem_timedwait(&wake_, &until) != 0 && errno == EINTR) {
+    }
+    for (auto row = ring_->front(); !row.empty(); row = ring_->front()) {
+      publish(row);
+      ring_->pop();
+    }
+    if (stop_.load()) break;
+  }
+}
+
+void PublishTask::publish(std::span<const double> r) noexcept {
+  Messages& m = *msgs_;
+  const Writers& w = *writers_;
+  const Time stamp = to_time(r[0]);
+  const dds_time_t source_ts = realtime0_ns_ + static_cast<dds_time_t>(r[2]);
+  auto write = [&](dds_entity_t wr, const void* sample) {
+    if (wr <= 0) return;
+    if (dds_write_ts(wr, sample, source_ts) < 0) {
+      write_errors_.fetch_add(1, std::memory_order_relaxed);
+    } else {
+      written_.fetch_add(1, std::memory_order_relaxed);
+    }
+  };
+  auto v = [&](int offset, int i) { return r[static_cast<size_t>(offset + i)]; };
+  if (joints_ >= 0) {
+    for (int j = 0; j < 4; ++j) {
+      m.position[static_cast<size_t>(j)] = v(joints_, j);
+      if (w.joints > 0) {
+        m.velocity[static_cast<size_t>(j)] = v(joints_, 4 + j);
+        m.effort[static_cast<size_t>(j)] = v(joints_, 8 + j);
+      }
+    }
+    m.joints.header.stamp = stamp;
+    write(w.joints, &m.joints);
+  }
+  if (odom_ >= 0) {
+    const Quat q = quat_from_rpy(v(odom_, 3), v(odom_, 4), v(odom_, 5));
+    auto& o = m.odom;
+    o.header.stamp = stamp;
+    o.pose.pose.position = {v(odom_, 0), v(odom_, 1), v(odom_, 2)};
+    o.pose.pose.orientation = {q.x, q.y, q.z, q.w};
+    o.twist.twist.linear = {v(odom_, 6), v(odom_, 7), v(odom_, 8)};
+    o.twist.twist.angular = {v(odom_, 9), v(odom_, 10), v(odom_, 11)};
+    write(w.odom, &o);
+    if (tf_) {
+      auto& t0 = m.transforms[0];
+      t0.header.stamp = stamp;
+      t0.transform.translation = {o.pose.pose.position.x, o.pose.pose.position.y, o.pose.pose.position.z};
+      t0.transform.rotation = o.pose.pose.orientation;
+      if (arm_tf_) {
+        const auto frames = arm_frames(arm_, {m.position[0], m.position[1], m.position[2], m.position[3]});
+        for (size_t i = 0; i < frames.size(); ++i) {
+          auto& t = m.transforms[i + 1];
+          t.header.stamp = stamp;
+          t.transform.translation = {frames[i].translation_m[0], frames[i].translation_m[1], frames[i].translation_m[2]};
+          t.transform.rotation = {frames[i].rotation.x, frames[i].rotation.y, frames[i].rotation.z, frames[i].rotation.w};
+        }
+      }
+      write(w.tf, &m.tf);
+    }
+  }
+  if (clock_) {
+    m.clock.clock = stamp;
+    write(w.clock, &m.clock);
+  }
+  if (hydraulics_ >= 0) {
+    auto& h = m.hydraulics;
+    h.header.stamp = stamp;
+    h.p_supply_pa = v(hydraulics_, 0);
+    h.pump_flow_m3ps = v(hydraulics_, 1);
+    h.relief_flow_m3ps = v(hydraulics_, 2);
+    h.pump_motor_speed_radps = v(hydraulics_, 3);
+    for (int j = 0; j < 4; ++j) {
+      auto& a = m.actuators[static_cast<size_t>(j)];
+      const int o = hydraulics_ + 4 + j * kActuatorValues;
+      a.p_a_pa = r[static_cast<size_t>(o)];
+      a.p_b_pa = r[static_cast<size_t>(o + 1)];
+      a.q_a_m3ps = r[static_cast<size_t>(o + 2)];
+      a.q_b_m3ps = r[static_cast<size_t>(o + 3)];
+      a.valve = r[static_cast<size_t>(o + 4)];
+      a.valve_cmd = r[static_cast<size_t>(o + 5)];
+      a.power_w = r[static_cast<size_t>(o + 6)];
+    }
+    write(w.hydraulics, &h);
+  }
+  if (operator_ >= 0) {
+    hal::OperatorInputs in;
+    for (int i = 0; i < kOperatorChannels; ++i) set_operator_channel(in, i, v(operator_, i));
+    auto& o = m.op;
+    o.header.stamp = stamp;
+    o.sequence_number = static_cast<std::uint32_t>(r[1]);
+    o.steering_wheel_angle_rad = in.steering_wheel_angle_rad;
+    o.throttle = in.throttle;
+    o.brake = in.brake;
+    o.clutch = in.clutch;
+    for (size_t i = 0; i < in.axes.size(); ++i) o.axes[i] = in.axes[i];
+    o.buttons = in.buttons;
+    o.valid = in.valid;
+    write(w.op, &o);
+  }
+  if (refs_ >= 0) {
+    for (size_t i = 0; i < m.ref_values.size(); ++i) m.ref_values[i] = v(refs_, static_cast<int>(i));
+    m.refs.header.stamp = stamp;
+    write(w.refs, &m.refs);
+  }
+  if (signals_ >= 0) {
+    for (size_t i = 0; i < m.signal_values.size(); ++i) m.signal_values[i] = v(signals_, static_cast<int>(i));
+    m.signals.header.stamp = stamp;
+    write(w.signals, &m.signals);
+  }
+  const double wall_s = 1e-9 * r[3];
+  const double dt = r[0] - last_t_s_, dwall = wall_s - last_wall_s_;
+  // Behind real time by more than a period (meaningful in real-time runs at speed 1).
+  if (last_wall_s_ > 0.0 && dwall > 2.0 * dt) ++overruns_;
+  if (status_) {
+    auto& s = m.status;
+    const CommandTotals& c = command_totals();
+    s.header.stamp = stamp;
+    s.sim_time_s = r[0];
+    s.wall_time_s = wall_s;
+    s.real_time_factor = dwall > 0.0 ? dt / dwall : 0.0;
+    s.ticks = static_cast<std::uint64_t>(r[1]);
+    s.overruns = overruns_;
+    s.samples_dropped = dropped();
+    s.commands_received = c.received.load(std::memory_order_relaxed);
+    s.commands_rejected = c.rejected.load(std::memory_order_relaxed);
+    s.commands_stale = c.stale.load(std::memory_order_relaxed);
+    const int stale_now = c.stale_now.load(std::memory_order_relaxed);
+    s.faults = static_cast<std::uint32_t>(std::max(stale_now, 0));
+    s.last_fault = str(stale_now > 0 ? "command stale: fallback active" : "");
+    write(w.status, &s);
+  }
+  last_t_s_ = r[0];
+  last_wall_s_ = wall_s;
+}
+
+void PublishTask::finish() noexcept {
+  if (thread_.joinable()) {
+    stop_.store(true);
+    sem_post(&wake_);
+    thread_.join();
+  }
+  if (writers_) {
+    const Writers& w = *writers_;
+    for (dds_entity_t e : {w.joints, w.odom, w.tf, w.clock, w.hydraulics, w.op, w.refs, w.signals, w.status,
+                           w.description}) {
+      if (e > 0) dds_delete(e);
+    }
+    writers_.reset();
+  }
+  pp_.reset();
+}
+
+}  // namespace vmsim::dds

@@ -1,0 +1,89 @@
+#include "runtime/dds/samples.h"
+
+#include <cmath>
+
+#include "generated/vmsim_model.h"
+
+namespace vmsim::dds {
+
+Time to_time(double t_s) noexcept {
+  double sec = std::floor(t_s);
+  auto ns = static_cast<long long>(std::llround((t_s - sec) * 1e9));
+  if (ns >= 1000000000LL) {
+    ns -= 1000000000LL;
+    sec += 1.0;
+  }
+  Time t;
+  t.sec = static_cast<std::int32_t>(sec);
+  t.nanosec = static_cast<std::uint32_t>(ns);
+  return t;
+}
+
+double to_seconds(const Time& t) noexcept { return static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec); }
+
+Quat quat_from_rpy(double roll_rad, double pitch_rad, double yaw_rad) noexcept {
+  const double cr = std::cos(0.5 * roll_rad), sr = std::sin(0.5 * roll_rad);
+  const double cp = std::cos(0.5 * pitch_rad), sp = std::sin(0.5 * pitch_rad);
+  const double cy = std::cos(0.5 * yaw_rad), sy = std::sin(0.5 * yaw_rad);
+  return {sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
+          cr * cp * cy + sr * sp * sy};
+}
+
+Quat quat_axis_angle(double ax, double ay, double az, double angle_rad) noexcept {
+  const double s = std::sin(0.5 * angle_rad);
+  return {ax * s, ay * s, az * s, std::cos(0.5 * angle_rad)};
+}
+
+Quat multiply(const Quat& a, const Quat& b) noexcept {
+  return {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z};
+}
+
+std::array<double, 3> rotate(const Quat& q, const std::array<double, 3>& v) noexcept {
+  const Quat p{v[0], v[1], v[2], 0.0};
+  const Quat r = multiply(multiply(q, p), Quat{-q.x, -q.y, -q.z, q.w});
+  return {r.x, r.y, r.z};
+}
+
+bool ArmGeometry::from_model(const gen::ModelInfo& info) {
+  auto param = [&](std::string_view name, double& out) {
+    for (int i = 0; i < info.num_params; ++i) {
+      if (name == info.params[i].name) {
+        out = info.params[i].default_value;
+        return true;
+      }
+    }
+    return false;
+  };
+  bool ok = param("slew_bearing_x_m", slew_bearing_m[0]) && param("slew_bearing_y_m", slew_bearing_m[1]) &&
+            param("slew_bearing_z_m", slew_bearing_m[2]) && param("boom_pivot_radius_m", boom_pivot_radius_m) &&
+            param("boom_pivot_height_m", boom_pivot_height_m) && param("boom_length_m", boom_length_m) &&
+            param("arm_length_m", arm_length_m) && param("tool_length_m", tool_length_m);
+  for (size_t j = 0; j < kJoints.size() && ok; ++j) {
+    ok = param(std::string(kJoints[j]) + "_min_rad", limits_rad[j][0]) &&
+         param(std::string(kJoints[j]) + "_max_rad", limits_rad[j][1]);
+  }
+  return ok;
+}
+
+std::array<Frame, kArmFrames> arm_frames(const ArmGeometry& g, const std::array<double, 4>& q) noexcept {
+  // Boom, arm and tool turn about -y: a positive angle raises the link's x axis.
+  return {{
+      {"base_link", "slew_link", g.slew_bearing_m, quat_axis_angle(0, 0, 1, q[0])},
+      {"slew_link", "boom_link", {g.boom_pivot_radius_m, 0.0, g.boom_pivot_height_m}, quat_axis_angle(0, -1, 0, q[1])},
+      {"boom_link", "arm_link", {g.boom_length_m, 0.0, 0.0}, quat_axis_angle(0, -1, 0, q[2])},
+      {"arm_link", "tool_link", {g.arm_length_m, 0.0, 0.0}, quat_axis_angle(0, -1, 0, q[3])},
+      {"tool_link", "tool_tip", {g.tool_length_m, 0.0, 0.0}, Quat{}},
+  }};
+}
+
+std::uint32_t layout_id(const std::vector<std::string>& names) noexcept {
+  std::uint32_t h = 2166136261u;
+  for (const auto& n : names) {
+    for (char c : n) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
+    h = (h ^ 0u) * 16777619u;
+  }
+  return h;
+}
+
+}  // namespace vmsim::dds

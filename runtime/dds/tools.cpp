@@ -1,0 +1,546 @@
+#include "runtime/dds/tools.h"
+
+#include <time.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <thread>
+
+#include "runtime/dds/samples.h"
+#include "vmsim_types.h"  // idlc
+
+namespace vmsim::dds {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_sigint(int) { g_interrupted.store(true); }
+
+std::int64_t realtime_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+// ---- JSON printing of the samples
+
+struct Json {
+  std::FILE* f;
+  bool first = true;
+  void key(const char* k) {
+    std::fprintf(f, "%s\"%s\":", first ? "" : ",", k);
+    first = false;
+  }
+  void num(const char* k, double v) {
+    key(k);
+    if (std::isfinite(v)) {
+      std::fprintf(f, "%.17g", v);
+    } else {
+      std::fputs("null", f);
+    }
+  }
+  void integer(const char* k, unsigned long long v) {
+    key(k);
+    std::fprintf(f, "%llu", v);
+  }
+  void text(const char* k, const char* v) {
+    key(k);
+    std::fputc('"', f);
+    for (const char* c = v ? v : ""; *c; ++c) {
+      if (*c == '"' || *c == '\\') std::fputc('\\', f);
+      std::fputc(*c, f);
+    }
+    std::fputc('"', f);
+  }
+  void numbers(const char* k, const double* v, size_t n) {
+    key(k);
+    std::fputc('[', f);
+    for (size_t i = 0; i < n; ++i) {
+      if (std::isfinite(v[i])) {
+        std::fprintf(f, "%s%.17g", i ? "," : "", v[i]);
+      } else {
+        std::fprintf(f, "%snull", i ? "," : "");
+      }
+    }
+    std::fputc(']', f);
+  }
+  void texts(const char* k, char* const* v, size_t n) {
+    key(k);
+    std::fputc('[', f);
+    for (size_t i = 0; i < n; ++i) std::fprintf(f, "%s\"%s\"", i ? "," : "", v[i]);
+    std::fputc(']', f);
+  }
+  void open(const char* k) {
+    key(k);
+    std::fputc('{', f);
+    first = true;
+  }
+  void close() {
+    std::fputc('}', f);
+    first = false;
+  }
+  void header(const std_msgs_msg_dds__Header_& h) {
+    num("stamp", to_seconds(h.stamp));
+    text("frame_id", h.frame_id);
+  }
+  void vec3(const char* k, double x, double y, double z) {
+    const double v[3] = {x, y, z};
+    numbers(k, v, 3);
+  }
+  void quat(const char* k, const geometry_msgs_msg_dds__Quaternion_& q) {
+    const double v[4] = {q.x, q.y, q.z, q.w};
+    numbers(k, v, 4);
+  }
+};
+
+using Printer = void (*)(Json& j, const void* sample);
+/// Simulated time of a sample for gap counting (NaN: none).
+using Stamper = double (*)(const void* sample);
+
+template <typename T>
+const T& as(const void* p) {
+  return *static_cast<const T*>(p);
+}
+
+void print_joints(Json& j, const void* p) {
+  const auto& m = as<sensor_msgs_msg_dds__JointState_>(p);
+  j.header(m.header);
+  j.texts("name", m.name._buffer, m.name._length);
+  j.numbers("position", m.position._buffer, m.position._length);
+  j.numbers("velocity", m.velocity._buffer, m.velocity._length);
+  j.numbers("effort", m.effort._buffer, m.effort._length);
+}
+void print_odom(Json& j, const void* p) {
+  const auto& m = as<nav_msgs_msg_dds__Odometry_>(p);
+  j.header(m.header);
+  j.text("child_frame_id", m.child_frame_id);
+  const auto& ps = m.pose.pose;
+  j.vec3("position", ps.position.x, ps.position.y, ps.position.z);
+  j.quat("orientation", ps.orientation);
+  const auto& t = m.twist.twist;
+  j.vec3("linear", t.linear.x, t.linear.y, t.linear.z);
+  j.vec3("angular", t.angular.x, t.angular.y, t.angular.z);
+}
+void print_tf(Json& j, const void* p) {
+  const auto& m = as<tf2_msgs_msg_dds__TFMessage_>(p);
+  j.key("transforms");
+  std::fputc('[', j.f);
+  for (uint32_t i = 0; i < m.transforms._length; ++i) {
+    const auto& t = m.transforms._buffer[i];
+    std::fputs(i ? ",{" : "{", j.f);
+    j.first = true;
+    j.header(t.header);
+    j.text("child_frame_id", t.child_frame_id);
+    const auto& tr = t.transform.translation;
+    j.vec3("translation", tr.x, tr.y, tr.z);
+    j.quat("rotation", t.transform.rotation);
+    std::fputc('}', j.f);
+  }
+  std::fputc(']', j.f);
+  j.first = false;
+}
+void print_clock(Json& j, const void* p) { j.num("clock", to_seconds(as<rosgraph_msgs_msg_dds__Clock_>(p).clock)); }
+void print_hydraulics(Json& j, const void* p) {
+  const auto& m = as<vmsim_msg_dds__Hydraulics_>(p);
+  j.header(m.header);
+  j.num("p_supply_pa", m.p_supply_pa);
+  j.num("pump_flow_m3ps", m.pump_flow_m3ps);
+  j.num("relief_flow_m3ps", m.relief_flow_m3ps);
+  j.num("pump_motor_speed_radps", m.pump_motor_speed_radps);
+  j.key("actuators");
+  std::fputc('[', j.f);
+  for (uint32_t i = 0; i < m.actuators._length; ++i) {
+    const auto& a = m.actuators._buffer[i];
+    std::fputs(i ? ",{" : "{", j.f);
+    j.first = true;
+    j.text("name", a.name);
+    j.num("p_a_pa", a.p_a_pa);
+    j.num("p_b_pa", a.p_b_pa);
+    j.num("q_a_m3ps", a.q_a_m3ps);
+    j.num("q_b_m3ps", a.q_b_m3ps);
+    j.num("valve", a.valve);
+    j.num("valve_cmd", a.valve_cmd);
+    j.num("power_w", a.power_w);
+    std::fputc('}', j.f);
+  }
+  std::fputc(']', j.f);
+  j.first = false;
+}
+void print_operator(Json& j, const void* p) {
+  const auto& m = as<vmsim_msg_dds__OperatorInputs_>(p);
+  j.header(m.header);
+  j.integer("sequence_number", m.sequence_number);
+  j.num("steering_wheel_angle_rad", m.steering_wheel_angle_rad);
+  j.num("throttle", m.throttle);
+  j.num("brake", m.brake);
+  j.num("clutch", m.clutch);
+  j.numbers("axes", m.axes, 8);
+  j.integer("buttons", m.buttons);
+  j.integer("valid", m.valid ? 1 : 0);
+}
+void print_automation(Json& j, const void* p) {
+  const auto& m = as<vmsim_msg_dds__AutomationCommand_>(p);
+  j.header(m.header);
+  j.integer("sequence_number", m.sequence_number);
+  j.num("steering_wheel_angle_rad", m.steering_wheel_angle_rad);
+  j.num("speed_mps", m.speed_mps);
+}
+void print_signals(Json& j, const void* p) {
+  const auto& m = as<vmsim_msg_dds__Signals_>(p);
+  j.header(m.header);
+  j.integer("layout_id", m.layout_id);
+  j.numbers("values", m.values._buffer, m.values._length);
+}
+void print_status(Json& j, const void* p) {
+  const auto& m = as<vmsim_msg_dds__RunStatus_>(p);
+  j.header(m.header);
+  j.num("sim_time_s", m.sim_time_s);
+  j.num("wall_time_s", m.wall_time_s);
+  j.num("real_time_factor", m.real_time_factor);
+  j.integer("ticks", m.ticks);
+  j.integer("overruns", m.overruns);
+  j.integer("samples_dropped", m.samples_dropped);
+  j.integer("commands_received", m.commands_received);
+  j.integer("commands_rejected", m.commands_rejected);
+  j.integer("commands_stale", m.commands_stale);
+  j.integer("faults", m.faults);
+  j.text("last_fault", m.last_fault);
+}
+void print_description(Json& j, const void* p) {
+  const auto& m = as<vmsim_msg_dds__MachineDescription_>(p);
+  j.header(m.header);
+  j.text("scenario", m.scenario);
+  j.text("model", m.model);
+  j.num("publish_rate_hz", m.publish_rate_hz);
+  j.text("world_frame", m.world_frame);
+  j.text("base_frame", m.base_frame);
+  j.key("joints");
+  std::fputc('[', j.f);
+  for (uint32_t i = 0; i < m.joints._length; ++i) {
+    const auto& a = m.joints._buffer[i];
+    std::fputs(i ? ",{" : "{", j.f);
+    j.first = true;
+    j.text("name", a.name);
+    j.text("type", a.type);
+    j.text("parent_frame", a.parent_frame);
+    j.text("child_frame", a.child_frame);
+    j.vec3("origin_m", a.origin_m.x, a.origin_m.y, a.origin_m.z);
+    j.vec3("axis", a.axis.x, a.axis.y, a.axis.z);
+    j.num("min_position_rad", a.min_position_rad);
+    j.num("max_position_rad", a.max_position_rad);
+    std::fputc('}', j.f);
+  }
+  std::fputc(']', j.f);
+  j.key("parameters");
+  std::fputc('{', j.f);
+  j.first = true;
+  for (uint32_t i = 0; i < m.parameters._length; ++i) j.num(m.parameters._buffer[i].name, m.parameters._buffer[i].value);
+  std::fputc('}', j.f);
+  j.first = false;
+  j.texts("actuators", m.actuators._buffer, m.actuators._length);
+  j.integer("signals_layout_id", m.signals_layout_id);
+  j.texts("signal_names", m.signal_names._buffer, m.signal_names._length);
+  j.integer("references_layout_id", m.references_layout_id);
+  j.texts("reference_names", m.reference_names._buffer, m.reference_names._length);
+}
+
+template <typename T>
+double header_stamp(const void* p) {
+  return to_seconds(as<T>(p).header.stamp);
+}
+double no_stamp(const void*) { return std::nan(""); }
+double clock_stamp(const void* p) { return to_seconds(as<rosgraph_msgs_msg_dds__Clock_>(p).clock); }
+double tf_stamp(const void* p) {
+  const auto& m = as<tf2_msgs_msg_dds__TFMessage_>(p);
+  return m.transforms._length > 0 ? to_seconds(m.transforms._buffer[0].header.stamp) : std::nan("");
+}
+
+struct TopicView {
+  EchoTopic topic;
+  Printer print;
+  Stamper stamp;
+};
+
+const std::vector<TopicView>& views() {
+  static const std::vector<TopicView> v = {
+      {{"joint_states", "rt/joint_states", &sensor_msgs_msg_dds__JointState__desc, TopicQos::kState}, print_joints,
+       header_stamp<sensor_msgs_msg_dds__JointState_>},
+      {{"odom", "rt/odom", &nav_msgs_msg_dds__Odometry__desc, TopicQos::kState}, print_odom,
+       header_stamp<nav_msgs_msg_dds__Odometry_>},
+      {{"tf", "rt/tf", &tf2_msgs_msg_dds__TFMessage__desc, TopicQos::kTf}, print_tf, tf_stamp},
+      {{"clock", "rt/clock", &rosgraph_msgs_msg_dds__Clock__desc, TopicQos::kClock}, print_clock, clock_stamp},
+      {{"hydraulics", "rt/vmsim/hydraulics", &vmsim_msg_dds__Hydraulics__desc, TopicQos::kState}, print_hydraulics,
+       header_stamp<vmsim_msg_dds__Hydraulics_>},
+      {{"operator_inputs", "rt/vmsim/operator_inputs", &vmsim_msg_dds__OperatorInputs__desc, TopicQos::kState},
+       print_operator, header_stamp<vmsim_msg_dds__OperatorInputs_>},
+      {{"references", "rt/vmsim/references", &vmsim_msg_dds__Signals__desc, TopicQos::kState}, print_signals,
+       header_stamp<vmsim_msg_dds__Signals_>},
+      {{"signals", "rt/vmsim/signals", &vmsim_msg_dds__Signals__desc, TopicQos::kState}, print_signals,
+       header_stamp<vmsim_msg_dds__Signals_>},
+      {{"status", "rt/vmsim/status", &vmsim_msg_dds__RunStatus__desc, TopicQos::kState}, print_status,
+       header_stamp<vmsim_msg_dds__RunStatus_>},
+      {{"description", "rt/vmsim/description", &vmsim_msg_dds__MachineDescription__desc, TopicQos::kDescription},
+       print_description, no_stamp},
+      {{"automation_cmd", "rt/vmsim/automation_cmd", &vmsim_msg_dds__AutomationCommand__desc, TopicQos::kCommand},
+       print_automation, header_stamp<vmsim_msg_dds__AutomationCommand_>},
+      {{"operator_cmd", "rt/vmsim/operator_cmd", &vmsim_msg_dds__OperatorInputs__desc, TopicQos::kCommand},
+       print_operator, header_stamp<vmsim_msg_dds__OperatorInputs_>},
+  };
+  return v;
+}
+
+const TopicView* find_view(const std::string& k) {
+  for (const auto& v : views()) {
+    if (k == v.topic.key || k == v.topic.name || k == std::string("/") + (v.topic.name + 3)) return &v;
+  }
+  return nullptr;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(std::min<double>(static_cast<double>(v.size()) - 1, q * static_cast<double>(v.size())))];
+}
+
+}  // namespace
+
+const std::vector<EchoTopic>& echo_topics() {
+  static const std::vector<EchoTopic> t = [] {
+    std::vector<EchoTopic> out;
+    for (const auto& v : views()) out.push_back(v.topic);
+    return out;
+  }();
+  return t;
+}
+
+const EchoTopic* find_echo_topic(const std::string& key_or_name) {
+  const TopicView* v = find_view(key_or_name);
+  return v ? &v->topic : nullptr;
+}
+
+int echo(const EchoOptions& o, std::FILE* out) {
+  const TopicView* view = find_view(o.topic);
+  if (view == nullptr) {
+    std::string known;
+    for (const auto& v : views()) known += std::string(known.empty() ? "" : ", ") + v.topic.key;
+    std::fprintf(stderr, "vmsim echo: unknown topic '%s' (topics: %s)\n", o.topic.c_str(), known.c_str());
+    return 2;
+  }
+  g_interrupted.store(false);
+  auto old = std::signal(SIGINT, on_sigint);
+  long n = 0, gaps = 0, missing = 0;
+  std::vector<double> latency_us;
+  double last_stamp = std::nan(""), period = std::nan("");
+  double first_stamp = std::nan("");
+  try {
+    auto pp = Participant::get(o.domain);
+    // Best effort for the periodic topics would match every writer; reliable gets us every sample
+    // from vmsim's reliable writers and still matches them (RxO).
+    const dds_entity_t rd = make_reader(*pp, view->topic.type, view->topic.name, view->topic.qos);
+    const dds_entity_t ws = dds_create_waitset(pp->handle());
+    dds_waitset_attach(ws, dds_create_readcondition(rd, DDS_ANY_STATE), 0);
+    const auto start = std::chrono::steady_clock::now();
+    auto last_rx = start;
+    while (!g_interrupted.load() && (o.count == 0 || n < o.count)) {
+      dds_waitset_wait(ws, nullptr, 0, DDS_MSECS(100));
+      void* samples[1] = {nullptr};
+      dds_sample_info_t info[1];
+      while ((o.count == 0 || n < o.count) && dds_take(rd, samples, info, 1, 1) > 0) {
+        if (info[0].valid_data) {
+          const std::int64_t now = realtime_ns();
+          latency_us.push_back(1e-3 * static_cast<double>(now - info[0].source_timestamp));
+          ++n;
+          last_rx = std::chrono::steady_clock::now();
+          const double s = view->stamp(samples[0]);
+          if (std::isfinite(s)) {
+            if (std::isfinite(last_stamp) && s > last_stamp) {
+              const double d = s - last_stamp;
+              if (!std::isfinite(period) || d < period) period = d;
+            }
+            if (!std::isfinite(first_stamp)) first_stamp = s;
+            last_stamp = s;
+          }
+          if (!o.quiet) {
+            Json j{out};
+            std::fputc('{', out);
+            j.text("topic", view->topic.name);
+            j.num("latency_us", latency_us.back());
+            view->print(j, samples[0]);
+            std::fputs("}\n", out);
+            std::fflush(out);
+          }
+        }
+        dds_return_loan(rd, samples, 1);
+      }
+      const double idle = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_rx).count();
+      if (n == 0 && o.timeout_s > 0 && idle > o.timeout_s) break;
+      if (n > 0 && o.idle_exit_s > 0 && idle > o.idle_exit_s) break;
+    }
+  } catch (const std::exception& e) {
+    std::signal(SIGINT, old);
+    std::fprintf(stderr, "vmsim echo: %s\n", e.what());
+    return 2;
+  }
+  std::signal(SIGINT, old);
+  if (o.summary) {
+    // Samples expected from the stamps at the smallest stamp step seen (the publish period).
+    long expected = n;
+    if (std::isfinite(period) && period > 0 && std::isfinite(first_stamp)) {
+      expected = std::lround((last_stamp - first_stamp) / period) + 1;
+      missing = std::max(0L, expected - n);
+      gaps = missing;
+    }
+    std::fprintf(stderr,
+                 "{\"topic\":\"%s\",\"samples\":%ld,\"expected\":%ld,\"missing\":%ld,\"period_s\":%.9g,"
+                 "\"latency_p50_us\":%.1f,\"latency_p99_us\":%.1f,\"latency_max_us\":%.1f}\n",
+                 view->topic.name, n, expected, gaps, std::isfinite(period) ? period : 0.0,
+                 percentile(latency_us, 0.5), percentile(latency_us, 0.99), percentile(latency_us, 1.0));
+  }
+  return n > 0 ? 0 : 1;
+}
+
+int send(const SendOptions& o) {
+  try {
+    auto pp = Participant::get(o.domain);
+    const bool automation = o.kind == "automation";
+    const dds_entity_t wr = automation ? make_writer(*pp, &vmsim_msg_dds__AutomationCommand__desc,
+                                                     "rt/vmsim/automation_cmd", TopicQos::kCommand)
+                                       : make_writer(*pp, &vmsim_msg_dds__OperatorInputs__desc,
+                                                     "rt/vmsim/operator_cmd", TopicQos::kCommand);
+    if (o.wait_for_reader) {
+      dds_publication_matched_status_t st{};
+      for (int i = 0; i < 1000 && st.current_count == 0; ++i) {
+        dds_get_publication_matched_status(wr, &st);
+        if (st.current_count == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      if (st.current_count == 0) {
+        std::fprintf(stderr, "vmsim send: no reader on the command topic within 10 s\n");
+        return 2;
+      }
+    }
+    const auto period = std::chrono::duration<double>(1.0 / o.rate_hz);
+    auto next = std::chrono::steady_clock::now();
+    const long total = std::lround(o.duration_s * o.rate_hz);
+    for (long i = 0; i < total + o.invalid; ++i) {
+      const bool bad = i < o.invalid;
+      const double nan = std::nan("");
+      const Time stamp = to_time(1e-9 * static_cast<double>(realtime_ns()));
+      if (automation) {
+        vmsim_msg_dds__AutomationCommand_ m{};
+        m.header.stamp = stamp;
+        m.header.frame_id = const_cast<char*>("");
+        m.sequence_number = static_cast<std::uint32_t>(i);
+        m.steering_wheel_angle_rad = bad ? nan : o.steering_wheel_angle_rad;
+        m.speed_mps = o.speed_mps;
+        check(dds_write(wr, &m), "DDS write");
+      } else {
+        vmsim_msg_dds__OperatorInputs_ m{};
+        m.header.stamp = stamp;
+        m.header.frame_id = const_cast<char*>("");
+        m.sequence_number = static_cast<std::uint32_t>(i);
+        m.steering_wheel_angle_rad = bad ? nan : o.steering_wheel_angle_rad;
+        m.throttle = o.throttle;
+        m.brake = o.brake;
+        for (size_t k = 0; k < 8 && k < o.axes.size(); ++k) m.axes[k] = o.axes[k];
+        m.valid = true;
+        check(dds_write(wr, &m), "DDS write");
+      }
+      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
+      std::this_thread::sleep_until(next);
+    }
+    // Let reliable delivery finish before the participant goes.
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vmsim send: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+int bench(const BenchOptions& o, std::FILE* out) {
+  try {
+    auto pp = Participant::get(o.domain);
+    const bool ping = o.role == "ping";
+    const dds_entity_t wr = make_writer(*pp, &sensor_msgs_msg_dds__JointState__desc,
+                                        ping ? "rt/vmsim_bench/ping" : "rt/vmsim_bench/pong", TopicQos::kState);
+    const dds_entity_t rd = make_reader(*pp, &sensor_msgs_msg_dds__JointState__desc,
+                                        ping ? "rt/vmsim_bench/pong" : "rt/vmsim_bench/ping", TopicQos::kState);
+    const dds_entity_t ws = dds_create_waitset(pp->handle());
+    dds_waitset_attach(ws, dds_create_readcondition(rd, DDS_ANY_STATE), 0);
+    // a JointState as vmsim publishes it: 4 joints
+    char* names[4] = {const_cast<char*>("slew"), const_cast<char*>("boom"), const_cast<char*>("arm"),
+                      const_cast<char*>("tool")};
+    double pos[4] = {0.1, 0.2, 0.3, 0.4}, vel[4] = {0, 0, 0, 0}, eff[4] = {1, 2, 3, 4};
+    sensor_msgs_msg_dds__JointState_ m{};
+    m.header.frame_id = const_cast<char*>("base_link");
+    m.name = {4, 4, names, false};
+    m.position = {4, 4, pos, false};
+    m.velocity = {4, 4, vel, false};
+    m.effort = {4, 4, eff, false};
+    // wait for the peer
+    dds_publication_matched_status_t st{};
+    const auto t0 = std::chrono::steady_clock::now();
+    while (st.current_count == 0) {
+      dds_get_publication_matched_status(wr, &st);
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > o.timeout_s) {
+        std::fprintf(stderr, "vmsim bench: no %s peer within %.0f s\n", ping ? "pong" : "ping", o.timeout_s);
+        return 2;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::vector<double> rtt_us;
+    void* samples[1] = {nullptr};
+    dds_sample_info_t info[1];
+    if (!ping) {
+      auto last = std::chrono::steady_clock::now();
+      while (std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() < 3.0) {
+        dds_waitset_wait(ws, nullptr, 0, DDS_MSECS(100));
+        while (dds_take(rd, samples, info, 1, 1) > 0) {
+          if (info[0].valid_data) {
+            dds_write_ts(wr, samples[0], info[0].source_timestamp);
+            last = std::chrono::steady_clock::now();
+          }
+          dds_return_loan(rd, samples, 1);
+        }
+      }
+      return 0;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let discovery settle
+    auto next = std::chrono::steady_clock::now();
+    const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / o.rate_hz));
+    for (long i = 0; i < o.samples; ++i) {
+      m.header.stamp = to_time(static_cast<double>(i));
+      const std::int64_t sent = realtime_ns();
+      dds_write_ts(wr, &m, sent);
+      bool got = false;
+      while (!got) {
+        if (dds_waitset_wait(ws, nullptr, 0, DDS_SECS(1)) <= 0) break;
+        while (dds_take(rd, samples, info, 1, 1) > 0) {
+          if (info[0].valid_data && info[0].source_timestamp == sent) {
+            rtt_us.push_back(1e-3 * static_cast<double>(realtime_ns() - sent));
+            got = true;
+          }
+          dds_return_loan(rd, samples, 1);
+        }
+      }
+      next += period;
+      std::this_thread::sleep_until(next);
+    }
+    std::fprintf(out,
+                 "{\"samples\":%zu,\"lost\":%ld,\"rtt_p50_us\":%.1f,\"rtt_p99_us\":%.1f,\"rtt_max_us\":%.1f,"
+                 "\"one_way_p50_us\":%.1f,\"one_way_p99_us\":%.1f}\n",
+                 rtt_us.size(), o.samples - static_cast<long>(rtt_us.size()), percentile(rtt_us, 0.5),
+                 percentile(rtt_us, 0.99), percentile(rtt_us, 1.0), 0.5 * percentile(rtt_us, 0.5),
+                 0.5 * percentile(rtt_us, 0.99));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vmsim bench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace vmsim::dds

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "runtime/dds/domain.h"
+
+/// Tools for people and tests: print live samples of a vmsim topic, send commands, measure latency.
+namespace vmsim::dds {
+
+/// The topics `echo` knows: topic name, scenario key, type name.
+struct EchoTopic {
+  const char* key;   ///< "joint_states", "status", ... (also accepted: "rt/joint_states", "/joint_states")
+  const char* name;  ///< "rt/joint_states"
+  const dds_topic_descriptor_t* type;
+  TopicQos qos;
+};
+const std::vector<EchoTopic>& echo_topics();
+/// The topic for a key or name; nullptr when unknown.
+const EchoTopic* find_echo_topic(const std::string& key_or_name);
+
+struct EchoOptions {
+  DomainOptions domain;
+  std::string topic;
+  long count = 0;            ///< stop after this many samples (0: no limit)
+  double timeout_s = 0.0;    ///< [s] give up when nothing arrived for this long (0: wait forever)
+  double idle_exit_s = 0.0;  ///< [s] after the first sample, stop when nothing came for this long (0: never)
+  bool summary = false;      ///< a summary line on stderr at the end (samples, stamp gaps, latency p50/p99)
+  bool quiet = false;        ///< no sample lines (with summary: only the figures)
+};
+/// Prints every sample as one JSON line on `out` until a limit is reached or SIGINT. Returns 0
+/// when at least one sample arrived, 1 when none did, 2 on a DDS error (message on stderr).
+int echo(const EchoOptions& options, std::FILE* out);
+
+struct SendOptions {
+  DomainOptions domain;
+  std::string kind = "automation";  ///< "automation" (rt/vmsim/automation_cmd) or "operator" (rt/vmsim/operator_cmd)
+  double rate_hz = 50.0;            ///< [Hz]
+  double duration_s = 5.0;          ///< [s]
+  double steering_wheel_angle_rad = 0.0;
+  double speed_mps = 0.0;
+  double throttle = 0.0, brake = 0.0;
+  std::vector<double> axes;         ///< operator axes 0.. (rest 0)
+  bool wait_for_reader = true;      ///< wait (up to 10 s) until a reader matches before sending
+  long invalid = 0;                 ///< send this many non-finite samples first (tests the rejection)
+};
+/// Sends commands at a fixed rate. Returns 0, or 2 on a DDS error / no reader matched.
+int send(const SendOptions& options);
+
+struct BenchOptions {
+  DomainOptions domain;
+  std::string role = "ping";  ///< "ping" (measures) or "pong" (echoes back)
+  long samples = 2000;
+  double rate_hz = 100.0;     ///< [Hz] ping rate
+  double timeout_s = 30.0;
+};
+/// Round-trip latency of a JointState sample (the size vmsim publishes) ping -> pong -> ping, as
+/// ddsperf's ping/pong measures it; ping prints p50/p99/max of the round trip and of its half.
+int bench(const BenchOptions& options, std::FILE* out);
+
+}  // namespace vmsim::dds
