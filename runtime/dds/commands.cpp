@@ -101,7 +101,10 @@ void CommandReader::start() {
   check(dds_waitset_attach(waitset_, rc, reader_), "DDS waitset attach");
   check(dds_waitset_attach(waitset_, guard_, 0), "DDS waitset attach");
   stop_.store(false);
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::thread([this] {
+    background_thread();
+    run();
+  });
 }
 
 void CommandReader::stop() noexcept {

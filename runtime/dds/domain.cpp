@@ -1,5 +1,9 @@
 #include "runtime/dds/domain.h"
 
+#include <pthread.h>
+#include <sched.h>
+
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -51,6 +55,12 @@ std::string domain_xml(const DomainOptions& options) {
        "<Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>"
        "</Domain></CycloneDDS>";
   return x.str();
+}
+
+void background_thread() noexcept {
+  sched_param sp{};
+  sp.sched_priority = 0;
+  pthread_setschedparam(pthread_self(), SCHED_BATCH, &sp);
 }
 
 dds_return_t check(dds_return_t rc, const std::string& what) {

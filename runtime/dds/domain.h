@@ -76,6 +76,10 @@ dds_qos_t* make_qos(TopicQos kind);
 dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind);
 dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind);
 
+/// Puts the calling (helper) thread into SCHED_BATCH: the loop thread it wakes or runs next to is
+/// not preempted by it (CFS wake-up preemption); without effect under a SCHED_FIFO loop anyway.
+void background_thread() noexcept;
+
 /// Throws std::runtime_error("what: <DDS error text>") when rc < 0; returns rc.
 dds_return_t check(dds_return_t rc, const std::string& what);
 

@@ -296,7 +296,10 @@ void PublishTask::start() {
     check(dds_write(w.description, &d), "DDS write of rt/vmsim/description");
   }
   stop_.store(false);
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::thread([this] {
+    background_thread();
+    run();
+  });
 }
 
 void PublishTask::step(TaskIo& io) noexcept {
@@ -323,7 +326,7 @@ void PublishTask::run() noexcept {
     if (until.tv_nsec >= 1000000000) until.tv_sec += 1, until.tv_nsec -= 1000000000;
     while (sem_timedwait(&wake_, &until) != 0 && errno == EINTR) {
     }
-    for (auto row = ring_->front(); !row.empty(); row = ring_->front()) {
+    for (auto row = ring_->front(); !row.empty() && !paused_.load(); row = ring_->front()) {
       publish(row);
       ring_->pop();
     }
@@ -332,6 +335,10 @@ void PublishTask::run() noexcept {
 }
 
 void PublishTask::publish(std::span<const double> r) noexcept {
+  if (dry_run_) {
+    written_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
   Messages& m = *msgs_;
   const Writers& w = *writers_;
   const Time stamp = to_time(r[0]);

@@ -56,6 +56,8 @@ class PublishTask final : public Task {
   std::uint64_t write_errors() const noexcept { return write_errors_.load(std::memory_order_relaxed); }
   /// Test hook: start() without DDS (rows are consumed and counted but not written).
   void set_dry_run(bool dry) noexcept { dry_run_ = dry; }
+  /// Test hook: the publisher thread stops draining the ring (a stalled network / thread).
+  void pause_publisher(bool paused) noexcept { paused_.store(paused); }
 
  private:
   struct Writers;
@@ -78,7 +80,7 @@ class PublishTask final : public Task {
   std::unique_ptr<Messages> msgs_;
   std::shared_ptr<Participant> pp_;
   sem_t wake_;
-  std::atomic<bool> stop_{false};
+  std::atomic<bool> stop_{false}, paused_{false};
   std::thread thread_;
   bool dry_run_ = false;
   std::int64_t realtime0_ns_ = 0, mono0_ns_ = 0;

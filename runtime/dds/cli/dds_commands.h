@@ -7,7 +7,14 @@ namespace CLI {
 class App;
 }
 
+namespace vmsim {
+class Registry;
+}
+
 namespace vmsim::dds {
+
+/// Registers the task kind `dds`, the automation mode `external` and the operator-source kind `dds`.
+void add_dds_kinds(Registry& registry);
 
 /// Adds `<prefix>echo`, `<prefix>send` and `<prefix>bench` (vmsim: "", "dds-", "dds-"; the
 /// standalone vmsim-dds: all without prefix) to `app`; `bind(sub, run)` arranges that run() is the

@@ -137,21 +137,25 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
   }
 }
 
+void add_dds_kinds(Registry& registry) {
+  registry.add_task_kind("dds",
+                         "publish the simulation on DDS, ROS 2 compatible (keys: domain, loopback, interfaces, "
+                         "config, rate_hz, topics, signals, references, model, ring_rows; docs/dds.md)",
+                         make_publish_task);
+  registry.add_automation("external",
+                          "steering and speed from rt/vmsim/automation_cmd over DDS (keys: domain, loopback, "
+                          "interfaces, config, topic, deadline_s, fallback, max_steering_wheel_angle_rad, "
+                          "min_speed_mps, max_speed_mps)",
+                          make_external_automation);
+  registry.add_source_kind("dds",
+                           "operator inputs from rt/vmsim/operator_cmd over DDS (keys: domain, loopback, "
+                           "interfaces, config, topic, deadline_s, max_steering_wheel_angle_rad)",
+                           make_operator_source);
+}
+
 }  // namespace vmsim::dds
 
 void vmsim_extension_dds(vmsim::Extension& ext) {
   vmsim::dds::add_dds_commands(ext.app, "dds-", ext.add_command);
-  ext.registry.add_task_kind("dds",
-                             "publish the simulation on DDS, ROS 2 compatible (keys: domain, loopback, interfaces, "
-                             "config, rate_hz, topics, signals, references, model, ring_rows; docs/dds.md)",
-                             vmsim::dds::make_publish_task);
-  ext.registry.add_automation("external",
-                              "steering and speed from rt/vmsim/automation_cmd over DDS (keys: domain, loopback, "
-                              "interfaces, config, topic, deadline_s, fallback, max_steering_wheel_angle_rad, "
-                              "min_speed_mps, max_speed_mps)",
-                              vmsim::dds::make_external_automation);
-  ext.registry.add_source_kind("dds",
-                               "operator inputs from rt/vmsim/operator_cmd over DDS (keys: domain, loopback, "
-                               "interfaces, config, topic, deadline_s, max_steering_wheel_angle_rad)",
-                               vmsim::dds::make_operator_source);
+  vmsim::dds::add_dds_kinds(ext.registry);
 }

@@ -1,0 +1,26 @@
+# DDS tests (issue 7). In-process: geometry, command checks, staleness, the real-time path (no
+# allocation, no blocking, loop statistics unchanged), QoS and ROS names. With real processes on
+# loopback: delivery >= 99 %, command round trip, staleness fallback, crash and restart.
+# Each test has its own DDS domain id so parallel ctest runs do not cross-talk.
+vmsim_add_gtest(dds_tests SOURCES dds_test.cpp ${PROJECT_SOURCE_DIR}/tests/hal/alloc_counter.cpp
+                LIBS vmsim_dds_cli LABELS dds)
+target_include_directories(dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+target_compile_definitions(dds_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+find_program(VMSIM_DDS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(_dds_procs stream:70 commands:71 crash:72)
+foreach(entry IN LISTS _dds_procs)
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 name)
+  list(GET parts 1 domain)
+  if(VMSIM_DDS_PYTHON)
+    add_test(NAME dds.process.${name}
+             COMMAND ${VMSIM_DDS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/process_test.py ${name}
+                     --vmsim $<TARGET_FILE:vmsim> --tool $<TARGET_FILE:vmsim-dds> --domain ${domain}
+                     --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/process_${name})
+  else()
+    add_test(NAME dds.process.${name} COMMAND ${CMAKE_COMMAND} -E echo "FAIL: /usr/bin/python3 is needed")
+    set_tests_properties(dds.process.${name} PROPERTIES WILL_FAIL ON)
+  endif()
+  set_tests_properties(dds.process.${name} PROPERTIES LABELS dds TIMEOUT 300)
+endforeach()
