@@ -1,0 +1,243 @@
+#!/usr/bin/env python3
+"""DDS tests with real processes on loopback (unicast to 127.0.0.1, shared memory off).
+
+  stream    the simulator in real time for 10 s at 100 Hz; a separate subscriber (vmsim-dds echo,
+            built from the same IDL) receives >= 99 % of rt/joint_states with the contents of the
+            simulator's own log; a late joiner gets the transient-local description
+  commands  automation and operator commands from another process reach the bus and come back on
+            rt/vmsim/signals (round trip); invalid samples are rejected and counted; when the sender
+            stops, the fallback takes over within the deadline (staleness)
+  crash     the simulator survives a subscriber's crash (SIGKILL) and restart; a subscriber survives
+            the simulator's crash and receives the next run
+
+No timing is asserted in wall-clock terms: counts and simulated-time stamps only.
+"""
+import argparse
+import csv
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+
+def fail(msg):
+    print("FAIL: " + msg, flush=True)
+    sys.exit(1)
+
+
+def check(cond, msg):
+    if not cond:
+        fail(msg)
+    print("ok: " + msg, flush=True)
+
+
+class Env:
+    def __init__(self, a):
+        self.a = a
+        self.work = a.work
+        shutil.rmtree(self.work, ignore_errors=True)
+        os.makedirs(self.work)
+        self.dom = ["--domain", str(a.domain), "--loopback"]
+
+    def scenario(self, name, signals=None, extra="", log_signals=None):
+        text = open(os.path.join(self.a.source, "scenarios", "plant_dds.yaml")).read()
+        text = text.replace("domain: 42", "domain: %d" % self.a.domain)
+        if signals:
+            text = re.sub(r"signals: \[joint_\*_rad, tool_tip[^\]]*\]", "signals: [%s]" % signals, text)
+        if log_signals:
+            text = text.replace("signals: [joint_*_rad, tool_tip_*_W_m]", "signals: [%s]" % log_signals)
+        text += extra
+        path = os.path.join(self.work, name + ".yaml")
+        open(path, "w").write(text)
+        return path
+
+    def sim(self, scenario, duration, out):
+        return subprocess.Popen([self.a.vmsim, "run", scenario, "--mode", "realtime", "--duration", str(duration),
+                                 "--out", os.path.join(self.work, out)],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+    def echo(self, topic, name, *extra):
+        out = open(os.path.join(self.work, name + ".jsonl"), "w")
+        err = open(os.path.join(self.work, name + ".err"), "w")
+        return subprocess.Popen([self.a.tool, "echo", topic] + self.dom + list(extra), stdout=out, stderr=err)
+
+    def lines(self, name):
+        with open(os.path.join(self.work, name + ".jsonl")) as f:
+            return [json.loads(l) for l in f if l.strip()]
+
+    def summary(self, name):
+        for l in open(os.path.join(self.work, name + ".err")):
+            if l.startswith("{"):
+                return json.loads(l)
+        fail("no summary from " + name + ": " + open(os.path.join(self.work, name + ".err")).read())
+
+
+def read_log(path):
+    with open(path) as f:
+        r = csv.reader(f)
+        head = [h.split(" [")[0] for h in next(r)]
+        return [dict(zip(head, map(float, row))) for row in r]
+
+
+def finish(p, what, timeout=120):
+    try:
+        out, _ = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        fail(what + " did not end")
+    return p.returncode, out
+
+
+def test_stream(env):
+    scen = env.scenario("stream")
+    sub = env.echo("joint_states", "joints", "--idle-exit", "3", "--timeout", "60", "--summary")
+    time.sleep(1.0)  # the subscriber is up before the simulator writes its first sample
+    sim = env.sim(scen, 10, "out")
+    time.sleep(3.0)
+    late = env.echo("description", "description", "--count", "1", "--timeout", "20")
+    rc, out = finish(sim, "the simulator")
+    check(rc == 0 and "status: completed" in out, "simulator completed (rc %d)" % rc)
+    finish(sub, "the subscriber")
+    finish(late, "the late joiner")
+    samples = env.lines("joints")
+    stamps = {round(s["stamp"] * 100) for s in samples}
+    expected = set(range(0, 1000))  # 10 s at 100 Hz, stamps 0.00 .. 9.99
+    got = len(stamps & expected)
+    print("received %d of %d samples (%.2f %%); summary %s" % (got, len(expected), 100.0 * got / len(expected),
+                                                               env.summary("joints")))
+    check(got >= 0.99 * len(expected), ">= 99 % of the samples at 100 Hz over 10 s")
+    log = {round(r["t"] * 100): r for r in read_log(os.path.join(env.work, "out", "log.csv"))}
+    compared = 0
+    for s in samples:
+        k = round(s["stamp"] * 100)
+        if k not in log:
+            continue
+        if s["name"] != ["slew", "boom", "arm", "tool"] or s["header" if False else "frame_id"] != "base_link":
+            fail("joint names / frame: %s" % s)
+        for j, name in enumerate(s["name"]):
+            want = log[k]["joint_%s_rad" % name]
+            if abs(s["position"][j] - want) > 1e-12 * max(1.0, abs(want)):
+                fail("t %.2f joint %s: DDS %r, log %r" % (k / 100, name, s["position"][j], want))
+        compared += 1
+    check(compared >= 0.99 * len(expected), "contents equal the simulator's log (%d samples compared)" % compared)
+    moved = max(abs(s["position"][0] - samples[0]["position"][0]) for s in samples)
+    check(moved > 0.1, "the samples follow the moving arm (slew moved %.3f rad)" % moved)
+    d = env.lines("description")
+    check(len(d) == 1 and [j["name"] for j in d[0]["joints"]] == ["slew", "boom", "arm", "tool"],
+          "a late joiner got the transient-local description")
+
+
+def test_commands(env):
+    extra = ("automation: {mode: external, domain: %d, loopback: true, deadline_s: 0.2, fallback: stop}\n"
+             % env.a.domain)
+    scen = env.scenario("commands", signals="automation.*, operator.axis3", extra=extra,
+                        log_signals="automation.*, operator.axis3")
+    # the operator source from another PC: axis 3 from DDS
+    text = open(scen).read().replace(
+        "operator:\n  channels:\n",
+        "operator:\n  sources:\n    remote: {kind: dds, domain: %d, loopback: true, deadline_s: 0.2}\n"
+        "  channels:\n    axis3: {source: remote}\n" % env.a.domain)
+    open(scen, "w").write(text)
+    desc = env.echo("description", "description", "--count", "1", "--timeout", "30")
+    sig = env.echo("signals", "signals", "--idle-exit", "3", "--timeout", "60")
+    status = env.echo("status", "status", "--idle-exit", "3", "--timeout", "60")
+    time.sleep(1.0)
+    sim = env.sim(scen, 8, "out")
+    send_a = subprocess.Popen([env.a.tool, "send", "automation"] + env.dom +
+                              ["--steering", "0.5", "--speed", "2", "--rate", "50", "--duration", "2",
+                               "--invalid", "5"])
+    send_o = subprocess.Popen([env.a.tool, "send", "operator"] + env.dom +
+                              ["--axes", "0", "0", "0", "0.6", "--rate", "50", "--duration", "2"])
+    check(finish(send_a, "automation sender")[0] == 0, "automation commands sent")
+    check(finish(send_o, "operator sender")[0] == 0, "operator commands sent")
+    rc, out = finish(sim, "the simulator")
+    check(rc == 0 and "status: completed" in out, "simulator completed (rc %d)" % rc)
+    for p in (desc, sig, status):
+        finish(p, "a subscriber")
+    names = env.lines("description")[0]["signal_names"]
+    idx = {n: i for i, n in enumerate(names)}
+    for n in ("automation.speed_mps", "automation.steering_wheel_angle_rad", "automation.command_fresh",
+              "operator.axis3"):
+        check(n in idx, "signal %s is published" % n)
+    rows = [s["values"] for s in env.lines("signals")]
+    fresh = [r for r in rows if r[idx["automation.command_fresh"]] == 1.0]
+    check(any(r[idx["automation.speed_mps"]] == 2.0 and r[idx["automation.steering_wheel_angle_rad"]] == 0.5
+              for r in fresh), "round trip: the command came back on rt/vmsim/signals")
+    check(any(r[idx["operator.axis3"]] == 0.6 for r in rows), "round trip: the operator axis came back")
+    last_fresh = max(i for i, r in enumerate(rows) if r[idx["automation.command_fresh"]] == 1.0)
+    after = rows[last_fresh + 1:]
+    check(len(after) > 0 and all(r[idx["automation.command_fresh"]] == 0.0 and r[idx["automation.speed_mps"]] == 0.0
+                                 and r[idx["automation.steering_wheel_angle_rad"]] == 0.5 for r in after),
+          "stale: fallback 'stop' (speed 0, steering held) until the end")
+    check(after and after[-1][idx["operator.axis3"]] == 0.0, "stale: the operator source went neutral")
+    log = read_log(os.path.join(env.work, "out", "log.csv"))
+    t_last = max(r["t"] for r in log if r["automation.command_fresh"] == 1.0)
+    t_stale = min(r["t"] for r in log if r["t"] > t_last)
+    # the last sample arrived at most a period before t_last; stale once older than 0.2 s
+    check(t_stale - t_last <= 0.2 + 0.011, "the fallback took over within the deadline (simulated %.3f s)"
+          % (t_stale - t_last))
+    st = env.lines("status")[-1]
+    check(st["commands_rejected"] >= 5, "invalid samples rejected and counted (%d)" % st["commands_rejected"])
+    check(st["commands_received"] >= 50, "commands received (%d)" % st["commands_received"])
+    check(st["commands_stale"] >= 2 and st["faults"] >= 1, "staleness counted (%d) and shown as a fault (%d)"
+          % (st["commands_stale"], st["faults"]))
+
+
+def test_crash(env):
+    scen = env.scenario("crash")
+    # (a) the simulator survives a subscriber's crash and restart
+    sim = env.sim(scen, 8, "out_a")
+    s1 = env.echo("joint_states", "first", "--timeout", "60")
+    time.sleep(3.0)
+    check(s1.poll() is None, "first subscriber running")
+    s1.send_signal(signal.SIGKILL)
+    s1.wait()
+    s2 = env.echo("joint_states", "second", "--idle-exit", "3", "--timeout", "60", "--summary")
+    rc, out = finish(sim, "the simulator")
+    check(rc == 0 and "status: completed" in out, "simulator completed after its subscriber crashed (rc %d)" % rc)
+    finish(s2, "the restarted subscriber")
+    check(len(env.lines("first")) > 0, "the first subscriber had received samples before its crash")
+    summ = env.summary("second")
+    check(summ["samples"] > 100 and summ["missing"] <= 0.01 * summ["expected"],
+          "the restarted subscriber receives (%s)" % summ)
+    # (b) a subscriber survives the simulator's crash and receives the next run
+    sub = env.echo("joint_states", "survivor", "--timeout", "60")
+    time.sleep(1.0)
+    sim1 = env.sim(scen, 30, "out_b1")
+    time.sleep(3.0)
+    sim1.send_signal(signal.SIGKILL)
+    sim1.wait()
+    sim2 = env.sim(scen, 3, "out_b2")
+    rc, out = finish(sim2, "the second simulator")
+    check(rc == 0, "second simulator run completed")
+    time.sleep(1.0)
+    check(sub.poll() is None, "the subscriber is still running after the simulator's crash")
+    sub.send_signal(signal.SIGINT)
+    sub.wait(timeout=30)
+    check(sub.returncode == 0, "the subscriber ends normally on SIGINT")
+    stamps = [s["stamp"] for s in env.lines("survivor")]
+    restart = [i for i in range(1, len(stamps)) if stamps[i] < stamps[i - 1]]
+    check(len(restart) == 1, "one restart seen in the stamps")
+    check(len(stamps) - restart[0] >= 0.99 * 300, "the second run received (%d samples)" % (len(stamps) - restart[0]))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("test", choices=["stream", "commands", "crash"])
+    ap.add_argument("--vmsim", required=True)
+    ap.add_argument("--tool", required=True)
+    ap.add_argument("--domain", type=int, required=True)
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--work", required=True)
+    a = ap.parse_args()
+    env = Env(a)
+    {"stream": test_stream, "commands": test_commands, "crash": test_crash}[a.test](env)
+    print("PASS " + a.test)
+
+
+if __name__ == "__main__":
+    main()
