@@ -153,7 +153,8 @@ bool Freshness::update(std::uint64_t count, double now_s) noexcept {
     last_count_ = count;
     last_rx_s_ = now_s;
   }
-  const bool fresh = count > 0 && now_s - last_rx_s_ <= deadline_s_;
+  age_s_ = now_s - last_rx_s_;
+  const bool fresh = count > 0 && age_s_ <= deadline_s_;
   // stale_now counts streams that were fresh once and are stale now (one that never started is no fault)
   if (fresh && stale_) {
     if (ever_fresh_) command_totals().stale_now.fetch_sub(1, std::memory_order_relaxed);
@@ -176,6 +177,7 @@ void ExternalAutomation::declare(SignalBus& bus) {
   steer_id_ = bus.add("automation.steering_wheel_angle_rad", "rad", "automation");
   speed_id_ = bus.add("automation.speed_mps", "m/s", "automation");
   fresh_id_ = bus.add("automation.command_fresh", "1", "automation");
+  age_id_ = bus.add("automation.command_age_s", "s", "automation", -1.0);
 }
 
 void ExternalAutomation::step(TaskIo& io) noexcept {
@@ -191,6 +193,7 @@ void ExternalAutomation::step(TaskIo& io) noexcept {
     io.write(speed_id_, fallback_ == Fallback::kHold ? speed_ : 0.0);
   }
   io.write(fresh_id_, fresh ? 1.0 : 0.0);
+  io.write(age_id_, fresh_.age_s());
 }
 
 // ---- DdsOperatorSource

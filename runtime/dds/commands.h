@@ -115,12 +115,15 @@ class Freshness {
   /// `count` from LatestSlot::load at time now_s; true when fresh.
   bool update(std::uint64_t count, double now_s) noexcept;
   bool fresh() const noexcept { return !stale_; }
+  /// [s] age of the latest command at the last update (-1: none yet).
+  double age_s() const noexcept { return last_count_ > 0 ? age_s_ : -1.0; }
   std::uint64_t stale_transitions() const noexcept { return transitions_; }
 
  private:
   double deadline_s_;
   std::uint64_t last_count_ = 0;
   double last_rx_s_ = -std::numeric_limits<double>::infinity();
+  double age_s_ = 0.0;
   bool stale_ = true;
   bool ever_fresh_ = false;
   std::uint64_t transitions_ = 0;
@@ -135,7 +138,8 @@ enum class Fallback {
 
 /// Automation mode `external`: writes `automation.steering_wheel_angle_rad` [rad] and
 /// `automation.speed_mps` [m/s] from the latest command on rt/vmsim/automation_cmd, the fallback
-/// when it is stale, and `automation.command_fresh` [1] (1 fresh, 0 fallback).
+/// when it is stale, `automation.command_fresh` [1] (1 fresh, 0 fallback) and
+/// `automation.command_age_s` [s] (age of the latest command, -1 before the first).
 class ExternalAutomation final : public Task {
  public:
   ExternalAutomation(CommandConfig config, Fallback fallback);
@@ -156,7 +160,7 @@ class ExternalAutomation final : public Task {
   CommandValues cmd_{};
   std::uint64_t count_ = 0;
   double steer_ = 0.0, speed_ = 0.0;  // the last fresh command
-  SignalId steer_id_ = -1, speed_id_ = -1, fresh_id_ = -1;
+  SignalId steer_id_ = -1, speed_id_ = -1, fresh_id_ = -1, age_id_ = -1;
 };
 
 /// Operator source kind `dds`: operator inputs from rt/vmsim/operator_cmd (another PC). Neutral

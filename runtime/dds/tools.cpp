@@ -420,6 +420,8 @@ int send(const SendOptions& o) {
         std::fprintf(stderr, "vmsim send: no reader on the command topic within 10 s\n");
         return 2;
       }
+      // discovery is not symmetric: give the reader's side time to match this writer too
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }
     const auto period = std::chrono::duration<double>(1.0 / o.rate_hz);
     auto next = std::chrono::steady_clock::now();

@@ -176,6 +176,7 @@ TEST(Commands, StaleCommandLeadsToTheFallback) {
     EXPECT_EQ(rig.read("automation.command_fresh"), 1.0);
     rig.run_s(0.1);  // now older
     EXPECT_EQ(rig.read("automation.command_fresh"), 0.0);
+    EXPECT_GT(rig.read("automation.command_age_s"), 0.2);
     EXPECT_EQ(rig.task->freshness().stale_transitions(), 1u);
     const double steer = rig.read("automation.steering_wheel_angle_rad");
     const double speed = rig.read("automation.speed_mps");

@@ -175,11 +175,12 @@ def test_commands(env):
           "stale: fallback 'stop' (speed 0, steering held) until the end")
     check(after and after[-1][idx["operator.axis3"]] == 0.0, "stale: the operator source went neutral")
     log = read_log(os.path.join(env.work, "out", "log.csv"))
-    t_last = max(r["t"] for r in log if r["automation.command_fresh"] == 1.0)
-    t_stale = min(r["t"] for r in log if r["t"] > t_last)
-    # the last sample arrived at most a period before t_last; stale once older than 0.2 s
-    check(t_stale - t_last <= 0.2 + 0.011, "the fallback took over within the deadline (simulated %.3f s)"
-          % (t_stale - t_last))
+    i_last = max(i for i, r in enumerate(log) if r["automation.command_fresh"] == 1.0)
+    age_fresh, age_stale = log[i_last]["automation.command_age_s"], log[i_last + 1]["automation.command_age_s"]
+    # fresh while at most 0.2 s old, the fallback from the first period in which it is older
+    check(age_fresh <= 0.2 < age_stale <= 0.2 + 0.0101,
+          "the fallback took over at the deadline (command age %.3f s fresh, %.3f s stale; simulated)"
+          % (age_fresh, age_stale))
     st = env.lines("status")[-1]
     check(st["commands_rejected"] >= 5, "invalid samples rejected and counted (%d)" % st["commands_rejected"])
     check(st["commands_received"] >= 50, "commands received (%d)" % st["commands_received"])
