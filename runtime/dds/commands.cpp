@@ -48,7 +48,8 @@ bool finite_in(double v, double lo, double hi) noexcept { return std::isfinite(v
 
 }  // namespace
 
-bool accept_command(CommandKind kind, const void* sample, const CommandLimits& limits, CommandValues& out) noexcept {
+bool accept_command(CommandKind kind, const void* sample, const CommandLimits& limits,
+                    CommandValues& out) noexcept {
   out.fill(0.0);
   const double steer_max = limits.max_steering_wheel_angle_rad;
   if (kind == CommandKind::kAutomation) {
@@ -85,15 +86,17 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
 
 // ---- CommandReader
 
-CommandReader::CommandReader(CommandKind kind, CommandConfig config) : kind_(kind), config_(std::move(config)) {}
+CommandReader::CommandReader(CommandKind kind, CommandConfig config)
+    : kind_(kind), config_(std::move(config)) {}
 
 CommandReader::~CommandReader() { stop(); }
 
 void CommandReader::start() {
   if (thread_.joinable()) return;
   pp_ = Participant::get(config_.domain);
-  const dds_topic_descriptor_t* type = kind_ == CommandKind::kAutomation ? &vmsim_msg_dds__AutomationCommand__desc
-                                                                         : &vmsim_msg_dds__OperatorInputs__desc;
+  const dds_topic_descriptor_t* type = kind_ == CommandKind::kAutomation
+                                           ? &vmsim_msg_dds__AutomationCommand__desc
+                                           : &vmsim_msg_dds__OperatorInputs__desc;
   reader_ = make_reader(*pp_, type, config_.topic, TopicQos::kCommand);
   waitset_ = check(dds_create_waitset(pp_->handle()), "DDS waitset");
   guard_ = check(dds_create_guardcondition(pp_->handle()), "DDS guard condition");

@@ -62,7 +62,8 @@ enum class CommandKind {
   kOperator     ///< vmsim::msg::dds_::OperatorInputs_: channels 0..13 as operator_channel_name(), 14 sequence
 };
 /// Checks a sample and converts it; false (rejected) for a non-finite or out-of-range value.
-bool accept_command(CommandKind kind, const void* sample, const CommandLimits& limits, CommandValues& out) noexcept;
+bool accept_command(CommandKind kind, const void* sample, const CommandLimits& limits,
+                    CommandValues& out) noexcept;
 
 /// Scenario keys shared by command readers: domain keys, `topic`, `deadline_s` and the limits.
 struct CommandConfig {

@@ -158,7 +158,8 @@ dds_qos_t* make_qos(TopicQos kind) {
   return q;
 }
 
-dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind) {
+dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
+                         TopicQos kind) {
   const dds_entity_t t = pp.topic(type, topic);
   dds_qos_t* q = make_qos(kind);
   const dds_entity_t w = dds_create_writer(pp.handle(), t, q, nullptr);
@@ -166,7 +167,8 @@ dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, co
   return check(w, "DDS writer on '" + topic + "'");
 }
 
-dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind) {
+dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
+                         TopicQos kind) {
   const dds_entity_t t = pp.topic(type, topic);
   dds_qos_t* q = make_qos(kind);
   const dds_entity_t r = dds_create_reader(pp.handle(), t, q, nullptr);

@@ -73,8 +73,10 @@ enum class TopicQos {
 dds_qos_t* make_qos(TopicQos kind);
 
 /// A writer / reader on `topic` with the QoS of `kind`; throws std::runtime_error naming the topic.
-dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind);
-dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind);
+dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
+                         TopicQos kind);
+dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
+                         TopicQos kind);
 
 /// Puts the calling (helper) thread into SCHED_BATCH: the loop thread it wakes or runs next to is
 /// not preempted by it (CFS wake-up preemption); without effect under a SCHED_FIFO loop anyway.

@@ -32,17 +32,17 @@ void point(Seq& seq, std::vector<T>& storage) noexcept {
   seq._release = false;
 }
 
-const std::vector<std::string> kOdomSignals = {"chassis_x_W_m",     "chassis_y_W_m",     "chassis_z_W_m",
-                                               "chassis_roll_rad",  "chassis_pitch_rad", "chassis_yaw_rad",
-                                               "chassis_vx_B_mps",  "chassis_vy_B_mps",  "chassis_vz_B_mps",
-                                               "chassis_wx_B_radps", "chassis_wy_B_radps", "chassis_wz_B_radps"};
+const std::vector<std::string> kOdomSignals = {
+    "chassis_x_W_m",     "chassis_y_W_m",      "chassis_z_W_m",      "chassis_roll_rad",
+    "chassis_pitch_rad", "chassis_yaw_rad",    "chassis_vx_B_mps",   "chassis_vy_B_mps",
+    "chassis_vz_B_mps",  "chassis_wx_B_radps", "chassis_wy_B_radps", "chassis_wz_B_radps"};
 constexpr int kActuatorValues = 7;  // p_A, p_B, Q_A, Q_B, valve, valve_cmd, power
 
 }  // namespace
 
 struct PublishTask::Writers {
-  dds_entity_t joints = 0, odom = 0, tf = 0, clock = 0, hydraulics = 0, op = 0, refs = 0, signals = 0, status = 0,
-               description = 0;
+  dds_entity_t joints = 0, odom = 0, tf = 0, clock = 0, hydraulics = 0, op = 0, refs = 0, signals = 0,
+               status = 0, description = 0;
 };
 
 struct PublishTask::Messages {
@@ -63,7 +63,8 @@ struct PublishTask::Messages {
 
 PublishTask::PublishTask(PublishConfig config) : config_(std::move(config)) {
   for (const auto& t : config_.topics) {
-    if (std::find_if(kTopicKeys.begin(), kTopicKeys.end(), [&](const char* k) { return t == k; }) == kTopicKeys.end()) {
+    if (std::find_if(kTopicKeys.begin(), kTopicKeys.end(), [&](const char* k) { return t == k; }) ==
+        kTopicKeys.end()) {
       throw std::invalid_argument("unknown DDS topic '" + t + "'");
     }
   }
@@ -89,8 +90,8 @@ void PublishTask::connect(const SignalBus& bus) {
   };
   // Adds the signals of one topic; a topic named explicitly must have them all, an automatic one is
   // skipped when any is missing.
-  auto add_topic = [&](const char* key, const std::vector<std::string>& names, const std::vector<bool>& optional,
-                       bool force = false) {
+  auto add_topic = [&](const char* key, const std::vector<std::string>& names,
+                       const std::vector<bool>& optional, bool force = false) {
     if (!force && !wanted(key)) return -1;
     const size_t mark = ids_.size();
     bool ok = true;
@@ -121,7 +122,9 @@ void PublishTask::connect(const SignalBus& bus) {
     // tf needs the chassis pose (from odom's signals) and, when there is an arm, the joints
     bool ok = true;
     for (const auto& n : kOdomSignals) ok = ok && bus.find(n) >= 0;
-    if (!ok && !all) throw std::invalid_argument("DDS topic 'tf' needs the chassis pose signals (chassis_*_W_m, chassis_*_rad)");
+    if (!ok && !all)
+      throw std::invalid_argument(
+          "DDS topic 'tf' needs the chassis pose signals (chassis_*_W_m, chassis_*_rad)");
     if (ok) {
       tf_ = true;
       enabled_.emplace_back("tf");
@@ -151,7 +154,8 @@ void PublishTask::connect(const SignalBus& bus) {
   }
   hydraulics_ = add_topic("hydraulics", names, optional);
   names.clear();
-  for (int i = 0; i < kOperatorChannels; ++i) names.push_back(std::string("operator.") + operator_channel_name(i));
+  for (int i = 0; i < kOperatorChannels; ++i)
+    names.push_back(std::string("operator.") + operator_channel_name(i));
   operator_ = add_topic("operator_inputs", names, {});
   auto globbed = [&](const std::vector<std::string>& globs, std::vector<std::string>& out) {
     out.clear();
@@ -170,7 +174,8 @@ void PublishTask::connect(const SignalBus& bus) {
   if (!config_.signals.empty() && signal_names_.empty()) {
     throw std::invalid_argument("DDS signals: no bus signal matches the patterns given");
   }
-  if (!signal_names_.empty() || (!all && wanted("signals"))) signals_ = add_topic("signals", signal_names_, {});
+  if (!signal_names_.empty() || (!all && wanted("signals")))
+    signals_ = add_topic("signals", signal_names_, {});
   if (wanted("status")) status_ = true, enabled_.emplace_back("status");
 
   for (int i = 0; i < gen::kNumModels; ++i) {
@@ -236,16 +241,21 @@ void PublishTask::start() {
     if (tf_) w.tf = make_writer(pp, &tf2_msgs_msg_dds__TFMessage__desc, "rt/tf", TopicQos::kTf);
     if (clock_) w.clock = make_writer(pp, &rosgraph_msgs_msg_dds__Clock__desc, "rt/clock", TopicQos::kClock);
     if (hydraulics_ >= 0) {
-      w.hydraulics = make_writer(pp, &vmsim_msg_dds__Hydraulics__desc, "rt/vmsim/hydraulics", TopicQos::kState);
+      w.hydraulics =
+          make_writer(pp, &vmsim_msg_dds__Hydraulics__desc, "rt/vmsim/hydraulics", TopicQos::kState);
     }
     if (operator_ >= 0) {
-      w.op = make_writer(pp, &vmsim_msg_dds__OperatorInputs__desc, "rt/vmsim/operator_inputs", TopicQos::kState);
+      w.op =
+          make_writer(pp, &vmsim_msg_dds__OperatorInputs__desc, "rt/vmsim/operator_inputs", TopicQos::kState);
     }
-    if (refs_ >= 0) w.refs = make_writer(pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/references", TopicQos::kState);
-    if (signals_ >= 0) w.signals = make_writer(pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/signals", TopicQos::kState);
-    if (status_) w.status = make_writer(pp, &vmsim_msg_dds__RunStatus__desc, "rt/vmsim/status", TopicQos::kState);
-    w.description =
-        make_writer(pp, &vmsim_msg_dds__MachineDescription__desc, "rt/vmsim/description", TopicQos::kDescription);
+    if (refs_ >= 0)
+      w.refs = make_writer(pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/references", TopicQos::kState);
+    if (signals_ >= 0)
+      w.signals = make_writer(pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/signals", TopicQos::kState);
+    if (status_)
+      w.status = make_writer(pp, &vmsim_msg_dds__RunStatus__desc, "rt/vmsim/status", TopicQos::kState);
+    w.description = make_writer(pp, &vmsim_msg_dds__MachineDescription__desc, "rt/vmsim/description",
+                                TopicQos::kDescription);
 
     // The static description, once: the transient-local writer keeps it for late joiners.
     vmsim_msg_dds__MachineDescription_ d{};
@@ -266,7 +276,8 @@ void PublishTask::start() {
         ji.parent_frame = str(frames[j].parent);
         ji.child_frame = str(frames[j].child);
         ji.origin_m = {frames[j].translation_m[0], frames[j].translation_m[1], frames[j].translation_m[2]};
-        ji.axis = j == 0 ? geometry_msgs_msg_dds__Vector3_{0, 0, 1} : geometry_msgs_msg_dds__Vector3_{0, -1, 0};
+        ji.axis =
+            j == 0 ? geometry_msgs_msg_dds__Vector3_{0, 0, 1} : geometry_msgs_msg_dds__Vector3_{0, -1, 0};
         ji.min_position_rad = arm_.limits_rad[j][0];
         ji.max_position_rad = arm_.limits_rad[j][1];
         joints.push_back(ji);
@@ -382,8 +393,10 @@ void PublishTask::publish(std::span<const double> r) noexcept {
         for (size_t i = 0; i < frames.size(); ++i) {
           auto& t = m.transforms[i + 1];
           t.header.stamp = stamp;
-          t.transform.translation = {frames[i].translation_m[0], frames[i].translation_m[1], frames[i].translation_m[2]};
-          t.transform.rotation = {frames[i].rotation.x, frames[i].rotation.y, frames[i].rotation.z, frames[i].rotation.w};
+          t.transform.translation = {frames[i].translation_m[0], frames[i].translation_m[1],
+                                     frames[i].translation_m[2]};
+          t.transform.rotation = {frames[i].rotation.x, frames[i].rotation.y, frames[i].rotation.z,
+                                  frames[i].rotation.w};
         }
       }
       write(w.tf, &m.tf);
@@ -472,8 +485,8 @@ void PublishTask::finish() noexcept {
   }
   if (writers_) {
     const Writers& w = *writers_;
-    for (dds_entity_t e : {w.joints, w.odom, w.tf, w.clock, w.hydraulics, w.op, w.refs, w.signals, w.status,
-                           w.description}) {
+    for (dds_entity_t e :
+         {w.joints, w.odom, w.tf, w.clock, w.hydraulics, w.op, w.refs, w.signals, w.status, w.description}) {
       if (e > 0) dds_delete(e);
     }
     writers_.reset();

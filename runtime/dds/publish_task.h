@@ -17,20 +17,21 @@
 namespace vmsim::dds {
 
 /// The periodic topics of the `dds` task (docs/dds.md), by their scenario key.
-inline constexpr std::array<const char*, 9> kTopicKeys = {
-    "joint_states", "odom", "tf", "clock", "hydraulics", "operator_inputs", "references", "signals", "status"};
+inline constexpr std::array<const char*, 9> kTopicKeys = {"joint_states", "odom",       "tf",
+                                                          "clock",        "hydraulics", "operator_inputs",
+                                                          "references",   "signals",    "status"};
 
 /// Configuration of the `dds` task.
 struct PublishConfig {
   DomainOptions domain;
   /// Topic keys (kTopicKeys); empty: every topic whose signals the bus has.
   std::vector<std::string> topics;
-  std::vector<std::string> signals;                  ///< globs for rt/vmsim/signals
-  std::vector<std::string> references{"ref.*"};      ///< globs for rt/vmsim/references
-  std::string model = "plant";                       ///< generated model for the description and tf geometry
-  std::string scenario;                              ///< scenario name (description)
-  double rate_hz = 100.0;                            ///< [Hz] publish rate
-  std::size_t ring_rows = 256;                       ///< samples the publisher thread may lag behind
+  std::vector<std::string> signals;              ///< globs for rt/vmsim/signals
+  std::vector<std::string> references{"ref.*"};  ///< globs for rt/vmsim/references
+  std::string model = "plant";                   ///< generated model for the description and tf geometry
+  std::string scenario;                          ///< scenario name (description)
+  double rate_hz = 100.0;                        ///< [Hz] publish rate
+  std::size_t ring_rows = 256;                   ///< samples the publisher thread may lag behind
 };
 
 /// Task kind `dds`, rate class `publish` (an observer: reads this tick's signals, writes none).

@@ -19,7 +19,9 @@ Time to_time(double t_s) noexcept {
   return t;
 }
 
-double to_seconds(const Time& t) noexcept { return static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec); }
+double to_seconds(const Time& t) noexcept {
+  return static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec);
+}
 
 Quat quat_from_rpy(double roll_rad, double pitch_rad, double yaw_rad) noexcept {
   const double cr = std::cos(0.5 * roll_rad), sr = std::sin(0.5 * roll_rad);
@@ -56,7 +58,8 @@ bool ArmGeometry::from_model(const gen::ModelInfo& info) {
     return false;
   };
   bool ok = param("slew_bearing_x_m", slew_bearing_m[0]) && param("slew_bearing_y_m", slew_bearing_m[1]) &&
-            param("slew_bearing_z_m", slew_bearing_m[2]) && param("boom_pivot_radius_m", boom_pivot_radius_m) &&
+            param("slew_bearing_z_m", slew_bearing_m[2]) &&
+            param("boom_pivot_radius_m", boom_pivot_radius_m) &&
             param("boom_pivot_height_m", boom_pivot_height_m) && param("boom_length_m", boom_length_m) &&
             param("arm_length_m", arm_length_m) && param("tool_length_m", tool_length_m);
   for (size_t j = 0; j < kJoints.size() && ok; ++j) {
@@ -70,7 +73,10 @@ std::array<Frame, kArmFrames> arm_frames(const ArmGeometry& g, const std::array<
   // Boom, arm and tool turn about -y: a positive angle raises the link's x axis.
   return {{
       {"base_link", "slew_link", g.slew_bearing_m, quat_axis_angle(0, 0, 1, q[0])},
-      {"slew_link", "boom_link", {g.boom_pivot_radius_m, 0.0, g.boom_pivot_height_m}, quat_axis_angle(0, -1, 0, q[1])},
+      {"slew_link",
+       "boom_link",
+       {g.boom_pivot_radius_m, 0.0, g.boom_pivot_height_m},
+       quat_axis_angle(0, -1, 0, q[1])},
       {"boom_link", "arm_link", {g.boom_length_m, 0.0, 0.0}, quat_axis_angle(0, -1, 0, q[2])},
       {"arm_link", "tool_link", {g.arm_length_m, 0.0, 0.0}, quat_axis_angle(0, -1, 0, q[3])},
       {"tool_link", "tool_tip", {g.tool_length_m, 0.0, 0.0}, Quat{}},

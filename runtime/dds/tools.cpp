@@ -142,7 +142,9 @@ void print_tf(Json& j, const void* p) {
   std::fputc(']', j.f);
   j.first = false;
 }
-void print_clock(Json& j, const void* p) { j.num("clock", to_seconds(as<rosgraph_msgs_msg_dds__Clock_>(p).clock)); }
+void print_clock(Json& j, const void* p) {
+  j.num("clock", to_seconds(as<rosgraph_msgs_msg_dds__Clock_>(p).clock));
+}
 void print_hydraulics(Json& j, const void* p) {
   const auto& m = as<vmsim_msg_dds__Hydraulics_>(p);
   j.header(m.header);
@@ -237,7 +239,8 @@ void print_description(Json& j, const void* p) {
   j.key("parameters");
   std::fputc('{', j.f);
   j.first = true;
-  for (uint32_t i = 0; i < m.parameters._length; ++i) j.num(m.parameters._buffer[i].name, m.parameters._buffer[i].value);
+  for (uint32_t i = 0; i < m.parameters._length; ++i)
+    j.num(m.parameters._buffer[i].name, m.parameters._buffer[i].value);
   std::fputc('}', j.f);
   j.first = false;
   j.texts("actuators", m.actuators._buffer, m.actuators._length);
@@ -266,28 +269,43 @@ struct TopicView {
 
 const std::vector<TopicView>& views() {
   static const std::vector<TopicView> v = {
-      {{"joint_states", "rt/joint_states", &sensor_msgs_msg_dds__JointState__desc, TopicQos::kState}, print_joints,
+      {{"joint_states", "rt/joint_states", &sensor_msgs_msg_dds__JointState__desc, TopicQos::kState},
+       print_joints,
        header_stamp<sensor_msgs_msg_dds__JointState_>},
-      {{"odom", "rt/odom", &nav_msgs_msg_dds__Odometry__desc, TopicQos::kState}, print_odom,
+      {{"odom", "rt/odom", &nav_msgs_msg_dds__Odometry__desc, TopicQos::kState},
+       print_odom,
        header_stamp<nav_msgs_msg_dds__Odometry_>},
       {{"tf", "rt/tf", &tf2_msgs_msg_dds__TFMessage__desc, TopicQos::kTf}, print_tf, tf_stamp},
-      {{"clock", "rt/clock", &rosgraph_msgs_msg_dds__Clock__desc, TopicQos::kClock}, print_clock, clock_stamp},
-      {{"hydraulics", "rt/vmsim/hydraulics", &vmsim_msg_dds__Hydraulics__desc, TopicQos::kState}, print_hydraulics,
+      {{"clock", "rt/clock", &rosgraph_msgs_msg_dds__Clock__desc, TopicQos::kClock},
+       print_clock,
+       clock_stamp},
+      {{"hydraulics", "rt/vmsim/hydraulics", &vmsim_msg_dds__Hydraulics__desc, TopicQos::kState},
+       print_hydraulics,
        header_stamp<vmsim_msg_dds__Hydraulics_>},
-      {{"operator_inputs", "rt/vmsim/operator_inputs", &vmsim_msg_dds__OperatorInputs__desc, TopicQos::kState},
-       print_operator, header_stamp<vmsim_msg_dds__OperatorInputs_>},
-      {{"references", "rt/vmsim/references", &vmsim_msg_dds__Signals__desc, TopicQos::kState}, print_signals,
+      {{"operator_inputs", "rt/vmsim/operator_inputs", &vmsim_msg_dds__OperatorInputs__desc,
+        TopicQos::kState},
+       print_operator,
+       header_stamp<vmsim_msg_dds__OperatorInputs_>},
+      {{"references", "rt/vmsim/references", &vmsim_msg_dds__Signals__desc, TopicQos::kState},
+       print_signals,
        header_stamp<vmsim_msg_dds__Signals_>},
-      {{"signals", "rt/vmsim/signals", &vmsim_msg_dds__Signals__desc, TopicQos::kState}, print_signals,
+      {{"signals", "rt/vmsim/signals", &vmsim_msg_dds__Signals__desc, TopicQos::kState},
+       print_signals,
        header_stamp<vmsim_msg_dds__Signals_>},
-      {{"status", "rt/vmsim/status", &vmsim_msg_dds__RunStatus__desc, TopicQos::kState}, print_status,
+      {{"status", "rt/vmsim/status", &vmsim_msg_dds__RunStatus__desc, TopicQos::kState},
+       print_status,
        header_stamp<vmsim_msg_dds__RunStatus_>},
-      {{"description", "rt/vmsim/description", &vmsim_msg_dds__MachineDescription__desc, TopicQos::kDescription},
-       print_description, no_stamp},
-      {{"automation_cmd", "rt/vmsim/automation_cmd", &vmsim_msg_dds__AutomationCommand__desc, TopicQos::kCommand},
-       print_automation, header_stamp<vmsim_msg_dds__AutomationCommand_>},
+      {{"description", "rt/vmsim/description", &vmsim_msg_dds__MachineDescription__desc,
+        TopicQos::kDescription},
+       print_description,
+       no_stamp},
+      {{"automation_cmd", "rt/vmsim/automation_cmd", &vmsim_msg_dds__AutomationCommand__desc,
+        TopicQos::kCommand},
+       print_automation,
+       header_stamp<vmsim_msg_dds__AutomationCommand_>},
       {{"operator_cmd", "rt/vmsim/operator_cmd", &vmsim_msg_dds__OperatorInputs__desc, TopicQos::kCommand},
-       print_operator, header_stamp<vmsim_msg_dds__OperatorInputs_>},
+       print_operator,
+       header_stamp<vmsim_msg_dds__OperatorInputs_>},
   };
   return v;
 }
@@ -302,7 +320,8 @@ const TopicView* find_view(const std::string& k) {
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::min<double>(static_cast<double>(v.size()) - 1, q * static_cast<double>(v.size())))];
+  return v[static_cast<size_t>(
+      std::min<double>(static_cast<double>(v.size()) - 1, q * static_cast<double>(v.size())))];
 }
 
 }  // namespace
@@ -466,10 +485,12 @@ int bench(const BenchOptions& o, std::FILE* out) {
   try {
     auto pp = Participant::get(o.domain);
     const bool ping = o.role == "ping";
-    const dds_entity_t wr = make_writer(*pp, &sensor_msgs_msg_dds__JointState__desc,
-                                        ping ? "rt/vmsim_bench/ping" : "rt/vmsim_bench/pong", TopicQos::kState);
-    const dds_entity_t rd = make_reader(*pp, &sensor_msgs_msg_dds__JointState__desc,
-                                        ping ? "rt/vmsim_bench/pong" : "rt/vmsim_bench/ping", TopicQos::kState);
+    const dds_entity_t wr =
+        make_writer(*pp, &sensor_msgs_msg_dds__JointState__desc,
+                    ping ? "rt/vmsim_bench/ping" : "rt/vmsim_bench/pong", TopicQos::kState);
+    const dds_entity_t rd =
+        make_reader(*pp, &sensor_msgs_msg_dds__JointState__desc,
+                    ping ? "rt/vmsim_bench/pong" : "rt/vmsim_bench/ping", TopicQos::kState);
     const dds_entity_t ws = dds_create_waitset(pp->handle());
     dds_waitset_attach(ws, dds_create_readcondition(rd, DDS_ANY_STATE), 0);
     // a JointState as vmsim publishes it: 4 joints

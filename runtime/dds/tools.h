@@ -35,15 +35,16 @@ int echo(const EchoOptions& options, std::FILE* out);
 
 struct SendOptions {
   DomainOptions domain;
-  std::string kind = "automation";  ///< "automation" (rt/vmsim/automation_cmd) or "operator" (rt/vmsim/operator_cmd)
-  double rate_hz = 50.0;            ///< [Hz]
-  double duration_s = 5.0;          ///< [s]
+  std::string kind =
+      "automation";         ///< "automation" (rt/vmsim/automation_cmd) or "operator" (rt/vmsim/operator_cmd)
+  double rate_hz = 50.0;    ///< [Hz]
+  double duration_s = 5.0;  ///< [s]
   double steering_wheel_angle_rad = 0.0;
   double speed_mps = 0.0;
   double throttle = 0.0, brake = 0.0;
-  std::vector<double> axes;         ///< operator axes 0.. (rest 0)
-  bool wait_for_reader = true;      ///< wait (up to 10 s) until a reader matches before sending
-  long invalid = 0;                 ///< send this many non-finite samples first (tests the rejection)
+  std::vector<double> axes;     ///< operator axes 0.. (rest 0)
+  bool wait_for_reader = true;  ///< wait (up to 10 s) until a reader matches before sending
+  long invalid = 0;             ///< send this many non-finite samples first (tests the rejection)
 };
 /// Sends commands at a fixed rate. Returns 0, or 2 on a DDS error / no reader matched.
 int send(const SendOptions& options);
@@ -52,7 +53,7 @@ struct BenchOptions {
   DomainOptions domain;
   std::string role = "ping";  ///< "ping" (measures) or "pong" (echoes back)
   long samples = 2000;
-  double rate_hz = 100.0;     ///< [Hz] ping rate
+  double rate_hz = 100.0;  ///< [Hz] ping rate
   double timeout_s = 30.0;
 };
 /// Round-trip latency of a JointState sample (the size vmsim publishes) ping -> pong -> ping, as

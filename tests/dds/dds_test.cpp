@@ -52,9 +52,11 @@ TEST(Geometry, ArmFramesEndAtThePlantsToolTip) {
   ModelInstance plant(gen::plant::info());
   ArmGeometry g;
   ASSERT_TRUE(g.from_model(plant.info()));
-  for (const std::array<double, 4> q : {std::array<double, 4>{0.3, 0.4, -1.0, 0.2}, {-1.2, 0.9, -0.3, -0.8}}) {
+  for (const std::array<double, 4> q :
+       {std::array<double, 4>{0.3, 0.4, -1.0, 0.2}, {-1.2, 0.9, -0.3, -0.8}}) {
     plant.reset();
-    for (size_t j = 0; j < kJoints.size(); ++j) plant.set_state(std::string("joint_") + kJoints[j] + "_rad", q[j]);
+    for (size_t j = 0; j < kJoints.size(); ++j)
+      plant.set_state(std::string("joint_") + kJoints[j] + "_rad", q[j]);
     plant.set_state("roll_rad", 0.05);
     plant.set_state("pitch_rad", -0.03);
     plant.set_state("yaw_rad", 0.7);
@@ -66,10 +68,12 @@ TEST(Geometry, ArmFramesEndAtThePlantsToolTip) {
     EXPECT_NEAR(p[1], plant.output("tool_tip_y_C_m"), 1e-9);
     EXPECT_NEAR(p[2], plant.output("tool_tip_z_C_m"), 1e-9);
     // and odom -> base_link from the chassis pose, as rt/tf and rt/odom publish it
-    const Frame base{"odom", "base_link",
-                     {plant.output("chassis_x_W_m"), plant.output("chassis_y_W_m"), plant.output("chassis_z_W_m")},
-                     quat_from_rpy(plant.output("chassis_roll_rad"), plant.output("chassis_pitch_rad"),
-                                   plant.output("chassis_yaw_rad"))};
+    const Frame base{
+        "odom",
+        "base_link",
+        {plant.output("chassis_x_W_m"), plant.output("chassis_y_W_m"), plant.output("chassis_z_W_m")},
+        quat_from_rpy(plant.output("chassis_roll_rad"), plant.output("chassis_pitch_rad"),
+                      plant.output("chassis_yaw_rad"))};
     const auto w = transform_point(base, p);
     EXPECT_NEAR(w[0], plant.output("tool_tip_x_W_m"), 1e-9);
     EXPECT_NEAR(w[1], plant.output("tool_tip_y_W_m"), 1e-9);
@@ -107,8 +111,8 @@ TEST(Commands, NonFiniteAndOutOfRangeAreRejectedAndCounted) {
   EXPECT_TRUE(accept_command(CommandKind::kAutomation, &ok, lim, v));
   EXPECT_EQ(v[0], 0.5);
   EXPECT_EQ(v[1], 3.0);
-  for (auto bad : {automation(std::nan(""), 1), automation(0, INFINITY), automation(16.0, 1), automation(0, 31),
-                   automation(0, -6)}) {
+  for (auto bad : {automation(std::nan(""), 1), automation(0, INFINITY), automation(16.0, 1),
+                   automation(0, 31), automation(0, -6)}) {
     EXPECT_FALSE(accept_command(CommandKind::kAutomation, &bad, lim, v));
   }
   vmsim_msg_dds__OperatorInputs_ op{};
@@ -304,8 +308,7 @@ TEST(RealTimePath, CountingWorks) {
 TEST(RealTimePath, LoopStatisticsUnchangedAndNoAllocationWithDdsOn) {
   const auto dir = temp_dir("loop");
   // external automation (commands in) and a DDS operator source too, so the whole RT side is there
-  const std::string extra =
-      "automation: {mode: external, domain: 74, loopback: true}\n";
+  const std::string extra = "automation: {mode: external, domain: 74, loopback: true}\n";
   const std::string with = plant_scenario(dir, 74, true, extra);
   const std::string without = plant_scenario(dir, 74, false, extra);
   const LoopResult a = run_loop(without, dir / "a", 1.0);
@@ -381,10 +384,12 @@ TEST(RealTimePath, StepNeverWaitsForAStalledPublisher) {
   EXPECT_EQ(pub->queued(), 8u);
   EXPECT_EQ(pub->dropped(), 992u);
   pub->pause_publisher(false);  // the publisher drains the ring within its 100 ms poll
-  for (int i = 0; i < 500 && pub->written() < 2 * 8; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 500 && pub->written() < 2 * 8; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(pub->written(), 2u * 8u) << "8 rows, two topics each";
   for (int i = 0; i < 4; ++i) s.tick(clock);  // each wakes the publisher
-  for (int i = 0; i < 500 && pub->written() < 2 * 12; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 500 && pub->written() < 2 * 12; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_EQ(pub->written(), 2u * 12u) << "8 + 4 rows, two topics each";
   EXPECT_EQ(pub->dropped(), 992u);
   EXPECT_EQ(pub->write_errors(), 0u);
@@ -419,8 +424,9 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
         EXPECT_DOUBLE_EQ(m.joints._buffer[1].max_position_rad, 1.2);
         EXPECT_GT(m.parameters._length, 100u);
         EXPECT_GT(m.signal_names._length, 8u);  // joint_*_rad, tool_tip_*_W_m, valve_cmd_* ...
-        EXPECT_EQ(m.signals_layout_id, layout_id(std::vector<std::string>(
-                                           m.signal_names._buffer, m.signal_names._buffer + m.signal_names._length)));
+        EXPECT_EQ(m.signals_layout_id,
+                  layout_id(std::vector<std::string>(m.signal_names._buffer,
+                                                     m.signal_names._buffer + m.signal_names._length)));
       }
       dds_return_loan(rd, samples, 1);
     } else {
@@ -429,7 +435,8 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
   }
   EXPECT_EQ(got, 1);
   // ROS 2 names and QoS as seen by discovery (what `ros2 topic info -v` reads)
-  const dds_entity_t pubs = dds_create_reader(pp->handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+  const dds_entity_t pubs =
+      dds_create_reader(pp->handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
   std::map<std::string, std::string> types;
   std::map<std::string, dds_durability_kind_t> durability;
   for (int i = 0; i < 300 && types.size() < 5; ++i) {

@@ -16,7 +16,8 @@ namespace vmsim::dds {
 
 namespace {
 
-std::vector<std::string> strings(const ConfigNode& c, std::string_view key, std::vector<std::string> fallback) {
+std::vector<std::string> strings(const ConfigNode& c, std::string_view key,
+                                 std::vector<std::string> fallback) {
   auto n = c.get(key);
   if (!n) return fallback;
   std::vector<std::string> out;
@@ -44,7 +45,8 @@ BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
     pc.rate_hz = r->as_number(1.0, 500.0, "Hz");
     const double d = ctx.base_rate_hz / pc.rate_hz;
     if (std::abs(d - std::round(d)) > 1e-9 * d) {
-      r->fail("must divide the base rate " + std::to_string(ctx.base_rate_hz) + " Hz (e.g. 100, 200, 250, 500)");
+      r->fail("must divide the base rate " + std::to_string(ctx.base_rate_hz) +
+              " Hz (e.g. 100, 200, 250, 500)");
     }
     spec.divisor = static_cast<int>(std::lround(d));
   }
@@ -52,7 +54,8 @@ BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
   pc.signals = strings(c, "signals", {});
   pc.references = strings(c, "references", pc.references);
   pc.model = c.choice("model", {"plant", "vehicle"}, pc.model);
-  pc.ring_rows = static_cast<size_t>(c.integer("ring_rows", 4, 1 << 20, static_cast<long long>(pc.ring_rows)));
+  pc.ring_rows =
+      static_cast<size_t>(c.integer("ring_rows", 4, 1 << 20, static_cast<long long>(pc.ring_rows)));
   pc.scenario = std::filesystem::path(c.file()).stem().string();
   try {
     return {std::make_unique<PublishTask>(std::move(pc)), spec};
@@ -95,8 +98,10 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     domain_options(sub, o->domain, *cfg);
     sub->add_option("--count", o->count, "stop after N samples");
     sub->add_option("--timeout", o->timeout_s, "[s] give up when no sample arrived for this long");
-    sub->add_option("--idle-exit", o->idle_exit_s, "[s] after the first sample, stop when none came for this long");
-    sub->add_flag("--summary", o->summary, "a JSON summary on stderr: samples, missing stamps, latency p50/p99");
+    sub->add_option("--idle-exit", o->idle_exit_s,
+                    "[s] after the first sample, stop when none came for this long");
+    sub->add_flag("--summary", o->summary,
+                  "a JSON summary on stderr: samples, missing stamps, latency p50/p99");
     sub->add_flag("--quiet", o->quiet, "no sample lines");
     bind(sub, [o, cfg] {
       o->domain.config_file = *cfg;
@@ -106,8 +111,10 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
   {
     auto o = std::make_shared<SendOptions>();
     auto cfg = std::make_shared<std::string>();
-    CLI::App* sub = app.add_subcommand(prefix + "send", "send automation or operator commands at a fixed rate");
-    sub->add_option("kind", o->kind, "automation or operator")->check(CLI::IsMember({"automation", "operator"}));
+    CLI::App* sub =
+        app.add_subcommand(prefix + "send", "send automation or operator commands at a fixed rate");
+    sub->add_option("kind", o->kind, "automation or operator")
+        ->check(CLI::IsMember({"automation", "operator"}));
     domain_options(sub, o->domain, *cfg);
     sub->add_option("--rate", o->rate_hz, "[Hz]")->check(CLI::Range(0.1, 2000.0));
     sub->add_option("--duration", o->duration_s, "[s]")->check(CLI::Range(0.0, 1e6));
@@ -125,8 +132,10 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
   {
     auto o = std::make_shared<BenchOptions>();
     auto cfg = std::make_shared<std::string>();
-    CLI::App* sub = app.add_subcommand(prefix + "bench", "DDS round-trip latency, ping/pong (like ddsperf ping/pong)");
-    sub->add_option("role", o->role, "ping (measures) or pong (echoes)")->check(CLI::IsMember({"ping", "pong"}));
+    CLI::App* sub =
+        app.add_subcommand(prefix + "bench", "DDS round-trip latency, ping/pong (like ddsperf ping/pong)");
+    sub->add_option("role", o->role, "ping (measures) or pong (echoes)")
+        ->check(CLI::IsMember({"ping", "pong"}));
     domain_options(sub, o->domain, *cfg);
     sub->add_option("--samples", o->samples, "round trips");
     sub->add_option("--rate", o->rate_hz, "[Hz] ping rate")->check(CLI::Range(0.1, 100000.0));
@@ -138,10 +147,11 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
 }
 
 void add_dds_kinds(Registry& registry) {
-  registry.add_task_kind("dds",
-                         "publish the simulation on DDS, ROS 2 compatible (keys: domain, loopback, interfaces, "
-                         "config, rate_hz, topics, signals, references, model, ring_rows; docs/dds.md)",
-                         make_publish_task);
+  registry.add_task_kind(
+      "dds",
+      "publish the simulation on DDS, ROS 2 compatible (keys: domain, loopback, interfaces, "
+      "config, rate_hz, topics, signals, references, model, ring_rows; docs/dds.md)",
+      make_publish_task);
   registry.add_automation("external",
                           "steering and speed from rt/vmsim/automation_cmd over DDS (keys: domain, loopback, "
                           "interfaces, config, topic, deadline_s, fallback, max_steering_wheel_angle_rad, "

@@ -10,9 +10,8 @@ int main(int argc, char** argv) {
   std::function<int()> selected;
   CLI::App* chosen = nullptr;
   std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
-  vmsim::dds::add_dds_commands(app, "", [&](CLI::App* sub, std::function<int()> run) {
-    commands.emplace_back(sub, std::move(run));
-  });
+  vmsim::dds::add_dds_commands(
+      app, "", [&](CLI::App* sub, std::function<int()> run) { commands.emplace_back(sub, std::move(run)); });
   CLI11_PARSE(app, argc, argv);
   for (auto& [sub, run] : commands) {
     if (sub->parsed()) {
