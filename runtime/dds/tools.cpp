@@ -418,6 +418,7 @@ int echo(const EchoOptions& o, std::FILE* out) {
                  view->topic.name, n, expected, gaps, std::isfinite(period) ? period : 0.0,
                  percentile(latency_us, 0.5), percentile(latency_us, 0.99), percentile(latency_us, 1.0));
   }
+  if (n == 0) std::fprintf(stderr, "vmsim echo: no sample on %s\n", view->topic.name);
   return n > 0 ? 0 : 1;
 }
 
