@@ -158,22 +158,28 @@ dds_qos_t* make_qos(TopicQos kind) {
   return q;
 }
 
-dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
-                         TopicQos kind) {
+namespace {
+
+dds_entity_t make_endpoint(bool writer, Participant& pp, const dds_topic_descriptor_t* type,
+                           const std::string& topic, TopicQos kind) {
   const dds_entity_t t = pp.topic(type, topic);
   dds_qos_t* q = make_qos(kind);
-  const dds_entity_t w = dds_create_writer(pp.handle(), t, q, nullptr);
+  const dds_entity_t e =
+      writer ? dds_create_writer(pp.handle(), t, q, nullptr) : dds_create_reader(pp.handle(), t, q, nullptr);
   dds_delete_qos(q);
-  return check(w, "DDS writer on '" + topic + "'");
+  return check(e, std::string(writer ? "DDS writer" : "DDS reader") + " on '" + topic + "'");
+}
+
+}  // namespace
+
+dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
+                         TopicQos kind) {
+  return make_endpoint(true, pp, type, topic, kind);
 }
 
 dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
                          TopicQos kind) {
-  const dds_entity_t t = pp.topic(type, topic);
-  dds_qos_t* q = make_qos(kind);
-  const dds_entity_t r = dds_create_reader(pp.handle(), t, q, nullptr);
-  dds_delete_qos(q);
-  return check(r, "DDS reader on '" + topic + "'");
+  return make_endpoint(false, pp, type, topic, kind);
 }
 
 }  // namespace vmsim::dds

@@ -90,6 +90,20 @@ struct Json {
     const double v[3] = {x, y, z};
     numbers(k, v, 3);
   }
+  /// An array of n objects; each(i) prints the fields of object i.
+  template <typename F>
+  void objects(const char* k, std::uint32_t n, F each) {
+    key(k);
+    std::fputc('[', f);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      std::fputs(i ? ",{" : "{", f);
+      first = true;
+      each(i);
+      std::fputc('}', f);
+    }
+    std::fputc(']', f);
+    first = false;
+  }
   void quat(const char* k, const geometry_msgs_msg_dds__Quaternion_& q) {
     const double v[4] = {q.x, q.y, q.z, q.w};
     numbers(k, v, 4);
@@ -126,21 +140,14 @@ void print_odom(Json& j, const void* p) {
 }
 void print_tf(Json& j, const void* p) {
   const auto& m = as<tf2_msgs_msg_dds__TFMessage_>(p);
-  j.key("transforms");
-  std::fputc('[', j.f);
-  for (uint32_t i = 0; i < m.transforms._length; ++i) {
+  j.objects("transforms", m.transforms._length, [&](std::uint32_t i) {
     const auto& t = m.transforms._buffer[i];
-    std::fputs(i ? ",{" : "{", j.f);
-    j.first = true;
     j.header(t.header);
     j.text("child_frame_id", t.child_frame_id);
     const auto& tr = t.transform.translation;
     j.vec3("translation", tr.x, tr.y, tr.z);
     j.quat("rotation", t.transform.rotation);
-    std::fputc('}', j.f);
-  }
-  std::fputc(']', j.f);
-  j.first = false;
+  });
 }
 void print_clock(Json& j, const void* p) {
   j.num("clock", to_seconds(as<rosgraph_msgs_msg_dds__Clock_>(p).clock));
@@ -152,12 +159,8 @@ void print_hydraulics(Json& j, const void* p) {
   j.num("pump_flow_m3ps", m.pump_flow_m3ps);
   j.num("relief_flow_m3ps", m.relief_flow_m3ps);
   j.num("pump_motor_speed_radps", m.pump_motor_speed_radps);
-  j.key("actuators");
-  std::fputc('[', j.f);
-  for (uint32_t i = 0; i < m.actuators._length; ++i) {
+  j.objects("actuators", m.actuators._length, [&](std::uint32_t i) {
     const auto& a = m.actuators._buffer[i];
-    std::fputs(i ? ",{" : "{", j.f);
-    j.first = true;
     j.text("name", a.name);
     j.num("p_a_pa", a.p_a_pa);
     j.num("p_b_pa", a.p_b_pa);
@@ -166,10 +169,7 @@ void print_hydraulics(Json& j, const void* p) {
     j.num("valve", a.valve);
     j.num("valve_cmd", a.valve_cmd);
     j.num("power_w", a.power_w);
-    std::fputc('}', j.f);
-  }
-  std::fputc(']', j.f);
-  j.first = false;
+  });
 }
 void print_operator(Json& j, const void* p) {
   const auto& m = as<vmsim_msg_dds__OperatorInputs_>(p);
@@ -219,12 +219,8 @@ void print_description(Json& j, const void* p) {
   j.num("publish_rate_hz", m.publish_rate_hz);
   j.text("world_frame", m.world_frame);
   j.text("base_frame", m.base_frame);
-  j.key("joints");
-  std::fputc('[', j.f);
-  for (uint32_t i = 0; i < m.joints._length; ++i) {
+  j.objects("joints", m.joints._length, [&](std::uint32_t i) {
     const auto& a = m.joints._buffer[i];
-    std::fputs(i ? ",{" : "{", j.f);
-    j.first = true;
     j.text("name", a.name);
     j.text("type", a.type);
     j.text("parent_frame", a.parent_frame);
@@ -233,9 +229,7 @@ void print_description(Json& j, const void* p) {
     j.vec3("axis", a.axis.x, a.axis.y, a.axis.z);
     j.num("min_position_rad", a.min_position_rad);
     j.num("max_position_rad", a.max_position_rad);
-    std::fputc('}', j.f);
-  }
-  std::fputc(']', j.f);
+  });
   j.key("parameters");
   std::fputc('{', j.f);
   j.first = true;
