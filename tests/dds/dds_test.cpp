@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -23,6 +24,8 @@
 #include "runtime/scenario/simulation.h"
 #include "runtime/sched/loop.h"
 #include "vmsim_types.h"
+
+#include <dds/ddsi/ddsi_serdata.h>
 
 namespace vmsim::dds {
 namespace {
@@ -461,6 +464,78 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
   dds_delete(pubs);
   dds_delete(rd);
   s.finish();
+}
+
+// The bytes on the wire, written out by hand from the CDR rules (XCDR1, little endian: 4-byte
+// encapsulation header 00 01 00 00; every primitive aligned to its size from the body start,
+// doubles to 8; strings as uint32 length with the NUL, then the bytes; sequences as uint32 count,
+// then the elements): what rmw_cyclonedds and every ROS 2 node expect of a sensor_msgs/JointState.
+TEST(Wire, JointStateIsPlainCdrInRosFieldOrder) {
+  DomainOptions d;
+  d.domain_id = 77;
+  d.loopback = true;
+  auto pp = Participant::get(d);
+  const dds_entity_t rd =
+      make_reader(*pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states", TopicQos::kState);
+  const dds_entity_t wr =
+      make_writer(*pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states", TopicQos::kState);
+  char* names[2] = {const_cast<char*>("slew"), const_cast<char*>("boom")};
+  double pos[2] = {0.5, -1.0}, eff[1] = {2.0};
+  sensor_msgs_msg_dds__JointState_ m{};
+  m.header.stamp.sec = 1;
+  m.header.stamp.nanosec = 2;
+  m.header.frame_id = const_cast<char*>("base_link");
+  m.name = {2, 2, names, false};
+  m.position = {2, 2, pos, false};
+  m.velocity = {0, 0, nullptr, false};
+  m.effort = {1, 1, eff, false};
+  ASSERT_EQ(dds_write(wr, &m), DDS_RETCODE_OK);
+
+  std::vector<unsigned char> want = {0x00, 0x01, 0x00, 0x00};  // CDR_LE
+  auto u32 = [&](std::uint32_t v) {
+    while ((want.size() - 4) % 4) want.push_back(0);
+    for (int i = 0; i < 4; ++i) want.push_back(static_cast<unsigned char>(v >> (8 * i)));
+  };
+  auto f64 = [&](double v) {
+    while ((want.size() - 4) % 8) want.push_back(0);
+    std::uint64_t b;
+    std::memcpy(&b, &v, 8);
+    for (int i = 0; i < 8; ++i) want.push_back(static_cast<unsigned char>(b >> (8 * i)));
+  };
+  auto str = [&](const char* s) {
+    u32(static_cast<std::uint32_t>(std::strlen(s) + 1));
+    for (const char* c = s; *c; ++c) want.push_back(static_cast<unsigned char>(*c));
+    want.push_back(0);
+  };
+  u32(1);  // header.stamp.sec
+  u32(2);  // header.stamp.nanosec
+  str("base_link");
+  u32(2);  // name
+  str("slew");
+  str("boom");
+  u32(2);  // position
+  f64(0.5);
+  f64(-1.0);
+  u32(0);  // velocity
+  u32(1);  // effort
+  f64(2.0);
+
+  ddsi_serdata* sd = nullptr;
+  dds_sample_info_t info;
+  int n = 0;
+  for (int i = 0; i < 300 && n <= 0; ++i) {
+    n = dds_takecdr(rd, &sd, 1, &info, DDS_ANY_STATE);
+    if (n <= 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(n, 1);
+  std::vector<unsigned char> got(ddsi_serdata_size(sd));
+  ddsi_serdata_to_ser(sd, 0, got.size(), got.data());
+  ddsi_serdata_unref(sd);
+  // Cyclone pads the body to a multiple of 4 and notes the padding in the options bytes
+  ASSERT_GE(got.size(), want.size());
+  EXPECT_EQ(std::vector<unsigned char>(got.begin(), got.begin() + static_cast<long>(want.size())), want);
+  dds_delete(wr);
+  dds_delete(rd);
 }
 
 TEST(Config, BadKeysAndValuesNameTheFileAndKey) {
