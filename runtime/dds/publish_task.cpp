@@ -141,7 +141,8 @@ void PublishTask::connect(const SignalBus& bus) {
       }
     }
   }
-  if (wanted("clock")) clock_ = true, enabled_.emplace_back("clock");
+  clock_ = wanted("clock");
+  if (clock_) enabled_.emplace_back("clock");
   names = {"p_supply_Pa", "pump_flow_m3ps", "relief_flow_m3ps", "pump_motor_speed_radps"};
   std::vector<bool> optional(4, false);
   for (const char* j : kJoints) {
@@ -176,7 +177,8 @@ void PublishTask::connect(const SignalBus& bus) {
   }
   if (!signal_names_.empty() || (!all && wanted("signals")))
     signals_ = add_topic("signals", signal_names_, {});
-  if (wanted("status")) status_ = true, enabled_.emplace_back("status");
+  status_ = wanted("status");
+  if (status_) enabled_.emplace_back("status");
 
   for (int i = 0; i < gen::kNumModels; ++i) {
     if (config_.model == gen::model_info(i).name) arm_tf_ = arm_.from_model(gen::model_info(i)) && arm_tf_;
@@ -334,7 +336,10 @@ void PublishTask::run() noexcept {
     timespec until{};
     clock_gettime(CLOCK_REALTIME, &until);
     until.tv_nsec += 100000000;  // 100 ms: notice stop_ without a wake-up
-    if (until.tv_nsec >= 1000000000) until.tv_sec += 1, until.tv_nsec -= 1000000000;
+    if (until.tv_nsec >= 1000000000) {
+      until.tv_sec += 1;
+      until.tv_nsec -= 1000000000;
+    }
     while (sem_timedwait(&wake_, &until) != 0 && errno == EINTR) {
     }
     for (auto row = ring_->front(); !row.empty() && !paused_.load(); row = ring_->front()) {
