@@ -2,9 +2,7 @@
 # allocation, no blocking, loop statistics unchanged), QoS and ROS names. With real processes on
 # loopback: delivery >= 99 %, command round trip, staleness fallback, crash and restart.
 # Each test has its own DDS domain id so parallel ctest runs do not cross-talk.
-vmsim_add_gtest(dds_tests SOURCES dds_test.cpp ${PROJECT_SOURCE_DIR}/tests/hal/alloc_counter.cpp
-                LIBS vmsim_dds_cli LABELS dds)
-target_include_directories(dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+vmsim_add_gtest(dds_tests SOURCES dds_test.cpp LIBS vmsim_dds_cli vmsim_test_alloc LABELS dds)
 target_compile_definitions(dds_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 find_program(VMSIM_DDS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -13,7 +13,6 @@
 #include <sstream>
 #include <thread>
 
-#include "alloc_counter.h"
 #include "generated/all_models.h"
 #include "runtime/dds/cli/dds_commands.h"
 #include "runtime/dds/commands.h"
@@ -23,6 +22,7 @@
 #include "runtime/scenario/registry.h"
 #include "runtime/scenario/simulation.h"
 #include "runtime/sched/loop.h"
+#include "tests/support/alloc_counter.h"
 #include "vmsim_types.h"
 
 #include <dds/ddsi/ddsi_serdata.h>
