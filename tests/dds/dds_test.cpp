@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -252,7 +251,10 @@ std::string slurp(const fs::path& p) {
 /// plant_dds.yaml on its own domain, with or without its `tasks:` section.
 std::string plant_scenario(const fs::path& dir, int domain, bool with_dds, const std::string& extra = "") {
   std::string text = slurp(fs::path(VMSIM_SOURCE_DIR) / "scenarios/plant_dds.yaml");
-  text = std::regex_replace(text, std::regex("domain: 42"), "domain: " + std::to_string(domain));
+  // std::regex is avoided: GCC 12 warns about its internals under ASan (-Wmaybe-uninitialized)
+  for (size_t at = text.find("domain: 42"); at != std::string::npos; at = text.find("domain: 42", at)) {
+    text.replace(at, 10, "domain: " + std::to_string(domain));
+  }
   if (!with_dds) {
     const size_t a = text.find("\ntasks:"), b = text.find("\noutputs:");
     text.erase(a, b - a);
