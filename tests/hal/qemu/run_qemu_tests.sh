@@ -147,8 +147,14 @@ chmod +x "$root/init"
 (cd "$root" && find . | cpio -o -H newc --quiet | gzip -1 >"$work/initrd.gz") || die "cannot build the initramfs"
 
 # --- boot ---------------------------------------------------------------------------------------
+# Software emulation by default: it needs nothing from the host. KVM only on request
+# (VMSIM_QEMU_ACCEL=kvm): on nested-virtualisation hosts a present /dev/kvm can hang the guest
+# before its first console line (seen on this project's CI machines).
 accel=(-accel tcg)
-if [ -w /dev/kvm ]; then accel=(-accel kvm -accel tcg); fi
+if [ "${VMSIM_QEMU_ACCEL:-tcg}" = kvm ]; then
+  [ -w /dev/kvm ] || die "VMSIM_QEMU_ACCEL=kvm but /dev/kvm is not writable"
+  accel=(-accel kvm)
+fi
 log="$work/console.log"
 echo "hal qemu: booting $kpkg ($(du -h "$work/initrd.gz" | cut -f1) initramfs, ${accel[*]})" >&2
 set +e
