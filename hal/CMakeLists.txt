@@ -12,6 +12,10 @@ find_package(CLI11 REQUIRED)
 add_library(vmsim_hal_replay STATIC mapping.cpp replay/replay_source.cpp)
 target_link_libraries(vmsim_hal_replay PUBLIC vmsim_hal_interface PRIVATE vmsim_warnings)
 
+# The simulated human operator (issue 5): plain C++, an OperatorSource like the devices.
+add_library(vmsim_hal_human STATIC human/human_source.cpp)
+target_link_libraries(vmsim_hal_human PUBLIC vmsim_hal_interface PRIVATE vmsim_warnings)
+
 # The device backends (evdev, SocketCAN), the rig config and the composite rig.
 add_library(vmsim_hal STATIC
   feedback.cpp

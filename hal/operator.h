@@ -3,7 +3,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
+#include <vector>
 
 /// The operator's side of vmsim: device-independent operator inputs and the feedback the
 /// operator feels, and the one interface every source of them implements (evdev wheel and
@@ -107,6 +109,12 @@ class OperatorSource {
   virtual void close() noexcept {}
   /// The channels poll() writes; the others in `out` are left as they were. Default: all of them.
   virtual ChannelSet channels() const noexcept { return ChannelSet::all(); }
+  /// Simulation signals the source observes (the simulated human watches the task it performs);
+  /// devices observe none. A name ending in '?' is optional: NaN when nothing writes it.
+  /// Asked once, non-RT, when the simulation connects.
+  virtual std::vector<std::string> observed_signals() const { return {}; }
+  /// The observed values, in the order of observed_signals(), right before each poll(). RT-safe.
+  virtual void observe(const double* values) noexcept { (void)values; }
 };
 
 }  // namespace vmsim::hal

@@ -68,3 +68,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
   add_subdirectory(control)
 endif()
+
+# Shared control: the simulated human's kind, the road task, the automations (issue 5).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/shared/CMakeLists.txt)
+  add_subdirectory(shared)
+endif()

@@ -11,6 +11,10 @@ void DriveController::connect(const SignalBus& bus) {
   if (cfg_.mode == Mode::kSpeed) {
     ref_ = bus.require("ref." + cfg_.reference, "drive (speed mode)");
     speed_ = bus.require(cfg_.speed_signal, "drive (speed mode)");
+  } else if (cfg_.mode == Mode::kAutomation) {
+    steer_in_ = bus.require("automation.steering_wheel_angle_rad", "drive (automation mode)");
+    ref_ = bus.require("automation.speed_mps", "drive (automation mode)");
+    speed_ = bus.require(cfg_.speed_signal, "drive (automation mode)");
   }
 }
 

@@ -11,14 +11,17 @@ namespace vmsim {
 /// pedals, or a speed reference, into wheel torques, and passes the steering wheel through.
 ///
 /// Reads `operator.steering_wheel_angle_rad`, `operator.throttle`, `operator.brake` and, in speed
-/// mode, `ref.<reference>` and the measured speed signal. Writes `cmd.steering_wheel_angle_rad`,
+/// mode, `ref.<reference>` and the measured speed signal; in automation mode the automation's
+/// `automation.steering_wheel_angle_rad` and `automation.speed_mps` instead of the wheel and the
+/// reference. Writes `cmd.steering_wheel_angle_rad`,
 /// `cmd.drive_torque_{fl,fr,rl,rr}_Nm` and `cmd.brake_torque_{fl,fr,rl,rr}_Nm`, which a model with
 /// inputs of those names picks up (see ModelTask).
 class DriveController final : public Task {
  public:
   enum class Mode {
     kPedals,  ///< drive torque = throttle * max_drive_torque_Nm
-    kSpeed    ///< PI on the speed reference; the brake pedal overrides it
+    kSpeed,      ///< PI on the speed reference; the brake pedal overrides it
+    kAutomation  ///< steering from automation.steering_wheel_angle_rad, PI on automation.speed_mps
   };
   struct Config {
     Mode mode = Mode::kPedals;

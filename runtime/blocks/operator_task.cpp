@@ -1,5 +1,7 @@
 #include "runtime/blocks/operator_task.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace vmsim {
@@ -18,6 +20,21 @@ void OperatorTask::declare(SignalBus& bus) {
   }
 }
 
+void OperatorTask::connect(const SignalBus& bus) {
+  observed_.assign(sources_.size(), {});
+  size_t most = 0;
+  for (size_t s = 0; s < sources_.size(); ++s) {
+    for (std::string name : sources_[s].source->observed_signals()) {
+      const bool optional = !name.empty() && name.back() == '?';
+      if (optional) name.pop_back();
+      observed_[s].push_back(optional ? bus.find(name)
+                                      : bus.require(name, "operator source '" + sources_[s].name + "'"));
+    }
+    most = std::max(most, observed_[s].size());
+  }
+  observed_values_.assign(most, 0.0);
+}
+
 void OperatorTask::start() {
   for (auto& s : sources_) {
     if (!s.source->open()) {
@@ -31,6 +48,13 @@ void OperatorTask::step(TaskIo& io) noexcept {
   const double t = io.t_s();
   bool all_valid = true;
   for (size_t s = 0; s < sources_.size(); ++s) {
+    if (!observed_[s].empty()) {
+      for (size_t k = 0; k < observed_[s].size(); ++k) {
+        const SignalId id = observed_[s][k];
+        observed_values_[k] = id >= 0 ? io.read(id) : std::nan("");
+      }
+      sources_[s].source->observe(observed_values_.data());
+    }
     sources_[s].source->poll(t, polled_[s]);
     valid_[s] = polled_[s].valid ? 1 : 0;
   }

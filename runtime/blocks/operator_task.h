@@ -34,7 +34,8 @@ class OperatorTask final : public Task {
 
   std::string_view name() const noexcept override { return "operator"; }
   void declare(SignalBus& bus) override;
-  void connect(const SignalBus&) override {}
+  /// Looks up the signals the sources observe (hal::OperatorSource::observed_signals).
+  void connect(const SignalBus& bus) override;
   /// Opens the sources (non-RT); a source that fails to open keeps trying through poll().
   void start() override;
   void step(TaskIo& io) noexcept override;
@@ -48,6 +49,8 @@ class OperatorTask final : public Task {
   std::vector<char> valid_;
   std::array<ChannelAssignment, kOperatorChannels> channels_;
   std::array<SignalId, kOperatorChannels> ids_{};
+  std::vector<std::vector<SignalId>> observed_;  // per source; -1: optional and absent
+  std::vector<double> observed_values_;
 };
 
 /// Scripted references (`ref.<name>`), e.g. a speed profile for a controller.

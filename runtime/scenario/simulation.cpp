@@ -307,8 +307,10 @@ struct Simulation::Builder {
   void controller(const ConfigNode& c) {
     if (auto d = c.get("drive")) {
       DriveController::Config cfg;
-      cfg.mode = d->choice("mode", {"pedals", "speed"}, "pedals") == "speed" ? DriveController::Mode::kSpeed
-                                                                             : DriveController::Mode::kPedals;
+      const std::string mode = d->choice("mode", {"pedals", "speed", "automation"}, "pedals");
+      cfg.mode = mode == "speed"        ? DriveController::Mode::kSpeed
+                 : mode == "automation" ? DriveController::Mode::kAutomation
+                                        : DriveController::Mode::kPedals;
       cfg.reference = d->string("reference", cfg.reference);
       cfg.speed_signal = d->string("speed_signal", cfg.speed_signal);
       cfg.kp_Nm_per_mps = d->number("kp_Nm_per_mps", 0, 1e7, "N m/(m/s)", cfg.kp_Nm_per_mps);
