@@ -3,8 +3,8 @@
 # §4 and every weight is an assumed value [R] (§1.4), not the paper's. The truck drives at 1 m/s
 # along a straight road, then a gentle left curve (R = 100 m, s = 60-110 m); the vehicle's own
 # reference has a small correction at s = 20 m; the end effector (mower head on the arm, to the
-# right) follows the verge, which jumps 1 m outwards at s = 45 m (a hidden obstacle, seen
-# 4 m ahead) and comes back at s = 95 m. The operator is the simulated human (LQ optimal control of
+# right) follows the verge, which jumps 1 m outwards at s = 45 m (a hidden obstacle, reacted to
+# 1 m ahead) and comes back at s = 95 m. The operator is the simulated human (LQ optimal control of
 # the end effector through the joystick and the arm controller's IK); the automation steers.
 # `automation.mode` is cooperative here; ci/quickstart also runs it non-cooperative.
 scenario: validation
@@ -48,7 +48,7 @@ operator:
       reach_speed_mps: 0.3             # the axis0 gain above
       dead_band: 0.02                  # [A]
       reach_min_m: 4.0                 # [A] working range the operator keeps the arm in:
-      reach_max_m: 6.4                 #     0.5 m more lateral reach than the start, the jump is 1 m
+      reach_max_m: 6.7                 #     0.3 + 0.5 m more lateral reach than the start, the jump is 1 m
   channels:
     axis0: {source: human}
     axis1: {source: human}
@@ -66,7 +66,7 @@ automation:
 tasks:
   - kind: road
     settle_s: 5                        # the plant settles (rolls onto the arm's side) first
-    preview_m: 4                       # [R] d_reveal: the obstacle is seen 4 m ahead
+    preview_m: 1                       # [A] the operator acts on the verge 1 m ahead of the head
     shape: {curve_start_m: 60, clothoid_m: 10, arc_m: 30, radius_m: 100}
     vehicle_reference:
       steps: [{at_m: 20, width_m: 10, amplitude_m: 0.3}]

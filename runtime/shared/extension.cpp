@@ -125,7 +125,6 @@ BuiltTask make_road(const ConfigNode& c, const BuildContext& ctx) {
   if (auto e = c.get("ee_reference")) read_profile(*e, cfg.ee_ref);
   cfg.settle_s = c.number("settle_s", 0, 1e6, "s", cfg.settle_s);
   cfg.preview_m = c.number("preview_m", 0, 1000, "m", cfg.preview_m);
-  cfg.ref_point_behind_cog_m = c.number("ref_point_behind_cog_m", -20, 20, "m", cfg.ref_point_behind_cog_m);
   cfg.wheelbase_m = c.number("wheelbase_m", 0.5, 20, "m", cfg.wheelbase_m);
   return {std::make_unique<RoadTask>(cfg), ctx.rate("reference")};
 }

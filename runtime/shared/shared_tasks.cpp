@@ -19,7 +19,8 @@ void RoadTask::declare(SignalBus& bus) {
 }
 
 void RoadTask::connect(const SignalBus& bus) {
-  const char* names[kNumIn] = {"chassis_x_W_m",  "chassis_y_W_m",           "chassis_yaw_rad",
+  const char* names[kNumIn] = {"wheel_centre_rl_x_W_m", "wheel_centre_rl_y_W_m",
+                               "wheel_centre_rr_x_W_m", "wheel_centre_rr_y_W_m", "chassis_yaw_rad",
                                "tool_tip_x_W_m", "tool_tip_y_W_m",          "road_wheel_angle_fl_rad",
                                "road_wheel_angle_fr_rad"};
   for (int i = 0; i < kNumIn; ++i) in_[static_cast<size_t>(i)] = bus.require(names[i], "road task");
@@ -29,8 +30,8 @@ void RoadTask::step(TaskIo& io) noexcept {
   auto in = [&](In i) { return io.read(in_[static_cast<size_t>(i)]); };
   auto out = [&](Out o, double v) { io.write(out_[static_cast<size_t>(o)], v); };
   const double yaw = in(kYaw);
-  const double xr = in(kX) - cfg_.ref_point_behind_cog_m * std::cos(yaw);
-  const double yr = in(kY) - cfg_.ref_point_behind_cog_m * std::sin(yaw);
+  const double xr = 0.5 * (in(kXl) + in(kXr));
+  const double yr = 0.5 * (in(kYl) + in(kYr));
   const Frenet v = road_.project(xr, yr, hint_vehicle_);
   const Frenet e = road_.project(in(kTx), in(kTy), hint_ee_);
   const double kappa = road_.curvature(v.s_m);

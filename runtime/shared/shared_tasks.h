@@ -14,7 +14,8 @@ namespace vmsim::shared {
 /// Computes road (Frenet) coordinates and errors from plant outputs and the road/reference
 /// geometry, and publishes them for the human, the automation, the logs, the viewer and DDS.
 ///
-/// Reads chassis_x_W_m, chassis_y_W_m, chassis_yaw_rad, tool_tip_x_W_m, tool_tip_y_W_m,
+/// Reads wheel_centre_{rl,rr}_{x,y}_W_m (the vehicle's reference point is the rear axle's centre,
+/// which does not swing with the chassis' roll), chassis_yaw_rad, tool_tip_x_W_m, tool_tip_y_W_m,
 /// road_wheel_angle_fl_rad, road_wheel_angle_fr_rad. Writes road.active (1 once the settle phase
 /// is over), road.s_m, road.kappa_1pm, road.dkappa_1pm2, road.vehicle_lateral_m,
 /// road.ee_s_m, road.ee_lateral_m, road.ee_ahead_m, ref.vehicle_lateral_m, ref.ee_lateral_m,
@@ -28,7 +29,6 @@ class RoadTask final : public Task {
     LateralProfile ee_ref;          ///< r_E(s), road frame, + left
     double settle_s = 5.0;          ///< [s] road.active is 0 before (plant settles, nobody acts)
     double preview_m = 4.0;         ///< [m] d_reveal: what the human sees ahead of the end effector
-    double ref_point_behind_cog_m = 2.5;  ///< [m] vehicle reference point (rear axle) behind the CoG
     double wheelbase_m = 4.5;       ///< [m] for delta~ = delta - l kappa
   };
   explicit RoadTask(const Config& config) : cfg_(config), road_(config.shape) {}
@@ -38,7 +38,7 @@ class RoadTask final : public Task {
   void step(TaskIo& io) noexcept override;
 
  private:
-  enum In { kX, kY, kYaw, kTx, kTy, kDfl, kDfr, kNumIn };
+  enum In { kXl, kYl, kXr, kYr, kYaw, kTx, kTy, kDfl, kDfr, kNumIn };
   enum Out {
     kActive, kS, kKappa, kDkappa, kVeh, kEeS, kEe, kEeAhead, kRefV, kRefE, kRefEp,
     kErrV, kErrPsi, kErrSteer, kErrE, kErrEp, kNumOut
