@@ -81,6 +81,6 @@ outputs:
       signals: [road.*, ref.*, err.*, automation.*, operator.axis0, operator.valid, chassis_x_W_m,
                 chassis_y_W_m, chassis_yaw_rad, chassis_roll_rad, chassis_pitch_rad, chassis_vx_B_mps,
                 tool_tip_x_W_m, tool_tip_y_W_m, tool_reach_m, joint_*_rate_radps, rate_ref_*_radps,
-                p_A_arm_Pa, p_B_arm_Pa, Q_A_arm_m3ps, Q_B_arm_m3ps, arm_cyl_velocity_mps,
+                joint_slew_rad, p_A_arm_Pa, p_B_arm_Pa, Q_A_arm_m3ps, Q_B_arm_m3ps, arm_cyl_velocity_mps,
                 road_wheel_angle_fl_rad]
       decimation: 20
