@@ -6,6 +6,7 @@
 #include "hal/human/human_source.h"
 #include "runtime/cli/extension.h"
 #include "runtime/scenario/registry.h"
+#include "runtime/shared/register.h"
 #include "runtime/shared/shared_tasks.h"
 
 namespace vmsim::shared {
@@ -152,19 +153,20 @@ TaskFactory make_automation(bool cooperative) {
 }  // namespace
 }  // namespace vmsim::shared
 
-void vmsim_extension_shared(vmsim::Extension& ext) {
-  using namespace vmsim::shared;
-  ext.registry.add_source_kind("human",
+void vmsim::shared::register_kinds(Registry& registry) {
+  registry.add_source_kind("human",
                                "the simulated human: LQ optimal control of the end effector (keys: game, "
                                "weights, delay_s, lag_s, motor_noise_mps, observation_noise_m, ...)",
                                make_human);
-  ext.registry.add_task_kind("road",
+  registry.add_task_kind("road",
                              "road (Frenet) coordinates, references and errors for shared control (keys: "
                              "shape, vehicle_reference, ee_reference, settle_s, preview_m, ...)",
                              make_road);
-  ext.registry.add_automation("non-cooperative", "LQ automation that follows only the vehicle's reference",
+  registry.add_automation("non-cooperative", "LQ automation that follows only the vehicle's reference",
                               make_automation(false));
-  ext.registry.add_automation("cooperative",
+  registry.add_automation("cooperative",
                               "feedback-Nash LQ-game automation that also helps the end effector's task",
                               make_automation(true));
 }
+
+void vmsim_extension_shared(vmsim::Extension& ext) { vmsim::shared::register_kinds(ext.registry); }

@@ -1,0 +1,18 @@
+# Shared control (issue 5): unit tests of the game, the road and the simulated human, the
+# validation scenario's real-time path, and the SIL test of the paper's claims.
+vmsim_add_gtest(shared_control_tests SOURCES shared_control_test.cpp ../hal/alloc_counter.cpp
+  LIBS vmsim_shared LABELS integration shared)
+target_include_directories(shared_control_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+target_compile_definitions(shared_control_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The paper's claims on the validation scenario, both automations, plus determinism (about 15 s).
+if(VMSIM_PYTHON)
+  add_test(NAME integration.validation_claims
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validation_test.py --vmsim $<TARGET_FILE:vmsim>
+            --scenario ${PROJECT_SOURCE_DIR}/scenarios/validation.yaml --work ${CMAKE_CURRENT_BINARY_DIR}/validation)
+  set_tests_properties(integration.validation_claims PROPERTIES LABELS "integration;shared" TIMEOUT 600)
+else()
+  add_test(NAME integration.validation_claims_python_missing COMMAND ${CMAKE_COMMAND} -E echo
+    "FAIL: /usr/bin/python3 with python3-numpy, -yaml and -matplotlib is needed; run ci/setup")
+  set_tests_properties(integration.validation_claims_python_missing PROPERTIES WILL_FAIL ON)
+endif()

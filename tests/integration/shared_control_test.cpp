@@ -1,0 +1,267 @@
+// Shared control (issue 5): the linear game's gains, the road geometry, the simulated human's
+// options, and the validation scenario's real-time path (no allocation) and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "alloc_counter.h"
+#include "hal/human/human_source.h"
+#include "runtime/control/arm_game.h"
+#include "runtime/scenario/registry.h"
+#include "runtime/scenario/simulation.h"
+#include "runtime/shared/register.h"
+#include "runtime/shared/road.h"
+
+namespace vmsim {
+namespace {
+
+using control::ArmGameModel;
+using control::AutomationWeights;
+using control::HumanWeights;
+
+TEST(ArmGame, NonCooperativeAutomationIsTheVehicleLqrAndTheHumanItsBestResponse) {
+  const ArmGameModel m{1.0, 4.5, 4.5};
+  const HumanWeights h;
+  const AutomationWeights a;  // q_ee = 0
+  const auto g = control::solve_arm_game(m, h, a);
+  Eigen::MatrixXd Qv = Eigen::MatrixXd::Zero(3, 3);
+  Qv.diagonal() << a.q_v, a.q_psi, a.q_delta;
+  const Eigen::MatrixXd Kv = control::lqr_gain(m.A().topLeftCorner(3, 3), m.B_automation().topRows(3), Qv,
+                                               Eigen::MatrixXd::Constant(1, 1, a.r_aa));
+  EXPECT_LT((g.K_automation.leftCols(3) - Kv).norm(), 1e-8);
+  EXPECT_NEAR(g.K_automation(3), 0.0, 1e-10);
+  // Nash: each gain is the best response to the other
+  EXPECT_LT((control::human_best_response(m, h, g.K_automation) - g.K_human).norm(), 1e-7);
+  EXPECT_LT(g.spectral_abscissa, 0.0);
+  EXPECT_LT(g.residual, 1e-9);
+}
+
+TEST(ArmGame, CooperativeAutomationHelpsTheEndEffectorAndIsANashEquilibrium) {
+  const ArmGameModel m{1.0, 4.5, 4.5};
+  const HumanWeights h;
+  AutomationWeights a;
+  a.q_v = 5;
+  a.q_ee = 200;
+  const auto g = control::solve_arm_game(m, h, a);
+  EXPECT_GT(std::abs(g.K_automation(3)), 0.1) << "the cooperative automation reacts to the EE error";
+  EXPECT_LT((control::human_best_response(m, h, g.K_automation) - g.K_human).norm(), 1e-6);
+  // With the automation helping, the human needs less gain on z than against the non-cooperative one.
+  const auto nc = control::solve_arm_game(m, h, AutomationWeights{});
+  EXPECT_LT(g.K_human(3), nc.K_human(3));
+  EXPECT_NEAR(control::human_arm_only_gain(h), std::sqrt(h.q_ee / h.r_hh), 1e-15);
+}
+
+TEST(Road, ProjectsOntoStraightsAndTheArc) {
+  shared::RoadShape shape;  // straight to 60 m, clothoids of 10 m, arc R = 100 m to 100 m
+  const shared::Road road(shape);
+  int hint = 0;
+  auto f = road.project(30.0, 0.7, hint);
+  EXPECT_NEAR(f.s_m, 30.0, 1e-9);
+  EXPECT_NEAR(f.lateral_m, 0.7, 1e-9);
+  // before the start the line continues straight
+  int h0 = 0;
+  f = road.project(-2.5, -0.2, h0);
+  EXPECT_NEAR(f.s_m, -2.5, 1e-9);
+  EXPECT_NEAR(f.lateral_m, -0.2, 1e-9);
+  // on the arc: a point 3 m outside (to the right of) the line at s = 85 m
+  double x, y, psi;
+  road.point(85.0, x, y, psi);
+  EXPECT_NEAR(psi, 10.0 / 2 / 100 + 15.0 / 100, 1e-4);  // half a clothoid plus 15 m of arc
+  for (int i = 0; i < 2000; ++i) road.project(30.0 + i * 0.03, 0.0, hint);  // walk there
+  f = road.project(x + 3.0 * std::sin(psi), y - 3.0 * std::cos(psi), hint);
+  EXPECT_NEAR(f.s_m, 85.0, 2e-3);
+  EXPECT_NEAR(f.lateral_m, -3.0, 2e-3);
+  EXPECT_NEAR(road.curvature(85.0), 0.01, 1e-12);
+  EXPECT_NEAR(road.curvature(65.0), 0.005, 1e-12);
+  EXPECT_NEAR(road.curvature_slope(65.0), 0.001, 1e-12);
+}
+
+TEST(Road, SmoothStepsAreQuintic) {
+  shared::LateralProfile p;
+  p.base_m = -5.0;
+  p.steps = {{20.0, 10.0, 0.3}};
+  EXPECT_DOUBLE_EQ(p.at(10.0), -5.0);
+  EXPECT_NEAR(p.at(20.0), -5.0 + 0.15, 1e-12);
+  EXPECT_NEAR(p.at(30.0), -4.7, 1e-12);
+  EXPECT_LT(std::abs(p.at(15.001) - p.at(15.0)), 1e-9) << "zero slope at its start";
+}
+
+// The human's observation vector (order of HumanSource::Obs).
+struct Obs {
+  double v[hal::HumanSource::kNumObs] = {1, 0, 0, 0, 0, -1.3, 6.0, 1.0};
+};
+
+hal::HumanSource::Config human_config() {
+  hal::HumanSource::Config c;
+  c.gains[hal::HumanSource::kNonCooperative] = {0.0, 0.0, 0.0, 1.0};  // u = -z
+  c.gains[hal::HumanSource::kNone] = {2.0, 0, 0, 0};
+  c.period_s = 0.01;
+  c.ee_ahead_m = 4.5;
+  return c;
+}
+
+// Runs n polls with e_E stepping to `step_m` at poll k0; returns the reach axis after each poll.
+std::vector<double> respond(hal::HumanSource& h, int n, int k0, double step_m, Obs o = {}) {
+  std::vector<double> axis;
+  hal::OperatorInputs in;
+  for (int k = 0; k < n; ++k) {
+    o.v[hal::HumanSource::kEE] = k >= k0 ? step_m : 0.0;
+    h.observe(o.v);
+    h.poll(k * 0.01, in);
+    axis.push_back(in.axes[0]);
+  }
+  return axis;
+}
+
+TEST(Human, LqLawThroughTheJoystickWithDelaySaturationAndDeadBand) {
+  auto c = human_config();
+  hal::HumanSource ideal(c);
+  auto a = respond(ideal, 20, 5, 0.1);
+  // u = -0.1 m/s lateral; reach rate = u / sin(slew) (arm to the right: out is -y); axis = rate / 0.3
+  EXPECT_DOUBLE_EQ(a[4], 0.0);
+  EXPECT_NEAR(a[5], -0.1 / std::sin(-1.3) / 0.3, 1e-12);
+  c.delay_s = 0.2;
+  hal::HumanSource delayed(c);
+  a = respond(delayed, 40, 5, 0.1);
+  EXPECT_DOUBLE_EQ(a[24], 0.0) << "nothing before the reaction delay";
+  EXPECT_GT(a[25], 0.3);
+  c.delay_s = 0;
+  c.max_speed_mps = 0.05;
+  hal::HumanSource limited(c);
+  a = respond(limited, 10, 0, 1.0);
+  EXPECT_NEAR(a[5], 0.05 / std::sin(1.3) / 0.3, 1e-12);
+  c.max_speed_mps = 10;
+  c.axis_max = 0.5;
+  hal::HumanSource saturated(c);
+  EXPECT_DOUBLE_EQ(respond(saturated, 10, 0, 1.0)[5], 0.5);
+  c.dead_band = 0.2;
+  hal::HumanSource dead(c);
+  EXPECT_DOUBLE_EQ(respond(dead, 10, 0, 0.01)[5], 0.0);  // 0.035 of a stick: inside the dead band
+  c.lag_s = 0.1;
+  c.dead_band = 0;
+  c.axis_max = 1;
+  hal::HumanSource lagged(c);
+  a = respond(lagged, 100, 0, 0.1);
+  const double alpha = 1 - std::exp(-0.01 / 0.1);  // first-order lag of 0.1 s, sampled at 10 ms
+  EXPECT_NEAR(a[0] / a[99], alpha / (1 - std::pow(1 - alpha, 100)), 1e-12);
+}
+
+TEST(Human, KeepsTheArmInItsWorkingRangeAndWaitsForTheRoad) {
+  auto c = human_config();
+  c.reach_max_m = 6.0;
+  hal::HumanSource h(c);
+  Obs o;
+  o.v[hal::HumanSource::kReach] = 6.0;
+  EXPECT_DOUBLE_EQ(respond(h, 10, 0, 0.1, o)[5], 0.0) << "at the limit it does not reach further out";
+  EXPECT_LT(respond(h, 10, 0, -0.1, o)[5], 0.0) << "but pulls in";
+  o.v[hal::HumanSource::kActive] = 0.0;
+  hal::HumanSource idle(human_config());
+  EXPECT_DOUBLE_EQ(respond(idle, 10, 0, 0.1, o)[5], 0.0);
+  o.v[hal::HumanSource::kActive] = 1.0;
+  o.v[hal::HumanSource::kDesign] = std::nan("");  // no automation: the arm-only gain on e_E
+  hal::HumanSource alone(human_config());
+  EXPECT_NEAR(respond(alone, 10, 0, 0.1, o)[5], -2.0 * 0.1 / std::sin(-1.3) / 0.3, 1e-12);
+}
+
+TEST(Human, NoiseIsSeededAndPollAllocatesNothing) {
+  auto c = human_config();
+  c.motor_noise_mps = 0.01;
+  c.observation_noise_m = 0.01;
+  c.delay_s = 0.3;
+  c.lag_s = 0.1;
+  c.seed = 7;
+  hal::HumanSource a(c), b(c);
+  std::vector<double> ra, rb;
+  {
+    ra.reserve(200);
+    rb.reserve(200);
+    test::Counting count;
+    hal::OperatorInputs in;
+    Obs o;
+    for (int k = 0; k < 200; ++k) {
+      a.observe(o.v);
+      a.poll(k * 0.01, in);
+      ra.push_back(in.axes[0]);
+      b.observe(o.v);
+      b.poll(k * 0.01, in);
+      rb.push_back(in.axes[0]);
+    }
+    EXPECT_EQ(count.allocations(), 0);
+  }
+  EXPECT_EQ(ra, rb);
+  c.seed = 8;
+  hal::HumanSource other(c);
+  EXPECT_NE(respond(other, 200, 0, 0.0), ra);
+}
+
+std::string validation_file() { return std::string(VMSIM_SOURCE_DIR) + "/scenarios/validation.yaml"; }
+
+Registry& registry() {
+  static Registry r = [] {
+    Registry reg = default_registry();
+    shared::register_kinds(reg);
+    return reg;
+  }();
+  return r;
+}
+
+TEST(ValidationScenario, RealTimePathAllocatesNothing) {
+  for (const std::string mode : {"cooperative", "non-cooperative"}) {
+    // the scenario with the other automation, written next to a copy in a temporary folder
+    std::ifstream in(validation_file());
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    const auto at = s.find("  mode: cooperative");
+    ASSERT_NE(at, std::string::npos);
+    s.replace(at, 19, "  mode: " + mode);
+    const auto dir = std::filesystem::temp_directory_path() / ("vmsim_shared_alloc_" + mode);
+    std::filesystem::create_directories(dir);
+    const auto file = (dir / "validation.yaml").string();
+    std::ofstream(file) << s;
+    ScenarioOverrides ov;
+    ov.out_dir = (dir / "out").string();
+    auto sim = Simulation::load(file, registry(), ov);
+    Scheduler& sched = sim->scheduler();
+    for (int i = 0; i < sched.size(); ++i) sched.task(i).start();
+    MonotonicClock clock;
+    Loop loop(sched, clock);
+    // through the settle phase into driving with the human and the automation active
+    const auto ticks = static_cast<std::uint64_t>(12.0 * sched.base_rate_hz());
+    long n = 0;
+    {
+      test::Counting count;
+      const RunOutcome o = loop.run_sil(ticks);
+      n = count.allocations();
+      EXPECT_EQ(o.reason, StopReason::kCompleted);
+    }
+    sched.finish();
+    EXPECT_EQ(n, 0) << mode;
+  }
+}
+
+TEST(ValidationScenario, BadGameIsAClearError) {
+  std::ifstream in(validation_file());
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const auto at = s.find("r_hh: 4");
+  ASSERT_NE(at, std::string::npos);
+  s.replace(at, 7, "r_hh: -4");
+  const auto file = (std::filesystem::temp_directory_path() / "vmsim_shared_bad.yaml").string();
+  std::ofstream(file) << s;
+  try {
+    Simulation::load(file, registry(), {});
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("r_hh"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("vmsim_shared_bad.yaml:"), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+}  // namespace vmsim
