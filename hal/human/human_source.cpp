@@ -24,9 +24,9 @@ ChannelSet HumanSource::channels() const noexcept {
 
 std::vector<std::string> HumanSource::observed_signals() const {
   // Order of Obs. The preview reference: the hidden obstacle appears d_reveal ahead (road task).
-  return {"road.active",          "err.vehicle_lateral_m", "err.heading_rad",
-          "err.steer_rad",        "err.ee_lateral_preview_m", "joint_slew_rad",
-          "tool_reach_m",         "automation.design?"};
+  return {"road.active",   "err.vehicle_lateral_m",    "err.heading_rad",
+          "err.steer_rad", "err.ee_lateral_preview_m", "joint_slew_rad",
+          "tool_reach_m",  "automation.design?"};
 }
 
 void HumanSource::observe(const double* values) noexcept {

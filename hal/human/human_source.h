@@ -24,18 +24,18 @@ class HumanSource final : public OperatorSource {
     /// Feedback gains u_h = -K x per partner, x = [e1, e_psi, delta~, z] (shared-control.md §1.3);
     /// for kNone only the end-effector error is fed back (K[0] on e_E, the rest unused).
     std::array<std::array<double, 4>, 3> gains{};
-    double ee_ahead_m = 3.0;       ///< [m] x_m0 of the linear model (z = e_E - e1 - x_m0 e_psi)
-    double period_s = 0.01;        ///< [s] poll period (the operator rate)
-    double delay_s = 0.0;          ///< [s] reaction delay: acts on what it saw this long ago
-    double lag_s = 0.0;            ///< [s] neuromuscular first-order lag T_N (0: none)
-    double motor_noise_mps = 0.0;  ///< [m/s] std of white noise added to the commanded velocity
+    double ee_ahead_m = 3.0;           ///< [m] x_m0 of the linear model (z = e_E - e1 - x_m0 e_psi)
+    double period_s = 0.01;            ///< [s] poll period (the operator rate)
+    double delay_s = 0.0;              ///< [s] reaction delay: acts on what it saw this long ago
+    double lag_s = 0.0;                ///< [s] neuromuscular first-order lag T_N (0: none)
+    double motor_noise_mps = 0.0;      ///< [m/s] std of white noise added to the commanded velocity
     double observation_noise_m = 0.0;  ///< [m] std of white noise on the observed end-effector error
-    double max_speed_mps = 0.25;   ///< [m/s] largest lateral end-effector speed it commands
-    double reach_speed_mps = 0.3;  ///< [m/s] reach speed of a full stick (the scenario's axis gain)
-    int reach_axis = 0;            ///< joystick axis of the reach (hal/operator.h convention)
-    double axis_max = 1.0;         ///< [1] joystick saturation
-    double dead_band = 0.0;        ///< [1] deflections below this give nothing
-    double reach_min_m = 0.0;      ///< [m] it keeps the tool's reach in [reach_min, reach_max]
+    double max_speed_mps = 0.25;       ///< [m/s] largest lateral end-effector speed it commands
+    double reach_speed_mps = 0.3;      ///< [m/s] reach speed of a full stick (the scenario's axis gain)
+    int reach_axis = 0;                ///< joystick axis of the reach (hal/operator.h convention)
+    double axis_max = 1.0;             ///< [1] joystick saturation
+    double dead_band = 0.0;            ///< [1] deflections below this give nothing
+    double reach_min_m = 0.0;          ///< [m] it keeps the tool's reach in [reach_min, reach_max]
     double reach_max_m = 1e9;
     std::uint64_t seed = 0;
   };

@@ -19,7 +19,7 @@ namespace vmsim {
 class DriveController final : public Task {
  public:
   enum class Mode {
-    kPedals,  ///< drive torque = throttle * max_drive_torque_Nm
+    kPedals,     ///< drive torque = throttle * max_drive_torque_Nm
     kSpeed,      ///< PI on the speed reference; the brake pedal overrides it
     kAutomation  ///< steering from automation.steering_wheel_angle_rad, PI on automation.speed_mps
   };

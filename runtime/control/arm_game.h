@@ -15,9 +15,9 @@ namespace vmsim::control {
 /// z = y_m - (r_E - r_v); the end-effector road-frame error is e_E = c_E x, c_E = [1, x_m0, 0, 1].
 /// Inputs: automation u_a = steering rate [rad/s], human u_h = end-effector lateral velocity [m/s].
 struct ArmGameModel {
-  double speed_mps = 1.0;       ///< [m/s] v, constant forward speed [R]
-  double wheelbase_m = 4.5;     ///< [m] l
-  double ee_ahead_m = 3.0;      ///< [m] x_m0, end effector ahead of the vehicle reference point
+  double speed_mps = 1.0;    ///< [m/s] v, constant forward speed [R]
+  double wheelbase_m = 4.5;  ///< [m] l
+  double ee_ahead_m = 3.0;   ///< [m] x_m0, end effector ahead of the vehicle reference point
   Eigen::Matrix4d A() const;
   Eigen::Vector4d B_automation() const;
   Eigen::Vector4d B_human() const;

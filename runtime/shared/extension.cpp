@@ -155,18 +155,18 @@ TaskFactory make_automation(bool cooperative) {
 
 void vmsim::shared::register_kinds(Registry& registry) {
   registry.add_source_kind("human",
-                               "the simulated human: LQ optimal control of the end effector (keys: game, "
-                               "weights, delay_s, lag_s, motor_noise_mps, observation_noise_m, ...)",
-                               make_human);
+                           "the simulated human: LQ optimal control of the end effector (keys: game, "
+                           "weights, delay_s, lag_s, motor_noise_mps, observation_noise_m, ...)",
+                           make_human);
   registry.add_task_kind("road",
-                             "road (Frenet) coordinates, references and errors for shared control (keys: "
-                             "shape, vehicle_reference, ee_reference, settle_s, preview_m, ...)",
-                             make_road);
+                         "road (Frenet) coordinates, references and errors for shared control (keys: "
+                         "shape, vehicle_reference, ee_reference, settle_s, preview_m, ...)",
+                         make_road);
   registry.add_automation("non-cooperative", "LQ automation that follows only the vehicle's reference",
-                              make_automation(false));
+                          make_automation(false));
   registry.add_automation("cooperative",
-                              "feedback-Nash LQ-game automation that also helps the end effector's task",
-                              make_automation(true));
+                          "feedback-Nash LQ-game automation that also helps the end effector's task",
+                          make_automation(true));
 }
 
 void vmsim_extension_shared(vmsim::Extension& ext) { vmsim::shared::register_kinds(ext.registry); }

@@ -34,8 +34,8 @@ struct RoadShape {
 
 /// A point of the road line in road (Frenet) coordinates.
 struct Frenet {
-  double s_m = 0.0;        ///< arc length of the foot point
-  double lateral_m = 0.0;  ///< offset from the line, + left of its direction
+  double s_m = 0.0;          ///< arc length of the foot point
+  double lateral_m = 0.0;    ///< offset from the line, + left of its direction
   double heading_rad = 0.0;  ///< direction of the line at the foot point (world)
 };
 

@@ -6,23 +6,29 @@
 namespace vmsim::shared {
 
 void RoadTask::declare(SignalBus& bus) {
-  const char* names[kNumOut][2] = {
-      {"road.active", "1"},           {"road.s_m", "m"},
-      {"road.kappa_1pm", "1/m"},      {"road.dkappa_1pm2", "1/m^2"},
-      {"road.vehicle_lateral_m", "m"}, {"road.ee_s_m", "m"},
-      {"road.ee_lateral_m", "m"},     {"road.ee_ahead_m", "m"},
-      {"ref.vehicle_lateral_m", "m"}, {"ref.ee_lateral_m", "m"},
-      {"ref.ee_lateral_preview_m", "m"}, {"err.vehicle_lateral_m", "m"},
-      {"err.heading_rad", "rad"},     {"err.steer_rad", "rad"},
-      {"err.ee_lateral_m", "m"},      {"err.ee_lateral_preview_m", "m"}};
+  const char* names[kNumOut][2] = {{"road.active", "1"},
+                                   {"road.s_m", "m"},
+                                   {"road.kappa_1pm", "1/m"},
+                                   {"road.dkappa_1pm2", "1/m^2"},
+                                   {"road.vehicle_lateral_m", "m"},
+                                   {"road.ee_s_m", "m"},
+                                   {"road.ee_lateral_m", "m"},
+                                   {"road.ee_ahead_m", "m"},
+                                   {"ref.vehicle_lateral_m", "m"},
+                                   {"ref.ee_lateral_m", "m"},
+                                   {"ref.ee_lateral_preview_m", "m"},
+                                   {"err.vehicle_lateral_m", "m"},
+                                   {"err.heading_rad", "rad"},
+                                   {"err.steer_rad", "rad"},
+                                   {"err.ee_lateral_m", "m"},
+                                   {"err.ee_lateral_preview_m", "m"}};
   for (int i = 0; i < kNumOut; ++i) out_[static_cast<size_t>(i)] = bus.add(names[i][0], names[i][1], "road");
 }
 
 void RoadTask::connect(const SignalBus& bus) {
-  const char* names[kNumIn] = {"wheel_centre_rl_x_W_m", "wheel_centre_rl_y_W_m",
-                               "wheel_centre_rr_x_W_m", "wheel_centre_rr_y_W_m", "chassis_yaw_rad",
-                               "tool_tip_x_W_m", "tool_tip_y_W_m",          "road_wheel_angle_fl_rad",
-                               "road_wheel_angle_fr_rad"};
+  const char* names[kNumIn] = {"wheel_centre_rl_x_W_m", "wheel_centre_rl_y_W_m",   "wheel_centre_rr_x_W_m",
+                               "wheel_centre_rr_y_W_m", "chassis_yaw_rad",         "tool_tip_x_W_m",
+                               "tool_tip_y_W_m",        "road_wheel_angle_fl_rad", "road_wheel_angle_fr_rad"};
   for (int i = 0; i < kNumIn; ++i) in_[static_cast<size_t>(i)] = bus.require(names[i], "road task");
 }
 
@@ -46,7 +52,7 @@ void RoadTask::step(TaskIo& io) noexcept {
   out(kVeh, v.lateral_m);
   out(kEeS, e.s_m);
   out(kEe, e.lateral_m);
-  out(kEeAhead, (in(kTx) - xr) * std::cos(yaw) + (in(kTy) - yr) * std::sin(yaw));
+  out(kEeAhead, (in(kTx)-xr) * std::cos(yaw) + (in(kTy)-yr) * std::sin(yaw));
   out(kRefV, r_v);
   out(kRefE, r_e);
   out(kRefEp, r_ep);

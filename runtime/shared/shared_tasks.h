@@ -25,11 +25,11 @@ class RoadTask final : public Task {
  public:
   struct Config {
     RoadShape shape;
-    LateralProfile vehicle_ref;     ///< r_v(s), road frame, + left
-    LateralProfile ee_ref;          ///< r_E(s), road frame, + left
-    double settle_s = 5.0;          ///< [s] road.active is 0 before (plant settles, nobody acts)
-    double preview_m = 4.0;         ///< [m] d_reveal: what the human sees ahead of the end effector
-    double wheelbase_m = 4.5;       ///< [m] for delta~ = delta - l kappa
+    LateralProfile vehicle_ref;  ///< r_v(s), road frame, + left
+    LateralProfile ee_ref;       ///< r_E(s), road frame, + left
+    double settle_s = 5.0;       ///< [s] road.active is 0 before (plant settles, nobody acts)
+    double preview_m = 4.0;      ///< [m] d_reveal: what the human sees ahead of the end effector
+    double wheelbase_m = 4.5;    ///< [m] for delta~ = delta - l kappa
   };
   explicit RoadTask(const Config& config) : cfg_(config), road_(config.shape) {}
   std::string_view name() const noexcept override { return "road"; }
@@ -40,8 +40,23 @@ class RoadTask final : public Task {
  private:
   enum In { kXl, kYl, kXr, kYr, kYaw, kTx, kTy, kDfl, kDfr, kNumIn };
   enum Out {
-    kActive, kS, kKappa, kDkappa, kVeh, kEeS, kEe, kEeAhead, kRefV, kRefE, kRefEp,
-    kErrV, kErrPsi, kErrSteer, kErrE, kErrEp, kNumOut
+    kActive,
+    kS,
+    kKappa,
+    kDkappa,
+    kVeh,
+    kEeS,
+    kEe,
+    kEeAhead,
+    kRefV,
+    kRefE,
+    kRefEp,
+    kErrV,
+    kErrPsi,
+    kErrSteer,
+    kErrE,
+    kErrEp,
+    kNumOut
   };
   Config cfg_;
   Road road_;
@@ -62,10 +77,10 @@ class AutomationTask final : public Task {
     control::ArmGameModel model;
     control::HumanWeights human;  ///< the nominal human it plays against
     control::AutomationWeights weights;
-    double speed_mps = 1.0;            ///< [m/s] speed once active
-    double accel_mps2 = 0.3;           ///< [m/s^2] speed ramp after the settle phase
-    double steering_ratio = 20.0;      ///< steering-wheel angle per road-wheel angle
-    double max_road_wheel_rad = 0.5;   ///< [rad]
+    double speed_mps = 1.0;           ///< [m/s] speed once active
+    double accel_mps2 = 0.3;          ///< [m/s^2] speed ramp after the settle phase
+    double steering_ratio = 20.0;     ///< steering-wheel angle per road-wheel angle
+    double max_road_wheel_rad = 0.5;  ///< [rad]
   };
   /// Solves the game; throws std::runtime_error when it has no stabilising equilibrium.
   explicit AutomationTask(const Config& config);

@@ -162,6 +162,14 @@ def figures(logs, out):
 
     co, nc = logs["cooperative"], logs["non-cooperative"]
 
+    t_settle = float(co["t"][np.argmax(co["road.active"] > 0.5)])
+
+    def settle(ax):
+        for a in ax:
+            a.axvspan(0, t_settle, color="grey", alpha=0.15, lw=0)
+        ax[0].text(t_settle / 2, 0.97, "settle\n(excluded)", transform=ax[0].get_xaxis_transform(),
+                   ha="center", va="top", fontsize=7)
+
     def save(fig, name, title):
         fig.suptitle(f"{title}\n({NOTE})", fontsize=10)
         fig.tight_layout()
@@ -180,6 +188,7 @@ def figures(logs, out):
     for a in ax:
         a.grid(True, alpha=0.3)
         a.legend(fontsize=8)
+    settle(ax)
     save(fig, "fig_roll_pitch", "Vehicle roll and pitch")
 
     fig, ax = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
@@ -190,6 +199,7 @@ def figures(logs, out):
         ax[i].grid(True, alpha=0.3)
         ax[i].legend(fontsize=8, loc="upper left")
     ax[3].set_xlabel("time t [s]")
+    settle(ax)
     save(fig, "fig_joint_velocities", "Desired and actual joint velocities (cooperative run)")
 
     fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
@@ -203,6 +213,7 @@ def figures(logs, out):
     for a in ax:
         a.grid(True, alpha=0.3)
         a.legend(fontsize=8)
+    settle(ax)
     save(fig, "fig_actuator3", "Flow and pressure of actuator 3 (arm cylinder), cooperative run")
 
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
