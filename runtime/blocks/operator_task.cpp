@@ -33,6 +33,7 @@ void OperatorTask::connect(const SignalBus& bus) {
     most = std::max(most, observed_[s].size());
   }
   observed_values_.assign(most, 0.0);
+  automation_torque_ = bus.find("automation.steering_torque_Nm");
 }
 
 void OperatorTask::start() {
@@ -71,6 +72,9 @@ void OperatorTask::step(TaskIo& io) noexcept {
     io.write(ids_[static_cast<size_t>(i)], v);
   }
   io.write(ids_[kOperatorChannels - 1], all_valid ? 1.0 : 0.0);
+  hal::OperatorFeedback fb;
+  if (automation_torque_ >= 0) fb.automation_torque_Nm = io.read(automation_torque_);
+  for (auto& s : sources_) s.source->apply_feedback(fb);
 }
 
 void OperatorTask::finish() noexcept {

@@ -23,7 +23,9 @@ struct ChannelAssignment {
 /// replay) and writes the channels `operator.steering_wheel_angle_rad`, `operator.throttle`, ...
 /// `operator.axis0..7`, `operator.buttons`, `operator.valid`, each from its assigned source or
 /// function. A channel taken from a source whose inputs are not valid goes neutral (0), as
-/// hal/operator.h asks.
+/// hal/operator.h asks. After polling it sends every source the feedback: the automation's
+/// shared-control wheel torque `automation.steering_torque_Nm` [N m] when some task writes it, to
+/// which a rig adds its centring feel (hal::Rig).
 class OperatorTask final : public Task {
  public:
   struct NamedSource {
@@ -51,6 +53,7 @@ class OperatorTask final : public Task {
   std::array<SignalId, kOperatorChannels> ids_{};
   std::vector<std::vector<SignalId>> observed_;  // per source; -1: optional and absent
   std::vector<double> observed_values_;
+  SignalId automation_torque_ = -1;  // optional input
 };
 
 /// Scripted references (`ref.<name>`), e.g. a speed profile for a controller.

@@ -1,11 +1,10 @@
 # Shared control (issue 5): unit tests of the game, the road and the simulated human, the
 # validation scenario's real-time path, and the SIL test of the paper's claims.
-vmsim_add_gtest(shared_control_tests SOURCES shared_control_test.cpp ../hal/alloc_counter.cpp
-  LIBS vmsim_shared LABELS integration shared)
-target_include_directories(shared_control_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/hal)
+vmsim_add_gtest(shared_control_tests SOURCES shared_control_test.cpp
+  LIBS vmsim_shared vmsim_test_alloc LABELS integration shared)
 target_compile_definitions(shared_control_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The paper's claims on the validation scenario, both automations, plus determinism (about 15 s).
+# The paper's claims on the validation scenario, both automations, plus determinism (about 20 s).
 if(VMSIM_PYTHON)
   add_test(NAME integration.validation_claims
     COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/validation_test.py --vmsim $<TARGET_FILE:vmsim>

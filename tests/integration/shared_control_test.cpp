@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "alloc_counter.h"
+#include "tests/support/alloc_counter.h"
 #include "hal/human/human_source.h"
 #include "runtime/control/arm_game.h"
 #include "runtime/scenario/registry.h"
