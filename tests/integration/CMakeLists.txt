@@ -1,7 +1,7 @@
 # Shared control (issue 5): unit tests of the game, the road and the simulated human, the
 # validation scenario's real-time path, and the SIL test of the paper's claims.
 vmsim_add_gtest(shared_control_tests SOURCES shared_control_test.cpp
-  LIBS vmsim_shared vmsim_test_alloc LABELS integration shared)
+  LIBS vmsim_shared vmsim_test_alloc LABELS shared)
 target_compile_definitions(shared_control_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The paper's claims on the validation scenario, both automations, plus determinism (about 20 s).
