@@ -170,7 +170,13 @@ def figures(logs, out):
         ax[0].text(t_settle / 2, 0.97, "settle\n(excluded)", transform=ax[0].get_xaxis_transform(),
                    ha="center", va="top", fontsize=7)
 
-    def save(fig, name, title):
+    def save(fig, ax, name, title, time_axis=True):
+        for a in ax:
+            a.grid(True, alpha=0.3)
+            a.legend(fontsize=8, loc="upper left" if len(ax) > 2 else "best")
+        if time_axis:
+            ax[-1].set_xlabel("time t [s]")
+            settle(ax)
         fig.suptitle(f"{title}\n({NOTE})", fontsize=10)
         fig.tight_layout()
         for ext in ("png", "svg"):
@@ -184,23 +190,14 @@ def figures(logs, out):
     ax[0].axhline(0.087, color="grey", lw=0.8, ls=":", label="0.087 rad")
     ax[0].set_ylabel("roll [rad]\n(+ right side down)")
     ax[1].set_ylabel("pitch [mrad]\n(+ nose down)")
-    ax[1].set_xlabel("time t [s]")
-    for a in ax:
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=8)
-    settle(ax)
-    save(fig, "fig_roll_pitch", "Vehicle roll and pitch")
+    save(fig, ax, "fig_roll_pitch", "Vehicle roll and pitch")
 
     fig, ax = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
     for i, j in enumerate(["slew", "boom", "arm", "tool"]):
         ax[i].plot(co["t"], co[f"rate_ref_{j}_radps"], label="desired (IK, after ramp)")
         ax[i].plot(co["t"], co[f"joint_{j}_rate_radps"], label="actual", alpha=0.8)
         ax[i].set_ylabel(f"joint {i + 1} ({j})\n[rad/s]")
-        ax[i].grid(True, alpha=0.3)
-        ax[i].legend(fontsize=8, loc="upper left")
-    ax[3].set_xlabel("time t [s]")
-    settle(ax)
-    save(fig, "fig_joint_velocities", "Desired and actual joint velocities (cooperative run)")
+    save(fig, ax, "fig_joint_velocities", "Desired and actual joint velocities (cooperative run)")
 
     fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     ax[0].plot(co["t"], co["Q_A_arm_m3ps"] * 6e4, label="into chamber A")
@@ -209,13 +206,11 @@ def figures(logs, out):
     ax[1].plot(co["t"], co["p_A_arm_Pa"] * 1e-5, label="chamber A (piston)")
     ax[1].plot(co["t"], co["p_B_arm_Pa"] * 1e-5, label="chamber B (rod)", alpha=0.8)
     ax[1].set_ylabel("pressure [bar]")
-    ax[1].set_xlabel("time t [s]")
-    for a in ax:
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=8)
-    settle(ax)
-    save(fig, "fig_actuator3", "Flow and pressure of actuator 3 (arm cylinder), cooperative run")
+    save(fig, ax, "fig_actuator3", "Flow and pressure of actuator 3 (arm cylinder), cooperative run")
 
+    # over x only once road.active: the settle phase stands still at s = 0
+    co = {k: v[co["road.active"] > 0.5] for k, v in co.items()}
+    nc = {k: v[nc["road.active"] > 0.5] for k, v in nc.items()}
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
     ax[0].plot(co["road.s_m"], co["ref.vehicle_lateral_m"], "k:", label="vehicle reference")
     ax[0].plot(co["road.s_m"], co["road.vehicle_lateral_m"], label="cooperative")
@@ -228,9 +223,8 @@ def figures(logs, out):
     ax[1].set_xlabel("arc length along the road x [m]")
     for a in ax:
         a.set_xlim(0, 120)
-        a.grid(True, alpha=0.3)
-        a.legend(fontsize=8)
-    save(fig, "fig_trajectories", "Cooperative and non-cooperative trajectories with their references")
+    save(fig, ax, "fig_trajectories", "Cooperative and non-cooperative trajectories with their references",
+         time_axis=False)
 
 
 def cmd_run(a):

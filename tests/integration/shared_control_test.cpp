@@ -6,14 +6,15 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
-#include "tests/support/alloc_counter.h"
 #include "hal/human/human_source.h"
 #include "runtime/control/arm_game.h"
 #include "runtime/scenario/registry.h"
 #include "runtime/scenario/simulation.h"
 #include "runtime/shared/register.h"
 #include "runtime/shared/road.h"
+#include "tests/support/alloc_counter.h"
 
 namespace vmsim {
 namespace {
@@ -197,7 +198,21 @@ TEST(Human, NoiseIsSeededAndPollAllocatesNothing) {
   EXPECT_NE(respond(other, 200, 0, 0.0), ra);
 }
 
-std::string validation_file() { return std::string(VMSIM_SOURCE_DIR) + "/scenarios/validation.yaml"; }
+// The validation scenario's text with `what` replaced by `with`, written to a temporary file.
+std::string validation_variant(const std::string& name, const std::string& what, const std::string& with) {
+  std::ifstream in(std::string(VMSIM_SOURCE_DIR) + "/scenarios/validation.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const auto at = s.find(what);
+  if (at == std::string::npos) throw std::runtime_error("validation.yaml has no '" + what + "'");
+  s.replace(at, what.size(), with);
+  const auto dir = std::filesystem::temp_directory_path() / ("vmsim_shared_" + name);
+  std::filesystem::create_directories(dir);
+  const auto file = (dir / (name + ".yaml")).string();
+  std::ofstream(file) << s;
+  return file;
+}
 
 Registry& registry() {
   static Registry r = [] {
@@ -210,20 +225,9 @@ Registry& registry() {
 
 TEST(ValidationScenario, RealTimePathAllocatesNothing) {
   for (const std::string mode : {"cooperative", "non-cooperative"}) {
-    // the scenario with the other automation, written next to a copy in a temporary folder
-    std::ifstream in(validation_file());
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string s = text.str();
-    const auto at = s.find("  mode: cooperative");
-    ASSERT_NE(at, std::string::npos);
-    s.replace(at, 19, "  mode: " + mode);
-    const auto dir = std::filesystem::temp_directory_path() / ("vmsim_shared_alloc_" + mode);
-    std::filesystem::create_directories(dir);
-    const auto file = (dir / "validation.yaml").string();
-    std::ofstream(file) << s;
+    const std::string file = validation_variant("alloc_" + mode, "  mode: cooperative", "  mode: " + mode);
     ScenarioOverrides ov;
-    ov.out_dir = (dir / "out").string();
+    ov.out_dir = file + ".out";
     auto sim = Simulation::load(file, registry(), ov);
     Scheduler& sched = sim->scheduler();
     for (int i = 0; i < sched.size(); ++i) sched.task(i).start();
@@ -244,22 +248,14 @@ TEST(ValidationScenario, RealTimePathAllocatesNothing) {
 }
 
 TEST(ValidationScenario, BadGameIsAClearError) {
-  std::ifstream in(validation_file());
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const auto at = s.find("r_hh: 4");
-  ASSERT_NE(at, std::string::npos);
-  s.replace(at, 7, "r_hh: -4");
-  const auto file = (std::filesystem::temp_directory_path() / "vmsim_shared_bad.yaml").string();
-  std::ofstream(file) << s;
+  const std::string file = validation_variant("bad", "r_hh: 4", "r_hh: -4");
   try {
     Simulation::load(file, registry(), {});
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("r_hh"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("vmsim_shared_bad.yaml:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("bad.yaml:"), std::string::npos) << msg;
   }
 }
 
