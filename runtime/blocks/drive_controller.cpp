@@ -40,7 +40,7 @@ void DriveController::step(TaskIo& io) noexcept {
     total = std::clamp(cfg_.kp_Nm_per_mps * e + cfg_.ki_Nm_per_m * integral_m_, cfg_.min_drive_torque_Nm,
                        cfg_.max_drive_torque_Nm);
   }
-  if (pedal > 0.0 && cfg_.mode == Mode::kSpeed) total = 0.0;
+  if (pedal > 0.0 && cfg_.mode != Mode::kPedals) total = 0.0;
   const int driven = (cfg_.front_drive ? 2 : 0) + (cfg_.rear_drive ? 2 : 0);
   const double per_wheel = driven > 0 ? total / driven : 0.0;
   io.write(steer_out_, io.read(steer_in_));
