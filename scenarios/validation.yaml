@@ -20,7 +20,9 @@ model:
   - name: plant
     solver: baked
     params:
-      initial_slew_rad: -1.3          # [A] arm to the right and a little forward, over the verge
+      initial_slew_rad: -1.15         # [A] arm ahead-sideways (24 deg forward of lateral), over the verge:
+                                      #     stretching it moves mass forward too (the paper's pitch)
+      initial_arm_rad: -1.3           # [A] reach 6.5 m, so the truck rolls as far as with the arm sideways
   - name: arm_controller
     inputs:
       cmd_reach_mps: {signal: operator.axis0, gain: 0.3}         # [A] full stick = 0.3 m/s
@@ -36,7 +38,7 @@ operator:
       game: &game
         speed_mps: 1.0
         wheelbase_m: 4.5               # the plant's wheelbase
-        ee_ahead_m: 4.5                # tool tip ahead of the rear axle in the initial pose
+        ee_ahead_m: 5.7                # tool tip ahead of the rear axle in the initial pose
         human: {q_ee: 10, r_hh: 4, r_ha: 0}
         non_cooperative: {q_v: 25, q_psi: 5, q_delta: 1, r_aa: 10}
         cooperative: {q_v: 5, q_psi: 5, q_delta: 1, q_ee: 200, r_aa: 10}
@@ -48,7 +50,8 @@ operator:
       reach_speed_mps: 0.3             # the axis0 gain above
       dead_band: 0.02                  # [A]
       reach_min_m: 4.0                 # [A] working range the operator keeps the arm in:
-      reach_max_m: 6.7                 #     0.3 + 0.5 m more lateral reach than the start, the jump is 1 m
+      reach_max_m: 7.4                 #     0.3 + 0.5 m more lateral reach than the start (6.52 + 0.8 / sin 1.15),
+                                       #     the jump is 1 m
   channels:
     axis0: {source: human}
     axis1: {source: human}
@@ -71,7 +74,7 @@ tasks:
     vehicle_reference:
       steps: [{at_m: 20, width_m: 10, amplitude_m: 0.3}]
     ee_reference:
-      base_m: -5.65                    # the tool tip's lateral offset in the initial pose
+      base_m: -5.95                    # the tool tip's lateral offset in the initial pose
       steps: [{at_m: 45, width_m: 0.5, amplitude_m: -1.0}, {at_m: 95, width_m: 5, amplitude_m: 1.0}]
 
 outputs:
@@ -82,5 +85,5 @@ outputs:
                 chassis_y_W_m, chassis_yaw_rad, chassis_roll_rad, chassis_pitch_rad, chassis_vx_B_mps,
                 tool_tip_x_W_m, tool_tip_y_W_m, tool_reach_m, joint_*_rate_radps, rate_ref_*_radps,
                 joint_slew_rad, p_A_arm_Pa, p_B_arm_Pa, Q_A_arm_m3ps, Q_B_arm_m3ps, arm_cyl_velocity_mps,
-                road_wheel_angle_fl_rad]
+                road_wheel_angle_fl_rad, base_moment_y_C_Nm]
       decimation: 20
