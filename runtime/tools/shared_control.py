@@ -189,7 +189,12 @@ def figures(logs, out):
         ax[1].plot(lg["t"], lg["chassis_pitch_rad"] * 1e3, ls, label=label)
     ax[0].axhline(0.087, color="grey", lw=0.8, ls=":", label="0.087 rad")
     ax[0].set_ylabel("roll [rad]\n(+ right side down)")
-    ax[1].set_ylabel("pitch [mrad]\n(+ nose down)")
+    # Zoom on the driving phase: the settle transient (~20 mrad) would hide the stretch's step of
+    # about 0.1 mrad at 45-50 s; 1-99 % of the active samples, so short transients are clipped.
+    act = np.concatenate([lg["chassis_pitch_rad"][lg["road.active"] > 0.5] for lg in (co, nc)]) * 1e3
+    lo, hi = np.percentile(act, [1, 99])
+    ax[1].set_ylim(lo - 0.3 * (hi - lo), hi + 0.3 * (hi - lo))
+    ax[1].set_ylabel("pitch [mrad]\n(+ nose down; zoomed, clipped)")
     save(fig, ax, "fig_roll_pitch", "Vehicle roll and pitch")
 
     fig, ax = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
