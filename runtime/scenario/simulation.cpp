@@ -336,7 +336,7 @@ struct Simulation::Builder {
       const TaskFactory* f = reg.automation(mode);
       if (f == nullptr) {
         mode_node.fail("automation mode '" + mode +
-                       "' is not in this build (the automation comes with issue 5); use mode: none");
+                       "' is not in this build (no linked library registers it); use mode: none");
       }
       add((*f)(a, ctx), a);
     }
