@@ -77,12 +77,12 @@ def main():
         check(f"{mode}: roll returns when the arm comes back (95 m)", abs(r2 - r0) < 0.5 * abs(r1 - r0),
               f"{r1:.4f} -> {r2:.4f} rad (before {r0:.4f})")
         # Pitch (+ nose down) goes forward when the arm stretches at 45 m. The arm works ahead-sideways
-        # (slew -1.15 rad), so the stretch moves the arm's mass forward too: the measured longitudinal
-        # moment at the slew bearing rises by dM_y (about 2 kNm: 500 kg tool and 350 kg arm moving
-        # 0.2-0.4 m forward). Moment balance about the chassis' y axis: d_theta = dM_y / K_theta. At
-        # this roll (0.23 rad) the springs sit on their bump and rebound stops, so the tires set the
-        # pitch stiffness: K_theta ~ 2 c_t (l_f^2 + l_r^2) = 2 * 0.8 MN/m * (2.0^2 + 2.5^2) m^2
-        # = 16.4 MNm/rad, i.e. d_theta ~ 0.12 mrad. The roll rising at the same time (0.01 rad) tips the
+        # (slew -1.15 rad), so the stretch moves the arm's mass forward too: the measured moment of the
+        # arm on the chassis about y at the slew bearing (+ nose down, like the pitch) rises by dM_y
+        # (1.5-1.7 kNm: 500 kg tool and 350 kg arm moving 0.2-0.4 m forward). Moment balance about the
+        # chassis' y axis: d_theta = dM_y / K_theta. At this roll (0.23 rad) the springs sit on their
+        # bump and rebound stops, so the tires set the pitch stiffness: K_theta ~ 2 c_t (l_f^2 + l_r^2)
+        # = 2 * 0.8 MN/m * (2.0^2 + 2.5^2) m^2 = 16.4 MNm/rad, i.e. d_theta ~ 0.1 mrad. The roll rising at the same time (0.01 rad) tips the
         # nose back up a little through the stops' asymmetry, so assert a quarter of that estimate.
         # Short windows just before and after the stretch keep the slow drift of the pitch (nose up,
         # ~1 µrad/m) out; it only works against the claim.
