@@ -36,6 +36,7 @@ class OperatorTask final : public Task {
 
   std::string_view name() const noexcept override { return "operator"; }
   void declare(SignalBus& bus) override;
+  /// Looks up the signals the sources observe (hal::OperatorSource::observed_signals).
   void connect(const SignalBus& bus) override;
   /// Opens the sources (non-RT); a source that fails to open keeps trying through poll().
   void start() override;
@@ -50,6 +51,8 @@ class OperatorTask final : public Task {
   std::vector<char> valid_;
   std::array<ChannelAssignment, kOperatorChannels> channels_;
   std::array<SignalId, kOperatorChannels> ids_{};
+  std::vector<std::vector<SignalId>> observed_;  // per source; -1: optional and absent
+  std::vector<double> observed_values_;
   SignalId automation_torque_ = -1;  // optional input
 };
 
