@@ -68,3 +68,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
   add_subdirectory(control)
 endif()
+
+# The live viewer (SDL2, Dear ImGui, OpenGL over DDS); optional, after dds/ which it uses.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt)
+  add_subdirectory(viewer)
+endif()

@@ -26,7 +26,7 @@ vmsim_add_gtest(physics_vehicle_tests SOURCES
   LABELS physics)
 
 # Test folders of the other areas, each with its own CMakeLists.txt.
-foreach(area runtime hal dds control plant integration)
+foreach(area runtime hal dds control plant integration viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,86 @@
+#include "runtime/viewer/config.h"
+
+#include <numbers>
+
+#include "runtime/scenario/config_node.h"
+
+namespace vmsim::viewer {
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kBar = 1e-5;
+constexpr double kLpm = 60000.0;  // m^3/s -> L/min
+constexpr const char* kJoints[] = {"slew", "boom", "arm", "tool"};
+
+}  // namespace
+
+ViewerConfig default_config() {
+  ViewerConfig c;
+  c.plots.push_back(
+      {"Chassis roll and pitch",
+       "deg",
+       {{"chassis.roll_rad", "roll", kDeg, false}, {"chassis.pitch_rad", "pitch", kDeg, false}}});
+  PlotSpec qd{"Joint velocities (dashed: desired)", "deg/s", {}};
+  PlotSpec p{"Actuator pressures (A solid, B dashed)", "bar", {{"hyd.p_supply_pa", "supply", kBar, false}}};
+  PlotSpec q{"Actuator flows into A", "L/min", {{"hyd.pump_flow_m3ps", "pump", kLpm, false}}};
+  for (const char* j : kJoints) {
+    const std::string s = j;
+    qd.series.push_back({"joint." + s + ".velocity_radps", s, kDeg, false});
+    qd.series.push_back({"ref.joint_" + s + "_rate_radps", s + " des", kDeg, true});
+    p.series.push_back({"hyd." + s + ".p_a_pa", s + " A", kBar, false});
+    p.series.push_back({"hyd." + s + ".p_b_pa", s + " B", kBar, true});
+    q.series.push_back({"hyd." + s + ".q_a_m3ps", s, kLpm, false});
+  }
+  c.plots.push_back(std::move(qd));
+  c.plots.push_back(std::move(p));
+  c.plots.push_back(std::move(q));
+  c.plots.push_back({"Tracking errors",
+                     "m",
+                     {{"view.tool_error_m", "end effector |tip - ref|", 1.0, false},
+                      {"view.vehicle_error_m", "vehicle |CoG - ref|", 1.0, false}}});
+  return c;
+}
+
+ViewerConfig load_config(const std::string& path) {
+  const ConfigNode root = ConfigNode::parse_file(path);
+  ViewerConfig c = default_config();
+  c.window_s = root.number("window_s", 1.0, 600.0, "s", c.window_s);
+  c.history_s = root.number("history_s", c.window_s, 3600.0, "s", std::max(c.history_s, c.window_s));
+  if (auto plots = root.get("plots")) {
+    c.plots.clear();
+    for (const ConfigNode& pn : plots->items()) {
+      PlotSpec p{pn.string("title"), pn.string("unit", std::string()), {}};
+      for (const ConfigNode& sn : pn.at("series").items()) {
+        SeriesSpec s;
+        s.signal = sn.string("signal");
+        s.label = sn.string("label", s.signal);
+        s.scale = sn.number("scale", -1e12, 1e12, "", 1.0);
+        s.dashed = sn.boolean("dashed", false);
+        sn.done();
+        p.series.push_back(std::move(s));
+      }
+      pn.done();
+      c.plots.push_back(std::move(p));
+    }
+  }
+  if (auto sn = root.get("scene")) {
+    SceneSpec& s = c.scene;
+    struct Key {
+      const char* key;
+      std::string SceneSpec::*member;
+    };
+    static constexpr Key kKeys[] = {
+        {"vehicle_ref_x", &SceneSpec::vehicle_ref_x},    {"vehicle_ref_y", &SceneSpec::vehicle_ref_y},
+        {"tool_ref_x", &SceneSpec::tool_ref_x},          {"tool_ref_y", &SceneSpec::tool_ref_y},
+        {"tool_ref_z", &SceneSpec::tool_ref_z},          {"obstacle_x", &SceneSpec::obstacle_x},
+        {"obstacle_y", &SceneSpec::obstacle_y},          {"obstacle_radius", &SceneSpec::obstacle_radius},
+        {"automation_mode", &SceneSpec::automation_mode}};
+    for (const Key& k : kKeys) s.*k.member = sn->string(k.key, s.*k.member);
+    sn->done();
+  }
+  root.done();
+  return c;
+}
+
+}  // namespace vmsim::viewer

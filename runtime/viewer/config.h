@@ -1,0 +1,47 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+/// What the viewer shows, by signal name: the plot panels and the scene's references. Defaults
+/// in default_config() (docs/viewer.md lists them); a YAML file (--config) replaces them.
+namespace vmsim::viewer {
+
+/// One line of a plot: a signal, its legend label, and a factor from the signal's unit to the
+/// plot's (e.g. 57.3 for rad -> deg).
+struct SeriesSpec {
+  std::string signal;
+  std::string label;
+  double scale = 1.0;
+  bool dashed = false;  ///< drawn dashed (desired values, references)
+};
+
+struct PlotSpec {
+  std::string title;
+  std::string unit;  ///< of the plotted values, after scale
+  std::vector<SeriesSpec> series;
+};
+
+/// Signal names the 3D view reads for references and the obstacle. Empty: not drawn.
+struct SceneSpec {
+  std::string vehicle_ref_x = "ref.vehicle_x_W_m", vehicle_ref_y = "ref.vehicle_y_W_m";
+  std::string tool_ref_x = "ref.tool_x_W_m", tool_ref_y = "ref.tool_y_W_m", tool_ref_z = "ref.tool_z_W_m";
+  std::string obstacle_x = "obstacle.x_W_m", obstacle_y = "obstacle.y_W_m",
+              obstacle_radius = "obstacle.radius_m";
+  /// Signal whose value is the automation mode (0 manual, 1 shared, 2 automatic; others shown as numbers).
+  std::string automation_mode = "automation.mode";
+};
+
+struct ViewerConfig {
+  std::vector<PlotSpec> plots;
+  SceneSpec scene;
+  double window_s = 20.0;   ///< [s] time span of the plots
+  double history_s = 60.0;  ///< [s] history kept per signal
+};
+
+/// Roll and pitch, joint velocities (desired dashed), pressures, flows, tracking errors.
+ViewerConfig default_config();
+/// Reads a YAML file (keys as in docs/viewer.md); errors name file, line and key.
+ViewerConfig load_config(const std::string& path);
+
+}  // namespace vmsim::viewer

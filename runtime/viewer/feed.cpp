@@ -1,0 +1,160 @@
+#include "runtime/viewer/feed.h"
+
+#include <ros_types.h>
+#include <vmsim_types.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace vmsim::viewer {
+
+namespace {
+
+constexpr int kMaxTake = 32;
+
+double stamp_s(const builtin_interfaces_msg_dds__Time_& t) { return t.sec + 1e-9 * t.nanosec; }
+
+/// Takes up to kMaxTake samples from a reader (loaned) and hands each valid one to f.
+template <typename T, typename F>
+int take(dds_entity_t reader, F&& f) {
+  void* buf[kMaxTake] = {};
+  dds_sample_info_t info[kMaxTake];
+  const dds_return_t n = dds_take(reader, buf, info, kMaxTake, kMaxTake);
+  if (n <= 0) return 0;
+  int valid = 0;
+  for (dds_return_t i = 0; i < n; ++i) {
+    if (!info[i].valid_data) continue;
+    f(*static_cast<const T*>(buf[i]));
+    ++valid;
+  }
+  dds_return_loan(reader, buf, n);
+  return valid;
+}
+
+}  // namespace
+
+struct DdsFeed::Impl {
+  std::shared_ptr<dds::Participant> pp;
+  dds_entity_t joints = 0, odom = 0, hydraulics = 0, status = 0, signals = 0, references = 0, description = 0;
+  /// Names of the Signals_ values by layout id (from the description).
+  std::map<std::uint32_t, std::vector<std::string>> layouts;
+  std::uint64_t rejected = 0;
+
+  void set_signals(ViewerModel& m, const vmsim_msg_dds__Signals_& s) {
+    auto it = layouts.find(s.layout_id);
+    if (it == layouts.end() || it->second.size() != s.values._length) {
+      ++rejected;  // before the description arrived, or from another run's layout
+      return;
+    }
+    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    for (std::uint32_t i = 0; i < s.values._length; ++i) m.set(it->second[i], s.values._buffer[i]);
+  }
+  double wall_s = 0.0;
+};
+
+DdsFeed::DdsFeed(const dds::DomainOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.pp = dds::Participant::get(options);
+  using dds::TopicQos;
+  d.joints =
+      dds::make_reader(*d.pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states", TopicQos::kState);
+  d.odom = dds::make_reader(*d.pp, &nav_msgs_msg_dds__Odometry__desc, "rt/odom", TopicQos::kState);
+  d.hydraulics =
+      dds::make_reader(*d.pp, &vmsim_msg_dds__Hydraulics__desc, "rt/vmsim/hydraulics", TopicQos::kState);
+  d.status = dds::make_reader(*d.pp, &vmsim_msg_dds__RunStatus__desc, "rt/vmsim/status", TopicQos::kState);
+  d.signals = dds::make_reader(*d.pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/signals", TopicQos::kState);
+  d.references =
+      dds::make_reader(*d.pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/references", TopicQos::kState);
+  d.description = dds::make_reader(*d.pp, &vmsim_msg_dds__MachineDescription__desc, "rt/vmsim/description",
+                                   TopicQos::kDescription);
+}
+
+DdsFeed::~DdsFeed() {
+  for (dds_entity_t r : {impl_->joints, impl_->odom, impl_->hydraulics, impl_->status, impl_->signals,
+                         impl_->references, impl_->description})
+    if (r > 0) dds_delete(r);
+}
+
+std::uint64_t DdsFeed::rejected() const noexcept { return impl_->rejected; }
+
+int DdsFeed::poll(ViewerModel& m, Geometry& g, const SceneSpec& scene, double wall_s) {
+  Impl& d = *impl_;
+  d.wall_s = wall_s;
+  int n = 0;
+  // The description first: a restarted simulator sends a new one before its first signals.
+  n += take<vmsim_msg_dds__MachineDescription_>(
+      d.description, [&](const vmsim_msg_dds__MachineDescription_& s) {
+        for (std::uint32_t i = 0; i < s.parameters._length; ++i)
+          g.set_parameter(s.parameters._buffer[i].name, s.parameters._buffer[i].value);
+        auto names = [](const dds_sequence_string& seq) {
+          std::vector<std::string> out;
+          for (std::uint32_t i = 0; i < seq._length; ++i) out.emplace_back(seq._buffer[i]);
+          return out;
+        };
+        d.layouts[s.signals_layout_id] = names(s.signal_names);
+        d.layouts[s.references_layout_id] = names(s.reference_names);
+        m.status().scenario = s.scenario;
+      });
+  n += take<nav_msgs_msg_dds__Odometry_>(d.odom, [&](const nav_msgs_msg_dds__Odometry_& s) {
+    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    const auto& p = s.pose.pose.position;
+    const auto& q = s.pose.pose.orientation;
+    m.set("chassis.x_W_m", p.x);
+    m.set("chassis.y_W_m", p.y);
+    m.set("chassis.z_W_m", p.z);
+    // ZYX Euler angles of the quaternion (the plant's roll, pitch, yaw).
+    m.set("chassis.roll_rad", std::atan2(2.0 * (q.w * q.x + q.y * q.z), 1.0 - 2.0 * (q.x * q.x + q.y * q.y)));
+    m.set("chassis.pitch_rad", std::asin(std::clamp(2.0 * (q.w * q.y - q.z * q.x), -1.0, 1.0)));
+    m.set("chassis.yaw_rad", std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)));
+    m.set("chassis.vx_B_mps", s.twist.twist.linear.x);
+  });
+  n += take<sensor_msgs_msg_dds__JointState_>(d.joints, [&](const sensor_msgs_msg_dds__JointState_& s) {
+    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    for (std::uint32_t i = 0; i < s.name._length; ++i) {
+      const std::string base = std::string("joint.") + s.name._buffer[i];
+      if (i < s.position._length) m.set(base + ".position_rad", s.position._buffer[i]);
+      if (i < s.velocity._length) m.set(base + ".velocity_radps", s.velocity._buffer[i]);
+      if (i < s.effort._length) m.set(base + ".effort_Nm", s.effort._buffer[i]);
+    }
+  });
+  n += take<vmsim_msg_dds__Hydraulics_>(d.hydraulics, [&](const vmsim_msg_dds__Hydraulics_& s) {
+    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    m.set("hyd.p_supply_pa", s.p_supply_pa);
+    m.set("hyd.pump_flow_m3ps", s.pump_flow_m3ps);
+    m.set("hyd.relief_flow_m3ps", s.relief_flow_m3ps);
+    for (std::uint32_t i = 0; i < s.actuators._length; ++i) {
+      const auto& a = s.actuators._buffer[i];
+      const std::string base = std::string("hyd.") + a.name;
+      m.set(base + ".p_a_pa", a.p_a_pa);
+      m.set(base + ".p_b_pa", a.p_b_pa);
+      m.set(base + ".q_a_m3ps", a.q_a_m3ps);
+      m.set(base + ".q_b_m3ps", a.q_b_m3ps);
+      m.set(base + ".valve", a.valve);
+    }
+  });
+  n += take<vmsim_msg_dds__RunStatus_>(d.status, [&](const vmsim_msg_dds__RunStatus_& s) {
+    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    RunStatus& st = m.status();
+    st.received = true;
+    st.sim_time_s = s.sim_time_s;
+    st.real_time_factor = s.real_time_factor;
+    st.overruns = s.overruns;
+    st.samples_dropped = s.samples_dropped;
+    st.faults = s.faults;
+    st.last_fault = s.last_fault ? s.last_fault : "";
+    m.set("status.real_time_factor", s.real_time_factor);
+    m.set("status.overruns", static_cast<double>(s.overruns));
+  });
+  for (dds_entity_t r : {d.signals, d.references})
+    n += take<vmsim_msg_dds__Signals_>(r, [&](const vmsim_msg_dds__Signals_& s) { d.set_signals(m, s); });
+  if (const Channel* mode = m.channel(scene.automation_mode)) {
+    static constexpr const char* kModes[] = {"manual", "shared", "automatic"};
+    const long k = std::lround(mode->value);
+    m.status().automation_mode = k >= 0 && k < 3 ? kModes[k] : std::to_string(k);
+  }
+  return n;
+}
+
+}  // namespace vmsim::viewer

@@ -1,0 +1,370 @@
+#include "runtime/viewer/scene.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace vmsim::viewer {
+
+namespace {
+
+constexpr std::array<float, 3> kRoad{0.32f, 0.32f, 0.34f};
+constexpr std::array<float, 3> kGrass{0.30f, 0.50f, 0.22f};
+constexpr std::array<float, 3> kMarking{0.92f, 0.92f, 0.88f};
+constexpr std::array<float, 3> kTyre{0.10f, 0.10f, 0.10f};
+constexpr std::array<float, 3> kFrame{0.25f, 0.25f, 0.28f};
+constexpr std::array<float, 3> kGlass{0.15f, 0.25f, 0.40f};
+constexpr std::array<float, 3> kToolRef{0.10f, 0.85f, 0.30f};
+constexpr std::array<float, 3> kVehicleRef{0.20f, 0.55f, 1.00f};
+constexpr std::array<float, 3> kObstacle{0.85f, 0.10f, 0.10f};
+constexpr std::array<float, 3> kTrail{0.85f, 0.30f, 0.85f};
+
+constexpr double kRoadHalfWidth_m = 3.5;
+constexpr double kRoadHalfLength_m = 150.0;
+
+const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec3 pos;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec3 colour;
+uniform mat4 view_proj;
+out vec3 v_normal;
+out vec3 v_colour;
+void main() {
+  gl_Position = view_proj * vec4(pos, 1.0);
+  v_normal = normal;
+  v_colour = colour;
+}
+)";
+
+const char* kFragmentShader = R"(#version 330 core
+in vec3 v_normal;
+in vec3 v_colour;
+uniform vec3 light;
+uniform float grey;
+out vec4 frag;
+void main() {
+  float d = abs(dot(normalize(v_normal), light));
+  vec3 c = v_colour * (0.45 + 0.55 * d);
+  float l = dot(c, vec3(0.3, 0.59, 0.11));
+  frag = vec4(mix(c, vec3(l), grey), 1.0);
+}
+)";
+
+GLuint compile(GLenum type, const char* source) {
+  const GLuint s = glCreateShader(type);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw std::runtime_error(std::string("viewer: shader does not compile: ") + log);
+  }
+  return s;
+}
+
+Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Vec3 normalized(Vec3 a) {
+  const double n = std::sqrt(dot(a, a));
+  return n > 0.0 ? (1.0 / n) * a : Vec3{0, 0, 1};
+}
+
+/// Column-major 4x4 for GL.
+using Mat4 = std::array<float, 16>;
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+  Mat4 out{};
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) {
+      float s = 0.0f;
+      for (int k = 0; k < 4; ++k) s += a[static_cast<size_t>(k * 4 + r)] * b[static_cast<size_t>(c * 4 + k)];
+      out[static_cast<size_t>(c * 4 + r)] = s;
+    }
+  return out;
+}
+
+Mat4 perspective(double fovy_rad, double aspect, double near_m, double far_m) {
+  const double f = 1.0 / std::tan(fovy_rad / 2.0);
+  Mat4 m{};
+  m[0] = static_cast<float>(f / aspect);
+  m[5] = static_cast<float>(f);
+  m[10] = static_cast<float>((far_m + near_m) / (near_m - far_m));
+  m[11] = -1.0f;
+  m[14] = static_cast<float>(2.0 * far_m * near_m / (near_m - far_m));
+  return m;
+}
+
+Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up) {
+  const Vec3 f = normalized(target - eye);
+  const Vec3 s = normalized(cross(f, up));
+  const Vec3 u = cross(s, f);
+  Mat4 m{};
+  m[0] = static_cast<float>(s.x);
+  m[4] = static_cast<float>(s.y);
+  m[8] = static_cast<float>(s.z);
+  m[1] = static_cast<float>(u.x);
+  m[5] = static_cast<float>(u.y);
+  m[9] = static_cast<float>(u.z);
+  m[2] = static_cast<float>(-f.x);
+  m[6] = static_cast<float>(-f.y);
+  m[10] = static_cast<float>(-f.z);
+  m[12] = static_cast<float>(-dot(s, eye));
+  m[13] = static_cast<float>(-dot(u, eye));
+  m[14] = static_cast<float>(dot(f, eye));
+  m[15] = 1.0f;
+  return m;
+}
+
+}  // namespace
+
+void Camera::orbit(double dx_px, double dy_px) {
+  yaw_rad -= 0.008 * dx_px;
+  pitch_rad = std::clamp(pitch_rad + 0.008 * dy_px, 0.02, 1.5);
+}
+
+void Camera::pan(double dx_px, double dy_px) {
+  // In the ground plane, scaled with the distance so the point under the mouse roughly follows it.
+  const double k = 0.0015 * distance_m;
+  const Vec3 right{-std::sin(yaw_rad), std::cos(yaw_rad), 0.0};
+  const Vec3 forward{-std::cos(yaw_rad), -std::sin(yaw_rad), 0.0};
+  pan_W = pan_W + (-k * dx_px) * right + (k * dy_px) * forward;
+}
+
+void Camera::zoom(double wheel_steps) {
+  distance_m = std::clamp(distance_m * std::pow(0.9, wheel_steps), 3.0, 300.0);
+}
+
+SceneRenderer::SceneRenderer() {
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  program_ = glCreateProgram();
+  glAttachShader(program_, vs);
+  glAttachShader(program_, fs);
+  glLinkProgram(program_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  if (!ok) throw std::runtime_error("viewer: shader program does not link");
+  u_view_proj_ = glGetUniformLocation(program_, "view_proj");
+  u_light_ = glGetUniformLocation(program_, "light");
+  u_grey_ = glGetUniformLocation(program_, "grey");
+
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  for (GLuint i = 0; i < 3; ++i) {
+    glEnableVertexAttribArray(i);
+    glVertexAttribPointer(i, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(static_cast<std::uintptr_t>(i * 3 * sizeof(float))));
+  }
+  glBindVertexArray(0);
+  vertices_.reserve(20000);
+}
+
+SceneRenderer::~SceneRenderer() {
+  glDeleteFramebuffers(1, &fbo_);
+  glDeleteTextures(1, &colour_tex_);
+  glDeleteRenderbuffers(1, &depth_rb_);
+  glDeleteBuffers(1, &vbo_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteProgram(program_);
+}
+
+void SceneRenderer::resize(int width, int height) {
+  if (width == width_ && height == height_ && fbo_ != 0) return;
+  width_ = width;
+  height_ = height;
+  if (fbo_ == 0) {
+    glGenFramebuffers(1, &fbo_);
+    glGenTextures(1, &colour_tex_);
+    glGenRenderbuffers(1, &depth_rb_);
+  }
+  glBindTexture(GL_TEXTURE_2D, colour_tex_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_tex_, 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("viewer: offscreen framebuffer incomplete");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void SceneRenderer::add_triangle(Vec3 a, Vec3 b, Vec3 c, const std::array<float, 3>& col) {
+  const Vec3 n = normalized(cross(b - a, c - a));
+  for (const Vec3& p : {a, b, c})
+    vertices_.push_back({{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)},
+                         {static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z)},
+                         {col[0], col[1], col[2]}});
+}
+
+void SceneRenderer::add_quad(Vec3 a, Vec3 b, Vec3 c, Vec3 d, const std::array<float, 3>& col) {
+  add_triangle(a, b, c, col);
+  add_triangle(a, c, d, col);
+}
+
+void SceneRenderer::add_box(const Pose& f, Vec3 lo, Vec3 hi, const std::array<float, 3>& col) {
+  Vec3 v[8];
+  for (int i = 0; i < 8; ++i)
+    v[i] = f.apply({(i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z});
+  add_quad(v[0], v[2], v[3], v[1], col);  // bottom
+  add_quad(v[4], v[5], v[7], v[6], col);  // top
+  add_quad(v[0], v[1], v[5], v[4], col);  // -y
+  add_quad(v[2], v[6], v[7], v[3], col);  // +y
+  add_quad(v[0], v[4], v[6], v[2], col);  // -x
+  add_quad(v[1], v[3], v[7], v[5], col);  // +x
+}
+
+void SceneRenderer::add_cylinder(const Pose& f, int axis, Vec3 from, double length, double r,
+                                 const std::array<float, 3>& col) {
+  constexpr int kSides = 16;
+  auto point = [&](double along, double angle) {
+    const double a = r * std::cos(angle), b = r * std::sin(angle);
+    Vec3 local = from;
+    if (axis == 0) local = local + Vec3{along, a, b};
+    if (axis == 1) local = local + Vec3{a, along, b};
+    if (axis == 2) local = local + Vec3{a, b, along};
+    return f.apply(local);
+  };
+  const Vec3 dir{axis == 0 ? length : 0.0, axis == 1 ? length : 0.0, axis == 2 ? length : 0.0};
+  const Vec3 c0 = f.apply(from), c1 = f.apply(from + dir);
+  for (int i = 0; i < kSides; ++i) {
+    const double a0 = 2.0 * std::numbers::pi * i / kSides, a1 = 2.0 * std::numbers::pi * (i + 1) / kSides;
+    add_quad(point(0.0, a0), point(0.0, a1), point(length, a1), point(length, a0), col);
+    add_triangle(c0, point(0.0, a1), point(0.0, a0), col);
+    add_triangle(c1, point(length, a0), point(length, a1), col);
+  }
+}
+
+void SceneRenderer::add_sphere(Vec3 c, double r, const std::array<float, 3>& col) {
+  constexpr int kRings = 8, kSides = 12;
+  auto point = [&](int ring, int side) {
+    const double th = std::numbers::pi * ring / kRings, ph = 2.0 * std::numbers::pi * side / kSides;
+    return c + r * Vec3{std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)};
+  };
+  for (int i = 0; i < kRings; ++i)
+    for (int j = 0; j < kSides; ++j)
+      add_quad(point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1), col);
+}
+
+void SceneRenderer::add_ribbon(const std::vector<Vec3>& pts, double hw, double lift,
+                               const std::array<float, 3>& col) {
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const Vec3 a = pts[i - 1], b = pts[i];
+    const Vec3 d = b - a;
+    if (dot(d, d) < 1e-8) continue;
+    const Vec3 side = hw * normalized(cross({0, 0, 1}, d));
+    const Vec3 up{0, 0, lift};
+    add_quad(a - side + up, b - side + up, b + side + up, a + side + up, col);
+  }
+}
+
+void SceneRenderer::build(const SceneInput& in) {
+  vertices_.clear();
+  const Geometry& g = in.geometry;
+  const Links& l = in.links;
+  const double cx = l.chassis.p.x;
+
+  // Road along world x around the machine, grass beside it, markings anchored to the world.
+  const double x0 = cx - kRoadHalfLength_m, x1 = cx + kRoadHalfLength_m;
+  add_quad({x0, -kRoadHalfWidth_m, 0}, {x1, -kRoadHalfWidth_m, 0}, {x1, kRoadHalfWidth_m, 0},
+           {x0, kRoadHalfWidth_m, 0}, kRoad);
+  add_quad({x0, kRoadHalfWidth_m, 0}, {x1, kRoadHalfWidth_m, 0}, {x1, 60, 0}, {x0, 60, 0}, kGrass);
+  add_quad({x0, -60, 0}, {x1, -60, 0}, {x1, -kRoadHalfWidth_m, 0}, {x0, -kRoadHalfWidth_m, 0}, kGrass);
+  for (double y : {-kRoadHalfWidth_m + 0.2, kRoadHalfWidth_m - 0.2})
+    add_quad({x0, y - 0.08, 0.01}, {x1, y - 0.08, 0.01}, {x1, y + 0.08, 0.01}, {x0, y + 0.08, 0.01},
+             kMarking);
+  for (double x = std::floor(x0 / 10.0) * 10.0; x < x1; x += 10.0)
+    add_quad({x, -0.06, 0.01}, {x + 4.0, -0.06, 0.01}, {x + 4.0, 0.06, 0.01}, {x, 0.06, 0.01}, kMarking);
+
+  // Truck, in the chassis frame (origin at the centre of gravity, road at z = -cog_height).
+  const Pose& C = l.chassis;
+  const double h = g.cog_height_m;
+  const double xf = g.cog_to_front_axle_m, xr = g.cog_to_front_axle_m - g.wheelbase_m;
+  add_box(C, {xr - 1.3, -0.45, 0.85 - h}, {xf + 1.0, 0.45, 1.1 - h}, kFrame);         // frame rails
+  add_box(C, {xr - 1.3, -1.2, 1.1 - h}, {xf - 0.55, 1.2, 1.25 - h}, kChassisColour);  // platform
+  add_box(C, {xf - 0.5, -1.2, 1.0 - h}, {xf + 1.3, 1.2, 3.0 - h}, kChassisColour);    // cab
+  add_box(C, {xf + 1.3, -1.0, 2.1 - h}, {xf + 1.32, 1.0, 2.8 - h}, kGlass);           // windscreen
+  for (double x : {xf, xr})
+    for (double side : {1.0, -1.0}) {
+      const double track = x == xf ? g.track_front_m : g.track_rear_m;
+      add_cylinder(C, 1, {x, side * track / 2.0 - 0.15, g.tire_radius_m - h}, 0.3, g.tire_radius_m, kTyre);
+    }
+
+  // Arm: slew column, boom, arm, tool with its mower head.
+  add_cylinder(l.slew, 2, {0, 0, 0}, g.boom_pivot_height_m, 0.4, kArmColour);
+  add_box(l.slew, {0.0, -0.25, g.boom_pivot_height_m - 0.3},
+          {g.boom_pivot_radius_m + 0.2, 0.25, g.boom_pivot_height_m + 0.2}, kArmColour);
+  add_box(l.boom, {-0.2, -0.17, -0.2}, {g.boom_length_m + 0.15, 0.17, 0.2}, kArmColour);
+  add_box(l.arm, {-0.15, -0.14, -0.15}, {g.arm_length_m + 0.1, 0.14, 0.15}, kArmColour);
+  add_box(l.tool, {-0.1, -0.12, -0.12}, {g.tool_length_m * 0.6, 0.12, 0.12}, kArmColour);
+  add_box(l.tool, {g.tool_length_m * 0.6, -0.7, -0.25}, {g.tool_length_m, 0.7, 0.1},
+          kChassisColour);  // mower head
+
+  // References and the obstacle.
+  if (in.tip_trail_W.size() > 1) add_ribbon(in.tip_trail_W, 0.04, 0.0, kTrail);
+  if (in.has_tool_ref) {
+    add_sphere(in.tool_ref_W, 0.25, kToolRef);
+    add_box(Pose{{1, 0, 0, 0, 1, 0, 0, 0, 1}, {in.tool_ref_W.x, in.tool_ref_W.y, 0.0}}, {-0.03, -0.03, 0.0},
+            {0.03, 0.03, std::max(0.0, in.tool_ref_W.z)}, kToolRef);
+  }
+  if (in.has_vehicle_ref) {
+    if (in.vehicle_ref_path_W.size() > 1) add_ribbon(in.vehicle_ref_path_W, 0.15, 0.02, kVehicleRef);
+    add_cylinder(Pose{}, 2, in.vehicle_ref_W, 0.3, 0.35, kVehicleRef);
+  }
+  if (in.has_obstacle) add_cylinder(Pose{}, 2, in.obstacle_W, 1.0, in.obstacle_radius_m, kObstacle);
+}
+
+std::uint32_t SceneRenderer::render(const SceneInput& in, const Camera& cam, int width, int height) {
+  resize(std::max(width, 16), std::max(height, 16));
+  build(in);
+
+  const Vec3 follow = cam.follow ? Vec3{in.links.chassis.p.x, in.links.chassis.p.y, 1.5} : Vec3{0, 0, 1.5};
+  const Vec3 target = follow + cam.pan_W;
+  const Vec3 eye = target + cam.distance_m * Vec3{std::cos(cam.pitch_rad) * std::cos(cam.yaw_rad),
+                                                  std::cos(cam.pitch_rad) * std::sin(cam.yaw_rad),
+                                                  std::sin(cam.pitch_rad)};
+  const Mat4 vp = multiply(perspective(0.8, static_cast<double>(width_) / height_, 0.5, 600.0),
+                           look_at(eye, target, {0, 0, 1}));
+
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_BLEND);
+  glClearColor(0.62f, 0.75f, 0.90f, 1.0f);  // sky
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glUseProgram(program_);
+  glUniformMatrix4fv(u_view_proj_, 1, GL_FALSE, vp.data());
+  const Vec3 light = normalized({0.4, 0.3, 0.85});
+  glUniform3f(u_light_, static_cast<float>(light.x), static_cast<float>(light.y),
+              static_cast<float>(light.z));
+  glUniform1f(u_grey_, in.stale ? 0.85f : 0.0f);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(Vertex)), vertices_.data(),
+               GL_STREAM_DRAW);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+  glBindVertexArray(0);
+  glUseProgram(0);
+  glDisable(GL_DEPTH_TEST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return colour_tex_;
+}
+
+}  // namespace vmsim::viewer

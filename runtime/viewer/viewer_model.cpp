@@ -1,0 +1,84 @@
+#include "runtime/viewer/viewer_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vmsim::viewer {
+
+History::History(std::size_t capacity) : t_(std::max<std::size_t>(capacity, 2)), v_(t_.size()) {}
+
+void History::push(double t_s, double value) {
+  t_[head_] = t_s;
+  v_[head_] = value;
+  head_ = (head_ + 1) % t_.size();
+  size_ = std::min(size_ + 1, t_.size());
+}
+
+void History::clear() noexcept { head_ = size_ = 0; }
+
+ViewerModel::ViewerModel(double history_s, double rate_hz)
+    : history_capacity_(static_cast<std::size_t>(std::max(2.0, std::ceil(history_s * rate_hz)))) {}
+
+void ViewerModel::begin_sample(double t_s, double wall_s) {
+  if (any_ && t_s < t_s_ - restart_jump_s) {
+    clear();
+    ++restarts_;
+  }
+  if (!any_ || t_s > t_s_) t_s_ = t_s;
+  any_ = true;
+  last_wall_s_ = wall_s;
+  ++samples_;
+}
+
+void ViewerModel::set(std::string_view name, double value) {
+  auto it = channels_.find(name);
+  if (it == channels_.end())
+    it = channels_.emplace(std::string(name), Channel{0.0, 0.0, History(history_capacity_)}).first;
+  Channel& c = it->second;
+  // Samples of one signal may repeat a time (two topics carry it): keep the history monotonic.
+  if (c.history.size() > 0 && t_s_ <= c.history.t(c.history.size() - 1)) {
+    c.value = value;
+    return;
+  }
+  c.t_s = t_s_;
+  c.value = value;
+  c.history.push(t_s_, value);
+}
+
+double ViewerModel::get(std::string_view name, double fallback) const {
+  const Channel* c = channel(name);
+  return c ? c->value : fallback;
+}
+
+bool ViewerModel::has(std::string_view name) const { return channel(name) != nullptr; }
+
+const Channel* ViewerModel::channel(std::string_view name) const {
+  auto it = channels_.find(name);
+  return it == channels_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> ViewerModel::names() const {
+  std::vector<std::string> out;
+  out.reserve(channels_.size());
+  for (const auto& [name, c] : channels_) out.push_back(name);
+  return out;
+}
+
+bool ViewerModel::receiving(double wall_s, double timeout_s) const noexcept {
+  return any_ && wall_s - last_wall_s_ <= timeout_s;
+}
+
+double ViewerModel::silence_s(double wall_s) const noexcept {
+  return any_ ? wall_s - last_wall_s_ : std::numeric_limits<double>::infinity();
+}
+
+void ViewerModel::clear() {
+  channels_.clear();
+  const std::string scenario = status_.scenario;
+  status_ = RunStatus{};
+  status_.scenario = scenario;
+  t_s_ = 0.0;
+}
+
+}  // namespace vmsim::viewer

@@ -1,0 +1,224 @@
+// The viewer's data model, kinematics, config and frame building (no SDL, no GL, no DDS).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "generated/plant/plant.h"
+#include "runtime/scenario/config_node.h"
+#include "runtime/viewer/config.h"
+#include "runtime/viewer/frame.h"
+#include "runtime/viewer/geometry.h"
+#include "runtime/viewer/viewer_model.h"
+
+namespace vmsim::viewer {
+namespace {
+
+TEST(History, KeepsTheNewestSamplesOldestFirst) {
+  History h(4);
+  for (int i = 0; i < 6; ++i) h.push(i, 10.0 * i);
+  ASSERT_EQ(h.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(h.t(i), static_cast<double>(i + 2));
+    EXPECT_EQ(h.v(i), 10.0 * static_cast<double>(i + 2));
+  }
+  h.clear();
+  EXPECT_EQ(h.size(), 0u);
+}
+
+TEST(ViewerModel, LatestValueAndHistoryPerSignal) {
+  ViewerModel m(1.0, 100.0);
+  EXPECT_FALSE(m.has("a"));
+  EXPECT_EQ(m.get("a", 7.0), 7.0);
+  for (int k = 0; k < 300; ++k) {
+    m.begin_sample(0.01 * k, 100.0 + 0.01 * k);
+    m.set("a", k);
+  }
+  EXPECT_EQ(m.get("a"), 299.0);
+  ASSERT_NE(m.channel("a"), nullptr);
+  EXPECT_EQ(m.channel("a")->history.size(), 100u);  // 1 s at 100 Hz
+  EXPECT_NEAR(m.time_s(), 2.99, 1e-12);
+}
+
+TEST(ViewerModel, SameTimeFromTwoTopicsDoesNotDuplicateHistory) {
+  ViewerModel m;
+  m.begin_sample(1.0, 0.0);
+  m.set("a", 1.0);
+  m.begin_sample(1.0, 0.0);
+  m.set("a", 2.0);
+  EXPECT_EQ(m.get("a"), 2.0);
+  EXPECT_EQ(m.channel("a")->history.size(), 1u);
+}
+
+TEST(ViewerModel, ReceivingUsesTheCallersWallClock) {
+  ViewerModel m;
+  EXPECT_FALSE(m.receiving(0.0));
+  EXPECT_TRUE(std::isinf(m.silence_s(5.0)));
+  m.begin_sample(0.0, 10.0);
+  EXPECT_TRUE(m.receiving(10.5));
+  EXPECT_FALSE(m.receiving(11.5));
+  EXPECT_DOUBLE_EQ(m.silence_s(13.0), 3.0);
+}
+
+TEST(ViewerModel, SimulatorRestartClearsHistoriesAndIsCounted) {
+  ViewerModel m;
+  for (int k = 0; k < 500; ++k) {
+    m.begin_sample(0.01 * k, 0.01 * k);
+    m.set("a", 1.0);
+  }
+  m.status().sim_time_s = 4.99;
+  m.status().received = true;
+  m.status().scenario = "demo";
+  // Jitter between topics (a slightly older time) is not a restart.
+  m.begin_sample(4.9, 5.0);
+  EXPECT_EQ(m.restarts(), 0u);
+  // A new run starts again at t = 0.
+  m.begin_sample(0.0, 6.0);
+  m.set("b", 2.0);
+  EXPECT_EQ(m.restarts(), 1u);
+  EXPECT_FALSE(m.has("a"));
+  EXPECT_TRUE(m.has("b"));
+  EXPECT_FALSE(m.status().received);
+  EXPECT_EQ(m.status().scenario, "demo");
+  EXPECT_EQ(m.time_s(), 0.0);
+}
+
+// The viewer's drawing kinematics against the generated plant's own tool-tip output.
+TEST(Geometry, TipMatchesThePlantModel) {
+  const Geometry g = Geometry::plant_defaults();
+  gen::plant::Model pm;
+  gen::plant::initialize(pm);
+  const double cases[][10] = {
+      // x, y, z, roll, pitch, yaw, slew, boom, arm, tool
+      {0, 0, 1.3, 0, 0, 0, 0, 0, 0, 0},
+      {12.0, -3.0, 1.25, 0.05, -0.03, 0.4, -1.5708, 0.5, -1.5, -0.4},
+      {-4.0, 2.0, 1.35, -0.1, 0.08, -2.0, 2.0, 1.0, -0.3, 0.9},
+  };
+  for (const auto& c : cases) {
+    pm.X.x_W_m = c[0];
+    pm.X.y_W_m = c[1];
+    pm.X.z_W_m = c[2];
+    pm.X.roll_rad = c[3];
+    pm.X.pitch_rad = c[4];
+    pm.X.yaw_rad = c[5];
+    pm.X.joint_slew_rad = c[6];
+    pm.X.joint_boom_rad = c[7];
+    pm.X.joint_arm_rad = c[8];
+    pm.X.joint_tool_rad = c[9];
+    gen::plant::outputs(pm);
+    const Links l = forward_kinematics(g, {c[0], c[1], c[2], c[3], c[4], c[5]}, {c[6], c[7], c[8], c[9]});
+    EXPECT_NEAR(l.tip_W.x, pm.Y.tool_tip_x_W_m, 1e-9);
+    EXPECT_NEAR(l.tip_W.y, pm.Y.tool_tip_y_W_m, 1e-9);
+    EXPECT_NEAR(l.tip_W.z, pm.Y.tool_tip_z_W_m, 1e-9);
+  }
+}
+
+TEST(Geometry, DescriptionParametersOverrideTheDefaults) {
+  Geometry g = Geometry::plant_defaults();
+  EXPECT_TRUE(g.set_parameter("boom_length_m", 5.0));
+  EXPECT_EQ(g.boom_length_m, 5.0);
+  EXPECT_FALSE(g.set_parameter("chassis_mass_kg", 1.0));
+  EXPECT_FALSE(g.set_parameter("arm_length_m", NAN));
+  EXPECT_EQ(g.arm_length_m, Geometry::plant_defaults().arm_length_m);
+}
+
+class ConfigFile : public ::testing::Test {
+ protected:
+  std::string write(const std::string& text) {
+    path_ = std::filesystem::temp_directory_path() /
+            ("viewer_config_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml");
+    std::ofstream(path_) << text;
+    return path_.string();
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+  std::filesystem::path path_;
+};
+
+TEST_F(ConfigFile, ReplacesPlotsAndSceneNames) {
+  const ViewerConfig c =
+      load_config(write("window_s: 10\n"
+                        "plots:\n"
+                        "  - title: Speed\n"
+                        "    unit: km/h\n"
+                        "    series:\n"
+                        "      - {signal: chassis.vx_B_mps, label: v, scale: 3.6}\n"
+                        "      - {signal: ref.speed_mps, dashed: true, scale: 3.6}\n"
+                        "scene:\n"
+                        "  tool_ref_x: my.ref_x\n"));
+  EXPECT_EQ(c.window_s, 10.0);
+  ASSERT_EQ(c.plots.size(), 1u);
+  EXPECT_EQ(c.plots[0].unit, "km/h");
+  ASSERT_EQ(c.plots[0].series.size(), 2u);
+  EXPECT_EQ(c.plots[0].series[1].label, "ref.speed_mps");
+  EXPECT_TRUE(c.plots[0].series[1].dashed);
+  EXPECT_EQ(c.plots[0].series[0].scale, 3.6);
+  EXPECT_EQ(c.scene.tool_ref_x, "my.ref_x");
+  EXPECT_EQ(c.scene.tool_ref_y, SceneSpec{}.tool_ref_y);
+}
+
+TEST_F(ConfigFile, UnknownKeyNamesFileLineAndKey) {
+  const std::string path = write("plots:\n  - title: A\n    series:\n      - {signal: a, colour: red}\n");
+  try {
+    load_config(path);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find(":4:"), std::string::npos) << what;
+    EXPECT_NE(what.find("colour"), std::string::npos) << what;
+  }
+}
+
+TEST(DefaultConfig, HasTheIssuesPanels) {
+  const ViewerConfig c = default_config();
+  ASSERT_EQ(c.plots.size(), 5u);
+  int desired = 0;
+  for (const SeriesSpec& s : c.plots[1].series) desired += s.dashed;
+  EXPECT_EQ(desired, 4);  // one desired velocity per joint
+}
+
+TEST(Frame, TrackingErrorsFromReferences) {
+  ViewerModel m;
+  const Geometry g = Geometry::plant_defaults();
+  const SceneSpec spec;
+  Trail tip, ref;
+  m.begin_sample(1.0, 1.0);
+  m.set("chassis.x_W_m", 10.0);
+  m.set("chassis.y_W_m", 0.0);
+  m.set("chassis.z_W_m", 1.3);
+  SceneInput in = make_scene(m, g, spec, tip, ref, false);
+  EXPECT_FALSE(in.has_tool_ref);
+  EXPECT_FALSE(m.has("view.tool_error_m"));
+
+  // A reference 0.5 m above the tip, and one 3 m beside the chassis.
+  const Vec3 tip_W = in.links.tip_W;
+  m.begin_sample(1.01, 1.01);
+  m.set(spec.tool_ref_x, tip_W.x);
+  m.set(spec.tool_ref_y, tip_W.y);
+  m.set(spec.tool_ref_z, tip_W.z + 0.5);
+  m.set(spec.vehicle_ref_x, 10.0);
+  m.set(spec.vehicle_ref_y, 3.0);
+  in = make_scene(m, g, spec, tip, ref, false);
+  EXPECT_TRUE(in.has_tool_ref);
+  EXPECT_TRUE(in.has_vehicle_ref);
+  EXPECT_FALSE(in.has_obstacle);
+  EXPECT_NEAR(m.get("view.tool_error_m"), 0.5, 1e-9);
+  EXPECT_NEAR(m.get("view.vehicle_error_m"), 3.0, 1e-9);
+}
+
+TEST(Trail, SkipsTinyStepsAndKeepsTheNewest) {
+  Trail t(3, 0.1);
+  t.push({0, 0, 0});
+  t.push({0.01, 0, 0});
+  EXPECT_EQ(t.points().size(), 1u);
+  for (int i = 1; i <= 4; ++i) t.push({static_cast<double>(i), 0, 0});
+  ASSERT_EQ(t.points().size(), 3u);
+  EXPECT_EQ(t.points().front().x, 2.0);
+  EXPECT_EQ(t.points().back().x, 4.0);
+}
+
+}  // namespace
+}  // namespace vmsim::viewer
