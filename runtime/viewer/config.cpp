@@ -1,5 +1,6 @@
 #include "runtime/viewer/config.h"
 
+#include <algorithm>
 #include <numbers>
 
 #include "runtime/scenario/config_node.h"
@@ -27,7 +28,7 @@ ViewerConfig default_config() {
   for (const char* j : kJoints) {
     const std::string s = j;
     qd.series.push_back({"joint." + s + ".velocity_radps", s, kDeg, false});
-    qd.series.push_back({"ref.joint_" + s + "_rate_radps", s + " des", kDeg, true});
+    qd.series.push_back({"rate_ref_" + s + "_radps", s + " des", kDeg, true});
     p.series.push_back({"hyd." + s + ".p_a_pa", s + " A", kBar, false});
     p.series.push_back({"hyd." + s + ".p_b_pa", s + " B", kBar, true});
     q.series.push_back({"hyd." + s + ".q_a_m3ps", s, kLpm, false});
@@ -37,8 +38,10 @@ ViewerConfig default_config() {
   c.plots.push_back(std::move(q));
   c.plots.push_back({"Tracking errors",
                      "m",
-                     {{"view.tool_error_m", "end effector |tip - ref|", 1.0, false},
-                      {"view.vehicle_error_m", "vehicle |CoG - ref|", 1.0, false}}});
+                     {{"err.vehicle_lateral_m", "vehicle lateral", 1.0, false},
+                      {"err.ee_lateral_m", "end effector lateral", 1.0, false},
+                      {"err.ee_lateral_preview_m", "end effector, preview", 1.0, true},
+                      {"view.tool_error_m", "end effector |tip - ref|", 1.0, false}}});
   return c;
 }
 
@@ -70,13 +73,26 @@ ViewerConfig load_config(const std::string& path) {
       const char* key;
       std::string SceneSpec::*member;
     };
-    static constexpr Key kKeys[] = {
-        {"vehicle_ref_x", &SceneSpec::vehicle_ref_x},    {"vehicle_ref_y", &SceneSpec::vehicle_ref_y},
-        {"tool_ref_x", &SceneSpec::tool_ref_x},          {"tool_ref_y", &SceneSpec::tool_ref_y},
-        {"tool_ref_z", &SceneSpec::tool_ref_z},          {"obstacle_x", &SceneSpec::obstacle_x},
-        {"obstacle_y", &SceneSpec::obstacle_y},          {"obstacle_radius", &SceneSpec::obstacle_radius},
-        {"automation_mode", &SceneSpec::automation_mode}};
+    static constexpr Key kKeys[] = {{"road_vehicle_lateral", &SceneSpec::road_vehicle_lateral},
+                                    {"road_kappa", &SceneSpec::road_kappa},
+                                    {"road_s", &SceneSpec::road_s},
+                                    {"road_heading_error", &SceneSpec::road_heading_error},
+                                    {"vehicle_ref_lateral", &SceneSpec::vehicle_ref_lateral},
+                                    {"tool_lateral", &SceneSpec::tool_lateral},
+                                    {"tool_ref_lateral", &SceneSpec::tool_ref_lateral},
+
+                                    {"vehicle_ref_x", &SceneSpec::vehicle_ref_x},
+                                    {"vehicle_ref_y", &SceneSpec::vehicle_ref_y},
+                                    {"tool_ref_x", &SceneSpec::tool_ref_x},
+                                    {"tool_ref_y", &SceneSpec::tool_ref_y},
+                                    {"tool_ref_z", &SceneSpec::tool_ref_z},
+                                    {"obstacle_x", &SceneSpec::obstacle_x},
+                                    {"obstacle_y", &SceneSpec::obstacle_y},
+                                    {"obstacle_radius", &SceneSpec::obstacle_radius},
+                                    {"automation_mode", &SceneSpec::automation_mode}};
     for (const Key& k : kKeys) s.*k.member = sn->string(k.key, s.*k.member);
+    s.ref_point_behind_cog_m =
+        sn->number("ref_point_behind_cog_m", -20.0, 20.0, "m", s.ref_point_behind_cog_m);
     sn->done();
   }
   root.done();

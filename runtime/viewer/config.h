@@ -22,8 +22,20 @@ struct PlotSpec {
   std::vector<SeriesSpec> series;
 };
 
-/// Signal names the 3D view reads for references and the obstacle. Empty: not drawn.
+/// Signal names the 3D view reads for the road, the references and the obstacle. A reference is
+/// drawn when its signals arrive: in road coordinates (the shared-control road task's lateral
+/// offsets, + left) or in world coordinates.
 struct SceneSpec {
+  // The road: arc length and lateral offset of the vehicle reference point, the curvature there
+  // and the chassis heading relative to the road. Missing: a straight road along world x.
+  std::string road_s = "road.s_m", road_vehicle_lateral = "road.vehicle_lateral_m",
+              road_kappa = "road.kappa_1pm";
+  std::string road_heading_error = "err.heading_rad";
+  double ref_point_behind_cog_m = 2.5;  ///< [m] where road.vehicle_lateral_m is measured (rear axle)
+  // References in road coordinates.
+  std::string vehicle_ref_lateral = "ref.vehicle_lateral_m";
+  std::string tool_lateral = "road.ee_lateral_m", tool_ref_lateral = "ref.ee_lateral_m";
+  // References in world coordinates.
   std::string vehicle_ref_x = "ref.vehicle_x_W_m", vehicle_ref_y = "ref.vehicle_y_W_m";
   std::string tool_ref_x = "ref.tool_x_W_m", tool_ref_y = "ref.tool_y_W_m", tool_ref_z = "ref.tool_z_W_m";
   std::string obstacle_x = "obstacle.x_W_m", obstacle_y = "obstacle.y_W_m",

@@ -3,6 +3,7 @@
 #include <ros_types.h>
 #include <vmsim_types.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>

@@ -35,6 +35,13 @@ std::array<double, 4> joint_angles(const ViewerModel& m);
 /// and view.vehicle_error_m (horizontal |CoG - vehicle ref|) into the model when the
 /// references are there. Trails get the new tip and reference positions.
 SceneInput make_scene(ViewerModel& m, const Geometry& g, const SceneSpec& spec, Trail& tip_trail,
-                      Trail& ref_trail, bool stale);
+                      Trail& ref_trail, Trail& tool_ref_trail, bool stale);
+
+/// The road's centre line around the vehicle: from the road task's signals (lateral offset of the
+/// reference point, curvature, heading error; a local arc), else straight along world x at y = 0.
+/// Points every 2 m from 60 m behind to 150 m ahead, aligned to the road's arc length so that
+/// markings stay in place. heading_rad: the road's heading at the vehicle.
+std::vector<Vec3> road_centre_line(const ViewerModel& m, const SceneSpec& spec, const Links& links,
+                                   double& heading_rad, bool& from_signals);
 
 }  // namespace vmsim::viewer

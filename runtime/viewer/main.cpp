@@ -146,7 +146,7 @@ int run(const Options& o) {
   {
     SceneRenderer scene;
     Camera camera;
-    Trail tip_trail, ref_trail;
+    Trail tip_trail, ref_trail, tool_ref_trail;
     std::uint64_t restarts_seen = 0;
     const double start_wall = wall_now_s();
     double first_sample_t = NAN;
@@ -172,11 +172,13 @@ int run(const Options& o) {
         restarts_seen = model.restarts();
         tip_trail.clear();
         ref_trail.clear();
+        tool_ref_trail.clear();
         first_sample_t = NAN;
       }
       if (model.samples() > 0 && std::isnan(first_sample_t)) first_sample_t = model.time_s();
       const bool live = model.receiving(wall);
-      const SceneInput input = make_scene(model, geometry, cfg.scene, tip_trail, ref_trail, !live);
+      const SceneInput input =
+          make_scene(model, geometry, cfg.scene, tip_trail, ref_trail, tool_ref_trail, !live);
 
       int w = 0, h = 0;
       SDL_GL_GetDrawableSize(window, &w, &h);

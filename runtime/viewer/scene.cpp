@@ -27,7 +27,6 @@ constexpr std::array<float, 3> kObstacle{0.85f, 0.10f, 0.10f};
 constexpr std::array<float, 3> kTrail{0.85f, 0.30f, 0.85f};
 
 constexpr double kRoadHalfWidth_m = 3.5;
-constexpr double kRoadHalfLength_m = 150.0;
 
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 pos;
@@ -262,14 +261,19 @@ void SceneRenderer::add_sphere(Vec3 c, double r, const std::array<float, 3>& col
 }
 
 void SceneRenderer::add_ribbon(const std::vector<Vec3>& pts, double hw, double lift,
-                               const std::array<float, 3>& col) {
+                               const std::array<float, 3>& col, double offset, double dash_m) {
+  double along = 0.0;
   for (size_t i = 1; i < pts.size(); ++i) {
     const Vec3 a = pts[i - 1], b = pts[i];
     const Vec3 d = b - a;
-    if (dot(d, d) < 1e-8) continue;
-    const Vec3 side = hw * normalized(cross({0, 0, 1}, d));
-    const Vec3 up{0, 0, lift};
-    add_quad(a - side + up, b - side + up, b + side + up, a + side + up, col);
+    const double len = std::sqrt(dot(d, d));
+    if (len < 1e-4) continue;
+    const double a_along = along;
+    along += len;
+    if (dash_m > 0.0 && static_cast<long>(std::floor(a_along / dash_m)) % 2 != 0) continue;
+    const Vec3 left = normalized(cross({0, 0, 1}, d));
+    const Vec3 side = hw * left, shift = offset * left + Vec3{0, 0, lift};
+    add_quad(a - side + shift, b - side + shift, b + side + shift, a + side + shift, col);
   }
 }
 
@@ -279,17 +283,13 @@ void SceneRenderer::build(const SceneInput& in) {
   const Links& l = in.links;
   const double cx = l.chassis.p.x;
 
-  // Road along world x around the machine, grass beside it, markings anchored to the world.
-  const double x0 = cx - kRoadHalfLength_m, x1 = cx + kRoadHalfLength_m;
-  add_quad({x0, -kRoadHalfWidth_m, 0}, {x1, -kRoadHalfWidth_m, 0}, {x1, kRoadHalfWidth_m, 0},
-           {x0, kRoadHalfWidth_m, 0}, kRoad);
-  add_quad({x0, kRoadHalfWidth_m, 0}, {x1, kRoadHalfWidth_m, 0}, {x1, 60, 0}, {x0, 60, 0}, kGrass);
-  add_quad({x0, -60, 0}, {x1, -60, 0}, {x1, -kRoadHalfWidth_m, 0}, {x0, -kRoadHalfWidth_m, 0}, kGrass);
-  for (double y : {-kRoadHalfWidth_m + 0.2, kRoadHalfWidth_m - 0.2})
-    add_quad({x0, y - 0.08, 0.01}, {x1, y - 0.08, 0.01}, {x1, y + 0.08, 0.01}, {x0, y + 0.08, 0.01},
-             kMarking);
-  for (double x = std::floor(x0 / 10.0) * 10.0; x < x1; x += 10.0)
-    add_quad({x, -0.06, 0.01}, {x + 4.0, -0.06, 0.01}, {x + 4.0, 0.06, 0.01}, {x, 0.06, 0.01}, kMarking);
+  // The road along its centre line, grass around it, markings (dashes anchored to the road).
+  add_quad({cx - 400, l.chassis.p.y - 400, -0.02}, {cx + 400, l.chassis.p.y - 400, -0.02},
+           {cx + 400, l.chassis.p.y + 400, -0.02}, {cx - 400, l.chassis.p.y + 400, -0.02}, kGrass);
+  add_ribbon(in.road_centre_W, kRoadHalfWidth_m, 0.0, kRoad);
+  for (double side : {-1.0, 1.0})
+    add_ribbon(in.road_centre_W, 0.08, 0.01, kMarking, side * (kRoadHalfWidth_m - 0.2));
+  add_ribbon(in.road_centre_W, 0.06, 0.01, kMarking, 0.0, 4.0);
 
   // Truck, in the chassis frame (origin at the centre of gravity, road at z = -cog_height).
   const Pose& C = l.chassis;
@@ -317,6 +317,7 @@ void SceneRenderer::build(const SceneInput& in) {
 
   // References and the obstacle.
   if (in.tip_trail_W.size() > 1) add_ribbon(in.tip_trail_W, 0.04, 0.0, kTrail);
+  if (in.tool_ref_trail_W.size() > 1) add_ribbon(in.tool_ref_trail_W, 0.05, 0.03, kToolRef);
   if (in.has_tool_ref) {
     add_sphere(in.tool_ref_W, 0.25, kToolRef);
     add_box(Pose{{1, 0, 0, 0, 1, 0, 0, 0, 1}, {in.tool_ref_W.x, in.tool_ref_W.y, 0.0}}, {-0.03, -0.03, 0.0},

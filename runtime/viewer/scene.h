@@ -27,8 +27,11 @@ struct Camera {
 struct SceneInput {
   Links links;
   Geometry geometry;
+  std::vector<Vec3> road_centre_W;  ///< centre line of the road, in order of travel (z = 0)
+  bool road_from_signals = false;   ///< true: from the road task's signals; false: straight along x
   bool has_tool_ref = false;
   Vec3 tool_ref_W;
+  std::vector<Vec3> tool_ref_trail_W;  ///< recent end-effector reference points
   bool has_vehicle_ref = false;
   std::vector<Vec3> vehicle_ref_path_W;  ///< recent reference points, oldest first
   Vec3 vehicle_ref_W;
@@ -65,8 +68,10 @@ class SceneRenderer {
   void add_cylinder(const Pose& frame, int axis, Vec3 from, double length, double radius,
                     const std::array<float, 3>& colour);
   void add_sphere(Vec3 centre, double radius, const std::array<float, 3>& colour);
+  /// A flat band along a polyline, `offset` to its left, `lift` above z; with dash_m > 0 only
+  /// every other dash_m of it.
   void add_ribbon(const std::vector<Vec3>& points, double half_width, double lift,
-                  const std::array<float, 3>& colour);
+                  const std::array<float, 3>& colour, double offset = 0.0, double dash_m = 0.0);
   void build(const SceneInput& in);
 
   std::vector<Vertex> vertices_;

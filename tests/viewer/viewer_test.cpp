@@ -180,33 +180,83 @@ TEST(DefaultConfig, HasTheIssuesPanels) {
   EXPECT_EQ(desired, 4);  // one desired velocity per joint
 }
 
-TEST(Frame, TrackingErrorsFromReferences) {
+TEST(Frame, WorldReferencesGiveTheTipError) {
   ViewerModel m;
   const Geometry g = Geometry::plant_defaults();
   const SceneSpec spec;
-  Trail tip, ref;
+  Trail tip, ref, tool_ref;
   m.begin_sample(1.0, 1.0);
   m.set("chassis.x_W_m", 10.0);
   m.set("chassis.y_W_m", 0.0);
   m.set("chassis.z_W_m", 1.3);
-  SceneInput in = make_scene(m, g, spec, tip, ref, false);
+  SceneInput in = make_scene(m, g, spec, tip, ref, tool_ref, false);
   EXPECT_FALSE(in.has_tool_ref);
+  EXPECT_FALSE(in.has_vehicle_ref);
+  EXPECT_FALSE(in.road_from_signals);
   EXPECT_FALSE(m.has("view.tool_error_m"));
 
-  // A reference 0.5 m above the tip, and one 3 m beside the chassis.
+  // A reference 0.5 m above the tip.
   const Vec3 tip_W = in.links.tip_W;
   m.begin_sample(1.01, 1.01);
   m.set(spec.tool_ref_x, tip_W.x);
   m.set(spec.tool_ref_y, tip_W.y);
   m.set(spec.tool_ref_z, tip_W.z + 0.5);
-  m.set(spec.vehicle_ref_x, 10.0);
-  m.set(spec.vehicle_ref_y, 3.0);
-  in = make_scene(m, g, spec, tip, ref, false);
+  in = make_scene(m, g, spec, tip, ref, tool_ref, false);
   EXPECT_TRUE(in.has_tool_ref);
-  EXPECT_TRUE(in.has_vehicle_ref);
   EXPECT_FALSE(in.has_obstacle);
   EXPECT_NEAR(m.get("view.tool_error_m"), 0.5, 1e-9);
-  EXPECT_NEAR(m.get("view.vehicle_error_m"), 3.0, 1e-9);
+}
+
+// Road-frame references (the shared-control road task): on a straight road along +y the
+// reference markers sit beside the machine by (reference - actual) lateral offset, to the left.
+TEST(Frame, RoadReferencesOnAStraightRoad) {
+  ViewerModel m;
+  const Geometry g = Geometry::plant_defaults();
+  const SceneSpec spec;
+  Trail tip, ref, tool_ref;
+  const double yaw = 1.5707963267948966;  // driving along +y, road heading the same
+  m.begin_sample(2.0, 2.0);
+  m.set("chassis.x_W_m", 5.0);
+  m.set("chassis.y_W_m", 20.0);
+  m.set("chassis.yaw_rad", yaw);
+  m.set(spec.road_heading_error, 0.0);
+  m.set(spec.road_s, 17.5);
+  m.set(spec.road_vehicle_lateral, -5.0);  // 5 m right of the centre line, which is at x = 0
+  m.set(spec.vehicle_ref_lateral, -4.0);
+  m.set(spec.tool_lateral, -9.0);
+  m.set(spec.tool_ref_lateral, -8.5);
+  const SceneInput in = make_scene(m, g, spec, tip, ref, tool_ref, false);
+  ASSERT_TRUE(in.road_from_signals);
+  ASSERT_TRUE(in.has_vehicle_ref);
+  ASSERT_TRUE(in.has_tool_ref);
+  // Reference point 2.5 m behind the CoG (y = 17.5), 1 m further left (x - 1).
+  EXPECT_NEAR(in.vehicle_ref_W.x, 4.0, 1e-9);
+  EXPECT_NEAR(in.vehicle_ref_W.y, 17.5, 1e-9);
+  EXPECT_NEAR(in.tool_ref_W.x, in.links.tip_W.x - 0.5, 1e-9);
+  EXPECT_NEAR(in.tool_ref_W.y, in.links.tip_W.y, 1e-9);
+  // The centre line runs along x = 0, its stations on whole multiples of 2 m of arc length.
+  ASSERT_GT(in.road_centre_W.size(), 50u);
+  for (const Vec3& p : in.road_centre_W) EXPECT_NEAR(p.x, 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(in.road_centre_W.front().y, 2.0), 0.0, 1e-9);  // s = y here
+  EXPECT_LT(in.road_centre_W.front().y, 17.5 - 50.0);
+  EXPECT_GT(in.road_centre_W.back().y, 17.5 + 100.0);
+}
+
+TEST(Frame, RoadCentreLineFollowsTheCurvature) {
+  ViewerModel m;
+  const SceneSpec spec;
+  m.begin_sample(0.0, 0.0);
+  m.set(spec.road_heading_error, 0.0);
+  m.set(spec.road_vehicle_lateral, 0.0);
+  m.set(spec.road_kappa, 0.01);  // 100 m radius, to the left
+  m.set(spec.road_s, 0.0);
+  Links l;
+  l.chassis.p = {spec.ref_point_behind_cog_m, 0.0, 1.3};  // reference point at the origin
+  double heading = 0.0;
+  bool from_signals = false;
+  const auto pts = road_centre_line(m, spec, l, heading, from_signals);
+  ASSERT_TRUE(from_signals);
+  for (const Vec3& p : pts) EXPECT_NEAR(std::hypot(p.x, p.y - 100.0), 100.0, 1e-9);  // on the circle
 }
 
 TEST(Trail, SkipsTinyStepsAndKeepsTheNewest) {
