@@ -38,6 +38,7 @@ struct Options {
   std::string screenshot;
   long frames = -1;
   double after_s = -1.0;
+  unsigned after_restarts = 0;
   double fail_if_no_data_s = -1.0;
   int width = 1280, height = 800;
   double fps = 60.0;
@@ -154,6 +155,8 @@ int run(const Options& o) {
     const double period_s = 1.0 / o.fps;
     double next_frame = start_wall;
     bool quit = false;
+    double work_ms_sum = 0.0, work_ms_max = 0.0;
+    long frames_done = 0;
     for (long frame = 0; !quit; ++frame) {
       SDL_Event ev;
       while (SDL_PollEvent(&ev)) {
@@ -170,12 +173,19 @@ int run(const Options& o) {
       feed.poll(model, geometry, cfg.scene, wall);
       if (model.restarts() != restarts_seen) {
         restarts_seen = model.restarts();
+        std::printf("vmsim-viewer: simulator restart seen (%llu so far)\n",
+                    static_cast<unsigned long long>(restarts_seen));
+        std::fflush(stdout);
         tip_trail.clear();
         ref_trail.clear();
         tool_ref_trail.clear();
         first_sample_t = NAN;
       }
-      if (model.samples() > 0 && std::isnan(first_sample_t)) first_sample_t = model.time_s();
+      if (model.samples() > 0 && std::isnan(first_sample_t)) {
+        first_sample_t = model.time_s();
+        std::printf("vmsim-viewer: receiving, first sample at simulation time %.3f s\n", first_sample_t);
+        std::fflush(stdout);
+      }
       const bool live = model.receiving(wall);
       const SceneInput input =
           make_scene(model, geometry, cfg.scene, tip_trail, ref_trail, tool_ref_trail, !live);
@@ -241,31 +251,38 @@ int run(const Options& o) {
 
       // Screenshot: after N frames, or once S seconds of simulation time have been received.
       const bool by_frames = o.frames >= 0 && frame + 1 >= o.frames;
-      const bool by_time =
-          o.after_s >= 0 && !std::isnan(first_sample_t) && model.time_s() - first_sample_t >= o.after_s;
-      const bool no_data =
-          o.fail_if_no_data_s >= 0 && model.samples() == 0 && wall - start_wall > o.fail_if_no_data_s;
+      const bool by_time = o.after_s >= 0 && !std::isnan(first_sample_t) &&
+                           model.restarts() >= o.after_restarts &&
+                           model.time_s() - first_sample_t >= o.after_s;
+      const double silent_s = model.samples() == 0 ? wall - start_wall : model.silence_s(wall);
+      const bool no_data = o.fail_if_no_data_s >= 0 && silent_s > o.fail_if_no_data_s;
       if (!o.screenshot.empty() && (by_frames || by_time || no_data)) {
         if (!write_screenshot(o.screenshot, w, h)) {
           std::fprintf(stderr, "vmsim-viewer: cannot write %s\n", o.screenshot.c_str());
           rc = 1;
         } else {
-          std::printf("vmsim-viewer: wrote %s (%dx%d) at frame %ld, simulation time %.2f s, %llu samples\n",
-                      o.screenshot.c_str(), w, h, frame + 1, model.time_s(),
-                      static_cast<unsigned long long>(model.samples()));
+          std::printf(
+              "vmsim-viewer: wrote %s (%dx%d) at frame %ld, simulation time %.2f s, %llu samples, "
+              "%llu restarts\n",
+              o.screenshot.c_str(), w, h, frame + 1, model.time_s(),
+              static_cast<unsigned long long>(model.samples()),
+              static_cast<unsigned long long>(model.restarts()));
         }
         quit = true;
       } else if (by_frames || by_time) {
         quit = true;
       }
       if (no_data) {
-        std::fprintf(stderr, "vmsim-viewer: nothing received on DDS domain %u in %.1f s\n", o.dds.domain_id,
+        std::fprintf(stderr, "vmsim-viewer: nothing received on DDS domain %u for %.1f s\n", o.dds.domain_id,
                      o.fail_if_no_data_s);
         rc = kExitNoData;
         quit = true;
       }
       SDL_GL_SwapWindow(window);
       frame_ms = 1000.0 * (wall_now_s() - t_frame0);
+      work_ms_sum += frame_ms;
+      work_ms_max = std::max(work_ms_max, frame_ms);
+      frames_done = frame + 1;
       // Pace to the frame rate (vsync may be absent, e.g. under Xvfb).
       next_frame += period_s;
       const double now = wall_now_s();
@@ -274,6 +291,11 @@ int run(const Options& o) {
       else
         next_frame = now;
     }
+    const double elapsed_s = wall_now_s() - start_wall;
+    std::printf(
+        "vmsim-viewer: %ld frames in %.2f s (%.1f frames/s); work per frame mean %.1f ms, max %.1f ms\n",
+        frames_done, elapsed_s, static_cast<double>(frames_done) / std::max(elapsed_s, 1e-9),
+        work_ms_sum / static_cast<double>(std::max<long>(frames_done, 1)), work_ms_max);
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplSDL2_Shutdown();
@@ -304,6 +326,8 @@ int main(int argc, char** argv) {
   app.add_option("--frames", o.frames, "stop after this many frames")->check(CLI::NonNegativeNumber);
   app.add_option("--after", o.after_s, "stop once this much simulation time [s] has been received")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--after-restarts", o.after_restarts,
+                 "with --after: count only after this many simulator restarts were seen");
   app.add_option("--headless-fail-if-no-data", o.fail_if_no_data_s,
                  "exit with code 3 when nothing arrived within this many wall seconds")
       ->check(CLI::NonNegativeNumber);

@@ -10,6 +10,6 @@ if(VMSIM_VIEWER_MISSING)
 else()
   add_test(NAME viewer.screenshot
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh $<TARGET_FILE:vmsim-viewer>
-                   $<TARGET_FILE:vmsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/screenshot)
+                   $<TARGET_FILE:vmsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/screenshot /usr/bin/python3)
   set_tests_properties(viewer.screenshot PROPERTIES LABELS viewer TIMEOUT 600 RUN_SERIAL ON)
 endif()

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# vmsim-viewer under Xvfb with Mesa's software renderer, fed by a running simulation over DDS
+# (loopback, a test domain). Checks, from screenshots (check_screenshot.py):
+#   1. no simulator: the NO DATA banner, empty plots, exit code 3 (--headless-fail-if-no-data);
+#   2. a simulator, stopped and started again (a restart): after 4 s of the new run's data the
+#      machine is drawn, the plots have lines and the status says RECEIVING.
+# Usage: screenshot_test.sh VIEWER VMSIM SOURCE_DIR WORK_DIR PYTHON
+set -euo pipefail
+viewer=$1 vmsim=$2 src=$3 work=$4 py=$5
+fail() { echo "FAIL: $*" >&2; exit 1; }
+command -v xvfb-run >/dev/null || fail "xvfb-run not found (package xvfb; run ci/setup)"
+"$py" -c "import numpy, PIL" 2>/dev/null || fail "$py lacks numpy or PIL (python3-numpy, python3-pil; run ci/setup)"
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+
+# A domain of its own per run, so parallel test runs on one machine do not see each other.
+domain=$((150 + $$ % 80))
+sed "s/@DOMAIN@/$domain/" "$src/tests/viewer/viewer_scenario.yaml" > scenario.yaml
+export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
+run_viewer() { xvfb-run -a -s "-screen 0 1280x800x24" "$viewer" --loopback --domain "$domain" "$@"; }
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
+trap cleanup EXIT
+
+echo "== 1. nothing published on domain $domain"
+set +e
+run_viewer --screenshot nodata.png --headless-fail-if-no-data 2 > nodata.log 2>&1
+rc=$?
+set -e
+cat nodata.log
+[ "$rc" -eq 3 ] || fail "viewer without data exited $rc, want 3"
+"$py" "$src/tests/viewer/check_screenshot.py" nodata.png nodata
+
+echo "== 2. a simulation, a restart, then the screenshot"
+run_viewer --screenshot viewer.png --after 4 --after-restarts 1 --headless-fail-if-no-data 120 > viewer.log 2>&1 &
+viewer_pid=$!
+"$vmsim" run scenario.yaml --mode realtime --quiet --out run1 > run1.log 2>&1 &
+sim_pid=$!
+pids=("$sim_pid")
+# Let the viewer receive the first run (the loop ends with a failure if it never does).
+for _ in $(seq 1 600); do
+  grep -q "receiving" viewer.log && break
+  kill -0 "$viewer_pid" 2>/dev/null || break
+  sleep 0.2
+done
+grep -q "receiving" viewer.log || { cat viewer.log; fail "the viewer never received the first run"; }
+sleep 1
+kill -INT "$sim_pid"
+wait "$sim_pid" || fail "first run failed: $(cat run1.log)"
+"$vmsim" run scenario.yaml --mode realtime --quiet --out run2 > run2.log 2>&1 &
+sim_pid=$!
+pids=("$sim_pid")
+set +e
+wait "$viewer_pid"
+rc=$?
+set -e
+cat viewer.log
+kill -INT "$sim_pid"
+wait "$sim_pid" || fail "second run failed: $(cat run2.log)"
+pids=()
+[ "$rc" -eq 0 ] || fail "viewer exited $rc"
+grep -q "simulator restart seen" viewer.log || fail "the viewer did not see the restart"
+grep -q "wrote viewer.png" viewer.log || fail "no screenshot written"
+"$py" "$src/tests/viewer/check_screenshot.py" viewer.png live
+echo "screenshot: $work/viewer.png"
