@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace vmsim::viewer {
 
@@ -33,6 +34,68 @@ ImU32 series_colour(const PlotSpec& spec, std::size_t k) {
   return kColours[(solid - 1) % std::size(kColours)];
 }
 
+/// One series as a polyline, decimated to the minimum and maximum per pixel column (so that
+/// oscillations stay visible and a frame costs O(width), not O(samples)). Dashed: every other
+/// 8 px of it.
+template <typename FX, typename FY>
+void draw_series(ImDrawList* dl, const History& h, const SeriesSpec& s, double t_from, FX X, FY Y,
+                 ImU32 colour) {
+  static thread_local std::vector<ImVec2> pts;  // reused: no allocation per frame once grown
+  pts.clear();
+  const float thickness = s.dashed ? 1.5f : 2.0f;
+  auto flush = [&] {
+    if (pts.size() < 2) {
+      pts.clear();
+      return;
+    }
+    if (!s.dashed) {
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour, ImDrawFlags_None, thickness);
+    } else {
+      float along = 0.0f;
+      for (std::size_t i = 1; i < pts.size(); ++i) {
+        const float dx = pts[i].x - pts[i - 1].x, dy = pts[i].y - pts[i - 1].y;
+        if (static_cast<int>(along / 8.0f) % 2 == 0) dl->AddLine(pts[i - 1], pts[i], colour, thickness);
+        along += std::sqrt(dx * dx + dy * dy);
+      }
+    }
+    pts.clear();
+  };
+  float column = -1e9f, vmin = 0.0f, vmax = 0.0f;
+  bool min_first = true;
+  auto emit_column = [&] {
+    if (column < -1e8f) return;
+    pts.emplace_back(column, min_first ? vmin : vmax);
+    if (vmin != vmax) pts.emplace_back(column, min_first ? vmax : vmin);
+  };
+  for (std::size_t i = h.lower_bound(t_from); i < h.size(); ++i) {
+    const double v = s.scale * h.v(i);
+    if (!std::isfinite(v)) {
+      emit_column();
+      column = -1e9f;
+      flush();
+      continue;
+    }
+    const float x = std::floor(X(h.t(i))), y = Y(v);
+    if (x != column) {
+      emit_column();
+      column = x;
+      vmin = vmax = y;
+      min_first = true;
+    } else {
+      if (y < vmin) {
+        vmin = y;
+        min_first = false;  // in screen y, the newest extreme goes last
+      }
+      if (y > vmax) {
+        vmax = y;
+        min_first = true;
+      }
+    }
+  }
+  emit_column();
+  flush();
+}
+
 }  // namespace
 
 void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, float width, float height) {
@@ -54,8 +117,7 @@ void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, 
   for (const SeriesSpec& s : spec.series) {
     const Channel* c = model.channel(s.signal);
     if (!c) continue;
-    for (std::size_t i = 0; i < c->history.size(); ++i) {
-      if (c->history.t(i) < t0) continue;
+    for (std::size_t i = c->history.lower_bound(t0); i < c->history.size(); ++i) {
       const double v = s.scale * c->history.v(i);
       if (!std::isfinite(v)) continue;
       lo = std::min(lo, v);
@@ -94,23 +156,7 @@ void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, 
     const Channel* c = model.channel(s.signal);
     if (!c) continue;
     const ImU32 colour = series_colour(spec, k);
-    bool have = false;
-    ImVec2 prev;
-    int segment = 0;
-    for (std::size_t i = 0; i < c->history.size(); ++i) {
-      if (c->history.t(i) < t0 - 1.0) continue;
-      const double v = s.scale * c->history.v(i);
-      if (!std::isfinite(v)) {
-        have = false;
-        continue;
-      }
-      const ImVec2 p(X(c->history.t(i)), Y(v));
-      // Dashed: every other group of 4 samples drawn.
-      if (have && (!s.dashed || (segment++ / 4) % 2 == 0))
-        dl->AddLine(prev, p, colour, s.dashed ? 1.5f : 2.0f);
-      prev = p;
-      have = true;
-    }
+    draw_series(dl, c->history, s, t0 - 1.0, X, Y, colour);
   }
   dl->PopClipRect();
   float lx = p0.x + 4.0f, ly = p0.y + 2.0f;

@@ -17,6 +17,18 @@ void History::push(double t_s, double value) {
 
 void History::clear() noexcept { head_ = size_ = 0; }
 
+std::size_t History::lower_bound(double t_s) const noexcept {
+  std::size_t lo = 0, hi = size_;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (t(mid) < t_s)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
 ViewerModel::ViewerModel(double history_s, double rate_hz)
     : history_capacity_(static_cast<std::size_t>(std::max(2.0, std::ceil(history_s * rate_hz)))) {}
 

@@ -23,6 +23,8 @@ class History {
   /// Sample i, 0 = oldest.
   double t(std::size_t i) const noexcept { return t_[index(i)]; }
   double v(std::size_t i) const noexcept { return v_[index(i)]; }
+  /// The first sample index with t(i) >= t_s (size() when none); times are non-decreasing.
+  std::size_t lower_bound(double t_s) const noexcept;
 
  private:
   std::size_t index(std::size_t i) const noexcept { return (head_ + t_.size() - size_ + i) % t_.size(); }

@@ -28,6 +28,18 @@ TEST(History, KeepsTheNewestSamplesOldestFirst) {
   EXPECT_EQ(h.size(), 0u);
 }
 
+TEST(History, LowerBoundFindsTheFirstSampleAtOrAfter) {
+  History h(8);
+  EXPECT_EQ(h.lower_bound(0.0), 0u);
+  for (int i = 0; i < 11; ++i) h.push(0.5 * i, i);  // wraps: keeps t = 1.5 .. 5.0
+  EXPECT_EQ(h.lower_bound(-1.0), 0u);
+  EXPECT_EQ(h.lower_bound(1.5), 0u);
+  EXPECT_EQ(h.lower_bound(1.6), 1u);
+  EXPECT_EQ(h.t(h.lower_bound(3.0)), 3.0);
+  EXPECT_EQ(h.lower_bound(5.0), 7u);
+  EXPECT_EQ(h.lower_bound(9.0), 8u);
+}
+
 TEST(ViewerModel, LatestValueAndHistoryPerSignal) {
   ViewerModel m(1.0, 100.0);
   EXPECT_FALSE(m.has("a"));
