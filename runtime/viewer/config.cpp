@@ -1,6 +1,8 @@
 #include "runtime/viewer/config.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "runtime/scenario/config_node.h"
@@ -43,6 +45,17 @@ ViewerConfig default_config() {
                       {"err.ee_lateral_preview_m", "end effector, preview", 1.0, true},
                       {"view.tool_error_m", "end effector |tip - ref|", 1.0, false}}});
   return c;
+}
+
+std::string automation_mode_text(const SceneSpec& scene, bool present, double value) {
+  if (!present) return "";
+  if (!std::isfinite(value)) return "invalid";
+  const double k = std::round(value);
+  if (k >= 0 && k < static_cast<double>(scene.automation_mode_labels.size()) && std::abs(value - k) < 1e-6)
+    return scene.automation_mode_labels[static_cast<std::size_t>(k)];
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", value);
+  return buf;
 }
 
 ViewerConfig load_config(const std::string& path) {
@@ -91,6 +104,10 @@ ViewerConfig load_config(const std::string& path) {
                                     {"obstacle_radius", &SceneSpec::obstacle_radius},
                                     {"automation_mode", &SceneSpec::automation_mode}};
     for (const Key& k : kKeys) s.*k.member = sn->string(k.key, s.*k.member);
+    if (auto labels = sn->get("automation_mode_labels")) {
+      s.automation_mode_labels.clear();
+      for (const ConfigNode& l : labels->items()) s.automation_mode_labels.push_back(l.as_string());
+    }
     s.ref_point_behind_cog_m =
         sn->number("ref_point_behind_cog_m", -20.0, 20.0, "m", s.ref_point_behind_cog_m);
     sn->done();

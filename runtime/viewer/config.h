@@ -40,8 +40,10 @@ struct SceneSpec {
   std::string tool_ref_x = "ref.tool_x_W_m", tool_ref_y = "ref.tool_y_W_m", tool_ref_z = "ref.tool_z_W_m";
   std::string obstacle_x = "obstacle.x_W_m", obstacle_y = "obstacle.y_W_m",
               obstacle_radius = "obstacle.radius_m";
-  /// Signal whose value is the automation mode (0 manual, 1 shared, 2 automatic; others shown as numbers).
-  std::string automation_mode = "automation.mode";
+  /// Signal whose value is the automation mode, and the text of each value (0, 1, 2 ...); values
+  /// without a text are shown as numbers. Default: the shared-control automation's design.
+  std::string automation_mode = "automation.design";
+  std::vector<std::string> automation_mode_labels{"none", "non-cooperative", "cooperative"};
 };
 
 struct ViewerConfig {
@@ -50,6 +52,9 @@ struct ViewerConfig {
   double window_s = 20.0;   ///< [s] time span of the plots
   double history_s = 60.0;  ///< [s] history kept per signal
 };
+
+/// The automation mode as text: the label of the signal's value, "" when the signal is missing.
+std::string automation_mode_text(const SceneSpec& scene, bool present, double value);
 
 /// Roll and pitch, joint velocities (desired dashed), pressures, flows, tracking errors.
 ViewerConfig default_config();

@@ -80,7 +80,7 @@ DdsFeed::~DdsFeed() {
 
 std::uint64_t DdsFeed::rejected() const noexcept { return impl_->rejected; }
 
-int DdsFeed::poll(ViewerModel& m, Geometry& g, const SceneSpec& scene, double wall_s) {
+int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
   Impl& d = *impl_;
   d.wall_s = wall_s;
   int n = 0;
@@ -150,11 +150,6 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, const SceneSpec& scene, double wa
   });
   for (dds_entity_t r : {d.signals, d.references})
     n += take<vmsim_msg_dds__Signals_>(r, [&](const vmsim_msg_dds__Signals_& s) { d.set_signals(m, s); });
-  if (const Channel* mode = m.channel(scene.automation_mode)) {
-    static constexpr const char* kModes[] = {"manual", "shared", "automatic"};
-    const long k = std::lround(mode->value);
-    m.status().automation_mode = k >= 0 && k < 3 ? kModes[k] : std::to_string(k);
-  }
   return n;
 }
 

@@ -30,7 +30,7 @@ class DdsFeed {
 
   /// Takes every waiting sample into the model (and description parameters into the geometry).
   /// wall_s: the caller's wall clock. Returns the number of samples taken.
-  int poll(ViewerModel& model, Geometry& geometry, const SceneSpec& scene, double wall_s);
+  int poll(ViewerModel& model, Geometry& geometry, double wall_s);
   /// Samples rejected (a Signals_ sample whose layout matches no description, non-finite values).
   std::uint64_t rejected() const noexcept;
 

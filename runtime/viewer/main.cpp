@@ -72,8 +72,8 @@ void handle_camera_input(Camera& cam) {
   if (io.MouseWheel != 0.0f) cam.zoom(io.MouseWheel);
 }
 
-void draw_status(const ViewerModel& m, const Options& o, double wall_s, double frame_ms,
-                 std::uint64_t rejected) {
+void draw_status(const ViewerModel& m, const ViewerConfig& cfg, const Options& o, double wall_s,
+                 double frame_ms, std::uint64_t rejected) {
   const RunStatus& s = m.status();
   const bool live = m.receiving(wall_s);
   if (live)
@@ -93,7 +93,9 @@ void draw_status(const ViewerModel& m, const Options& o, double wall_s, double f
   ImGui::Text("real-time factor  %6.3f", s.real_time_factor);
   ImGui::SameLine(480.0f);
   ImGui::Text("overruns  %llu", static_cast<unsigned long long>(s.overruns));
-  ImGui::Text("automation mode  %s", s.automation_mode.empty() ? "- (no signal)" : s.automation_mode.c_str());
+  const std::string mode =
+      automation_mode_text(cfg.scene, m.has(cfg.scene.automation_mode), m.get(cfg.scene.automation_mode));
+  ImGui::Text("automation  %s", mode.empty() ? "- (no signal)" : mode.c_str());
   ImGui::SameLine(260.0f);
   ImGui::Text("dropped samples   %llu", static_cast<unsigned long long>(s.samples_dropped));
   ImGui::SameLine(480.0f);
@@ -170,7 +172,7 @@ int run(const Options& o) {
       }
       const double wall = wall_now_s();
       const double t_frame0 = wall;
-      feed.poll(model, geometry, cfg.scene, wall);
+      feed.poll(model, geometry, wall);
       if (model.restarts() != restarts_seen) {
         restarts_seen = model.restarts();
         std::printf("vmsim-viewer: simulator restart seen (%llu so far)\n",
@@ -231,7 +233,7 @@ int run(const Options& o) {
       ImGui::SetNextWindowPos(ImVec2(0, size.y - status_h));
       ImGui::SetNextWindowSize(ImVec2(left_w, status_h));
       ImGui::Begin("Status", nullptr, kFixed);
-      draw_status(model, o, wall, frame_ms, feed.rejected());
+      draw_status(model, cfg, o, wall, frame_ms, feed.rejected());
       ImGui::End();
 
       ImGui::SetNextWindowPos(ImVec2(left_w, 0));

@@ -48,7 +48,6 @@ struct RunStatus {
   std::uint64_t samples_dropped = 0;
   std::uint32_t faults = 0;
   std::string last_fault;
-  std::string automation_mode;  ///< from the signal named by the config (automation.mode), as text
   std::string scenario;
 };
 

@@ -192,6 +192,16 @@ TEST(DefaultConfig, HasTheIssuesPanels) {
   EXPECT_EQ(desired, 4);  // one desired velocity per joint
 }
 
+TEST(DefaultConfig, AutomationModeText) {
+  const SceneSpec s;
+  EXPECT_EQ(automation_mode_text(s, false, 2.0), "");
+  EXPECT_EQ(automation_mode_text(s, true, 2.0), "cooperative");
+  EXPECT_EQ(automation_mode_text(s, true, 1.0), "non-cooperative");
+  EXPECT_EQ(automation_mode_text(s, true, 7.0), "7");
+  EXPECT_EQ(automation_mode_text(s, true, 1.5), "1.5");
+  EXPECT_EQ(automation_mode_text(s, true, NAN), "invalid");
+}
+
 TEST(Frame, WorldReferencesGiveTheTipError) {
   ViewerModel m;
   const Geometry g = Geometry::plant_defaults();
