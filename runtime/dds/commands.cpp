@@ -48,7 +48,8 @@ bool finite_in(double v, double lo, double hi) noexcept { return std::isfinite(v
 
 }  // namespace
 
-bool accept_command(CommandKind kind, const void* sample, const CommandLimits& limits, CommandValues& out) noexcept {
+bool accept_command(CommandKind kind, const void* sample, const CommandLimits& limits,
+                    CommandValues& out) noexcept {
   out.fill(0.0);
   const double steer_max = limits.max_steering_wheel_angle_rad;
   if (kind == CommandKind::kAutomation) {
@@ -85,15 +86,17 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
 
 // ---- CommandReader
 
-CommandReader::CommandReader(CommandKind kind, CommandConfig config) : kind_(kind), config_(std::move(config)) {}
+CommandReader::CommandReader(CommandKind kind, CommandConfig config)
+    : kind_(kind), config_(std::move(config)) {}
 
 CommandReader::~CommandReader() { stop(); }
 
 void CommandReader::start() {
   if (thread_.joinable()) return;
   pp_ = Participant::get(config_.domain);
-  const dds_topic_descriptor_t* type = kind_ == CommandKind::kAutomation ? &vmsim_msg_dds__AutomationCommand__desc
-                                                                         : &vmsim_msg_dds__OperatorInputs__desc;
+  const dds_topic_descriptor_t* type = kind_ == CommandKind::kAutomation
+                                           ? &vmsim_msg_dds__AutomationCommand__desc
+                                           : &vmsim_msg_dds__OperatorInputs__desc;
   reader_ = make_reader(*pp_, type, config_.topic, TopicQos::kCommand);
   waitset_ = check(dds_create_waitset(pp_->handle()), "DDS waitset");
   guard_ = check(dds_create_guardcondition(pp_->handle()), "DDS guard condition");
@@ -101,7 +104,10 @@ void CommandReader::start() {
   check(dds_waitset_attach(waitset_, rc, reader_), "DDS waitset attach");
   check(dds_waitset_attach(waitset_, guard_, 0), "DDS waitset attach");
   stop_.store(false);
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::thread([this] {
+    background_thread();
+    run();
+  });
 }
 
 void CommandReader::stop() noexcept {
@@ -150,7 +156,8 @@ bool Freshness::update(std::uint64_t count, double now_s) noexcept {
     last_count_ = count;
     last_rx_s_ = now_s;
   }
-  const bool fresh = count > 0 && now_s - last_rx_s_ <= deadline_s_;
+  age_s_ = now_s - last_rx_s_;
+  const bool fresh = count > 0 && age_s_ <= deadline_s_;
   // stale_now counts streams that were fresh once and are stale now (one that never started is no fault)
   if (fresh && stale_) {
     if (ever_fresh_) command_totals().stale_now.fetch_sub(1, std::memory_order_relaxed);
@@ -173,6 +180,7 @@ void ExternalAutomation::declare(SignalBus& bus) {
   steer_id_ = bus.add("automation.steering_wheel_angle_rad", "rad", "automation");
   speed_id_ = bus.add("automation.speed_mps", "m/s", "automation");
   fresh_id_ = bus.add("automation.command_fresh", "1", "automation");
+  age_id_ = bus.add("automation.command_age_s", "s", "automation", -1.0);
 }
 
 void ExternalAutomation::step(TaskIo& io) noexcept {
@@ -188,6 +196,7 @@ void ExternalAutomation::step(TaskIo& io) noexcept {
     io.write(speed_id_, fallback_ == Fallback::kHold ? speed_ : 0.0);
   }
   io.write(fresh_id_, fresh ? 1.0 : 0.0);
+  io.write(age_id_, fresh_.age_s());
 }
 
 // ---- DdsOperatorSource

@@ -1,5 +1,9 @@
 #include "runtime/dds/domain.h"
 
+#include <pthread.h>
+#include <sched.h>
+
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -51,6 +55,12 @@ std::string domain_xml(const DomainOptions& options) {
        "<Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>"
        "</Domain></CycloneDDS>";
   return x.str();
+}
+
+void background_thread() noexcept {
+  sched_param sp{};
+  sp.sched_priority = 0;
+  pthread_setschedparam(pthread_self(), SCHED_BATCH, &sp);
 }
 
 dds_return_t check(dds_return_t rc, const std::string& what) {
@@ -148,7 +158,8 @@ dds_qos_t* make_qos(TopicQos kind) {
   return q;
 }
 
-dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind) {
+dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
+                         TopicQos kind) {
   const dds_entity_t t = pp.topic(type, topic);
   dds_qos_t* q = make_qos(kind);
   const dds_entity_t w = dds_create_writer(pp.handle(), t, q, nullptr);
@@ -156,7 +167,8 @@ dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, co
   return check(w, "DDS writer on '" + topic + "'");
 }
 
-dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic, TopicQos kind) {
+dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
+                         TopicQos kind) {
   const dds_entity_t t = pp.topic(type, topic);
   dds_qos_t* q = make_qos(kind);
   const dds_entity_t r = dds_create_reader(pp.handle(), t, q, nullptr);

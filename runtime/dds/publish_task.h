@@ -17,20 +17,21 @@
 namespace vmsim::dds {
 
 /// The periodic topics of the `dds` task (docs/dds.md), by their scenario key.
-inline constexpr std::array<const char*, 9> kTopicKeys = {
-    "joint_states", "odom", "tf", "clock", "hydraulics", "operator_inputs", "references", "signals", "status"};
+inline constexpr std::array<const char*, 9> kTopicKeys = {"joint_states", "odom",       "tf",
+                                                          "clock",        "hydraulics", "operator_inputs",
+                                                          "references",   "signals",    "status"};
 
 /// Configuration of the `dds` task.
 struct PublishConfig {
   DomainOptions domain;
   /// Topic keys (kTopicKeys); empty: every topic whose signals the bus has.
   std::vector<std::string> topics;
-  std::vector<std::string> signals;                  ///< globs for rt/vmsim/signals
-  std::vector<std::string> references{"ref.*"};      ///< globs for rt/vmsim/references
-  std::string model = "plant";                       ///< generated model for the description and tf geometry
-  std::string scenario;                              ///< scenario name (description)
-  double rate_hz = 100.0;                            ///< [Hz] publish rate
-  std::size_t ring_rows = 256;                       ///< samples the publisher thread may lag behind
+  std::vector<std::string> signals;              ///< globs for rt/vmsim/signals
+  std::vector<std::string> references{"ref.*"};  ///< globs for rt/vmsim/references
+  std::string model = "plant";                   ///< generated model for the description and tf geometry
+  std::string scenario;                          ///< scenario name (description)
+  double rate_hz = 100.0;                        ///< [Hz] publish rate
+  std::size_t ring_rows = 256;                   ///< samples the publisher thread may lag behind
 };
 
 /// Task kind `dds`, rate class `publish` (an observer: reads this tick's signals, writes none).
@@ -56,6 +57,8 @@ class PublishTask final : public Task {
   std::uint64_t write_errors() const noexcept { return write_errors_.load(std::memory_order_relaxed); }
   /// Test hook: start() without DDS (rows are consumed and counted but not written).
   void set_dry_run(bool dry) noexcept { dry_run_ = dry; }
+  /// Test hook: the publisher thread stops draining the ring (a stalled network / thread).
+  void pause_publisher(bool paused) noexcept { paused_.store(paused); }
 
  private:
   struct Writers;
@@ -78,7 +81,7 @@ class PublishTask final : public Task {
   std::unique_ptr<Messages> msgs_;
   std::shared_ptr<Participant> pp_;
   sem_t wake_;
-  std::atomic<bool> stop_{false};
+  std::atomic<bool> stop_{false}, paused_{false};
   std::thread thread_;
   bool dry_run_ = false;
   std::int64_t realtime0_ns_ = 0, mono0_ns_ = 0;
