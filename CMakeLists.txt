@@ -63,6 +63,10 @@ add_subdirectory(runtime)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hal/CMakeLists.txt)
   add_subdirectory(hal)
 endif()
+# The live viewer (optional: SDL2, Dear ImGui, OpenGL), after runtime/dds which it uses.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/viewer/CMakeLists.txt)
+  add_subdirectory(runtime/viewer)
+endif()
 
 if(VMSIM_BUILD_TESTS)
   enable_testing()

@@ -64,11 +64,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
 
-# The live viewer (SDL2, Dear ImGui, OpenGL over DDS); optional, after dds/ which it uses.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt)
-  add_subdirectory(viewer)
-endif()
-
 # Control design (LQR, LQ games) for the simulated human and the automation.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
   add_subdirectory(control)
