@@ -7,6 +7,7 @@ add_library(vmsim_viewer_core STATIC viewer_model.cpp geometry.cpp config.cpp fr
 target_include_directories(vmsim_viewer_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_viewer_core PUBLIC vmsim_runtime PRIVATE vmsim_generated vmsim_warnings)
 
+find_package(CLI11 REQUIRED)
 find_package(SDL2 CONFIG QUIET)
 find_package(OpenGL QUIET COMPONENTS OpenGL)
 find_package(PkgConfig QUIET)
