@@ -13,25 +13,40 @@ namespace vmsim::viewer {
 
 namespace {
 
-constexpr int kMaxTake = 32;
+constexpr int kMaxTake = 64;
 
 double stamp_s(const builtin_interfaces_msg_dds__Time_& t) { return t.sec + 1e-9 * t.nanosec; }
 
-/// Takes up to kMaxTake samples from a reader (loaned) and hands each valid one to f.
+/// Takes the waiting samples of a reader (loaned, oldest first) and hands each valid one to f.
 template <typename T, typename F>
 int take(dds_entity_t reader, F&& f) {
-  void* buf[kMaxTake] = {};
-  dds_sample_info_t info[kMaxTake];
-  const dds_return_t n = dds_take(reader, buf, info, kMaxTake, kMaxTake);
-  if (n <= 0) return 0;
   int valid = 0;
-  for (dds_return_t i = 0; i < n; ++i) {
-    if (!info[i].valid_data) continue;
-    f(*static_cast<const T*>(buf[i]));
-    ++valid;
+  for (int round = 0; round < 8; ++round) {  // at most 8 x kMaxTake per frame: the frame stays short
+    void* buf[kMaxTake] = {};
+    dds_sample_info_t info[kMaxTake];
+    const dds_return_t n = dds_take(reader, buf, info, kMaxTake, kMaxTake);
+    if (n <= 0) break;
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!info[i].valid_data) continue;
+      f(*static_cast<const T*>(buf[i]));
+      ++valid;
+    }
+    dds_return_loan(reader, buf, n);
+    if (n < kMaxTake) break;
   }
-  dds_return_loan(reader, buf, n);
   return valid;
+}
+
+/// A reader like the dds library's for `kind`, but keeping the last 200 samples: at 100 Hz that
+/// covers frames of up to 2 s (a slow software renderer) without losing plot points.
+dds_entity_t make_deep_reader(dds::Participant& pp, const dds_topic_descriptor_t* type,
+                              const std::string& topic) {
+  const dds_entity_t t = pp.topic(type, topic);
+  dds_qos_t* q = dds::make_qos(dds::TopicQos::kState);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 200);
+  const dds_entity_t r = dds_create_reader(pp.handle(), t, q, nullptr);
+  dds_delete_qos(q);
+  return dds::check(r, "DDS reader on '" + topic + "'");
 }
 
 }  // namespace
@@ -59,15 +74,12 @@ DdsFeed::DdsFeed(const dds::DomainOptions& options) : impl_(std::make_unique<Imp
   Impl& d = *impl_;
   d.pp = dds::Participant::get(options);
   using dds::TopicQos;
-  d.joints =
-      dds::make_reader(*d.pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states", TopicQos::kState);
-  d.odom = dds::make_reader(*d.pp, &nav_msgs_msg_dds__Odometry__desc, "rt/odom", TopicQos::kState);
-  d.hydraulics =
-      dds::make_reader(*d.pp, &vmsim_msg_dds__Hydraulics__desc, "rt/vmsim/hydraulics", TopicQos::kState);
-  d.status = dds::make_reader(*d.pp, &vmsim_msg_dds__RunStatus__desc, "rt/vmsim/status", TopicQos::kState);
-  d.signals = dds::make_reader(*d.pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/signals", TopicQos::kState);
-  d.references =
-      dds::make_reader(*d.pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/references", TopicQos::kState);
+  d.joints = make_deep_reader(*d.pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states");
+  d.odom = make_deep_reader(*d.pp, &nav_msgs_msg_dds__Odometry__desc, "rt/odom");
+  d.hydraulics = make_deep_reader(*d.pp, &vmsim_msg_dds__Hydraulics__desc, "rt/vmsim/hydraulics");
+  d.status = make_deep_reader(*d.pp, &vmsim_msg_dds__RunStatus__desc, "rt/vmsim/status");
+  d.signals = make_deep_reader(*d.pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/signals");
+  d.references = make_deep_reader(*d.pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/references");
   d.description = dds::make_reader(*d.pp, &vmsim_msg_dds__MachineDescription__desc, "rt/vmsim/description",
                                    TopicQos::kDescription);
 }

@@ -104,7 +104,7 @@ SceneInput make_scene(ViewerModel& m, const Geometry& g, const SceneSpec& spec, 
   }
   if (in.has_tool_ref) {
     const Vec3 e = in.links.tip_W - in.tool_ref_W;
-    m.set("view.tool_error_m", std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z));
+    m.set_derived("view.tool_error_m", std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z));
     tool_ref_trail.push(in.tool_ref_W);
     in.tool_ref_trail_W = tool_ref_trail.points();
   }

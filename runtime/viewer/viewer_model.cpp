@@ -38,6 +38,7 @@ void ViewerModel::begin_sample(double t_s, double wall_s) {
     ++restarts_;
   }
   if (!any_ || t_s > t_s_) t_s_ = t_s;
+  sample_t_s_ = t_s;
   any_ = true;
   last_wall_s_ = wall_s;
   ++samples_;
@@ -48,14 +49,19 @@ void ViewerModel::set(std::string_view name, double value) {
   if (it == channels_.end())
     it = channels_.emplace(std::string(name), Channel{0.0, 0.0, History(history_capacity_)}).first;
   Channel& c = it->second;
-  // Samples of one signal may repeat a time (two topics carry it): keep the history monotonic.
-  if (c.history.size() > 0 && t_s_ <= c.history.t(c.history.size() - 1)) {
-    c.value = value;
-    return;
-  }
-  c.t_s = t_s_;
+  // Topics are taken one after the other, so samples of one signal come in time order; a time
+  // seen before (the same signal on two topics) only updates the value.
   c.value = value;
-  c.history.push(t_s_, value);
+  if (c.history.size() > 0 && sample_t_s_ <= c.history.t(c.history.size() - 1)) return;
+  c.t_s = sample_t_s_;
+  c.history.push(sample_t_s_, value);
+}
+
+void ViewerModel::set_derived(std::string_view name, double value) {
+  const double sample = sample_t_s_;
+  sample_t_s_ = t_s_;
+  set(name, value);
+  sample_t_s_ = sample;
 }
 
 double ViewerModel::get(std::string_view name, double fallback) const {
@@ -90,7 +96,7 @@ void ViewerModel::clear() {
   const std::string scenario = status_.scenario;
   status_ = RunStatus{};
   status_.scenario = scenario;
-  t_s_ = 0.0;
+  t_s_ = sample_t_s_ = 0.0;
 }
 
 }  // namespace vmsim::viewer

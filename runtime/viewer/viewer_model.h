@@ -61,8 +61,11 @@ class ViewerModel {
   /// A sample arrived at wall time wall_s carrying simulation time t_s. When t_s jumps back by
   /// more than restart_jump_s (the simulator was restarted), every history is cleared first.
   void begin_sample(double t_s, double wall_s);
-  /// Sets a signal's latest value at the time of the last begin_sample().
+  /// Sets a signal's latest value at the time of the last begin_sample() (the sample's time, which
+  /// may be older than time_s() when several topics' samples are taken in one frame).
   void set(std::string_view name, double value);
+  /// Sets a value the viewer derives (view.*) at the newest sample time.
+  void set_derived(std::string_view name, double value);
   /// Latest value, or `fallback` when the signal never arrived.
   double get(std::string_view name, double fallback = 0.0) const;
   bool has(std::string_view name) const;
@@ -93,7 +96,8 @@ class ViewerModel {
   std::size_t history_capacity_;
   std::map<std::string, Channel, std::less<>> channels_;
   RunStatus status_;
-  double t_s_ = 0.0;
+  double t_s_ = 0.0;         // newest sample time
+  double sample_t_s_ = 0.0;  // time of the sample being set
   double last_wall_s_ = -1.0;
   bool any_ = false;
   std::uint64_t samples_ = 0;

@@ -64,6 +64,24 @@ TEST(ViewerModel, SameTimeFromTwoTopicsDoesNotDuplicateHistory) {
   EXPECT_EQ(m.channel("a")->history.size(), 1u);
 }
 
+TEST(ViewerModel, HistoriesKeepEachSamplesOwnTime) {
+  // One frame takes topic A's samples at t = 1.00 .. 1.04, then topic B's of the same times.
+  ViewerModel m;
+  for (int k = 0; k < 5; ++k) {
+    m.begin_sample(1.0 + 0.01 * k, 0.0);
+    m.set("a", k);
+  }
+  for (int k = 0; k < 5; ++k) {
+    m.begin_sample(1.0 + 0.01 * k, 0.0);
+    m.set("b", 10 + k);
+  }
+  EXPECT_EQ(m.restarts(), 0u);
+  EXPECT_NEAR(m.time_s(), 1.04, 1e-12);
+  const History& b = m.channel("b")->history;
+  ASSERT_EQ(b.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(b.t(k), 1.0 + 0.01 * static_cast<double>(k), 1e-12);
+}
+
 TEST(ViewerModel, ReceivingUsesTheCallersWallClock) {
   ViewerModel m;
   EXPECT_FALSE(m.receiving(0.0));
