@@ -336,7 +336,11 @@ int main(int argc, char** argv) {
   app.add_option("--width", o.width, "window width [px]")->check(CLI::Range(320, 8192));
   app.add_option("--height", o.height, "window height [px]")->check(CLI::Range(240, 8192));
   app.add_option("--fps", o.fps, "frame rate [1/s]")->check(CLI::Range(1.0, 240.0))->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, as vmsim
+  }
   try {
     return run(o);
   } catch (const std::exception& e) {

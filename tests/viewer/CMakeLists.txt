@@ -13,3 +13,8 @@ else()
                    $<TARGET_FILE:vmsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/screenshot /usr/bin/python3)
   set_tests_properties(viewer.screenshot PROPERTIES LABELS viewer TIMEOUT 600 RUN_SERIAL ON)
 endif()
+if(TARGET vmsim-viewer)
+  add_test(NAME viewer.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vmsim-viewer>
+                                   ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  set_tests_properties(viewer.cli PROPERTIES LABELS viewer TIMEOUT 120)
+endif()
