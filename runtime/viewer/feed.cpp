@@ -14,6 +14,15 @@ namespace vmsim::viewer {
 namespace {
 
 constexpr int kMaxTake = 64;
+// One stream per topic for ViewerModel's restart detection.
+enum Stream {
+  kStreamOdom,
+  kStreamJoints,
+  kStreamHydraulics,
+  kStreamStatus,
+  kStreamSignals,
+  kStreamReferences
+};
 
 double stamp_s(const builtin_interfaces_msg_dds__Time_& t) { return t.sec + 1e-9 * t.nanosec; }
 
@@ -58,13 +67,13 @@ struct DdsFeed::Impl {
   std::map<std::uint32_t, std::vector<std::string>> layouts;
   std::uint64_t rejected = 0;
 
-  void set_signals(ViewerModel& m, const vmsim_msg_dds__Signals_& s) {
+  void set_signals(ViewerModel& m, const vmsim_msg_dds__Signals_& s, int stream) {
     auto it = layouts.find(s.layout_id);
     if (it == layouts.end() || it->second.size() != s.values._length) {
       ++rejected;  // before the description arrived, or from another run's layout
       return;
     }
-    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    m.begin_sample(stamp_s(s.header.stamp), wall_s, stream);
     for (std::uint32_t i = 0; i < s.values._length; ++i) m.set(it->second[i], s.values._buffer[i]);
   }
   double wall_s = 0.0;
@@ -111,7 +120,7 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
         m.status().scenario = s.scenario;
       });
   n += take<nav_msgs_msg_dds__Odometry_>(d.odom, [&](const nav_msgs_msg_dds__Odometry_& s) {
-    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    m.begin_sample(stamp_s(s.header.stamp), wall_s, kStreamOdom);
     const auto& p = s.pose.pose.position;
     const auto& q = s.pose.pose.orientation;
     m.set("chassis.x_W_m", p.x);
@@ -124,7 +133,7 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
     m.set("chassis.vx_B_mps", s.twist.twist.linear.x);
   });
   n += take<sensor_msgs_msg_dds__JointState_>(d.joints, [&](const sensor_msgs_msg_dds__JointState_& s) {
-    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    m.begin_sample(stamp_s(s.header.stamp), wall_s, kStreamJoints);
     for (std::uint32_t i = 0; i < s.name._length; ++i) {
       const std::string base = std::string("joint.") + s.name._buffer[i];
       if (i < s.position._length) m.set(base + ".position_rad", s.position._buffer[i]);
@@ -133,7 +142,7 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
     }
   });
   n += take<vmsim_msg_dds__Hydraulics_>(d.hydraulics, [&](const vmsim_msg_dds__Hydraulics_& s) {
-    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    m.begin_sample(stamp_s(s.header.stamp), wall_s, kStreamHydraulics);
     m.set("hyd.p_supply_pa", s.p_supply_pa);
     m.set("hyd.pump_flow_m3ps", s.pump_flow_m3ps);
     m.set("hyd.relief_flow_m3ps", s.relief_flow_m3ps);
@@ -148,7 +157,7 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
     }
   });
   n += take<vmsim_msg_dds__RunStatus_>(d.status, [&](const vmsim_msg_dds__RunStatus_& s) {
-    m.begin_sample(stamp_s(s.header.stamp), wall_s);
+    m.begin_sample(stamp_s(s.header.stamp), wall_s, kStreamStatus);
     RunStatus& st = m.status();
     st.received = true;
     st.sim_time_s = s.sim_time_s;
@@ -160,8 +169,10 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
     m.set("status.real_time_factor", s.real_time_factor);
     m.set("status.overruns", static_cast<double>(s.overruns));
   });
-  for (dds_entity_t r : {d.signals, d.references})
-    n += take<vmsim_msg_dds__Signals_>(r, [&](const vmsim_msg_dds__Signals_& s) { d.set_signals(m, s); });
+  n += take<vmsim_msg_dds__Signals_>(
+      d.signals, [&](const vmsim_msg_dds__Signals_& s) { d.set_signals(m, s, kStreamSignals); });
+  n += take<vmsim_msg_dds__Signals_>(
+      d.references, [&](const vmsim_msg_dds__Signals_& s) { d.set_signals(m, s, kStreamReferences); });
   return n;
 }
 

@@ -30,13 +30,17 @@ std::size_t History::lower_bound(double t_s) const noexcept {
 }
 
 ViewerModel::ViewerModel(double history_s, double rate_hz)
-    : history_capacity_(static_cast<std::size_t>(std::max(2.0, std::ceil(history_s * rate_hz)))) {}
+    : history_capacity_(static_cast<std::size_t>(std::max(2.0, std::ceil(history_s * rate_hz)))) {
+  stream_t_s_.fill(NAN);
+}
 
-void ViewerModel::begin_sample(double t_s, double wall_s) {
-  if (any_ && t_s < t_s_ - restart_jump_s) {
+void ViewerModel::begin_sample(double t_s, double wall_s, int stream) {
+  double& last = stream_t_s_[static_cast<std::size_t>(std::clamp(stream, 0, kStreams - 1))];
+  if (!std::isnan(last) && t_s < last - restart_jump_s) {
     clear();
     ++restarts_;
   }
+  last = t_s;
   if (!any_ || t_s > t_s_) t_s_ = t_s;
   sample_t_s_ = t_s;
   any_ = true;
@@ -97,6 +101,7 @@ void ViewerModel::clear() {
   status_ = RunStatus{};
   status_.scenario = scenario;
   t_s_ = sample_t_s_ = 0.0;
+  stream_t_s_.fill(NAN);
 }
 
 }  // namespace vmsim::viewer

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -58,9 +59,12 @@ class ViewerModel {
   /// history_s: seconds of history kept per signal at rate_hz samples per second.
   explicit ViewerModel(double history_s = 30.0, double rate_hz = 100.0);
 
-  /// A sample arrived at wall time wall_s carrying simulation time t_s. When t_s jumps back by
-  /// more than restart_jump_s (the simulator was restarted), every history is cleared first.
-  void begin_sample(double t_s, double wall_s);
+  /// A sample of `stream` (one per topic, 0 .. kStreams - 1) arrived at wall time wall_s carrying
+  /// simulation time t_s. When a stream's time jumps back by more than restart_jump_s (the
+  /// simulator was restarted), every history is cleared first. Streams are compared only with
+  /// themselves: a frame takes one topic's samples after the other's, so their times interleave.
+  void begin_sample(double t_s, double wall_s, int stream = 0);
+  static constexpr int kStreams = 8;
   /// Sets a signal's latest value at the time of the last begin_sample() (the sample's time, which
   /// may be older than time_s() when several topics' samples are taken in one frame).
   void set(std::string_view name, double value);
@@ -102,6 +106,7 @@ class ViewerModel {
   bool any_ = false;
   std::uint64_t samples_ = 0;
   std::uint64_t restarts_ = 0;
+  std::array<double, kStreams> stream_t_s_;  // last time per stream, NaN: none yet
 };
 
 }  // namespace vmsim::viewer

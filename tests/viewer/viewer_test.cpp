@@ -82,6 +82,26 @@ TEST(ViewerModel, HistoriesKeepEachSamplesOwnTime) {
   for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(b.t(k), 1.0 + 0.01 * static_cast<double>(k), 1e-12);
 }
 
+TEST(ViewerModel, AnOlderSampleOfAnotherTopicIsNoRestart) {
+  // A slow frame: topic 0 is taken up to t = 10, then topic 1's backlog from t = 8.
+  ViewerModel m;
+  m.begin_sample(10.0, 0.0, 0);
+  m.set("a", 1.0);
+  m.begin_sample(8.0, 0.0, 1);
+  m.set("b", 1.0);
+  m.begin_sample(8.01, 0.0, 1);
+  EXPECT_EQ(m.restarts(), 0u);
+  EXPECT_TRUE(m.has("a"));
+  EXPECT_EQ(m.time_s(), 10.0);
+  // Topic 1 starting over is.
+  m.begin_sample(0.0, 1.0, 1);
+  EXPECT_EQ(m.restarts(), 1u);
+  EXPECT_FALSE(m.has("a"));
+  // And then topic 0 from the new run is not a second restart.
+  m.begin_sample(0.01, 1.0, 0);
+  EXPECT_EQ(m.restarts(), 1u);
+}
+
 TEST(ViewerModel, ReceivingUsesTheCallersWallClock) {
   ViewerModel m;
   EXPECT_FALSE(m.receiving(0.0));
