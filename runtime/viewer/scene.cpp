@@ -21,7 +21,7 @@ constexpr std::array<float, 3> kMarking{0.92f, 0.92f, 0.88f};
 constexpr std::array<float, 3> kTyre{0.10f, 0.10f, 0.10f};
 constexpr std::array<float, 3> kFrame{0.25f, 0.25f, 0.28f};
 constexpr std::array<float, 3> kGlass{0.15f, 0.25f, 0.40f};
-constexpr std::array<float, 3> kToolRef{0.10f, 0.85f, 0.30f};
+constexpr std::array<float, 3> kToolRef{0.05f, 0.90f, 0.95f};  // cyan: stands out on road and grass
 constexpr std::array<float, 3> kVehicleRef{0.20f, 0.55f, 1.00f};
 constexpr std::array<float, 3> kObstacle{0.85f, 0.10f, 0.10f};
 constexpr std::array<float, 3> kTrail{0.85f, 0.30f, 0.85f};
@@ -316,10 +316,15 @@ void SceneRenderer::build(const SceneInput& in) {
           kChassisColour);  // mower head
 
   // References and the obstacle.
-  if (in.tip_trail_W.size() > 1) add_ribbon(in.tip_trail_W, 0.04, 0.0, kTrail);
-  if (in.tool_ref_trail_W.size() > 1) add_ribbon(in.tool_ref_trail_W, 0.05, 0.03, kToolRef);
+  // The trails on the ground (seen from above, a ribbon at the tip's height would be edge-on).
+  auto on_ground = [](std::vector<Vec3> pts) {
+    for (Vec3& p : pts) p.z = 0.0;
+    return pts;
+  };
+  if (in.tip_trail_W.size() > 1) add_ribbon(on_ground(in.tip_trail_W), 0.08, 0.03, kTrail);
+  if (in.tool_ref_trail_W.size() > 1) add_ribbon(on_ground(in.tool_ref_trail_W), 0.12, 0.04, kToolRef);
   if (in.has_tool_ref) {
-    add_sphere(in.tool_ref_W, 0.25, kToolRef);
+    add_sphere(in.tool_ref_W, 0.3, kToolRef);
     add_box(Pose{{1, 0, 0, 0, 1, 0, 0, 0, 1}, {in.tool_ref_W.x, in.tool_ref_W.y, 0.0}}, {-0.03, -0.03, 0.0},
             {0.03, 0.03, std::max(0.0, in.tool_ref_W.z)}, kToolRef);
   }
