@@ -18,7 +18,14 @@ cd "$work"
 domain=$((150 + $$ % 80))
 sed "s/@DOMAIN@/$domain/" "$src/tests/viewer/viewer_scenario.yaml" > scenario.yaml
 export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
-run_viewer() { xvfb-run -a -s "-screen 0 1280x800x24" "$viewer" --loopback --domain "$domain" "$@"; }
+# In the sanitizer build the viewer's leak check is off: SDL's D-Bus connection and Mesa's software
+# driver (dlclosed at exit, so its frames cannot be named in a suppression) leave a few hundred bytes
+# behind that are not ours. The viewer's own code runs under LeakSanitizer in viewer_tests; the
+# address and undefined-behaviour checks stay on here (a later ASAN_OPTIONS entry wins).
+run_viewer() {
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    xvfb-run -a -s "-screen 0 1280x800x24" "$viewer" --loopback --domain "$domain" "$@"
+}
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
 trap cleanup EXIT
