@@ -43,6 +43,13 @@ endif()
 add_library(vmsim_generated_flags INTERFACE)
 target_link_libraries(vmsim_generated_flags INTERFACE vmsim_warnings)
 target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=fast ${_vmsim_march})
+# glibc's vector math library computes the models' sines and cosines four at a time on AVX2
+# (vmsim_model.h, detail::sin_cos); without it, or on other targets, the scalar std::sin and std::cos.
+find_library(VMSIM_LIBMVEC mvec)
+if(VMSIM_LIBMVEC)
+  target_compile_definitions(vmsim_generated_flags INTERFACE VMSIM_LIBMVEC)
+  target_link_libraries(vmsim_generated_flags INTERFACE ${VMSIM_LIBMVEC})
+endif()
 
 # --- the model generator --------------------------------------------------------------------------
 # A normal build needs no Python: generated/ is checked in. `regenerate` rewrites it from codegen_in/.

@@ -7,6 +7,13 @@
 
 #include <cmath>
 
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+#include <immintrin.h>
+// glibc's libmvec, x86_64 vector ABI: four doubles in a ymm register (AVX2).
+extern "C" __m256d _ZGVdN4v_sin(__m256d) noexcept;
+extern "C" __m256d _ZGVdN4v_cos(__m256d) noexcept;
+#endif
+
 /// Interface shared by every generated model: signal tables and raw entry points.
 namespace vmsim::gen {
 
@@ -70,6 +77,26 @@ struct ModelInfo {
 };
 
 namespace detail {
+
+/// s[i] = sin(x[i]), c[i] = cos(x[i]) for N values (N a multiple of 4, x 32-byte aligned).
+/// With VMSIM_LIBMVEC defined on an AVX2 target, glibc's vector math library (libmvec, link with
+/// -lmvec; at most 4 ulp) computes four lanes per call; otherwise std::sin and std::cos.
+template <int N>
+inline void sin_cos(const double* x, double* s, double* c) noexcept {
+  static_assert(N % 4 == 0, "sin_cos works on groups of four");
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+  for (int i = 0; i < N; i += 4) {
+    const __m256d v = _mm256_load_pd(x + i);
+    _mm256_store_pd(s + i, _ZGVdN4v_sin(v));
+    _mm256_store_pd(c + i, _ZGVdN4v_cos(v));
+  }
+#else
+  for (int i = 0; i < N; ++i) {
+    s[i] = std::sin(x[i]);
+    c[i] = std::cos(x[i]);
+  }
+#endif
+}
 
 /// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower
 /// triangle read and overwritten by its Cholesky factor); b becomes x. No allocation, no branches

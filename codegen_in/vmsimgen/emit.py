@@ -4,6 +4,8 @@ Output is a pure function of the model description: no dates, no host names, no 
 no iteration over unordered containers. emit() returns {relative path: text}.
 """
 
+import re
+
 import sympy as sp
 from sympy.printing.cxx import CXX17CodePrinter
 
@@ -233,7 +235,58 @@ class _Block:
         for e in out_exprs:
             for d in sorted(e.free_symbols, key=lambda d: (tmp_order.get(d, -1), d.name)):
                 emit(d)
-        return lines, out_exprs
+        return self._batch_trig(lines, tmp_val, let_val, indent, out_exprs), out_exprs
+
+    def _batch_trig(self, lines, tmp_val, let_val, indent, out_exprs):
+        """Sines and cosines of states, computed together at the top, four lanes at a time.
+
+        glibc's scalar sin/cos take about a hundred instructions each; the angles of a vehicle and an
+        arm (attitude, axle rolls, joints) are known at entry, so one vector call per four angles
+        (detail::sin_cos in vmsim_model.h) replaces nine scalar calls in the coupled plant.
+        """
+        trig = {}  # emitted symbol name -> (function, angle symbol)
+        for table in (tmp_val, let_val):
+            for sym, val in table.items():
+                if isinstance(val, (sp.sin, sp.cos)) and val.args[0] in self.loads and \
+                        self.loads[val.args[0]].startswith("x["):
+                    trig[sym.name] = ("sin" if isinstance(val, sp.sin) else "cos", val.args[0])
+        used, out = [], []
+        for line in lines:
+            name = line.split(" = ", 1)[0].split()[-1]
+            if name in trig:
+                fn, a = trig[name]
+                if a not in used:
+                    used.append(a)
+                out.append((line, name, fn, a))
+            else:
+                out.append((line, None, None, None))
+        if len(used) < 2:
+            return lines
+        lanes = -(-len(used) // 4) * 4
+        slot = {a: i for i, a in enumerate(used)}
+        args = [self.loads[a] for a in used] + ["0.0"] * (lanes - len(used))
+        head = [f"{indent}// sines and cosines of the {len(used)} angles, four at a time (vmsim_model.h: detail::sin_cos)",
+                f"{indent}alignas(32) const double trig_arg[{lanes}] = {{{', '.join(args)}}};",
+                f"{indent}alignas(32) double trig_sin[{lanes}];",
+                f"{indent}alignas(32) double trig_cos[{lanes}];",
+                f"{indent}detail::sin_cos<{lanes}>(trig_arg, trig_sin, trig_cos);"]
+        body = []
+        for line, name, fn, a in out:
+            if name is None:
+                body.append(line)
+            else:
+                note = line.split(";", 1)[1] if ";" in line else ""
+                body.append(f"{indent}const double {name} = trig_{fn}[{slot[a]}];{note}")
+        # an angle read only for its sine and cosine is no longer needed as a variable
+        in_outs = set().union(*(e.free_symbols for e in out_exprs)) if out_exprs else set()
+        for a in used:
+            if a in in_outs:
+                continue
+            decl = f"{indent}const double {a.name} = {self.loads[a]};"
+            pat = re.compile(rf"\b{re.escape(a.name)}\b")
+            if decl in body and not any(pat.search(b) for b in body if b != decl):
+                body.remove(decl)
+        return head + body
 
 
 def _sparse_ldlt_solve(k, entries, rhs):
@@ -623,6 +676,13 @@ COMMON_HEADER = r'''#pragma once
 
 #include <cmath>
 
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+#include <immintrin.h>
+// glibc's libmvec, x86_64 vector ABI: four doubles in a ymm register (AVX2).
+extern "C" __m256d _ZGVdN4v_sin(__m256d) noexcept;
+extern "C" __m256d _ZGVdN4v_cos(__m256d) noexcept;
+#endif
+
 /// Interface shared by every generated model: signal tables and raw entry points.
 namespace vmsim::gen {
 
@@ -686,6 +746,26 @@ struct ModelInfo {
 };
 
 namespace detail {
+
+/// s[i] = sin(x[i]), c[i] = cos(x[i]) for N values (N a multiple of 4, x 32-byte aligned).
+/// With VMSIM_LIBMVEC defined on an AVX2 target, glibc's vector math library (libmvec, link with
+/// -lmvec; at most 4 ulp) computes four lanes per call; otherwise std::sin and std::cos.
+template <int N>
+inline void sin_cos(const double* x, double* s, double* c) noexcept {
+  static_assert(N % 4 == 0, "sin_cos works on groups of four");
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+  for (int i = 0; i < N; i += 4) {
+    const __m256d v = _mm256_load_pd(x + i);
+    _mm256_store_pd(s + i, _ZGVdN4v_sin(v));
+    _mm256_store_pd(c + i, _ZGVdN4v_cos(v));
+  }
+#else
+  for (int i = 0; i < N; ++i) {
+    s[i] = std::sin(x[i]);
+    c[i] = std::cos(x[i]);
+  }
+#endif
+}
 
 /// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower
 /// triangle read and overwritten by its Cholesky factor); b becomes x. No allocation, no branches

@@ -794,6 +794,11 @@ void initial_states_raw(const double* p, double* x) noexcept {
 
 void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {
   (void)t;
+  // sines and cosines of the 9 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[12] = {x[13], x[17], x[37], x[38], x[39], x[40], x[3], x[4], x[5], 0.0, 0.0, 0.0};
+  alignas(32) double trig_sin[12];
+  alignas(32) double trig_cos[12];
+  detail::sin_cos<12>(trig_arg, trig_sin, trig_cos);
   const double axle_ixx_kgm2 = p[14];
   const double front_axle_mass_kg = p[12];
   const double derived81 = p[228];
@@ -804,8 +809,7 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double cse391 = cse62 + derived81;
   const double cse392 = axle_ixx_kgm2 + (cse391*cse391)*front_axle_mass_kg;
   const double Ic_front_axle_in_parent_00 = cse392;
-  const double front_axle_roll_rad = x[13];
-  const double c_front_axle_roll = std::cos(front_axle_roll_rad);
+  const double c_front_axle_roll = trig_cos[0];
   const double cse393 = cse391*front_axle_mass_kg;
   const double cse394 = c_front_axle_roll*cse393;
   const double Ic_front_axle_in_parent_04 = cse394;
@@ -813,7 +817,7 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double front_axle_heave_m = x[12];
   const double cse19 = -front_axle_heave_m;
   const double cse57 = cse19 + derived7;
-  const double s_front_axle_roll = std::sin(front_axle_roll_rad);
+  const double s_front_axle_roll = trig_sin[0];
   const double cse396 = (s_front_axle_roll*s_front_axle_roll);
   const double cse397 = (c_front_axle_roll*c_front_axle_roll);
   const double Ic_front_axle_in_parent_44 = cse396*front_axle_mass_kg + cse397*front_axle_mass_kg;
@@ -827,8 +831,7 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double cse379 = cse136 + derived78;
   const double cse380 = axle_ixx_kgm2 + (cse379*cse379)*rear_axle_mass_kg;
   const double Ic_rear_axle_in_parent_00 = cse380;
-  const double rear_axle_roll_rad = x[17];
-  const double c_rear_axle_roll = std::cos(rear_axle_roll_rad);
+  const double c_rear_axle_roll = trig_cos[1];
   const double cse381 = cse379*rear_axle_mass_kg;
   const double cse382 = c_rear_axle_roll*cse381;
   const double Ic_rear_axle_in_parent_04 = cse382;
@@ -836,28 +839,25 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double rear_axle_heave_m = x[16];
   const double cse38 = -rear_axle_heave_m;
   const double cse59 = cse38 + derived10;
-  const double s_rear_axle_roll = std::sin(rear_axle_roll_rad);
+  const double s_rear_axle_roll = trig_sin[1];
   const double cse384 = (s_rear_axle_roll*s_rear_axle_roll);
   const double cse385 = (c_rear_axle_roll*c_rear_axle_roll);
   const double Ic_rear_axle_in_parent_44 = cse384*rear_axle_mass_kg + cse385*rear_axle_mass_kg;
   const double cse388 = Ic_rear_axle_in_parent_04 + Ic_rear_axle_in_parent_44*cse59;
   const double Ic_rear_axle_slider_in_parent_00 = Ic_rear_axle_in_parent_00 + Ic_rear_axle_in_parent_04*cse59 + cse388*cse59;
   const double joint_slew_rad = x[37];
-  const double c_slew = std::cos(joint_slew_rad);
-  const double s_slew = std::sin(joint_slew_rad);
+  const double c_slew = trig_cos[2];
+  const double s_slew = trig_sin[2];
   const double slew_bearing_y_m = p[54];
   const double slew_bearing_z_m = p[55];
-  const double joint_boom_rad = x[38];
-  const double c_boom = std::cos(joint_boom_rad);
-  const double s_boom = std::sin(joint_boom_rad);
-  const double joint_arm_rad = x[39];
-  const double c_arm = std::cos(joint_arm_rad);
-  const double s_arm = std::sin(joint_arm_rad);
+  const double c_boom = trig_cos[3];
+  const double s_boom = trig_sin[3];
+  const double c_arm = trig_cos[4];
+  const double s_arm = trig_sin[4];
   const double derived65 = p[212];
-  const double joint_tool_rad = x[40];
-  const double s_tool = std::sin(joint_tool_rad);
+  const double s_tool = trig_sin[5];
   const double cse299 = (s_tool*s_tool);
-  const double c_tool = std::cos(joint_tool_rad);
+  const double c_tool = trig_cos[5];
   const double derived66 = p[213];
   const double cse302 = c_tool*derived65;
   const double cse303 = -cse302 + derived66;
@@ -1121,20 +1121,17 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double derived83 = p[230];
   const double derived84 = p[231];
   const double derived85 = p[232];
-  const double yaw_rad = x[3];
-  const double c_yaw = std::cos(yaw_rad);
-  const double pitch_rad = x[4];
-  const double s_pitch = std::sin(pitch_rad);
-  const double roll_rad = x[5];
-  const double s_roll = std::sin(roll_rad);
-  const double c_roll = std::cos(roll_rad);
-  const double s_yaw = std::sin(yaw_rad);
+  const double c_yaw = trig_cos[6];
+  const double s_pitch = trig_sin[7];
+  const double s_roll = trig_sin[8];
+  const double c_roll = trig_cos[8];
+  const double s_yaw = trig_sin[6];
   const double cse46 = c_roll*s_yaw;
   const double cse47 = c_yaw*s_pitch*s_roll - cse46;
   const double cse48 = s_roll*s_yaw;
   const double cse49 = c_roll*c_yaw;
   const double cse52 = cse48*s_pitch + cse49;
-  const double c_pitch = std::cos(pitch_rad);
+  const double c_pitch = trig_cos[7];
   const double cse54 = c_pitch*s_roll;
   const double cse409 = cse47*derived83 - cse52*derived85 + cse54*derived84;
   const double cse410 = cse409 - front_axle_heave_rate_mps*wx_B_radps;
@@ -2645,6 +2642,11 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   (void)u;
   (void)p;
   (void)dx;
+  // sines and cosines of the 9 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[12] = {x[4], x[3], x[5], x[13], x[17], x[38], x[39], x[40], x[37], 0.0, 0.0, 0.0};
+  alignas(32) double trig_sin[12];
+  alignas(32) double trig_cos[12];
+  detail::sin_cos<12>(trig_arg, trig_sin, trig_cos);
   const double x_W_m = x[0];
   const double y_W_m = x[1];
   const double z_W_m = x[2];
@@ -2654,13 +2656,13 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double vx_B_mps = x[9];
   const double vy_B_mps = x[10];
   const double vz_B_mps = x[11];
-  const double c_pitch = std::cos(pitch_rad);
-  const double c_yaw = std::cos(yaw_rad);
+  const double c_pitch = trig_cos[0];
+  const double c_yaw = trig_cos[1];
   const double cse67 = c_pitch*c_yaw;
-  const double s_pitch = std::sin(pitch_rad);
-  const double s_roll = std::sin(roll_rad);
-  const double c_roll = std::cos(roll_rad);
-  const double s_yaw = std::sin(yaw_rad);
+  const double s_pitch = trig_sin[0];
+  const double s_roll = trig_sin[2];
+  const double c_roll = trig_cos[2];
+  const double s_yaw = trig_sin[1];
   const double cse68 = c_roll*s_yaw;
   const double cse69 = -c_yaw*s_pitch*s_roll + cse68;
   const double cse70 = -cse69;
@@ -2694,7 +2696,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double front_spring_static_N = derived0;  // [N] static load of one spring
   const double cse0 = 4.0*spring_rate_quadratic_npm2;
   const double front_spring_preload_m = 2.0*front_spring_static_N/(spring_rate_front_npm + std::sqrt(cse0*front_spring_static_N + derived4));  // [m] static spring compression at the design position
-  const double s_front_axle_roll = std::sin(front_axle_roll_rad);
+  const double s_front_axle_roll = trig_sin[3];
   const double spring_track_m = p[19];
   const double cse1 = s_front_axle_roll*spring_track_m;
   const double cse2 = (0.5)*cse1;
@@ -2715,7 +2717,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double cse15 = -cse3 - travel_rebound_m;
   const double cse16 = (cse15*cse15) + (1.0/1000000.0);
   const double front_axle_heave_rate_mps = x[14];
-  const double c_front_axle_roll = std::cos(front_axle_roll_rad);
+  const double c_front_axle_roll = trig_cos[3];
   const double front_axle_roll_rate_radps = x[15];
   const double cse17 = (0.5)*spring_track_m;
   const double cse18 = c_front_axle_roll*cse17*front_axle_roll_rate_radps;
@@ -2742,7 +2744,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double derived2 = p[149];
   const double rear_spring_static_N = derived2;  // [N] static load of one spring
   const double rear_spring_preload_m = 2.0*rear_spring_static_N/(spring_rate_rear_npm + std::sqrt(cse0*rear_spring_static_N + derived5));  // [m] static spring compression at the design position
-  const double s_rear_axle_roll = std::sin(rear_axle_roll_rad);
+  const double s_rear_axle_roll = trig_sin[4];
   const double cse35 = s_rear_axle_roll*spring_track_m;
   const double cse36 = (0.5)*cse35;
   const double cse37 = cse36 + rear_axle_heave_m;
@@ -2757,7 +2759,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double cse46 = -cse37 - travel_rebound_m;
   const double cse47 = (cse46*cse46) + (1.0/1000000.0);
   const double rear_axle_heave_rate_mps = x[18];
-  const double c_rear_axle_roll = std::cos(rear_axle_roll_rad);
+  const double c_rear_axle_roll = trig_cos[4];
   const double rear_axle_roll_rate_radps = x[19];
   const double cse48 = c_rear_axle_roll*cse17*rear_axle_roll_rate_radps;
   const double cse49 = cse48 + rear_axle_heave_rate_mps;
@@ -3129,36 +3131,36 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double d_joint_boom_rate_radps = dx[42];
   const double d_joint_arm_rate_radps = dx[43];
   const double d_joint_tool_rate_radps = dx[44];
-  const double c_boom = std::cos(joint_boom_rad);
+  const double c_boom = trig_cos[5];
   const double derived23 = p[170];
   const double derived24 = p[171];
   const double derived25 = p[172];
   const double derived26 = p[173];
-  const double s_boom = std::sin(joint_boom_rad);
+  const double s_boom = trig_sin[5];
   const double boom_cyl_length_m = std::sqrt(-2.0*derived25*(c_boom*derived23 - derived24*s_boom) + derived26);  // [m] pin-to-pin length
   const double derived21 = p[168];
   const double boom_cyl_length_min_m = derived21;  // [m] pin-to-pin length, retracted
   const double boom_cyl_position_m = boom_cyl_length_m - boom_cyl_length_min_m;  // [m] piston position from fully retracted
   const double boom_lever_m = derived25*(c_boom*derived24 + derived23*s_boom)/boom_cyl_length_m;  // [m] effective lever arm dL/dphi
   const double boom_cyl_velocity_mps = boom_lever_m*joint_boom_rate_radps;  // [m/s] piston velocity
-  const double c_arm = std::cos(joint_arm_rad);
+  const double c_arm = trig_cos[6];
   const double derived31 = p[178];
   const double derived32 = p[179];
   const double derived33 = p[180];
   const double derived34 = p[181];
-  const double s_arm = std::sin(joint_arm_rad);
+  const double s_arm = trig_sin[6];
   const double arm_cyl_length_m = std::sqrt(-2.0*derived33*(c_arm*derived31 - derived32*s_arm) + derived34);  // [m] pin-to-pin length
   const double derived29 = p[176];
   const double arm_cyl_length_min_m = derived29;  // [m] pin-to-pin length, retracted
   const double arm_cyl_position_m = arm_cyl_length_m - arm_cyl_length_min_m;  // [m] piston position from fully retracted
   const double arm_lever_m = derived33*(c_arm*derived32 + derived31*s_arm)/arm_cyl_length_m;  // [m] effective lever arm dL/dphi
   const double arm_cyl_velocity_mps = arm_lever_m*joint_arm_rate_radps;  // [m/s] piston velocity
-  const double c_tool = std::cos(joint_tool_rad);
+  const double c_tool = trig_cos[7];
   const double derived39 = p[186];
   const double derived40 = p[187];
   const double derived41 = p[188];
   const double derived42 = p[189];
-  const double s_tool = std::sin(joint_tool_rad);
+  const double s_tool = trig_sin[7];
   const double tool_cyl_length_m = std::sqrt(-2.0*derived41*(c_tool*derived39 - derived40*s_tool) + derived42);  // [m] pin-to-pin length
   const double derived37 = p[184];
   const double tool_cyl_length_min_m = derived37;  // [m] pin-to-pin length, retracted
@@ -3353,7 +3355,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double relief_conductance_m3psPa = p[132];
   const double relief_pressure_Pa = p[131];
   const double relief_flow_m3ps = relief_conductance_m3psPa*((0.5)*p_supply_Pa - 0.5*relief_pressure_Pa + (0.5)*std::sqrt(((p_supply_Pa - relief_pressure_Pa)*(p_supply_Pa - relief_pressure_Pa)) + 1000000.0));  // [m^3/s] relief valve flow
-  const double c_slew = std::cos(joint_slew_rad);
+  const double c_slew = trig_cos[8];
   const double boom_pivot_radius_m = p[60];
   const double tool_length_m = p[70];
   const double cse646 = s_tool*tool_length_m;
@@ -3363,7 +3365,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double boom_length_m = p[62];
   const double cse649 = boom_length_m + c_arm*cse647 - cse646*s_arm;
   const double cse650 = boom_pivot_radius_m + c_boom*cse649 - cse648*s_boom;
-  const double s_slew = std::sin(joint_slew_rad);
+  const double s_slew = trig_sin[8];
   const double derived103 = p[250];
   const double cse651 = c_boom*cse648 + cse649*s_boom;
   const double R_W_slew_00 = c_slew*cse67 + cse70*s_slew;
@@ -3910,18 +3912,21 @@ void slew_wrench_raw(double t, const double* x, const double* u, const double* p
   (void)t;
   (void)u;
   (void)ud;
+  // sines and cosines of the 7 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[8] = {x[38], x[37], x[4], x[3], x[5], x[39], x[40], 0.0};
+  alignas(32) double trig_sin[8];
+  alignas(32) double trig_cos[8];
+  detail::sin_cos<8>(trig_arg, trig_sin, trig_cos);
   const double boom_pivot_height_m = p[61];
-  const double joint_boom_rad = x[38];
-  const double c_boom = std::cos(joint_boom_rad);
+  const double c_boom = trig_cos[0];
   const double derived75 = p[222];
   const double derived77 = p[224];
-  const double s_boom = std::sin(joint_boom_rad);
+  const double s_boom = trig_sin[0];
   const double slew_izz_kgm2 = p[58];
-  const double joint_slew_rad = x[37];
-  const double c_slew = std::cos(joint_slew_rad);
+  const double c_slew = trig_cos[1];
   const double wx_B_radps = x[6];
   const double cse285 = c_slew*wx_B_radps;
-  const double s_slew = std::sin(joint_slew_rad);
+  const double s_slew = trig_sin[1];
   const double wy_B_radps = x[7];
   const double cse286 = s_slew*wy_B_radps;
   const double v_slew_0 = cse285 + cse286;
@@ -3974,25 +3979,22 @@ void slew_wrench_raw(double t, const double* x, const double* u, const double* p
   const double cse563 = cse558*slew_bearing_z_m;
   const double ud3 = ud[3];
   const double derived83 = p[230];
-  const double pitch_rad = x[4];
-  const double c_pitch = std::cos(pitch_rad);
-  const double yaw_rad = x[3];
-  const double c_yaw = std::cos(yaw_rad);
+  const double c_pitch = trig_cos[2];
+  const double c_yaw = trig_cos[3];
   const double cse43 = c_pitch*c_yaw;
   const double derived84 = p[231];
-  const double s_pitch = std::sin(pitch_rad);
+  const double s_pitch = trig_sin[2];
   const double cse381 = derived84*s_pitch;
   const double derived85 = p[232];
-  const double s_yaw = std::sin(yaw_rad);
+  const double s_yaw = trig_sin[3];
   const double cse50 = c_pitch*s_yaw;
   const double cse382 = cse50*derived85;
   const double cse383 = -cse381 - cse382 + cse43*derived83;
   const double cse564 = cse383 + ud3;
   const double cse565 = cse564*s_slew;
   const double ud4 = ud[4];
-  const double roll_rad = x[5];
-  const double s_roll = std::sin(roll_rad);
-  const double c_roll = std::cos(roll_rad);
+  const double s_roll = trig_sin[4];
+  const double c_roll = trig_cos[4];
   const double cse44 = c_roll*s_yaw;
   const double cse45 = -c_yaw*s_pitch*s_roll + cse44;
   const double cse47 = s_roll*s_yaw;
@@ -4020,9 +4022,8 @@ void slew_wrench_raw(double t, const double* x, const double* u, const double* p
   const double R_W_slew_21 = c_slew*cse53 + s_pitch*s_slew;
   const double tool_force_z_W_N = u[16];
   const double cse436 = R_W_slew_21*tool_force_z_W_N;
-  const double joint_arm_rad = x[39];
-  const double c_arm = std::cos(joint_arm_rad);
-  const double s_arm = std::sin(joint_arm_rad);
+  const double c_arm = trig_cos[5];
+  const double s_arm = trig_sin[5];
   const double v_arm_0 = c_arm*v_boom_0 + s_arm*v_boom_2;
   const double v_arm_2 = c_arm*v_boom_2 - s_arm*v_boom_0;
   const double boom_length_m = p[62];
@@ -4035,9 +4036,8 @@ void slew_wrench_raw(double t, const double* x, const double* u, const double* p
   const double v_arm_1 = -joint_arm_rate_radps + v_boom_1;
   const double cse464 = derived68*v_arm_1;
   const double cse465 = -cse451*v_arm_0 + cse463*v_arm_2 + cse464*v_arm_0;
-  const double joint_tool_rad = x[40];
-  const double c_tool = std::cos(joint_tool_rad);
-  const double s_tool = std::sin(joint_tool_rad);
+  const double c_tool = trig_cos[6];
+  const double s_tool = trig_sin[6];
   const double v_tool_0 = c_tool*v_arm_0 + s_tool*v_arm_2;
   const double v_tool_2 = c_tool*v_arm_2 - s_tool*v_arm_0;
   const double joint_tool_rate_radps = x[44];
@@ -4217,6 +4217,11 @@ void slew_wrench_raw(double t, const double* x, const double* u, const double* p
 void mass_matrix_raw(double t, const double* x, const double* u, const double* p, double* M) noexcept {
   (void)t;
   (void)u;
+  // sines and cosines of the 6 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[8] = {x[13], x[17], x[37], x[38], x[39], x[40], 0.0, 0.0};
+  alignas(32) double trig_sin[8];
+  alignas(32) double trig_cos[8];
+  detail::sin_cos<8>(trig_arg, trig_sin, trig_cos);
   const double axle_ixx_kgm2 = p[14];
   const double front_axle_mass_kg = p[12];
   const double derived81 = p[228];
@@ -4227,8 +4232,7 @@ void mass_matrix_raw(double t, const double* x, const double* u, const double* p
   const double cse387 = cse60 + derived81;
   const double cse388 = axle_ixx_kgm2 + (cse387*cse387)*front_axle_mass_kg;
   const double Ic_front_axle_in_parent_00 = cse388;
-  const double front_axle_roll_rad = x[13];
-  const double c_front_axle_roll = std::cos(front_axle_roll_rad);
+  const double c_front_axle_roll = trig_cos[0];
   const double cse389 = cse387*front_axle_mass_kg;
   const double cse390 = c_front_axle_roll*cse389;
   const double Ic_front_axle_in_parent_04 = cse390;
@@ -4236,7 +4240,7 @@ void mass_matrix_raw(double t, const double* x, const double* u, const double* p
   const double front_axle_heave_m = x[12];
   const double cse18 = -front_axle_heave_m;
   const double cse55 = cse18 + derived7;
-  const double s_front_axle_roll = std::sin(front_axle_roll_rad);
+  const double s_front_axle_roll = trig_sin[0];
   const double cse392 = (s_front_axle_roll*s_front_axle_roll);
   const double cse393 = (c_front_axle_roll*c_front_axle_roll);
   const double Ic_front_axle_in_parent_44 = cse392*front_axle_mass_kg + cse393*front_axle_mass_kg;
@@ -4250,8 +4254,7 @@ void mass_matrix_raw(double t, const double* x, const double* u, const double* p
   const double cse375 = cse134 + derived78;
   const double cse376 = axle_ixx_kgm2 + (cse375*cse375)*rear_axle_mass_kg;
   const double Ic_rear_axle_in_parent_00 = cse376;
-  const double rear_axle_roll_rad = x[17];
-  const double c_rear_axle_roll = std::cos(rear_axle_roll_rad);
+  const double c_rear_axle_roll = trig_cos[1];
   const double cse377 = cse375*rear_axle_mass_kg;
   const double cse378 = c_rear_axle_roll*cse377;
   const double Ic_rear_axle_in_parent_04 = cse378;
@@ -4259,28 +4262,24 @@ void mass_matrix_raw(double t, const double* x, const double* u, const double* p
   const double rear_axle_heave_m = x[16];
   const double cse36 = -rear_axle_heave_m;
   const double cse57 = cse36 + derived10;
-  const double s_rear_axle_roll = std::sin(rear_axle_roll_rad);
+  const double s_rear_axle_roll = trig_sin[1];
   const double cse380 = (s_rear_axle_roll*s_rear_axle_roll);
   const double cse381 = (c_rear_axle_roll*c_rear_axle_roll);
   const double Ic_rear_axle_in_parent_44 = cse380*rear_axle_mass_kg + cse381*rear_axle_mass_kg;
   const double cse384 = Ic_rear_axle_in_parent_04 + Ic_rear_axle_in_parent_44*cse57;
   const double Ic_rear_axle_slider_in_parent_00 = Ic_rear_axle_in_parent_00 + Ic_rear_axle_in_parent_04*cse57 + cse384*cse57;
-  const double joint_slew_rad = x[37];
-  const double c_slew = std::cos(joint_slew_rad);
-  const double s_slew = std::sin(joint_slew_rad);
+  const double c_slew = trig_cos[2];
+  const double s_slew = trig_sin[2];
   const double slew_bearing_y_m = p[54];
   const double slew_bearing_z_m = p[55];
-  const double joint_boom_rad = x[38];
-  const double c_boom = std::cos(joint_boom_rad);
-  const double s_boom = std::sin(joint_boom_rad);
-  const double joint_arm_rad = x[39];
-  const double c_arm = std::cos(joint_arm_rad);
-  const double s_arm = std::sin(joint_arm_rad);
+  const double c_boom = trig_cos[3];
+  const double s_boom = trig_sin[3];
+  const double c_arm = trig_cos[4];
+  const double s_arm = trig_sin[4];
   const double derived65 = p[212];
-  const double joint_tool_rad = x[40];
-  const double s_tool = std::sin(joint_tool_rad);
+  const double s_tool = trig_sin[5];
   const double cse295 = (s_tool*s_tool);
-  const double c_tool = std::cos(joint_tool_rad);
+  const double c_tool = trig_cos[5];
   const double derived66 = p[213];
   const double cse298 = c_tool*derived65;
   const double cse299 = -cse298 + derived66;
@@ -4767,31 +4766,31 @@ void mass_matrix_raw(double t, const double* x, const double* u, const double* p
 void rigid_bias_raw(double t, const double* x, const double* u, const double* p, double* c) noexcept {
   (void)t;
   (void)u;
-  const double joint_slew_rad = x[37];
-  const double c_slew = std::cos(joint_slew_rad);
+  // sines and cosines of the 9 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[12] = {x[37], x[13], x[3], x[4], x[5], x[17], x[38], x[39], x[40], 0.0, 0.0, 0.0};
+  alignas(32) double trig_sin[12];
+  alignas(32) double trig_cos[12];
+  detail::sin_cos<12>(trig_arg, trig_sin, trig_cos);
+  const double c_slew = trig_cos[0];
   const double chassis_iyy_kgm2 = p[5];
   const double chassis_izz_kgm2 = p[6];
-  const double front_axle_roll_rad = x[13];
-  const double c_front_axle_roll = std::cos(front_axle_roll_rad);
+  const double c_front_axle_roll = trig_cos[1];
   const double front_axle_heave_rate_mps = x[14];
   const double wx_B_radps = x[6];
   const double derived83 = p[230];
   const double derived84 = p[231];
   const double derived85 = p[232];
-  const double yaw_rad = x[3];
-  const double c_yaw = std::cos(yaw_rad);
-  const double pitch_rad = x[4];
-  const double s_pitch = std::sin(pitch_rad);
-  const double roll_rad = x[5];
-  const double s_roll = std::sin(roll_rad);
-  const double c_roll = std::cos(roll_rad);
-  const double s_yaw = std::sin(yaw_rad);
+  const double c_yaw = trig_cos[2];
+  const double s_pitch = trig_sin[3];
+  const double s_roll = trig_sin[4];
+  const double c_roll = trig_cos[4];
+  const double s_yaw = trig_sin[2];
   const double cse44 = c_roll*s_yaw;
   const double cse45 = c_yaw*s_pitch*s_roll - cse44;
   const double cse46 = s_roll*s_yaw;
   const double cse47 = c_roll*c_yaw;
   const double cse50 = cse46*s_pitch + cse47;
-  const double c_pitch = std::cos(pitch_rad);
+  const double c_pitch = trig_cos[3];
   const double cse52 = c_pitch*s_roll;
   const double cse384 = cse45*derived83 - cse50*derived85 + cse52*derived84;
   const double cse385 = cse384 - front_axle_heave_rate_mps*wx_B_radps;
@@ -4801,7 +4800,7 @@ void rigid_bias_raw(double t, const double* x, const double* u, const double* p,
   const double cse53 = c_pitch*c_roll;
   const double cse386 = cse48*derived83 - cse51*derived85 + cse53*derived84;
   const double a_front_axle_slider_v2_5 = cse386;
-  const double s_front_axle_roll = std::sin(front_axle_roll_rad);
+  const double s_front_axle_roll = trig_sin[1];
   const double front_axle_roll_rate_radps = x[15];
   const double cog_to_front_axle_m = p[8];
   const double vy_B_mps = x[10];
@@ -4857,13 +4856,12 @@ void rigid_bias_raw(double t, const double* x, const double* u, const double* p,
   const double cse513 = -axle_izz_kgm2*v_front_axle_1*v_front_axle_2 + cse371*v_front_axle_0*v_front_axle_5 + cse374*v_front_axle_1*v_front_axle_2 + cse512*cse62;
   const double cse539 = a_front_axle_v2_4*cse369*front_axle_mass_kg - cse513;
   const double f_front_axle_v2_0 = cse539;
-  const double rear_axle_roll_rad = x[17];
-  const double c_rear_axle_roll = std::cos(rear_axle_roll_rad);
+  const double c_rear_axle_roll = trig_cos[5];
   const double rear_axle_heave_rate_mps = x[18];
   const double cse392 = cse384 - rear_axle_heave_rate_mps*wx_B_radps;
   const double a_rear_axle_slider_v2_4 = cse392;
   const double a_rear_axle_slider_v2_5 = cse386;
-  const double s_rear_axle_roll = std::sin(rear_axle_roll_rad);
+  const double s_rear_axle_roll = trig_sin[5];
   const double rear_axle_roll_rate_radps = x[19];
   const double derived9 = p[156];
   const double derived10 = p[157];
@@ -4914,7 +4912,7 @@ void rigid_bias_raw(double t, const double* x, const double* u, const double* p,
   const double f_rear_axle_v2_0 = cse536;
   const double joint_slew_rate_radps = x[41];
   const double cse286 = c_slew*wy_B_radps;
-  const double s_slew = std::sin(joint_slew_rad);
+  const double s_slew = trig_sin[0];
   const double cse287 = s_slew*wx_B_radps;
   const double v_slew_1 = cse286 - cse287;
   const double cse397 = joint_slew_rate_radps*v_slew_1;
@@ -4931,12 +4929,11 @@ void rigid_bias_raw(double t, const double* x, const double* u, const double* p,
   const double cse401 = c_slew*cse384 - cse399*s_slew - joint_slew_rate_radps*v_slew_3;
   const double a_slew_v2_4 = cse401;
   const double boom_pivot_height_m = p[61];
-  const double joint_boom_rad = x[38];
-  const double c_boom = std::cos(joint_boom_rad);
+  const double c_boom = trig_cos[6];
   const double derived75 = p[222];
   const double derived77 = p[224];
   const double joint_boom_rate_radps = x[42];
-  const double s_boom = std::sin(joint_boom_rad);
+  const double s_boom = trig_sin[6];
   const double cse284 = c_slew*wx_B_radps;
   const double cse285 = s_slew*wy_B_radps;
   const double v_slew_0 = cse284 + cse285;
@@ -4944,22 +4941,20 @@ void rigid_bias_raw(double t, const double* x, const double* u, const double* p,
   const double v_boom_2 = c_boom*v_slew_2 - s_boom*v_slew_0;
   const double cse402 = joint_boom_rate_radps*v_boom_2;
   const double a_boom_v2_0 = a_slew_v2_0*c_boom + cse402;
-  const double joint_arm_rad = x[39];
-  const double c_arm = std::cos(joint_arm_rad);
+  const double c_arm = trig_cos[7];
   const double v_boom_0 = c_boom*v_slew_0 + s_boom*v_slew_2;
   const double cse403 = joint_boom_rate_radps*v_boom_0;
   const double a_boom_v2_2 = -a_slew_v2_0*s_boom - cse403;
-  const double s_arm = std::sin(joint_arm_rad);
+  const double s_arm = trig_sin[7];
   const double joint_arm_rate_radps = x[43];
   const double v_arm_2 = c_arm*v_boom_2 - s_arm*v_boom_0;
   const double cse406 = joint_arm_rate_radps*v_arm_2;
   const double a_arm_v2_0 = a_boom_v2_0*c_arm + a_boom_v2_2*s_arm + cse406;
-  const double joint_tool_rad = x[40];
-  const double c_tool = std::cos(joint_tool_rad);
+  const double c_tool = trig_cos[8];
   const double v_arm_0 = c_arm*v_boom_0 + s_arm*v_boom_2;
   const double cse407 = joint_arm_rate_radps*v_arm_0;
   const double a_arm_v2_2 = -a_boom_v2_0*s_arm + a_boom_v2_2*c_arm - cse407;
-  const double s_tool = std::sin(joint_tool_rad);
+  const double s_tool = trig_sin[8];
   const double joint_tool_rate_radps = x[44];
   const double v_tool_2 = c_tool*v_arm_2 - s_tool*v_arm_0;
   const double cse410 = joint_tool_rate_radps*v_tool_2;

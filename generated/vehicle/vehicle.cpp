@@ -349,6 +349,11 @@ void initial_states_raw(const double* p, double* x) noexcept {
 
 void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {
   (void)t;
+  // sines and cosines of the 5 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[8] = {x[13], x[17], x[3], x[4], x[5], 0.0, 0.0, 0.0};
+  alignas(32) double trig_sin[8];
+  alignas(32) double trig_cos[8];
+  detail::sin_cos<8>(trig_arg, trig_sin, trig_cos);
   const double axle_ixx_kgm2 = p[14];
   const double front_axle_mass_kg = p[12];
   const double derived24 = p[80];
@@ -359,8 +364,7 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double cse214 = cse62 + derived24;
   const double cse215 = axle_ixx_kgm2 + (cse214*cse214)*front_axle_mass_kg;
   const double Ic_front_axle_in_parent_00 = cse215;
-  const double front_axle_roll_rad = x[13];
-  const double c_front_axle_roll = std::cos(front_axle_roll_rad);
+  const double c_front_axle_roll = trig_cos[0];
   const double cse216 = cse214*front_axle_mass_kg;
   const double cse217 = c_front_axle_roll*cse216;
   const double Ic_front_axle_in_parent_04 = cse217;
@@ -368,7 +372,7 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double front_axle_heave_m = x[12];
   const double cse19 = -front_axle_heave_m;
   const double cse57 = cse19 + derived7;
-  const double s_front_axle_roll = std::sin(front_axle_roll_rad);
+  const double s_front_axle_roll = trig_sin[0];
   const double cse219 = (s_front_axle_roll*s_front_axle_roll);
   const double cse220 = (c_front_axle_roll*c_front_axle_roll);
   const double Ic_front_axle_in_parent_44 = cse219*front_axle_mass_kg + cse220*front_axle_mass_kg;
@@ -382,8 +386,7 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double cse202 = cse136 + derived21;
   const double cse203 = axle_ixx_kgm2 + (cse202*cse202)*rear_axle_mass_kg;
   const double Ic_rear_axle_in_parent_00 = cse203;
-  const double rear_axle_roll_rad = x[17];
-  const double c_rear_axle_roll = std::cos(rear_axle_roll_rad);
+  const double c_rear_axle_roll = trig_cos[1];
   const double cse204 = cse202*rear_axle_mass_kg;
   const double cse205 = c_rear_axle_roll*cse204;
   const double Ic_rear_axle_in_parent_04 = cse205;
@@ -391,7 +394,7 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double rear_axle_heave_m = x[16];
   const double cse38 = -rear_axle_heave_m;
   const double cse59 = cse38 + derived10;
-  const double s_rear_axle_roll = std::sin(rear_axle_roll_rad);
+  const double s_rear_axle_roll = trig_sin[1];
   const double cse207 = (s_rear_axle_roll*s_rear_axle_roll);
   const double cse208 = (c_rear_axle_roll*c_rear_axle_roll);
   const double Ic_rear_axle_in_parent_44 = cse207*rear_axle_mass_kg + cse208*rear_axle_mass_kg;
@@ -475,20 +478,17 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double derived26 = p[82];
   const double derived27 = p[83];
   const double derived28 = p[84];
-  const double yaw_rad = x[3];
-  const double c_yaw = std::cos(yaw_rad);
-  const double pitch_rad = x[4];
-  const double s_pitch = std::sin(pitch_rad);
-  const double roll_rad = x[5];
-  const double s_roll = std::sin(roll_rad);
-  const double c_roll = std::cos(roll_rad);
-  const double s_yaw = std::sin(yaw_rad);
+  const double c_yaw = trig_cos[2];
+  const double s_pitch = trig_sin[3];
+  const double s_roll = trig_sin[4];
+  const double c_roll = trig_cos[4];
+  const double s_yaw = trig_sin[2];
   const double cse46 = c_roll*s_yaw;
   const double cse47 = c_yaw*s_pitch*s_roll - cse46;
   const double cse48 = s_roll*s_yaw;
   const double cse49 = c_roll*c_yaw;
   const double cse52 = cse48*s_pitch + cse49;
-  const double c_pitch = std::cos(pitch_rad);
+  const double c_pitch = trig_cos[3];
   const double cse54 = c_pitch*s_roll;
   const double cse231 = cse47*derived26 - cse52*derived28 + cse54*derived27;
   const double a_front_axle_slider_4 = cse231 - front_axle_heave_rate_mps*wx_B_radps;
@@ -1267,6 +1267,11 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   (void)u;
   (void)p;
   (void)dx;
+  // sines and cosines of the 5 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[8] = {x[4], x[3], x[5], x[13], x[17], 0.0, 0.0, 0.0};
+  alignas(32) double trig_sin[8];
+  alignas(32) double trig_cos[8];
+  detail::sin_cos<8>(trig_arg, trig_sin, trig_cos);
   const double x_W_m = x[0];
   const double y_W_m = x[1];
   const double z_W_m = x[2];
@@ -1276,13 +1281,13 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double vx_B_mps = x[9];
   const double vy_B_mps = x[10];
   const double vz_B_mps = x[11];
-  const double c_pitch = std::cos(pitch_rad);
-  const double c_yaw = std::cos(yaw_rad);
+  const double c_pitch = trig_cos[0];
+  const double c_yaw = trig_cos[1];
   const double cse67 = c_pitch*c_yaw;
-  const double s_pitch = std::sin(pitch_rad);
-  const double s_roll = std::sin(roll_rad);
-  const double c_roll = std::cos(roll_rad);
-  const double s_yaw = std::sin(yaw_rad);
+  const double s_pitch = trig_sin[0];
+  const double s_roll = trig_sin[2];
+  const double c_roll = trig_cos[2];
+  const double s_yaw = trig_sin[1];
   const double cse68 = c_roll*s_yaw;
   const double cse69 = c_yaw*s_pitch*s_roll - cse68;
   const double cse70 = s_roll*s_yaw;
@@ -1315,7 +1320,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double front_spring_static_N = derived0;  // [N] static load of one spring
   const double cse0 = 4.0*spring_rate_quadratic_npm2;
   const double front_spring_preload_m = 2.0*front_spring_static_N/(spring_rate_front_npm + std::sqrt(cse0*front_spring_static_N + derived4));  // [m] static spring compression at the design position
-  const double s_front_axle_roll = std::sin(front_axle_roll_rad);
+  const double s_front_axle_roll = trig_sin[3];
   const double spring_track_m = p[19];
   const double cse1 = s_front_axle_roll*spring_track_m;
   const double cse2 = (0.5)*cse1;
@@ -1336,7 +1341,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double cse15 = -cse3 - travel_rebound_m;
   const double cse16 = (cse15*cse15) + (1.0/1000000.0);
   const double front_axle_heave_rate_mps = x[14];
-  const double c_front_axle_roll = std::cos(front_axle_roll_rad);
+  const double c_front_axle_roll = trig_cos[3];
   const double front_axle_roll_rate_radps = x[15];
   const double cse17 = (0.5)*spring_track_m;
   const double cse18 = c_front_axle_roll*cse17*front_axle_roll_rate_radps;
@@ -1363,7 +1368,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double derived2 = p[58];
   const double rear_spring_static_N = derived2;  // [N] static load of one spring
   const double rear_spring_preload_m = 2.0*rear_spring_static_N/(spring_rate_rear_npm + std::sqrt(cse0*rear_spring_static_N + derived5));  // [m] static spring compression at the design position
-  const double s_rear_axle_roll = std::sin(rear_axle_roll_rad);
+  const double s_rear_axle_roll = trig_sin[4];
   const double cse35 = s_rear_axle_roll*spring_track_m;
   const double cse36 = (0.5)*cse35;
   const double cse37 = cse36 + rear_axle_heave_m;
@@ -1378,7 +1383,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double cse46 = -cse37 - travel_rebound_m;
   const double cse47 = (cse46*cse46) + (1.0/1000000.0);
   const double rear_axle_heave_rate_mps = x[18];
-  const double c_rear_axle_roll = std::cos(rear_axle_roll_rad);
+  const double c_rear_axle_roll = trig_cos[4];
   const double rear_axle_roll_rate_radps = x[19];
   const double cse48 = c_rear_axle_roll*cse17*rear_axle_roll_rate_radps;
   const double cse49 = cse48 + rear_axle_heave_rate_mps;

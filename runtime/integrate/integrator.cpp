@@ -126,6 +126,7 @@ Integrator::Integrator(Method method, int size) : method_(method), n_(size) {
   } else {
     k_.resize(static_cast<size_t>(tableau(method).stages * size));
     tmp_.resize(static_cast<size_t>(size));
+    acc_.resize(static_cast<size_t>(size));
   }
 }
 
@@ -139,29 +140,46 @@ void Integrator::step(OdeRhs& f, double t, double h, double* x) noexcept {
   }
 }
 
+namespace {
+
+// acc = sum over j < stages of w[j] k_j, in the order of j, skipping zero weights: the same
+// rounding as the plain sum, in loops over the state index that the compiler vectorises.
+void weighted_sum(const double* w, int stages, const double* k, int n, double* acc) noexcept {
+  bool first = true;
+  for (int j = 0; j < stages; ++j) {
+    const double wj = w[j];
+    if (wj == 0.0) continue;
+    const double* kj = k + j * n;
+    if (first) {
+      for (int i = 0; i < n; ++i) acc[i] = wj * kj[i];
+      first = false;
+    } else {
+      for (int i = 0; i < n; ++i) acc[i] += wj * kj[i];
+    }
+  }
+  if (first)
+    for (int i = 0; i < n; ++i) acc[i] = 0.0;
+}
+
+}  // namespace
+
 void Integrator::step_explicit(OdeRhs& f, double t, double h, double* x) noexcept {
   const Tableau& tb = tableau(method_);
   const int n = n_;
   double* k = k_.data();
   double* xs = tmp_.data();
+  double* acc = acc_.data();
   for (int s = 0; s < tb.stages; ++s) {
     const double* xin = x;
     if (s > 0) {
-      for (int i = 0; i < n; ++i) {
-        double acc = 0.0;
-        for (int j = 0; j < s; ++j)
-          acc += tb.a[static_cast<size_t>(s)][static_cast<size_t>(j)] * k[j * n + i];
-        xs[i] = x[i] + h * acc;
-      }
+      weighted_sum(tb.a[static_cast<size_t>(s)].data(), s, k, n, acc);
+      for (int i = 0; i < n; ++i) xs[i] = x[i] + h * acc[i];
       xin = xs;
     }
     f.derivatives(t + tb.c[static_cast<size_t>(s)] * h, xin, k + s * n);
   }
-  for (int i = 0; i < n; ++i) {
-    double acc = 0.0;
-    for (int j = 0; j < tb.stages; ++j) acc += tb.b[static_cast<size_t>(j)] * k[j * n + i];
-    x[i] += h * acc;
-  }
+  weighted_sum(tb.b.data(), tb.stages, k, n, acc);
+  for (int i = 0; i < n; ++i) x[i] += h * acc[i];
 }
 
 void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x) noexcept {

@@ -59,6 +59,7 @@ class Integrator {
   int n_;
   std::vector<double> k_;  // stages, n per stage
   std::vector<double> tmp_;
+  std::vector<double> acc_;  // weighted sum of the stages
   struct Implicit;
   std::unique_ptr<Implicit> imp_;
 };
