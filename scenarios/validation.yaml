@@ -4,7 +4,7 @@
 # along a straight road, then a gentle left curve (R = 100 m, s = 60-110 m); the vehicle's own
 # reference has a small correction at s = 20 m; the end effector (mower head on the arm, to the
 # right) follows the verge, which jumps 1 m outwards at s = 45 m (a hidden obstacle, reacted to
-# 1 m ahead) and comes back at s = 95 m. The operator is the simulated human (LQ optimal control of
+# 1 m ahead; `obstacles:` describes it for the viewer) and comes back at s = 95 m. The operator is the simulated human (LQ optimal control of
 # the end effector through the joystick and the arm controller's IK); the automation steers.
 # `automation.mode` is cooperative here; ci/quickstart also runs it non-cooperative.
 scenario: validation
@@ -76,6 +76,11 @@ tasks:
     ee_reference:
       base_m: -5.95                    # the tool tip's lateral offset in the initial pose
       steps: [{at_m: 45, width_m: 0.5, amplitude_m: -1.0}, {at_m: 95, width_m: 5, amplitude_m: 1.0}]
+    # What the verge's jump goes around, for the viewer only (it changes nothing in the run): 0.6 m
+    # wide (e.g. a hedge [A]), on the old verge line, from just after the jump out to where the
+    # way back starts [A].
+    obstacles:
+      - {at_m: 45.5, length_m: 47, lateral_m: -5.95, radius_m: 0.3}
 
 outputs:
   folder: out/validation

@@ -135,6 +135,17 @@ BuiltTask make_road(const ConfigNode& c, const BuildContext& ctx) {
   cfg.settle_s = c.number("settle_s", 0, 1e6, "s", cfg.settle_s);
   cfg.preview_m = c.number("preview_m", 0, 1000, "m", cfg.preview_m);
   cfg.wheelbase_m = c.number("wheelbase_m", 0.5, 20, "m", cfg.wheelbase_m);
+  if (auto obstacles = c.get("obstacles")) {
+    for (const auto& n : obstacles->items()) {
+      Obstacle o;
+      o.at_m = n.number("at_m", -1e5, 1e5, "m");
+      o.length_m = n.number("length_m", 0, 1e5, "m", 0.0);
+      o.lateral_m = n.number("lateral_m", -100, 100, "m");
+      o.radius_m = n.number("radius_m", 0.01, 100, "m", o.radius_m);
+      n.done();
+      cfg.obstacles.push_back(o);
+    }
+  }
   return {std::make_unique<RoadTask>(cfg), ctx.rate("reference")};
 }
 
@@ -168,7 +179,7 @@ void vmsim::shared::register_kinds(Registry& registry) {
                            make_human);
   registry.add_task_kind("road",
                          "road (Frenet) coordinates, references and errors for shared control (keys: "
-                         "shape, vehicle_reference, ee_reference, settle_s, preview_m, ...)",
+                         "shape, vehicle_reference, ee_reference, obstacles, settle_s, preview_m, ...)",
                          make_road);
   registry.add_automation("non-cooperative", "LQ automation that follows only the vehicle's reference",
                           make_automation(false));

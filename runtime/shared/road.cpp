@@ -15,6 +15,23 @@ double LateralProfile::at(double s_m) const noexcept {
   return r;
 }
 
+ObstacleView nearest_obstacle(const Road& road, const std::vector<Obstacle>& obstacles, double machine_s_m,
+                              double ee_s_m) noexcept {
+  const Obstacle* best = nullptr;
+  for (const auto& o : obstacles)
+    if (o.at_m + o.length_m >= machine_s_m && (!best || o.at_m < best->at_m)) best = &o;
+  ObstacleView v;
+  if (!best) return v;
+  const double s = std::clamp(ee_s_m, best->at_m, best->at_m + best->length_m);
+  double x = 0.0, y = 0.0, heading = 0.0;
+  road.point(s, x, y, heading);
+  v.present = true;
+  v.x_W_m = x - best->lateral_m * std::sin(heading);
+  v.y_W_m = y + best->lateral_m * std::cos(heading);
+  v.radius_m = best->radius_m;
+  return v;
+}
+
 Road::Road(const RoadShape& shape, double step_m) : shape_(shape), step_m_(step_m) {
   if (!(step_m > 0) || !(shape.length_m > step_m) || shape.clothoid_m < 0 || shape.arc_m < 0 ||
       std::abs(shape.radius_m) < 1.0) {

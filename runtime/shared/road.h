@@ -39,6 +39,30 @@ struct Frenet {
   double heading_rad = 0.0;  ///< direction of the line at the foot point (world)
 };
 
+/// An obstacle beside the road, in road coordinates: information for the viewer, not physics
+/// (nothing collides with it).
+struct Obstacle {
+  double at_m = 0.0;       ///< [m] station of its near end
+  double length_m = 0.0;   ///< [m] extent along the road from at_m (0: a post)
+  double lateral_m = 0.0;  ///< [m] offset of its axis from the road line, + left
+  double radius_m = 0.3;   ///< [m] half its width
+};
+
+class Road;
+
+/// The obstacle to show, in world coordinates: `present` false when none is ahead.
+struct ObstacleView {
+  bool present = false;
+  double x_W_m = 0.0, y_W_m = 0.0, radius_m = 0.0;
+};
+
+/// The nearest obstacle at or ahead of the machine: of those whose far end (at_m + length_m) is not
+/// behind the station `machine_s_m`, the one with the smallest at_m. It is shown at the station
+/// of its extent closest to `ee_s_m` (a long obstacle is drawn beside the end effector while the
+/// end effector passes it), at its lateral offset, on the road line. Never allocates.
+ObstacleView nearest_obstacle(const Road& road, const std::vector<Obstacle>& obstacles, double machine_s_m,
+                              double ee_s_m) noexcept;
+
 class Road {
  public:
   explicit Road(const RoadShape& shape, double step_m = 0.05);

@@ -23,6 +23,11 @@ void RoadTask::declare(SignalBus& bus) {
                                    {"err.ee_lateral_m", "m"},
                                    {"err.ee_lateral_preview_m", "m"}};
   for (int i = 0; i < kNumOut; ++i) out_[static_cast<size_t>(i)] = bus.add(names[i][0], names[i][1], "road");
+  if (!cfg_.obstacles.empty()) {
+    obstacle_x_ = bus.add("obstacle.x_W_m", "m", "road");
+    obstacle_y_ = bus.add("obstacle.y_W_m", "m", "road");
+    obstacle_r_ = bus.add("obstacle.radius_m", "m", "road");
+  }
 }
 
 void RoadTask::connect(const SignalBus& bus) {
@@ -61,6 +66,14 @@ void RoadTask::step(TaskIo& io) noexcept {
   out(kErrSteer, delta - cfg_.wheelbase_m * kappa);
   out(kErrE, e.lateral_m - r_e);
   out(kErrEp, e.lateral_m - r_ep);
+  if (obstacle_r_ >= 0) {
+    const ObstacleView o = nearest_obstacle(road_, cfg_.obstacles, v.s_m, e.s_m);
+    if (o.present) {
+      io.write(obstacle_x_, o.x_W_m);
+      io.write(obstacle_y_, o.y_W_m);
+    }
+    io.write(obstacle_r_, o.radius_m);
+  }
 }
 
 AutomationTask::AutomationTask(const Config& config) : cfg_(config) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "runtime/control/arm_game.h"
 #include "runtime/sched/task.h"
@@ -20,16 +21,19 @@ namespace vmsim::shared {
 /// is over), road.s_m, road.kappa_1pm, road.dkappa_1pm2, road.vehicle_lateral_m,
 /// road.ee_s_m, road.ee_lateral_m, road.ee_ahead_m, ref.vehicle_lateral_m, ref.ee_lateral_m,
 /// ref.ee_lateral_preview_m, err.vehicle_lateral_m, err.heading_rad, err.steer_rad,
-/// err.ee_lateral_m, err.ee_lateral_preview_m.
+/// err.ee_lateral_m, err.ee_lateral_preview_m; with obstacles configured also obstacle.x_W_m,
+/// obstacle.y_W_m (world, on the ground) and obstacle.radius_m of nearest_obstacle() for the rear
+/// axle and the end effector (radius 0 when none is ahead; the position then stays as it was).
 class RoadTask final : public Task {
  public:
   struct Config {
     RoadShape shape;
-    LateralProfile vehicle_ref;  ///< r_v(s), road frame, + left
-    LateralProfile ee_ref;       ///< r_E(s), road frame, + left
-    double settle_s = 5.0;       ///< [s] road.active is 0 before (plant settles, nobody acts)
-    double preview_m = 4.0;      ///< [m] d_reveal: what the human sees ahead of the end effector
-    double wheelbase_m = 4.5;    ///< [m] for delta~ = delta - l kappa
+    LateralProfile vehicle_ref;       ///< r_v(s), road frame, + left
+    LateralProfile ee_ref;            ///< r_E(s), road frame, + left
+    double settle_s = 5.0;            ///< [s] road.active is 0 before (plant settles, nobody acts)
+    double preview_m = 4.0;           ///< [m] d_reveal: what the human sees ahead of the end effector
+    double wheelbase_m = 4.5;         ///< [m] for delta~ = delta - l kappa
+    std::vector<Obstacle> obstacles;  ///< shown by the viewer; no effect on the run
   };
   explicit RoadTask(const Config& config) : cfg_(config), road_(config.shape) {}
   std::string_view name() const noexcept override { return "road"; }
@@ -62,6 +66,7 @@ class RoadTask final : public Task {
   Road road_;
   std::array<SignalId, kNumIn> in_{};
   std::array<SignalId, kNumOut> out_{};
+  SignalId obstacle_x_ = -1, obstacle_y_ = -1, obstacle_r_ = -1;  // declared with obstacles only
   int hint_vehicle_ = 0, hint_ee_ = 0;
 };
 

@@ -16,7 +16,7 @@ namespace {
 constexpr int kMaxTake = 64;
 // One stream per topic for ViewerModel's restart detection.
 enum Stream {
-  kStreamOdom,
+  kStreamOdom = DdsFeed::kOdometryStream,
   kStreamJoints,
   kStreamHydraulics,
   kStreamStatus,

@@ -31,6 +31,8 @@ class DdsFeed {
   /// Takes every waiting sample into the model (and description parameters into the geometry).
   /// wall_s: the caller's wall clock. Returns the number of samples taken.
   int poll(ViewerModel& model, Geometry& geometry, double wall_s);
+  /// The ViewerModel stream of rt/odom (one sample per plant publication: the data rate).
+  static constexpr int kOdometryStream = 0;
   /// Samples rejected (a Signals_ sample whose layout matches no description, non-finite values).
   std::uint64_t rejected() const noexcept;
 

@@ -112,10 +112,13 @@ SceneInput make_scene(ViewerModel& m, const Geometry& g, const SceneSpec& spec, 
     ref_trail.push(in.vehicle_ref_W);
     in.vehicle_ref_path_W = ref_trail.points();
   }
-  if (m.has(spec.obstacle_x) && m.has(spec.obstacle_y)) {
+  // A radius of 0 says "no obstacle ahead" (the road task's convention).
+  const double radius = m.get(spec.obstacle_radius, 0.5);
+  if (m.has(spec.obstacle_x) && m.has(spec.obstacle_y) && radius > 0.0 &&
+      std::isfinite(m.get(spec.obstacle_x) + m.get(spec.obstacle_y))) {
     in.has_obstacle = true;
     in.obstacle_W = {m.get(spec.obstacle_x), m.get(spec.obstacle_y), 0.0};
-    in.obstacle_radius_m = std::max(0.05, m.get(spec.obstacle_radius, 0.5));
+    in.obstacle_radius_m = std::max(0.05, radius);
   }
   return in;
 }

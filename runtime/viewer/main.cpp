@@ -24,6 +24,7 @@
 #include "runtime/viewer/frame.h"
 #include "runtime/viewer/plots.h"
 #include "runtime/viewer/scene.h"
+#include "runtime/viewer/stats.h"
 #include "runtime/viewer/viewer_model.h"
 
 namespace {
@@ -42,6 +43,7 @@ struct Options {
   double fail_if_no_data_s = -1.0;
   int width = 1280, height = 800;
   double fps = 60.0;
+  bool stats = false;
 };
 
 double wall_now_s() {
@@ -154,11 +156,9 @@ int run(const Options& o) {
     const double start_wall = wall_now_s();
     double first_sample_t = NAN;
     double frame_ms = 0.0;
-    const double period_s = 1.0 / o.fps;
-    double next_frame = start_wall;
+    FramePacer pacer(o.fps, start_wall);
+    FrameStats stats;
     bool quit = false;
-    double work_ms_sum = 0.0, work_ms_max = 0.0;
-    long frames_done = 0;
     for (long frame = 0; !quit; ++frame) {
       SDL_Event ev;
       while (SDL_PollEvent(&ev)) {
@@ -173,6 +173,7 @@ int run(const Options& o) {
       const double wall = wall_now_s();
       const double t_frame0 = wall;
       feed.poll(model, geometry, wall);
+      stats.samples(model.samples(), model.stream_samples(DdsFeed::kOdometryStream), wall);
       if (model.restarts() != restarts_seen) {
         restarts_seen = model.restarts();
         std::printf("vmsim-viewer: simulator restart seen (%llu so far)\n",
@@ -281,23 +282,21 @@ int run(const Options& o) {
         quit = true;
       }
       SDL_GL_SwapWindow(window);
-      frame_ms = 1000.0 * (wall_now_s() - t_frame0);
-      work_ms_sum += frame_ms;
-      work_ms_max = std::max(work_ms_max, frame_ms);
-      frames_done = frame + 1;
-      // Pace to the frame rate (vsync may be absent, e.g. under Xvfb).
-      next_frame += period_s;
       const double now = wall_now_s();
-      if (next_frame > now)
-        std::this_thread::sleep_for(std::chrono::duration<double>(next_frame - now));
-      else
-        next_frame = now;
+      frame_ms = 1000.0 * (now - t_frame0);
+      stats.frame(t_frame0, now);
+      // Pace to the frame rate (vsync may be absent, e.g. under Xvfb).
+      const double sleep = pacer.sleep_s(now);
+      if (sleep > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep));
     }
-    const double elapsed_s = wall_now_s() - start_wall;
-    std::printf(
-        "vmsim-viewer: %ld frames in %.2f s (%.1f frames/s); work per frame mean %.1f ms, max %.1f ms\n",
-        frames_done, elapsed_s, static_cast<double>(frames_done) / std::max(elapsed_s, 1e-9),
-        work_ms_sum / static_cast<double>(std::max<long>(frames_done, 1)), work_ms_max);
+    if (o.stats) {
+      std::printf("vmsim-viewer --stats (%dx%d, --fps %g):\n%s", o.width, o.height, o.fps,
+                  stats.report().c_str());
+    } else {
+      std::printf("vmsim-viewer: %llu frames, %.1f frames/s; work per frame p50 %.1f ms, max %.1f ms\n",
+                  static_cast<unsigned long long>(stats.frames()), stats.fps(), stats.work_ms().p50,
+                  stats.work_ms().max);
+    }
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplSDL2_Shutdown();
@@ -335,6 +334,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--width", o.width, "window width [px]")->check(CLI::Range(320, 8192));
   app.add_option("--height", o.height, "window height [px]")->check(CLI::Range(240, 8192));
+  app.add_flag("--stats", o.stats,
+               "at the end, print frame interval and work per frame (p50, p95, max), frames/s and the rate "
+               "of samples received");
   app.add_option("--fps", o.fps, "frame rate [1/s]")->check(CLI::Range(1.0, 240.0))->capture_default_str();
   try {
     app.parse(argc, argv);

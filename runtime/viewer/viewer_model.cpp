@@ -35,7 +35,9 @@ ViewerModel::ViewerModel(double history_s, double rate_hz)
 }
 
 void ViewerModel::begin_sample(double t_s, double wall_s, int stream) {
-  double& last = stream_t_s_[static_cast<std::size_t>(std::clamp(stream, 0, kStreams - 1))];
+  const auto k = static_cast<std::size_t>(std::clamp(stream, 0, kStreams - 1));
+  double& last = stream_t_s_[k];
+  ++stream_samples_[k];
   if (!std::isnan(last) && t_s < last - restart_jump_s) {
     clear();
     ++restarts_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -88,6 +89,10 @@ class ViewerModel {
   /// Wall seconds since the last sample (infinity when none ever came).
   double silence_s(double wall_s) const noexcept;
   std::uint64_t samples() const noexcept { return samples_; }
+  /// Samples of one stream since the start (not reset by clear()).
+  std::uint64_t stream_samples(int stream) const noexcept {
+    return stream_samples_[static_cast<std::size_t>(std::clamp(stream, 0, kStreams - 1))];
+  }
   /// How often the simulation time jumped back (simulator restarts seen).
   std::uint64_t restarts() const noexcept { return restarts_; }
 
@@ -107,6 +112,7 @@ class ViewerModel {
   std::uint64_t samples_ = 0;
   std::uint64_t restarts_ = 0;
   std::array<double, kStreams> stream_t_s_;  // last time per stream, NaN: none yet
+  std::array<std::uint64_t, kStreams> stream_samples_{};
 };
 
 }  // namespace vmsim::viewer

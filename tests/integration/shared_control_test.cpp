@@ -80,6 +80,40 @@ TEST(Road, ProjectsOntoStraightsAndTheArc) {
   EXPECT_NEAR(road.curvature_slope(65.0), 0.001, 1e-12);
 }
 
+TEST(Road, ObstacleIsShownOnTheRoadAtItsStationAndOffset) {
+  shared::RoadShape shape;  // straight to 60 m, clothoids of 10 m, arc R = 100 m to 100 m
+  const shared::Road road(shape);
+  const std::vector<shared::Obstacle> obstacles = {{80.0, 10.0, 2.0, 0.5}, {20.0, 0.0, -5.0, 0.3}};
+  int hint = 0;
+  auto expect_on_road = [&](const shared::ObstacleView& v, double s_m, double lateral_m, double radius_m) {
+    ASSERT_TRUE(v.present);
+    for (int i = 0; i < 4000 && hint * 0.05 < s_m - 1.0; ++i)
+      road.project(i * 0.05, 0.0, hint);  // walk there
+    const shared::Frenet f = road.project(v.x_W_m, v.y_W_m, hint);
+    EXPECT_NEAR(f.s_m, s_m, 2e-3);
+    EXPECT_NEAR(f.lateral_m, lateral_m, 2e-3);
+    EXPECT_EQ(v.radius_m, radius_m);
+  };
+  // on the straight: the post ahead of the machine, whatever the end effector's station
+  expect_on_road(shared::nearest_obstacle(road, obstacles, 0.0, 5.0), 20.0, -5.0, 0.3);
+  expect_on_road(shared::nearest_obstacle(road, obstacles, 20.0, 26.0), 20.0, -5.0, 0.3);
+  // past the post: the long one, at its near end until the end effector comes alongside (clothoid)
+  expect_on_road(shared::nearest_obstacle(road, obstacles, 20.1, 26.0), 80.0, 2.0, 0.5);
+  // beside the end effector on the arc, then held at its far end
+  expect_on_road(shared::nearest_obstacle(road, obstacles, 80.0, 86.0), 86.0, 2.0, 0.5);
+  expect_on_road(shared::nearest_obstacle(road, obstacles, 88.0, 94.0), 90.0, 2.0, 0.5);
+  // the world point of the arc, from the road's own geometry
+  double x, y, psi;
+  road.point(86.0, x, y, psi);
+  const auto v = shared::nearest_obstacle(road, obstacles, 80.0, 86.0);
+  EXPECT_NEAR(v.x_W_m, x - 2.0 * std::sin(psi), 1e-9);
+  EXPECT_NEAR(v.y_W_m, y + 2.0 * std::cos(psi), 1e-9);
+  EXPECT_GT(psi, 0.1);  // really on the curve
+  // all behind the machine: none
+  EXPECT_FALSE(shared::nearest_obstacle(road, obstacles, 90.1, 96.0).present);
+  EXPECT_FALSE(shared::nearest_obstacle(road, {}, 0.0, 0.0).present);
+}
+
 TEST(Road, SmoothStepsAreQuintic) {
   shared::LateralProfile p;
   p.base_m = -5.0;
@@ -256,6 +290,69 @@ TEST(ValidationScenario, BadGameIsAClearError) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("r_hh"), std::string::npos) << msg;
     EXPECT_NE(msg.find("bad.yaml:"), std::string::npos) << msg;
+  }
+}
+
+TEST(ValidationScenario, ObstacleIsInformationNotPhysics) {
+  // The obstacle's signals are published, and every other signal is bit-identical without it.
+  const std::string item = "\n      - {at_m: 45.5, length_m: 47, lateral_m: -5.95, radius_m: 0.3}";
+  const std::string with = validation_variant("with_obstacle", item, item);
+  const std::string without =
+      validation_variant("without_obstacle", "    obstacles:" + item, "    obstacles: []");
+  ScenarioOverrides ov;
+  ov.out_dir = with + ".out";
+  auto a = Simulation::load(with, registry(), ov);
+  ov.out_dir = without + ".out";
+  auto b = Simulation::load(without, registry(), ov);
+  SignalBus& bus_a = a->scheduler().bus();
+  const SignalBus& bus_b = b->scheduler().bus();
+  const SignalId ox = bus_a.find("obstacle.x_W_m"), oy = bus_a.find("obstacle.y_W_m");
+  const SignalId orad = bus_a.find("obstacle.radius_m");
+  ASSERT_GE(ox, 0);
+  ASSERT_GE(orad, 0);
+  EXPECT_LT(bus_b.find("obstacle.x_W_m"), 0);
+  for (auto* sim : {a.get(), b.get()})
+    for (int i = 0; i < sim->scheduler().size(); ++i) sim->scheduler().task(i).start();
+  MonotonicClock clock_a, clock_b;
+  Loop loop_a(a->scheduler(), clock_a), loop_b(b->scheduler(), clock_b);
+  // 40 s: the machine drives up to the obstacle (the truck starts near s = 0, 1 m/s from 5 s)
+  const auto ticks = static_cast<std::uint64_t>(40.0 * a->scheduler().base_rate_hz());
+  EXPECT_EQ(loop_a.run_sil(ticks).reason, StopReason::kCompleted);
+  EXPECT_EQ(loop_b.run_sil(ticks).reason, StopReason::kCompleted);
+  a->scheduler().finish();
+  b->scheduler().finish();
+  int compared = 0;
+  for (SignalId i = 0; i < bus_b.size(); ++i) {
+    const SignalId j = bus_a.find(bus_b.name(i));
+    ASSERT_GE(j, 0) << bus_b.name(i);
+    if (std::isnan(bus_b.read(i))) continue;
+    EXPECT_EQ(bus_a.read(j), bus_b.read(i)) << bus_b.name(i);
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
+  // ahead of the machine: at its near end (s = 45.5 m) on the old verge line (-5.95 m)
+  EXPECT_EQ(bus_a.read(orad), 0.3);
+  shared::RoadShape shape;
+  shape.curve_start_m = 60;
+  const shared::Road road(shape);
+  int hint = 0;
+  for (int i = 0; i < 1000; ++i) road.project(i * 0.05, 0.0, hint);
+  const shared::Frenet f = road.project(bus_a.read(ox), bus_a.read(oy), hint);
+  EXPECT_NEAR(f.s_m, 45.5, 2e-3);
+  EXPECT_NEAR(f.lateral_m, -5.95, 2e-3);
+}
+
+TEST(ValidationScenario, BadObstacleIsAClearError) {
+  const std::string file =
+      validation_variant("bad_obstacle", "lateral_m: -5.95, radius_m: 0.3", "lateral_m: -5.95, radius_m: -2");
+  try {
+    Simulation::load(file, registry(), {});
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("radius_m"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("-2"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("bad_obstacle.yaml:"), std::string::npos) << msg;
   }
 }
 

@@ -2,6 +2,7 @@
 """Checks a vmsim-viewer screenshot (tests/viewer/screenshot_test.sh).
 
   check_screenshot.py PNG live     the machine is drawn, the first four plots have lines, status green
+  check_screenshot.py PNG live --obstacle   also the red obstacle is in the 3D view
   check_screenshot.py PNG nodata   the red NO DATA banner is there, the plots are empty
 
 Regions follow the layout of runtime/viewer/main.cpp: the 3D view is the left 58 % above the
@@ -26,6 +27,7 @@ def count(region, lo, hi):
 
 def main():
     path, mode = sys.argv[1], sys.argv[2]
+    want_obstacle = "--obstacle" in sys.argv[3:]
     img = np.asarray(Image.open(path).convert("RGB")).astype(int)
     h, w, _ = img.shape
     print(f"{path}: {w}x{h}")
@@ -52,8 +54,14 @@ def main():
         lines.append(int((sat > 90).sum()))
     print("plot line pixels per panel:", lines)
     green = count(status, (40, 200, 40), (150, 255, 150))
-    red_banner = count(view, (90, 0, 0), (150, 30, 30))
-    print(f"status: {green} green pixels; 3D view: {red_banner} dark red (NO DATA banner) pixels")
+    # The banner sits at the top of the 3D view (main.cpp: 20 px down, twice the font size); the
+    # obstacle's shaded sides have similar dark reds, so each is looked for in its own part.
+    red_banner = count(view[:70], (90, 0, 0), (150, 30, 30))
+    below = view[70:]
+    r, g, b = below[..., 0], below[..., 1], below[..., 2]
+    obstacle = int(((r >= 90) & (g <= 45) & (b <= 45) & (r >= 3 * np.maximum(g, b))).sum())  # kObstacle lit
+    print(f"status: {green} green pixels; 3D view: {red_banner} dark red (NO DATA banner) pixels, "
+          f"{obstacle} obstacle-red pixels below it")
 
     if mode == "live":
         if orange < 400:
@@ -67,6 +75,8 @@ def main():
             fail("the status does not say RECEIVING (no green text)")
         if red_banner > 500:
             fail(f"the NO DATA banner is shown ({red_banner} pixels)")
+        if want_obstacle and obstacle < 150:
+            fail(f"the obstacle is not in the 3D view ({obstacle} red pixels, want >= 150)")
     elif mode == "nodata":
         if red_banner < 2000:
             fail(f"no NO DATA banner ({red_banner} dark red pixels, want >= 2000)")

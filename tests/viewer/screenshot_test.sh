@@ -3,7 +3,8 @@
 # (loopback, a test domain). Checks, from screenshots (check_screenshot.py):
 #   1. no simulator: the NO DATA banner, empty plots, exit code 3 (--headless-fail-if-no-data);
 #   2. a simulator, stopped and started again (a restart): after 4 s of the new run's data the
-#      machine is drawn, the plots have lines and the status says RECEIVING.
+#      machine and the road task's obstacle are drawn, the plots have lines and the status says
+#      RECEIVING.
 # Usage: screenshot_test.sh VIEWER VMSIM SOURCE_DIR WORK_DIR PYTHON
 set -euo pipefail
 viewer=$1 vmsim=$2 src=$3 work=$4 py=$5
@@ -69,5 +70,5 @@ pids=()
 [ "$rc" -eq 0 ] || fail "viewer exited $rc"
 grep -q "simulator restart seen" viewer.log || fail "the viewer did not see the restart"
 grep -q "wrote viewer.png" viewer.log || fail "no screenshot written"
-"$py" "$src/tests/viewer/check_screenshot.py" viewer.png live
+"$py" "$src/tests/viewer/check_screenshot.py" viewer.png live --obstacle
 echo "screenshot: $work/viewer.png"

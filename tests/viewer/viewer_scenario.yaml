@@ -30,10 +30,15 @@ controller:
   drive: {mode: pedals, max_brake_torque_Nm: 6000}
 
 tasks:
+  # The shared-control road task, for the road's signals and an obstacle in view (the truck stands
+  # with its rear axle near s = 0; the check counts the obstacle's red pixels).
+  - kind: road
+    obstacles:
+      - {at_m: 9, lateral_m: -3, radius_m: 0.6}
   - kind: dds
     domain: @DOMAIN@
     loopback: true
-    signals: [rate_ref_*]
+    signals: [rate_ref_*, road.*, err.*, obstacle.*]
 
 outputs:
   folder: out/viewer_test

@@ -11,6 +11,7 @@
 #include "runtime/viewer/config.h"
 #include "runtime/viewer/frame.h"
 #include "runtime/viewer/geometry.h"
+#include "runtime/viewer/stats.h"
 #include "runtime/viewer/viewer_model.h"
 
 namespace vmsim::viewer {
@@ -267,6 +268,33 @@ TEST(Frame, WorldReferencesGiveTheTipError) {
   EXPECT_NEAR(m.get("view.tool_error_m"), 0.5, 1e-9);
 }
 
+// The road task's obstacle: drawn where it says, hidden while its radius is 0 (none ahead).
+TEST(Frame, ObstacleFromTheRoadTask) {
+  ViewerModel m;
+  const Geometry g = Geometry::plant_defaults();
+  const SceneSpec spec;
+  Trail tip, ref, tool_ref;
+  m.begin_sample(1.0, 1.0);
+  m.set(spec.obstacle_x, 12.0);
+  m.set(spec.obstacle_y, -6.0);
+  m.set(spec.obstacle_radius, 0.3);
+  SceneInput in = make_scene(m, g, spec, tip, ref, tool_ref, false);
+  ASSERT_TRUE(in.has_obstacle);
+  EXPECT_EQ(in.obstacle_W.x, 12.0);
+  EXPECT_EQ(in.obstacle_W.y, -6.0);
+  EXPECT_EQ(in.obstacle_W.z, 0.0);
+  EXPECT_EQ(in.obstacle_radius_m, 0.3);
+  m.begin_sample(1.01, 1.01);
+  m.set(spec.obstacle_radius, 0.0);
+  in = make_scene(m, g, spec, tip, ref, tool_ref, false);
+  EXPECT_FALSE(in.has_obstacle);
+  m.begin_sample(1.02, 1.02);
+  m.set(spec.obstacle_radius, 0.3);
+  m.set(spec.obstacle_x, NAN);
+  in = make_scene(m, g, spec, tip, ref, tool_ref, false);
+  EXPECT_FALSE(in.has_obstacle);
+}
+
 // Road-frame references (the shared-control road task): on a straight road along +y the
 // reference markers sit beside the machine by (reference - actual) lateral offset, to the left.
 TEST(Frame, RoadReferencesOnAStraightRoad) {
@@ -328,6 +356,60 @@ TEST(Trail, SkipsTinyStepsAndKeepsTheNewest) {
   ASSERT_EQ(t.points().size(), 3u);
   EXPECT_EQ(t.points().front().x, 2.0);
   EXPECT_EQ(t.points().back().x, 4.0);
+}
+
+// Frame pacing on a virtual clock: 60 frames/s when the work fits, no catch-up burst after a
+// slow frame, and the schedule stays on its grid (no drift from the time a frame takes).
+TEST(FramePacer, PacesToTheRateAndRestartsAfterALateFrame) {
+  FramePacer pacer(60.0, 0.0);
+  const double p = 1.0 / 60.0;
+  double t = 0.0;
+  for (int i = 0; i < 10; ++i) {
+    t += 0.004;  // 4 ms of work
+    const double sleep = pacer.sleep_s(t);
+    EXPECT_NEAR(sleep, p - 0.004 - (t - 0.004 - i * p), 1e-12);
+    t += sleep;
+    EXPECT_NEAR(t, (i + 1) * p, 1e-12);  // on the grid
+  }
+  t += 0.050;  // a 50 ms frame: late, no sleep, the schedule restarts at its end
+  EXPECT_EQ(pacer.sleep_s(t), 0.0);
+  t += 0.004;
+  EXPECT_NEAR(pacer.sleep_s(t), p - 0.004, 1e-12);
+}
+
+TEST(FrameStats, PercentilesRateAndSampleRatesOnVirtualTime) {
+  FrameStats s(1000);
+  // 100 frames 1/60 s apart, the work 5 ms, except every 16th: 30 ms (and its interval 30 ms)
+  double t = 10.0;
+  std::uint64_t samples = 0, odom = 0;
+  for (int i = 0; i < 100; ++i) {
+    const bool slow = i % 16 == 15;
+    s.frame(t, t + (slow ? 0.030 : 0.005));
+    s.samples(samples, odom, t);
+    t += slow ? 0.030 : 1.0 / 60.0;
+    // 100 Hz odometry and four other topics at 100 Hz: 500 samples per second
+    odom = static_cast<std::uint64_t>(std::floor((t - 10.0) * 100.0));
+    samples = 5 * odom;
+  }
+  EXPECT_EQ(s.frames(), 100u);
+  EXPECT_NEAR(s.work_ms().p50, 5.0, 1e-9);
+  EXPECT_NEAR(s.work_ms().p95, 30.0, 1e-9);  // 6 of 100 are slow: the 95th percentile is one
+  EXPECT_NEAR(s.work_ms().max, 30.0, 1e-9);
+  EXPECT_NEAR(s.interval_ms().p50, 1000.0 / 60.0, 1e-9);
+  EXPECT_NEAR(s.interval_ms().max, 30.0, 1e-9);
+  const double span = 93 * (1.0 / 60.0) + 6 * 0.030;  // 99 intervals: the last frame's is not known
+  EXPECT_NEAR(s.fps(), 99.0 / span, 1e-9);
+  EXPECT_NEAR(s.odometry_rate_hz(), 100.0, 3.0);
+  EXPECT_NEAR(s.sample_rate_hz(), 500.0, 15.0);
+  EXPECT_NE(s.report().find("frames 100"), std::string::npos);
+}
+
+TEST(FrameStats, KeepsTheLastFramesOnly) {
+  FrameStats s(10);
+  for (int i = 0; i < 30; ++i) s.frame(i * 0.1, i * 0.1 + (i < 20 ? 0.050 : 0.010));
+  EXPECT_NEAR(s.work_ms().max, 10.0, 1e-9);  // the first 20 (50 ms) are forgotten
+  EXPECT_NEAR(s.interval_ms().p50, 100.0, 1e-9);
+  EXPECT_NEAR(s.fps(), 10.0, 1e-9);  // over all frames
 }
 
 }  // namespace
