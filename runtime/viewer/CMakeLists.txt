@@ -3,7 +3,7 @@
 # SDL2, Dear ImGui with its SDL2 and OpenGL 3 backends (Debian's libimgui-dev ships them in
 # libimgui.a), OpenGL and the DDS library. Without them it is not built, and tests/viewer/ has a
 # test that fails saying what is missing.
-add_library(vmsim_viewer_core STATIC viewer_model.cpp geometry.cpp config.cpp frame.cpp stats.cpp)
+add_library(vmsim_viewer_core STATIC viewer_model.cpp geometry.cpp config.cpp frame.cpp stats.cpp series.cpp)
 target_include_directories(vmsim_viewer_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_viewer_core PUBLIC vmsim_runtime PRIVATE vmsim_generated vmsim_warnings)
 

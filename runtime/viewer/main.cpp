@@ -138,6 +138,14 @@ int run(const Options& o) {
     return 1;
   }
   SDL_GL_MakeCurrent(window, gl);
+  int depth_bits = 0;
+  if (SDL_GL_GetAttribute(SDL_GL_DEPTH_SIZE, &depth_bits) != 0 || depth_bits < 16) {
+    std::fprintf(stderr, "vmsim-viewer: the OpenGL window has no depth buffer (%d bits)\n", depth_bits);
+    SDL_GL_DeleteContext(gl);
+    SDL_DestroyWindow(window);
+    SDL_Quit();
+    return 1;
+  }
   SDL_GL_SetSwapInterval(1);  // vsync where there is a display; the loop also paces itself
 
   IMGUI_CHECKVERSION();
@@ -200,8 +208,11 @@ int run(const Options& o) {
       ImGui::NewFrame();
       const ImVec2 size = ImGui::GetIO().DisplaySize;
       const float left_w = std::floor(size.x * 0.58f), status_h = 118.0f;
+      // No window backgrounds: the windows tile the screen, so the clear below paints their
+      // colour once, instead of a blended textured quad over every pixel (llvmpipe: ~10 ms).
       constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                          ImGuiWindowFlags_NoBackground;
 
       ImGui::SetNextWindowPos(ImVec2(0, 0));
       ImGui::SetNextWindowSize(ImVec2(left_w, size.y - status_h));
@@ -210,11 +221,14 @@ int run(const Options& o) {
                    kFixed | ImGuiWindowFlags_NoScrollbar);
       const ImVec2 avail = ImGui::GetContentRegionAvail();
       const float fb_scale = size.x > 0 ? static_cast<float>(w) / size.x : 1.0f;
-      const std::uint32_t tex = scene.render(input, camera, static_cast<int>(avail.x * fb_scale),
-                                             static_cast<int>(avail.y * fb_scale));
       const ImVec2 img_pos = ImGui::GetCursorScreenPos();
-      ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(tex)), avail, ImVec2(0, 1),
-                   ImVec2(1, 0));
+      // The scene is drawn into this rectangle of the framebuffer before the UI (below); the
+      // item here is for the mouse.
+      ImGui::Dummy(avail);
+      const int view_x = static_cast<int>(img_pos.x * fb_scale),
+                view_w = static_cast<int>(avail.x * fb_scale);
+      const int view_h = static_cast<int>(avail.y * fb_scale);
+      const int view_y = h - static_cast<int>((img_pos.y + avail.y) * fb_scale);  // GL: from the bottom
       handle_camera_input(camera);
       if (!live) {
         const char* msg =
@@ -248,8 +262,10 @@ int run(const Options& o) {
 
       ImGui::Render();
       glViewport(0, 0, w, h);
-      glClearColor(0.08f, 0.08f, 0.1f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
+      const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+      glClearColor(bg.x * bg.w, bg.y * bg.w, bg.z * bg.w, 1.0f);  // as blended over black
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      scene.render(input, camera, view_x, view_y, view_w, view_h);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
       // Screenshot: after N frames, or once S seconds of simulation time have been received.

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "runtime/viewer/series.h"
+
 namespace vmsim::viewer {
 
 namespace {
@@ -34,66 +36,54 @@ ImU32 series_colour(const PlotSpec& spec, std::size_t k) {
   return kColours[(solid - 1) % std::size(kColours)];
 }
 
-/// One series as a polyline, decimated to the minimum and maximum per pixel column (so that
-/// oscillations stay visible and a frame costs O(width), not O(samples)). Dashed: every other
-/// 8 px of it.
-template <typename FX, typename FY>
-void draw_series(ImDrawList* dl, const History& h, const SeriesSpec& s, double t_from, FX X, FY Y,
+/// One series (series.h: a minimum and maximum per pixel column, straight runs merged). Dashed:
+/// 8 px on, 8 px off along the line. Integer thicknesses: Dear ImGui then draws anti-aliased lines
+/// from its texture, two triangles a segment.
+void draw_series(ImDrawList* dl, const History& h, const SeriesSpec& s, double t_from, const ScreenMap& map,
                  ImU32 colour) {
-  static thread_local std::vector<ImVec2> pts;  // reused: no allocation per frame once grown
+  static thread_local std::vector<ScreenPoint> pts;  // reused: no allocation per frame once grown
+  static thread_local std::vector<std::size_t> ends;
+  static thread_local std::vector<ImVec2> dash;
   pts.clear();
-  const float thickness = s.dashed ? 1.5f : 2.0f;
-  auto flush = [&] {
-    if (pts.size() < 2) {
-      pts.clear();
-      return;
-    }
-    if (!s.dashed) {
-      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), colour, ImDrawFlags_None, thickness);
-    } else {
-      float along = 0.0f;
-      for (std::size_t i = 1; i < pts.size(); ++i) {
-        const float dx = pts[i].x - pts[i - 1].x, dy = pts[i].y - pts[i - 1].y;
-        if (static_cast<int>(along / 8.0f) % 2 == 0) dl->AddLine(pts[i - 1], pts[i], colour, thickness);
-        along += std::sqrt(dx * dx + dy * dy);
+  ends.clear();
+  series_polylines(h, t_from, s.scale, map, 0.3f, pts, ends);
+  std::size_t begin = 0;
+  for (const std::size_t end : ends) {
+    const auto* first = reinterpret_cast<const ImVec2*>(&pts[begin]);
+    const int n = static_cast<int>(end - begin);
+    if (n >= 2 && !s.dashed) dl->AddPolyline(first, n, colour, ImDrawFlags_None, 2.0f);
+    if (n >= 2 && s.dashed) {
+      constexpr float kDash = 8.0f;
+      float along = 0.0f;  // within the current dash or gap
+      bool on = true;
+      dash.clear();
+      dash.push_back(first[0]);
+      for (int i = 1; i < n; ++i) {
+        ImVec2 a = first[i - 1];
+        const ImVec2 b = first[i];
+        float left = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+        while (left > 0.0f) {
+          const float step = std::min(left, kDash - along);
+          const float k = step / left;
+          a = ImVec2(a.x + k * (b.x - a.x), a.y + k * (b.y - a.y));
+          left -= step;
+          along += step;
+          if (on) dash.push_back(a);
+          if (along >= kDash) {
+            if (on && dash.size() >= 2)
+              dl->AddPolyline(dash.data(), static_cast<int>(dash.size()), colour, ImDrawFlags_None, 1.0f);
+            dash.clear();
+            on = !on;
+            along = 0.0f;
+            if (on) dash.push_back(a);
+          }
+        }
       }
+      if (on && dash.size() >= 2)
+        dl->AddPolyline(dash.data(), static_cast<int>(dash.size()), colour, ImDrawFlags_None, 1.0f);
     }
-    pts.clear();
-  };
-  float column = -1e9f, vmin = 0.0f, vmax = 0.0f;
-  bool min_first = true;
-  auto emit_column = [&] {
-    if (column < -1e8f) return;
-    pts.emplace_back(column, min_first ? vmin : vmax);
-    if (vmin != vmax) pts.emplace_back(column, min_first ? vmax : vmin);
-  };
-  for (std::size_t i = h.lower_bound(t_from); i < h.size(); ++i) {
-    const double v = s.scale * h.v(i);
-    if (!std::isfinite(v)) {
-      emit_column();
-      column = -1e9f;
-      flush();
-      continue;
-    }
-    const float x = std::floor(X(h.t(i))), y = Y(v);
-    if (x != column) {
-      emit_column();
-      column = x;
-      vmin = vmax = y;
-      min_first = true;
-    } else {
-      if (y < vmin) {
-        vmin = y;
-        min_first = false;  // in screen y, the newest extreme goes last
-      }
-      if (y > vmax) {
-        vmax = y;
-        min_first = true;
-      }
-    }
+    begin = end;
   }
-  emit_column();
-  flush();
 }
 
 }  // namespace
@@ -131,6 +121,12 @@ void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, 
   if (hi - lo < 1e-9) lo -= 1.0, hi += 1.0;
   auto X = [&](double t) { return p0.x + static_cast<float>((t - t0) / window_s) * (p1.x - p0.x); };
   auto Y = [&](double v) { return p1.y - static_cast<float>((v - lo) / (hi - lo)) * (p1.y - p0.y); };
+  ScreenMap map;  // X and Y, for the series
+  map.t0_s = t0;
+  map.x0 = static_cast<double>(p0.x);
+  map.x_per_s = static_cast<double>(p1.x - p0.x) / window_s;
+  map.y_per_unit = -static_cast<double>(p1.y - p0.y) / (hi - lo);
+  map.y0 = static_cast<double>(p1.y) - map.y_per_unit * lo;
 
   // Grid and ticks.
   const double ys = tick_step(hi - lo);
@@ -156,7 +152,7 @@ void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, 
     const Channel* c = model.channel(s.signal);
     if (!c) continue;
     const ImU32 colour = series_colour(spec, k);
-    draw_series(dl, c->history, s, t0 - 1.0, X, Y, colour);
+    draw_series(dl, c->history, s, t0 - 1.0, map, colour);
   }
   dl->PopClipRect();
   float lx = p0.x + 4.0f, ly = p0.y + 2.0f;

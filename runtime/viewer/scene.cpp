@@ -28,32 +28,30 @@ constexpr std::array<float, 3> kTrail{0.85f, 0.30f, 0.85f};
 
 constexpr double kRoadHalfWidth_m = 3.5;
 
+// Lit per vertex: every triangle is flat (its three vertices share its normal), so this is the
+// same picture as per-pixel lighting, and the fragment shader, run for every pixel (on the CPU
+// with a software renderer), only passes the colour on.
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 pos;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 colour;
 uniform mat4 view_proj;
-out vec3 v_normal;
-out vec3 v_colour;
+uniform vec3 light;
+uniform float grey;
+flat out vec3 v_colour;
 void main() {
   gl_Position = view_proj * vec4(pos, 1.0);
-  v_normal = normal;
-  v_colour = colour;
+  float d = abs(dot(normalize(normal), light));
+  vec3 c = colour * (0.45 + 0.55 * d);
+  float l = dot(c, vec3(0.3, 0.59, 0.11));
+  v_colour = mix(c, vec3(l), grey);
 }
 )";
 
 const char* kFragmentShader = R"(#version 330 core
-in vec3 v_normal;
-in vec3 v_colour;
-uniform vec3 light;
-uniform float grey;
+flat in vec3 v_colour;
 out vec4 frag;
-void main() {
-  float d = abs(dot(normalize(v_normal), light));
-  vec3 c = v_colour * (0.45 + 0.55 * d);
-  float l = dot(c, vec3(0.3, 0.59, 0.11));
-  frag = vec4(mix(c, vec3(l), grey), 1.0);
-}
+void main() { frag = vec4(v_colour, 1.0); }
 )";
 
 GLuint compile(GLenum type, const char* source) {
@@ -172,35 +170,9 @@ SceneRenderer::SceneRenderer() {
 }
 
 SceneRenderer::~SceneRenderer() {
-  glDeleteFramebuffers(1, &fbo_);
-  glDeleteTextures(1, &colour_tex_);
-  glDeleteRenderbuffers(1, &depth_rb_);
   glDeleteBuffers(1, &vbo_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteProgram(program_);
-}
-
-void SceneRenderer::resize(int width, int height) {
-  if (width == width_ && height == height_ && fbo_ != 0) return;
-  width_ = width;
-  height_ = height;
-  if (fbo_ == 0) {
-    glGenFramebuffers(1, &fbo_);
-    glGenTextures(1, &colour_tex_);
-    glGenRenderbuffers(1, &depth_rb_);
-  }
-  glBindTexture(GL_TEXTURE_2D, colour_tex_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_tex_, 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("viewer: offscreen framebuffer incomplete");
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 void SceneRenderer::add_triangle(Vec3 a, Vec3 b, Vec3 c, const std::array<float, 3>& col) {
@@ -283,14 +255,6 @@ void SceneRenderer::build(const SceneInput& in) {
   const Links& l = in.links;
   const double cx = l.chassis.p.x;
 
-  // The road along its centre line, grass around it, markings (dashes anchored to the road).
-  add_quad({cx - 400, l.chassis.p.y - 400, -0.02}, {cx + 400, l.chassis.p.y - 400, -0.02},
-           {cx + 400, l.chassis.p.y + 400, -0.02}, {cx - 400, l.chassis.p.y + 400, -0.02}, kGrass);
-  add_ribbon(in.road_centre_W, kRoadHalfWidth_m, 0.0, kRoad);
-  for (double side : {-1.0, 1.0})
-    add_ribbon(in.road_centre_W, 0.08, 0.01, kMarking, side * (kRoadHalfWidth_m - 0.2));
-  add_ribbon(in.road_centre_W, 0.06, 0.01, kMarking, 0.0, 4.0);
-
   // Truck, in the chassis frame (origin at the centre of gravity, road at z = -cog_height).
   const Pose& C = l.chassis;
   const double h = g.cog_height_m;
@@ -333,10 +297,20 @@ void SceneRenderer::build(const SceneInput& in) {
     add_cylinder(Pose{}, 2, in.vehicle_ref_W, 0.3, 0.35, kVehicleRef);
   }
   if (in.has_obstacle) add_cylinder(Pose{}, 2, in.obstacle_W, 1.0, in.obstacle_radius_m, kObstacle);
+  // Last, front to back: markings (dashes anchored to the road), the road along its centre line,
+  // the grass around it. What is hidden then fails the depth test before it is shaded, instead of
+  // each layer being painted over the one before.
+  for (double side : {-1.0, 1.0})
+    add_ribbon(in.road_centre_W, 0.08, 0.01, kMarking, side * (kRoadHalfWidth_m - 0.2));
+  add_ribbon(in.road_centre_W, 0.06, 0.01, kMarking, 0.0, 4.0);
+  add_ribbon(in.road_centre_W, kRoadHalfWidth_m, 0.0, kRoad);
+  add_quad({cx - 400, l.chassis.p.y - 400, -0.02}, {cx + 400, l.chassis.p.y - 400, -0.02},
+           {cx + 400, l.chassis.p.y + 400, -0.02}, {cx - 400, l.chassis.p.y + 400, -0.02}, kGrass);
 }
 
-std::uint32_t SceneRenderer::render(const SceneInput& in, const Camera& cam, int width, int height) {
-  resize(std::max(width, 16), std::max(height, 16));
+void SceneRenderer::render(const SceneInput& in, const Camera& cam, int x, int y, int width, int height) {
+  width = std::max(width, 16);
+  height = std::max(height, 16);
   build(in);
 
   const Vec3 follow = cam.follow ? Vec3{in.links.chassis.p.x, in.links.chassis.p.y, 1.5} : Vec3{0, 0, 1.5};
@@ -344,14 +318,14 @@ std::uint32_t SceneRenderer::render(const SceneInput& in, const Camera& cam, int
   const Vec3 eye = target + cam.distance_m * Vec3{std::cos(cam.pitch_rad) * std::cos(cam.yaw_rad),
                                                   std::cos(cam.pitch_rad) * std::sin(cam.yaw_rad),
                                                   std::sin(cam.pitch_rad)};
-  const Mat4 vp = multiply(perspective(0.8, static_cast<double>(width_) / height_, 0.5, 600.0),
+  const Mat4 vp = multiply(perspective(0.8, static_cast<double>(width) / height, 0.5, 600.0),
                            look_at(eye, target, {0, 0, 1}));
 
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glViewport(0, 0, width_, height_);
+  glViewport(x, y, width, height);
+  glEnable(GL_SCISSOR_TEST);  // the clear, only the view's rectangle
+  glScissor(x, y, width, height);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
   glClearColor(0.62f, 0.75f, 0.90f, 1.0f);  // sky
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -369,8 +343,7 @@ std::uint32_t SceneRenderer::render(const SceneInput& in, const Camera& cam, int
   glBindVertexArray(0);
   glUseProgram(0);
   glDisable(GL_DEPTH_TEST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return colour_tex_;
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace vmsim::viewer

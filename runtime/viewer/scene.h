@@ -6,8 +6,9 @@
 
 #include "runtime/viewer/geometry.h"
 
-/// The 3D view: road, truck, arm, references and obstacle, drawn with OpenGL 3.3 into an offscreen
-/// texture that the UI shows. Needs a current GL context for every call but orbit().
+/// The 3D view: road, truck, arm, references and obstacle, drawn with OpenGL 3.3 straight into a
+/// rectangle of the window's framebuffer, under the UI (no offscreen target to copy: with a
+/// software renderer every pixel counts). Needs a current GL context for every call but orbit().
 namespace vmsim::viewer {
 
 /// Orbit camera around a target point: mouse drag turns, right/middle drag pans, wheel zooms.
@@ -53,14 +54,15 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  /// Draws into the offscreen target of width x height pixels; returns its GL texture id.
-  std::uint32_t render(const SceneInput& in, const Camera& cam, int width, int height);
+  /// Draws into the rectangle (x, y: lower left corner, GL window coordinates; width x height
+  /// pixels) of the current framebuffer, which needs a depth buffer. Leaves depth test off and the
+  /// viewport changed.
+  void render(const SceneInput& in, const Camera& cam, int x, int y, int width, int height);
 
  private:
   struct Vertex {
     float pos[3], normal[3], colour[3];
   };
-  void resize(int width, int height);
   void add_triangle(Vec3 a, Vec3 b, Vec3 c, const std::array<float, 3>& colour);
   void add_quad(Vec3 a, Vec3 b, Vec3 c, Vec3 d, const std::array<float, 3>& colour);
   void add_box(const Pose& frame, Vec3 min, Vec3 max, const std::array<float, 3>& colour);
@@ -75,8 +77,7 @@ class SceneRenderer {
   void build(const SceneInput& in);
 
   std::vector<Vertex> vertices_;
-  std::uint32_t program_ = 0, vao_ = 0, vbo_ = 0, fbo_ = 0, colour_tex_ = 0, depth_rb_ = 0;
-  int width_ = 0, height_ = 0;
+  std::uint32_t program_ = 0, vao_ = 0, vbo_ = 0;
   int u_view_proj_ = -1, u_light_ = -1, u_grey_ = -1;
 };
 

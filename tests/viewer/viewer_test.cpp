@@ -11,6 +11,7 @@
 #include "runtime/viewer/config.h"
 #include "runtime/viewer/frame.h"
 #include "runtime/viewer/geometry.h"
+#include "runtime/viewer/series.h"
 #include "runtime/viewer/stats.h"
 #include "runtime/viewer/viewer_model.h"
 
@@ -410,6 +411,85 @@ TEST(FrameStats, KeepsTheLastFramesOnly) {
   EXPECT_NEAR(s.work_ms().max, 10.0, 1e-9);  // the first 20 (50 ms) are forgotten
   EXPECT_NEAR(s.interval_ms().p50, 100.0, 1e-9);
   EXPECT_NEAR(s.fps(), 10.0, 1e-9);  // over all frames
+}
+
+// Plot decimation: x = 10 px per second, y = -2 px per unit (screen y grows downwards).
+ScreenMap test_map() {
+  ScreenMap m;
+  m.t0_s = 0.0;
+  m.x0 = 0.0;
+  m.x_per_s = 10.0;
+  m.y0 = 100.0;
+  m.y_per_unit = -2.0;
+  return m;
+}
+
+// Vertical distance of a screen point from the polyline at its x (the nearest one over a column).
+double distance_px(const std::vector<ScreenPoint>& line, double x, double y) {
+  double best = INFINITY;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const double x0 = line[i - 1].x, x1 = line[i].x, y0 = line[i - 1].y, y1 = line[i].y;
+    if (x < std::min(x0, x1) || x > std::max(x0, x1)) continue;
+    if (x1 == x0) {
+      const double lo = std::min(y0, y1), hi = std::max(y0, y1);
+      best = std::min(best, y < lo ? lo - y : (y > hi ? y - hi : 0.0));
+    } else {
+      best = std::min(best, std::abs(y0 + (x - x0) / (x1 - x0) * (y1 - y0) - y));
+    }
+  }
+  return best;
+}
+
+TEST(SeriesPolylines, AStraightLineIsTwoPoints) {
+  History h(5000);
+  for (int i = 0; i < 2000; ++i) h.push(i * 0.01, 3.0 + 0.5 * i * 0.01);  // 100 Hz, 20 s
+  std::vector<ScreenPoint> pts;
+  std::vector<std::size_t> ends;
+  series_polylines(h, 0.0, 1.0, test_map(), 0.3f, pts, ends);
+  ASSERT_EQ(ends.size(), 1u);
+  EXPECT_LE(pts.size(), 4u);  // 200 columns of 10 samples each
+  EXPECT_EQ(pts.front().x, 0.0f);
+  EXPECT_NEAR(pts.front().y, 94.0, 1e-4);
+  EXPECT_NEAR(pts.back().y, 100.0 - 2.0 * (3.0 + 0.5 * 19.99), 1e-3);
+}
+
+TEST(SeriesPolylines, EverySampleStaysWithinTheToleranceOrIsAColumnsExtreme) {
+  History h(5000);
+  for (int i = 0; i < 2000; ++i) {
+    const double t = i * 0.01;
+    h.push(t, 20.0 * std::sin(0.7 * t) + (i == 1234 ? 15.0 : 0.0) + 0.3 * std::sin(40.0 * t));
+  }
+  std::vector<ScreenPoint> pts;
+  std::vector<std::size_t> ends;
+  const ScreenMap m = test_map();
+  series_polylines(h, 0.0, 2.0, m, 0.3f, pts, ends);
+  ASSERT_EQ(ends.size(), 1u);
+  EXPECT_LT(pts.size(), 700u);  // at most two a column (400), far fewer than 2000 samples
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const double x = std::floor(m.x0 + m.x_per_s * h.t(i)), y = m.y0 + m.y_per_unit * 2.0 * h.v(i);
+    EXPECT_LE(distance_px(pts, x, y), 0.31) << "sample " << i;
+  }
+  // the spike at sample 1234 is drawn at its full height
+  const double spike_y = m.y0 + m.y_per_unit * 2.0 * h.v(1234);
+  bool found = false;
+  for (const ScreenPoint& p : pts) found = found || std::abs(static_cast<double>(p.y) - spike_y) < 1e-3;
+  EXPECT_TRUE(found);
+}
+
+TEST(SeriesPolylines, NonFiniteValuesSplitTheLineAndOnlyTheWindowIsTaken) {
+  History h(100);
+  for (int i = 0; i < 60; ++i) h.push(i * 0.1, i == 30 ? std::nan("") : (i % 2 ? 1.0 : -1.0));
+  std::vector<ScreenPoint> pts;
+  std::vector<std::size_t> ends;
+  series_polylines(h, 1.0, 1.0, test_map(), 0.3f, pts, ends);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(pts.front().x, 10.0f);  // from t = 1 s on
+  EXPECT_LT(pts[ends[0] - 1].x, 30.0f);
+  EXPECT_GT(pts[ends[0]].x, 30.0f);
+  EXPECT_EQ(ends[1], pts.size());
+  // appends: a second call adds its own polylines
+  series_polylines(h, 5.0, 1.0, test_map(), 0.3f, pts, ends);
+  EXPECT_EQ(ends.size(), 3u);
 }
 
 }  // namespace
