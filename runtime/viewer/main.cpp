@@ -165,6 +165,7 @@ int run(const Options& o) {
     double first_sample_t = NAN;
     double frame_ms = 0.0;
     FramePacer pacer(o.fps, start_wall);
+    std::vector<FillRect> fills;
     FrameStats stats;
     bool quit = false;
     for (long frame = 0; !quit; ++frame) {
@@ -257,7 +258,8 @@ int run(const Options& o) {
       const float plot_w = ImGui::GetContentRegionAvail().x;
       const float n = static_cast<float>(std::max<size_t>(cfg.plots.size(), 1));
       const float plot_h = (ImGui::GetContentRegionAvail().y - (n - 1) * ImGui::GetStyle().ItemSpacing.y) / n;
-      for (const PlotSpec& p : cfg.plots) draw_plot(p, model, cfg.window_s, plot_w, plot_h);
+      fills.clear();
+      for (const PlotSpec& p : cfg.plots) draw_plot(p, model, cfg.window_s, plot_w, plot_h, fills);
       ImGui::End();
 
       ImGui::Render();
@@ -266,6 +268,15 @@ int run(const Options& o) {
       glClearColor(bg.x * bg.w, bg.y * bg.w, bg.z * bg.w, 1.0f);  // as blended over black
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       scene.render(input, camera, view_x, view_y, view_w, view_h);
+      glEnable(GL_SCISSOR_TEST);
+      for (const FillRect& f : fills) {
+        const auto fx0 = static_cast<int>(f.x0 * fb_scale), fx1 = static_cast<int>(f.x1 * fb_scale);
+        const auto fy1 = static_cast<int>(f.y1 * fb_scale), fy0 = static_cast<int>(f.y0 * fb_scale);
+        glScissor(fx0, h - fy1, fx1 - fx0, fy1 - fy0);
+        glClearColor(f.r, f.g, f.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
+      glDisable(GL_SCISSOR_TEST);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
       // Screenshot: after N frames, or once S seconds of simulation time have been received.

@@ -88,7 +88,8 @@ void draw_series(ImDrawList* dl, const History& h, const SeriesSpec& s, double t
 
 }  // namespace
 
-void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, float width, float height) {
+void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, float width, float height,
+               std::vector<FillRect>& fills) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(width, height));
@@ -96,7 +97,7 @@ void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, 
   const float left = 48.0f, bottom = 16.0f, right = 8.0f;
   const ImVec2 p0(origin.x + left, origin.y + title_h);
   const ImVec2 p1(origin.x + width - right, origin.y + height - bottom);
-  dl->AddRectFilled(p0, p1, IM_COL32(20, 22, 28, 255));
+  fills.push_back({p0.x, p0.y, p1.x, p1.y, 20 / 255.0f, 22 / 255.0f, 28 / 255.0f});
   dl->AddRect(p0, p1, IM_COL32(90, 90, 100, 255));
   dl->AddText(origin, IM_COL32(230, 230, 230, 255),
               (spec.title + (spec.unit.empty() ? "" : " [" + spec.unit + "]")).c_str());

@@ -54,6 +54,16 @@ out vec4 frag;
 void main() { frag = vec4(v_colour, 1.0); }
 )";
 
+constexpr double kFovy_rad = 0.8;
+
+/// The vertex shader's colour of a face whose normal makes |cos| = d with the light.
+std::array<float, 3> shade(const std::array<float, 3>& colour, double d, float grey) {
+  const float k = static_cast<float>(0.45 + 0.55 * d);
+  const std::array<float, 3> c{colour[0] * k, colour[1] * k, colour[2] * k};
+  const float l = 0.3f * c[0] + 0.59f * c[1] + 0.11f * c[2];
+  return {c[0] + grey * (l - c[0]), c[1] + grey * (l - c[1]), c[2] + grey * (l - c[2])};
+}
+
 GLuint compile(GLenum type, const char* source) {
   const GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &source, nullptr);
@@ -253,7 +263,6 @@ void SceneRenderer::build(const SceneInput& in) {
   vertices_.clear();
   const Geometry& g = in.geometry;
   const Links& l = in.links;
-  const double cx = l.chassis.p.x;
 
   // Truck, in the chassis frame (origin at the centre of gravity, road at z = -cog_height).
   const Pose& C = l.chassis;
@@ -297,15 +306,13 @@ void SceneRenderer::build(const SceneInput& in) {
     add_cylinder(Pose{}, 2, in.vehicle_ref_W, 0.3, 0.35, kVehicleRef);
   }
   if (in.has_obstacle) add_cylinder(Pose{}, 2, in.obstacle_W, 1.0, in.obstacle_radius_m, kObstacle);
-  // Last, front to back: markings (dashes anchored to the road), the road along its centre line,
-  // the grass around it. What is hidden then fails the depth test before it is shaded, instead of
-  // each layer being painted over the one before.
+  // Last, front to back: markings (dashes anchored to the road), the road along its centre line
+  // (the grass is the clear colour, render()). What is hidden then fails the depth test before it
+  // is shaded, instead of each layer being painted over the one before.
   for (double side : {-1.0, 1.0})
     add_ribbon(in.road_centre_W, 0.08, 0.01, kMarking, side * (kRoadHalfWidth_m - 0.2));
   add_ribbon(in.road_centre_W, 0.06, 0.01, kMarking, 0.0, 4.0);
   add_ribbon(in.road_centre_W, kRoadHalfWidth_m, 0.0, kRoad);
-  add_quad({cx - 400, l.chassis.p.y - 400, -0.02}, {cx + 400, l.chassis.p.y - 400, -0.02},
-           {cx + 400, l.chassis.p.y + 400, -0.02}, {cx - 400, l.chassis.p.y + 400, -0.02}, kGrass);
 }
 
 void SceneRenderer::render(const SceneInput& in, const Camera& cam, int x, int y, int width, int height) {
@@ -318,8 +325,10 @@ void SceneRenderer::render(const SceneInput& in, const Camera& cam, int x, int y
   const Vec3 eye = target + cam.distance_m * Vec3{std::cos(cam.pitch_rad) * std::cos(cam.yaw_rad),
                                                   std::cos(cam.pitch_rad) * std::sin(cam.yaw_rad),
                                                   std::sin(cam.pitch_rad)};
-  const Mat4 vp = multiply(perspective(0.8, static_cast<double>(width) / height, 0.5, 600.0),
+  const Mat4 vp = multiply(perspective(kFovy_rad, static_cast<double>(width) / height, 0.5, 600.0),
                            look_at(eye, target, {0, 0, 1}));
+  const Vec3 light = normalized({0.4, 0.3, 0.85});
+  const float grey = in.stale ? 0.85f : 0.0f;
 
   glViewport(x, y, width, height);
   glEnable(GL_SCISSOR_TEST);  // the clear, only the view's rectangle
@@ -327,14 +336,26 @@ void SceneRenderer::render(const SceneInput& in, const Camera& cam, int x, int y
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-  glClearColor(0.62f, 0.75f, 0.90f, 1.0f);  // sky
+  // The grass is an endless plane: the clear colour, lit as the shader lights a horizontal face,
+  // up to the horizon, then the sky. The camera does not roll, so the horizon is a row of pixels:
+  // at the direction pitch_rad above the view's axis. Clearing costs next to nothing per pixel,
+  // a ground quad over most of the view (shaded on the CPU by a software renderer) does.
+  const std::array<float, 3> grass = shade(kGrass, std::abs(light.z), grey);
+  glClearColor(grass[0], grass[1], grass[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const double horizon_ndc = std::tan(cam.pitch_rad) / std::tan(kFovy_rad / 2.0);
+  if (horizon_ndc < 1.0) {
+    const int sky_y = y + static_cast<int>(std::ceil((horizon_ndc + 1.0) / 2.0 * height));
+    glScissor(x, sky_y, width, y + height - sky_y);
+    glClearColor(0.62f, 0.75f, 0.90f, 1.0f);  // sky
+    glClear(GL_COLOR_BUFFER_BIT);
+    glScissor(x, y, width, height);
+  }
   glUseProgram(program_);
   glUniformMatrix4fv(u_view_proj_, 1, GL_FALSE, vp.data());
-  const Vec3 light = normalized({0.4, 0.3, 0.85});
   glUniform3f(u_light_, static_cast<float>(light.x), static_cast<float>(light.y),
               static_cast<float>(light.z));
-  glUniform1f(u_grey_, in.stale ? 0.85f : 0.0f);
+  glUniform1f(u_grey_, grey);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(Vertex)), vertices_.data(),
