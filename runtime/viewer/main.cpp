@@ -24,6 +24,7 @@
 #include "runtime/viewer/frame.h"
 #include "runtime/viewer/plots.h"
 #include "runtime/viewer/scene.h"
+#include "runtime/viewer/stats.h"
 #include "runtime/viewer/viewer_model.h"
 
 namespace {
@@ -42,6 +43,7 @@ struct Options {
   double fail_if_no_data_s = -1.0;
   int width = 1280, height = 800;
   double fps = 60.0;
+  bool stats = false;
 };
 
 double wall_now_s() {
@@ -136,6 +138,14 @@ int run(const Options& o) {
     return 1;
   }
   SDL_GL_MakeCurrent(window, gl);
+  int depth_bits = 0;
+  if (SDL_GL_GetAttribute(SDL_GL_DEPTH_SIZE, &depth_bits) != 0 || depth_bits < 16) {
+    std::fprintf(stderr, "vmsim-viewer: the OpenGL window has no depth buffer (%d bits)\n", depth_bits);
+    SDL_GL_DeleteContext(gl);
+    SDL_DestroyWindow(window);
+    SDL_Quit();
+    return 1;
+  }
   SDL_GL_SetSwapInterval(1);  // vsync where there is a display; the loop also paces itself
 
   IMGUI_CHECKVERSION();
@@ -154,11 +164,10 @@ int run(const Options& o) {
     const double start_wall = wall_now_s();
     double first_sample_t = NAN;
     double frame_ms = 0.0;
-    const double period_s = 1.0 / o.fps;
-    double next_frame = start_wall;
+    FramePacer pacer(o.fps, start_wall);
+    std::vector<FillRect> fills;
+    FrameStats stats;
     bool quit = false;
-    double work_ms_sum = 0.0, work_ms_max = 0.0;
-    long frames_done = 0;
     for (long frame = 0; !quit; ++frame) {
       SDL_Event ev;
       while (SDL_PollEvent(&ev)) {
@@ -173,6 +182,7 @@ int run(const Options& o) {
       const double wall = wall_now_s();
       const double t_frame0 = wall;
       feed.poll(model, geometry, wall);
+      stats.samples(model.samples(), model.stream_samples(DdsFeed::kOdometryStream), wall);
       if (model.restarts() != restarts_seen) {
         restarts_seen = model.restarts();
         std::printf("vmsim-viewer: simulator restart seen (%llu so far)\n",
@@ -199,8 +209,11 @@ int run(const Options& o) {
       ImGui::NewFrame();
       const ImVec2 size = ImGui::GetIO().DisplaySize;
       const float left_w = std::floor(size.x * 0.58f), status_h = 118.0f;
+      // No window backgrounds: the windows tile the screen, so the clear below paints their
+      // colour once, instead of a blended textured quad over every pixel (llvmpipe: ~10 ms).
       constexpr ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                          ImGuiWindowFlags_NoBackground;
 
       ImGui::SetNextWindowPos(ImVec2(0, 0));
       ImGui::SetNextWindowSize(ImVec2(left_w, size.y - status_h));
@@ -209,11 +222,14 @@ int run(const Options& o) {
                    kFixed | ImGuiWindowFlags_NoScrollbar);
       const ImVec2 avail = ImGui::GetContentRegionAvail();
       const float fb_scale = size.x > 0 ? static_cast<float>(w) / size.x : 1.0f;
-      const std::uint32_t tex = scene.render(input, camera, static_cast<int>(avail.x * fb_scale),
-                                             static_cast<int>(avail.y * fb_scale));
       const ImVec2 img_pos = ImGui::GetCursorScreenPos();
-      ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(tex)), avail, ImVec2(0, 1),
-                   ImVec2(1, 0));
+      // The scene is drawn into this rectangle of the framebuffer before the UI (below); the
+      // item here is for the mouse.
+      ImGui::Dummy(avail);
+      const int view_x = static_cast<int>(img_pos.x * fb_scale),
+                view_w = static_cast<int>(avail.x * fb_scale);
+      const int view_h = static_cast<int>(avail.y * fb_scale);
+      const int view_y = h - static_cast<int>((img_pos.y + avail.y) * fb_scale);  // GL: from the bottom
       handle_camera_input(camera);
       if (!live) {
         const char* msg =
@@ -242,13 +258,25 @@ int run(const Options& o) {
       const float plot_w = ImGui::GetContentRegionAvail().x;
       const float n = static_cast<float>(std::max<size_t>(cfg.plots.size(), 1));
       const float plot_h = (ImGui::GetContentRegionAvail().y - (n - 1) * ImGui::GetStyle().ItemSpacing.y) / n;
-      for (const PlotSpec& p : cfg.plots) draw_plot(p, model, cfg.window_s, plot_w, plot_h);
+      fills.clear();
+      for (const PlotSpec& p : cfg.plots) draw_plot(p, model, cfg.window_s, plot_w, plot_h, fills);
       ImGui::End();
 
       ImGui::Render();
       glViewport(0, 0, w, h);
-      glClearColor(0.08f, 0.08f, 0.1f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
+      const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+      glClearColor(bg.x * bg.w, bg.y * bg.w, bg.z * bg.w, 1.0f);  // as blended over black
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      scene.render(input, camera, view_x, view_y, view_w, view_h);
+      glEnable(GL_SCISSOR_TEST);
+      for (const FillRect& f : fills) {
+        const auto fx0 = static_cast<int>(f.x0 * fb_scale), fx1 = static_cast<int>(f.x1 * fb_scale);
+        const auto fy1 = static_cast<int>(f.y1 * fb_scale), fy0 = static_cast<int>(f.y0 * fb_scale);
+        glScissor(fx0, h - fy1, fx1 - fx0, fy1 - fy0);
+        glClearColor(f.r, f.g, f.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
+      glDisable(GL_SCISSOR_TEST);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
       // Screenshot: after N frames, or once S seconds of simulation time have been received.
@@ -281,23 +309,21 @@ int run(const Options& o) {
         quit = true;
       }
       SDL_GL_SwapWindow(window);
-      frame_ms = 1000.0 * (wall_now_s() - t_frame0);
-      work_ms_sum += frame_ms;
-      work_ms_max = std::max(work_ms_max, frame_ms);
-      frames_done = frame + 1;
-      // Pace to the frame rate (vsync may be absent, e.g. under Xvfb).
-      next_frame += period_s;
       const double now = wall_now_s();
-      if (next_frame > now)
-        std::this_thread::sleep_for(std::chrono::duration<double>(next_frame - now));
-      else
-        next_frame = now;
+      frame_ms = 1000.0 * (now - t_frame0);
+      stats.frame(t_frame0, now);
+      // Pace to the frame rate (vsync may be absent, e.g. under Xvfb).
+      const double sleep = pacer.sleep_s(now);
+      if (sleep > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(sleep));
     }
-    const double elapsed_s = wall_now_s() - start_wall;
-    std::printf(
-        "vmsim-viewer: %ld frames in %.2f s (%.1f frames/s); work per frame mean %.1f ms, max %.1f ms\n",
-        frames_done, elapsed_s, static_cast<double>(frames_done) / std::max(elapsed_s, 1e-9),
-        work_ms_sum / static_cast<double>(std::max<long>(frames_done, 1)), work_ms_max);
+    if (o.stats) {
+      std::printf("vmsim-viewer --stats (%dx%d, --fps %g):\n%s", o.width, o.height, o.fps,
+                  stats.report().c_str());
+    } else {
+      std::printf("vmsim-viewer: %llu frames, %.1f frames/s; work per frame p50 %.1f ms, max %.1f ms\n",
+                  static_cast<unsigned long long>(stats.frames()), stats.fps(), stats.work_ms().p50,
+                  stats.work_ms().max);
+    }
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplSDL2_Shutdown();
@@ -335,6 +361,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--width", o.width, "window width [px]")->check(CLI::Range(320, 8192));
   app.add_option("--height", o.height, "window height [px]")->check(CLI::Range(240, 8192));
+  app.add_flag("--stats", o.stats,
+               "at the end, print frame interval and work per frame (p50, p95, max), frames/s and the rate "
+               "of samples received");
   app.add_option("--fps", o.fps, "frame rate [1/s]")->check(CLI::Range(1.0, 240.0))->capture_default_str();
   try {
     app.parse(argc, argv);

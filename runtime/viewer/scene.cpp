@@ -28,33 +28,41 @@ constexpr std::array<float, 3> kTrail{0.85f, 0.30f, 0.85f};
 
 constexpr double kRoadHalfWidth_m = 3.5;
 
+// Lit per vertex: every triangle is flat (its three vertices share its normal), so this is the
+// same picture as per-pixel lighting, and the fragment shader, run for every pixel (on the CPU
+// with a software renderer), only passes the colour on.
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 pos;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 colour;
 uniform mat4 view_proj;
-out vec3 v_normal;
-out vec3 v_colour;
+uniform vec3 light;
+uniform float grey;
+flat out vec3 v_colour;
 void main() {
   gl_Position = view_proj * vec4(pos, 1.0);
-  v_normal = normal;
-  v_colour = colour;
+  float d = abs(dot(normalize(normal), light));
+  vec3 c = colour * (0.45 + 0.55 * d);
+  float l = dot(c, vec3(0.3, 0.59, 0.11));
+  v_colour = mix(c, vec3(l), grey);
 }
 )";
 
 const char* kFragmentShader = R"(#version 330 core
-in vec3 v_normal;
-in vec3 v_colour;
-uniform vec3 light;
-uniform float grey;
+flat in vec3 v_colour;
 out vec4 frag;
-void main() {
-  float d = abs(dot(normalize(v_normal), light));
-  vec3 c = v_colour * (0.45 + 0.55 * d);
-  float l = dot(c, vec3(0.3, 0.59, 0.11));
-  frag = vec4(mix(c, vec3(l), grey), 1.0);
-}
+void main() { frag = vec4(v_colour, 1.0); }
 )";
+
+constexpr double kFovy_rad = 0.8;
+
+/// The vertex shader's colour of a face whose normal makes |cos| = d with the light.
+std::array<float, 3> shade(const std::array<float, 3>& colour, double d, float grey) {
+  const float k = static_cast<float>(0.45 + 0.55 * d);
+  const std::array<float, 3> c{colour[0] * k, colour[1] * k, colour[2] * k};
+  const float l = 0.3f * c[0] + 0.59f * c[1] + 0.11f * c[2];
+  return {c[0] + grey * (l - c[0]), c[1] + grey * (l - c[1]), c[2] + grey * (l - c[2])};
+}
 
 GLuint compile(GLenum type, const char* source) {
   const GLuint s = glCreateShader(type);
@@ -172,35 +180,9 @@ SceneRenderer::SceneRenderer() {
 }
 
 SceneRenderer::~SceneRenderer() {
-  glDeleteFramebuffers(1, &fbo_);
-  glDeleteTextures(1, &colour_tex_);
-  glDeleteRenderbuffers(1, &depth_rb_);
   glDeleteBuffers(1, &vbo_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteProgram(program_);
-}
-
-void SceneRenderer::resize(int width, int height) {
-  if (width == width_ && height == height_ && fbo_ != 0) return;
-  width_ = width;
-  height_ = height;
-  if (fbo_ == 0) {
-    glGenFramebuffers(1, &fbo_);
-    glGenTextures(1, &colour_tex_);
-    glGenRenderbuffers(1, &depth_rb_);
-  }
-  glBindTexture(GL_TEXTURE_2D, colour_tex_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_rb_);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_tex_, 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("viewer: offscreen framebuffer incomplete");
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 void SceneRenderer::add_triangle(Vec3 a, Vec3 b, Vec3 c, const std::array<float, 3>& col) {
@@ -281,15 +263,6 @@ void SceneRenderer::build(const SceneInput& in) {
   vertices_.clear();
   const Geometry& g = in.geometry;
   const Links& l = in.links;
-  const double cx = l.chassis.p.x;
-
-  // The road along its centre line, grass around it, markings (dashes anchored to the road).
-  add_quad({cx - 400, l.chassis.p.y - 400, -0.02}, {cx + 400, l.chassis.p.y - 400, -0.02},
-           {cx + 400, l.chassis.p.y + 400, -0.02}, {cx - 400, l.chassis.p.y + 400, -0.02}, kGrass);
-  add_ribbon(in.road_centre_W, kRoadHalfWidth_m, 0.0, kRoad);
-  for (double side : {-1.0, 1.0})
-    add_ribbon(in.road_centre_W, 0.08, 0.01, kMarking, side * (kRoadHalfWidth_m - 0.2));
-  add_ribbon(in.road_centre_W, 0.06, 0.01, kMarking, 0.0, 4.0);
 
   // Truck, in the chassis frame (origin at the centre of gravity, road at z = -cog_height).
   const Pose& C = l.chassis;
@@ -333,10 +306,18 @@ void SceneRenderer::build(const SceneInput& in) {
     add_cylinder(Pose{}, 2, in.vehicle_ref_W, 0.3, 0.35, kVehicleRef);
   }
   if (in.has_obstacle) add_cylinder(Pose{}, 2, in.obstacle_W, 1.0, in.obstacle_radius_m, kObstacle);
+  // Last, front to back: markings (dashes anchored to the road), the road along its centre line
+  // (the grass is the clear colour, render()). What is hidden then fails the depth test before it
+  // is shaded, instead of each layer being painted over the one before.
+  for (double side : {-1.0, 1.0})
+    add_ribbon(in.road_centre_W, 0.08, 0.01, kMarking, side * (kRoadHalfWidth_m - 0.2));
+  add_ribbon(in.road_centre_W, 0.06, 0.01, kMarking, 0.0, 4.0);
+  add_ribbon(in.road_centre_W, kRoadHalfWidth_m, 0.0, kRoad);
 }
 
-std::uint32_t SceneRenderer::render(const SceneInput& in, const Camera& cam, int width, int height) {
-  resize(std::max(width, 16), std::max(height, 16));
+void SceneRenderer::render(const SceneInput& in, const Camera& cam, int x, int y, int width, int height) {
+  width = std::max(width, 16);
+  height = std::max(height, 16);
   build(in);
 
   const Vec3 follow = cam.follow ? Vec3{in.links.chassis.p.x, in.links.chassis.p.y, 1.5} : Vec3{0, 0, 1.5};
@@ -344,23 +325,37 @@ std::uint32_t SceneRenderer::render(const SceneInput& in, const Camera& cam, int
   const Vec3 eye = target + cam.distance_m * Vec3{std::cos(cam.pitch_rad) * std::cos(cam.yaw_rad),
                                                   std::cos(cam.pitch_rad) * std::sin(cam.yaw_rad),
                                                   std::sin(cam.pitch_rad)};
-  const Mat4 vp = multiply(perspective(0.8, static_cast<double>(width_) / height_, 0.5, 600.0),
+  const Mat4 vp = multiply(perspective(kFovy_rad, static_cast<double>(width) / height, 0.5, 600.0),
                            look_at(eye, target, {0, 0, 1}));
+  const Vec3 light = normalized({0.4, 0.3, 0.85});
+  const float grey = in.stale ? 0.85f : 0.0f;
 
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  glViewport(0, 0, width_, height_);
+  glViewport(x, y, width, height);
+  glEnable(GL_SCISSOR_TEST);  // the clear, only the view's rectangle
+  glScissor(x, y, width, height);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
-  glDisable(GL_SCISSOR_TEST);
   glDisable(GL_BLEND);
-  glClearColor(0.62f, 0.75f, 0.90f, 1.0f);  // sky
+  // The grass is an endless plane: the clear colour, lit as the shader lights a horizontal face,
+  // up to the horizon, then the sky. The camera does not roll, so the horizon is a row of pixels:
+  // at the direction pitch_rad above the view's axis. Clearing costs next to nothing per pixel,
+  // a ground quad over most of the view (shaded on the CPU by a software renderer) does.
+  const std::array<float, 3> grass = shade(kGrass, std::abs(light.z), grey);
+  glClearColor(grass[0], grass[1], grass[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const double horizon_ndc = std::tan(cam.pitch_rad) / std::tan(kFovy_rad / 2.0);
+  if (horizon_ndc < 1.0) {
+    const int sky_y = y + static_cast<int>(std::ceil((horizon_ndc + 1.0) / 2.0 * height));
+    glScissor(x, sky_y, width, y + height - sky_y);
+    glClearColor(0.62f, 0.75f, 0.90f, 1.0f);  // sky
+    glClear(GL_COLOR_BUFFER_BIT);
+    glScissor(x, y, width, height);
+  }
   glUseProgram(program_);
   glUniformMatrix4fv(u_view_proj_, 1, GL_FALSE, vp.data());
-  const Vec3 light = normalized({0.4, 0.3, 0.85});
   glUniform3f(u_light_, static_cast<float>(light.x), static_cast<float>(light.y),
               static_cast<float>(light.z));
-  glUniform1f(u_grey_, in.stale ? 0.85f : 0.0f);
+  glUniform1f(u_grey_, grey);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(Vertex)), vertices_.data(),
@@ -369,8 +364,7 @@ std::uint32_t SceneRenderer::render(const SceneInput& in, const Camera& cam, int
   glBindVertexArray(0);
   glUseProgram(0);
   glDisable(GL_DEPTH_TEST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  return colour_tex_;
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace vmsim::viewer

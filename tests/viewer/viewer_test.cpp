@@ -11,6 +11,8 @@
 #include "runtime/viewer/config.h"
 #include "runtime/viewer/frame.h"
 #include "runtime/viewer/geometry.h"
+#include "runtime/viewer/series.h"
+#include "runtime/viewer/stats.h"
 #include "runtime/viewer/viewer_model.h"
 
 namespace vmsim::viewer {
@@ -267,6 +269,33 @@ TEST(Frame, WorldReferencesGiveTheTipError) {
   EXPECT_NEAR(m.get("view.tool_error_m"), 0.5, 1e-9);
 }
 
+// The road task's obstacle: drawn where it says, hidden while its radius is 0 (none ahead).
+TEST(Frame, ObstacleFromTheRoadTask) {
+  ViewerModel m;
+  const Geometry g = Geometry::plant_defaults();
+  const SceneSpec spec;
+  Trail tip, ref, tool_ref;
+  m.begin_sample(1.0, 1.0);
+  m.set(spec.obstacle_x, 12.0);
+  m.set(spec.obstacle_y, -6.0);
+  m.set(spec.obstacle_radius, 0.3);
+  SceneInput in = make_scene(m, g, spec, tip, ref, tool_ref, false);
+  ASSERT_TRUE(in.has_obstacle);
+  EXPECT_EQ(in.obstacle_W.x, 12.0);
+  EXPECT_EQ(in.obstacle_W.y, -6.0);
+  EXPECT_EQ(in.obstacle_W.z, 0.0);
+  EXPECT_EQ(in.obstacle_radius_m, 0.3);
+  m.begin_sample(1.01, 1.01);
+  m.set(spec.obstacle_radius, 0.0);
+  in = make_scene(m, g, spec, tip, ref, tool_ref, false);
+  EXPECT_FALSE(in.has_obstacle);
+  m.begin_sample(1.02, 1.02);
+  m.set(spec.obstacle_radius, 0.3);
+  m.set(spec.obstacle_x, NAN);
+  in = make_scene(m, g, spec, tip, ref, tool_ref, false);
+  EXPECT_FALSE(in.has_obstacle);
+}
+
 // Road-frame references (the shared-control road task): on a straight road along +y the
 // reference markers sit beside the machine by (reference - actual) lateral offset, to the left.
 TEST(Frame, RoadReferencesOnAStraightRoad) {
@@ -328,6 +357,139 @@ TEST(Trail, SkipsTinyStepsAndKeepsTheNewest) {
   ASSERT_EQ(t.points().size(), 3u);
   EXPECT_EQ(t.points().front().x, 2.0);
   EXPECT_EQ(t.points().back().x, 4.0);
+}
+
+// Frame pacing on a virtual clock: 60 frames/s when the work fits, no catch-up burst after a
+// slow frame, and the schedule stays on its grid (no drift from the time a frame takes).
+TEST(FramePacer, PacesToTheRateAndRestartsAfterALateFrame) {
+  FramePacer pacer(60.0, 0.0);
+  const double p = 1.0 / 60.0;
+  double t = 0.0;
+  for (int i = 0; i < 10; ++i) {
+    t += 0.004;  // 4 ms of work
+    const double sleep = pacer.sleep_s(t);
+    EXPECT_NEAR(sleep, p - 0.004 - (t - 0.004 - i * p), 1e-12);
+    t += sleep;
+    EXPECT_NEAR(t, (i + 1) * p, 1e-12);  // on the grid
+  }
+  t += 0.050;  // a 50 ms frame: late, no sleep, the schedule restarts at its end
+  EXPECT_EQ(pacer.sleep_s(t), 0.0);
+  t += 0.004;
+  EXPECT_NEAR(pacer.sleep_s(t), p - 0.004, 1e-12);
+}
+
+TEST(FrameStats, PercentilesRateAndSampleRatesOnVirtualTime) {
+  FrameStats s(1000);
+  // 100 frames 1/60 s apart, the work 5 ms, except every 16th: 30 ms (and its interval 30 ms)
+  double t = 10.0;
+  std::uint64_t samples = 0, odom = 0;
+  for (int i = 0; i < 100; ++i) {
+    const bool slow = i % 16 == 15;
+    s.frame(t, t + (slow ? 0.030 : 0.005));
+    s.samples(samples, odom, t);
+    t += slow ? 0.030 : 1.0 / 60.0;
+    // 100 Hz odometry and four other topics at 100 Hz: 500 samples per second
+    odom = static_cast<std::uint64_t>(std::floor((t - 10.0) * 100.0));
+    samples = 5 * odom;
+  }
+  EXPECT_EQ(s.frames(), 100u);
+  EXPECT_NEAR(s.work_ms().p50, 5.0, 1e-9);
+  EXPECT_NEAR(s.work_ms().p95, 30.0, 1e-9);  // 6 of 100 are slow: the 95th percentile is one
+  EXPECT_NEAR(s.work_ms().max, 30.0, 1e-9);
+  EXPECT_NEAR(s.interval_ms().p50, 1000.0 / 60.0, 1e-9);
+  EXPECT_NEAR(s.interval_ms().max, 30.0, 1e-9);
+  const double span = 93 * (1.0 / 60.0) + 6 * 0.030;  // 99 intervals: the last frame's is not known
+  EXPECT_NEAR(s.fps(), 99.0 / span, 1e-9);
+  EXPECT_NEAR(s.odometry_rate_hz(), 100.0, 3.0);
+  EXPECT_NEAR(s.sample_rate_hz(), 500.0, 15.0);
+  EXPECT_NE(s.report().find("frames 100"), std::string::npos);
+}
+
+TEST(FrameStats, KeepsTheLastFramesOnly) {
+  FrameStats s(10);
+  for (int i = 0; i < 30; ++i) s.frame(i * 0.1, i * 0.1 + (i < 20 ? 0.050 : 0.010));
+  EXPECT_NEAR(s.work_ms().max, 10.0, 1e-9);  // the first 20 (50 ms) are forgotten
+  EXPECT_NEAR(s.interval_ms().p50, 100.0, 1e-9);
+  EXPECT_NEAR(s.fps(), 10.0, 1e-9);  // over all frames
+}
+
+// Plot decimation: x = 10 px per second, y = -2 px per unit (screen y grows downwards).
+ScreenMap test_map() {
+  ScreenMap m;
+  m.t0_s = 0.0;
+  m.x0 = 0.0;
+  m.x_per_s = 10.0;
+  m.y0 = 100.0;
+  m.y_per_unit = -2.0;
+  return m;
+}
+
+// Vertical distance of a screen point from the polyline at its x (the nearest one over a column).
+double distance_px(const std::vector<ScreenPoint>& line, double x, double y) {
+  double best = INFINITY;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    const double x0 = line[i - 1].x, x1 = line[i].x, y0 = line[i - 1].y, y1 = line[i].y;
+    if (x < std::min(x0, x1) || x > std::max(x0, x1)) continue;
+    if (x1 == x0) {
+      const double lo = std::min(y0, y1), hi = std::max(y0, y1);
+      best = std::min(best, y < lo ? lo - y : (y > hi ? y - hi : 0.0));
+    } else {
+      best = std::min(best, std::abs(y0 + (x - x0) / (x1 - x0) * (y1 - y0) - y));
+    }
+  }
+  return best;
+}
+
+TEST(SeriesPolylines, AStraightLineIsTwoPoints) {
+  History h(5000);
+  for (int i = 0; i < 2000; ++i) h.push(i * 0.01, 3.0 + 0.5 * i * 0.01);  // 100 Hz, 20 s
+  std::vector<ScreenPoint> pts;
+  std::vector<std::size_t> ends;
+  series_polylines(h, 0.0, 1.0, test_map(), 0.3f, pts, ends);
+  ASSERT_EQ(ends.size(), 1u);
+  EXPECT_LE(pts.size(), 4u);  // 200 columns of 10 samples each
+  EXPECT_EQ(pts.front().x, 0.0f);
+  EXPECT_NEAR(pts.front().y, 94.0, 1e-4);
+  EXPECT_NEAR(pts.back().y, 100.0 - 2.0 * (3.0 + 0.5 * 19.99), 1e-3);
+}
+
+TEST(SeriesPolylines, EverySampleStaysWithinTheToleranceOrIsAColumnsExtreme) {
+  History h(5000);
+  for (int i = 0; i < 2000; ++i) {
+    const double t = i * 0.01;
+    h.push(t, 20.0 * std::sin(0.7 * t) + (i == 1234 ? 15.0 : 0.0) + 0.3 * std::sin(40.0 * t));
+  }
+  std::vector<ScreenPoint> pts;
+  std::vector<std::size_t> ends;
+  const ScreenMap m = test_map();
+  series_polylines(h, 0.0, 2.0, m, 0.3f, pts, ends);
+  ASSERT_EQ(ends.size(), 1u);
+  EXPECT_LT(pts.size(), 700u);  // at most two a column (400), far fewer than 2000 samples
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const double x = std::floor(m.x0 + m.x_per_s * h.t(i)), y = m.y0 + m.y_per_unit * 2.0 * h.v(i);
+    EXPECT_LE(distance_px(pts, x, y), 0.31) << "sample " << i;
+  }
+  // the spike at sample 1234 is drawn at its full height
+  const double spike_y = m.y0 + m.y_per_unit * 2.0 * h.v(1234);
+  bool found = false;
+  for (const ScreenPoint& p : pts) found = found || std::abs(static_cast<double>(p.y) - spike_y) < 1e-3;
+  EXPECT_TRUE(found);
+}
+
+TEST(SeriesPolylines, NonFiniteValuesSplitTheLineAndOnlyTheWindowIsTaken) {
+  History h(100);
+  for (int i = 0; i < 60; ++i) h.push(i * 0.1, i == 30 ? std::nan("") : (i % 2 ? 1.0 : -1.0));
+  std::vector<ScreenPoint> pts;
+  std::vector<std::size_t> ends;
+  series_polylines(h, 1.0, 1.0, test_map(), 0.3f, pts, ends);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(pts.front().x, 10.0f);  // from t = 1 s on
+  EXPECT_LT(pts[ends[0] - 1].x, 30.0f);
+  EXPECT_GT(pts[ends[0]].x, 30.0f);
+  EXPECT_EQ(ends[1], pts.size());
+  // appends: a second call adds its own polylines
+  series_polylines(h, 5.0, 1.0, test_map(), 0.3f, pts, ends);
+  EXPECT_EQ(ends.size(), 3u);
 }
 
 }  // namespace
