@@ -1,6 +1,7 @@
 #include "hal/rig.h"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "hal/mapping.h"
@@ -40,6 +41,25 @@ Rig::Rig(std::vector<std::unique_ptr<OperatorSource>> sources, std::optional<Ste
     }
     channels_.analog |= s.analog;
     channels_.buttons |= s.buttons;
+    observed_counts_.push_back(sources_[i]->observed_signals().size());
+  }
+}
+
+std::vector<std::string> Rig::observed_signals() const {
+  std::vector<std::string> all;
+  for (const auto& src : sources_) {
+    std::vector<std::string> names = src->observed_signals();
+    all.insert(all.end(), std::make_move_iterator(names.begin()), std::make_move_iterator(names.end()));
+  }
+  return all;
+}
+
+void Rig::observe(const double* values) noexcept {
+  std::size_t offset = 0;
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    if (observed_counts_[i] == 0) continue;
+    sources_[i]->observe(values + offset);
+    offset += observed_counts_[i];
   }
 }
 

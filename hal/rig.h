@@ -61,12 +61,18 @@ class Rig final : public OperatorSource {
   const SourceStatus& status() const noexcept override { return status_; }
   void close() noexcept override;
   ChannelSet channels() const noexcept override { return channels_; }
+  /// The signals every source observes, source after source (a simulated human inside a rig
+  /// sees what it would see on its own).
+  std::vector<std::string> observed_signals() const override;
+  /// Hands each source its part of `values`, in the order of observed_signals(). RT-safe.
+  void observe(const double* values) noexcept override;
 
   std::size_t size() const noexcept { return sources_.size(); }
   OperatorSource& source(std::size_t i) noexcept { return *sources_[i]; }
 
  private:
   std::vector<std::unique_ptr<OperatorSource>> sources_;
+  std::vector<std::size_t> observed_counts_;  // signals each source observes (asked at construction)
   ChannelSet channels_;
   SourceStatus status_;
   std::optional<SteeringFeel> feel_;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "runtime/blocks/operator_channels.h"
+#include "runtime/dds/operator_msg.h"
 #include "vmsim_types.h"  // idlc
 
 namespace vmsim::dds {
@@ -71,14 +72,7 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
   for (double a : m.axes) {
     if (!finite_in(a, -1, 1)) return false;
   }
-  hal::OperatorInputs in;
-  in.steering_wheel_angle_rad = m.steering_wheel_angle_rad;
-  in.throttle = m.throttle;
-  in.brake = m.brake;
-  in.clutch = m.clutch;
-  for (size_t i = 0; i < in.axes.size(); ++i) in.axes[i] = m.axes[i];
-  in.buttons = m.buttons;
-  in.valid = m.valid;
+  const hal::OperatorInputs in = from_msg(m);
   for (int i = 0; i < kOperatorChannels; ++i) out[static_cast<size_t>(i)] = get_operator_channel(in, i);
   out[14] = m.sequence_number;
   return true;

@@ -10,6 +10,7 @@
 #include "generated/all_models.h"
 #include "runtime/blocks/operator_channels.h"
 #include "runtime/dds/commands.h"
+#include "runtime/dds/operator_msg.h"
 #include "vmsim_types.h"  // idlc
 
 namespace vmsim::dds {
@@ -437,13 +438,7 @@ void PublishTask::publish(std::span<const double> r) noexcept {
     auto& o = m.op;
     o.header.stamp = stamp;
     o.sequence_number = static_cast<std::uint32_t>(r[1]);
-    o.steering_wheel_angle_rad = in.steering_wheel_angle_rad;
-    o.throttle = in.throttle;
-    o.brake = in.brake;
-    o.clutch = in.clutch;
-    for (size_t i = 0; i < in.axes.size(); ++i) o.axes[i] = in.axes[i];
-    o.buttons = in.buttons;
-    o.valid = in.valid;
+    to_msg(in, o);
     write(w.op, &o);
   }
   if (refs_ >= 0) {

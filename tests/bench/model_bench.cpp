@@ -2,6 +2,9 @@
 // evaluations, the runtime integrator), the baked step() (outputs + RK4) and one outputs() call.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "plant/plant.h"
 #include "runtime/integrate/integrator.h"
 #include "vehicle/vehicle.h"
@@ -121,14 +124,19 @@ void BM_PlantRk4Step(benchmark::State& s) { rk4_bench<PlantNs>(s, plant_state(),
 void BM_PlantBakedStep(benchmark::State& s) { baked_bench(s, plant_state(), pl::kBakedStep_s); }
 void BM_PlantOutputs(benchmark::State& s) { outputs_bench(s, plant_state()); }
 
-BENCHMARK(BM_VehicleDerivatives);
-BENCHMARK(BM_VehicleRk4Step);
-BENCHMARK(BM_VehicleBakedStep);
-BENCHMARK(BM_VehicleOutputs);
-BENCHMARK(BM_PlantDerivatives);
-BENCHMARK(BM_PlantRk4Step);
-BENCHMARK(BM_PlantBakedStep);
-BENCHMARK(BM_PlantOutputs);
+// The machine is shared: besides mean and median, the fastest repetition is what the code costs
+// when nothing else runs (run with --benchmark_repetitions=N).
+double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+#define VMSIM_BENCH(f) BENCHMARK(f)->ComputeStatistics("min", fastest)
+
+VMSIM_BENCH(BM_VehicleDerivatives);
+VMSIM_BENCH(BM_VehicleRk4Step);
+VMSIM_BENCH(BM_VehicleBakedStep);
+VMSIM_BENCH(BM_VehicleOutputs);
+VMSIM_BENCH(BM_PlantDerivatives);
+VMSIM_BENCH(BM_PlantRk4Step);
+VMSIM_BENCH(BM_PlantBakedStep);
+VMSIM_BENCH(BM_PlantOutputs);
 
 }  // namespace
 

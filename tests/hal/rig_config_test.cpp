@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 #include <linux/input.h>
 
+#include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "hal/rig.h"
 #include "tests/support/alloc_counter.h"
@@ -163,6 +165,12 @@ class MockSource final : public OperatorSource {
   void apply_feedback(const OperatorFeedback& fb) noexcept override { last_fb = fb; }
   const SourceStatus& status() const noexcept override { return st; }
   ChannelSet channels() const noexcept override { return set_; }
+  std::vector<std::string> observed_signals() const override { return watches; }
+  void observe(const double* values) noexcept override {
+    for (std::size_t i = 0; i < seen.size() && i < watches.size(); ++i) seen[i] = values[i];
+  }
+  std::vector<std::string> watches;
+  std::array<double, 4> seen{};
   OperatorInputs next;
   SourceStatus st;
   OperatorFeedback last_fb;
@@ -266,6 +274,34 @@ TEST(Rig, SynthesisesTheSteeringFeelPlusTheAutomationTorque) {
   }
   rig2.apply_feedback(OperatorFeedback{});
   EXPECT_NEAR(w2p->last_fb.steering_torque, -0.2 * 1.0 / 2.0, 1e-3);
+}
+
+TEST(Rig, HandsEachSourceTheSignalsItObserves) {
+  ChannelSet ws, js, hs;
+  ws.add(Channel::steering_wheel_angle);
+  js.add(Channel::axis0);
+  hs.add(Channel::axis1);
+  auto w = std::make_unique<MockSource>("wheel", ws);
+  auto h1 = std::make_unique<MockSource>("human", js);
+  auto h2 = std::make_unique<MockSource>("other", hs);
+  h1->watches = {"err.ee_lateral_m", "road.s_m"};
+  h2->watches = {"chassis.roll_rad?"};
+  MockSource* h1p = h1.get();
+  MockSource* h2p = h2.get();
+  std::vector<std::unique_ptr<OperatorSource>> v;
+  v.push_back(std::move(w));  // a device: observes nothing
+  v.push_back(std::move(h1));
+  v.push_back(std::move(h2));
+  Rig rig(std::move(v));
+  EXPECT_EQ(rig.observed_signals(),
+            (std::vector<std::string>{"err.ee_lateral_m", "road.s_m", "chassis.roll_rad?"}));
+  const double values[3] = {0.25, 45.0, -0.1};
+  test::Counting guard;
+  rig.observe(values);
+  EXPECT_EQ(guard.allocations(), 0);
+  EXPECT_EQ(h1p->seen[0], 0.25);
+  EXPECT_EQ(h1p->seen[1], 45.0);
+  EXPECT_EQ(h2p->seen[0], -0.1);
 }
 
 TEST(Rig, RefusesTwoSourcesOnOneChannel) {
