@@ -306,6 +306,7 @@ def _sparse_ldlt_solve(k, entries, rhs):
     for i in range(k):
         if (i, i) not in a:
             raise ValueError(f"mass matrix diagonal entry {i} is structurally zero")
+        lines.append(f"  double acc{i} = {rhs[i]};")
     seq = list(reversed(range(k)))
     pos = {v: t for t, v in enumerate(seq)}
     nbrs = {}
@@ -327,8 +328,6 @@ def _sparse_ldlt_solve(k, entries, rhs):
                     name = f"mm{kij[0]}_{kij[1]}"
                     lines.append(f"  double {name} = -({upd});  // fill-in")
                     a[kij] = name
-    factor = lines
-    lines = [f"  double acc{i} = {rhs[i]};" for i in range(k)]
     for kk in seq:  # forward substitution
         for i in nbrs[kk]:
             lines.append(f"  acc{i} -= l{i}_{kk} * acc{kk};")
@@ -337,7 +336,7 @@ def _sparse_ldlt_solve(k, entries, rhs):
     for kk in reversed(seq):  # back substitution
         for i in nbrs[kk]:
             lines.append(f"  acc{kk} -= l{i}_{kk} * acc{i};")
-    return factor, lines
+    return lines
 
 
 def _loads(model, arrays):
@@ -382,25 +381,10 @@ def _mech_solve(model, outs, lower, k, mstates, idx, target="dx"):
     mm = outs[: len(lower)]
     rr = outs[len(lower): len(lower) + k]
     entries = {(i, j): cxx(e) for (i, j), e in zip(lower, mm) if e != 0}
-    factor, lines = _sparse_ldlt_solve(k, entries, [cxx(e) for e in rr])
+    lines = _sparse_ldlt_solve(k, entries, [cxx(e) for e in rr])
     for i, s in enumerate(mstates):
         lines.append(f"  {target}[{idx[s]}] = acc{i};  // d/dt {s.name}")
-    needs = {sym.name for e in mm for sym in e.free_symbols}
-    return factor, needs, lines, outs[len(lower) + k:]
-
-
-def _after_definitions(body, names, insert):
-    """body with `insert` placed right after the last line defining one of `names`.
-
-    The factorisation of the mass matrix depends on the configuration only: placed as soon as the
-    matrix is known, its chain of divisions overlaps with the force computations that follow
-    instead of stalling at the end."""
-    last = -1
-    for i, line in enumerate(body):
-        head = line.split(" = ", 1)[0].split()
-        if head and head[-1] in names:
-            last = i
-    return body[: last + 1] + insert + body[last + 1:]
+    return lines, outs[len(lower) + k:]
 
 
 def emit_model(model):
@@ -432,8 +416,7 @@ def emit_model(model):
     targets = [hoist(e) for e in targets]
     body, outs = _Block(view, with_derived(loads)).build(targets)
     if model.mech:
-        factor, needs, mech_lines, rest = _mech_solve(model, outs, lower, k, mstates, idx)
-        body = _after_definitions(body, needs, factor)
+        mech_lines, rest = _mech_solve(model, outs, lower, k, mstates, idx)
     else:
         mech_lines, rest = [], outs
     arr = "xn" if discrete else "dx"
