@@ -187,6 +187,7 @@ class _Block:
         lets = self.model.lets
         let_syms = [s for s, _, _, _ in lets]
         exprs = [e for _, e, _, _ in lets] + list(targets)
+        exprs, root4 = self._batch_root4(exprs, indent)
         repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("cse"), order="canonical")
         let_val = dict(zip(let_syms, reduced[: len(lets)]))
         let_info = {s: (u, c) for s, _, u, c in lets}
@@ -235,7 +236,31 @@ class _Block:
         for e in out_exprs:
             for d in sorted(e.free_symbols, key=lambda d: (tmp_order.get(d, -1), d.name)):
                 emit(d)
-        return self._batch_trig(lines, tmp_val, let_val, indent, out_exprs), out_exprs
+        return root4 + self._batch_trig(lines, tmp_val, let_val, indent, out_exprs), out_exprs
+
+    def _batch_root4(self, exprs, indent):
+        """Replaces every b^(-1/4) whose base reads only states, inputs and parameters (the
+        regularised orifice of each valve edge) by an element of one array computed up front.
+
+        Each costs two square roots and a division, which all queue for the CPU's one divider;
+        computed together they go four at a time through its vector form (detail::inv_root4)."""
+        found = []
+        for e in exprs:
+            for q in sp.preorder_traversal(e):
+                if isinstance(q, sp.Pow) and q.exp == sp.Rational(-1, 4) and q.free_symbols and \
+                        q.free_symbols <= set(self.loads) and q not in found:
+                    found.append(q)
+        if len(found) < 4:
+            return exprs, []
+        lanes = -(-len(found) // 4) * 4
+        raw = {sym: sp.Symbol(src, real=True) for sym, src in self.loads.items()}
+        elems = {q: sp.Symbol(f"root4_inv[{i}]", real=True) for i, q in enumerate(found)}
+        args = [cxx(q.base.xreplace(raw)) for q in found] + ["1.0"] * (lanes - len(found))
+        head = [f"{indent}// (b)^(-1/4) of the {len(found)} valve edges' orifice laws, four at a time (vmsim_model.h)",
+                f"{indent}alignas(32) const double root4_arg[{lanes}] = {{{', '.join(args)}}};",
+                f"{indent}alignas(32) double root4_inv[{lanes}];",
+                f"{indent}detail::inv_root4<{lanes}>(root4_arg, root4_inv);"]
+        return [e.xreplace(elems) for e in exprs], head
 
     def _batch_trig(self, lines, tmp_val, let_val, indent, out_exprs):
         """Sines and cosines of states, computed together at the top, four lanes at a time.
@@ -765,6 +790,14 @@ inline void sin_cos(const double* x, double* s, double* c) noexcept {
     c[i] = std::cos(x[i]);
   }
 #endif
+}
+
+/// r[i] = a[i]^(-1/4) for N values (N a multiple of 4, 32-byte aligned): a loop the compiler
+/// turns into vector square roots and divisions.
+template <int N>
+inline void inv_root4(const double* a, double* r) noexcept {
+  static_assert(N % 4 == 0, "inv_root4 works on groups of four");
+  for (int i = 0; i < N; ++i) r[i] = 1.0 / std::sqrt(std::sqrt(a[i]));
 }
 
 /// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower
