@@ -187,7 +187,7 @@ class _Block:
         lets = self.model.lets
         let_syms = [s for s, _, _, _ in lets]
         exprs = [e for _, e, _, _ in lets] + list(targets)
-        exprs, root4 = self._batch_root4(exprs, indent)
+        exprs, root4 = self._batch_root4(exprs, let_syms, indent)
         repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("cse"), order="canonical")
         let_val = dict(zip(let_syms, reduced[: len(lets)]))
         let_info = {s: (u, c) for s, _, u, c in lets}
@@ -238,14 +238,25 @@ class _Block:
                 emit(d)
         return root4 + self._batch_trig(lines, tmp_val, let_val, indent, out_exprs), out_exprs
 
-    def _batch_root4(self, exprs, indent):
+    def _batch_root4(self, exprs, let_syms, indent):
         """Replaces every b^(-1/4) whose base reads only states, inputs and parameters (the
         regularised orifice of each valve edge) by an element of one array computed up front.
 
         Each costs two square roots and a division, which all queue for the CPU's one divider;
         computed together they go four at a time through its vector form (detail::inv_root4)."""
+        # only what the targets need: the targets and the lets they reach
+        n = len(let_syms)
+        let_expr = dict(zip(let_syms, exprs[:n]))
+        reach, stack, seen = [], list(exprs[n:]), set()
+        while stack:
+            e = stack.pop()
+            reach.append(e)
+            for sym in e.free_symbols:
+                if sym in let_expr and sym not in seen:
+                    seen.add(sym)
+                    stack.append(let_expr[sym])
         found = []
-        for e in exprs:
+        for e in sorted(reach, key=sp.default_sort_key):
             for q in sp.preorder_traversal(e):
                 if isinstance(q, sp.Pow) and q.exp == sp.Rational(-1, 4) and q.free_symbols and \
                         q.free_symbols <= set(self.loads) and q not in found:
