@@ -44,8 +44,8 @@ add_library(vmsim_generated_flags INTERFACE)
 target_link_libraries(vmsim_generated_flags INTERFACE vmsim_warnings)
 # GCC does not schedule before register allocation on x86 by default. The models' derivatives are
 # one basic block of thousands of instructions whose chains (mass matrix, its factorisation,
-# forces) are independent: scheduling with register pressure in view interleaves them, which took
-# 13 % off the coupled plant's derivatives on the 2-vCPU CI machine (codegen_in/README.md).
+# forces) are independent: scheduling with register pressure in view interleaves them. Measure
+# its effect with FLAGS_A="" tests/bench/ab_derivatives.sh HEAD (codegen_in/README.md).
 target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=fast -fschedule-insns
                                                        -fsched-pressure ${_vmsim_march})
 # glibc's vector math library computes the models' sines and cosines four at a time on AVX2
