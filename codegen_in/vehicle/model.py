@@ -165,31 +165,40 @@ class Vehicle:
         ce, ke = p("damper_expansion_nspm"), p("damper_expansion_degression_spm")
         tc, tr = p("travel_compression_m"), p("travel_rebound_m")
         self.spring_force = {}
+        struts = [(a, side, sgn) for a in ("front", "rear") for side, sgn in (("left", 1), ("right", -1))]
+        d0 = {}
         for a in ("front", "rear"):
-            ax, g = self.axle[a], self.geom[a]
-            k1 = p(f"spring_rate_{a}_npm")
-            F0 = g["f_spring"]
+            k1, F0 = p(f"spring_rate_{a}_npm"), self.geom[a]["f_spring"]
             # static compression d0 from k1 d + k2 d^2 = F0 (stable root form)
-            d0 = m.let(f"{a}_spring_preload_m", 2 * F0 / (k1 + sp.sqrt(k1**2 + 4 * k2 * F0)), "m",
-                       "static spring compression at the design position")
-            for side, sgn in (("left", 1), ("right", -1)):
-                travel = ax["z"] + sgn * s2 * g["s_phi"]  # compression from the design position
-                travel_rate = ax["zd"] + sgn * s2 * g["c_phi"] * ax["phid"]
-                d = d0 + travel
-                spring = k1 * d + k2 * d * smooth.abs_(d, R(1, 10000))
-                stops = kb * smooth.pos(travel - tc, R(1, 1000))**2 - kb * smooth.pos(-travel - tr, R(1, 1000))**2
-                on = smooth.step(travel_rate, EPS_DAMPER_MPS)
-                av = smooth.abs_(travel_rate, EPS_DAMPER_MPS)
-                damper = travel_rate * (on * cc / (1 + kc * av) + (1 - on) * ce / (1 + ke * av))
-                self.potentials.append(k1 * d**2 / 2 + k2 * smooth.abs_spring_integral(d, R(1, 10000)) +
-                                       kb * smooth.pos_sq_integral(travel - tc, R(1, 1000)) +
-                                       kb * smooth.pos_sq_integral(-travel - tr, R(1, 1000)))
-                F = m.let(f"{a}_spring_{side}_N", spring + stops + damper, "N",
-                          f"{a} {side} suspension force (spring, stops, damper), pushing chassis and axle apart")
-                self.spring_force[(a, side)] = F
-                # virtual work: -F d(travel)
-                tree.apply_joint_force(ax["zd"], -F)
-                tree.apply_joint_force(ax["phid"], -F * sgn * s2 * g["c_phi"])
+            d0[a] = m.let(f"{a}_spring_preload_m", 2 * F0 / (k1 + sp.sqrt(k1**2 + 4 * k2 * F0)), "m",
+                          "static spring compression at the design position")
+        # the four struts alike: one vector computation (vmsimgen.model.LaneGroup)
+        g = m.lanes("strut", [f"{a}_{side}" for a, side, _ in struts], [f"{a} {side}" for a, side, _ in struts])
+        k1 = g.input("rate_npm", [p(f"spring_rate_{a}_npm") for a, _, _ in struts])
+        preload = g.input("preload_m", [d0[a] for a, _, _ in struts])
+        # compression from the design position, and its rate
+        travel = g.input("travel_m", [self.axle[a]["z"] + sgn * s2 * self.geom[a]["s_phi"] for a, _, sgn in struts])
+        travel_rate = g.input("travel_rate_mps", [self.axle[a]["zd"] + sgn * s2 * self.geom[a]["c_phi"] * self.axle[a]["phid"]
+                                                  for a, _, sgn in struts])
+        d = preload + travel
+        spring = k1 * d + k2 * d * smooth.abs_(d, R(1, 10000))
+        stops = kb * smooth.pos(travel - tc, R(1, 1000))**2 - kb * smooth.pos(-travel - tr, R(1, 1000))**2
+        on = smooth.step(travel_rate, EPS_DAMPER_MPS)
+        av = smooth.abs_(travel_rate, EPS_DAMPER_MPS)
+        damper = travel_rate * (on * cc / (1 + kc * av) + (1 - on) * ce / (1 + ke * av))
+        force = g.let("spring_{lane}_N", spring + stops + damper, "N",
+                      "{lane_name} suspension force (spring, stops, damper), pushing chassis and axle apart")
+        for i, (a, side, sgn) in enumerate(struts):
+            ax, geo = self.axle[a], self.geom[a]
+            tv, dd = g.lane(travel, i), d0[a] + g.lane(travel, i)
+            self.potentials.append(p(f"spring_rate_{a}_npm") * dd**2 / 2 + k2 * smooth.abs_spring_integral(dd, R(1, 10000)) +
+                                   kb * smooth.pos_sq_integral(tv - tc, R(1, 1000)) +
+                                   kb * smooth.pos_sq_integral(-tv - tr, R(1, 1000)))
+            F = g.lane(force, i)
+            self.spring_force[(a, side)] = F
+            # virtual work: -F d(travel)
+            tree.apply_joint_force(ax["zd"], -F)
+            tree.apply_joint_force(ax["phid"], -F * sgn * s2 * geo["c_phi"])
 
     def _steering(self):
         m, p = self.m, self.m.p
@@ -217,6 +226,7 @@ class Vehicle:
         phis, taub = p("brake_presliding_angle_rad"), p("brake_damping_time_s")
         self.Fz, self.Fx, self.Fy, self.sx, self.sy = {}, {}, {}, {}, {}
         self.wheel_centre = {}
+        kin = {}
         for w, a, sgn in WHEELS:
             g = self.geom[a]
             body = f"{a}_axle"
@@ -225,8 +235,6 @@ class Vehicle:
             P = tree.position_W(body, pw)
             h = m.let(f"wheel_height_{w}_m", P[2], "m", f"{WHEEL_NAMES[w]} wheel centre above the road")
             hdot = m.let(f"wheel_height_rate_{w}_mps", tree.velocity_W(body, pw)[2], "m/s")
-            Fz = m.let(f"Fz_{w}_N", smooth.pos(cz * (r0 - h) - dz * hdot, EPS_FZ_N), "N",
-                       f"{WHEEL_NAMES[w]} wheel load (lift-off at 0)")
             self.potentials.append(smooth.pos_integral(cz * (r0 - h), EPS_FZ_N) / cz)
             # contact point below the wheel centre, in axle coordinates, and its velocity
             R_WA = tree.rotation_W(body)
@@ -241,46 +249,59 @@ class Vehicle:
             ex, ey = e[0] / nrm, e[1] / nrm
             vx = m.let(f"contact_vx_{w}_mps", vc[0] * ex + vc[1] * ey, "m/s", "contact point speed along the wheel")
             vy = m.let(f"contact_vy_{w}_mps", -vc[0] * ey + vc[1] * ex, "m/s", "contact point speed to the wheel's left")
-            om = self.omega[w]
-            # the paper's slip denominator max(|v|, |w r|, v_N), |slip| <= 1 when braking (also locked),
-            # as sqrt(max(v^2, (w r)^2) + v_N^2): the same for |v| >> v_N, smooth, two square roots
-            vr2 = (rD * om) ** 2
-            vstar = m.let(f"slip_speed_{w}_mps",
-                          sp.sqrt(smooth.max_(vx**2, vr2, EPS_SPEED_MPS**2) + vN**2),
-                          "m/s", "slip denominator ~ max(|v|, r_D |w|, v_N)")
-            vsx = vx - rD * om  # longitudinal slip velocity
-            sx = m.let(f"slip_x_{w}", -vsx / vstar, "1", "longitudinal slip (> 0 driving)")
-            sy = m.let(f"slip_y_{w}", -vy / vstar, "1", "lateral slip (~ -tan alpha)")
-            F0x, F0y = ks * Fz * sx, ka * Fz * sy
-            F0 = sp.sqrt(F0x**2 + F0y**2 + EPS_FORCE_N**2)
-            rho = F0 / (mu * Fz + EPS_FORCE_N)
-            # smooth saturation: the force F0 kappa = mu F_z rho / sqrt(1 + rho^2) tends to mu F_z
-            kappa = m.let(f"friction_factor_{w}", 1 / sp.sqrt(1 + rho**2), "1", "saturation of the linear force at mu F_z")
-            Cx, Cy = kappa * ks * Fz, kappa * ka * Fz
-            vv = (vx**2 + vy**2) / vlow**2
-            dxx = dx0 + dlow / (1 + vv)
-            dyy = dy0 + dlow / (1 + vv)
-            xe, ye = self.xe[w], self.ye[w]
-            xed = m.let(f"tire_defl_rate_x_{w}_mps", (-vstar * cx * xe - Cx * vsx) / (vstar * dxx + Cx), "m/s")
-            yed = m.let(f"tire_defl_rate_y_{w}_mps", (-vstar * cyy * ye - Cy * vy) / (vstar * dyy + Cy), "m/s")
-            m.der(xe, xed)
-            m.der(ye, yed)
-            self.potentials.append(cx * xe**2 / 2 + cyy * ye**2 / 2)
-            Fx = m.let(f"Fx_{w}_N", cx * xe + dxx * xed, "N", f"{WHEEL_NAMES[w]} tire force along the wheel heading")
-            Fy = m.let(f"Fy_{w}_N", cyy * ye + dyy * yed, "N", f"{WHEEL_NAMES[w]} tire force to the wheel's left")
-            self.Fz[w], self.Fx[w], self.Fy[w], self.sx[w], self.sy[w] = Fz, Fx, Fy, sx, sy
-            tree.apply_force_W(body, pc, sp.Matrix([Fx * ex - Fy * ey, Fx * ey + Fy * ex, Fz]))
-            # wheel spin with drive, brake and rolling resistance
-            Mb = sp.Min(p("brake_torque_max_Nm"), sp.Max(0, self.brake_in[w]))
-            zb = self.zb[w]
-            zbd = m.let(f"brake_bristle_rate_{w}_radps",
-                        om - smooth.abs_(om, EPS_BRISTLE_RADPS) * zb / phis, "rad/s")
-            m.der(zb, zbd)
-            self.potentials.append(Mb / phis * zb**2 / 2)
-            Tb = m.let(f"brake_acting_torque_{w}_Nm", Mb / phis * (zb + taub * zbd), "N m",
-                       f"{WHEEL_NAMES[w]} brake torque (against positive spin)")
-            Trr = frr * Fz * rD * smooth.sign(om, EPS_ROLL_RADPS)
-            m.der(om, (self.drive_in[w] - rD * Fx - Tb - Trr) / theta)
+            Mb = m.let(f"brake_capacity_{w}_Nm", sp.Min(p("brake_torque_max_Nm"), sp.Max(0, self.brake_in[w])), "N m",
+                       "commanded brake torque within [0, brake_torque_max_Nm]")
+            kin[w] = dict(body=body, pc=pc, ex=ex, ey=ey, h=h, hdot=hdot, vx=vx, vy=vy, Mb=Mb)
+        # the four wheels alike: tire, brake and spin as one vector computation (vmsimgen.model.LaneGroup)
+        g = m.lanes("tire", [w for w, _, _ in WHEELS], [WHEEL_NAMES[w] for w, _, _ in WHEELS])
+        lane_in = lambda name, f: g.input(name, [f(w) for w, _, _ in WHEELS])
+        h, hdot = lane_in("height_m", lambda w: kin[w]["h"]), lane_in("height_rate_mps", lambda w: kin[w]["hdot"])
+        vx, vy = lane_in("vx_mps", lambda w: kin[w]["vx"]), lane_in("vy_mps", lambda w: kin[w]["vy"])
+        om = lane_in("omega_radps", lambda w: self.omega[w])
+        xe, ye = lane_in("defl_x_m", lambda w: self.xe[w]), lane_in("defl_y_m", lambda w: self.ye[w])
+        zb, Mb = lane_in("bristle_rad", lambda w: self.zb[w]), lane_in("brake_Nm", lambda w: kin[w]["Mb"])
+        drive = lane_in("drive_Nm", lambda w: self.drive_in[w])
+        Fz = g.let("Fz_{lane}_N", smooth.pos(cz * (r0 - h) - dz * hdot, EPS_FZ_N), "N",
+                   "{lane_name} wheel load (lift-off at 0)")
+        # the paper's slip denominator max(|v|, |w r|, v_N), |slip| <= 1 when braking (also locked),
+        # as sqrt(max(v^2, (w r)^2) + v_N^2): the same for |v| >> v_N, smooth, two square roots
+        vr2 = (rD * om) ** 2
+        vstar = g.let("slip_speed_{lane}_mps", sp.sqrt(smooth.max_(vx**2, vr2, EPS_SPEED_MPS**2) + vN**2),
+                      "m/s", "slip denominator ~ max(|v|, r_D |w|, v_N)")
+        vsx = vx - rD * om  # longitudinal slip velocity
+        sx = g.let("slip_x_{lane}", -vsx / vstar, "1", "longitudinal slip (> 0 driving)")
+        sy = g.let("slip_y_{lane}", -vy / vstar, "1", "lateral slip (~ -tan alpha)")
+        F0x, F0y = ks * Fz * sx, ka * Fz * sy
+        F0 = sp.sqrt(F0x**2 + F0y**2 + EPS_FORCE_N**2)
+        rho = F0 / (mu * Fz + EPS_FORCE_N)
+        # smooth saturation: the force F0 kappa = mu F_z rho / sqrt(1 + rho^2) tends to mu F_z
+        kappa = g.let("friction_factor_{lane}", 1 / sp.sqrt(1 + rho**2), "1", "saturation of the linear force at mu F_z")
+        Cx, Cy = kappa * ks * Fz, kappa * ka * Fz
+        vv = (vx**2 + vy**2) / vlow**2
+        dxx = dx0 + dlow / (1 + vv)
+        dyy = dy0 + dlow / (1 + vv)
+        xed = g.let("tire_defl_rate_x_{lane}_mps", (-vstar * cx * xe - Cx * vsx) / (vstar * dxx + Cx), "m/s")
+        yed = g.let("tire_defl_rate_y_{lane}_mps", (-vstar * cyy * ye - Cy * vy) / (vstar * dyy + Cy), "m/s")
+        Fx = g.let("Fx_{lane}_N", cx * xe + dxx * xed, "N", "{lane_name} tire force along the wheel heading")
+        Fy = g.let("Fy_{lane}_N", cyy * ye + dyy * yed, "N", "{lane_name} tire force to the wheel's left")
+        # wheel spin with drive, brake and rolling resistance
+        zbd = g.let("brake_bristle_rate_{lane}_radps", om - smooth.abs_(om, EPS_BRISTLE_RADPS) * zb / phis, "rad/s")
+        Tb = g.let("brake_acting_torque_{lane}_Nm", Mb / phis * (zb + taub * zbd), "N m",
+                   "{lane_name} brake torque (against positive spin)")
+        Trr = frr * Fz * rD * smooth.sign(om, EPS_ROLL_RADPS)
+        spin = g.let("wheel_accel_{lane}_radps2", (drive - rD * Fx - Tb - Trr) / theta, "rad/s^2")
+        for i, (w, a, sgn) in enumerate(WHEELS):
+            k = kin[w]
+            L = lambda sym: g.lane(sym, i)
+            m.der(self.xe[w], L(xed))
+            m.der(self.ye[w], L(yed))
+            self.potentials.append(cx * self.xe[w]**2 / 2 + cyy * self.ye[w]**2 / 2)
+            self.Fz[w], self.Fx[w], self.Fy[w], self.sx[w], self.sy[w] = L(Fz), L(Fx), L(Fy), L(sx), L(sy)
+            ex, ey = k["ex"], k["ey"]
+            tree.apply_force_W(k["body"], k["pc"], sp.Matrix([L(Fx) * ex - L(Fy) * ey, L(Fx) * ey + L(Fy) * ex, L(Fz)]))
+            m.der(self.zb[w], L(zbd))
+            self.potentials.append(k["Mb"] / phis * self.zb[w]**2 / 2)
+            m.der(self.omega[w], L(spin))
 
     # ------------------------------------------------------------------------------------------
     def finish(self):

@@ -44,6 +44,8 @@ TABLEAUS = {
 class _Printer(CXX17CodePrinter):
     """Plain doubles; small integer powers as products; no std::pow for squares."""
 
+    _sqrt = "std::sqrt"
+
     def _print_Pow(self, expr):
         b, e = expr.base, expr.exp
         if e.is_Integer and 1 < abs(int(e)) <= 4:
@@ -53,17 +55,17 @@ class _Printer(CXX17CodePrinter):
         if e == -1:
             return f"(1.0/{self.parenthesize(b, 100)})"
         if e == sp.Rational(1, 2):
-            return f"std::sqrt({self._print(b)})"
+            return f"{self._sqrt}({self._print(b)})"
         if e == sp.Rational(-1, 2):
-            return f"(1.0/std::sqrt({self._print(b)}))"
+            return f"(1.0/{self._sqrt}({self._print(b)}))"
         if e == sp.Rational(3, 2):
-            return f"({self.parenthesize(b, 100)}*std::sqrt({self._print(b)}))"
+            return f"({self.parenthesize(b, 100)}*{self._sqrt}({self._print(b)}))"
         if e == sp.Rational(1, 4):
-            return f"std::sqrt(std::sqrt({self._print(b)}))"
+            return f"{self._sqrt}({self._sqrt}({self._print(b)}))"
         if e == sp.Rational(-1, 4):
-            return f"(1.0/std::sqrt(std::sqrt({self._print(b)})))"
+            return f"(1.0/{self._sqrt}({self._sqrt}({self._print(b)})))"
         if e == sp.Rational(3, 4):
-            return f"({self._print(sp.Pow(b, sp.Rational(1, 2), evaluate=False))}*std::sqrt(std::sqrt({self._print(b)})))"
+            return f"({self._print(sp.Pow(b, sp.Rational(1, 2), evaluate=False))}*{self._sqrt}({self._sqrt}({self._print(b)})))"
         return f"std::pow({self._print(b)}, {self._print(e)})"
 
     def _print_Rational(self, expr):
@@ -93,11 +95,30 @@ class _Printer(CXX17CodePrinter):
         raise ValueError(f"floating-point literal {expr} in a model equation: use a parameter or a Rational")
 
 
+class _VecPrinter(_Printer):
+    """Lane-group code on detail::v4d: arithmetic as for doubles (scalars broadcast), square roots
+    through detail::v4_sqrt; any other function is refused."""
+
+    _sqrt = "detail::v4_sqrt"
+
+    def doprint(self, expr, assign_to=None):
+        text = super().doprint(expr, assign_to)
+        if "std::" in text:
+            raise ValueError(f"lane groups support + - * / and square roots only, not in {text}")
+        return text
+
+
 _PR = _Printer()
+_VPR = _VecPrinter()
 
 
 def cxx(expr):
     return _PR.doprint(expr)
+
+
+def vcxx(expr):
+    """C++ for a lane group's expression on detail::v4d values."""
+    return _VPR.doprint(expr)
 
 
 def _cstr(s):
@@ -129,6 +150,13 @@ class _Hoist:
         self.params = {p.symbol for p in model.params}
         self.items = []  # (symbol, expression)
         self._map = {}
+        # lets of parameters only (a static load, a spring's preload) are inlined, so that they
+        # become derived parameters too instead of being recomputed in every call
+        self.inline = {}
+        for sym, e, _, _ in model.lets:
+            e = e.xreplace(self.inline)
+            if e.free_symbols <= self.params:
+                self.inline[sym] = e
 
     def _cheap(self, e):
         if e.is_Atom:
@@ -145,12 +173,17 @@ class _Hoist:
         return self._map[e]
 
     def __call__(self, e):
+        if isinstance(e, sp.Basic) and self.inline:
+            e = e.xreplace(self.inline)
+        return self._h(e)
+
+    def _h(self, e):
         if not isinstance(e, sp.Expr) and not isinstance(e, (sp.logic.boolalg.Boolean, sp.core.relational.Relational)):
             return e
         if getattr(e, "is_Atom", False) or not e.args:
             return e
         if isinstance(e, sp.Piecewise):
-            return sp.Piecewise(*[(self(ex), self(c)) for ex, c in e.args])
+            return sp.Piecewise(*[(self._h(ex), self._h(c)) for ex, c in e.args])
         fs = e.free_symbols
         if not fs:
             return e
@@ -158,18 +191,107 @@ class _Hoist:
             return e if self._cheap(e) else self._sym(e)
         if isinstance(e, (sp.Add, sp.Mul)):
             pargs = [a for a in e.args if a.free_symbols and a.free_symbols <= self.params]
-            rest = [self(a) for a in e.args if a not in pargs]
+            rest = [self._h(a) for a in e.args if a not in pargs]
             if len(pargs) >= 2:
-                rest.append(self(e.func(*pargs)))
+                rest.append(self._h(e.func(*pargs)))
             else:
-                rest += [self(a) for a in pargs]
+                rest += [self._h(a) for a in pargs]
             return e.func(*rest)
-        return e.func(*[self(a) for a in e.args])
+        return e.func(*[self._h(a) for a in e.args])
 
 
 class _LetView:
-    def __init__(self, lets):
-        self.lets = lets
+    """The model's lets and lane groups as the emitter sees them: parameter-only parts hoisted,
+    and the lane groups' per-lane lets left to the groups' vector code."""
+
+    def __init__(self, model, hoist):
+        lane_lets = {s for g in model.lane_groups for _, _, syms, _, _ in g.outs for s in syms}
+        self.lets = [(sym, hoist(e), u, c) for sym, e, u, c in model.lets if sym not in lane_lets]
+        self.groups = [_LaneCode(g, hoist) for g in model.lane_groups]
+
+
+class _LaneCode:
+    """One lane group's vector code: its inputs packed into detail::v4d values, its lets computed
+    once for all lanes (common subexpressions shared), each lane's result read out by name."""
+
+    def __init__(self, g, hoist):
+        self.name = g.name
+        self.lanes = g.lanes
+        self.lane_names = g.lane_names
+        self.inputs = [(sym, [hoist(a) for a in atoms]) for sym, atoms in g.inputs]
+        self.outs = [(sym, hoist(e), syms, u, c) for sym, e, syms, u, c in g.outs]
+        self.lane_of = {}  # per-lane let symbol -> (generic symbol, lane index, unit, comment)
+        for sym, _, syms, u, c in self.outs:
+            for i, ls in enumerate(syms):
+                self.lane_of[ls] = (sym, i, u, c.format(lane=self.lanes[i], lane_name=self.lane_names[i]))
+        self._code = None
+
+    def _cse(self):
+        if self._code is None:
+            exprs = [e for _, e, _, _, _ in self.outs]
+            repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols(f"{self.name}_t"), order="canonical")
+            defs = dict(repl)
+            defs.update({sym: e for (sym, _, _, _, _), e in zip(self.outs, reduced)})
+            self._code = defs
+        return self._code
+
+    def deps(self, needed):
+        """Symbols outside the group that the generic lets `needed` (and what they use) read."""
+        defs = self._cse()
+        generic = {sym for sym, _ in self.inputs}
+        out, stack, seen = set(), list(needed), set()
+        while stack:
+            sym = stack.pop()
+            if sym in seen:
+                continue
+            seen.add(sym)
+            if sym in defs:
+                stack.extend(defs[sym].free_symbols)
+            elif sym in generic:
+                for a in dict(self.inputs)[sym]:
+                    out |= sp.sympify(a).free_symbols
+            else:
+                out.add(sym)
+        return out, seen
+
+    def lines(self, needed, indent):
+        """The vector code for the generic lets `needed`, in dependency order."""
+        defs = self._cse()
+        _, used = self.deps(needed)
+        notes = {sym: (u, c) for sym, _, _, u, c in self.outs}
+        n = len(self.lanes)
+        pad = "" if n == 4 else f", lane {self.lanes[0]} repeated to fill the vector"
+        lines = [f"{indent}// lane group {self.name}: {', '.join(self.lanes)} computed together (detail::v4d{pad})"]
+        for sym, atoms in self.inputs:
+            if sym in used:
+                vals = [cxx(a) for a in atoms] + [cxx(atoms[0])] * (4 - n)
+                lines.append(f"{indent}const detail::v4d {sym.name} = {{{', '.join(vals)}}};")
+        done = {sym for sym, _ in self.inputs}
+        order = list(defs)  # CSE temporaries first (in their order), then the lets
+
+        def emit(sym):
+            stack = [(sym, False)]
+            while stack:
+                s, expanded = stack.pop()
+                if s in done or s not in defs:
+                    continue
+                if expanded:
+                    done.add(s)
+                    u, c = notes.get(s, ("", ""))
+                    note = " ".join(x for x in (f"[{u}]" if u else "", c.format(lane="*", lane_name="each lane"))
+                                    if x)
+                    lines.append(f"{indent}const detail::v4d {s.name} = {vcxx(defs[s])};" +
+                                 (f"  // {note}" if note else ""))
+                    continue
+                stack.append((s, True))
+                for d in sorted(defs[s].free_symbols, key=lambda d: (order.index(d) if d in defs else -1, d.name),
+                                reverse=True):
+                    stack.append((d, False))
+
+        for sym, _, _, _, _ in self.outs:
+            if sym in used:
+                emit(sym)
+        return lines
 
 
 class _Block:
@@ -196,6 +318,26 @@ class _Block:
         out_exprs = reduced[len(lets):]
         lines = []
         done = set()
+        groups = getattr(self.model, "groups", [])
+        lane_at = {ls: (gi, info) for gi, g in enumerate(groups) for ls, info in g.lane_of.items()}
+
+        # the lane groups' lets that the targets need, through any chain of lets
+        needed = [set() for _ in groups]
+        stack, seen = [d for e in out_exprs for d in e.free_symbols], set()
+        while stack:
+            s = stack.pop()
+            if s in seen:
+                continue
+            seen.add(s)
+            if s in lane_at:
+                gi, (gsym, _, _, _) = lane_at[s]
+                if gsym not in needed[gi]:
+                    needed[gi].add(gsym)
+                    stack.extend(groups[gi].deps([gsym])[0])
+            elif s in tmp_val:
+                stack.extend(tmp_val[s].free_symbols)
+            elif s in let_val:
+                stack.extend(let_val[s].free_symbols)
 
         def dep_syms(e):
             return sorted(e.free_symbols, key=lambda s: s.name)
@@ -206,6 +348,27 @@ class _Block:
             while stack:
                 s, expanded = stack.pop()
                 if s in done:
+                    continue
+                if isinstance(s, int):  # a lane group's vector code, after everything it reads
+                    if expanded:
+                        done.add(s)
+                        lines.extend(groups[s].lines(needed[s], indent))
+                        continue
+                    stack.append((s, True))
+                    ext = sorted(groups[s].deps(needed[s])[0] - done, key=lambda d: (tmp_order.get(d, -1), d.name))
+                    for d in reversed(ext):
+                        stack.append((d, False))
+                    continue
+                if s in lane_at:
+                    gi, (gsym, lane, u, c) = lane_at[s]
+                    if expanded:
+                        done.add(s)
+                        note = " ".join(x for x in (f"[{u}]" if u else "", c) if x)
+                        lines.append(f"{indent}const double {s.name} = {gsym.name}[{lane}];" +
+                                     (f"  // {note}" if note else ""))
+                        continue
+                    stack.append((s, True))
+                    stack.append((gi, False))
                     continue
                 if s in self.loads:
                     done.add(s)
@@ -433,7 +596,7 @@ def emit_model(model):
     idx = {s.symbol: i for i, s in enumerate(model.states)}
     order = [s.symbol for s in model.states if s.symbol in model.ders]
     hoist = _Hoist(model)
-    view = _LetView([(sym, hoist(e), u, c) for sym, e, u, c in model.lets])
+    view = _LetView(model, hoist)
 
     def with_derived(ld):
         """Loads of the derived parameters found so far: they follow the tunable ones in p."""
@@ -626,7 +789,7 @@ def emit_model(model):
                        "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * h;", "}"]
 
     cpp = [banner(model), f'#include "{model.name}/{model.name}.h"', "", "#include <algorithm>", "#include <cmath>",
-           "", f"namespace {ns} {{", "", "namespace {", ""]
+           ""] + (['#include "vmsim_lanes.h"', ""] if model.lane_groups else []) + [f"namespace {ns} {{", "", "namespace {", ""]
     cpp += _sig_table("kStateInfo", model.states) + [""] + _sig_table("kInputInfo", model.inputs) + [""]
     cpp += _sig_table("kOutputInfo", model.outputs) + [""] + _sig_table("kParamInfo", model.params, True) + [""]
     cpp += ["constexpr double kDefaultInputs[] = {" + ", ".join(_num(s.default) for s in model.inputs) + "};" if ni
@@ -845,8 +1008,38 @@ inline void cholesky_solve(double* A, double* b) noexcept {
 '''
 
 
+LANES_HEADER = r'''#pragma once
+
+// Four doubles as one value, for the lane groups of the generated model code (the four wheels
+// ...): included by the models' .cpp files only, which are built with the models' flags.
+
+#include <cmath>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
+namespace vmsim::gen::detail {
+
+/// Four lanes of doubles (GCC and Clang vector extension): + - * / act lane by lane, and a
+/// double in an expression stands for four copies of itself.
+typedef double v4d __attribute__((vector_size(32)));
+
+/// Lane-wise square root: one vector instruction with AVX.
+inline v4d v4_sqrt(v4d x) noexcept {
+#if defined(__AVX__)
+  return _mm256_sqrt_pd(x);
+#else
+  return v4d{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
+#endif
+}
+
+}  // namespace vmsim::gen::detail
+'''
+
+
 def emit_common(models):
-    files = {"vmsim_model.h": banner(None) + COMMON_HEADER}
+    files = {"vmsim_model.h": banner(None) + COMMON_HEADER, "vmsim_lanes.h": banner(None) + LANES_HEADER}
     cm = [banner(None, "#").rstrip(), "",
           "# The generated models, one static library each plus an aggregate target.",
           "add_library(vmsim_generated INTERFACE)",

@@ -6,6 +6,8 @@ a name that carries its unit, a unit string and a description. Its equations are
 - mechanics(M, rhs, states): d(states)/dt = M^-1 rhs, with M symmetric positive definite
   (the generated code solves it with a fixed-size Cholesky factorisation);
 - let(name, expr): a named intermediate (evaluated once, visible in the generated code);
+- lanes(name, lanes): a group of lets computed alike for several lanes (four wheels ...), which
+  the generated code evaluates as one 4-wide vector computation (see LaneGroup);
 - output(name, unit, description, expr): outputs may use states, inputs, parameters, lets and the
   state derivatives (dot(state)).
 """
@@ -26,6 +28,70 @@ class Signal:
 
 class ModelError(Exception):
     pass
+
+
+class LaneGroup:
+    """The same equations for up to four lanes (the wheels, the struts), written once.
+
+    input(name, per_lane) gives the generic symbol of a value that differs per lane; let(pattern,
+    expr) defines a named result from generic symbols, parameters and anything shared by the
+    lanes, and creates one ordinary scalar let per lane (pattern with "{lane}" replaced), so every
+    other use of the model (outputs, energies, tests) sees plain lets. The emitter computes the
+    group's lets four lanes at a time (detail::v4d) instead of once per lane.
+    """
+
+    def __init__(self, model, name, lanes, lane_names=None):
+        if not 2 <= len(lanes) <= 4:
+            raise ModelError(f"{model.name}: lane group {name!r} needs 2 to 4 lanes, not {len(lanes)}")
+        self.model = model
+        self.name = name
+        self.lanes = list(lanes)
+        self.lane_names = list(lane_names) if lane_names is not None else list(lanes)
+        self.inputs = []  # (generic symbol, [per-lane atom])
+        self.outs = []  # (generic symbol, generic expr, [per-lane let symbol], unit, comment pattern)
+        self._sub = [dict() for _ in self.lanes]  # per lane: generic symbol -> lane symbol
+        self._generic = set()
+
+    def _symbol(self, name):
+        sym = sp.Symbol(f"{self.name}_{name}", real=True)
+        if sym in self._generic:
+            raise ModelError(f"{self.model.name}: lane group {self.name}: duplicate name {name!r}")
+        self._generic.add(sym)
+        return sym
+
+    def input(self, name, per_lane):
+        """A value per lane: atoms (states, inputs, parameters, lets) or expressions, which become lets."""
+        if len(per_lane) != len(self.lanes):
+            raise ModelError(f"{self.model.name}: lane group {self.name}: input {name!r} has {len(per_lane)} "
+                             f"values for {len(self.lanes)} lanes")
+        sym = self._symbol(name)
+        atoms = []
+        for lane, e in zip(self.lanes, per_lane):
+            e = sp.sympify(e)
+            atoms.append(e if e.is_Atom else self.model.let(f"{self.name}_{name}_{lane}", e))
+        self.inputs.append((sym, atoms))
+        for sub, a in zip(self._sub, atoms):
+            sub[sym] = a
+        return sym
+
+    def let(self, pattern, expr, unit="", comment=""):
+        """A named result; pattern and comment may use {lane} and {lane_name} (from lane_names)."""
+        if "{lane}" not in pattern:
+            raise ModelError(f"{self.model.name}: lane group {self.name}: let name {pattern!r} lacks {{lane}}")
+        expr = sp.sympify(expr)
+        base = pattern.replace("_{lane}", "").replace("{lane}_", "").replace("{lane}", "")
+        sym = self._symbol(base[len(self.name) + 1:] if base.startswith(self.name + "_") else base)
+        lane_syms = []
+        for i, (lane, sub) in enumerate(zip(self.lanes, self._sub)):
+            text = comment.format(lane=lane, lane_name=self.lane_names[i])
+            lane_syms.append(self.model.let(pattern.format(lane=lane), expr.xreplace(sub), unit, text))
+            sub[sym] = lane_syms[-1]
+        self.outs.append((sym, expr, lane_syms, unit, comment))
+        return sym
+
+    def lane(self, generic, i):
+        """The scalar symbol of generic input or let `generic` in lane i."""
+        return self._sub[i][generic]
 
 
 class Model:
@@ -68,6 +134,7 @@ class Model:
         self.inputs = []
         self.outputs = []
         self.lets = []  # (symbol, expr, unit, comment)
+        self.lane_groups = []
         self.ders = {}  # state symbol -> expr
         self.initial = {}  # state symbol -> expr of parameters
         self.mech = None
@@ -107,6 +174,13 @@ class Model:
         sym = sp.Symbol(name, real=True)
         self.lets.append((sym, sp.sympify(expr), unit, comment))
         return sym
+
+    def lanes(self, name, lanes, lane_names=None):
+        """A LaneGroup: equations written once for up to four lanes, computed as one vector."""
+        self._check_name(name)
+        g = LaneGroup(self, name, lanes, lane_names)
+        self.lane_groups.append(g)
+        return g
 
     def next(self, state, expr):
         """Discrete models: the state's value at the next sample."""
@@ -165,6 +239,13 @@ class Model:
             bad = e.free_symbols - known
             if bad:
                 raise ModelError(f"{self.name}: unknown symbols {sorted(map(str, bad))} in equations")
+        for g in self.lane_groups:
+            generic = {sym for sym, _ in g.inputs} | {sym for sym, _, _, _, _ in g.outs}
+            for sym, e, _, _, _ in g.outs:
+                bad = e.free_symbols - known - generic
+                if bad:
+                    raise ModelError(f"{self.name}: unknown symbols {sorted(map(str, bad))} in lane group "
+                                     f"{g.name}, {sym.name}")
         for o in self.outputs:
             bad = o.expr.free_symbols - known - dots
             if bad:
