@@ -13,6 +13,10 @@
 #if defined(__AVX__)
 #include <immintrin.h>
 #endif
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+// glibc's libmvec, x86_64 vector ABI: four doubles in a ymm register (AVX2).
+extern "C" __m256d _ZGVdN4v_exp(__m256d) noexcept;
+#endif
 
 namespace vmsim::gen::detail {
 
@@ -26,6 +30,15 @@ inline v4d v4_sqrt(v4d x) noexcept {
   return _mm256_sqrt_pd(x);
 #else
   return v4d{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
+#endif
+}
+
+/// Lane-wise e^x: glibc's libmvec with VMSIM_LIBMVEC on AVX2 (at most 4 ulp), else std::exp.
+inline v4d v4_exp(v4d x) noexcept {
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+  return _ZGVdN4v_exp(x);
+#else
+  return v4d{std::exp(x[0]), std::exp(x[1]), std::exp(x[2]), std::exp(x[3])};
 #endif
 }
 

@@ -38,19 +38,20 @@ def linkage(p, j, cos_phi, sin_phi):
     return L, a * c * sin_gamma / L
 
 
-def lugre(m, name, v, z, fc, fs, vs, sigma0, sigma1, sigma2, eps):
+def lugre(let, name, v, z, fc, fs, vs, sigma0, sigma1, sigma2, eps):
     """LuGre friction (Canudas de Wit 1995; physics.md 2.8) on velocity v with bristle state z:
     dz/dt = v - sigma0 |v| z / g(v), g = F_c + (F_s - F_c) exp(-(v/v_s)^2),
-    F = sigma0 z + sigma1(v) dz/dt + sigma2 v (opposes v). Returns (force, dz/dt, bristle energy)."""
+    F = sigma0 z + sigma1(v) dz/dt + sigma2 v (opposes v). let(name, expr) names the results
+    (Model.let or LaneGroup.let). Returns (force, dz/dt)."""
     g = fc + (fs - fc) * sp.exp(-(v / vs) ** 2)
     av = smooth.abs_(v, eps)
-    zd = m.let(f"{name}_bristle_rate", v - sigma0 * av * z / g)
+    zd = let(f"{name}_bristle_rate", v - sigma0 * av * z / g)
     # LuGre is passive only while sigma1 <= 4 g(v) / |v| (Barabanov and Ortega 2000); the bristle
     # damping therefore fades with speed, sigma1 4 g / (4 g + sigma1 |v|), keeping it at its value
     # in the stick regime and the model from creating energy when sliding fast
     s1 = sigma1 * 4 * g / (4 * g + sigma1 * av)
-    F = m.let(f"{name}_friction", sigma0 * z + s1 * zd + sigma2 * v)
-    return F, zd, sigma0 * z**2 / 2
+    F = let(f"{name}_friction", sigma0 * z + s1 * zd + sigma2 * v)
+    return F, zd
 
 
 class Manipulator:
@@ -106,48 +107,54 @@ class Manipulator:
         return self.m.p("slew_motor_displacement_m3prad") * self.m.p("slew_gear_ratio")
 
     def forces(self, hyd):
-        """Joint torques from the hydraulics (hyd[j] = (p_A, p_B)), friction and end stops."""
+        """Joint torques from the hydraulics (hyd[j] = (p_A, p_B)), friction and end stops: the
+        cylinders on their piston (force times lever arm), the slew through its motor and gear."""
         m, p, tree = self.m, self.m.p, self.tree
         self.torque, self.piston_force, self.friction = {}, {}, {}
-        ks, cs = p("cylinder_stop_stiffness_npm"), p("cylinder_stop_damping_nspm")
+        Dg = self.slew_motor_volume()
+        eff = p("slew_motor_efficiency")
+        # per joint: (position, velocity, end stops, chamber areas or motor volume, lever arm,
+        # friction parameters, stop stiffness and damping); the slew in rad, the cylinders in m
+        act = {"slew": dict(s=self.q["slew"], v=self.qd["slew"], lo=p("slew_min_rad"), hi=p("slew_max_rad"),
+                            aA=eff * Dg, aB=eff * Dg, r=1,
+                            fr=[p(f"slew_{k}") for k in ("coulomb_Nm", "stiction_Nm", "stribeck_speed_radps",
+                                                         "bristle_stiffness_Nmprad", "bristle_damping_Nmsprad",
+                                                         "viscous_Nmsprad")],
+                            ks=p("slew_stop_stiffness_Nmprad"), cs=p("slew_stop_damping_Nmsprad"))}
         for j in CYLINDERS:
             c = self.cyl[j]
-            pA, pB = hyd[j]
-            F_hyd = m.let(f"{j}_piston_force_N", pA * c["A_A"] - pB * c["A_B"], "N", "p_A A_A - p_B A_B")
-            z = m.state(f"{j}_bristle_m", "m", f"LuGre bristle deflection in the {j} cylinder")
-            Ff, zd, E = lugre(m, j, c["xd"], z, p("cyl_coulomb_N"), p("cyl_stiction_N"), p("cyl_stribeck_speed_mps"),
-                              p("cyl_bristle_stiffness_npm"), p("cyl_bristle_damping_nspm"), p("cyl_viscous_nspm"),
-                              EPS_V_MPS)
-            m.der(z, zd)
-            self.veh.potentials.append(E)
-            pen_lo, pen_hi = smooth.pos(-c["x"], EPS_STOP_M), smooth.pos(c["x"] - c["stroke"], EPS_STOP_M)
-            gate = smooth.step(-c["x"], EPS_STOP_M) + smooth.step(c["x"] - c["stroke"], EPS_STOP_M)
-            F_end = ks * (pen_lo - pen_hi) - cs * gate * c["xd"]
-            self.veh.potentials.append(ks * (smooth.pos_integral(-c["x"], EPS_STOP_M) +
-                                             smooth.pos_integral(c["x"] - c["stroke"], EPS_STOP_M)))
-            tau = m.let(f"{j}_joint_torque_Nm", c["r"] * (F_hyd - Ff + F_end), "N m",
-                        "hydraulic, friction and end-stop torque on the joint")
-            tree.apply_joint_force(self.qd[j], tau)
-            self.torque[j], self.piston_force[j], self.friction[j] = tau, F_hyd, Ff
-        # slew: hydraulic motor through a gear
-        pA, pB = hyd["slew"]
-        Dg = self.slew_motor_volume()
-        q, qd = self.q["slew"], self.qd["slew"]
-        z = m.state("slew_bristle_rad", "rad", "LuGre bristle deflection in the slew drive")
-        Tf, zd, E = lugre(m, "slew", qd, z, p("slew_coulomb_Nm"), p("slew_stiction_Nm"), p("slew_stribeck_speed_radps"),
-                          p("slew_bristle_stiffness_Nmprad"), p("slew_bristle_damping_Nmsprad"),
-                          p("slew_viscous_Nmsprad"), EPS_W_RADPS)
-        m.der(z, zd)
-        self.veh.potentials.append(E)
-        lo, hi = p("slew_min_rad"), p("slew_max_rad")
-        kss, css = p("slew_stop_stiffness_Nmprad"), p("slew_stop_damping_Nmsprad")
-        gate = smooth.step(lo - q, EPS_STOP_RAD) + smooth.step(q - hi, EPS_STOP_RAD)
-        T_end = kss * (smooth.pos(lo - q, EPS_STOP_RAD) - smooth.pos(q - hi, EPS_STOP_RAD)) - css * gate * qd
-        self.veh.potentials.append(kss * (smooth.pos_integral(lo - q, EPS_STOP_RAD) + smooth.pos_integral(q - hi, EPS_STOP_RAD)))
-        T_hyd = m.let("slew_motor_torque_Nm", p("slew_motor_efficiency") * Dg * (pA - pB), "N m",
-                      "slew torque of the hydraulic motor through the gear")
-        tau = m.let("slew_joint_torque_Nm", T_hyd - Tf + T_end, "N m", "hydraulic, friction and end-stop torque")
-        tree.apply_joint_force(qd, tau)
-        self.torque["slew"], self.piston_force["slew"], self.friction["slew"] = tau, T_hyd, Tf
+            act[j] = dict(s=c["x"], v=c["xd"], lo=0, hi=c["stroke"], aA=c["A_A"], aB=c["A_B"], r=c["r"],
+                          fr=[p(f"cyl_{k}") for k in ("coulomb_N", "stiction_N", "stribeck_speed_mps",
+                                                      "bristle_stiffness_npm", "bristle_damping_nspm", "viscous_nspm")],
+                          ks=p("cylinder_stop_stiffness_npm"), cs=p("cylinder_stop_damping_nspm"))
+        z = {j: m.state(f"{j}_bristle_m", "m", f"LuGre bristle deflection in the {j} cylinder") for j in CYLINDERS}
+        z["slew"] = m.state("slew_bristle_rad", "rad", "LuGre bristle deflection in the slew drive")
+        assert EPS_V_MPS == EPS_W_RADPS and EPS_STOP_M == EPS_STOP_RAD  # one smoothing for all lanes
+        # the four joints alike: one vector computation (vmsimgen.model.LaneGroup)
+        g = m.lanes("joint", JOINTS)
+        lane_in = lambda name, f: g.input(name, [f(j) for j in JOINTS])
+        pos, vel = lane_in("position", lambda j: act[j]["s"]), lane_in("velocity", lambda j: act[j]["v"])
+        lo, hi = lane_in("stop_low", lambda j: act[j]["lo"]), lane_in("stop_high", lambda j: act[j]["hi"])
+        pA, pB = lane_in("p_A_Pa", lambda j: hyd[j][0]), lane_in("p_B_Pa", lambda j: hyd[j][1])
+        aA, aB = lane_in("area_A", lambda j: act[j]["aA"]), lane_in("area_B", lambda j: act[j]["aB"])
+        lever = lane_in("lever", lambda j: act[j]["r"])
+        bristle = lane_in("bristle", z.get)
+        fr = [lane_in(f"friction_{k}", lambda j, k=k: act[j]["fr"][k]) for k in range(6)]
+        ks, cs = lane_in("stop_stiffness", lambda j: act[j]["ks"]), lane_in("stop_damping", lambda j: act[j]["cs"])
+        F_hyd = g.let("{lane}_actuator_force", pA * aA - pB * aB, "N or N m",
+                      "{lane}: p_A A_A - p_B A_B (N), slew: motor torque through the gear (N m)")
+        Ff, zd = lugre(g.let, "{lane}", vel, bristle, *fr, EPS_V_MPS)
+        gate = smooth.step(lo - pos, EPS_STOP_M) + smooth.step(pos - hi, EPS_STOP_M)
+        F_end = ks * (smooth.pos(lo - pos, EPS_STOP_M) - smooth.pos(pos - hi, EPS_STOP_M)) - cs * gate * vel
+        tau = g.let("{lane}_joint_torque_Nm", lever * (F_hyd - Ff + F_end), "N m",
+                    "hydraulic, friction and end-stop torque on the joint")
+        for i, j in enumerate(JOINTS):
+            a = act[j]
+            m.der(z[j], g.lane(zd, i))
+            self.veh.potentials.append(a["fr"][3] * z[j]**2 / 2)
+            self.veh.potentials.append(a["ks"] * (smooth.pos_integral(a["lo"] - a["s"], EPS_STOP_M) +
+                                                  smooth.pos_integral(a["s"] - a["hi"], EPS_STOP_M)))
+            tree.apply_joint_force(self.qd[j], g.lane(tau, i))
+            self.torque[j], self.piston_force[j], self.friction[j] = g.lane(tau, i), g.lane(F_hyd, i), g.lane(Ff, i)
         for j in JOINTS:
             m.der(self.q[j], self.qd[j])

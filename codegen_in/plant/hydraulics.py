@@ -50,9 +50,9 @@ class Hydraulics:
                                  default=157.0)
         m.der(self.n, (self.motor_cmd - self.n) / p("motor_time_constant_s"))
 
-        self.u, self.pA, self.pB, self.QA, self.QB, self.QP = {}, {}, {}, {}, {}, {}
+        self.u, self.pA, self.pB, self.QA, self.QB = {}, {}, {}, {}, {}
         self.valve_cmd = {}
-        supply_draw = 0
+        vol = {}  # chamber volumes and displacement flows per actuator
         for j in self.ACTUATORS:
             self.valve_cmd[j] = m.input(f"valve_cmd_{j}", "1",
                                         f"{j} valve command, -1..1 (+ extends the cylinder / slews left)")
@@ -63,32 +63,42 @@ class Hydraulics:
                    initial=initial_pressures[j][1])
             cmd = sp.Max(-1, sp.Min(1, self.valve_cmd[j]))
             m.der(u, (cmd - u) / p("valve_time_constant_s"))
-            K = p(f"valve_flow_{j}_m3ps") / sp.sqrt(dpN)
-            # the edges open beyond the overlap; closed, only the centre leakage remains
-            o_plus = smooth.pos(u - overlap, EPS_SPOOL) + leak
-            o_minus = smooth.pos(-u - overlap, EPS_SPOOL) + leak
-            Q_PA = orifice(K, o_plus, self.pS - pA, p_tr)
-            Q_AT = orifice(K, o_minus, pA - pT, p_tr)
-            Q_PB = orifice(K, o_minus, self.pS - pB, p_tr)
-            Q_BT = orifice(K, o_plus, pB - pT, p_tr)
-            QA = m.let(f"Q_A_{j}_m3ps", Q_PA - Q_AT, "m^3/s", f"{j}: flow into chamber A")
-            QB = m.let(f"Q_B_{j}_m3ps", Q_PB - Q_BT, "m^3/s", f"{j}: flow into chamber B")
-            supply_draw += Q_PA + Q_PB
             if j == "slew":
                 Dg = arm.slew_motor_volume()
                 qd = arm.qd["slew"]
-                VA = VB = V0
-                dispA, dispB = Dg * qd, -Dg * qd  # motor swallows from A when slewing left
+                vol[j] = (V0, V0, Dg * qd, -Dg * qd)  # motor swallows from A when slewing left
             else:
                 c = arm.cyl[j]
-                VA = V0 + c["A_A"] * c["x"]
-                VB = V0 + c["A_B"] * (c["stroke"] - c["x"])
-                dispA, dispB = c["A_A"] * c["xd"], -c["A_B"] * c["xd"]
-            Q_li = C_li * (pA - pB)
-            m.der(pA, beta(pA) / VA * (QA - dispA - Q_li - C_le * pA))
-            m.der(pB, beta(pB) / VB * (QB - dispB + Q_li - C_le * pB))
-            self.u[j], self.pA[j], self.pB[j], self.QA[j], self.QB[j] = u, pA, pB, QA, QB
-            self.QP[j] = Q_PA + Q_PB
+                vol[j] = (V0 + c["A_A"] * c["x"], V0 + c["A_B"] * (c["stroke"] - c["x"]), c["A_A"] * c["xd"],
+                          -c["A_B"] * c["xd"])
+            self.u[j], self.pA[j], self.pB[j] = u, pA, pB
+
+        # the four valves and their chambers alike: one vector computation (vmsimgen.model.LaneGroup)
+        g = m.lanes("valve", self.ACTUATORS)
+        lane_in = lambda name, f: g.input(name, [f(j) for j in self.ACTUATORS])
+        u, pA, pB = lane_in("spool", self.u.get), lane_in("p_A_Pa", self.pA.get), lane_in("p_B_Pa", self.pB.get)
+        K = lane_in("K", lambda j: p(f"valve_flow_{j}_m3ps") / sp.sqrt(dpN))
+        VA, VB = lane_in("V_A_m3", lambda j: vol[j][0]), lane_in("V_B_m3", lambda j: vol[j][1])
+        dispA, dispB = lane_in("disp_A_m3ps", lambda j: vol[j][2]), lane_in("disp_B_m3ps", lambda j: vol[j][3])
+        # the edges open beyond the overlap; closed, only the centre leakage remains
+        o_plus = smooth.pos(u - overlap, EPS_SPOOL) + leak
+        o_minus = smooth.pos(-u - overlap, EPS_SPOOL) + leak
+        Q_PA = orifice(K, o_plus, self.pS - pA, p_tr)
+        Q_AT = orifice(K, o_minus, pA - pT, p_tr)
+        Q_PB = orifice(K, o_minus, self.pS - pB, p_tr)
+        Q_BT = orifice(K, o_plus, pB - pT, p_tr)
+        QA = g.let("Q_A_{lane}_m3ps", Q_PA - Q_AT, "m^3/s", "{lane}: flow into chamber A")
+        QB = g.let("Q_B_{lane}_m3ps", Q_PB - Q_BT, "m^3/s", "{lane}: flow into chamber B")
+        QP = g.let("supply_flow_{lane}_m3ps", Q_PA + Q_PB, "m^3/s", "{lane}: flow from the supply")
+        Q_li = C_li * (pA - pB)
+        dpA = g.let("p_A_rate_{lane}_Paps", beta(pA) / VA * (QA - dispA - Q_li - C_le * pA), "Pa/s")
+        dpB = g.let("p_B_rate_{lane}_Paps", beta(pB) / VB * (QB - dispB + Q_li - C_le * pB), "Pa/s")
+        supply_draw = 0
+        for i, j in enumerate(self.ACTUATORS):
+            m.der(self.pA[j], g.lane(dpA, i))
+            m.der(self.pB[j], g.lane(dpB, i))
+            self.QA[j], self.QB[j] = g.lane(QA, i), g.lane(QB, i)
+            supply_draw += g.lane(QP, i)
 
         # pressure-compensated pump: full displacement below the set point, none above set point + band
         x = (p("pump_pressure_setpoint_Pa") + p("pump_regulator_band_Pa") - self.pS) / p("pump_regulator_band_Pa")

@@ -97,9 +97,12 @@ class _Printer(CXX17CodePrinter):
 
 class _VecPrinter(_Printer):
     """Lane-group code on detail::v4d: arithmetic as for doubles (scalars broadcast), square roots
-    through detail::v4_sqrt; any other function is refused."""
+    and exponentials through detail::v4_sqrt and detail::v4_exp; any other function is refused."""
 
     _sqrt = "detail::v4_sqrt"
+
+    def _print_exp(self, expr):
+        return f"detail::v4_exp({self._print(expr.args[0])})"
 
     def doprint(self, expr, assign_to=None):
         text = super().doprint(expr, assign_to)
@@ -1018,6 +1021,10 @@ LANES_HEADER = r'''#pragma once
 #if defined(__AVX__)
 #include <immintrin.h>
 #endif
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+// glibc's libmvec, x86_64 vector ABI: four doubles in a ymm register (AVX2).
+extern "C" __m256d _ZGVdN4v_exp(__m256d) noexcept;
+#endif
 
 namespace vmsim::gen::detail {
 
@@ -1031,6 +1038,15 @@ inline v4d v4_sqrt(v4d x) noexcept {
   return _mm256_sqrt_pd(x);
 #else
   return v4d{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
+#endif
+}
+
+/// Lane-wise e^x: glibc's libmvec with VMSIM_LIBMVEC on AVX2 (at most 4 ulp), else std::exp.
+inline v4d v4_exp(v4d x) noexcept {
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+  return _ZGVdN4v_exp(x);
+#else
+  return v4d{std::exp(x[0]), std::exp(x[1]), std::exp(x[2]), std::exp(x[3])};
 #endif
 }
 
