@@ -18,6 +18,13 @@
 extern "C" __m256d _ZGVdN4v_exp(__m256d) noexcept;
 #endif
 
+// Without AVX, GCC notes that a 32-byte vector is passed differently than with it. The vectors
+// never cross an ABI boundary (inline helpers, locals of the model's functions), so the note is
+// off for the rest of the translation unit: a generated model's .cpp, this header's only includer.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace vmsim::gen::detail {
 
 /// Four lanes of doubles (GCC and Clang vector extension): + - * / act lane by lane, and a

@@ -806,7 +806,7 @@ def emit_model(model):
                 "  (void)t;", "  (void)x;", "  (void)u;", "  (void)xn;"] + body + der_lines + ["}", ""]
     else:
         cpp += ["void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {",
-                "  (void)t;"] + body + mech_lines + der_lines + ["}", ""]
+                "  (void)t;", "  (void)u;", "  (void)p;"] + body + mech_lines + der_lines + ["}", ""]
     if discrete:
         cpp += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {",
                 "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;"] + obody + out_lines + ["}", ""]
@@ -1024,6 +1024,13 @@ LANES_HEADER = r'''#pragma once
 #if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
 // glibc's libmvec, x86_64 vector ABI: four doubles in a ymm register (AVX2).
 extern "C" __m256d _ZGVdN4v_exp(__m256d) noexcept;
+#endif
+
+// Without AVX, GCC notes that a 32-byte vector is passed differently than with it. The vectors
+// never cross an ABI boundary (inline helpers, locals of the model's functions), so the note is
+// off for the rest of the translation unit: a generated model's .cpp, this header's only includer.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
 namespace vmsim::gen::detail {

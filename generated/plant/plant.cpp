@@ -837,6 +837,8 @@ void initial_states_raw(const double* p, double* x) noexcept {
 
 void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {
   (void)t;
+  (void)u;
+  (void)p;
   // sines and cosines of the 9 angles, four at a time (vmsim_model.h: detail::sin_cos)
   alignas(32) const double trig_arg[12] = {x[13], x[17], x[37], x[38], x[39], x[40], x[3], x[4], x[5], 0.0, 0.0, 0.0};
   alignas(32) double trig_sin[12];

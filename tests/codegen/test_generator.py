@@ -2,6 +2,8 @@
 algebra against textbook results, determinism. Run: /usr/bin/python3 -m unittest discover -s tests/codegen"""
 
 import os
+import shutil
+import subprocess
 import sys
 import tempfile
 import textwrap
@@ -154,6 +156,115 @@ class Models(unittest.TestCase):
             return emit.emit_model(m)
 
         self.assertEqual(build(), build())
+
+
+LANES = ("a", "b", "c")  # three lanes: the vector's fourth is padding
+
+
+def oscillators(vector):
+    """Three damped oscillators with a stiffening spring and exponential damping; as a lane group
+    (vector=True) or as ordinary scalar lets."""
+    m = Model("t", "test", [write(GOOD)], ["x"])
+    k, mass = m.p("stiffness_npm"), m.p("mass_kg")
+    xs = [m.state(f"x_{lane}_m", "m", "position", initial=i + 1) for i, lane in enumerate(LANES)]
+    vs = [m.state(f"v_{lane}_mps", "m/s", "velocity", initial=-i) for i, lane in enumerate(LANES)]
+    gains = [sp.Integer(1), k / 50, mass]  # a number, an expression of parameters, a parameter
+
+    def force(x, v, gain):
+        spring = k * x * sp.sqrt(x**2 + 1) * gain
+        return spring, -spring - v * sp.exp(-v**2) / (1 + x**2)
+
+    if vector:
+        g = m.lanes("osc", LANES)
+        x, v, gain = g.input("x", xs), g.input("v", vs), g.input("gain", gains)
+        spring, total = force(x, v, gain)
+        s = g.let("spring_{lane}_N", spring, "N", "{lane_name} spring")
+        f = g.let("force_{lane}_N", total - s + spring, "N", "{lane_name} force")
+        lane = [(g.lane(s, i), g.lane(f, i)) for i in range(len(LANES))]
+    else:
+        lane = []
+        for i, name in enumerate(LANES):
+            spring, total = force(xs[i], vs[i], gains[i])
+            s = m.let(f"spring_{name}_N", spring, "N")
+            lane.append((s, m.let(f"force_{name}_N", total - s + spring, "N")))
+    for i, (s, f) in enumerate(lane):
+        m.der(xs[i], vs[i])
+        m.der(vs[i], f / mass)
+        m.output(f"spring_{LANES[i]}_N", "N", "spring force", s)
+    return m
+
+
+MAIN = r"""
+#include <cstdio>
+#include "t/t.h"
+int main() {
+  vmsim::gen::t::Model m;
+  vmsim::gen::t::initialize(m);
+  for (int i = 0; i < 3; ++i) vmsim::gen::t::step(m);
+  vmsim::gen::t::States dx;
+  vmsim::gen::t::derivatives(m, dx);
+  const double* d = reinterpret_cast<const double*>(&dx);
+  const double* y = reinterpret_cast<const double*>(&m.Y);
+  for (int i = 0; i < vmsim::gen::t::kNumStates; ++i) std::printf("%.17g\n", d[i]);
+  for (int i = 0; i < vmsim::gen::t::kNumOutputs; ++i) std::printf("%.17g\n", y[i]);
+}
+"""
+
+
+class LaneGroups(unittest.TestCase):
+    def run_model(self, model, flags):
+        files = emit.emit_model(model)
+        files.update(emit.emit_common([model]))
+        with tempfile.TemporaryDirectory() as d:
+            for rel, text in files.items():
+                os.makedirs(os.path.dirname(os.path.join(d, rel)), exist_ok=True)
+                with open(os.path.join(d, rel), "w") as f:
+                    f.write(text)
+            with open(os.path.join(d, "main.cpp"), "w") as f:
+                f.write(MAIN)
+            exe = os.path.join(d, "t_main")
+            cmd = ["g++", "-std=c++20", "-O2", "-Wall", "-Wextra", "-Werror", *flags, "-I", d,
+                   os.path.join(d, "main.cpp"), os.path.join(d, "t", "t.cpp"), "-o", exe]
+            subprocess.run(cmd, check=True)
+            out = subprocess.run([exe], check=True, capture_output=True, text=True).stdout
+        return [float(v) for v in out.split()], files["t/t.cpp"]
+
+    def test_vector_code_computes_what_the_scalar_code_does(self):
+        if shutil.which("g++") is None:
+            self.fail("g++ is needed to compile the generated code (ci/setup installs it)")
+        for flags in ([], ["-march=x86-64-v3", "-ffp-contract=off"]):
+            with self.subTest(flags=flags):
+                vec, src = self.run_model(oscillators(True), flags)
+                ref, ref_src = self.run_model(oscillators(False), flags)
+                self.assertIn("detail::v4d", src)
+                self.assertIn("detail::v4_exp", src)
+                self.assertNotIn("v4d", ref_src)
+                self.assertEqual(len(vec), len(ref))
+                for a, b in zip(vec, ref):
+                    self.assertAlmostEqual(a, b, delta=1e-13 * max(1.0, abs(b)))
+                self.assertTrue(any(abs(v) > 1 for v in vec))  # the oscillators moved
+
+    def test_bad_groups_are_refused(self):
+        m = Model("t", "test", [write(GOOD)], ["x"])
+        with self.assertRaisesRegex(ModelError, "2 to 4 lanes"):
+            m.lanes("one", ["a"])
+        g = m.lanes("g", ["a", "b"])
+        with self.assertRaisesRegex(ModelError, "2 values for 2 lanes|has 1 values"):
+            g.input("x", [m.p("mass_kg")])
+        x = g.input("x", [m.p("mass_kg"), m.p("stiffness_npm")])
+        with self.assertRaisesRegex(ModelError, "lacks"):
+            g.let("no_lane", x)
+
+    def test_functions_other_than_sqrt_and_exp_are_refused(self):
+        m = Model("t", "test", [write(GOOD)], ["x"])
+        xs = [m.state(f"x_{lane}_m", "m", "position") for lane in ("a", "b")]
+        g = m.lanes("g", ["a", "b"])
+        x = g.input("x", xs)
+        s = g.let("s_{lane}", sp.sin(x) * m.p("mass_kg") * m.p("stiffness_npm"))
+        for i, xi in enumerate(xs):
+            m.der(xi, g.lane(s, i))
+        with self.assertRaisesRegex(ValueError, "square roots"):
+            emit.emit_model(m)
 
 
 if __name__ == "__main__":
