@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "plant/machine.h"
@@ -402,6 +403,89 @@ TEST(ArmNumerics, EulerShowsTheOilModelsHighFrequencyOscillationAndRk4DoesNot) {
   EXPECT_GT(hf_euler, 2.0 * hf_ref) << "explicit Euler must show the numerical oscillation";
   EXPECT_NEAR(hf_rk4, hf_ref, 0.05 * hf_ref) << "RK4 at 2 kHz must not add oscillation";
   (void)hf_heun;
+}
+
+// A force on the tool tip enters the equations of motion as J^T F (virtual work), with J the
+// Jacobian of the tip's world velocity over the 14 generalised velocities: M (a_F - a_0) = J^T F.
+TEST(ArmTipForce, EntersTheEquationsAsTheJacobianTransposedTimesTheForce) {
+  pl::Model m;
+  initialize(m);
+  m.X.joint_slew_rad = 0.7;
+  m.X.joint_boom_rad = 0.3;
+  m.X.joint_arm_rad = -0.9;
+  m.X.joint_tool_rad = 0.4;
+  m.X.roll_rad = 0.05;
+  m.X.pitch_rad = -0.03;
+  m.X.yaw_rad = 0.4;
+  m.X.front_axle_roll_rad = 0.02;
+  const gen::ModelInfo& info = pl::info();
+  auto state = [&](const std::string& name) {
+    for (int i = 0; i < info.num_states; ++i)
+      if (name == info.states[i].name) return i;
+    ADD_FAILURE() << "no state " << name;
+    return 0;
+  };
+  auto output = [&](const std::string& name) {
+    for (int i = 0; i < info.num_outputs; ++i)
+      if (name == info.outputs[i].name) return i;
+    ADD_FAILURE() << "no output " << name;
+    return 0;
+  };
+  // the generalised velocities in the mass matrix's order
+  const std::array<const char*, pl::kNumDof> dof = {"wx_B_radps",
+                                                    "wy_B_radps",
+                                                    "wz_B_radps",
+                                                    "vx_B_mps",
+                                                    "vy_B_mps",
+                                                    "vz_B_mps",
+                                                    "front_axle_heave_rate_mps",
+                                                    "front_axle_roll_rate_radps",
+                                                    "rear_axle_heave_rate_mps",
+                                                    "rear_axle_roll_rate_radps",
+                                                    "joint_slew_rate_radps",
+                                                    "joint_boom_rate_radps",
+                                                    "joint_arm_rate_radps",
+                                                    "joint_tool_rate_radps"};
+  std::array<int, pl::kNumDof> u_index{};
+  for (int k = 0; k < pl::kNumDof; ++k) u_index[k] = state(dof[k]);
+  const std::array<int, 3> tip_v = {output("tool_tip_vx_W_mps"), output("tool_tip_vy_W_mps"),
+                                    output("tool_tip_vz_W_mps")};
+  const double* p = reinterpret_cast<const double*>(&m.P);
+  std::vector<double> x(reinterpret_cast<const double*>(&m.X),
+                        reinterpret_cast<const double*>(&m.X) + pl::kNumStates);
+  for (int i : u_index) x[i] = 0.0;
+  pl::Inputs u0 = m.U;
+  pl::Inputs uF = m.U;
+  const std::array<double, 3> F = {1.5e3, -2.0e3, -4.0e3};  // N, world frame
+  uF.tool_force_x_W_N = F[0];
+  uF.tool_force_y_W_N = F[1];
+  uF.tool_force_z_W_N = F[2];
+  // J column by column: the tip velocity for one unit generalised velocity
+  std::array<std::array<double, pl::kNumDof>, 3> J{};
+  std::vector<double> y(pl::kNumOutputs);
+  for (int k = 0; k < pl::kNumDof; ++k) {
+    std::vector<double> xk = x;
+    xk[u_index[k]] = 1.0;
+    pl::outputs_raw(0.0, xk.data(), reinterpret_cast<const double*>(&u0), p, y.data());
+    for (int r = 0; r < 3; ++r) J[r][k] = y[tip_v[r]];
+  }
+  std::vector<double> dx0(pl::kNumStates), dxF(pl::kNumStates);
+  pl::derivatives_raw(0.0, x.data(), reinterpret_cast<const double*>(&u0), p, dx0.data());
+  pl::derivatives_raw(0.0, x.data(), reinterpret_cast<const double*>(&uF), p, dxF.data());
+  std::vector<double> M(pl::kNumDof * pl::kNumDof);
+  pl::mass_matrix_raw(0.0, x.data(), reinterpret_cast<const double*>(&u0), p, M.data());
+  double scale = 0.0;
+  std::array<double, pl::kNumDof> JtF{};
+  for (int k = 0; k < pl::kNumDof; ++k) {
+    for (int r = 0; r < 3; ++r) JtF[k] += J[r][k] * F[r];
+    scale = std::max(scale, std::abs(JtF[k]));
+  }
+  ASSERT_GT(scale, 1e3);  // the force does work on the machine
+  for (int k = 0; k < pl::kNumDof; ++k) {
+    double Mda = 0.0;
+    for (int j = 0; j < pl::kNumDof; ++j) Mda += M[k * pl::kNumDof + j] * (dxF[u_index[j]] - dx0[u_index[j]]);
+    EXPECT_NEAR(Mda, JtF[k], 1e-9 * scale) << dof[k];
+  }
 }
 
 }  // namespace
