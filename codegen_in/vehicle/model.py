@@ -232,31 +232,33 @@ class Vehicle:
             body = f"{a}_axle"
             pw = sp.Matrix([0, sgn * g["track"] / 2, g["z_wc"]])  # wheel centre, axle coordinates
             self.wheel_centre[w] = pw
-            P = tree.position_W(body, pw)
-            h = m.let(f"wheel_height_{w}_m", P[2], "m", f"{WHEEL_NAMES[w]} wheel centre above the road")
-            hdot = m.let(f"wheel_height_rate_{w}_mps", tree.velocity_W(body, pw)[2], "m/s")
-            self.potentials.append(smooth.pos_integral(cz * (r0 - h), EPS_FZ_N) / cz)
-            # contact point below the wheel centre, in axle coordinates, and its velocity
-            R_WA = tree.rotation_W(body)
-            pc = pw + R_WA.T * sp.Matrix([0, 0, -h])
-            vc = tree.velocity_W(body, pc)
-            # wheel heading projected on the road
-            tdw = self.tan_delta[w]
-            cdw = 1 / sp.sqrt(1 + tdw**2) if tdw != 0 else 1
-            sdw = tdw * cdw
-            e = self.R_WC * sp.Matrix([cdw, sdw, 0])
-            nrm = m.let(f"heading_norm_{w}", sp.sqrt(e[0]**2 + e[1]**2))
-            ex, ey = e[0] / nrm, e[1] / nrm
-            vx = m.let(f"contact_vx_{w}_mps", vc[0] * ex + vc[1] * ey, "m/s", "contact point speed along the wheel")
-            vy = m.let(f"contact_vy_{w}_mps", -vc[0] * ey + vc[1] * ex, "m/s", "contact point speed to the wheel's left")
             Mb = m.let(f"brake_capacity_{w}_Nm", sp.Min(p("brake_torque_max_Nm"), sp.Max(0, self.brake_in[w])), "N m",
                        "commanded brake torque within [0, brake_torque_max_Nm]")
-            kin[w] = dict(body=body, pc=pc, ex=ex, ey=ey, h=h, hdot=hdot, vx=vx, vy=vy, Mb=Mb)
-        # the four wheels alike: tire, brake and spin as one vector computation (vmsimgen.model.LaneGroup)
+            kin[w] = dict(body=body, pw=pw, R=tree.rotation_W(body), z=tree.position_W(body, [0, 0, 0])[2],
+                          om=tree.angular_velocity_B(body), v=tree.velocity_B(body, [0, 0, 0]), Mb=Mb)
+        # the four wheels alike: contact kinematics, tire, brake, spin and the force on the axle as
+        # one vector computation (vmsimgen.model.LaneGroup); the axle's pose and twist are inputs
         g = m.lanes("tire", [w for w, _, _ in WHEELS], [WHEEL_NAMES[w] for w, _, _ in WHEELS])
         lane_in = lambda name, f: g.input(name, [f(w) for w, _, _ in WHEELS])
-        h, hdot = lane_in("height_m", lambda w: kin[w]["h"]), lane_in("height_rate_mps", lambda w: kin[w]["hdot"])
-        vx, vy = lane_in("vx_mps", lambda w: kin[w]["vx"]), lane_in("vy_mps", lambda w: kin[w]["vy"])
+        R_WA = sp.Matrix(3, 3, lambda i, j: lane_in(f"R_W_axle_{i}{j}", lambda w: kin[w]["R"][i, j]))
+        z_A = lane_in("axle_z_W_m", lambda w: kin[w]["z"])
+        w_A = sp.Matrix([lane_in(f"axle_w{i}_radps", lambda w: kin[w]["om"][i]) for i in range(3)])
+        v_A = sp.Matrix([lane_in(f"axle_v{i}_mps", lambda w: kin[w]["v"][i]) for i in range(3)])
+        pw = sp.Matrix([0, lane_in("centre_y_m", lambda w: kin[w]["pw"][1]), lane_in("centre_z_m", lambda w: kin[w]["pw"][2])])
+        tdw = lane_in("tan_steer", lambda w: self.tan_delta[w])
+        h = g.let("wheel_height_{lane}_m", z_A + (R_WA[2, :] * pw)[0], "m", "{lane_name} wheel centre above the road")
+        hdot = g.let("wheel_height_rate_{lane}_mps", (R_WA[2, :] * (v_A + w_A.cross(pw)))[0], "m/s")
+        # contact point below the wheel centre, in axle coordinates, and its velocity
+        pc = pw + R_WA.T * sp.Matrix([0, 0, -h])
+        vc = R_WA * (v_A + w_A.cross(pc))
+        # wheel heading projected on the road
+        cdw = 1 / sp.sqrt(1 + tdw**2)
+        sdw = tdw * cdw
+        e = self.R_WC * sp.Matrix([cdw, sdw, 0])
+        nrm = sp.sqrt(e[0]**2 + e[1]**2)
+        ex, ey = e[0] / nrm, e[1] / nrm
+        vx = g.let("contact_vx_{lane}_mps", vc[0] * ex + vc[1] * ey, "m/s", "contact point speed along the wheel")
+        vy = g.let("contact_vy_{lane}_mps", -vc[0] * ey + vc[1] * ex, "m/s", "contact point speed to the wheel's left")
         om = lane_in("omega_radps", lambda w: self.omega[w])
         xe, ye = lane_in("defl_x_m", lambda w: self.xe[w]), lane_in("defl_y_m", lambda w: self.ye[w])
         zb, Mb = lane_in("bristle_rad", lambda w: self.zb[w]), lane_in("brake_Nm", lambda w: kin[w]["Mb"])
@@ -290,17 +292,21 @@ class Vehicle:
                    "{lane_name} brake torque (against positive spin)")
         Trr = frr * Fz * rD * smooth.sign(om, EPS_ROLL_RADPS)
         spin = g.let("wheel_accel_{lane}_radps2", (drive - rD * Fx - Tb - Trr) / theta, "rad/s^2")
+        # the tire force on the axle, in axle coordinates, as a force at its origin and a moment
+        f_A = R_WA.T * sp.Matrix([Fx * ex - Fy * ey, Fx * ey + Fy * ex, Fz])
+        n_A = pc.cross(f_A)
+        f_lets = [g.let(f"tire_force_{a}_A_{{lane}}_N", f_A[i], "N") for i, a in enumerate("xyz")]
+        n_lets = [g.let(f"tire_moment_{a}_A_{{lane}}_Nm", n_A[i], "N m") for i, a in enumerate("xyz")]
         for i, (w, a, sgn) in enumerate(WHEELS):
-            k = kin[w]
             L = lambda sym: g.lane(sym, i)
             m.der(self.xe[w], L(xed))
             m.der(self.ye[w], L(yed))
+            self.potentials.append(smooth.pos_integral(cz * (r0 - L(h)), EPS_FZ_N) / cz)
             self.potentials.append(cx * self.xe[w]**2 / 2 + cyy * self.ye[w]**2 / 2)
             self.Fz[w], self.Fx[w], self.Fy[w], self.sx[w], self.sy[w] = L(Fz), L(Fx), L(Fy), L(sx), L(sy)
-            ex, ey = k["ex"], k["ey"]
-            tree.apply_force_W(k["body"], k["pc"], sp.Matrix([L(Fx) * ex - L(Fy) * ey, L(Fx) * ey + L(Fy) * ex, L(Fz)]))
+            tree.apply_force_B(kin[w]["body"], [0, 0, 0], [L(f) for f in f_lets], [L(n) for n in n_lets])
             m.der(self.zb[w], L(zbd))
-            self.potentials.append(k["Mb"] / phis * self.zb[w]**2 / 2)
+            self.potentials.append(kin[w]["Mb"] / phis * self.zb[w]**2 / 2)
             m.der(self.omega[w], L(spin))
 
     # ------------------------------------------------------------------------------------------

@@ -270,6 +270,8 @@ class _LaneCode:
                 vals = [cxx(a) for a in atoms] + [cxx(atoms[0])] * (4 - n)
                 lines.append(f"{indent}const detail::v4d {sym.name} = {{{', '.join(vals)}}};")
         done = {sym for sym, _ in self.inputs}
+        vector = set(done)  # values that differ per lane; the rest are the same in every lane
+        outs = {sym for sym, _, _, _, _ in self.outs}
         order = list(defs)  # CSE temporaries first (in their order), then the lets
 
         def emit(sym):
@@ -283,8 +285,15 @@ class _LaneCode:
                     u, c = notes.get(s, ("", ""))
                     note = " ".join(x for x in (f"[{u}]" if u else "", c.format(lane="*", lane_name="each lane"))
                                     if x)
-                    lines.append(f"{indent}const detail::v4d {s.name} = {vcxx(defs[s])};" +
-                                 (f"  // {note}" if note else ""))
+                    if defs[s].free_symbols & vector:
+                        vector.add(s)
+                        decl = f"const detail::v4d {s.name} = {vcxx(defs[s])};"
+                    elif s in outs:  # the same in every lane, still read out per lane
+                        vector.add(s)
+                        decl = f"const detail::v4d {s.name} = detail::v4d{{}} + ({cxx(defs[s])});"
+                    else:
+                        decl = f"const double {s.name} = {cxx(defs[s])};"
+                    lines.append(f"{indent}{decl}" + (f"  // {note}" if note else ""))
                     continue
                 stack.append((s, True))
                 for d in sorted(defs[s].free_symbols, key=lambda d: (order.index(d) if d in defs else -1, d.name),
