@@ -4,7 +4,7 @@ A model has parameters (from its parameter file), continuous states, inputs and 
 a name that carries its unit, a unit string and a description. Its equations are SymPy expressions:
 - der(state, expr): an explicit first-order equation;
 - mechanics(M, rhs, states): d(states)/dt = M^-1 rhs, with M symmetric positive definite
-  (the generated code solves it with a fixed-size Cholesky factorisation);
+  (the generated code solves it with a sparse LDL^T factorisation in the tree's leaves-first order);
 - let(name, expr): a named intermediate (evaluated once, visible in the generated code);
 - lanes(name, lanes): a group of lets computed alike for several lanes (four wheels ...), which
   the generated code evaluates as one 4-wide vector computation (see LaneGroup);

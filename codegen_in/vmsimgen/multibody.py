@@ -74,6 +74,22 @@ def _symmetric(M):
     return M
 
 
+def _inertia_params(I):
+    """(mass, first moment h = m c, 3 x 3 rotational inertia about the origin) of a spatial inertia."""
+    C = I[0:3, 3:6]  # = skew(h)
+    return I[3, 3], sp.Matrix([C[2, 1], C[0, 2], C[1, 0]]), sp.Matrix(I[0:3, 0:3])
+
+
+def _inertia_matrix(mass, h, inertia_O):
+    """The 6 x 6 spatial inertia of the ten parameters (inverse of _inertia_params)."""
+    I = sp.zeros(6, 6)
+    I[0:3, 0:3] = inertia_O
+    I[0:3, 3:6] = skew(h)
+    I[3:6, 0:3] = skew(h).T
+    I[3:6, 3:6] = mass * sp.eye(3)
+    return I
+
+
 def spatial_inertia(mass, com, inertia_com):
     """Spatial inertia about the body origin for a mass with its centre at `com` (body frame) and
     3x3 rotational inertia `inertia_com` about the centre of mass."""
@@ -322,20 +338,33 @@ class Tree:
         return self.mass_matrix(), self.generalised_forces() - self.bias()
 
     def mass_matrix(self):
-        """Composite rigid body algorithm. Returns the symmetric n x n mass matrix."""
+        """Composite rigid body algorithm. Returns the symmetric n x n mass matrix.
+
+        Composite inertias are carried as their ten parameters (mass, first moment h = m c,
+        rotational inertia about the body origin) rather than as 6 x 6 matrices: moving one to
+        the parent's coordinates is then a rotation of h and of the 3 x 3 inertia plus the
+        parallel-axis terms, about half the arithmetic of X^T I X."""
         self._prepare()
         n = self.n
         M = sp.zeros(n, n)
-        Ic = [b.inertia for b in self.bodies]
+        Ic = [_inertia_params(b.inertia) for b in self.bodies]
         for i in reversed(range(len(self.bodies))):
             b = self.bodies[i]
             if b.parent >= 0:
-                Ic[b.parent] = Ic[b.parent] + self._named(_symmetric(b.X.T * Ic[i] * b.X), f"Ic_{b.name}_in_parent")
+                m, h, Ib = Ic[i]
+                R, r = b.E_total.T, b.r_total  # child -> parent rotation, child origin in the parent
+                hr = R * h
+                h_p = self._named(m * r + hr, f"h_{b.name}_in_parent")
+                I_p = _symmetric(R * Ib * R.T + (m * r.dot(r) + 2 * r.dot(hr)) * sp.eye(3)
+                                 - m * r * r.T - r * hr.T - hr * r.T)
+                I_p = self._named(I_p, f"Ibar_{b.name}_in_parent")
+                pm, ph, pI = Ic[b.parent]
+                Ic[b.parent] = (pm + m, ph + h_p, pI + I_p)
         for i in reversed(range(len(self.bodies))):
             b = self.bodies[i]
             if not b.u:
                 continue
-            F = Ic[i] * b.S
+            F = _inertia_matrix(*Ic[i]) * b.S
             blk = b.S.T * F
             for r, ir in enumerate(b.u_index):
                 for c, ic in enumerate(b.u_index):

@@ -19,7 +19,7 @@ inline constexpr int kNumInputs = 17;
 inline constexpr int kNumOutputs = 166;
 inline constexpr int kNumParams = 147;
 /// Doubles in Params: the parameters, then the derived values update_derived() computes from them.
-inline constexpr int kNumParamSlots = 273;
+inline constexpr int kNumParamSlots = 288;
 /// Base step: a continuous model; fixed step of the solver baked into step() (ode4), as Embedded Coder bakes one in.
 inline constexpr double kBakedStep_s = 0.0005;
 inline constexpr const char* kBakedSolver = "ode4";
@@ -435,9 +435,9 @@ struct Params {
   double cylinder_internal_leakage_m3psPa = 1e-14;  ///< [m^3/(s Pa)] internal (across piston) leakage coefficient ([A] below physics.md 2.5's 1e-13-1e-12 (new seals); 1e-13 lets the stretched boom sink about 10 mrad per minute)
   double cylinder_external_leakage_m3psPa = 1e-15;  ///< [m^3/(s Pa)] external (rod seal) leakage coefficient per chamber ([A])
   /// Derived from the values above by update_derived() (initialize() calls it): not parameters.
-  double derived[126] = {};
+  double derived[141] = {};
 };
-static_assert(sizeof(Params) == 273 * sizeof(double) || 273 == 0);
+static_assert(sizeof(Params) == 288 * sizeof(double) || 288 == 0);
 
 /// One model instance (Embedded Coder: RT_MODEL_model_T) with its data and model time.
 struct Model {

@@ -19,7 +19,7 @@ inline constexpr int kNumInputs = 15;
 inline constexpr int kNumOutputs = 87;
 inline constexpr int kNumParams = 56;
 /// Doubles in Params: the parameters, then the derived values update_derived() computes from them.
-inline constexpr int kNumParamSlots = 100;
+inline constexpr int kNumParamSlots = 107;
 /// Base step: a continuous model; fixed step of the solver baked into step() (ode4), as Embedded Coder bakes one in.
 inline constexpr double kBakedStep_s = 0.0005;
 inline constexpr const char* kBakedSolver = "ode4";
@@ -237,9 +237,9 @@ struct Params {
   double slew_bearing_y_m = 0.0;  ///< [m] slew bearing centre left of the chassis centre of gravity (chassis y) ([A] on the centre line)
   double slew_bearing_z_m = 0.3;  ///< [m] slew bearing centre above the chassis centre of gravity (chassis z) ([A] on top of the frame)
   /// Derived from the values above by update_derived() (initialize() calls it): not parameters.
-  double derived[44] = {};
+  double derived[51] = {};
 };
-static_assert(sizeof(Params) == 100 * sizeof(double) || 100 == 0);
+static_assert(sizeof(Params) == 107 * sizeof(double) || 107 == 0);
 
 /// One model instance (Embedded Coder: RT_MODEL_model_T) with its data and model time.
 struct Model {
