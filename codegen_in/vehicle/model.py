@@ -205,7 +205,8 @@ class Vehicle:
         dmax = p("max_road_wheel_angle_rad")
         cmd = sp.Max(-dmax, sp.Min(dmax, self.steer_in / p("steering_ratio")))
         m.der(self.delta, (cmd - self.delta) / p("steering_time_constant_s"))
-        t = m.let("tan_road_wheel", sp.tan(self.delta))
+        # as sin/cos: the generated code computes those with the states' other angles, four at a time
+        t = m.let("tan_road_wheel", m.let("s_road_wheel", sp.sin(self.delta)) / m.let("c_road_wheel", sp.cos(self.delta)))
         L, half = self.L, p("kingpin_track_m") / 2
         # Ackermann: tan(d_in) = L / (R - t_k/2), tan(d_out) = L / (R + t_k/2), R = L / tan(d)
         self.tan_delta = {"fl": m.let("tan_steer_fl", L * t / (L - half * t)),

@@ -875,8 +875,8 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   (void)t;
   (void)u;
   (void)p;
-  // sines and cosines of the 9 angles, four at a time (vmsim_model.h: detail::sin_cos)
-  alignas(32) const double trig_arg[12] = {x[13], x[17], x[37], x[38], x[39], x[40], x[3], x[4], x[5], 0.0, 0.0, 0.0};
+  // sines and cosines of the 10 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[12] = {x[13], x[17], x[37], x[38], x[39], x[40], x[3], x[4], x[5], x[36], 0.0, 0.0};
   alignas(32) double trig_sin[12];
   alignas(32) double trig_cos[12];
   detail::sin_cos<12>(trig_arg, trig_sin, trig_cos);
@@ -1214,7 +1214,9 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double wheelbase_m = p[7];
   const double kingpin_track_m = p[52];
   const double road_wheel_angle_rad = x[36];
-  const double tan_road_wheel = std::tan(road_wheel_angle_rad);
+  const double c_road_wheel = trig_cos[9];
+  const double s_road_wheel = trig_sin[9];
+  const double tan_road_wheel = s_road_wheel/c_road_wheel;
   const double cse7 = (0.5)*kingpin_track_m*tan_road_wheel;
   const double cse8 = tan_road_wheel*wheelbase_m;
   const double tan_steer_fl = cse8/(-cse7 + wheelbase_m);
@@ -2497,8 +2499,8 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   (void)u;
   (void)p;
   (void)dx;
-  // sines and cosines of the 9 angles, four at a time (vmsim_model.h: detail::sin_cos)
-  alignas(32) const double trig_arg[12] = {x[4], x[3], x[5], x[13], x[17], x[38], x[39], x[40], x[37], 0.0, 0.0, 0.0};
+  // sines and cosines of the 10 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[12] = {x[4], x[3], x[5], x[13], x[17], x[36], x[38], x[39], x[40], x[37], 0.0, 0.0};
   alignas(32) double trig_sin[12];
   alignas(32) double trig_cos[12];
   detail::sin_cos<12>(trig_arg, trig_sin, trig_cos);
@@ -2632,8 +2634,9 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double p_W_rear_axle_slider_2 = cse18*cse20 - derived9*s_pitch + z_W_m;
   const double wheelbase_m = p[7];
   const double kingpin_track_m = p[52];
-  const double road_wheel_angle_rad = x[36];
-  const double tan_road_wheel = std::tan(road_wheel_angle_rad);
+  const double c_road_wheel = trig_cos[5];
+  const double s_road_wheel = trig_sin[5];
+  const double tan_road_wheel = s_road_wheel/c_road_wheel;
   const double cse5 = (0.5)*kingpin_track_m*tan_road_wheel;
   const double cse6 = tan_road_wheel*wheelbase_m;
   const double tan_steer_fl = cse6/(-cse5 + wheelbase_m);
@@ -2822,35 +2825,35 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double d_joint_boom_rate_radps = dx[42];
   const double d_joint_arm_rate_radps = dx[43];
   const double d_joint_tool_rate_radps = dx[44];
-  const double c_boom = trig_cos[5];
+  const double c_boom = trig_cos[6];
   const double derived16 = p[163];
   const double derived17 = p[164];
   const double derived18 = p[165];
   const double derived19 = p[166];
-  const double s_boom = trig_sin[5];
+  const double s_boom = trig_sin[6];
   const double boom_cyl_length_m = std::sqrt(-2.0*derived18*(c_boom*derived16 - derived17*s_boom) + derived19);  // [m] pin-to-pin length
   const double derived20 = p[167];
   const double boom_cyl_position_m = boom_cyl_length_m + derived20;  // [m] piston position from fully retracted
   const double boom_lever_m = derived18*(c_boom*derived17 + derived16*s_boom)/boom_cyl_length_m;  // [m] effective lever arm dL/dphi
   const double boom_cyl_velocity_mps = boom_lever_m*joint_boom_rate_radps;  // [m/s] piston velocity
-  const double c_arm = trig_cos[6];
+  const double c_arm = trig_cos[7];
   const double derived25 = p[172];
   const double derived26 = p[173];
   const double derived27 = p[174];
   const double derived28 = p[175];
-  const double s_arm = trig_sin[6];
+  const double s_arm = trig_sin[7];
   const double arm_cyl_length_m = std::sqrt(-2.0*derived27*(c_arm*derived25 - derived26*s_arm) + derived28);  // [m] pin-to-pin length
   const double derived29 = p[176];
   const double arm_cyl_position_m = arm_cyl_length_m + derived29;  // [m] piston position from fully retracted
   const double arm_lever_m = derived27*(c_arm*derived26 + derived25*s_arm)/arm_cyl_length_m;  // [m] effective lever arm dL/dphi
   const double arm_cyl_velocity_mps = arm_lever_m*joint_arm_rate_radps;  // [m/s] piston velocity
   const double derived38 = p[185];
-  const double c_tool = trig_cos[7];
+  const double c_tool = trig_cos[8];
   const double derived34 = p[181];
   const double derived35 = p[182];
   const double derived36 = p[183];
   const double derived37 = p[184];
-  const double s_tool = trig_sin[7];
+  const double s_tool = trig_sin[8];
   const double tool_cyl_length_m = std::sqrt(-2.0*derived36*(c_tool*derived34 - derived35*s_tool) + derived37);  // [m] pin-to-pin length
   const double tool_cyl_position_m = derived38 + tool_cyl_length_m;  // [m] piston position from fully retracted
   const double tool_lever_m = derived36*(c_tool*derived35 + derived34*s_tool)/tool_cyl_length_m;  // [m] effective lever arm dL/dphi
@@ -2986,7 +2989,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double relief_conductance_m3psPa = p[132];
   const double relief_pressure_Pa = p[131];
   const double relief_flow_m3ps = relief_conductance_m3psPa*((0.5)*p_supply_Pa - 0.5*relief_pressure_Pa + (0.5)*std::sqrt(((p_supply_Pa - relief_pressure_Pa)*(p_supply_Pa - relief_pressure_Pa)) + 1000000.0));  // [m^3/s] relief valve flow
-  const double c_slew = trig_cos[8];
+  const double c_slew = trig_cos[9];
   const double boom_pivot_radius_m = p[60];
   const double tool_length_m = p[70];
   const double cse293 = s_tool*tool_length_m;
@@ -2996,7 +2999,7 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double boom_length_m = p[62];
   const double cse296 = boom_length_m + c_arm*cse294 - cse293*s_arm;
   const double cse297 = boom_pivot_radius_m + c_boom*cse296 - cse295*s_boom;
-  const double s_slew = trig_sin[8];
+  const double s_slew = trig_sin[9];
   const double derived131 = p[278];
   const double cse298 = c_boom*cse295 + cse296*s_boom;
   const double R_W_slew_00 = c_slew*cse7 + cse10*s_slew;

@@ -386,8 +386,8 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   (void)t;
   (void)u;
   (void)p;
-  // sines and cosines of the 5 angles, four at a time (vmsim_model.h: detail::sin_cos)
-  alignas(32) const double trig_arg[8] = {x[13], x[17], x[3], x[4], x[5], 0.0, 0.0, 0.0};
+  // sines and cosines of the 6 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[8] = {x[13], x[17], x[3], x[4], x[5], x[36], 0.0, 0.0};
   alignas(32) double trig_sin[8];
   alignas(32) double trig_cos[8];
   detail::sin_cos<8>(trig_arg, trig_sin, trig_cos);
@@ -574,7 +574,9 @@ void derivatives_raw(double t, const double* x, const double* u, const double* p
   const double wheelbase_m = p[7];
   const double kingpin_track_m = p[52];
   const double road_wheel_angle_rad = x[36];
-  const double tan_road_wheel = std::tan(road_wheel_angle_rad);
+  const double c_road_wheel = trig_cos[5];
+  const double s_road_wheel = trig_sin[5];
+  const double tan_road_wheel = s_road_wheel/c_road_wheel;
   const double cse7 = (0.5)*kingpin_track_m*tan_road_wheel;
   const double cse8 = tan_road_wheel*wheelbase_m;
   const double tan_steer_fl = cse8/(-cse7 + wheelbase_m);
@@ -1166,8 +1168,8 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   (void)u;
   (void)p;
   (void)dx;
-  // sines and cosines of the 5 angles, four at a time (vmsim_model.h: detail::sin_cos)
-  alignas(32) const double trig_arg[8] = {x[4], x[3], x[5], x[13], x[17], 0.0, 0.0, 0.0};
+  // sines and cosines of the 6 angles, four at a time (vmsim_model.h: detail::sin_cos)
+  alignas(32) const double trig_arg[8] = {x[4], x[3], x[5], x[13], x[17], x[36], 0.0, 0.0};
   alignas(32) double trig_sin[8];
   alignas(32) double trig_cos[8];
   detail::sin_cos<8>(trig_arg, trig_sin, trig_cos);
@@ -1300,8 +1302,9 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
   const double p_W_rear_axle_slider_2 = cse17*cse19 - derived9*s_pitch + z_W_m;
   const double wheelbase_m = p[7];
   const double kingpin_track_m = p[52];
-  const double road_wheel_angle_rad = x[36];
-  const double tan_road_wheel = std::tan(road_wheel_angle_rad);
+  const double c_road_wheel = trig_cos[5];
+  const double s_road_wheel = trig_sin[5];
+  const double tan_road_wheel = s_road_wheel/c_road_wheel;
   const double cse5 = (0.5)*kingpin_track_m*tan_road_wheel;
   const double cse6 = tan_road_wheel*wheelbase_m;
   const double tan_steer_fl = cse6/(-cse5 + wheelbase_m);
