@@ -64,7 +64,7 @@ def build(repo):
     arm.forces(hyd.pressures())
     # an external force on the tool tip (contact, a load), world frame
     F_tip = sp.Matrix([m.input(f"tool_force_{a}_W_N", "N", f"external force on the tool tip, world {a}") for a in "xyz"])
-    veh.tree.apply_force_W("tool", arm.tip_B, F_tip, down_the_chain=True)
+    veh.tree.apply_force_W("tool", arm.tip_B, F_tip)
     veh.finish()
     # exported for the cross-check with an independent rigid-body engine
     m.rigid_bias = veh.tree.bias(external=False)

@@ -276,25 +276,11 @@ class Tree:
         return body if isinstance(body, int) else self.index(body)
 
     # --- applied forces ---------------------------------------------------------------------
-    def apply_force_W(self, body, point_B, force_W, down_the_chain=False):
-        """A force given in world coordinates acting at a point given in body coordinates.
-
-        down_the_chain: rotate the force into the root's coordinates and then joint by joint into
-        the body's, instead of through the body's world rotation: cheaper at the end of a long
-        chain whose world rotations nothing else needs (a force on an arm's tool)."""
+    def apply_force_W(self, body, point_B, force_W):
+        """A force given in world coordinates acting at a point given in body coordinates."""
         self._prepare()
-        i = self._idx(body)
-        b = self.bodies[i]
-        if not down_the_chain:
-            f_B = b.R_WB.T * sp.Matrix(force_W)
-        else:
-            chain = []
-            while self.bodies[i].parent >= 0:
-                chain.append(self.bodies[i])
-                i = self.bodies[i].parent
-            f_B = self.bodies[i].R_WB.T * sp.Matrix(force_W)
-            for link in reversed(chain):
-                f_B = self._named(link.E_total * f_B, f"F_W_in_{link.name}")
+        b = self.bodies[self._idx(body)]
+        f_B = b.R_WB.T * sp.Matrix(force_W)
         self.apply_force_B(body, point_B, f_B)
 
     def apply_force_B(self, body, point_B, force_B, moment_B=None):
