@@ -128,8 +128,8 @@ int main() {
     std::sort(v.begin(), v.end());
     return v[static_cast<size_t>(f * static_cast<double>(v.size() - 1))];
   };
-  std::printf("A: fastest %.0f ns, median %.0f ns | B: fastest %.0f ns, median %.0f ns\n", q(ta, 0), q(ta, 0.5),
-              q(tb, 0), q(tb, 0.5));
+  std::printf("A: fastest %.0f ns, median %.0f ns | B: fastest %.0f ns, median %.0f ns\n", q(ta, 0),
+              q(ta, 0.5), q(tb, 0), q(tb, 0.5));
   std::printf(
       "B/A per pair of blocks: p25 %.3f, median %.3f, p75 %.3f (3000 pairs); largest relative difference of "
       "the derivatives %.1e at the start, %.1e at the end\n",
