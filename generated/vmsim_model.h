@@ -98,14 +98,6 @@ inline void sin_cos(const double* x, double* s, double* c) noexcept {
 #endif
 }
 
-/// r[i] = a[i]^(-1/4) for N values (N a multiple of 4, 32-byte aligned): a loop the compiler
-/// turns into vector square roots and divisions.
-template <int N>
-inline void inv_root4(const double* a, double* r) noexcept {
-  static_assert(N % 4 == 0, "inv_root4 works on groups of four");
-  for (int i = 0; i < N; ++i) r[i] = 1.0 / std::sqrt(std::sqrt(a[i]));
-}
-
 /// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower
 /// triangle read and overwritten by its Cholesky factor); b becomes x. No allocation, no branches
 /// on data: a matrix that is not positive definite gives non-finite results that callers detect.

@@ -203,6 +203,17 @@ class _Hoist:
         return e.func(*[self._h(a) for a in e.args])
 
 
+def _reach(start, reads):
+    """Every symbol reachable from `start`, where reads(sym) gives the symbols sym reads."""
+    seen, stack = set(), list(start)
+    while stack:
+        sym = stack.pop()
+        if sym not in seen:
+            seen.add(sym)
+            stack.extend(reads(sym))
+    return seen
+
+
 class _LetView:
     """The model's lets and lane groups as the emitter sees them: parameter-only parts hoisted,
     and the lane groups' per-lane lets left to the groups' vector code."""
@@ -239,23 +250,20 @@ class _LaneCode:
         return self._code
 
     def deps(self, needed):
-        """Symbols outside the group that the generic lets `needed` (and what they use) read."""
+        """(symbols outside the group that the generic lets `needed` read, directly or through the
+        group's inputs; every symbol the group's code for them uses)."""
         defs = self._cse()
-        generic = {sym for sym, _ in self.inputs}
-        out, stack, seen = set(), list(needed), set()
-        while stack:
-            sym = stack.pop()
-            if sym in seen:
-                continue
-            seen.add(sym)
+        inputs = dict(self.inputs)
+
+        def reads(sym):
             if sym in defs:
-                stack.extend(defs[sym].free_symbols)
-            elif sym in generic:
-                for a in dict(self.inputs)[sym]:
-                    out |= sp.sympify(a).free_symbols
-            else:
-                out.add(sym)
-        return out, seen
+                return defs[sym].free_symbols
+            if sym in inputs:
+                return set().union(*(sp.sympify(a).free_symbols for a in inputs[sym]))
+            return ()
+
+        used = _reach(needed, reads)
+        return {sym for sym in used if sym not in defs and sym not in inputs}, used
 
     def lines(self, needed, indent):
         """The vector code for the generic lets `needed`, in dependency order."""
@@ -321,7 +329,6 @@ class _Block:
         lets = self.model.lets
         let_syms = [s for s, _, _, _ in lets]
         exprs = [e for _, e, _, _ in lets] + list(targets)
-        exprs, root4 = self._batch_root4(exprs, let_syms, indent)
         repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("cse"), order="canonical")
         let_val = dict(zip(let_syms, reduced[: len(lets)]))
         let_info = {s: (u, c) for s, _, u, c in lets}
@@ -334,22 +341,18 @@ class _Block:
         lane_at = {ls: (gi, info) for gi, g in enumerate(groups) for ls, info in g.lane_of.items()}
 
         # the lane groups' lets that the targets need, through any chain of lets
+        def reads(sym):
+            if sym in lane_at:
+                gi, (gsym, _, _, _) = lane_at[sym]
+                return groups[gi].deps([gsym])[0]
+            val = tmp_val.get(sym, let_val.get(sym))
+            return val.free_symbols if val is not None else ()
+
         needed = [set() for _ in groups]
-        stack, seen = [d for e in out_exprs for d in e.free_symbols], set()
-        while stack:
-            s = stack.pop()
-            if s in seen:
-                continue
-            seen.add(s)
-            if s in lane_at:
-                gi, (gsym, _, _, _) = lane_at[s]
-                if gsym not in needed[gi]:
-                    needed[gi].add(gsym)
-                    stack.extend(groups[gi].deps([gsym])[0])
-            elif s in tmp_val:
-                stack.extend(tmp_val[s].free_symbols)
-            elif s in let_val:
-                stack.extend(let_val[s].free_symbols)
+        for sym in _reach([d for e in out_exprs for d in e.free_symbols], reads):
+            if sym in lane_at:
+                gi, (gsym, _, _, _) = lane_at[sym]
+                needed[gi].add(gsym)
 
         def dep_syms(e):
             return sorted(e.free_symbols, key=lambda s: s.name)
@@ -411,42 +414,7 @@ class _Block:
         for e in out_exprs:
             for d in sorted(e.free_symbols, key=lambda d: (tmp_order.get(d, -1), d.name)):
                 emit(d)
-        return root4 + self._batch_trig(lines, tmp_val, let_val, indent, out_exprs), out_exprs
-
-    def _batch_root4(self, exprs, let_syms, indent):
-        """Replaces every b^(-1/4) whose base reads only states, inputs and parameters (the
-        regularised orifice of each valve edge) by an element of one array computed up front.
-
-        Each costs two square roots and a division, which all queue for the CPU's one divider;
-        computed together they go four at a time through its vector form (detail::inv_root4)."""
-        # only what the targets need: the targets and the lets they reach
-        n = len(let_syms)
-        let_expr = dict(zip(let_syms, exprs[:n]))
-        reach, stack, seen = [], list(exprs[n:]), set()
-        while stack:
-            e = stack.pop()
-            reach.append(e)
-            for sym in e.free_symbols:
-                if sym in let_expr and sym not in seen:
-                    seen.add(sym)
-                    stack.append(let_expr[sym])
-        found = []
-        for e in sorted(reach, key=sp.default_sort_key):
-            for q in sp.preorder_traversal(e):
-                if isinstance(q, sp.Pow) and q.exp == sp.Rational(-1, 4) and q.free_symbols and \
-                        q.free_symbols <= set(self.loads) and q not in found:
-                    found.append(q)
-        if len(found) < 4:
-            return exprs, []
-        lanes = -(-len(found) // 4) * 4
-        raw = {sym: sp.Symbol(src, real=True) for sym, src in self.loads.items()}
-        elems = {q: sp.Symbol(f"root4_inv[{i}]", real=True) for i, q in enumerate(found)}
-        args = [cxx(q.base.xreplace(raw)) for q in found] + ["1.0"] * (lanes - len(found))
-        head = [f"{indent}// (b)^(-1/4) of the {len(found)} valve edges' orifice laws, four at a time (vmsim_model.h)",
-                f"{indent}alignas(32) const double root4_arg[{lanes}] = {{{', '.join(args)}}};",
-                f"{indent}alignas(32) double root4_inv[{lanes}];",
-                f"{indent}detail::inv_root4<{lanes}>(root4_arg, root4_inv);"]
-        return [e.xreplace(elems) for e in exprs], head
+        return self._batch_trig(lines, tmp_val, let_val, indent, out_exprs), out_exprs
 
     def _batch_trig(self, lines, tmp_val, let_val, indent, out_exprs):
         """Sines and cosines of states, computed together at the top, four lanes at a time.
@@ -976,14 +944,6 @@ inline void sin_cos(const double* x, double* s, double* c) noexcept {
     c[i] = std::cos(x[i]);
   }
 #endif
-}
-
-/// r[i] = a[i]^(-1/4) for N values (N a multiple of 4, 32-byte aligned): a loop the compiler
-/// turns into vector square roots and divisions.
-template <int N>
-inline void inv_root4(const double* a, double* r) noexcept {
-  static_assert(N % 4 == 0, "inv_root4 works on groups of four");
-  for (int i = 0; i < N; ++i) r[i] = 1.0 / std::sqrt(std::sqrt(a[i]));
 }
 
 /// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower

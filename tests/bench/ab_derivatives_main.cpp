@@ -38,23 +38,15 @@ struct Side {
   }
   void call() noexcept { info.derivatives(0.0, x.data(), u.data(), p.data(), dx.data()); }
   void set_state(std::string_view name, double v) {
-    for (int i = 0; i < info.num_states; ++i) {
-      if (name == info.states[i].name) {
-        x[static_cast<size_t>(i)] = v;
-        return;
-      }
-    }
-    std::fprintf(stderr, "ab_derivatives: no state %.*s\n", static_cast<int>(name.size()), name.data());
-    std::exit(2);
+    x[index(info.states, info.num_states, "state", name)] = v;
   }
   void set_input(std::string_view name, double v) {
-    for (int i = 0; i < info.num_inputs; ++i) {
-      if (name == info.inputs[i].name) {
-        u[static_cast<size_t>(i)] = v;
-        return;
-      }
-    }
-    std::fprintf(stderr, "ab_derivatives: no input %.*s\n", static_cast<int>(name.size()), name.data());
+    u[index(info.inputs, info.num_inputs, "input", name)] = v;
+  }
+  static size_t index(const vmsim::gen::SignalInfo* table, int n, const char* kind, std::string_view name) {
+    for (int i = 0; i < n; ++i)
+      if (name == table[i].name) return static_cast<size_t>(i);
+    std::fprintf(stderr, "ab_derivatives: no %s %.*s\n", kind, static_cast<int>(name.size()), name.data());
     std::exit(2);
   }
 };
