@@ -98,34 +98,5 @@ inline void sin_cos(const double* x, double* s, double* c) noexcept {
 #endif
 }
 
-/// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower
-/// triangle read and overwritten by its Cholesky factor); b becomes x. No allocation, no branches
-/// on data: a matrix that is not positive definite gives non-finite results that callers detect.
-template <int N>
-inline void cholesky_solve(double* A, double* b) noexcept {
-  for (int j = 0; j < N; ++j) {
-    double d = A[j * N + j];
-    for (int k = 0; k < j; ++k) d -= A[j * N + k] * A[j * N + k];
-    d = std::sqrt(d);
-    A[j * N + j] = d;
-    const double inv = 1.0 / d;
-    for (int i = j + 1; i < N; ++i) {
-      double s = A[i * N + j];
-      for (int k = 0; k < j; ++k) s -= A[i * N + k] * A[j * N + k];
-      A[i * N + j] = s * inv;
-    }
-  }
-  for (int i = 0; i < N; ++i) {
-    double s = b[i];
-    for (int k = 0; k < i; ++k) s -= A[i * N + k] * b[k];
-    b[i] = s / A[i * N + i];
-  }
-  for (int i = N - 1; i >= 0; --i) {
-    double s = b[i];
-    for (int k = i + 1; k < N; ++k) s -= A[k * N + i] * b[k];
-    b[i] = s / A[i * N + i];
-  }
-}
-
 }  // namespace detail
 }  // namespace vmsim::gen

@@ -501,6 +501,10 @@ def _sparse_ldlt_solve(k, entries, rhs):
                     continue
                 kij = key(i, j)
                 upd = f"l{i}_{kk} * {a[key(j, kk)]}"
+                if i == j == later[0]:
+                    # the next pivot: its square times 1/d runs alongside the division, so the
+                    # chain of pivots waits for one multiply-add per step, not two
+                    upd = f"({a[key(i, kk)]} * {a[key(i, kk)]}) * inv_d{kk}"
                 if kij in a:
                     lines.append(f"  {a[kij]} -= {upd};")
                 else:
@@ -512,8 +516,10 @@ def _sparse_ldlt_solve(k, entries, rhs):
             lines.append(f"  acc{i} -= l{i}_{kk} * acc{kk};")
     for kk in seq:
         lines.append(f"  acc{kk} *= inv_d{kk};")
-    for kk in reversed(seq):  # back substitution
-        for i in nbrs[kk]:
+    # back substitution, root first; each unknown subtracts its ancestors' terms oldest first, so
+    # that only one multiply-add waits for its parent, the unknown solved just before it
+    for kk in reversed(seq):
+        for i in reversed(nbrs[kk]):
             lines.append(f"  acc{kk} -= l{i}_{kk} * acc{i};")
     return lines
 
@@ -944,35 +950,6 @@ inline void sin_cos(const double* x, double* s, double* c) noexcept {
     c[i] = std::cos(x[i]);
   }
 #endif
-}
-
-/// Solves A x = b in place for a symmetric positive definite N x N matrix A (row-major, lower
-/// triangle read and overwritten by its Cholesky factor); b becomes x. No allocation, no branches
-/// on data: a matrix that is not positive definite gives non-finite results that callers detect.
-template <int N>
-inline void cholesky_solve(double* A, double* b) noexcept {
-  for (int j = 0; j < N; ++j) {
-    double d = A[j * N + j];
-    for (int k = 0; k < j; ++k) d -= A[j * N + k] * A[j * N + k];
-    d = std::sqrt(d);
-    A[j * N + j] = d;
-    const double inv = 1.0 / d;
-    for (int i = j + 1; i < N; ++i) {
-      double s = A[i * N + j];
-      for (int k = 0; k < j; ++k) s -= A[i * N + k] * A[j * N + k];
-      A[i * N + j] = s * inv;
-    }
-  }
-  for (int i = 0; i < N; ++i) {
-    double s = b[i];
-    for (int k = 0; k < i; ++k) s -= A[i * N + k] * b[k];
-    b[i] = s / A[i * N + i];
-  }
-  for (int i = N - 1; i >= 0; --i) {
-    double s = b[i];
-    for (int k = i + 1; k < N; ++k) s -= A[k * N + i] * b[k];
-    b[i] = s / A[i * N + i];
-  }
 }
 
 }  // namespace detail

@@ -134,8 +134,9 @@ struct StepResponse {
   std::string failure;
   std::array<double, 4> desired{};  // steady desired joint rate, rad/s
   std::array<double, 4> actual{};   // steady actual joint rate
-  std::array<double, 4> peak{};     // peak actual rate (same sign as desired)
-  std::array<double, 4> t63{};      // s to reach 63 % of the desired rate (the lag)
+  std::array<double, 4> peak{};     // peak actual rate over the peak desired one (same sign as desired)
+  std::array<double, 4> peak_vs_steady{};  // peak actual rate over the steady desired one
+  std::array<double, 4> t63{};             // s to reach 63 % of the desired rate (the lag)
   double max_pressure = 0.0, relief = 0.0;
   double tip_speed = 0.0, commanded = 0.0;  // m/s, in the arm plane
   bool finite = true;
@@ -150,7 +151,7 @@ StepResponse step_response(double reach, double height, double slew,
   r.ok = mc.run(3.0);  // settle
   const double t0 = mc.plant.t_s;
   std::array<double, 4> got63{};
-  std::array<std::vector<double>, 4> acts;
+  std::array<std::vector<double>, 4> acts, dess;
   std::vector<double> reach_log, height_log;
   r.ok = r.ok && mc.run(5.0, [&](Machine& m) {
     m.ctrl.U.cmd_reach_mps = reach;
@@ -165,6 +166,7 @@ StepResponse step_response(double reach, double height, double slew,
                                     m.ctrl.Y.ik_rate_arm_radps, m.ctrl.Y.ik_rate_tool_radps};
     for (size_t i = 0; i < 4; ++i) {
       acts[i].push_back(act[i]);
+      dess[i].push_back(des[i]);
       if (got63[i] == 0.0 && std::abs(des[i]) > 1e-3 && act[i] / des[i] > 0.63) got63[i] = t;
       if (t > 4.0) {
         r.desired[i] += des[i] / 2000.0;
@@ -181,12 +183,16 @@ StepResponse step_response(double reach, double height, double slew,
   });
   r.failure = mc.failure;
   r.t63 = got63;
-  // overshoot: the largest actual rate in the direction of the steady desired one, relative to it
+  // overshoot: the largest actual rate in the direction of the steady desired one, relative to the
+  // largest desired rate. The desired rates are not constant: for a constant tool-tip velocity the
+  // IK's joint rates change with the pose, so the response is compared with the largest of them.
   for (size_t i = 0; i < 4; ++i) {
     const double sgn = r.desired[i] >= 0 ? 1.0 : -1.0;
-    double peak = 0.0;
+    double peak = 0.0, peak_des = 0.0;
     for (double a : acts[i]) peak = std::max(peak, sgn * a);
-    r.peak[i] = std::abs(r.desired[i]) > 0 ? peak / std::abs(r.desired[i]) : 0.0;
+    for (double d : dess[i]) peak_des = std::max(peak_des, sgn * d);
+    r.peak[i] = peak_des > 0 ? peak / peak_des : 0.0;
+    r.peak_vs_steady[i] = std::abs(r.desired[i]) > 0 ? peak / std::abs(r.desired[i]) : 0.0;
   }
   // tool-tip speed in the arm plane over the last second
   const size_t n = reach_log.size();
@@ -203,19 +209,18 @@ TEST(ArmClosedLoop, FollowsAnEndEffectorVelocityCommandLikeAHeavyHydraulicArm) {
   ASSERT_TRUE(r.finite);
   const char* names[] = {"slew", "boom", "arm", "tool"};
   for (size_t i = 0; i < 4; ++i) {
-    std::printf("%-5s desired %+.4f rad/s, actual %+.4f rad/s, peak %.3f of desired, 63 %% after %.3f s\n",
-                names[i], r.desired[i], r.actual[i], r.peak[i], r.t63[i]);
+    std::printf(
+        "%-5s desired %+.4f rad/s, actual %+.4f rad/s, peak %.3f of the largest desired rate (%.3f of the "
+        "steady one), 63 %% after %.3f s\n",
+        names[i], r.desired[i], r.actual[i], r.peak[i], r.peak_vs_steady[i], r.t63[i]);
   }
   std::printf("tool tip speed %.4f m/s for %.4f m/s commanded; max pressure %.1f bar (relief %.0f bar)\n",
               r.tip_speed, r.commanded, r.max_pressure / 1e5, r.relief / 1e5);
   for (size_t i = 0; i < 4; ++i) {
     if (std::abs(r.desired[i]) < 0.01) continue;  // joints the IK hardly uses
     EXPECT_NEAR(r.actual[i], r.desired[i], 0.05 * std::abs(r.desired[i]) + 0.002) << names[i] << " follows";
-    // overshoot of the joints the command drives (the small rates come from the null space and drift)
-    if (std::abs(r.desired[i]) >= 0.05) {
-      EXPECT_LE(r.peak[i], 1.10) << names[i] << ": overshoot at most 10 %";
-      EXPECT_GT(r.t63[i], 0.05) << names[i] << ": a heavy hydraulic joint lags its command";
-    }
+    EXPECT_LE(r.peak[i], 1.10) << names[i] << ": overshoot at most 10 %";
+    EXPECT_GT(r.t63[i], 0.05) << names[i] << ": a heavy hydraulic joint lags its command";
     EXPECT_LE(std::abs(r.actual[i]), 0.5)
         << names[i] << ": hydraulic rates of physics.md 3.4 (0.1-0.5 rad/s)";
   }
