@@ -325,7 +325,11 @@ class _Block:
         self.model = model
         self.loads = loads  # symbol -> C++ source expression (e.g. "x[3]")
 
-    def build(self, targets, indent="  "):
+    PHASE_MARK = "// vmsimgen: second phase"
+
+    def build(self, targets, indent="  ", split=None):
+        """(lines, reduced targets). With split, the lines that targets[split:] need beyond those of
+        targets[:split] come after a line PHASE_MARK (see build_phases)."""
         lets = self.model.lets
         let_syms = [s for s, _, _, _ in lets]
         exprs = [e for _, e, _, _ in lets] + list(targets)
@@ -411,10 +415,20 @@ class _Block:
                 for d in reversed(deps):
                     stack.append((d, False))
 
-        for e in out_exprs:
+        for t, e in enumerate(out_exprs):
+            if t == split:
+                lines.append(self.PHASE_MARK)
             for d in sorted(e.free_symbols, key=lambda d: (tmp_order.get(d, -1), d.name)):
                 emit(d)
         return self._batch_trig(lines, tmp_val, let_val, indent, out_exprs), out_exprs
+
+    def build_phases(self, first, second, indent="  "):
+        """Two lists of targets with their subexpressions shared: (lines of the first, reduced first,
+        further lines of the second, reduced second). Code between the two phases (a solve) may
+        write what the second phase loads."""
+        lines, outs = self.build(list(first) + list(second), indent, split=len(first))
+        cut = lines.index(self.PHASE_MARK)
+        return lines[:cut], outs[:len(first)], lines[cut + 1:], outs[len(first):]
 
     def _batch_trig(self, lines, tmp_val, let_val, indent, out_exprs):
         """Sines and cosines of states, computed together at the top, four lanes at a time.
@@ -619,6 +633,19 @@ def emit_model(model):
     out_targets = [hoist(o.expr) for o in model.outputs]
     obody, oouts = _Block(view, with_derived(out_loads)).build(out_targets)
     out_lines = [f"  y[{i}] = {cxx(e)};  // {o.name}" for i, (o, e) in enumerate(zip(model.outputs, oouts))]
+    # outputs that need the derivatives: one function computes both, sharing their subexpressions
+    # (the kinematics, forces and pressures of the derivatives are most of what the outputs read)
+    both_lines = []
+    if not discrete and dots:
+        b1, bo1, b2, bo2 = _Block(view, with_derived(dict(out_loads))).build_phases(targets, out_targets)
+        if model.mech:
+            bmech, brest = _mech_solve(model, bo1, lower, k, mstates, idx)
+        else:
+            bmech, brest = [], bo1
+        both_lines = (["  // the derivatives, then the outputs that read them, in one block of shared subexpressions",
+                       "  double dx[kNumStates];"] + b1 + bmech +
+                      [f"  dx[{idx[s]}] = {cxx(e)};  // d/dt {s.name}" for s, e in zip(order, brest)] + b2 +
+                      [f"  y[{i}] = {cxx(e)};  // {o.name}" for i, (o, e) in enumerate(zip(model.outputs, bo2))])
 
     # ---- initial states
     par_loads = _loads(model, [("p", model.params)])
@@ -799,7 +826,7 @@ def emit_model(model):
                 "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;", "  (void)dx;"] + obody + out_lines + ["}", "",
                 "void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {"]
         if dots:
-            cpp += ["  double dx[kNumStates];", "  derivatives_raw(t, x, u, p, dx);", "  outputs_dx_raw(t, x, u, p, dx, y);"]
+            cpp += ["  (void)t;", "  (void)u;", "  (void)p;"] + both_lines
         else:
             cpp += ["  outputs_dx_raw(t, x, u, p, nullptr, y);"]
         cpp += ["}", ""]

@@ -4,12 +4,13 @@
 # so that a noisy shared machine slows both alike (tests/model_bench's figures move by half within
 # minutes). Each side uses its own revision's headers and its own parameters and derived values.
 #   tests/bench/ab_derivatives.sh REV_A [REV_B]       e.g. f13c203, or HEAD~1 HEAD
+#   AB_FN=outputs tests/bench/ab_derivatives.sh REV_A   times outputs_raw instead of derivatives_raw
 #   FLAGS_A="" FLAGS_B="..." tests/bench/ab_derivatives.sh REV_A
 # FLAGS_A / FLAGS_B: extra compiler flags per side (default: the build's scheduling flags on both;
 # FLAGS_A="" gives revision A the flags it was built with before -fschedule-insns -fsched-pressure).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-[ $# -eq 1 ] || [ $# -eq 2 ] || { sed -n 2,10p "$0"; exit 2; }
+[ $# -eq 1 ] || [ $# -eq 2 ] || { sed -n 2,11p "$0"; exit 2; }
 rev=$1
 rev_b=${2-}
 sched="-fschedule-insns -fsched-pressure"
@@ -42,4 +43,4 @@ else
 fi
 g++ "${common[@]}" -I generated tests/bench/ab_derivatives_main.cpp "$work/a.o" "$work/b.o" -lmvec -o "$work/ab"
 echo "A = $rev ($flags_a), B = ${rev_b:-working tree} ($flags_b)"
-"$work/ab"
+"$work/ab" ${AB_FN:+"$AB_FN"}
