@@ -325,7 +325,7 @@ class _Block:
         self.model = model
         self.loads = loads  # symbol -> C++ source expression (e.g. "x[3]")
 
-    PHASE_MARK = "// vmsimgen: second phase"
+    PHASE_MARK = "//@@ second phase @@"  # ends in no identifier: _batch_trig passes it through
 
     def build(self, targets, indent="  ", split=None):
         """(lines, reduced targets). With split, the lines that targets[split:] need beyond those of
@@ -613,14 +613,19 @@ def emit_model(model):
         targets += [M[i, j] for i, j in lower] + list(rhs)
     targets += [model.ders[s] for s in order]
     targets = [hoist(e) for e in targets]
-    body, outs = _Block(view, with_derived(loads)).build(targets)
-    if model.mech:
-        mech_lines, rest = _mech_solve(model, outs, lower, k, mstates, idx)
-    else:
-        mech_lines, rest = [], outs
     arr = "xn" if discrete else "dx"
     what = "next" if discrete else "d/dt"
-    der_lines = [f"  {arr}[{idx[s]}] = {cxx(e)};  // {what} {s.name}" for s, e in zip(order, rest)]
+
+    def state_writes(outs):
+        """From the reduced targets: the mass matrix's solve, then the writes of every derivative."""
+        mech, rest = _mech_solve(model, outs, lower, k, mstates, idx) if model.mech else ([], outs)
+        return mech + [f"  {arr}[{idx[s]}] = {cxx(e)};  // {what} {s.name}" for s, e in zip(order, rest)]
+
+    def output_writes(outs):
+        return [f"  y[{i}] = {cxx(e)};  // {o.name}" for i, (o, e) in enumerate(zip(model.outputs, outs))]
+
+    body, outs = _Block(view, with_derived(loads)).build(targets)
+    der_lines = state_writes(outs)
 
     # ---- outputs
     dots = sorted({d for o in model.outputs for d in o.expr.free_symbols if d.name.startswith("d_")},
@@ -632,20 +637,14 @@ def emit_model(model):
             out_loads[d] = f"dx[{idx[s.symbol]}]"
     out_targets = [hoist(o.expr) for o in model.outputs]
     obody, oouts = _Block(view, with_derived(out_loads)).build(out_targets)
-    out_lines = [f"  y[{i}] = {cxx(e)};  // {o.name}" for i, (o, e) in enumerate(zip(model.outputs, oouts))]
+    out_lines = output_writes(oouts)
     # outputs that need the derivatives: one function computes both, sharing their subexpressions
     # (the kinematics, forces and pressures of the derivatives are most of what the outputs read)
     both_lines = []
     if not discrete and dots:
         b1, bo1, b2, bo2 = _Block(view, with_derived(dict(out_loads))).build_phases(targets, out_targets)
-        if model.mech:
-            bmech, brest = _mech_solve(model, bo1, lower, k, mstates, idx)
-        else:
-            bmech, brest = [], bo1
         both_lines = (["  // the derivatives, then the outputs that read them, in one block of shared subexpressions",
-                       "  double dx[kNumStates];"] + b1 + bmech +
-                      [f"  dx[{idx[s]}] = {cxx(e)};  // d/dt {s.name}" for s, e in zip(order, brest)] + b2 +
-                      [f"  y[{i}] = {cxx(e)};  // {o.name}" for i, (o, e) in enumerate(zip(model.outputs, bo2))])
+                       "  double dx[kNumStates];"] + b1 + state_writes(bo1) + b2 + output_writes(bo2))
 
     # ---- initial states
     par_loads = _loads(model, [("p", model.params)])
@@ -816,7 +815,7 @@ def emit_model(model):
                 "  (void)t;", "  (void)x;", "  (void)u;", "  (void)xn;"] + body + der_lines + ["}", ""]
     else:
         cpp += ["void derivatives_raw(double t, const double* x, const double* u, const double* p, double* dx) noexcept {",
-                "  (void)t;", "  (void)u;", "  (void)p;"] + body + mech_lines + der_lines + ["}", ""]
+                "  (void)t;", "  (void)u;", "  (void)p;"] + body + der_lines + ["}", ""]
     if discrete:
         cpp += ["void outputs_raw(double t, const double* x, const double* u, const double* p, double* y) noexcept {",
                 "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;"] + obody + out_lines + ["}", ""]
