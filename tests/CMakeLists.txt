@@ -56,6 +56,25 @@ else()
   set_tests_properties(codegen.python_missing PROPERTIES WILL_FAIL ON)
 endif()
 
+# Golden baselines: every shipped scenario's SIL logs, byte for byte (tests/golden/golden.py).
+# `cmake --build <dir> --target update_golden` rewrites them after a change of behaviour on purpose.
+if(VMSIM_PYTHON)
+  file(GLOB _vmsim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+  foreach(scenario IN LISTS _vmsim_scenarios)
+    get_filename_component(name ${scenario} NAME_WE)
+    add_test(NAME golden.${name}
+      COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check --vmsim $<TARGET_FILE:vmsim> ${scenario}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(golden.${name} PROPERTIES LABELS golden TIMEOUT 900)
+  endforeach()
+  add_custom_target(update_golden
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py update --vmsim $<TARGET_FILE:vmsim>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DEPENDS vmsim
+    COMMENT "Rewriting the golden baselines in tests/golden/ from the shipped scenarios"
+    USES_TERMINAL)
+endif()
+
 if(VMSIM_BUILD_BENCHMARKS)
   add_executable(model_bench bench/model_bench.cpp)
   target_link_libraries(model_bench PRIVATE vmsim_runtime benchmark::benchmark vmsim_warnings)

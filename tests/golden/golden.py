@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""Golden baselines of the shipped scenarios' logs.
+
+Each scenario in scenarios/ is run in SIL (`vmsim run S --mode sil`); every log it writes must be
+byte-identical to the committed baseline. A baseline is tests/golden/<scenario>.json (the SHA-256,
+row and column counts of each log, and the command that made it) plus tests/golden/<scenario>.<log>
+with every Nth row of that log, verbatim, so that a change can be shown as numbers.
+
+  golden.py check  --vmsim build/release/runtime/vmsim scenarios/plant_demo.yaml
+  golden.py update --vmsim build/release/runtime/vmsim            (every shipped scenario)
+
+A change of behaviour on purpose is committed together with its updated baselines; the commit
+message says why they changed.
+"""
+
+import argparse
+import csv
+import hashlib
+import io
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+SCENARIOS = os.path.join(ROOT, "scenarios")
+ROWS_KEPT = 100  # rows of each log kept verbatim in the baseline
+FORMAT = 1
+
+
+def shipped_scenarios():
+    return sorted(os.path.join(SCENARIOS, f) for f in os.listdir(SCENARIOS) if f.endswith(".yaml"))
+
+
+def scenario_name(path):
+    return os.path.splitext(os.path.basename(path))[0]
+
+
+def run_scenario(vmsim, scenario, out_dir, extra):
+    cmd = [vmsim, "run", scenario, "--mode", "sil", "--out", out_dir, "-q"] + extra
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        sys.stderr.write(p.stdout + p.stderr)
+        raise SystemExit("golden: %s exited with %d" % (" ".join(cmd), p.returncode))
+    logs = sorted(f for f in os.listdir(out_dir) if f != "summary.json" and not f.endswith(".part"))
+    if not logs:
+        raise SystemExit("golden: %s wrote no log into %s" % (scenario, out_dir))
+    return logs
+
+
+def describe(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    text = data.decode("utf-8")
+    lines = text.splitlines(keepends=True)
+    return {
+        "sha256": hashlib.sha256(data).hexdigest(),
+        "bytes": len(data),
+        "rows": max(len(lines) - 1, 0),
+        "columns": len(lines[0].split(",")) if lines else 0,
+    }, lines
+
+
+def kept_rows(lines):
+    """The header and every Nth data row (and the last), verbatim."""
+    rows = lines[1:]
+    step = max(1, math.ceil(len(rows) / ROWS_KEPT))
+    keep = [lines[0]] + rows[::step]
+    if rows and (len(rows) - 1) % step != 0:
+        keep.append(rows[-1])
+    return "".join(keep)
+
+
+def parse_csv(text):
+    r = list(csv.reader(io.StringIO(text)))
+    return r[0], r[1:]
+
+
+def explain(baseline_csv, new_lines):
+    """Where the new log differs from the kept rows: per column the largest difference."""
+    if not os.path.exists(baseline_csv):
+        return "  (no kept rows to compare with)"
+    with open(baseline_csv, encoding="utf-8") as f:
+        old_header, old_rows = parse_csv(f.read())
+    new_header, new_rows = parse_csv("".join(new_lines))
+    out = []
+    if old_header != new_header:
+        gone = [c for c in old_header if c not in new_header]
+        added = [c for c in new_header if c not in old_header]
+        out.append("  header changed: removed %s, added %s" % (gone or "nothing", added or "nothing"))
+    by_t = {row[0]: row for row in new_rows if row}
+    worst = {}
+    first = None
+    missing = 0
+    for row in old_rows:
+        new = by_t.get(row[0])
+        if new is None:
+            missing += 1
+            continue
+        for name, a, b in zip(old_header, row, [new[new_header.index(c)] if c in new_header else None
+                                                 for c in old_header]):
+            if b is None or a == b:
+                continue
+            if first is None:
+                first = (row[0], name, a, b)
+            try:
+                d = abs(float(a) - float(b))
+                scale = max(abs(float(a)), 1e-300)
+            except ValueError:
+                d, scale = float("inf"), 1.0
+            if d > worst.get(name, (0, 0))[0]:
+                worst[name] = (d, d / scale)
+    if missing:
+        out.append("  %d kept rows have no row of the same time in the new log" % missing)
+    if first:
+        out.append("  first difference in the kept rows: t = %s s, %s: %s -> %s" % first)
+        ranked = sorted(worst.items(), key=lambda kv: -kv[1][1])[:8]
+        out.append("  largest differences (absolute, relative):")
+        for name, (d, rel) in ranked:
+            out.append("    %-40s %.3g  %.3g" % (name, d, rel))
+    elif not missing and old_header == new_header:
+        out.append("  the kept rows are equal: the difference lies in rows between them (or their count)")
+    return "\n".join(out)
+
+
+def update_command(vmsim, scenario):
+    return "tests/golden/golden.py update --vmsim %s %s" % (vmsim, os.path.relpath(scenario, ROOT))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("action", choices=["check", "update"])
+    ap.add_argument("scenarios", nargs="*", help="scenario files (default: every file in scenarios/)")
+    ap.add_argument("--vmsim", required=True, help="the vmsim binary to run")
+    ap.add_argument("--golden", default=HERE, help="folder of the baselines (default: tests/golden)")
+    args = ap.parse_intermixed_args()
+    scenarios = [os.path.abspath(s) for s in args.scenarios] or shipped_scenarios()
+    failed = 0
+    for scenario in scenarios:
+        name = scenario_name(scenario)
+        manifest_path = os.path.join(args.golden, name + ".json")
+        with tempfile.TemporaryDirectory(prefix="vmsim-golden-") as tmp:
+            logs = run_scenario(args.vmsim, scenario, tmp, [])
+            described = {log: describe(os.path.join(tmp, log)) for log in logs}
+            if args.action == "update":
+                manifest = {
+                    "format": FORMAT,
+                    "scenario": os.path.relpath(scenario, ROOT),
+                    "command": "vmsim run %s --mode sil" % os.path.relpath(scenario, ROOT),
+                    "logs": {log: d for log, (d, _) in described.items()},
+                }
+                with open(manifest_path, "w", encoding="utf-8") as f:
+                    json.dump(manifest, f, indent=2, sort_keys=True)
+                    f.write("\n")
+                for log, (_, lines) in described.items():
+                    with open(os.path.join(args.golden, "%s.%s" % (name, log)), "w", encoding="utf-8") as f:
+                        f.write(kept_rows(lines))
+                print("golden: %s: %s updated" % (name, ", ".join(logs)))
+                continue
+            if not os.path.exists(manifest_path):
+                print("golden: %s: FAIL: no baseline %s; make it with:\n  %s"
+                      % (name, os.path.relpath(manifest_path, ROOT), update_command(args.vmsim, scenario)))
+                failed += 1
+                continue
+            with open(manifest_path, encoding="utf-8") as f:
+                manifest = json.load(f)
+            want = manifest["logs"]
+            bad = []
+            if sorted(want) != logs:
+                bad.append("  logs written: %s; baseline: %s" % (", ".join(logs), ", ".join(sorted(want))))
+            for log in logs:
+                if log not in want:
+                    continue
+                got, lines = described[log]
+                if got["sha256"] != want[log]["sha256"]:
+                    bad.append("  %s differs: %d rows x %d columns (baseline %d x %d)\n%s" % (
+                        log, got["rows"], got["columns"], want[log]["rows"], want[log]["columns"],
+                        explain(os.path.join(args.golden, "%s.%s" % (name, log)), lines)))
+            if bad:
+                failed += 1
+                print("golden: %s: FAIL: the log differs from its baseline (%s)" %
+                      (name, os.path.relpath(manifest_path, ROOT)))
+                print("\n".join(bad))
+                print("  If the change is on purpose, update the baseline in the same commit and say why:\n  %s"
+                      % update_command(args.vmsim, scenario))
+            else:
+                print("golden: %s: %s identical to the baseline" % (name, ", ".join(logs)))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
