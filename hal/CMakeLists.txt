@@ -1,6 +1,7 @@
 # Operator devices behind one interface (hal/operator.h).
 add_library(vmsim_hal_interface INTERFACE)
 target_include_directories(vmsim_hal_interface INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(vmsim_hal_interface INTERFACE vmsim_core)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET libevdev)

@@ -127,4 +127,21 @@ std::unique_ptr<Rig> make_rig(const RigConfig& config) {
   return std::make_unique<Rig>(std::move(v), config.steering_feel);
 }
 
+bool Rig::save(StateWriter& w) const {
+  for (const auto& s : sources_) {
+    if (!s->save(w)) return false;
+  }
+  w.f64(wheel_angle_rad_);
+  w.f64(wheel_rate_radps_);
+  save_status(w, status_);
+  return true;
+}
+
+void Rig::restore(StateReader& r) {
+  for (auto& s : sources_) s->restore(r);
+  wheel_angle_rad_ = r.f64();
+  wheel_rate_radps_ = r.f64();
+  restore_status(r, status_);
+}
+
 }  // namespace vmsim::hal

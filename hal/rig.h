@@ -66,6 +66,9 @@ class Rig final : public OperatorSource {
   std::vector<std::string> observed_signals() const override;
   /// Hands each source its part of `values`, in the order of observed_signals(). RT-safe.
   void observe(const double* values) noexcept override;
+  /// Every source's state (refused when one of them cannot save it, as a device cannot).
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
 
   std::size_t size() const noexcept { return sources_.size(); }
   OperatorSource& source(std::size_t i) noexcept { return *sources_[i]; }

@@ -4,12 +4,26 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 
-# The core runtime: model wrappers, integrators, the scheduler and loop, scenarios, logs.
-# No DDS, no devices: those libraries plug in through vmsim::Registry and vmsim_add_extension().
+# The bottom layer every other library may use, hal/ included: the strict configuration reader
+# with schemas, the registry of blocks, channel functions, the SPSC ring, name suggestions, the
+# checkpoint byte stream and the rate rule. It depends on no other folder of the project.
+add_library(vmsim_core STATIC
+  core/config_node.cpp
+  core/schema.cpp
+  core/registry.cpp
+  core/names.cpp
+  core/channel_function.cpp
+  core/state_io.cpp
+  core/rates.cpp)
+target_include_directories(vmsim_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vmsim_core PUBLIC yaml-cpp PRIVATE vmsim_warnings)
+
+# The runtime: model wrappers, integrators, the scheduler and loop, the built-in blocks, logs, and
+# the scenario loader with the Simulation object. No DDS, no devices: those libraries plug in
+# through vmsim::Registry and vmsim_add_extension().
 add_library(vmsim_runtime STATIC
   integrate/integrator.cpp
   model/model_instance.cpp
-  model/stepper.cpp
   model/model_task.cpp
   sched/clock.cpp
   sched/histogram.cpp
@@ -17,26 +31,28 @@ add_library(vmsim_runtime STATIC
   sched/scheduler.cpp
   sched/loop.cpp
   blocks/operator_task.cpp
-  blocks/operator_channels.cpp
   blocks/drive_controller.cpp
+  blocks/builtin.cpp
   log/csv_log.cpp
   log/log_task.cpp
-  scenario/config_node.cpp
-  scenario/channel.cpp
-  scenario/registry.cpp
-  scenario/replay_source.cpp
+  scenario/kinds.cpp
+  scenario/loader.cpp
+  scenario/report.cpp
   scenario/simulation.cpp)
 target_include_directories(vmsim_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(vmsim_runtime PRIVATE VMSIM_VERSION="${PROJECT_VERSION}")
 # The Runge-Kutta stage sums are loops over the state vector: vectorise them even with an epilogue
 # (-O2 only vectorises loops it can prove need none).
 set_source_files_properties(integrate/integrator.cpp PROPERTIES COMPILE_OPTIONS "-fvect-cost-model=dynamic")
 target_link_libraries(vmsim_runtime
-  PUBLIC vmsim_generated vmsim_hal_interface vmsim_hal_replay Eigen3::Eigen yaml-cpp Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json vmsim_warnings)
+  PUBLIC vmsim_core vmsim_generated vmsim_hal_interface vmsim_hal_replay Eigen3::Eigen yaml-cpp Threads::Threads
+         nlohmann_json::nlohmann_json
+  PRIVATE vmsim_warnings)
 
-add_executable(vmsim cli/main.cpp cli/maneuver.cpp cli/run_command.cpp cli/bench_command.cpp)
+add_executable(vmsim cli/main.cpp cli/run_command.cpp cli/bench_command.cpp cli/schema_command.cpp)
 target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 nlohmann_json::nlohmann_json vmsim_warnings)
 target_include_directories(vmsim PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_definitions(vmsim PRIVATE VMSIM_VERSION="${PROJECT_VERSION}")
 
 # Subcommands and registry entries from other libraries. A library calls, in its CMakeLists.txt,
 #   vmsim_add_extension(NAME <name> TARGET <library>)

@@ -37,7 +37,7 @@ tasks:
   - kind: dds
     domain: 42
     loopback: true                 # unicast on 127.0.0.1, shared memory off
-    rate_hz: 100                   # up to 500
+    rate: 100                      # Hz, up to 500
     signals: [joint_*_rad, tool_tip_*_W_m, valve_cmd_*, ik_scale]
     references: [ref.*]
 

@@ -87,4 +87,29 @@ const SourceStatus& HumanSource::poll(double now_s, OperatorInputs& out) noexcep
   return status_;
 }
 
+bool HumanSource::save(StateWriter& w) const {
+  w.f64s(obs_);
+  w.u64(fifo_.size());
+  for (const auto& row : fifo_) w.f64s(row);
+  w.u64(head_);
+  w.u64(filled_);
+  w.f64(u_lag_);
+  w.random(rng_);
+  w.random(normal_);
+  save_status(w, status_);
+  return true;
+}
+
+void HumanSource::restore(StateReader& r) {
+  r.f64s(obs_, "the simulated human's observations");
+  if (r.u64() != fifo_.size()) throw CheckpointError("checkpoint: the simulated human has another delay here");
+  for (auto& row : fifo_) r.f64s(row, "the simulated human's delay line");
+  head_ = static_cast<size_t>(r.u64());
+  filled_ = static_cast<size_t>(r.u64());
+  u_lag_ = r.f64();
+  r.random(rng_);
+  r.random(normal_);
+  restore_status(r, status_);
+}
+
 }  // namespace vmsim::hal

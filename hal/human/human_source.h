@@ -51,6 +51,9 @@ class HumanSource final : public OperatorSource {
   ChannelSet channels() const noexcept override;
   std::vector<std::string> observed_signals() const override;
   void observe(const double* values) noexcept override;
+  /// The delay line, the lag filter and the noise generators.
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
 
   /// The end-effector lateral velocity it commanded last [m/s] (before the joystick mapping).
   double last_command_mps() const noexcept { return u_lag_; }

@@ -14,8 +14,8 @@ namespace {
 
 constexpr std::size_t kCols = kOperatorLogColumns.size();
 constexpr int kColT = 0;
-constexpr int kColButtons = 13;
-constexpr int kColValid = 14;
+constexpr int kColButtons = kButtonsChannel + 1;
+constexpr int kColValid = kValidChannel + 1;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -43,13 +43,7 @@ std::vector<std::string> split(const std::string& line) {
 
 void operator_log_row(double t_s, const OperatorInputs& in, std::span<double, kCols> row) noexcept {
   row[0] = t_s;
-  row[1] = in.steering_wheel_angle_rad;
-  row[2] = in.throttle;
-  row[3] = in.brake;
-  row[4] = in.clutch;
-  for (std::size_t i = 0; i < 8; ++i) row[5 + i] = in.axes[i];
-  row[kColButtons] = static_cast<double>(in.buttons);
-  row[kColValid] = in.valid ? 1.0 : 0.0;
+  for (std::size_t i = 0; i < kOperatorChannels.size(); ++i) row[i + 1] = operator_channel(in, static_cast<int>(i));
 }
 
 bool OperatorLog::has(int column) const noexcept {
@@ -88,11 +82,11 @@ OperatorLog load_operator_log(const std::string& path, const std::string& column
     int found = -1;
     for (std::size_t i = 0; i < kCols; ++i)
       if (name == kOperatorLogColumns[i].name) found = static_cast<int>(i);
-    if (found < 0)
-      fail(path, lineno,
-           "unknown column \"" + name +
-               "\" (known: t, steering_wheel_angle_rad, throttle, brake, clutch, axis0..axis7, buttons, "
-               "valid)");
+    if (found < 0) {
+      std::string known;
+      for (const auto& c : kOperatorLogColumns) known += (known.empty() ? "" : ", ") + std::string(c.name);
+      fail(path, lineno, "unknown column \"" + name + "\" (known: " + known + ")");
+    }
     if (unit != kOperatorLogColumns[static_cast<std::size_t>(found)].unit)
       fail(path, lineno,
            "column \"" + name + "\" has unit [" + unit + "], expected [" +
@@ -200,6 +194,28 @@ const SourceStatus& ReplaySource::poll(double now_s, OperatorInputs& out) noexce
   }
   ++status_.frames;
   return status_;
+}
+
+bool ReplaySource::save(StateWriter& w) const {
+  w.u64(log_.t_s.size());
+  w.boolean(started_);
+  w.boolean(finished_);
+  w.f64(start_now_s_);
+  w.f64(start_log_s_);
+  w.u64(cursor_);
+  save_status(w, status_);
+  return true;
+}
+
+void ReplaySource::restore(StateReader& r) {
+  if (r.u64() != log_.t_s.size())
+    throw CheckpointError("checkpoint: the replayed log " + log_.path + " has another number of rows now");
+  started_ = r.boolean();
+  finished_ = r.boolean();
+  start_now_s_ = r.f64();
+  start_log_s_ = r.f64();
+  cursor_ = static_cast<std::size_t>(r.u64());
+  restore_status(r, status_);
 }
 
 }  // namespace vmsim::hal::replay

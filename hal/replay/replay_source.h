@@ -18,25 +18,15 @@ struct LogColumn {
   const char* unit;
 };
 
-/// The columns of an operator-input log, in the order the recorder writes them. A replayed file
-/// needs "t [s]" and any subset of the others, in any order.
-inline constexpr std::array<LogColumn, 15> kOperatorLogColumns{{
-    {"t", "s"},
-    {"steering_wheel_angle_rad", "rad"},
-    {"throttle", "1"},
-    {"brake", "1"},
-    {"clutch", "1"},
-    {"axis0", "1"},
-    {"axis1", "1"},
-    {"axis2", "1"},
-    {"axis3", "1"},
-    {"axis4", "1"},
-    {"axis5", "1"},
-    {"axis6", "1"},
-    {"axis7", "1"},
-    {"buttons", "1"},  ///< the bit mask as an integer
-    {"valid", "1"},    ///< 1 or 0
-}};
+/// The columns of an operator-input log, in the order the recorder writes them: "t [s]", then every
+/// channel of kOperatorChannels in its order (buttons as the bit mask's integer, valid 1 or 0). A
+/// replayed file needs "t [s]" and any subset of the others, in any order.
+inline constexpr std::array<LogColumn, kOperatorChannels.size() + 1> kOperatorLogColumns = [] {
+  std::array<LogColumn, kOperatorChannels.size() + 1> c{};
+  c[0] = {"t", "s"};
+  for (std::size_t i = 0; i < kOperatorChannels.size(); ++i) c[i + 1] = {kOperatorChannels[i].name, kOperatorChannels[i].unit};
+  return c;
+}();
 
 /// Fills one log row (kOperatorLogColumns order) for time t_s; allocation-free, for the recorder.
 void operator_log_row(double t_s, const OperatorInputs& in,
@@ -81,6 +71,9 @@ class ReplaySource final : public OperatorSource {
   const SourceStatus& poll(double now_s, OperatorInputs& out) noexcept override;
   const SourceStatus& status() const noexcept override { return status_; }
   ChannelSet channels() const noexcept override { return channels_; }
+  /// The playback position (the log itself is loaded again from the same file).
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
   bool finished() const noexcept { return finished_; }
   const OperatorLog& log() const noexcept { return log_; }
 

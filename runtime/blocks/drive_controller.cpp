@@ -51,4 +51,11 @@ void DriveController::step(TaskIo& io) noexcept {
   }
 }
 
+bool DriveController::save(StateWriter& w) const {
+  w.f64(integral_m_);
+  return true;
+}
+
+void DriveController::restore(StateReader& r) { integral_m_ = r.f64(); }
+
 }  // namespace vmsim

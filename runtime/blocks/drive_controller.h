@@ -41,6 +41,8 @@ class DriveController final : public Task {
   void declare(SignalBus& bus) override;
   void connect(const SignalBus& bus) override;
   void step(TaskIo& io) noexcept override;
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
 
  private:
   Config cfg_;

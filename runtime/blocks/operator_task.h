@@ -6,8 +6,7 @@
 #include <vector>
 
 #include "hal/operator.h"
-#include "runtime/blocks/operator_channels.h"
-#include "runtime/scenario/channel.h"
+#include "runtime/core/channel_function.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim {
@@ -30,9 +29,11 @@ class OperatorTask final : public Task {
  public:
   struct NamedSource {
     std::string name;
+    std::string kind;  ///< the scenario's `kind:` of the source
     std::unique_ptr<hal::OperatorSource> source;
   };
-  OperatorTask(std::vector<NamedSource> sources, std::array<ChannelAssignment, kOperatorChannels> channels);
+  using Channels = std::array<ChannelAssignment, hal::kOperatorChannels.size()>;
+  OperatorTask(std::vector<NamedSource> sources, Channels channels);
 
   std::string_view name() const noexcept override { return "operator"; }
   void declare(SignalBus& bus) override;
@@ -42,6 +43,14 @@ class OperatorTask final : public Task {
   void start() override;
   void step(TaskIo& io) noexcept override;
   void finish() noexcept override;
+  /// The sources' states, the channel functions and what was polled last; refused when a source
+  /// cannot save its state (a device, a DDS reader).
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
+  /// `operator.<channel>`: the channel holds that value from now on, whatever its source was.
+  bool set_value(std::string_view name, double value) override;
+  /// An entry of "operator_sources" per source: its health and counters.
+  void summarize(nlohmann::json& summary) const override;
 
   const std::vector<NamedSource>& sources() const noexcept { return sources_; }
 
@@ -49,8 +58,8 @@ class OperatorTask final : public Task {
   std::vector<NamedSource> sources_;
   std::vector<hal::OperatorInputs> polled_;
   std::vector<char> valid_;
-  std::array<ChannelAssignment, kOperatorChannels> channels_;
-  std::array<SignalId, kOperatorChannels> ids_{};
+  Channels channels_;
+  std::array<SignalId, hal::kOperatorChannels.size()> ids_{};
   std::vector<std::vector<SignalId>> observed_;  // per source; -1: optional and absent
   std::vector<double> observed_values_;
   SignalId automation_torque_ = -1;  // optional input
@@ -69,6 +78,10 @@ class ReferenceTask final : public Task {
   void declare(SignalBus& bus) override;
   void connect(const SignalBus&) override {}
   void step(TaskIo& io) noexcept override;
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
+  /// `ref.<name>`: the reference holds that value from now on.
+  bool set_value(std::string_view name, double value) override;
 
  private:
   std::vector<Reference> refs_;

@@ -19,9 +19,14 @@ struct RunArgs {
   ScenarioOverrides overrides;
   bool progress = false;
   bool quiet = false;
+  std::optional<double> checkpoint_at_s;  ///< --checkpoint-at
+  std::string checkpoint_out;             ///< --checkpoint-out (default OUT/checkpoint.vmsimckp)
+  std::string resume;                     ///< --resume
 };
 int run_scenario(const RunArgs& args);
-int validate_scenarios(const std::vector<std::string>& files, bool verbose);
+int validate_scenarios(const std::vector<std::string>& files, const std::vector<std::string>& set, bool verbose);
+/// `vmsim schema [NAME] [--markdown]`.
+int print_schema(const Registry& registry, const std::string& name, bool markdown);
 
 struct BenchArgs {
   std::string scenario = "scenarios/vehicle_demo.yaml";

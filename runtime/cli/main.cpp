@@ -12,9 +12,8 @@
 
 #include "runtime/cli/commands.h"
 #include "runtime/cli/extension.h"
-#include "runtime/cli/maneuver.h"
 #include "runtime/model/model_instance.h"
-#include "runtime/scenario/registry.h"
+#include "runtime/blocks/builtin.h"
 
 // Entry points of the libraries linked in with vmsim_add_extension() (runtime/CMakeLists.txt).
 #define VMSIM_EXTENSION(name) void vmsim_extension_##name(vmsim::Extension& ext);
@@ -74,36 +73,8 @@ int list_models(const std::string& name) {
 int main(int argc, char** argv) {
   CLI::App app{"vmsim: real-time simulator of large vehicle manipulators"};
   app.footer(kExitCodes);
-  app.require_subcommand(1);
-
-  vmsim::ManeuverOptions mo;
-  std::string solver = "rk4";
-  auto* man =
-      app.add_subcommand("maneuver", "run the vehicle through a built-in manoeuvre and print a summary");
-  man->add_option("--solver", solver, "integrator: euler, heun, rk3, rk4, dopri5, rosenbrock (or ode1..ode5)")
-      ->capture_default_str();
-  man->add_option("--substeps", mo.substeps, "inner integration steps per tick")
-      ->check(CLI::Range(1, 1000))
-      ->capture_default_str();
-  man->add_option("--step", mo.step_s, "tick [s]")->check(CLI::Range(1e-6, 0.1))->capture_default_str();
-  man->add_option("--duration", mo.duration_s, "simulated time [s]")
-      ->check(CLI::Range(0.0, 1e6))
-      ->capture_default_str();
-  man->add_option("--speed", mo.speed_mps, "cruise speed [m/s]")
-      ->check(CLI::Range(0.0, 30.0))
-      ->capture_default_str();
-  man->add_option("--steer", mo.steer_deg, "steering-wheel angle in the curve [deg]")
-      ->check(CLI::Range(-720.0, 720.0))
-      ->capture_default_str();
-  man->add_option("--csv", mo.csv_path,
-                  "write inputs and outputs to this CSV file (written as FILE.part, renamed at the end)");
-  man->add_option("--log-every", mo.log_every, "log every N-th tick")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  std::vector<std::string> param_args;
-  man->add_option("--param", param_args,
-                  "override a model parameter, NAME=VALUE (repeatable; vmsim models vehicle lists them)");
-  man->footer(kExitCodes);
+  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", "vmsim " VMSIM_VERSION);
 
   std::string model_name;
   auto* models =
@@ -139,6 +110,18 @@ int main(int argc, char** argv) {
   auto* o_cpu =
       run->add_option("--cpu", cpu, "real-time mode: pin the loop to this CPU")->check(CLI::Range(0, 1023));
   auto* o_mlock = run->add_flag("--mlock", mlock, "real-time mode: mlockall() before the loop");
+  run->add_option("--set", ra.overrides.set,
+                  "KEY=VALUE: any scenario key by its dotted path, list items by index, e.g. "
+                  "model[0].params.boom_mass_kg=2000 or operator.sources.human.delay_s=0.3 (repeatable; "
+                  "checked like the file)");
+  run->add_option("--checkpoint-at", ra.checkpoint_at_s,
+                  "SIL: save the whole run state when simulated time reaches T [s], and go on")
+      ->check(CLI::Range(0.0, 1e7));
+  run->add_option("--checkpoint-out", ra.checkpoint_out,
+                  "where --checkpoint-at writes (default OUT/checkpoint.vmsimckp)");
+  run->add_option("--resume", ra.resume,
+                  "continue from a checkpoint of this scenario and build (its logs start at the checkpoint's time)")
+      ->check(CLI::ExistingFile);
   run->add_flag("--progress", ra.progress,
                 "print a progress line to stderr (default: on a terminal, for SIL runs of 60 s or more)");
   run->add_flag("-q,--quiet", ra.quiet, "print no statistics (the summary is still written)");
@@ -152,6 +135,18 @@ int main(int argc, char** argv) {
   auto* val = app.add_subcommand("validate", "check scenario files against the schema; nothing runs");
   val->add_option("scenarios", vfiles, "scenario files")->required();
   val->add_flag("-v,--verbose", verbose, "also print the rate table, the model wiring and the outputs");
+  std::vector<std::string> vset;
+  val->add_option("--set", vset, "KEY=VALUE overrides, as for vmsim run (repeatable)");
+
+  // vmsim schema [NAME]
+  std::string schema_name;
+  bool schema_md = false;
+  auto* schema = app.add_subcommand("schema", "the keys of a scenario block: type, unit, range, default, meaning");
+  schema->add_option("name", schema_name,
+                     "a block (model, operator, drive, csv, human, dds ...), a section (scenario, rates, realtime, "
+                     "outputs) or CATEGORY/KIND; without it, the list");
+  schema->add_flag("--markdown", schema_md, "print a Markdown table (as in docs/)");
+  schema->footer(kExitCodes);
   val->footer(kExitCodes);
 
   // vmsim bench
@@ -211,40 +206,16 @@ int main(int argc, char** argv) {
       if (*o_mlock) ov.lock_memory = mlock;
       return vmsim::cli::run_scenario(ra);
     }
-    if (*val) return vmsim::cli::validate_scenarios(vfiles, verbose);
+    if (*val) return vmsim::cli::validate_scenarios(vfiles, vset, verbose);
+    if (*schema) return vmsim::cli::print_schema(vmsim::default_registry(), schema_name, schema_md);
     if (*bench) return vmsim::cli::run_bench(ba);
     for (auto& [sub, fn] : ext_commands) {
       if (*sub) return fn();
-    }
-    if (*man) {
-      auto method = vmsim::parse_method(solver);
-      if (!method) {
-        std::fprintf(
-            stderr,
-            "vmsim maneuver: --solver: unknown integrator '%s' (euler, heun, rk3, rk4, dopri5, rosenbrock)\n",
-            solver.c_str());
-        return kExitUsage;
-      }
-      mo.method = *method;
-      for (const auto& a : param_args) {
-        const auto eq = a.find('=');
-        char* end = nullptr;
-        const double v = eq == std::string::npos ? 0.0 : std::strtod(a.c_str() + eq + 1, &end);
-        if (eq == std::string::npos || end == a.c_str() + eq + 1 || *end != '\0' || !std::isfinite(v)) {
-          std::fprintf(stderr, "vmsim maneuver: --param '%s': expected NAME=VALUE with a finite number\n",
-                       a.c_str());
-          return kExitUsage;
-        }
-        mo.params.emplace_back(a.substr(0, eq), v);
-      }
-      const auto s = vmsim::run_vehicle_maneuver(mo);
-      vmsim::print_summary(mo, s, stdout);
-      if (!mo.csv_path.empty() && s.failure.empty()) std::printf("  log: %s\n", mo.csv_path.c_str());
-      return s.failure.empty() ? kExitOk : kExitFailure;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vmsim: %s\n", e.what());
     return kExitFailure;
   }
+  std::fprintf(stderr, "%s", app.help().c_str());
   return kExitUsage;
 }

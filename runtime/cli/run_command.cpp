@@ -5,8 +5,13 @@
 #include <cstdio>
 #include <exception>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "runtime/blocks/builtin.h"
 #include "runtime/cli/commands.h"
-#include "runtime/scenario/config_node.h"
+#include "runtime/core/config_node.h"
 #include "runtime/sched/clock.h"
 
 namespace vmsim::cli {
@@ -43,6 +48,45 @@ void install_signal_handlers() {
 const std::atomic<bool>* stop_flag() { return &g_stop; }
 std::atomic<bool>* dump_flag() { return &g_dump; }
 
+namespace {
+
+bool read_blob(const std::string& path, std::vector<std::uint8_t>& out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  out.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  return true;
+}
+
+// Checks and applies --resume and --checkpoint-at; an error message, or empty.
+std::string prepare_checkpoints(Simulation& sim, const RunArgs& args, RunControl& ctl) {
+  if (!args.resume.empty()) {
+    std::vector<std::uint8_t> blob;
+    if (!read_blob(args.resume, blob)) return "--resume " + args.resume + ": cannot read the file";
+    try {
+      sim.restore(blob);
+    } catch (const CheckpointError& e) {
+      return "--resume " + args.resume + ": " + e.what();
+    }
+  }
+  if (!args.checkpoint_at_s) {
+    if (!args.checkpoint_out.empty()) return "--checkpoint-out needs --checkpoint-at";
+    return {};
+  }
+  const double at = *args.checkpoint_at_s;
+  if (sim.mode() != RunMode::kSil) return "--checkpoint-at: checkpoints are taken in SIL runs (--mode sil)";
+  if (at < sim.time_s() || at > sim.duration_s()) {
+    char b[200];
+    std::snprintf(b, sizeof b, "--checkpoint-at %g: outside the run (%g to %g s)", at, sim.time_s(), sim.duration_s());
+    return b;
+  }
+  ctl.checkpoint_at_s = at;
+  ctl.checkpoint_path =
+      args.checkpoint_out.empty() ? (std::filesystem::path(sim.out_dir()) / "checkpoint.vmsimckp").string() : args.checkpoint_out;
+  return {};
+}
+
+}  // namespace
+
 int run_scenario(const RunArgs& args) {
   std::unique_ptr<Simulation> sim;
   try {
@@ -51,18 +95,22 @@ int run_scenario(const RunArgs& args) {
     std::fprintf(stderr, "vmsim run: %s\n", e.what());
     return kExitUsage;
   }
+  RunControl ctl;
+  if (const std::string err = prepare_checkpoints(*sim, args, ctl); !err.empty()) {
+    std::fprintf(stderr, "vmsim run: %s\n", err.c_str());
+    return kExitUsage;
+  }
   install_signal_handlers();
   MonotonicClock clock;
-  RunControl ctl;
   ctl.stop = stop_flag();
   ctl.dump = dump_flag();
   ctl.progress = args.progress || (sim->mode() == RunMode::kSil && !args.quiet &&
                                    isatty(STDERR_FILENO) != 0 && sim->duration_s() >= 60.0);
-  if (args.progress && args.quiet) ctl.progress = true;
   if (!args.quiet) {
-    std::fprintf(stderr, "vmsim run %s: %.3f s %s, seed %llu, output in %s/\n", sim->name().c_str(),
+    std::fprintf(stderr, "vmsim run %s: %.3f s %s, seed %llu, output in %s/%s\n", sim->name().c_str(),
                  sim->duration_s(), sim->mode() == RunMode::kSil ? "in SIL (virtual time)" : "in real time",
-                 static_cast<unsigned long long>(sim->seed()), sim->out_dir().c_str());
+                 static_cast<unsigned long long>(sim->seed()), sim->out_dir().c_str(),
+                 args.resume.empty() ? "" : (", resumed at t = " + std::to_string(sim->time_s()) + " s").c_str());
   }
   FILE* null_out = nullptr;
   if (args.quiet) {
@@ -78,19 +126,20 @@ int run_scenario(const RunArgs& args) {
     return kExitFailure;
   }
   if (null_out != nullptr) std::fclose(null_out);
-  if (args.quiet && !rep.failure.empty())
-    std::fprintf(stderr, "vmsim run: FAILED: %s\n", rep.failure.c_str());
+  if (args.quiet && !rep.failure.empty()) std::fprintf(stderr, "vmsim run: FAILED: %s\n", rep.failure.c_str());
   for (const auto& l : rep.logs) std::printf("log: %s\n", l.c_str());
   if (!rep.summary_path.empty()) std::printf("summary: %s\n", rep.summary_path.c_str());
   std::printf("status: %s\n", rep.status.c_str());
   return rep.exit_code;
 }
 
-int validate_scenarios(const std::vector<std::string>& files, bool verbose) {
+int validate_scenarios(const std::vector<std::string>& files, const std::vector<std::string>& set, bool verbose) {
   int bad = 0;
+  ScenarioOverrides ov;
+  ov.set = set;
   for (const auto& f : files) {
     try {
-      const auto sim = Simulation::load(f);
+      const auto sim = Simulation::load(f, default_registry(), ov);
       std::printf("%s: OK\n", f.c_str());
       if (verbose) std::printf("%s", sim->describe().c_str());
     } catch (const ConfigError& e) {

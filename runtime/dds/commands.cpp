@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "runtime/blocks/operator_channels.h"
+#include "hal/operator.h"
 #include "runtime/dds/operator_msg.h"
 #include "vmsim_types.h"  // idlc
 
@@ -73,7 +73,7 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
     if (!finite_in(a, -1, 1)) return false;
   }
   const hal::OperatorInputs in = from_msg(m);
-  for (int i = 0; i < kOperatorChannels; ++i) out[static_cast<size_t>(i)] = get_operator_channel(in, i);
+  for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i) out[static_cast<size_t>(i)] = hal::operator_channel(in, i);
   out[14] = m.sequence_number;
   return true;
 }
@@ -217,7 +217,7 @@ const hal::SourceStatus& DdsOperatorSource::poll(double now_s, hal::OperatorInpu
   status_.timeouts = fresh_.stale_transitions();
   status_.connected = fresh;
   if (fresh) {
-    for (int i = 0; i < kOperatorChannels; ++i) set_operator_channel(out, i, cmd_[static_cast<size_t>(i)]);
+    for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i) hal::set_operator_channel(out, i, cmd_[static_cast<size_t>(i)]);
     status_.fault = false;
   } else {
     out = hal::OperatorInputs{};  // neutral, valid false

@@ -59,7 +59,7 @@ struct CommandLimits {
 /// The kind of command a reader takes.
 enum class CommandKind {
   kAutomation,  ///< vmsim::msg::dds_::AutomationCommand_: 0 steering [rad], 1 speed [m/s], 14 sequence
-  kOperator     ///< vmsim::msg::dds_::OperatorInputs_: channels 0..13 as operator_channel_name(), 14 sequence
+  kOperator     ///< vmsim::msg::dds_::OperatorInputs_: channels 0..13 as hal::kOperatorChannels, 14 sequence
 };
 /// Checks a sample and converts it; false (rejected) for a non-finite or out-of-range value.
 bool accept_command(CommandKind kind, const void* sample, const CommandLimits& limits,

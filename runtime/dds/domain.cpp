@@ -11,15 +11,27 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "runtime/scenario/config_node.h"
+#include "runtime/core/config_node.h"
 
 namespace vmsim::dds {
 
+const Schema& DomainOptions::schema() {
+  static const Schema s = [] {
+    Schema k("where and how to talk DDS");
+    // Cyclone maps domain ids to UDP ports; 0..232 is the range that fits (RTPS port formula).
+    k.key("domain").integer(Range::between(0, 232)).def(0).doc("DDS domain id (ROS_DOMAIN_ID)");
+    k.key("loopback").boolean().def(false).doc("unicast on 127.0.0.1 only, shared memory off (one machine, tests)");
+    k.key("interfaces").custom("a list of interface names or addresses").doc("network interfaces to use (default: Cyclone's choice)");
+    k.key("config").string().doc("a Cyclone DDS XML configuration file, applied before the keys above");
+    return k;
+  }();
+  return s;
+}
+
 DomainOptions DomainOptions::from_config(const ConfigNode& config, const std::string& base_dir) {
   DomainOptions o;
-  // Cyclone maps domain ids to UDP ports; 0..232 is the range that fits (RTPS port formula).
-  o.domain_id = static_cast<std::uint32_t>(config.integer("domain", 0, 232, 0));
-  o.loopback = config.boolean("loopback", false);
+  o.domain_id = static_cast<std::uint32_t>(config.integer("domain"));
+  o.loopback = config.boolean("loopback");
   if (auto i = config.get("interfaces")) {
     for (const auto& item : i->items()) o.interfaces.push_back(item.as_string());
   }

@@ -7,9 +7,8 @@
 #include <string>
 #include <vector>
 
-namespace vmsim {
-class ConfigNode;
-}
+#include "runtime/core/config_node.h"
+#include "runtime/core/schema.h"
 
 /// Cyclone DDS domains and participants for vmsim: configuration (domain id, interfaces, the
 /// loopback-only test configuration), one shared participant per domain and process, and the QoS
@@ -26,8 +25,11 @@ struct DomainOptions {
   /// A Cyclone DDS XML configuration file (empty: none); applied before the options above.
   std::string config_file;
 
-  /// Reads the keys `domain`, `loopback`, `interfaces` and `config` of a scenario section or a
-  /// config file's map (relative paths from `base_dir`). Throws ConfigError for bad values.
+  /// The keys `domain`, `loopback`, `interfaces` and `config`, for the schemas of every block that
+  /// talks DDS.
+  static const Schema& schema();
+  /// Reads those keys of a section bound to a schema that includes schema() (relative paths from
+  /// `base_dir`). Throws ConfigError for bad values.
   static DomainOptions from_config(const ConfigNode& config, const std::string& base_dir);
   bool operator==(const DomainOptions&) const = default;
 };

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "generated/all_models.h"
-#include "runtime/blocks/operator_channels.h"
+#include "hal/operator.h"
 #include "runtime/dds/commands.h"
 #include "runtime/dds/operator_msg.h"
 #include "vmsim_types.h"  // idlc
@@ -156,8 +156,7 @@ void PublishTask::connect(const SignalBus& bus) {
   }
   hydraulics_ = add_topic("hydraulics", names, optional);
   names.clear();
-  for (int i = 0; i < kOperatorChannels; ++i)
-    names.push_back(std::string("operator.") + operator_channel_name(i));
+  for (const auto& c : hal::kOperatorChannels) names.push_back(std::string("operator.") + c.name);
   operator_ = add_topic("operator_inputs", names, {});
   auto globbed = [&](const std::vector<std::string>& globs, std::vector<std::string>& out) {
     out.clear();
@@ -434,7 +433,7 @@ void PublishTask::publish(std::span<const double> r) noexcept {
   }
   if (operator_ >= 0) {
     hal::OperatorInputs in;
-    for (int i = 0; i < kOperatorChannels; ++i) set_operator_channel(in, i, v(operator_, i));
+    for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i) hal::set_operator_channel(in, i, v(operator_, i));
     auto& o = m.op;
     o.header.stamp = stamp;
     o.sequence_number = static_cast<std::uint32_t>(r[1]);

@@ -11,7 +11,7 @@
 
 #include "runtime/dds/domain.h"
 #include "runtime/dds/samples.h"
-#include "runtime/log/spsc_ring.h"
+#include "runtime/core/spsc_ring.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim::dds {
@@ -43,6 +43,12 @@ class PublishTask final : public Task {
   explicit PublishTask(PublishConfig config);
   ~PublishTask() override;
   std::string_view name() const noexcept override { return "dds"; }
+  bool observer() const noexcept override { return true; }
+  /// Nothing to save: a resumed run publishes from the checkpoint's time on.
+  bool save(StateWriter& w) const override {
+    (void)w;
+    return true;
+  }
   void connect(const SignalBus& bus) override;
   void start() override;
   void step(TaskIo& io) noexcept override;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/scenario/config_node.h"
+#include "runtime/core/config_node.h"
 
 /// Embedded Coder (ERT) models in the runtime: the description of one model's C interface.
 namespace vmsim::ert {

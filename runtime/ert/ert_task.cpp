@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "runtime/scenario/channel.h"
+#include "runtime/core/channel_function.h"
 
 namespace vmsim::ert {
 
@@ -147,26 +147,28 @@ std::string ErtTask::wiring() const {
   return os.str();
 }
 
+Schema ert_task_schema() {
+  Schema s("an Embedded Coder model from its own shared library, described by a model YAML (docs/ert.md)");
+  s.key("config").string().required().doc("the model YAML (entry points, fields, base step), relative to the scenario");
+  s.key("name").string().doc("the task's name (default: the model's name)");
+  s.key("prefix").string().def("").doc("prefix of its signals on the bus, e.g. ctrl. for ctrl.<output>");
+  s.key("inputs").entries(kInputSourceForms).doc("where each input field comes from; unlisted ones read a signal of their name, else hold 0");
+  return s;
+}
+
 BuiltTask make_ert_task(const ConfigNode& node, const BuildContext& context) {
   const ConfigNode cfg_node = node.at("config");
-  std::filesystem::path file = cfg_node.as_string();
-  if (file.is_relative()) file = std::filesystem::path(context.scenario_dir) / file;
   Config cfg;
   try {
-    cfg = load_config(file.string());
+    cfg = load_config(context.path(cfg_node.as_string()));
   } catch (const ConfigError& e) {
     cfg_node.fail(e.what());
   }
   const std::string name = node.string("name", cfg.name);
-  const std::string prefix = node.string("prefix", "");
+  const std::string prefix = node.string("prefix");
   const ConfigNode rate_node = node.has("rate") ? node.at("rate") : cfg_node;
-  const std::string rate_class = node.string("rate", "plant");
   BuiltTask bt;
-  try {
-    bt.spec = context.rate(rate_class);
-  } catch (const std::exception& e) {
-    rate_node.fail(e.what());
-  }
+  bt.spec = context.rate();
   std::unique_ptr<ErtTask> task;
   try {
     auto model = std::make_unique<ErtModel>(std::move(cfg));

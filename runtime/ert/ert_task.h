@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "runtime/ert/ert_model.h"
-#include "runtime/scenario/registry.h"
+#include "runtime/scenario/kinds.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim::ert {
@@ -69,6 +69,8 @@ class ErtTask final : public Task {
   double bad_t_ = 0.0;
 };
 
+/// The schema of the `ert` task kind.
+Schema ert_task_schema();
 /// The scenario task kind `ert` (docs/ert.md): `{kind: ert, config: model.yaml, name, prefix, rate,
 /// inputs}`.
 BuiltTask make_ert_task(const ConfigNode& config, const BuildContext& context);

@@ -1,6 +1,7 @@
 #include "runtime/log/log_task.h"
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <stdexcept>
 
@@ -89,7 +90,7 @@ void LogTask::finish() noexcept {
   if (log_.is_open()) log_.flush();
 }
 
-std::string LogTask::close(bool complete) {
+std::string LogTask::close_outputs(bool complete) {
   finish();
   closed_ = true;
   if (!log_.is_open()) return {};
@@ -102,7 +103,22 @@ std::string LogTask::close(bool complete) {
   } catch (const std::exception& e) {
     return e.what();
   }
+  complete_ = true;
   return {};
+}
+
+bool LogTask::save(StateWriter& w) const {
+  (void)w;
+  return true;
+}
+
+std::string LogTask::describe() const { return "  " + path_ + ": " + std::to_string(columns()) + " columns\n"; }
+
+void LogTask::summarize(nlohmann::json& summary) const {
+  summary["logs"].push_back({{"file", complete_ ? path_ : path_ + ".part"},
+                             {"rows", rows()},
+                             {"dropped_rows", dropped()},
+                             {"complete", complete_}});
 }
 
 }  // namespace vmsim

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "runtime/log/csv_log.h"
-#include "runtime/log/spsc_ring.h"
+#include "runtime/core/spsc_ring.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim {
@@ -35,10 +35,18 @@ class LogTask final : public Task {
   void start() override;
   void step(TaskIo& io) noexcept override;
   void finish() noexcept override;
+  bool observer() const noexcept override { return true; }
+  /// Nothing to save: which ticks log a row follows from the tick count; a resumed run writes a
+  /// new file with the rows from the checkpoint's time on.
+  bool save(StateWriter& w) const override;
+  /// "  PATH: N columns".
+  std::string describe() const override;
+  /// An entry of "logs": the file as it ended, rows, dropped rows, complete.
+  void summarize(nlohmann::json& summary) const override;
 
   /// Ends the log: rename to the final path when `complete`, else flush and keep `.part`.
   /// Returns an error message, or empty. Call after the run (finish() only stops the thread).
-  std::string close(bool complete);
+  std::string close_outputs(bool complete) override;
 
   const std::string& path() const noexcept { return path_; }
   long rows() const noexcept { return written_.load(); }
@@ -62,6 +70,7 @@ class LogTask final : public Task {
   std::atomic<long> written_{0};
   std::atomic<std::uint64_t> dropped_{0};
   bool closed_ = false;
+  bool complete_ = false;  // renamed to its final path
 };
 
 }  // namespace vmsim

@@ -1,5 +1,7 @@
 #include "runtime/model/model_task.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -49,6 +51,13 @@ void ModelTask::connect_input(const std::string& input, const std::string& signa
   explicit_inputs_.push_back({model_.require_input(input), signal, gain, offset});
 }
 
+void ModelTask::hold_input(const std::string& input, double value) {
+  const int i = model_.require_input(input);
+  held_.resize(static_cast<size_t>(model_.info().num_inputs), 0);
+  held_[static_cast<size_t>(i)] = 1;
+  model_.inputs()[static_cast<size_t>(i)] = value;
+}
+
 std::string ModelTask::solver_name() const {
   if (discrete()) return "discrete";
   return (baked_ ? "baked " : "") + std::string(baked_ ? model_.info().baked_solver : method_name(method()));
@@ -72,7 +81,9 @@ void ModelTask::connect(const SignalBus& bus) {
   in_ids_.assign(n, -1);
   in_gain_.assign(n, 1.0);
   in_offset_.assign(n, 0.0);
+  held_.resize(n, 0);
   for (size_t i = 0; i < n; ++i) {
+    if (held_[i]) continue;
     SignalId id = bus.find(std::string("cmd.") + info.inputs[i].name);
     if (id < 0) {
       id = bus.find(info.inputs[i].name);
@@ -155,6 +166,43 @@ std::string ModelTask::wiring() const {
     }
   }
   return os.str();
+}
+
+bool ModelTask::save(StateWriter& w) const {
+  w.f64(model_.time());
+  w.f64s(model_.states());
+  w.f64s(model_.inputs());
+  return true;
+}
+
+void ModelTask::restore(StateReader& r) {
+  model_.set_time(r.f64());
+  r.f64s(model_.states(), "model '" + std::string(model_.name()) + "' states");
+  r.f64s(model_.inputs(), "model '" + std::string(model_.name()) + "' inputs");
+}
+
+bool ModelTask::set_value(std::string_view name, double value) {
+  const std::string_view model = model_.name();
+  if (name.size() <= model.size() + 1 || name.substr(0, model.size()) != model || name[model.size()] != '.')
+    return false;
+  const std::string input(name.substr(model.size() + 1));
+  const int i = model_.require_input(input);
+  if (in_ids_.size() > static_cast<size_t>(i) && in_ids_[static_cast<size_t>(i)] >= 0) {
+    throw std::invalid_argument("set " + std::string(name) + ": the input is wired to signal '" +
+                                in_names_[static_cast<size_t>(i)] + "', not held (hold it with a number in the scenario's inputs:)");
+  }
+  model_.inputs()[static_cast<size_t>(i)] = value;
+  return true;
+}
+
+std::string ModelTask::describe() const {
+  std::ostringstream os;
+  os << "model " << name() << ": " << solver_name() << ", " << substeps() << " substep(s) per period\n" << wiring();
+  return os.str();
+}
+
+void ModelTask::summarize(nlohmann::json& summary) const {
+  summary["models"].push_back({{"name", std::string(name())}, {"solver", solver_name()}, {"substeps", substeps()}});
 }
 
 }  // namespace vmsim

@@ -42,12 +42,24 @@ class ModelTask final : public Task {
   void connect(const SignalBus& bus) override;
   void step(TaskIo& io) noexcept override;
   std::string failure() const override;
+  /// States, inputs and time (the runtime's integrators keep nothing between steps).
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
+  /// "<model>.<input>" of a held input.
+  bool set_value(std::string_view name, double value) override;
+  /// Solver and the source of every input.
+  std::string describe() const override;
+  /// An entry of "models": name, solver, substeps.
+  void summarize(nlohmann::json& summary) const override;
 
   /// The model's data: set parameters, states and held inputs here before connect().
   ModelInstance& model() noexcept { return model_; }
   /// Feeds model input `input` from gain * `signal` + offset (the signal is checked at connect()).
   void connect_input(const std::string& input, const std::string& signal, double gain = 1.0,
                      double offset = 0.0);
+  /// Holds model input `input` at `value`: nothing the scenario wires (a controller's `cmd.`
+  /// signal, another model's output of the same name) replaces it.
+  void hold_input(const std::string& input, double value);
   /// A discrete model (update at its sample time) rather than a continuous one.
   bool discrete() const noexcept { return integrator_ == nullptr; }
   /// Effective solver (after resolving `baked`); meaningless for discrete models.
@@ -69,6 +81,7 @@ class ModelTask final : public Task {
     double gain, offset;
   };
   std::vector<ExplicitInput> explicit_inputs_;
+  std::vector<char> held_;  // per model input: held by hold_input()
   std::vector<SignalId> in_ids_;  // per model input, -1 = held
   std::vector<std::string> in_names_;
   std::vector<double> in_gain_, in_offset_;

@@ -23,7 +23,8 @@ Task& Scheduler::add(std::unique_ptr<Task> task, const TaskSpec& spec) {
   }
   if (!(spec.budget_s >= 0.0)) throw std::invalid_argument("task '" + name + "': budget must be >= 0 s");
   Task& ref = *task;
-  entries_.push_back({std::move(task), spec, static_cast<std::int64_t>(std::llround(spec.budget_s * 1e9))});
+  entries_.push_back(
+      {std::move(task), spec, static_cast<std::int64_t>(std::llround(spec.budget_s * 1e9)), entries_.size()});
   return ref;
 }
 
@@ -34,11 +35,17 @@ int Scheduler::find(std::string_view name) const noexcept {
   return -1;
 }
 
+std::vector<int> Scheduler::added_order() const {
+  std::vector<int> order(entries_.size());
+  for (size_t i = 0; i < entries_.size(); ++i) order[entries_[i].added] = static_cast<int>(i);
+  return order;
+}
+
 void Scheduler::connect() {
   if (connected_) return;
   // Rate-monotonic: computing tasks before observers, then the highest rate, then priority.
   std::stable_sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
-    if (a.spec.phase != b.spec.phase) return a.spec.phase == TaskPhase::kCompute;
+    if (a.task->observer() != b.task->observer()) return !a.task->observer();
     if (a.spec.divisor != b.spec.divisor) return a.spec.divisor < b.spec.divisor;
     return a.spec.priority > b.spec.priority;
   });
@@ -81,7 +88,7 @@ Scheduler::TickResult Scheduler::tick(Clock& clock) noexcept {
   failed_ = -1;
   const size_t n = entries_.size();
   size_t i = 0;
-  for (; i < n && entries_[i].spec.phase == TaskPhase::kCompute; ++i) run(i, clock);
+  for (; i < n && !entries_[i].task->observer(); ++i) run(i, clock);
   bus_.latch();
   for (; i < n; ++i) run(i, clock);
   ++tick_;
@@ -107,10 +114,38 @@ std::string Scheduler::table() const {
     std::snprintf(line, sizeof line, "  %-16s %10.6g %8d %12.0f %9d  %s\n",
                   std::string(e.task->name()).c_str(), base_rate_hz_ / e.spec.divisor, e.spec.divisor,
                   e.spec.budget_s * 1e6, e.spec.priority,
-                  e.spec.phase == TaskPhase::kCompute ? "compute" : "observe");
+                  e.task->observer() ? "observe" : "compute");
     s += line;
   }
   return s;
+}
+
+std::string Scheduler::save(StateWriter& w) const {
+  w.tag("scheduler");
+  w.u64(tick_);
+  w.u64(entries_.size());
+  bus_.save(w);
+  for (const auto& e : entries_) {
+    w.tag(e.task->name());
+    if (!e.task->save(w)) return std::string(e.task->name());
+  }
+  return {};
+}
+
+void Scheduler::restore(StateReader& r) {
+  r.tag("scheduler");
+  const auto tick = r.u64();
+  const auto n = r.u64();
+  if (n != entries_.size()) {
+    throw CheckpointError("checkpoint: it has " + std::to_string(n) + " tasks, this simulation " +
+                          std::to_string(entries_.size()) + ": another scenario or build");
+  }
+  bus_.restore(r);
+  for (auto& e : entries_) {
+    r.tag(e.task->name());
+    e.task->restore(r);
+  }
+  tick_ = tick;
 }
 
 }  // namespace vmsim

@@ -24,18 +24,12 @@ class TaskError : public std::runtime_error {
   std::string task_;
 };
 
-/// When in a base tick a task runs.
-enum class TaskPhase {
-  kCompute,  ///< reads the previous tick's signals, writes this tick's (plant, controllers, inputs)
-  kObserve   ///< after the latch, reads this tick's signals, writes none (logging, publishing)
-};
-
-/// One row of the rate table.
+/// One row of the rate table. When in a tick a task runs (computing, or observing after the
+/// latch) is the task's own: Task::observer().
 struct TaskSpec {
   int divisor = 1;        ///< runs every `divisor` base ticks (1 = base rate, 2 kHz by default)
   double budget_s = 0.0;  ///< [s] execution-time budget per run; 0 = none. Runs over it are counted
   int priority = 0;       ///< order among tasks of the same rate (higher first)
-  TaskPhase phase = TaskPhase::kCompute;
 };
 
 /// Per-task statistics: runs, execution time (min/mean/max and histogram), budget overruns.
@@ -79,15 +73,24 @@ class Scheduler {
   int failed_task() const noexcept { return failed_; }
   /// Index of a task by name, or -1.
   int find(std::string_view name) const noexcept;
+  /// Task indices in the order the tasks were added (the table itself is sorted by rate).
+  std::vector<int> added_order() const;
 
   /// The rate table as text: name, rate, divisor, budget, priority, phase.
   std::string table() const;
+
+  /// The tick count, the bus and every task's state, for a checkpoint between ticks (non-RT).
+  /// Returns the name of the first task that cannot save its state, or empty when all did.
+  std::string save(StateWriter& w) const;
+  /// Reads back what save() wrote, into the same rate table. Throws CheckpointError.
+  void restore(StateReader& r);
 
  private:
   struct Entry {
     std::unique_ptr<Task> task;
     TaskSpec spec;
     std::int64_t budget_ns;
+    std::size_t added;  // position in the order of add()
   };
   bool run(size_t i, Clock& clock) noexcept;
 

@@ -8,30 +8,6 @@
 
 namespace vmsim {
 
-std::string closest_names(std::string_view name, const std::vector<std::string_view>& candidates, size_t n) {
-  auto distance = [](std::string_view a, std::string_view b) {
-    std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-      cur[0] = i;
-      for (size_t j = 1; j <= b.size(); ++j) {
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      }
-      std::swap(prev, cur);
-    }
-    return prev[b.size()];
-  };
-  std::vector<std::pair<size_t, std::string_view>> c;
-  for (const auto candidate : candidates) c.emplace_back(distance(name, candidate), candidate);
-  std::sort(c.begin(), c.end());
-  std::string out;
-  for (size_t i = 0; i < std::min(n, c.size()); ++i) {
-    if (i) out += ", ";
-    out += c[i].second;
-  }
-  return out;
-}
-
 SignalId SignalBus::add(std::string name, std::string unit, std::string writer, double initial) {
   if (const SignalId old = find(name); old >= 0) {
     throw std::invalid_argument("signal '" + name + "' of task '" + writer +
@@ -75,6 +51,30 @@ std::vector<SignalId> SignalBus::match(std::string_view pattern) const {
     out.push_back(id);
   }
   return out;
+}
+
+void SignalBus::save(StateWriter& w) const {
+  w.tag("bus");
+  w.u64(names_.size());
+  for (const auto& n : names_) w.str(n);
+  w.f64s(current_);
+  w.f64s(next_);
+}
+
+void SignalBus::restore(StateReader& r) {
+  r.tag("bus");
+  const auto n = r.u64();
+  if (n != names_.size()) {
+    throw CheckpointError("checkpoint: it has " + std::to_string(n) + " signals, this simulation " +
+                          std::to_string(names_.size()) + ": another scenario or build");
+  }
+  for (const auto& name : names_) {
+    const std::string got = r.str();
+    if (got != name)
+      throw CheckpointError("checkpoint: signal '" + got + "' where this simulation has '" + name + "'");
+  }
+  r.f64s(current_, "the signal values");
+  r.f64s(next_, "the signal values");
 }
 
 }  // namespace vmsim

@@ -4,11 +4,10 @@
 #include <string_view>
 #include <vector>
 
-namespace vmsim {
+#include "runtime/core/names.h"
+#include "runtime/core/state_io.h"
 
-/// Up to `n` of `candidates`, the closest to `name` by edit distance first, joined by ", ": the
-/// "did you mean" hint of every unknown-name error. Non-RT.
-std::string closest_names(std::string_view name, const std::vector<std::string_view>& candidates, size_t n);
+namespace vmsim {
 
 /// Index of a signal on a SignalBus.
 using SignalId = int;
@@ -46,6 +45,11 @@ class SignalBus {
   const std::string& writer(SignalId id) const { return writers_[static_cast<size_t>(id)]; }
   /// Signals matching a pattern: an exact name, or a shell glob ("operator.*", "joint_*_rad").
   std::vector<SignalId> match(std::string_view pattern) const;
+
+  /// Every value (as of the last latch and as written since), for checkpoints; restore() checks
+  /// that the signals are the same, by name, in the same order.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
 
  private:
   std::vector<std::string> names_, units_, writers_;

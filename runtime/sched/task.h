@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 
+#include "runtime/core/state_io.h"
 #include "runtime/sched/signal_bus.h"
 
 /// The scheduler's task contract: what the plant, controllers, operator input, logging and the
@@ -66,6 +68,39 @@ class Task {
   virtual void finish() noexcept {}
   /// Why the task called io.fail() (non-RT, after the run).
   virtual std::string failure() const { return {}; }
+
+  /// An observer runs after the tick's latch, sees that tick's values and writes none (logs,
+  /// publishers); a computing task runs before it. Fixed for the task's life.
+  virtual bool observer() const noexcept { return false; }
+
+  /// Saves everything step() changes (states, filters, counters, random generators), for a
+  /// checkpoint between ticks (non-RT). Returns false when the task's state cannot be saved (a
+  /// device or a network peer it cannot rewind): the checkpoint is then refused, naming the task.
+  virtual bool save(StateWriter& w) const {
+    (void)w;
+    return false;
+  }
+  /// Reads back what save() wrote (the task was built from the same scenario). Throws CheckpointError.
+  virtual void restore(StateReader& r) { (void)r; }
+
+  /// Sets a value the task holds, from outside the loop between ticks (an operator channel, a
+  /// reference, a held model input); true when the task owns `name`. Non-RT.
+  virtual bool set_value(std::string_view name, double value) {
+    (void)name;
+    (void)value;
+    return false;
+  }
+
+  /// What `vmsim validate -v` prints about the task (its wiring, its files), or empty.
+  virtual std::string describe() const { return {}; }
+  /// Adds the task's part of the run summary (summary.json), e.g. an entry of "models" or "logs".
+  virtual void summarize(nlohmann::json& summary) const { (void)summary; }
+  /// Ends the task's outputs after the run, after finish(): final names when `complete`, else
+  /// what was written stays, marked incomplete. Returns an error message, or empty. Non-RT.
+  virtual std::string close_outputs(bool complete) {
+    (void)complete;
+    return {};
+  }
 };
 
 }  // namespace vmsim

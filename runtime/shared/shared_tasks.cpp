@@ -125,4 +125,26 @@ void AutomationTask::step(TaskIo& io) noexcept {
   io.write(rate_, u);
 }
 
+bool RoadTask::save(StateWriter& w) const {
+  w.i64(hint_vehicle_);
+  w.i64(hint_ee_);
+  return true;
+}
+
+void RoadTask::restore(StateReader& r) {
+  hint_vehicle_ = static_cast<int>(r.i64());
+  hint_ee_ = static_cast<int>(r.i64());
+}
+
+bool AutomationTask::save(StateWriter& w) const {
+  w.f64(delta_rad_);
+  w.f64(v_ref_);
+  return true;
+}
+
+void AutomationTask::restore(StateReader& r) {
+  delta_rad_ = r.f64();
+  v_ref_ = r.f64();
+}
+
 }  // namespace vmsim::shared

@@ -40,6 +40,9 @@ class RoadTask final : public Task {
   void declare(SignalBus& bus) override;
   void connect(const SignalBus& bus) override;
   void step(TaskIo& io) noexcept override;
+  /// The projection's search hints.
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
 
  private:
   enum In { kXl, kYl, kXr, kYr, kYaw, kTx, kTy, kDfl, kDfr, kNumIn };
@@ -93,6 +96,9 @@ class AutomationTask final : public Task {
   void declare(SignalBus& bus) override;
   void connect(const SignalBus& bus) override;
   void step(TaskIo& io) noexcept override;
+  /// The commanded road-wheel angle and the speed ramp.
+  bool save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
 
   const control::ArmGameGains& gains() const noexcept { return gains_; }
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "runtime/scenario/config_node.h"
+#include "runtime/core/config_node.h"
 
 namespace vmsim::viewer {
 

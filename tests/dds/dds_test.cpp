@@ -18,7 +18,7 @@
 #include "runtime/dds/publish_task.h"
 #include "runtime/dds/samples.h"
 #include "runtime/model/model_instance.h"
-#include "runtime/scenario/registry.h"
+#include "runtime/scenario/kinds.h"
 #include "runtime/scenario/simulation.h"
 #include "runtime/sched/loop.h"
 #include "tests/support/alloc_counter.h"

@@ -19,7 +19,7 @@
 #include "runtime/ert/ert_config.h"
 #include "runtime/ert/ert_model.h"
 #include "runtime/ert/ert_task.h"
-#include "runtime/scenario/config_node.h"
+#include "runtime/core/config_node.h"
 #include "runtime/scenario/simulation.h"
 
 namespace vmsim::ert {

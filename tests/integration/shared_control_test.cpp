@@ -10,7 +10,7 @@
 
 #include "hal/human/human_source.h"
 #include "runtime/control/arm_game.h"
-#include "runtime/scenario/registry.h"
+#include "runtime/scenario/kinds.h"
 #include "runtime/scenario/simulation.h"
 #include "runtime/shared/register.h"
 #include "runtime/shared/road.h"

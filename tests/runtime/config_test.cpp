@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "runtime/scenario/config_node.h"
-#include "runtime/scenario/registry.h"
+#include "runtime/core/config_node.h"
+#include "runtime/scenario/kinds.h"
 #include "runtime/scenario/simulation.h"
 #include "support.h"
 

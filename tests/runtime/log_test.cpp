@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "runtime/log/spsc_ring.h"
+#include "runtime/core/spsc_ring.h"
 #include "runtime/sched/scheduler.h"
 #include "support.h"
 

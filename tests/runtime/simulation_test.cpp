@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "runtime/scenario/config_node.h"
+#include "runtime/core/config_node.h"
 #include "support.h"
 
 namespace vmsim {

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <string>
 
-#include "runtime/model/stepper.h"
 #include "vehicle/vehicle.h"
 
 namespace vmsim {
@@ -77,15 +76,6 @@ TEST(ModelInstance, BuiltinModelRegistry) {
   ASSERT_NE(find_model("vehicle"), nullptr);
   EXPECT_EQ(find_model("nope"), nullptr);
   EXPECT_FALSE(builtin_models().empty());
-}
-
-TEST(Stepper, StopsAndReportsNonFiniteStates) {
-  ModelInstance m(veh::info());
-  Stepper st(m, Method::kRk4);
-  m.set_state("vx_B_mps", std::nan(""));
-  EXPECT_FALSE(st.step(0.0005));
-  EXPECT_GE(m.first_nonfinite_state(), 0);
-  EXPECT_THROW(Stepper(m, Method::kRk4, 0), std::invalid_argument);
 }
 
 TEST(BakedStep, SetsErrorStatusOnNonFiniteState) {

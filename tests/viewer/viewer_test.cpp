@@ -7,7 +7,7 @@
 #include <string>
 
 #include "generated/plant/plant.h"
-#include "runtime/scenario/config_node.h"
+#include "runtime/core/config_node.h"
 #include "runtime/viewer/config.h"
 #include "runtime/viewer/frame.h"
 #include "runtime/viewer/geometry.h"

@@ -10,14 +10,14 @@
 #include "runtime/dds/commands.h"
 #include "runtime/dds/publish_task.h"
 #include "runtime/dds/tools.h"
-#include "runtime/scenario/registry.h"
+#include "runtime/scenario/kinds.h"
+#include "runtime/dds/domain.h"
 
 namespace vmsim::dds {
 
 namespace {
 
-std::vector<std::string> strings(const ConfigNode& c, std::string_view key,
-                                 std::vector<std::string> fallback) {
+std::vector<std::string> strings(const ConfigNode& c, std::string_view key, std::vector<std::string> fallback) {
   auto n = c.get(key);
   if (!n) return fallback;
   std::vector<std::string> out;
@@ -26,36 +26,59 @@ std::vector<std::string> strings(const ConfigNode& c, std::string_view key,
   return out;
 }
 
-CommandConfig command_config(const ConfigNode& c, const BuildContext& ctx, const char* default_topic) {
+Schema command_schema(const char* topic, const char* what) {
+  const CommandConfig d;
+  Schema s;
+  s.include(DomainOptions::schema());
+  s.key("topic").string().def(topic).doc(std::string("the DDS topic of the ") + what);
+  s.key("deadline_s").number("s", Range::between(1e-3, 60)).def(d.deadline_s).doc("a command older than this is stale");
+  s.key("max_steering_wheel_angle_rad").number("rad", Range::between(0, 100)).def(d.limits.max_steering_wheel_angle_rad)
+      .doc("commands beyond it are rejected and counted");
+  return s;
+}
+
+CommandConfig command_config(const ConfigNode& c, const BuildContext& ctx) {
   CommandConfig cc;
   cc.domain = DomainOptions::from_config(c, ctx.scenario_dir);
-  cc.topic = c.string("topic", default_topic);
-  cc.deadline_s = c.number("deadline_s", 1e-3, 60.0, "s", cc.deadline_s);
-  cc.limits.max_steering_wheel_angle_rad =
-      c.number("max_steering_wheel_angle_rad", 0.0, 100.0, "rad", cc.limits.max_steering_wheel_angle_rad);
+  cc.topic = c.string("topic");
+  cc.deadline_s = c.number("deadline_s");
+  cc.limits.max_steering_wheel_angle_rad = c.number("max_steering_wheel_angle_rad");
   return cc;
+}
+
+// The fastest the publisher is built for: it formats every sample on its thread.
+constexpr double kMaxPublishRateHz = 500.0;
+
+Schema publish_schema() {
+  const PublishConfig d;
+  Schema s("publishes the machine on DDS with ROS 2's topic and type names (docs/dds.md); an observer");
+  s.include(DomainOptions::schema());
+  std::string keys;
+  for (const char* k : kTopicKeys) keys += (keys.empty() ? "" : ", ") + std::string(k);
+  s.key("topics").custom("a list of topic keys: " + keys).doc("what to publish (default: every topic whose signals the bus has)");
+  s.key("signals").custom("a signal name or glob, or a list of them").doc("the signals of rt/vmsim/signals");
+  s.key("references").custom("a signal name or glob, or a list of them").def("ref.*").doc("the signals of rt/vmsim/references");
+  s.key("model").choice({"plant", "vehicle"}).def(d.model).doc("the generated model whose geometry the description and tf use");
+  s.key("ring_rows").integer(Range::between(4, 1 << 20)).def(static_cast<long long>(d.ring_rows))
+      .doc("rows the publisher thread may lag behind the loop; a full ring drops the row and counts it");
+  s.key("rate").custom("a rate class, a number of Hz (at most 500), or {class | hz | period_s, budget_us, priority}")
+      .def("publish").doc("how often the machine is published");
+  return s;
 }
 
 BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
   PublishConfig pc;
   pc.domain = DomainOptions::from_config(c, ctx.scenario_dir);
-  TaskSpec spec = ctx.rate("publish");
+  const TaskSpec spec = ctx.rate();
   pc.rate_hz = ctx.base_rate_hz / spec.divisor;
-  if (auto r = c.get("rate_hz")) {
-    pc.rate_hz = r->as_number(1.0, 500.0, "Hz");
-    const double d = ctx.base_rate_hz / pc.rate_hz;
-    if (std::abs(d - std::round(d)) > 1e-9 * d) {
-      r->fail("must divide the base rate " + std::to_string(ctx.base_rate_hz) +
-              " Hz (e.g. 100, 200, 250, 500)");
-    }
-    spec.divisor = static_cast<int>(std::lround(d));
+  if (pc.rate_hz > kMaxPublishRateHz) {
+    c.at("rate").fail(std::to_string(pc.rate_hz) + " Hz is above the publisher's 500 Hz");
   }
   pc.topics = strings(c, "topics", {});
   pc.signals = strings(c, "signals", {});
   pc.references = strings(c, "references", pc.references);
-  pc.model = c.choice("model", {"plant", "vehicle"}, pc.model);
-  pc.ring_rows =
-      static_cast<size_t>(c.integer("ring_rows", 4, 1 << 20, static_cast<long long>(pc.ring_rows)));
+  pc.model = c.choice("model");
+  pc.ring_rows = static_cast<size_t>(c.integer("ring_rows"));
   pc.scenario = std::filesystem::path(c.file()).stem().string();
   try {
     return {std::make_unique<PublishTask>(std::move(pc)), spec};
@@ -64,17 +87,27 @@ BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
   }
 }
 
+Schema external_schema() {
+  const CommandLimits d;
+  Schema s = command_schema("rt/vmsim/automation_cmd", "automation commands");
+  s.key("min_speed_mps").number("m/s", Range::between(-100, 0)).def(d.min_speed_mps).doc("slower commands are rejected");
+  s.key("max_speed_mps").number("m/s", Range::between(0, 100)).def(d.max_speed_mps).doc("faster commands are rejected");
+  s.key("fallback").choice({"hold", "stop", "zero"}).def("stop")
+      .doc("without a fresh command: hold the last one, stop (speed 0, steering held), or zero both");
+  return s;
+}
+
 BuiltTask make_external_automation(const ConfigNode& c, const BuildContext& ctx) {
-  CommandConfig cc = command_config(c, ctx, "rt/vmsim/automation_cmd");
-  cc.limits.min_speed_mps = c.number("min_speed_mps", -100.0, 0.0, "m/s", cc.limits.min_speed_mps);
-  cc.limits.max_speed_mps = c.number("max_speed_mps", 0.0, 100.0, "m/s", cc.limits.max_speed_mps);
-  const std::string fb = c.choice("fallback", {"hold", "stop", "zero"}, "stop");
+  CommandConfig cc = command_config(c, ctx);
+  cc.limits.min_speed_mps = c.number("min_speed_mps");
+  cc.limits.max_speed_mps = c.number("max_speed_mps");
+  const std::string fb = c.choice("fallback");
   const Fallback f = fb == "hold" ? Fallback::kHold : fb == "zero" ? Fallback::kZero : Fallback::kStop;
-  return {std::make_unique<ExternalAutomation>(std::move(cc), f), ctx.rate("automation")};
+  return {std::make_unique<ExternalAutomation>(std::move(cc), f), ctx.rate()};
 }
 
 std::unique_ptr<hal::OperatorSource> make_operator_source(const ConfigNode& c, const BuildContext& ctx) {
-  return std::make_unique<DdsOperatorSource>(command_config(c, ctx, "rt/vmsim/operator_cmd"));
+  return std::make_unique<DdsOperatorSource>(command_config(c, ctx));
 }
 
 void domain_options(CLI::App* sub, DomainOptions& d, std::string& config) {
@@ -147,20 +180,15 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
 }
 
 void add_dds_kinds(Registry& registry) {
-  registry.add_task_kind(
-      "dds",
-      "publish the simulation on DDS, ROS 2 compatible (keys: domain, loopback, interfaces, "
-      "config, rate_hz, topics, signals, references, model, ring_rows; docs/dds.md)",
-      make_publish_task);
-  registry.add_automation("external",
-                          "steering and speed from rt/vmsim/automation_cmd over DDS (keys: domain, loopback, "
-                          "interfaces, config, topic, deadline_s, fallback, max_steering_wheel_angle_rad, "
-                          "min_speed_mps, max_speed_mps)",
-                          make_external_automation);
-  registry.add_source_kind("dds",
-                           "operator inputs from rt/vmsim/operator_cmd over DDS (keys: domain, loopback, "
-                           "interfaces, config, topic, deadline_s, max_steering_wheel_angle_rad)",
-                           make_operator_source);
+  add_task_kind(registry, category::kTask, "dds", "publishes the simulation on DDS, ROS 2 compatible", "publish",
+                publish_schema(), make_publish_task);
+  Schema ext = external_schema();
+  add_task_kind(registry, category::kAutomation, "external", "steering and speed from rt/vmsim/automation_cmd over DDS",
+                "automation", std::move(ext), make_external_automation);
+  Schema op("operator inputs from rt/vmsim/operator_cmd over DDS (an operator station, another program)");
+  op.include(command_schema("rt/vmsim/operator_cmd", "operator inputs"));
+  add_source_kind(registry, "dds", "operator inputs from rt/vmsim/operator_cmd over DDS", std::move(op),
+                  make_operator_source);
 }
 
 }  // namespace vmsim::dds

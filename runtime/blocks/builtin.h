@@ -1,0 +1,16 @@
+#pragma once
+
+#include "runtime/core/registry.h"
+#include "runtime/scenario/kinds.h"
+
+namespace vmsim {
+
+/// Declares the scenario categories and registers the built-in blocks: the generated models
+/// (`model`), operator input (`operator`, the `replay` source kind), references, the `drive`
+/// controller, the `csv` log and the automation mode `none`.
+void register_builtin_blocks(Registry& registry);
+
+/// The process-wide registry with the built-in blocks; `vmsim` adds its extensions' kinds here.
+Registry& default_registry();
+
+}  // namespace vmsim
