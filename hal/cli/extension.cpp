@@ -13,15 +13,18 @@
 namespace {
 
 vmsim::Schema rig_schema() {
-  vmsim::Schema s("the operator devices of a rig file (evdev wheel and joysticks, CAN joysticks, replay; docs/hal.md)");
-  s.key("config").string().required().doc("the rig file, relative to the scenario (hal/rig_example.yaml shows one)");
+  vmsim::Schema s(
+      "the operator devices of a rig file (evdev wheel and joysticks, CAN joysticks, replay; docs/hal.md)");
+  s.key("config").string().required().doc(
+      "the rig file, relative to the scenario (hal/rig_example.yaml shows one)");
   return s;
 }
 
 std::unique_ptr<vmsim::hal::OperatorSource> make_rig_source(const vmsim::ConfigNode& config,
                                                             const vmsim::BuildContext& context) {
   try {
-    return vmsim::hal::make_rig(vmsim::hal::load_rig_config(context.path(config.string("config"))));  // opened when the run starts
+    return vmsim::hal::make_rig(
+        vmsim::hal::load_rig_config(context.path(config.string("config"))));  // opened when the run starts
   } catch (const std::exception& e) {
     config.at("config").fail(std::string("rig config: ") + e.what());
   }
@@ -33,5 +36,6 @@ void vmsim_extension_hal(vmsim::Extension& ext) {
   vmsim::hal::add_devices_command(ext.app);
   // the subcommand does its work in its own callback inside parse(); nothing is left to run
   ext.add_command(ext.app.get_subcommand("devices"), [] { return 0; });
-  vmsim::add_source_kind(ext.registry, "rig", "the operator devices of a rig file", rig_schema(), make_rig_source);
+  vmsim::add_source_kind(ext.registry, "rig", "the operator devices of a rig file", rig_schema(),
+                         make_rig_source);
 }

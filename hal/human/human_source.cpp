@@ -102,7 +102,8 @@ bool HumanSource::save(StateWriter& w) const {
 
 void HumanSource::restore(StateReader& r) {
   r.f64s(obs_, "the simulated human's observations");
-  if (r.u64() != fifo_.size()) throw CheckpointError("checkpoint: the simulated human has another delay here");
+  if (r.u64() != fifo_.size())
+    throw CheckpointError("checkpoint: the simulated human has another delay here");
   for (auto& row : fifo_) r.f64s(row, "the simulated human's delay line");
   head_ = static_cast<size_t>(r.u64());
   filled_ = static_cast<size_t>(r.u64());

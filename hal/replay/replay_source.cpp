@@ -43,7 +43,8 @@ std::vector<std::string> split(const std::string& line) {
 
 void operator_log_row(double t_s, const OperatorInputs& in, std::span<double, kCols> row) noexcept {
   row[0] = t_s;
-  for (std::size_t i = 0; i < kOperatorChannels.size(); ++i) row[i + 1] = operator_channel(in, static_cast<int>(i));
+  for (std::size_t i = 0; i < kOperatorChannels.size(); ++i)
+    row[i + 1] = operator_channel(in, static_cast<int>(i));
 }
 
 bool OperatorLog::has(int column) const noexcept {

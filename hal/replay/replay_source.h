@@ -24,7 +24,8 @@ struct LogColumn {
 inline constexpr std::array<LogColumn, kOperatorChannels.size() + 1> kOperatorLogColumns = [] {
   std::array<LogColumn, kOperatorChannels.size() + 1> c{};
   c[0] = {"t", "s"};
-  for (std::size_t i = 0; i < kOperatorChannels.size(); ++i) c[i + 1] = {kOperatorChannels[i].name, kOperatorChannels[i].unit};
+  for (std::size_t i = 0; i < kOperatorChannels.size(); ++i)
+    c[i + 1] = {kOperatorChannels[i].name, kOperatorChannels[i].unit};
   return c;
 }();
 

@@ -26,17 +26,28 @@ const char* kSolverForms =
 Schema model_schema() {
   Schema s("a generated model (`vmsim models` lists them) as a task");
   s.key("name").string().required().doc("the model: vehicle, plant, arm_controller ...");
-  s.key("solver").custom(kSolverForms).def("rk4").doc(
-      "continuous models: the runtime's fixed-step method, or the one baked into the model's step(); "
-      "substeps 1..1000 per period");
-  s.key("params").entries("parameter name -> number, inside the parameter's range (`vmsim models NAME`)")
+  s.key("solver")
+      .custom(kSolverForms)
+      .def("rk4")
+      .doc(
+          "continuous models: the runtime's fixed-step method, or the one baked into the model's step(); "
+          "substeps 1..1000 per period");
+  s.key("params")
+      .entries("parameter name -> number, inside the parameter's range (`vmsim models NAME`)")
       .doc("parameters instead of their defaults; derived values are recomputed");
-  s.key("initial_state").entries("state name -> number").doc("states after their initialisation from the parameters");
+  s.key("initial_state")
+      .entries("state name -> number")
+      .doc("states after their initialisation from the parameters");
   s.key("inputs")
       .entries(kInputSourceForms)
-      .doc("where each input comes from; unlisted inputs read cmd.<input>, else a signal of their own name, else hold");
-  s.key("rate").custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}")
-      .doc("default: plant for continuous models, controller for discrete ones (which must equal their sample time)");
+      .doc(
+          "where each input comes from; unlisted inputs read cmd.<input>, else a signal of their own name, "
+          "else hold");
+  s.key("rate")
+      .custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}")
+      .doc(
+          "default: plant for continuous models, controller for discrete ones (which must equal their sample "
+          "time)");
   return s;
 }
 
@@ -45,8 +56,8 @@ SolverChoice read_solver(const ConfigNode& m, const gen::ModelInfo& info) {
   const auto s = m.get("solver");
   if (!s) return solver;
   if (info.kind == gen::ModelKind::kDiscrete) {
-    s->fail("model '" + std::string(info.name) + "' is discrete (updated every " + std::to_string(info.baked_step_s) +
-            " s); it has no solver to choose");
+    s->fail("model '" + std::string(info.name) + "' is discrete (updated every " +
+            std::to_string(info.baked_step_s) + " s); it has no solver to choose");
   }
   auto method_of = [](const ConfigNode& n, SolverChoice& c) {
     const std::string v = n.as_string();
@@ -170,17 +181,23 @@ Schema channel_schema() {
 }
 
 Schema operator_schema() {
-  Schema s("operator input: the sources (devices, the simulated human, replay, DDS) and where each channel comes from");
-  s.key("sources").entries("source name -> {kind, ...} (`vmsim schema source`)")
+  Schema s(
+      "operator input: the sources (devices, the simulated human, replay, DDS) and where each channel comes "
+      "from");
+  s.key("sources")
+      .entries("source name -> {kind, ...} (`vmsim schema source`)")
       .doc("the operator sources, by name; each is polled at the operator rate");
   std::string channels;
   for (const auto& c : hal::kOperatorChannels) {
     if (c.kind != hal::ChannelKind::kValid) channels += (channels.empty() ? "" : ", ") + std::string(c.name);
   }
   s.key("channels")
-      .entries("channel -> " + std::string(kChannelFunctionForms) + ", or {source: NAME, channel: C}", channel_schema())
+      .entries("channel -> " + std::string(kChannelFunctionForms) + ", or {source: NAME, channel: C}",
+               channel_schema())
       .doc("channels: " + channels + "; unlisted ones are neutral (0); operator.valid is computed");
-  s.key("rate").custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}").def("operator")
+  s.key("rate")
+      .custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}")
+      .def("operator")
       .doc("how often the sources are polled");
   return s;
 }
@@ -221,12 +238,14 @@ ChannelAssignment read_channel(const std::string& cname, const ConfigNode& node,
     a.source_channel = i;
     if (auto c = node.get("channel")) {
       a.source_channel = hal::operator_channel_index(c->as_string());
-      if (a.source_channel < 0) c->fail("unknown operator channel '" + c->as_string() + "'" + did_you_mean(c->as_string(), names));
+      if (a.source_channel < 0)
+        c->fail("unknown operator channel '" + c->as_string() + "'" + did_you_mean(c->as_string(), names));
     }
     if (node.has("constant") || node.has("script")) node.fail("give a source or a function, not both");
     return a;
   }
-  a.function = parse_channel(node, Range::between(info.lo, info.hi), info.unit, seed ^ name_hash("operator." + cname));
+  a.function =
+      parse_channel(node, Range::between(info.lo, info.hi), info.unit, seed ^ name_hash("operator." + cname));
   return a;
 }
 
@@ -234,7 +253,9 @@ BuiltTask make_operator(const ConfigNode& op, const BuildContext& ctx) {
   std::vector<OperatorTask::NamedSource> sources = read_sources(op, ctx);
   OperatorTask::Channels channels;
   if (auto ch = op.get("channels")) {
-    for (const auto& [cname, node] : ch->entries()) channels[static_cast<size_t>(std::max(0, hal::operator_channel_index(cname)))] = read_channel(cname, node, sources, ctx.seed);
+    for (const auto& [cname, node] : ch->entries())
+      channels[static_cast<size_t>(std::max(0, hal::operator_channel_index(cname)))] =
+          read_channel(cname, node, sources, ctx.seed);
   }
   return {std::make_unique<OperatorTask>(std::move(sources), std::move(channels)), ctx.rate()};
 }
@@ -275,7 +296,9 @@ const Schema& reference_value_schema() {
 
 Schema references_schema() {
   Schema s("scripted references: each NAME becomes the signal ref.NAME");
-  s.key("rate").custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}").def("reference")
+  s.key("rate")
+      .custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}")
+      .def("reference")
       .doc("how often the references are computed");
   s.other_keys("NAME", std::string(kChannelFunctionForms) + ", with unit",
                "a reference: a-z, 0-9 and _, with a unit suffix (speed_mps)", reference_value_schema());
@@ -287,11 +310,14 @@ BuiltTask make_references(const ConfigNode& r, const BuildContext& ctx) {
   for (const auto& [name, node] : r.entries()) {
     if (name == "rate") continue;
     for (char c : name) {
-      if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_'))
+      if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
+            c == '_'))
         node.fail("reference names use a-z, 0-9 and _ (with a unit suffix, e.g. speed_mps)");
     }
     const std::string unit = node.is_map() ? node.string("unit") : "";
-    refs.push_back({name, unit, parse_channel(node, Range::between(-1e12, 1e12), unit, ctx.seed ^ name_hash("ref." + name))});
+    refs.push_back(
+        {name, unit,
+         parse_channel(node, Range::between(-1e12, 1e12), unit, ctx.seed ^ name_hash("ref." + name))});
   }
   return {std::make_unique<ReferenceTask>(std::move(refs)), ctx.rate()};
 }
@@ -300,25 +326,49 @@ BuiltTask make_references(const ConfigNode& r, const BuildContext& ctx) {
 
 Schema drive_schema() {
   const DriveController::Config d;
-  Schema s("the vehicle's drive controller: pedals or a speed reference to wheel torques; the steering wheel passes through");
-  s.key("mode").choice({"pedals", "speed", "automation"}).def("pedals")
-      .doc("pedals: torque from the throttle; speed: PI on ref.<reference>; automation: steering and speed from automation.*");
+  Schema s(
+      "the vehicle's drive controller: pedals or a speed reference to wheel torques; the steering wheel "
+      "passes through");
+  s.key("mode")
+      .choice({"pedals", "speed", "automation"})
+      .def("pedals")
+      .doc(
+          "pedals: torque from the throttle; speed: PI on ref.<reference>; automation: steering and speed "
+          "from automation.*");
   s.key("reference").string().def(d.reference).doc("speed mode: the reference name (ref.<name>)");
   s.key("speed_signal").string().def(d.speed_signal).doc("the measured forward speed");
-  s.key("kp_Nm_per_mps").number("N m/(m/s)", Range::between(0, 1e7)).def(d.kp_Nm_per_mps).doc("proportional gain, total over the driven wheels");
+  s.key("kp_Nm_per_mps")
+      .number("N m/(m/s)", Range::between(0, 1e7))
+      .def(d.kp_Nm_per_mps)
+      .doc("proportional gain, total over the driven wheels");
   s.key("ki_Nm_per_m").number("N m/m", Range::between(0, 1e7)).def(d.ki_Nm_per_m).doc("integral gain");
-  s.key("integral_limit_m").number("m", Range::between(0, 1e6)).def(d.integral_limit_m).doc("anti-windup clamp of the integral");
-  s.key("max_drive_torque_Nm").number("N m", Range::between(0, 1e6)).def(d.max_drive_torque_Nm).doc("total drive torque at full throttle or demand");
-  s.key("min_drive_torque_Nm").number("N m", Range::between(-1e6, 0)).def(d.min_drive_torque_Nm).doc("total (engine braking)");
-  s.key("max_brake_torque_Nm").number("N m", Range::between(0, 1e6)).def(d.max_brake_torque_Nm).doc("per wheel at full brake pedal");
-  s.key("driven_axles").choice({"rear", "front", "both"}).def("rear").doc("which axles the drive torque goes to");
+  s.key("integral_limit_m")
+      .number("m", Range::between(0, 1e6))
+      .def(d.integral_limit_m)
+      .doc("anti-windup clamp of the integral");
+  s.key("max_drive_torque_Nm")
+      .number("N m", Range::between(0, 1e6))
+      .def(d.max_drive_torque_Nm)
+      .doc("total drive torque at full throttle or demand");
+  s.key("min_drive_torque_Nm")
+      .number("N m", Range::between(-1e6, 0))
+      .def(d.min_drive_torque_Nm)
+      .doc("total (engine braking)");
+  s.key("max_brake_torque_Nm")
+      .number("N m", Range::between(0, 1e6))
+      .def(d.max_brake_torque_Nm)
+      .doc("per wheel at full brake pedal");
+  s.key("driven_axles")
+      .choice({"rear", "front", "both"})
+      .def("rear")
+      .doc("which axles the drive torque goes to");
   return s;
 }
 
 BuiltTask make_drive(const ConfigNode& d, const BuildContext& ctx) {
   DriveController::Config cfg;
   const std::string mode = d.choice("mode");
-  cfg.mode = mode == "speed" ? DriveController::Mode::kSpeed
+  cfg.mode = mode == "speed"        ? DriveController::Mode::kSpeed
              : mode == "automation" ? DriveController::Mode::kAutomation
                                     : DriveController::Mode::kPedals;
   cfg.reference = d.string("reference");
@@ -338,9 +388,13 @@ BuiltTask make_drive(const ConfigNode& d, const BuildContext& ctx) {
 // --- logs -------------------------------------------------------------------------------------
 
 Schema csv_schema() {
-  Schema s("a CSV log of bus signals: the header names each column with its unit; written to FILE.part, renamed at the end");
+  Schema s(
+      "a CSV log of bus signals: the header names each column with its unit; written to FILE.part, renamed "
+      "at the end");
   s.key("file").string().required().doc("a file name inside the output folder, without '/'");
-  s.key("signals").custom("a signal name or shell glob, or a list of them (\"*\" logs everything)").required()
+  s.key("signals")
+      .custom("a signal name or shell glob, or a list of them (\"*\" logs everything)")
+      .required()
       .doc("the columns after t [s], in the bus's order for each pattern");
   s.key("decimation").integer(Range::between(1, 100000000)).doc("base ticks per row (instead of rate)");
   return s;
@@ -365,16 +419,20 @@ BuiltTask make_csv_log(const ConfigNode& node, const BuildContext& ctx) {
   }
   const auto writing = ctx.mode == RunMode::kSil ? LogTask::Writing::kDirect : LogTask::Writing::kThreaded;
   const std::string name = ctx.index == 0 ? "log" : "log" + std::to_string(ctx.index + 1);
-  return {std::make_unique<LogTask>(name, (std::filesystem::path(ctx.out_dir) / file).string(), pats, writing), spec};
+  return {
+      std::make_unique<LogTask>(name, (std::filesystem::path(ctx.out_dir) / file).string(), pats, writing),
+      spec};
 }
 
 }  // namespace
 
 void register_builtin_blocks(Registry& registry) {
   declare_scenario_categories(registry);
-  add_task_kind(registry, category::kBlock, "model", "a generated model as a task", "plant", model_schema(), make_model);
-  add_task_kind(registry, category::kBlock, "operator", "operator input: polls the sources, writes operator.*",
-                "operator", operator_schema(), make_operator);
+  add_task_kind(registry, category::kBlock, "model", "a generated model as a task", "plant", model_schema(),
+                make_model);
+  add_task_kind(registry, category::kBlock, "operator",
+                "operator input: polls the sources, writes operator.*", "operator", operator_schema(),
+                make_operator);
   add_task_kind(registry, category::kBlock, "references", "scripted references ref.<name>", "reference",
                 references_schema(), make_references);
   add_task_kind(registry, category::kController, "drive", "the vehicle's drive controller", "controller",
@@ -382,8 +440,10 @@ void register_builtin_blocks(Registry& registry) {
   add_task_kind(registry, category::kAutomation, "none", "no automation: a human drives", "",
                 Schema("no automation: the operator drives"),
                 [](const ConfigNode&, const BuildContext&) { return BuiltTask{}; });
-  add_task_kind(registry, category::kLog, "csv", "a CSV log of bus signals", "log", csv_schema(), make_csv_log);
-  add_source_kind(registry, "replay", "replays a recorded operator-input CSV log", replay_schema(), make_replay);
+  add_task_kind(registry, category::kLog, "csv", "a CSV log of bus signals", "log", csv_schema(),
+                make_csv_log);
+  add_source_kind(registry, "replay", "replays a recorded operator-input CSV log", replay_schema(),
+                  make_replay);
 }
 
 Registry& default_registry() {

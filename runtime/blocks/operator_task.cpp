@@ -15,8 +15,8 @@ OperatorTask::OperatorTask(std::vector<NamedSource> sources, Channels channels)
 
 void OperatorTask::declare(SignalBus& bus) {
   for (size_t i = 0; i < hal::kOperatorChannels.size(); ++i) {
-    ids_[i] = bus.add(std::string("operator.") + hal::kOperatorChannels[i].name, hal::kOperatorChannels[i].unit,
-                      "operator");
+    ids_[i] = bus.add(std::string("operator.") + hal::kOperatorChannels[i].name,
+                      hal::kOperatorChannels[i].unit, "operator");
   }
 }
 
@@ -93,11 +93,13 @@ void ReferenceTask::step(TaskIo& io) noexcept {
 namespace {
 
 void save_inputs(StateWriter& w, const hal::OperatorInputs& in) {
-  for (size_t c = 0; c < hal::kOperatorChannels.size(); ++c) w.f64(hal::operator_channel(in, static_cast<int>(c)));
+  for (size_t c = 0; c < hal::kOperatorChannels.size(); ++c)
+    w.f64(hal::operator_channel(in, static_cast<int>(c)));
 }
 
 void restore_inputs(StateReader& r, hal::OperatorInputs& in) {
-  for (size_t c = 0; c < hal::kOperatorChannels.size(); ++c) hal::set_operator_channel(in, static_cast<int>(c), r.f64());
+  for (size_t c = 0; c < hal::kOperatorChannels.size(); ++c)
+    hal::set_operator_channel(in, static_cast<int>(c), r.f64());
 }
 
 }  // namespace
@@ -126,7 +128,8 @@ bool OperatorTask::set_value(std::string_view name, double value) {
   if (name.substr(0, prefix.size()) != prefix) return false;
   const int i = hal::operator_channel_index(name.substr(prefix.size()));
   if (i < 0) return false;
-  if (i == hal::kValidChannel) throw std::invalid_argument("set operator.valid: it is computed from the sources");
+  if (i == hal::kValidChannel)
+    throw std::invalid_argument("set operator.valid: it is computed from the sources");
   const auto& info = hal::kOperatorChannels[static_cast<size_t>(i)];
   if (value < info.lo || value > info.hi) {
     throw std::invalid_argument("set " + std::string(name) + ": " + std::to_string(value) + " is outside [" +

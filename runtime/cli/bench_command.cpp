@@ -13,9 +13,9 @@
 
 #include "runtime/blocks/builtin.h"
 #include "runtime/cli/commands.h"
+#include "runtime/core/config_node.h"
 #include "runtime/integrate/integrator.h"
 #include "runtime/model/model_instance.h"
-#include "runtime/core/config_node.h"
 #include "runtime/sched/clock.h"
 #include "runtime/sched/histogram.h"
 #include "runtime/sched/loop.h"

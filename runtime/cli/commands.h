@@ -24,7 +24,8 @@ struct RunArgs {
   std::string resume;                     ///< --resume
 };
 int run_scenario(const RunArgs& args);
-int validate_scenarios(const std::vector<std::string>& files, const std::vector<std::string>& set, bool verbose);
+int validate_scenarios(const std::vector<std::string>& files, const std::vector<std::string>& set,
+                       bool verbose);
 /// `vmsim schema [NAME] [--markdown]`.
 int print_schema(const Registry& registry, const std::string& name, bool markdown);
 

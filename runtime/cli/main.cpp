@@ -10,10 +10,10 @@
 #include <functional>
 #include <utility>
 
+#include "runtime/blocks/builtin.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/extension.h"
 #include "runtime/model/model_instance.h"
-#include "runtime/blocks/builtin.h"
 
 // Entry points of the libraries linked in with vmsim_add_extension() (runtime/CMakeLists.txt).
 #define VMSIM_EXTENSION(name) void vmsim_extension_##name(vmsim::Extension& ext);
@@ -119,8 +119,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e7));
   run->add_option("--checkpoint-out", ra.checkpoint_out,
                   "where --checkpoint-at writes (default OUT/checkpoint.vmsimckp)");
-  run->add_option("--resume", ra.resume,
-                  "continue from a checkpoint of this scenario and build (its logs start at the checkpoint's time)")
+  run->add_option(
+         "--resume", ra.resume,
+         "continue from a checkpoint of this scenario and build (its logs start at the checkpoint's time)")
       ->check(CLI::ExistingFile);
   run->add_flag("--progress", ra.progress,
                 "print a progress line to stderr (default: on a terminal, for SIL runs of 60 s or more)");
@@ -141,10 +142,12 @@ int main(int argc, char** argv) {
   // vmsim schema [NAME]
   std::string schema_name;
   bool schema_md = false;
-  auto* schema = app.add_subcommand("schema", "the keys of a scenario block: type, unit, range, default, meaning");
-  schema->add_option("name", schema_name,
-                     "a block (model, operator, drive, csv, human, dds ...), a section (scenario, rates, realtime, "
-                     "outputs) or CATEGORY/KIND; without it, the list");
+  auto* schema =
+      app.add_subcommand("schema", "the keys of a scenario block: type, unit, range, default, meaning");
+  schema->add_option(
+      "name", schema_name,
+      "a block (model, operator, drive, csv, human, dds ...), a section (scenario, rates, realtime, "
+      "outputs) or CATEGORY/KIND; without it, the list");
   schema->add_flag("--markdown", schema_md, "print a Markdown table (as in docs/)");
   schema->footer(kExitCodes);
   val->footer(kExitCodes);

@@ -76,12 +76,14 @@ std::string prepare_checkpoints(Simulation& sim, const RunArgs& args, RunControl
   if (sim.mode() != RunMode::kSil) return "--checkpoint-at: checkpoints are taken in SIL runs (--mode sil)";
   if (at < sim.time_s() || at > sim.duration_s()) {
     char b[200];
-    std::snprintf(b, sizeof b, "--checkpoint-at %g: outside the run (%g to %g s)", at, sim.time_s(), sim.duration_s());
+    std::snprintf(b, sizeof b, "--checkpoint-at %g: outside the run (%g to %g s)", at, sim.time_s(),
+                  sim.duration_s());
     return b;
   }
   ctl.checkpoint_at_s = at;
-  ctl.checkpoint_path =
-      args.checkpoint_out.empty() ? (std::filesystem::path(sim.out_dir()) / "checkpoint.vmsimckp").string() : args.checkpoint_out;
+  ctl.checkpoint_path = args.checkpoint_out.empty()
+                            ? (std::filesystem::path(sim.out_dir()) / "checkpoint.vmsimckp").string()
+                            : args.checkpoint_out;
   return {};
 }
 
@@ -107,10 +109,11 @@ int run_scenario(const RunArgs& args) {
   ctl.progress = args.progress || (sim->mode() == RunMode::kSil && !args.quiet &&
                                    isatty(STDERR_FILENO) != 0 && sim->duration_s() >= 60.0);
   if (!args.quiet) {
-    std::fprintf(stderr, "vmsim run %s: %.3f s %s, seed %llu, output in %s/%s\n", sim->name().c_str(),
-                 sim->duration_s(), sim->mode() == RunMode::kSil ? "in SIL (virtual time)" : "in real time",
-                 static_cast<unsigned long long>(sim->seed()), sim->out_dir().c_str(),
-                 args.resume.empty() ? "" : (", resumed at t = " + std::to_string(sim->time_s()) + " s").c_str());
+    std::fprintf(
+        stderr, "vmsim run %s: %.3f s %s, seed %llu, output in %s/%s\n", sim->name().c_str(),
+        sim->duration_s(), sim->mode() == RunMode::kSil ? "in SIL (virtual time)" : "in real time",
+        static_cast<unsigned long long>(sim->seed()), sim->out_dir().c_str(),
+        args.resume.empty() ? "" : (", resumed at t = " + std::to_string(sim->time_s()) + " s").c_str());
   }
   FILE* null_out = nullptr;
   if (args.quiet) {
@@ -126,14 +129,16 @@ int run_scenario(const RunArgs& args) {
     return kExitFailure;
   }
   if (null_out != nullptr) std::fclose(null_out);
-  if (args.quiet && !rep.failure.empty()) std::fprintf(stderr, "vmsim run: FAILED: %s\n", rep.failure.c_str());
+  if (args.quiet && !rep.failure.empty())
+    std::fprintf(stderr, "vmsim run: FAILED: %s\n", rep.failure.c_str());
   for (const auto& l : rep.logs) std::printf("log: %s\n", l.c_str());
   if (!rep.summary_path.empty()) std::printf("summary: %s\n", rep.summary_path.c_str());
   std::printf("status: %s\n", rep.status.c_str());
   return rep.exit_code;
 }
 
-int validate_scenarios(const std::vector<std::string>& files, const std::vector<std::string>& set, bool verbose) {
+int validate_scenarios(const std::vector<std::string>& files, const std::vector<std::string>& set,
+                       bool verbose) {
   int bad = 0;
   ScenarioOverrides ov;
   ov.set = set;

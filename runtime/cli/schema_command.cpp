@@ -38,9 +38,12 @@ int list_all(const Registry& reg) {
   for (const auto& s : sections()) std::printf("  %-22s %s\n", s.name.c_str(), s.title.c_str());
   for (const auto* c : reg.categories()) {
     std::printf("\n%ss (%s):\n", c->title.c_str(), c->where.c_str());
-    for (const auto* k : reg.kinds(c->name)) std::printf("  %-22s %s\n", k->name.c_str(), k->description.c_str());
+    for (const auto* k : reg.kinds(c->name))
+      std::printf("  %-22s %s\n", k->name.c_str(), k->description.c_str());
   }
-  std::printf("\n`vmsim schema NAME` prints a block's keys: type, unit, range, default, meaning; --markdown as a table.\n");
+  std::printf(
+      "\n`vmsim schema NAME` prints a block's keys: type, unit, range, default, meaning; --markdown as a "
+      "table.\n");
   return kExitOk;
 }
 
@@ -65,7 +68,8 @@ int print_schema(const Registry& reg, const std::string& name, bool markdown) {
     if (k->name == kind) found.push_back(k);
   }
   if (found.empty() && cat.empty() && reg.category(kind) != nullptr) {
-    for (const auto* k : reg.kinds(kind)) std::printf("  %-22s %s\n", k->name.c_str(), k->description.c_str());
+    for (const auto* k : reg.kinds(kind))
+      std::printf("  %-22s %s\n", k->name.c_str(), k->description.c_str());
     return kExitOk;
   }
   if (found.empty()) {
@@ -85,8 +89,8 @@ int print_schema(const Registry& reg, const std::string& name, bool markdown) {
     const BlockKind* k = found[i];
     const BlockCategory* c = reg.category(k->category);
     if (i > 0) std::printf("\n");
-    print(k->name + " (" + (c != nullptr ? c->title + ", " + c->where : k->category) + ")", k->description, k->schema,
-          markdown);
+    print(k->name + " (" + (c != nullptr ? c->title + ", " + c->where : k->category) + ")", k->description,
+          k->schema, markdown);
   }
   return kExitOk;
 }

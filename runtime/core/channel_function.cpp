@@ -12,8 +12,10 @@ ChannelFunction ChannelFunction::constant(double v) noexcept {
   return f;
 }
 
-ChannelFunction ChannelFunction::script(std::vector<double> t_s, std::vector<double> v, Interpolation interp) {
-  if (t_s.empty() || t_s.size() != v.size()) throw std::invalid_argument("a script needs as many times as values");
+ChannelFunction ChannelFunction::script(std::vector<double> t_s, std::vector<double> v,
+                                        Interpolation interp) {
+  if (t_s.empty() || t_s.size() != v.size())
+    throw std::invalid_argument("a script needs as many times as values");
   for (size_t i = 1; i < t_s.size(); ++i) {
     if (!(t_s[i] > t_s[i - 1])) throw std::invalid_argument("script times must increase strictly");
   }
@@ -73,10 +75,12 @@ const Schema& channel_function_schema() {
   static const Schema s = [] {
     Schema k("a channel as a function of time");
     k.key("constant").custom("a number").doc("the value at all times (instead of script)");
-    k.key("script").custom("a list of [t_s, value] pairs, t_s increasing strictly")
+    k.key("script")
+        .custom("a list of [t_s, value] pairs, t_s increasing strictly")
         .doc("a time table (instead of constant); the first and last values hold outside it");
     k.key("interpolate").choice({"linear", "hold"}).def("linear").doc("between the script's rows");
-    k.key("noise_std").custom("a number >= 0, in the channel's unit")
+    k.key("noise_std")
+        .custom("a number >= 0, in the channel's unit")
         .doc("Gaussian noise added to every value, from a generator seeded by the run's seed");
     return k;
   }();
@@ -96,7 +100,7 @@ ChannelFunction parse_channel(const ConfigNode& given, const Range& range, std::
     f = ChannelFunction::constant(node.at("constant").as_number(range, unit));
   } else {
     const auto interp = node.choice("interpolate") == "hold" ? ChannelFunction::Interpolation::kHold
-                                                              : ChannelFunction::Interpolation::kLinear;
+                                                             : ChannelFunction::Interpolation::kLinear;
     const ConfigNode script = node.at("script");
     std::vector<double> t, v;
     const auto rows = script.items();

@@ -3,8 +3,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -157,7 +157,8 @@ std::string ConfigNode::where() const {
     os << origin_ << ": " << (path_.empty() ? "(top level)" : path_);
     return os.str();
   }
-  os << file_ << ":" << mark_.line + 1 << ":" << mark_.column + 1 << ": " << (path_.empty() ? "(top level)" : path_);
+  os << file_ << ":" << mark_.line + 1 << ":" << mark_.column + 1 << ": "
+     << (path_.empty() ? "(top level)" : path_);
   return os.str();
 }
 
@@ -181,7 +182,8 @@ void ConfigNode::require_map() const {
   if (!node_.IsMap()) fail("expected a map of keys, got " + kind());
 }
 
-ConfigNode ConfigNode::child(const YAML::Node& value, std::string path, YAML::Mark mark, const Field* field) const {
+ConfigNode ConfigNode::child(const YAML::Node& value, std::string path, YAML::Mark mark,
+                             const Field* field) const {
   YAML::Mark m = value.Mark();
   if (m.line < 0) m = mark;
   ConfigNode c(value, file_, std::move(path), m);
@@ -226,7 +228,8 @@ ConfigNode ConfigNode::at(std::string_view key) const {
 std::vector<ConfigNode> ConfigNode::items() const {
   if (!node_.IsSequence()) fail("expected a list, got " + kind());
   std::vector<ConfigNode> out;
-  const Schema* element = field_ != nullptr && field_->type == ValueType::kList ? field_->schema.get() : nullptr;
+  const Schema* element =
+      field_ != nullptr && field_->type == ValueType::kList ? field_->schema.get() : nullptr;
   size_t i = 0;
   for (auto it = node_.begin(); it != node_.end(); ++it, ++i) {
     ConfigNode c = child(*it, path_ + "[" + std::to_string(i) + "]", mark_, nullptr);
@@ -240,11 +243,13 @@ std::vector<std::pair<std::string, ConfigNode>> ConfigNode::entries() const {
   require_map();
   std::vector<std::pair<std::string, ConfigNode>> out;
   std::set<std::string> seen;
-  const Schema* values = field_ != nullptr && field_->type == ValueType::kEntries ? field_->schema.get() : nullptr;
+  const Schema* values =
+      field_ != nullptr && field_->type == ValueType::kEntries ? field_->schema.get() : nullptr;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
     const std::string p = path_.empty() ? k : path_ + "." + k;
-    if (!seen.insert(k).second) child(it->first, p, it->first.Mark(), nullptr).fail("duplicate key '" + k + "'");
+    if (!seen.insert(k).second)
+      child(it->first, p, it->first.Mark(), nullptr).fail("duplicate key '" + k + "'");
     known_->insert(k);
     const Field* declared = schema_ != nullptr ? schema_->find(k) : nullptr;
     const Field* other = schema_ != nullptr && declared == nullptr ? schema_->other() : nullptr;
@@ -273,7 +278,8 @@ void ConfigNode::done() const {
     const std::string p = path_.empty() ? k : path_ + "." + k;
     const ConfigNode key = child(it->first, p, it->first.Mark(), nullptr);
     if (!seen.insert(k).second) key.fail("duplicate key '" + k + "'");
-    if (known_->count(k) == 0 && (schema_ == nullptr || (schema_->find(k) == nullptr && schema_->other() == nullptr))) {
+    if (known_->count(k) == 0 &&
+        (schema_ == nullptr || (schema_->find(k) == nullptr && schema_->other() == nullptr))) {
       std::vector<std::string_view> known(known_->begin(), known_->end());
       if (schema_ != nullptr) known = schema_->keys();
       fail_unknown_key(k, key, known);
@@ -357,7 +363,8 @@ double ConfigNode::as_number(const Range& r, std::string_view unit) const {
   const std::string& s = node_.Scalar();
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) fail("expected a number, got '" + s + "'");
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
+    fail("expected a number, got '" + s + "'");
   if (!r.contains(v)) {
     const bool closed = !r.lo_open && !r.hi_open && std::isfinite(r.lo) && std::isfinite(r.hi);
     fail(s + " is out of range: must be " + (closed ? "in " : "") + r.text(unit));
@@ -370,7 +377,8 @@ double ConfigNode::as_number(double lo, double hi, std::string_view unit) const 
   const std::string& s = node_.Scalar();
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) fail("expected a number, got '" + s + "'");
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
+    fail("expected a number, got '" + s + "'");
   if (v < lo || v > hi) fail(s + " is out of range: must be in " + range(lo, hi, unit));
   return v;
 }
@@ -387,7 +395,8 @@ long long ConfigNode::as_integer(long long lo, long long hi, std::string_view un
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(s.c_str(), &end, 10);
-  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) fail("expected an integer, got '" + s + "'");
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
+    fail("expected an integer, got '" + s + "'");
   if (v < lo || v > hi) {
     fail(s + " is out of range: must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" +
          (unit.empty() || unit == "1" ? "" : " " + std::string(unit)));

@@ -18,7 +18,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return prev[b.size()];
 }
 
-std::string closest_names(std::string_view name, const std::vector<std::string_view>& candidates, std::size_t n) {
+std::string closest_names(std::string_view name, const std::vector<std::string_view>& candidates,
+                          std::size_t n) {
   std::vector<std::pair<std::size_t, std::string_view>> c;
   for (const auto candidate : candidates) c.emplace_back(edit_distance(name, candidate), candidate);
   std::sort(c.begin(), c.end());

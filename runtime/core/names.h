@@ -14,7 +14,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// Up to `n` of `candidates`, the closest to `name` by edit distance first, joined by ", ": the
 /// "did you mean" hint of every unknown-name error. Non-RT.
-std::string closest_names(std::string_view name, const std::vector<std::string_view>& candidates, std::size_t n);
+std::string closest_names(std::string_view name, const std::vector<std::string_view>& candidates,
+                          std::size_t n);
 
 /// " (did you mean 'X'?)" when a candidate is close enough to be a likely misspelling of `name`, else "".
 std::string did_you_mean(std::string_view name, const std::vector<std::string_view>& candidates);

@@ -15,21 +15,22 @@ void Registry::add_category(BlockCategory c) {
 
 BlockKind& Registry::add_kind(BlockKind kind) {
   if (category(kind.category) == nullptr)
-    throw std::logic_error("registry: kind '" + kind.name + "' of an undeclared category '" + kind.category + "'");
+    throw std::logic_error("registry: kind '" + kind.name + "' of an undeclared category '" + kind.category +
+                           "'");
   auto key = std::make_pair(kind.category, kind.name);
-  auto& slot = kinds_[key];
-  slot = std::make_unique<BlockKind>(std::move(kind));
-  return *slot;
+  auto it = kinds_.insert_or_assign(std::move(key), std::move(kind)).first;
+  return it->second;
 }
 
 const BlockKind* Registry::find(std::string_view category, std::string_view name) const noexcept {
   for (const auto& [key, k] : kinds_) {
-    if (key.first == category && key.second == name) return k.get();
+    if (key.first == category && key.second == name) return &k;
   }
   return nullptr;
 }
 
-const BlockKind& Registry::require(const ConfigNode& where, std::string_view category, std::string_view name) const {
+const BlockKind& Registry::require(const ConfigNode& where, std::string_view category,
+                                   std::string_view name) const {
   if (const BlockKind* k = find(category, name)) return *k;
   const BlockCategory* c = this->category(category);
   std::vector<std::string_view> names;
@@ -61,7 +62,7 @@ std::vector<const BlockKind*> Registry::kinds(std::string_view category) const {
   for (const auto& c : categories_) {
     if (!category.empty() && c.name != category) continue;
     for (const auto& [key, k] : kinds_) {
-      if (key.first == c.name) out.push_back(k.get());
+      if (key.first == c.name) out.push_back(&k);
     }
   }
   return out;

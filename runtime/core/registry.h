@@ -68,7 +68,7 @@ class Registry {
  private:
   BlockKind& add_kind(BlockKind kind);
   std::vector<BlockCategory> categories_;
-  std::map<std::pair<std::string, std::string>, std::unique_ptr<BlockKind>, std::less<>> kinds_;
+  std::map<std::pair<std::string, std::string>, BlockKind> kinds_;  // node-based: references stay valid
 };
 
 }  // namespace vmsim

@@ -159,10 +159,10 @@ FieldBuilder& FieldBuilder::doc(std::string description) {
 
 FieldBuilder& FieldBuilder::set_default(Field::Value v) {
   Field& fld = f();
-  const bool ok = (std::holds_alternative<bool>(v) && fld.type == ValueType::kBool) ||
-                  (std::holds_alternative<std::string>(v) &&
-                   (fld.type == ValueType::kString || fld.type == ValueType::kChoice ||
-                    fld.type == ValueType::kCustom));
+  const bool ok =
+      (std::holds_alternative<bool>(v) && fld.type == ValueType::kBool) ||
+      (std::holds_alternative<std::string>(v) &&
+       (fld.type == ValueType::kString || fld.type == ValueType::kChoice || fld.type == ValueType::kCustom));
   if (!ok) throw std::logic_error("schema: key '" + fld.key + "': default of the wrong type");
   if (fld.type == ValueType::kChoice) {
     bool found = false;
@@ -176,7 +176,8 @@ FieldBuilder& FieldBuilder::set_default(Field::Value v) {
 FieldBuilder& FieldBuilder::set_default_number(double d, long long i) {
   Field& fld = f();
   if (fld.type == ValueType::kNumber) {
-    if (!fld.range.contains(d)) throw std::logic_error("schema: key '" + fld.key + "': default outside its range");
+    if (!fld.range.contains(d))
+      throw std::logic_error("schema: key '" + fld.key + "': default outside its range");
     fld.default_value = d;
   } else if (fld.type == ValueType::kInteger) {
     if (!fld.range.contains(static_cast<double>(i)))
@@ -259,7 +260,8 @@ std::string Schema::text(int indent) const {
     }
     os << "\n";
     if (!f.description.empty()) os << pad << "    " << f.description << "\n";
-    if (f.schema && f.type != ValueType::kEntries && f.type != ValueType::kCustom) os << f.schema->text(indent + 2);
+    if (f.schema && f.type != ValueType::kEntries && f.type != ValueType::kCustom)
+      os << f.schema->text(indent + 2);
     if (f.schema && (f.type == ValueType::kEntries || f.type == ValueType::kCustom)) {
       os << pad << "  each value:\n" << f.schema->text(indent + 4);
     }

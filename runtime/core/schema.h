@@ -27,11 +27,17 @@ struct Range {
   /// [lo, hi].
   static Range between(double lo, double hi) noexcept { return {lo, hi, false, false}; }
   /// [lo, inf).
-  static Range at_least(double lo) noexcept { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range at_least(double lo) noexcept {
+    return {lo, std::numeric_limits<double>::infinity(), false, false};
+  }
   /// (lo, inf).
-  static Range above(double lo) noexcept { return {lo, std::numeric_limits<double>::infinity(), true, false}; }
+  static Range above(double lo) noexcept {
+    return {lo, std::numeric_limits<double>::infinity(), true, false};
+  }
   /// (-inf, hi].
-  static Range at_most(double hi) noexcept { return {-std::numeric_limits<double>::infinity(), hi, false, false}; }
+  static Range at_most(double hi) noexcept {
+    return {-std::numeric_limits<double>::infinity(), hi, false, false};
+  }
 
   bool contains(double v) const noexcept;
   /// "[0, 1]", "(0, 1]", "> 0", ">= 0", "<= 5", "any" with the unit (none for "1" or "").
@@ -48,7 +54,8 @@ enum class ValueType {
   kChoice,   ///< one of a list of words
   kMap,      ///< a map with keys of its own (Field::schema)
   kList,     ///< a list of maps, each with the keys of Field::schema
-  kEntries,  ///< a map whose keys are data (parameter names, channel names ...); Field::forms says what a value is
+  kEntries,  ///< a map whose keys are data (parameter names, channel names ...); Field::forms says what a
+             ///< value is
   kCustom    ///< a value of several forms the block reads itself; Field::forms describes them
 };
 
@@ -62,12 +69,13 @@ struct Field {
   ValueType type = ValueType::kString;
   std::string description;
   bool required = false;
-  std::string unit;                     ///< numbers: "m", "Hz", "1" ...
-  Range range;                          ///< numbers and integers
-  std::vector<std::string> choices;     ///< kChoice
-  Value default_value;                  ///< monostate: no default (required, or absent means "not given")
-  std::shared_ptr<const Schema> schema; ///< kMap: its keys; kList: each element's keys; kEntries: each value's keys, if maps
-  std::string forms;                    ///< kEntries, kCustom: the forms a value takes, for messages and docs
+  std::string unit;                  ///< numbers: "m", "Hz", "1" ...
+  Range range;                       ///< numbers and integers
+  std::vector<std::string> choices;  ///< kChoice
+  Value default_value;               ///< monostate: no default (required, or absent means "not given")
+  std::shared_ptr<const Schema>
+      schema;         ///< kMap: its keys; kList: each element's keys; kEntries: each value's keys, if maps
+  std::string forms;  ///< kEntries, kCustom: the forms a value takes, for messages and docs
 
   /// "number, [0, 1] m", "one of skip, catch_up, stop", "map", "list of maps" ...
   std::string type_text() const;
@@ -75,7 +83,8 @@ struct Field {
   std::string default_text() const;
 };
 
-/// Fluent declaration of one field: `schema.key("speed_mps").number("m/s", Range::above(0)).def(1.0).doc("...")`.
+/// Fluent declaration of one field: `schema.key("speed_mps").number("m/s",
+/// Range::above(0)).def(1.0).doc("...")`.
 class FieldBuilder {
  public:
   FieldBuilder(Schema& schema, std::size_t index) noexcept : schema_(&schema), index_(index) {}
@@ -95,8 +104,7 @@ class FieldBuilder {
 
   /// The default (after the type): a number, integer, bool or text.
   template <typename T>
-    requires std::is_arithmetic_v<T>
-  FieldBuilder& def(T value) {
+  requires std::is_arithmetic_v<T> FieldBuilder& def(T value) {
     if constexpr (std::is_same_v<T, bool>) {
       return set_default(Field::Value(value));
     } else {

@@ -23,13 +23,15 @@ void StateWriter::str(std::string_view s) {
 
 void StateReader::need(std::size_t n, std::string_view what) const {
   if (bytes_.size() - pos_ < n)
-    throw CheckpointError("checkpoint: truncated (" + std::string(what) + " at byte " + std::to_string(pos_) + ")");
+    throw CheckpointError("checkpoint: truncated (" + std::string(what) + " at byte " + std::to_string(pos_) +
+                          ")");
 }
 
 std::uint64_t StateReader::u64() {
   need(8, "a number");
   std::uint64_t v = 0;
-  for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(bytes_[pos_ + static_cast<std::size_t>(i)]) << (8 * i);
+  for (int i = 0; i < 8; ++i)
+    v |= static_cast<std::uint64_t>(bytes_[pos_ + static_cast<std::size_t>(i)]) << (8 * i);
   pos_ += 8;
   return v;
 }
@@ -71,8 +73,9 @@ void StateReader::tag(std::string_view name) {
                           std::to_string(at));
   }
   if (got != name) {
-    throw CheckpointError("checkpoint: expected the part '" + std::string(name) + "' at byte " + std::to_string(at) +
-                          ", found '" + got.substr(0, 60) + "': it was written by another scenario or build");
+    throw CheckpointError("checkpoint: expected the part '" + std::string(name) + "' at byte " +
+                          std::to_string(at) + ", found '" + got.substr(0, 60) +
+                          "': it was written by another scenario or build");
   }
 }
 

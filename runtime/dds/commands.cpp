@@ -73,7 +73,8 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
     if (!finite_in(a, -1, 1)) return false;
   }
   const hal::OperatorInputs in = from_msg(m);
-  for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i) out[static_cast<size_t>(i)] = hal::operator_channel(in, i);
+  for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i)
+    out[static_cast<size_t>(i)] = hal::operator_channel(in, i);
   out[14] = m.sequence_number;
   return true;
 }
@@ -217,7 +218,8 @@ const hal::SourceStatus& DdsOperatorSource::poll(double now_s, hal::OperatorInpu
   status_.timeouts = fresh_.stale_transitions();
   status_.connected = fresh;
   if (fresh) {
-    for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i) hal::set_operator_channel(out, i, cmd_[static_cast<size_t>(i)]);
+    for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i)
+      hal::set_operator_channel(out, i, cmd_[static_cast<size_t>(i)]);
     status_.fault = false;
   } else {
     out = hal::OperatorInputs{};  // neutral, valid false

@@ -20,8 +20,13 @@ const Schema& DomainOptions::schema() {
     Schema k("where and how to talk DDS");
     // Cyclone maps domain ids to UDP ports; 0..232 is the range that fits (RTPS port formula).
     k.key("domain").integer(Range::between(0, 232)).def(0).doc("DDS domain id (ROS_DOMAIN_ID)");
-    k.key("loopback").boolean().def(false).doc("unicast on 127.0.0.1 only, shared memory off (one machine, tests)");
-    k.key("interfaces").custom("a list of interface names or addresses").doc("network interfaces to use (default: Cyclone's choice)");
+    k.key("loopback")
+        .boolean()
+        .def(false)
+        .doc("unicast on 127.0.0.1 only, shared memory off (one machine, tests)");
+    k.key("interfaces")
+        .custom("a list of interface names or addresses")
+        .doc("network interfaces to use (default: Cyclone's choice)");
     k.key("config").string().doc("a Cyclone DDS XML configuration file, applied before the keys above");
     return k;
   }();

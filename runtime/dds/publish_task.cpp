@@ -433,7 +433,8 @@ void PublishTask::publish(std::span<const double> r) noexcept {
   }
   if (operator_ >= 0) {
     hal::OperatorInputs in;
-    for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i) hal::set_operator_channel(in, i, v(operator_, i));
+    for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i)
+      hal::set_operator_channel(in, i, v(operator_, i));
     auto& o = m.op;
     o.header.stamp = stamp;
     o.sequence_number = static_cast<std::uint32_t>(r[1]);

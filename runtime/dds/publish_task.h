@@ -9,9 +9,9 @@
 #include <thread>
 #include <vector>
 
+#include "runtime/core/spsc_ring.h"
 #include "runtime/dds/domain.h"
 #include "runtime/dds/samples.h"
-#include "runtime/core/spsc_ring.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim::dds {

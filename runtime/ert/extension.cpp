@@ -4,6 +4,7 @@
 #include "runtime/scenario/kinds.h"
 
 void vmsim_extension_ert(vmsim::Extension& ext) {
-  vmsim::add_task_kind(ext.registry, vmsim::category::kTask, "ert", "an Embedded Coder model from its shared library",
-                       "plant", vmsim::ert::ert_task_schema(), vmsim::ert::make_ert_task);
+  vmsim::add_task_kind(ext.registry, vmsim::category::kTask, "ert",
+                       "an Embedded Coder model from its shared library", "plant",
+                       vmsim::ert::ert_task_schema(), vmsim::ert::make_ert_task);
 }

@@ -1,8 +1,8 @@
 #include "runtime/log/log_task.h"
 
 #include <chrono>
-#include <nlohmann/json.hpp>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace vmsim {
@@ -112,7 +112,9 @@ bool LogTask::save(StateWriter& w) const {
   return true;
 }
 
-std::string LogTask::describe() const { return "  " + path_ + ": " + std::to_string(columns()) + " columns\n"; }
+std::string LogTask::describe() const {
+  return "  " + path_ + ": " + std::to_string(columns()) + " columns\n";
+}
 
 void LogTask::summarize(nlohmann::json& summary) const {
   summary["logs"].push_back({{"file", complete_ ? path_ : path_ + ".part"},

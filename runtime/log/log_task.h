@@ -6,8 +6,8 @@
 #include <thread>
 #include <vector>
 
-#include "runtime/log/csv_log.h"
 #include "runtime/core/spsc_ring.h"
+#include "runtime/log/csv_log.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim {

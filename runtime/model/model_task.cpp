@@ -189,7 +189,8 @@ bool ModelTask::set_value(std::string_view name, double value) {
   const int i = model_.require_input(input);
   if (in_ids_.size() > static_cast<size_t>(i) && in_ids_[static_cast<size_t>(i)] >= 0) {
     throw std::invalid_argument("set " + std::string(name) + ": the input is wired to signal '" +
-                                in_names_[static_cast<size_t>(i)] + "', not held (hold it with a number in the scenario's inputs:)");
+                                in_names_[static_cast<size_t>(i)] +
+                                "', not held (hold it with a number in the scenario's inputs:)");
   }
   model_.inputs()[static_cast<size_t>(i)] = value;
   return true;
@@ -197,12 +198,14 @@ bool ModelTask::set_value(std::string_view name, double value) {
 
 std::string ModelTask::describe() const {
   std::ostringstream os;
-  os << "model " << name() << ": " << solver_name() << ", " << substeps() << " substep(s) per period\n" << wiring();
+  os << "model " << name() << ": " << solver_name() << ", " << substeps() << " substep(s) per period\n"
+     << wiring();
   return os.str();
 }
 
 void ModelTask::summarize(nlohmann::json& summary) const {
-  summary["models"].push_back({{"name", std::string(name())}, {"solver", solver_name()}, {"substeps", substeps()}});
+  summary["models"].push_back(
+      {{"name", std::string(name())}, {"solver", solver_name()}, {"substeps", substeps()}});
 }
 
 }  // namespace vmsim

@@ -81,7 +81,7 @@ class ModelTask final : public Task {
     double gain, offset;
   };
   std::vector<ExplicitInput> explicit_inputs_;
-  std::vector<char> held_;  // per model input: held by hold_input()
+  std::vector<char> held_;        // per model input: held by hold_input()
   std::vector<SignalId> in_ids_;  // per model input, -1 = held
   std::vector<std::string> in_names_;
   std::vector<double> in_gain_, in_offset_;

@@ -21,7 +21,8 @@ struct DefaultClass {
 constexpr DefaultClass kDefaultClasses[] = {
     {"plant", 2000, 250, "continuous models (the vehicle, the plant)"},
     {"controller", 1000, 50, "discrete models and machine controllers (the arm controller, drive)"},
-    {"operator", 100, 50, "the operator task, which polls every operator source (devices, the simulated human)"},
+    {"operator", 100, 50,
+     "the operator task, which polls every operator source (devices, the simulated human)"},
     {"reference", 100, 20, "scripted references and the road task"},
     {"automation", 100, 200, "the automation"},
     {"publish", 100, 100, "DDS publishing (an observer)"},
@@ -63,7 +64,8 @@ const RateTable::Class& RateTable::require(const ConfigNode& where, std::string_
     known += (known.empty() ? "" : ", ") + c.name;
     names.emplace_back(c.name);
   }
-  where.fail("unknown rate class '" + std::string(name) + "'" + did_you_mean(name, names) + " (known: " + known + ")");
+  where.fail("unknown rate class '" + std::string(name) + "'" + did_you_mean(name, names) +
+             " (known: " + known + ")");
 }
 
 const Schema& RateTable::rates_schema() {
@@ -85,9 +87,15 @@ const Schema& RateTable::rate_schema() {
     Schema k("a task's own rate (the map form of `rate:`)");
     k.key("class").string().doc("the rate class to start from (default: the kind's class)");
     k.key("hz").number("Hz", Range::above(0)).doc("the rate; it must divide the base rate");
-    k.key("period_s").number("s", Range::above(0)).doc("the period instead of hz; a multiple of the base period");
-    k.key("budget_us").number("us", Range::between(0, 1e7)).doc("execution-time budget per run; over it is counted");
-    k.key("priority").integer(Range::between(-1000, 1000)).doc("order among tasks of the same rate (higher first)");
+    k.key("period_s")
+        .number("s", Range::above(0))
+        .doc("the period instead of hz; a multiple of the base period");
+    k.key("budget_us")
+        .number("us", Range::between(0, 1e7))
+        .doc("execution-time budget per run; over it is counted");
+    k.key("priority")
+        .integer(Range::between(-1000, 1000))
+        .doc("order among tasks of the same rate (higher first)");
     return k;
   }();
   return s;
@@ -147,7 +155,8 @@ TaskSpec RateTable::resolve(const std::optional<ConfigNode>& rate, std::string_v
     }
     return require(*rate, text).spec;
   }
-  if (!rate->is_map()) rate->fail("expected a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}");
+  if (!rate->is_map())
+    rate->fail("expected a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}");
   TaskSpec spec = dflt->spec;
   if (auto c = rate->get("class")) spec = require(*c, c->as_string()).spec;
   return read_rate(*rate, spec);
@@ -165,7 +174,8 @@ TaskSpec BuildContext::rate(std::string_view default_class) const {
 const TaskSpec& BuildContext::class_rate(std::string_view name) const {
   if (rates == nullptr) throw std::logic_error("BuildContext without a rate table");
   const RateTable::Class* c = rates->find(name);
-  if (c == nullptr) throw std::invalid_argument("no rate class '" + std::string(name) + "' in the rate table");
+  if (c == nullptr)
+    throw std::invalid_argument("no rate class '" + std::string(name) + "' in the rate table");
   return c->spec;
 }
 
@@ -215,7 +225,8 @@ void declare_scenario_categories(Registry& registry) {
 
 namespace {
 
-Schema with_common_keys(const char* category, const std::string& name, const std::string& rate_class, Schema own) {
+Schema with_common_keys(const char* category, const std::string& name, const std::string& rate_class,
+                        Schema own) {
   Schema s(own.description());
   const std::string cat = category;
   if (cat == category::kTask) {

@@ -14,13 +14,21 @@ namespace fs = std::filesystem;
 const Schema& realtime_schema() {
   static const Schema s = [] {
     Schema k("options of the real-time mode (ignored in SIL)");
-    k.key("speed").number("x real time", Range::between(0.01, 100)).def(1.0).doc("simulated seconds per wall second");
+    k.key("speed")
+        .number("x real time", Range::between(0.01, 100))
+        .def(1.0)
+        .doc("simulated seconds per wall second");
     k.key("overrun")
         .choice({"skip", "catch_up", "stop"})
         .def("skip")
-        .doc("a tick that ends after the next deadline: skip the missed periods, catch up, or stop the run as failed");
+        .doc(
+            "a tick that ends after the next deadline: skip the missed periods, catch up, or stop the run as "
+            "failed");
     k.key("max_catchup").integer(Range::between(1, 1000)).def(4).doc("[ticks] longest catch-up burst");
-    k.key("fifo_priority").integer(Range::between(0, 99)).def(0).doc("SCHED_FIFO priority of the loop; 0 keeps SCHED_OTHER");
+    k.key("fifo_priority")
+        .integer(Range::between(0, 99))
+        .def(0)
+        .doc("SCHED_FIFO priority of the loop; 0 keeps SCHED_OTHER");
     k.key("cpu").integer(Range::between(-1, 1023)).def(-1).doc("CPU to pin the loop to; -1 leaves it free");
     k.key("lock_memory").boolean().def(false).doc("mlockall() before the loop");
     return k;
@@ -42,20 +50,41 @@ const Schema& outputs_schema() {
 const Schema& scenario_schema() {
   static const Schema s = [] {
     Schema k("a scenario file");
-    k.key("scenario").string().required().doc("the run's name (letters, digits, _ and -); default output folder out/<name>");
+    k.key("scenario")
+        .string()
+        .required()
+        .doc("the run's name (letters, digits, _ and -); default output folder out/<name>");
     k.key("description").string().def("").doc("one line on what the scenario does");
     k.key("duration_s").number("s", Range::between(0, 1e7)).required().doc("simulated time");
-    k.key("seed").integer(Range::between(0, 9007199254740991.0)).def(0).doc("seeds every random source (channel noise, the simulated human)");
-    k.key("mode").choice({"sil", "realtime"}).def("sil").doc("sil: virtual time, as fast as possible; realtime: paced by the clock");
-    k.key("base_rate_hz").number("Hz", Range::between(1, 100000)).def(2000.0).doc("the base rate; every task's rate divides it");
+    k.key("seed")
+        .integer(Range::between(0, 9007199254740991.0))
+        .def(0)
+        .doc("seeds every random source (channel noise, the simulated human)");
+    k.key("mode")
+        .choice({"sil", "realtime"})
+        .def("sil")
+        .doc("sil: virtual time, as fast as possible; realtime: paced by the clock");
+    k.key("base_rate_hz")
+        .number("Hz", Range::between(1, 100000))
+        .def(2000.0)
+        .doc("the base rate; every task's rate divides it");
     k.key("rates").map(RateTable::rates_schema()).doc("the rate classes (`vmsim schema rates`)");
     k.key("realtime").map(realtime_schema()).doc("real-time options (`vmsim schema realtime`)");
-    k.key("model").custom("a model (`vmsim schema model`), or a list of them").required().doc("the generated model(s)");
+    k.key("model")
+        .custom("a model (`vmsim schema model`), or a list of them")
+        .required()
+        .doc("the generated model(s)");
     k.key("operator").custom("a map (`vmsim schema operator`)").doc("operator sources and channels");
     k.key("references").custom("a map (`vmsim schema references`)").doc("scripted references ref.<name>");
-    k.key("controller").custom("a map: controller name -> its keys (`vmsim schema drive`)").doc("machine controllers");
-    k.key("automation").custom("a map with mode (`vmsim schema automation`)").doc("what drives the vehicle beside the human; default none");
-    k.key("tasks").custom("a list of maps with kind (`vmsim schema task`)").doc("tasks of other libraries by kind (dds, ert, road ...)");
+    k.key("controller")
+        .custom("a map: controller name -> its keys (`vmsim schema drive`)")
+        .doc("machine controllers");
+    k.key("automation")
+        .custom("a map with mode (`vmsim schema automation`)")
+        .doc("what drives the vehicle beside the human; default none");
+    k.key("tasks")
+        .custom("a list of maps with kind (`vmsim schema task`)")
+        .doc("tasks of other libraries by kind (dds, ert, road ...)");
     k.key("outputs").map(outputs_schema()).doc("output folder, logs, summary (`vmsim schema outputs`)");
     return k;
   }();
@@ -93,11 +122,14 @@ void ScenarioLoader::settings(const ConfigNode& root) {
   s.seed = static_cast<std::uint64_t>(root.integer("seed"));
   s.mode = root.choice("mode") == "sil" ? RunMode::kSil : RunMode::kRealtime;
   s.base_rate_hz = root.number("base_rate_hz");
-  const ConfigNode rt = root.get("realtime") ? root.at("realtime") : ConfigNode::parse_string("{}", s.file).bind(realtime_schema());
+  const ConfigNode rt = root.get("realtime") ? root.at("realtime")
+                                             : ConfigNode::parse_string("{}", s.file).bind(realtime_schema());
   RealtimeOptions& o = s.realtime;
   o.speed = rt.number("speed");
   const std::string p = rt.choice("overrun");
-  o.overrun = p == "skip" ? OverrunPolicy::kSkip : p == "stop" ? OverrunPolicy::kStop : OverrunPolicy::kCatchUp;
+  o.overrun = p == "skip"   ? OverrunPolicy::kSkip
+              : p == "stop" ? OverrunPolicy::kStop
+                            : OverrunPolicy::kCatchUp;
   o.max_catchup = static_cast<int>(rt.integer("max_catchup"));
   o.fifo_priority = static_cast<int>(rt.integer("fifo_priority"));
   o.cpu = static_cast<int>(rt.integer("cpu"));
@@ -135,7 +167,8 @@ void ScenarioLoader::blocks(const ConfigNode& root) {
              op ? *op : ConfigNode::parse_string("{}", sim_.settings_.file));
   if (auto r = root.get("references")) build_kind(reg_.require(*r, category::kBlock, "references"), *r);
   if (auto c = root.get("controller")) {
-    for (const auto& [name, node] : c->entries()) build_kind(reg_.require(node, category::kController, name), node);
+    for (const auto& [name, node] : c->entries())
+      build_kind(reg_.require(node, category::kController, name), node);
   }
   if (auto a = root.get("automation")) {
     if (!a->is_map()) a->fail("expected a map with mode (`vmsim schema automation`)");

@@ -46,10 +46,10 @@ std::string format_stats(const Scheduler& sched, bool realtime, const LoopStats&
   os << "  whole tick              " << loop.tick_exec.summary_us() << "\n";
   if (realtime) {
     os << "wake-up latency:      " << loop.wake_latency.summary_us() << "\n";
-    std::snprintf(line, sizeof line,
-                  "overruns %llu, missed periods %llu, catch-up ticks %llu, max lateness %.1f us\n",
-                  static_cast<unsigned long long>(loop.overruns), static_cast<unsigned long long>(loop.missed_periods),
-                  static_cast<unsigned long long>(loop.catchup_ticks), static_cast<double>(loop.max_lateness_ns) / 1e3);
+    std::snprintf(
+        line, sizeof line, "overruns %llu, missed periods %llu, catch-up ticks %llu, max lateness %.1f us\n",
+        static_cast<unsigned long long>(loop.overruns), static_cast<unsigned long long>(loop.missed_periods),
+        static_cast<unsigned long long>(loop.catchup_ticks), static_cast<double>(loop.max_lateness_ns) / 1e3);
     os << line;
   }
   return os.str();
@@ -189,8 +189,9 @@ void RunMonitor::main() {
       last = now;
       const double sim_t = static_cast<double>(loop_.progress()) * sched_.base_period_s();
       const double wall = std::chrono::duration<double>(now - t0).count();
-      std::fprintf(out_, "%st = %.1f / %.1f s (%.0f%%), %.1fx real time%s", tty ? "\r" : "", sim_t, duration_s_,
-                   duration_s_ > 0 ? 100.0 * sim_t / duration_s_ : 100.0, sim_t / wall, tty ? "" : "\n");
+      std::fprintf(out_, "%st = %.1f / %.1f s (%.0f%%), %.1fx real time%s", tty ? "\r" : "", sim_t,
+                   duration_s_, duration_s_ > 0 ? 100.0 * sim_t / duration_s_ : 100.0, sim_t / wall,
+                   tty ? "" : "\n");
       std::fflush(out_);
     }
   }

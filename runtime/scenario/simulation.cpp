@@ -75,9 +75,13 @@ std::uint64_t Simulation::total_ticks() const noexcept {
   return static_cast<std::uint64_t>(std::llround(settings_.duration_s * sched_->base_rate_hz()));
 }
 
-double Simulation::time_s() const noexcept { return static_cast<double>(sched_->ticks()) * sched_->base_period_s(); }
+double Simulation::time_s() const noexcept {
+  return static_cast<double>(sched_->ticks()) * sched_->base_period_s();
+}
 
-bool Simulation::done() const noexcept { return ended_ || last_.reason != StopReason::kCompleted || sched_->ticks() >= total_ticks(); }
+bool Simulation::done() const noexcept {
+  return ended_ || last_.reason != StopReason::kCompleted || sched_->ticks() >= total_ticks();
+}
 
 void Simulation::start() {
   if (started_) return;
@@ -128,7 +132,8 @@ double Simulation::get(std::string_view name) const {
 }
 
 void Simulation::set(std::string_view name, double value) {
-  if (!std::isfinite(value)) throw std::invalid_argument("set " + std::string(name) + ": the value is not finite");
+  if (!std::isfinite(value))
+    throw std::invalid_argument("set " + std::string(name) + ": the value is not finite");
   for (int i = 0; i < sched_->size(); ++i) {
     if (sched_->task(i).set_value(name, value)) return;
   }
@@ -149,7 +154,8 @@ std::string Simulation::fingerprint() const {
     os << sched_->task(i).name() << " " << sp.divisor << " " << sched_->task(i).observer() << "\n";
   }
   const SignalBus& bus = const_cast<Scheduler&>(*sched_).bus();
-  for (SignalId i = 0; i < bus.size(); ++i) os << bus.name(i) << " [" << bus.unit(i) << "] " << bus.writer(i) << "\n";
+  for (SignalId i = 0; i < bus.size(); ++i)
+    os << bus.name(i) << " [" << bus.unit(i) << "] " << bus.writer(i) << "\n";
   return hex(name_hash(os.str()));
 }
 
@@ -160,7 +166,8 @@ std::string build_id() {
     os << " " << m->name << ":" << m->num_states << "/" << m->num_inputs << "/" << m->num_outputs << "/"
        << m->num_param_slots;
     for (int i = 0; i < m->num_states; ++i) os << " " << m->states[i].name;
-    for (int i = 0; i < m->num_params; ++i) os << " " << m->params[i].name << "=" << number_text(m->params[i].default_value);
+    for (int i = 0; i < m->num_params; ++i)
+      os << " " << m->params[i].name << "=" << number_text(m->params[i].default_value);
   }
   return "vmsim " + std::string(VMSIM_VERSION) + " models " + hex(name_hash(os.str()));
 }
@@ -191,16 +198,17 @@ void Simulation::restore(std::span<const std::uint8_t> blob) {
   }
   const auto version = r.u64();
   if (version != kCheckpointVersion) {
-    throw CheckpointError("checkpoint: format version " + std::to_string(version) + ", this build reads version " +
-                          std::to_string(kCheckpointVersion));
+    throw CheckpointError("checkpoint: format version " + std::to_string(version) +
+                          ", this build reads version " + std::to_string(kCheckpointVersion));
   }
   const std::string build = r.str();
-  if (build != build_id()) throw CheckpointError("checkpoint: made by another build (" + build + "; this is " + build_id() + ")");
+  if (build != build_id())
+    throw CheckpointError("checkpoint: made by another build (" + build + "; this is " + build_id() + ")");
   const std::string name = r.str();
   const std::string fp = r.str();
   if (name != settings_.name || fp != fingerprint()) {
-    throw CheckpointError("checkpoint: made by scenario '" + name + "' with other tasks, rates or signals than '" +
-                          settings_.name + "' has here");
+    throw CheckpointError("checkpoint: made by scenario '" + name +
+                          "' with other tasks, rates or signals than '" + settings_.name + "' has here");
   }
   sched_->restore(r);
   r.tag("end");
@@ -226,8 +234,8 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
   std::vector<std::string> warnings;
   RunOutcome o;
   {
-    RunMonitor monitor(loop, *sched_, settings_.mode == RunMode::kRealtime, settings_.duration_s, ctl.progress,
-                       ctl.dump, ctl.report);
+    RunMonitor monitor(loop, *sched_, settings_.mode == RunMode::kRealtime, settings_.duration_s,
+                       ctl.progress, ctl.dump, ctl.report);
     if (settings_.mode == RunMode::kSil) {
       o = run_sil_with_checkpoint(loop, left, ctl);
     } else {
@@ -268,11 +276,13 @@ RunReport Simulation::report(const RunOutcome& o, const Loop& loop, std::vector<
   rep.status = failed ? "failed" : o.reason == StopReason::kCompleted ? "completed" : "stopped";
   if (o.reason == StopReason::kTaskFailed && o.failed_task >= 0) {
     rep.failure = sched_->task(o.failed_task).failure();
-    if (rep.failure.empty()) rep.failure = "task '" + std::string(sched_->task(o.failed_task).name()) + "' failed";
+    if (rep.failure.empty())
+      rep.failure = "task '" + std::string(sched_->task(o.failed_task).name()) + "' failed";
   } else if (o.reason == StopReason::kOverrun) {
     char b[160];
     std::snprintf(b, sizeof b, "tick %llu overran its deadline by %.1f us (overrun policy: stop)",
-                  static_cast<unsigned long long>(o.ticks), static_cast<double>(loop.stats().max_lateness_ns) / 1e3);
+                  static_cast<unsigned long long>(o.ticks),
+                  static_cast<double>(loop.stats().max_lateness_ns) / 1e3);
     rep.failure = b;
   }
   for (int i : sched_->added_order()) {
@@ -291,7 +301,8 @@ RunReport Simulation::report(const RunOutcome& o, const Loop& loop, std::vector<
                  settings_.name.c_str(), rep.status.c_str(), o.sim_s, o.wall_s,
                  o.wall_s > 0 ? o.sim_s / o.wall_s : 0.0, o.reason == StopReason::kSignal ? " (signal)" : "");
     if (!rep.failure.empty()) std::fprintf(out, "  FAILED: %s\n", rep.failure.c_str());
-    std::fprintf(out, "%s", format_stats(*sched_, settings_.mode == RunMode::kRealtime, loop.stats(), stats).c_str());
+    std::fprintf(out, "%s",
+                 format_stats(*sched_, settings_.mode == RunMode::kRealtime, loop.stats(), stats).c_str());
   }
   if (!settings_.write_summary) return rep;
   rep.summary_path = (std::filesystem::path(settings_.out_dir) / "summary.json").string();

@@ -21,16 +21,16 @@ namespace vmsim {
 /// Values that override the scenario's, as `vmsim run` options give them. Each becomes a `--set`
 /// assignment of the key named; `set` holds further "KEY=VALUE" assignments for any key.
 struct ScenarioOverrides {
-  std::optional<double> duration_s;           ///< duration_s
-  std::optional<std::uint64_t> seed;          ///< seed
-  std::optional<std::string> out_dir;         ///< outputs.folder
-  std::optional<RunMode> mode;                ///< mode
-  std::optional<double> speed;                ///< realtime.speed
-  std::optional<OverrunPolicy> overrun;       ///< realtime.overrun
-  std::optional<int> fifo_priority;           ///< realtime.fifo_priority
-  std::optional<int> cpu;                     ///< realtime.cpu
-  std::optional<bool> lock_memory;            ///< realtime.lock_memory
-  std::vector<std::string> set;               ///< "KEY=VALUE", any key by dotted path
+  std::optional<double> duration_s;      ///< duration_s
+  std::optional<std::uint64_t> seed;     ///< seed
+  std::optional<std::string> out_dir;    ///< outputs.folder
+  std::optional<RunMode> mode;           ///< mode
+  std::optional<double> speed;           ///< realtime.speed
+  std::optional<OverrunPolicy> overrun;  ///< realtime.overrun
+  std::optional<int> fifo_priority;      ///< realtime.fifo_priority
+  std::optional<int> cpu;                ///< realtime.cpu
+  std::optional<bool> lock_memory;       ///< realtime.lock_memory
+  std::vector<std::string> set;          ///< "KEY=VALUE", any key by dotted path
   /// Everything above as KEY=VALUE assignments (the typed values first).
   std::vector<std::string> assignments() const;
 };

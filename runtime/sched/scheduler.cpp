@@ -113,8 +113,7 @@ std::string Scheduler::table() const {
   for (const auto& e : entries_) {
     std::snprintf(line, sizeof line, "  %-16s %10.6g %8d %12.0f %9d  %s\n",
                   std::string(e.task->name()).c_str(), base_rate_hz_ / e.spec.divisor, e.spec.divisor,
-                  e.spec.budget_s * 1e6, e.spec.priority,
-                  e.task->observer() ? "observe" : "compute");
+                  e.spec.budget_s * 1e6, e.spec.priority, e.task->observer() ? "observe" : "compute");
     s += line;
   }
   return s;

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "generated/all_models.h"
+#include "runtime/blocks/builtin.h"
 #include "runtime/dds/cli/dds_commands.h"
 #include "runtime/dds/commands.h"
 #include "runtime/dds/publish_task.h"
@@ -374,7 +375,6 @@ TEST(RealTimePath, StepNeverWaitsForAStalledPublisher) {
   auto t = std::make_unique<PublishTask>(pc);
   PublishTask* pub = t.get();
   TaskSpec spec;
-  spec.phase = TaskPhase::kObserve;
   s.add(std::move(t), spec);  // every base tick: 2 kHz, harder than any publish rate
   s.connect();
   pub->start();
@@ -555,13 +555,16 @@ TEST(Config, BadKeysAndValuesNameTheFileAndKey) {
     }
     return std::string("loaded");
   };
-  EXPECT_NE(load("tasks:\n  - {kind: dds, rate_hz: 700}\n").find("tasks[0].rate_hz"), std::string::npos);
-  EXPECT_NE(load("tasks:\n  - {kind: dds, rate_hz: 300}\n").find("divide"), std::string::npos);
+  EXPECT_NE(load("tasks:\n  - {kind: dds, rate: 1000}\n")
+                .find("tasks[0].rate: 1000 Hz is above the publisher's 500 Hz"),
+            std::string::npos);
+  EXPECT_NE(load("tasks:\n  - {kind: dds, rate: 300}\n").find("tasks[0].rate: 300 Hz does not divide"),
+            std::string::npos);
   EXPECT_NE(load("tasks:\n  - {kind: dds, topics: [joint_state]}\n").find("unknown DDS topic 'joint_state'"),
             std::string::npos);
   EXPECT_NE(load("tasks:\n  - {kind: dds, domian: 3}\n").find("domian"), std::string::npos);
   EXPECT_NE(load("tasks:\n  - {kind: dds, domain: 300}\n").find("bad.yaml"), std::string::npos);
-  EXPECT_EQ(load("tasks:\n  - {kind: dds, rate_hz: 500, topics: [joint_states, tf]}\n"), "loaded");
+  EXPECT_EQ(load("tasks:\n  - {kind: dds, rate: 500, topics: [joint_states, tf]}\n"), "loaded");
 }
 
 }  // namespace

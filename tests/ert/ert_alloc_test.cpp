@@ -22,11 +22,11 @@ std::unique_ptr<ErtTask> task(const std::string& fixture, double period_s) {
 
 TEST(ErtRealtime, StepsAllocateNothing) {
   Scheduler s(2000.0);
-  s.add(task("msd_250us", 0.0005), {1, 0.0, 0, TaskPhase::kCompute});
-  s.add(task("mr", 0.0005), {1, 0.0, 0, TaskPhase::kCompute});
-  s.add(task("lag", 0.001), {2, 0.0, 0, TaskPhase::kCompute});
-  s.add(task("gain", 0.0005), {1, 0.0, 0, TaskPhase::kCompute});
-  s.add(task("integ", 0.0005), {1, 0.0, 0, TaskPhase::kCompute});
+  s.add(task("msd_250us", 0.0005), {1, 0.0, 0});
+  s.add(task("mr", 0.0005), {1, 0.0, 0});
+  s.add(task("lag", 0.001), {2, 0.0, 0});
+  s.add(task("gain", 0.0005), {1, 0.0, 0});
+  s.add(task("integ", 0.0005), {1, 0.0, 0});
   s.connect();
   for (int i = 0; i < s.size(); ++i) s.task(i).start();
   VirtualClock clock;

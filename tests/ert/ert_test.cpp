@@ -16,10 +16,11 @@
 
 #include <unistd.h>
 
+#include "runtime/blocks/builtin.h"
+#include "runtime/core/config_node.h"
 #include "runtime/ert/ert_config.h"
 #include "runtime/ert/ert_model.h"
 #include "runtime/ert/ert_task.h"
-#include "runtime/core/config_node.h"
 #include "runtime/scenario/simulation.h"
 
 namespace vmsim::ert {
@@ -352,7 +353,7 @@ TEST(ErtConfig, LayoutUsesNaturalAlignment) {
 // Scenarios in-process with the `ert` task kind registered as the vmsim command does.
 Registry registry_with_ert() {
   Registry r = default_registry();
-  r.add_task_kind("ert", "Embedded Coder model", make_ert_task);
+  add_task_kind(r, category::kTask, "ert", "Embedded Coder model", "plant", ert_task_schema(), make_ert_task);
   return r;
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "hal/human/human_source.h"
+#include "runtime/blocks/builtin.h"
 #include "runtime/control/arm_game.h"
 #include "runtime/scenario/kinds.h"
 #include "runtime/scenario/simulation.h"

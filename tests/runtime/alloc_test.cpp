@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "runtime/blocks/builtin.h"
 #include "runtime/scenario/simulation.h"
 #include "support.h"
 #include "tests/support/alloc_counter.h"

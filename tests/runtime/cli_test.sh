@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The vmsim command line as a user runs it: exit codes, error messages, overrides, SIGINT/SIGTERM
-# and SIGUSR1, the progress line, and the commands that existed before (maneuver, models).
+# and SIGUSR1, the progress line, models, schema, --set and checkpoints.
 #   cli_test.sh VMSIM SOURCE_DIR WORK_DIR
 set -uo pipefail
 vmsim=$1
@@ -23,7 +23,7 @@ check() {  # check NAME CONDITION...
 contains() { grep -qF -- "$2" "$1"; }
 
 # --help of every subcommand, and a bad command line
-for sub in "" run validate models bench maneuver; do
+for sub in "" run validate models bench schema; do
   $vmsim $sub --help >"$work/help.txt" 2>&1
   check "vmsim $sub --help exits 0" test $? -eq 0
   check "vmsim $sub --help documents the exit codes" contains "$work/help.txt" "Exit codes: 0 success"
@@ -111,10 +111,6 @@ check "bench reports the wake-up latency" contains "$work/bench.txt" "vmsim run 
 check "bench reports cyclictest or says why not" grep -qE 'cyclictest( -m|: NOT RUN)' "$work/bench.txt"
 check "bench writes its JSON" contains "$work/bench.json" '"step_cost"'
 
-# the commands from before issue 4
-$vmsim maneuver --duration 5 >"$work/man.txt" 2>&1
-check "vmsim maneuver still runs" test $? -eq 0
-check "and prints its summary" contains "$work/man.txt" "final position"
 $vmsim models vehicle >"$work/models.txt" 2>&1
 check "vmsim models vehicle" contains "$work/models.txt" "chassis_vx_B_mps"
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "runtime/blocks/builtin.h"
 #include "runtime/core/config_node.h"
 #include "runtime/scenario/kinds.h"
 #include "runtime/scenario/simulation.h"
@@ -44,9 +45,10 @@ TEST(ScenarioSchema, AValidMinimalScenarioLoads) { EXPECT_EQ(error_of(kBase), ""
 
 TEST(ScenarioSchema, UnknownKeysAreRejectedWithLineColumnAndPath) {
   EXPECT_ERROR(std::string(kBase) + "outptus: {folder: x}\n",
-               "s.yaml:4:1: outptus: unknown key 'outptus' (known here:");
+               "s.yaml:4:1: outptus: unknown key 'outptus' (did you mean 'outputs'?) (known here:");
   EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel:\n  name: vehicle\n  solver: {method: rk4, substep: 2}\n",
-               "s.yaml:5:25: model.solver.substep: unknown key 'substep' (known here: method, substeps)");
+               "s.yaml:5:25: model.solver.substep: unknown key 'substep' (did you mean 'substeps'?) (known "
+               "here: method, substeps)");
   EXPECT_ERROR(std::string(kBase) + "operator:\n  channels:\n    throttle: {constant: 0.5, nosie_std: 0.1}\n",
                "s.yaml:6:31: operator.channels.throttle.nosie_std: unknown key 'nosie_std'");
 }
@@ -82,8 +84,9 @@ TEST(ScenarioSchema, OutOfRangeValuesStateTheRangeAndUnit) {
 }
 
 TEST(ScenarioSchema, NamesAreCheckedAgainstTheModelAndTheBus) {
-  EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicel}\n",
-               "s.yaml:3:15: model.name: no model 'vehicel' in this build (models: ");
+  EXPECT_ERROR(
+      "scenario: t\nduration_s: 1\nmodel: {name: vehicel}\n",
+      "s.yaml:3:15: model.name: no model 'vehicel' in this build (did you mean 'vehicle'?) (models: ");
   EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicel}\n", "vehicle; `vmsim models` lists them)");
   EXPECT_ERROR(std::string(kBase).replace(std::string(kBase).find("}"), 1, ", params: {chassis_mas_kg: 3}}"),
                "model.params.chassis_mas_kg: model 'vehicle' has no parameter 'chassis_mas_kg'; closest: "
@@ -120,12 +123,12 @@ TEST(ScenarioSchema, SolverChoices) {
 TEST(ScenarioSchema, PluggableKindsNotInThisBuildSayWhere) {
   EXPECT_ERROR(
       std::string(kBase) + "operator: {sources: {h: {kind: human}}}\n",
-      "operator.sources.h.kind: unknown operator source kind 'human' in this build (kinds: replay; the "
-      "simulated human comes with issue 5)");
+      "operator.sources.h.kind: unknown operator source kind 'human' in this build (replay; `vmsim schema` "
+      "lists them)");
   EXPECT_ERROR(std::string(kBase) + "automation: {mode: cooperative}\n",
-               "automation.mode: automation mode 'cooperative' is not in this build");
-  EXPECT_ERROR(std::string(kBase) + "automation: {mode: sometimes}\n",
-               "expected one of none, non-cooperative, cooperative, external, got 'sometimes'");
+               "automation.mode: unknown automation mode 'cooperative' in this build (none; `vmsim schema`");
+  EXPECT_ERROR(std::string(kBase) + "automation: {mode: nome}\n",
+               "unknown automation mode 'nome' in this build (did you mean 'none'?)");
   EXPECT_ERROR(std::string(kBase) + "tasks: [{kind: dds_publish}]\n", "unknown task kind 'dds_publish'");
 }
 
@@ -156,8 +159,10 @@ class FakeSource final : public hal::OperatorSource {
 
 TEST(ScenarioSchema, ExtensionSourceKindsReadTheirOwnKeysStrictly) {
   Registry reg = default_registry();
-  reg.add_source_kind("fake", "a test source", [](const ConfigNode& c, const BuildContext&) {
-    return std::make_unique<FakeSource>(c.number("gain", 0, 10, "1/s"));
+  Schema fake;
+  fake.key("gain").number("1/s", Range::between(0, 10)).required().doc("the fake's gain");
+  add_source_kind(reg, "fake", "a test source", fake, [](const ConfigNode& c, const BuildContext&) {
+    return std::make_unique<FakeSource>(c.number("gain"));
   });
   const std::string ok =
       std::string(kBase) +
@@ -165,7 +170,8 @@ TEST(ScenarioSchema, ExtensionSourceKindsReadTheirOwnKeysStrictly) {
   EXPECT_EQ(error_of(ok, reg), "");
   const std::string m =
       error_of(std::string(kBase) + "operator:\n  sources: {f: {kind: fake, gain: 2, gian: 3}}\n", reg);
-  EXPECT_NE(m.find("s.yaml:5:38: operator.sources.f.gian: unknown key 'gian' (known here: gain, kind)"),
+  EXPECT_NE(m.find("s.yaml:5:38: operator.sources.f.gian: unknown key 'gian' (did you mean 'gain'?) (known "
+                   "here: kind, gain)"),
             std::string::npos)
       << m;
   EXPECT_NE(error_of(std::string(kBase) + "operator:\n  channels: {throttle: {source: nowhere}}\n", reg)

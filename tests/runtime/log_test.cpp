@@ -45,7 +45,6 @@ TEST(LogTask, ThreadedWriterKeepsEveryRowWhenItKeepsUpAndCountsDropsOtherwise) {
     Scheduler s;
     s.add(std::make_unique<Counter>(), TaskSpec{});
     TaskSpec obs;
-    obs.phase = TaskPhase::kObserve;
     auto log = std::make_unique<LogTask>("log", (dir / "l.csv").string(), std::vector<std::string>{"count"},
                                          LogTask::Writing::kThreaded, ring);
     LogTask* l = log.get();
@@ -55,7 +54,7 @@ TEST(LogTask, ThreadedWriterKeepsEveryRowWhenItKeepsUpAndCountsDropsOtherwise) {
     MonotonicClock clock;
     for (int k = 0; k < 20000; ++k) s.tick(clock);
     s.finish();
-    EXPECT_EQ(l->close(true), "");
+    EXPECT_EQ(l->close_outputs(true), "");
     EXPECT_EQ(static_cast<std::uint64_t>(l->rows()) + l->dropped(), 20000u);
     const std::string text = test::slurp(dir / "l.csv");
     EXPECT_EQ(text.rfind("t [s],count [1]\n", 0), 0u);

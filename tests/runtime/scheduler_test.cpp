@@ -29,14 +29,19 @@ class Writer final : public Task {
 // Records what it reads from `in` (and when) every run.
 class Reader final : public Task {
  public:
-  Reader(std::string name, std::string in) : name_(std::move(name)), in_(std::move(in)) { seen.reserve(64); }
+  Reader(std::string name, std::string in, bool observer = false)
+      : name_(std::move(name)), in_(std::move(in)), observer_(observer) {
+    seen.reserve(64);
+  }
   std::string_view name() const noexcept override { return name_; }
+  bool observer() const noexcept override { return observer_; }
   void connect(const SignalBus& bus) override { id_ = bus.require(in_, name_); }
   void step(TaskIo& io) noexcept override { seen.emplace_back(io.tick(), io.read(id_)); }
   std::vector<std::pair<std::uint64_t, double>> seen;
 
  private:
   std::string name_, in_;
+  bool observer_;
   SignalId id_ = -1;
 };
 
@@ -59,10 +64,9 @@ class Worker final : public Task {
   std::uint64_t fail_at_;
 };
 
-TaskSpec rate(int divisor, TaskPhase phase = TaskPhase::kCompute, int priority = 0) {
+TaskSpec rate(int divisor, int priority = 0) {
   TaskSpec s;
   s.divisor = divisor;
-  s.phase = phase;
   s.priority = priority;
   return s;
 }
@@ -70,10 +74,10 @@ TaskSpec rate(int divisor, TaskPhase phase = TaskPhase::kCompute, int priority =
 TEST(Scheduler, TableIsRateMonotonicComputeBeforeObserve) {
   Scheduler s;
   s.add(std::make_unique<Writer>("slow", "a"), rate(20));
-  s.add(std::make_unique<Reader>("obs", "a"), rate(1, TaskPhase::kObserve));
-  s.add(std::make_unique<Writer>("mid_low", "b"), rate(2, TaskPhase::kCompute, 0));
+  s.add(std::make_unique<Reader>("obs", "a", true), rate(1));
+  s.add(std::make_unique<Writer>("mid_low", "b"), rate(2, 0));
   s.add(std::make_unique<Writer>("fast", "c"), rate(1));
-  s.add(std::make_unique<Writer>("mid_high", "d"), rate(2, TaskPhase::kCompute, 5));
+  s.add(std::make_unique<Writer>("mid_high", "d"), rate(2, 5));
   s.connect();
   std::vector<std::string> order;
   for (int i = 0; i < s.size(); ++i) order.emplace_back(s.task(i).name());
@@ -108,14 +112,14 @@ Crossing run_crossing(bool readers_first) {
   std::vector<std::pair<std::unique_ptr<Task>, TaskSpec>> tasks;
   auto r1 = std::make_unique<Reader>("slow_reader", "fast_value");
   auto r2 = std::make_unique<Reader>("fast_reader", "slow_value");
-  auto r3 = std::make_unique<Reader>("observer", "fast_value");
+  auto r3 = std::make_unique<Reader>("observer", "fast_value", true);
   auto* p1 = r1.get();
   auto* p2 = r2.get();
   auto* p3 = r3.get();
   auto add_readers = [&] {
     s.add(std::move(r1), rate(4));
     s.add(std::move(r2), rate(1));
-    s.add(std::move(r3), rate(4, TaskPhase::kObserve));
+    s.add(std::move(r3), rate(4));
   };
   if (readers_first) add_readers();
   s.add(std::make_unique<Writer>("fast_writer", "fast_value"), rate(1));
@@ -193,10 +197,8 @@ TEST(OperatorFeedback, TheAutomationsWheelTorqueReachesTheSources) {
     auto probe = std::make_unique<FeedbackProbe>();
     FeedbackProbe* p = probe.get();
     std::vector<OperatorTask::NamedSource> sources;
-    sources.push_back({"wheel", std::move(probe)});
-    s.add(std::make_unique<OperatorTask>(std::move(sources),
-                                         std::array<ChannelAssignment, kOperatorChannels>{}),
-          TaskSpec{});
+    sources.push_back({"wheel", "probe", std::move(probe)});
+    s.add(std::make_unique<OperatorTask>(std::move(sources), OperatorTask::Channels{}), TaskSpec{});
     if (with_automation)
       s.add(std::make_unique<Writer>("automation", "automation.steering_torque_Nm"), TaskSpec{});
     s.connect();

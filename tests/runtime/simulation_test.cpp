@@ -1,6 +1,7 @@
 // Whole scenarios in-process: bit-identical SIL logs, seeds, the non-finite guard flushing the
 // logs, replay of a recorded operator log, stop requests and real time on a virtual clock.
 #include "runtime/scenario/simulation.h"
+#include "runtime/blocks/builtin.h"
 
 #include <gtest/gtest.h>
 
@@ -177,7 +178,7 @@ TEST(Simulation, ReplayRejectsBrokenLogsNamingFileAndLine) {
                                          "scenario: s\nduration_s: 1\nmodel: {name: vehicle}\n"
                                          "operator: {sources: {r: {kind: replay, file: bad.csv}}}\n");
   try {
-    Simulation::load(g);
+    Simulation::load(g, default_registry());
     FAIL();
   } catch (const ConfigError& e) {
     const std::string m = e.what();

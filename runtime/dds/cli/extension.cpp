@@ -4,20 +4,22 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "runtime/cli/extension.h"
 #include "runtime/dds/cli/dds_commands.h"
 #include "runtime/dds/commands.h"
+#include "runtime/dds/domain.h"
 #include "runtime/dds/publish_task.h"
 #include "runtime/dds/tools.h"
 #include "runtime/scenario/kinds.h"
-#include "runtime/dds/domain.h"
 
 namespace vmsim::dds {
 
 namespace {
 
-std::vector<std::string> strings(const ConfigNode& c, std::string_view key, std::vector<std::string> fallback) {
+std::vector<std::string> strings(const ConfigNode& c, std::string_view key,
+                                 std::vector<std::string> fallback) {
   auto n = c.get(key);
   if (!n) return fallback;
   std::vector<std::string> out;
@@ -31,8 +33,13 @@ Schema command_schema(const char* topic, const char* what) {
   Schema s;
   s.include(DomainOptions::schema());
   s.key("topic").string().def(topic).doc(std::string("the DDS topic of the ") + what);
-  s.key("deadline_s").number("s", Range::between(1e-3, 60)).def(d.deadline_s).doc("a command older than this is stale");
-  s.key("max_steering_wheel_angle_rad").number("rad", Range::between(0, 100)).def(d.limits.max_steering_wheel_angle_rad)
+  s.key("deadline_s")
+      .number("s", Range::between(1e-3, 60))
+      .def(d.deadline_s)
+      .doc("a command older than this is stale");
+  s.key("max_steering_wheel_angle_rad")
+      .number("rad", Range::between(0, 100))
+      .def(d.limits.max_steering_wheel_angle_rad)
       .doc("commands beyond it are rejected and counted");
   return s;
 }
@@ -55,14 +62,26 @@ Schema publish_schema() {
   s.include(DomainOptions::schema());
   std::string keys;
   for (const char* k : kTopicKeys) keys += (keys.empty() ? "" : ", ") + std::string(k);
-  s.key("topics").custom("a list of topic keys: " + keys).doc("what to publish (default: every topic whose signals the bus has)");
+  s.key("topics")
+      .custom("a list of topic keys: " + keys)
+      .doc("what to publish (default: every topic whose signals the bus has)");
   s.key("signals").custom("a signal name or glob, or a list of them").doc("the signals of rt/vmsim/signals");
-  s.key("references").custom("a signal name or glob, or a list of them").def("ref.*").doc("the signals of rt/vmsim/references");
-  s.key("model").choice({"plant", "vehicle"}).def(d.model).doc("the generated model whose geometry the description and tf use");
-  s.key("ring_rows").integer(Range::between(4, 1 << 20)).def(static_cast<long long>(d.ring_rows))
+  s.key("references")
+      .custom("a signal name or glob, or a list of them")
+      .def("ref.*")
+      .doc("the signals of rt/vmsim/references");
+  s.key("model")
+      .choice({"plant", "vehicle"})
+      .def(d.model)
+      .doc("the generated model whose geometry the description and tf use");
+  s.key("ring_rows")
+      .integer(Range::between(4, 1 << 20))
+      .def(static_cast<long long>(d.ring_rows))
       .doc("rows the publisher thread may lag behind the loop; a full ring drops the row and counts it");
-  s.key("rate").custom("a rate class, a number of Hz (at most 500), or {class | hz | period_s, budget_us, priority}")
-      .def("publish").doc("how often the machine is published");
+  s.key("rate")
+      .custom("a rate class, a number of Hz (at most 500), or {class | hz | period_s, budget_us, priority}")
+      .def("publish")
+      .doc("how often the machine is published");
   return s;
 }
 
@@ -72,7 +91,9 @@ BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
   const TaskSpec spec = ctx.rate();
   pc.rate_hz = ctx.base_rate_hz / spec.divisor;
   if (pc.rate_hz > kMaxPublishRateHz) {
-    c.at("rate").fail(std::to_string(pc.rate_hz) + " Hz is above the publisher's 500 Hz");
+    std::ostringstream os;
+    os << pc.rate_hz << " Hz is above the publisher's " << kMaxPublishRateHz << " Hz";
+    c.at("rate").fail(os.str());
   }
   pc.topics = strings(c, "topics", {});
   pc.signals = strings(c, "signals", {});
@@ -90,9 +111,17 @@ BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
 Schema external_schema() {
   const CommandLimits d;
   Schema s = command_schema("rt/vmsim/automation_cmd", "automation commands");
-  s.key("min_speed_mps").number("m/s", Range::between(-100, 0)).def(d.min_speed_mps).doc("slower commands are rejected");
-  s.key("max_speed_mps").number("m/s", Range::between(0, 100)).def(d.max_speed_mps).doc("faster commands are rejected");
-  s.key("fallback").choice({"hold", "stop", "zero"}).def("stop")
+  s.key("min_speed_mps")
+      .number("m/s", Range::between(-100, 0))
+      .def(d.min_speed_mps)
+      .doc("slower commands are rejected");
+  s.key("max_speed_mps")
+      .number("m/s", Range::between(0, 100))
+      .def(d.max_speed_mps)
+      .doc("faster commands are rejected");
+  s.key("fallback")
+      .choice({"hold", "stop", "zero"})
+      .def("stop")
       .doc("without a fresh command: hold the last one, stop (speed 0, steering held), or zero both");
   return s;
 }
@@ -180,11 +209,12 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
 }
 
 void add_dds_kinds(Registry& registry) {
-  add_task_kind(registry, category::kTask, "dds", "publishes the simulation on DDS, ROS 2 compatible", "publish",
-                publish_schema(), make_publish_task);
+  add_task_kind(registry, category::kTask, "dds", "publishes the simulation on DDS, ROS 2 compatible",
+                "publish", publish_schema(), make_publish_task);
   Schema ext = external_schema();
-  add_task_kind(registry, category::kAutomation, "external", "steering and speed from rt/vmsim/automation_cmd over DDS",
-                "automation", std::move(ext), make_external_automation);
+  add_task_kind(registry, category::kAutomation, "external",
+                "steering and speed from rt/vmsim/automation_cmd over DDS", "automation", std::move(ext),
+                make_external_automation);
   Schema op("operator inputs from rt/vmsim/operator_cmd over DDS (an operator station, another program)");
   op.include(command_schema("rt/vmsim/operator_cmd", "operator inputs"));
   add_source_kind(registry, "dds", "operator inputs from rt/vmsim/operator_cmd over DDS", std::move(op),
