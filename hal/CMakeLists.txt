@@ -20,8 +20,8 @@ target_link_libraries(vmsim_hal_human PUBLIC vmsim_hal_interface PRIVATE vmsim_w
 # The device backends (evdev, SocketCAN), the rig config and the composite rig.
 add_library(vmsim_hal STATIC
   feedback.cpp
-  rig.cpp
-  rig_config.cpp
+  rig/rig.cpp
+  rig/rig_config.cpp
   can/j1939.cpp
   can/can_source.cpp
   evdev/event_state.cpp

@@ -171,7 +171,7 @@ inline void set_operator_channel(OperatorInputs& in, int i, double v) noexcept {
   }
 }
 
-/// Which parts of OperatorInputs a source provides. A composite of several sources (hal/rig.h)
+/// Which parts of OperatorInputs a source provides. A composite of several sources (hal/rig/rig.h)
 /// takes each channel from the one source that provides it.
 struct ChannelSet {
   std::uint32_t analog = 0;   ///< bit i: Channel i

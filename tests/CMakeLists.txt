@@ -56,6 +56,13 @@ else()
   set_tests_properties(codegen.python_missing PROPERTIES WILL_FAIL ON)
 endif()
 
+# The layering: no two folders of runtime/ and hal/ include each other (tests/layering/folder_graph.py).
+if(VMSIM_PYTHON)
+  add_test(NAME layering.no_folder_cycles COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layering/folder_graph.py
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(layering.no_folder_cycles PROPERTIES LABELS layering TIMEOUT 60)
+endif()
+
 # Golden baselines: every shipped scenario's SIL logs, byte for byte (tests/golden/golden.py).
 # `cmake --build <dir> --target update_golden` rewrites them after a change of behaviour on purpose.
 if(VMSIM_PYTHON)
@@ -66,6 +73,10 @@ if(VMSIM_PYTHON)
       COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check --vmsim $<TARGET_FILE:vmsim> ${scenario}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(golden.${name} PROPERTIES LABELS golden TIMEOUT 900)
+    add_test(NAME resume.${name}
+      COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py resume --vmsim $<TARGET_FILE:vmsim> ${scenario}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(resume.${name} PROPERTIES LABELS "golden;checkpoint" TIMEOUT 900)
   endforeach()
   add_custom_target(update_golden
     COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py update --vmsim $<TARGET_FILE:vmsim>

@@ -18,7 +18,7 @@
 #include "hal/evdev/device_list.h"
 #include "hal/evdev/evdev_source.h"
 #include "hal/mapping.h"
-#include "hal/rig.h"
+#include "hal/rig/rig.h"
 
 namespace vmsim::hal {
 

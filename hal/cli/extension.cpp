@@ -6,7 +6,7 @@
 #include <string>
 
 #include "hal/cli/devices_command.h"
-#include "hal/rig.h"
+#include "hal/rig/rig.h"
 #include "runtime/cli/extension.h"
 #include "runtime/scenario/kinds.h"
 

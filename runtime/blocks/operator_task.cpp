@@ -123,6 +123,17 @@ void OperatorTask::restore(StateReader& r) {
   for (auto& c : channels_) c.function.restore(r);
 }
 
+std::string OperatorTask::save_refusal() const {
+  StateWriter w;
+  for (const auto& s : sources_) {
+    if (!s.source->save(w)) {
+      return "operator source '" + s.name + "' (" + (s.kind.empty() ? std::string(s.source->name()) : s.kind) +
+             ") cannot be rewound: a device or a network peer has no state to restore";
+    }
+  }
+  return Task::save_refusal();
+}
+
 bool OperatorTask::set_value(std::string_view name, double value) {
   constexpr std::string_view prefix = "operator.";
   if (name.substr(0, prefix.size()) != prefix) return false;

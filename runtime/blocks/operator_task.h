@@ -47,6 +47,8 @@ class OperatorTask final : public Task {
   /// cannot save its state (a device, a DDS reader).
   bool save(StateWriter& w) const override;
   void restore(StateReader& r) override;
+  /// Names the first source that cannot save its state.
+  std::string save_refusal() const override;
   /// `operator.<channel>`: the channel holds that value from now on, whatever its source was.
   bool set_value(std::string_view name, double value) override;
   /// An entry of "operator_sources" per source: its health and counters.

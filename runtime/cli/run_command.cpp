@@ -74,6 +74,7 @@ std::string prepare_checkpoints(Simulation& sim, const RunArgs& args, RunControl
   }
   const double at = *args.checkpoint_at_s;
   if (sim.mode() != RunMode::kSil) return "--checkpoint-at: checkpoints are taken in SIL runs (--mode sil)";
+  if (const std::string why = sim.checkpoint_refusal(); !why.empty()) return "--checkpoint-at: " + why;
   if (at < sim.time_s() || at > sim.duration_s()) {
     char b[200];
     std::snprintf(b, sizeof b, "--checkpoint-at %g: outside the run (%g to %g s)", at, sim.time_s(),

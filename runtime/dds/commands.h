@@ -150,6 +150,9 @@ class ExternalAutomation final : public Task {
   void start() override { reader_.start(); }
   void step(TaskIo& io) noexcept override;
   void finish() noexcept override { reader_.stop(); }
+  std::string save_refusal() const override {
+    return "the external automation's commands come from a DDS peer, which cannot be rewound";
+  }
 
   CommandReader& reader() noexcept { return reader_; }
   const Freshness& freshness() const noexcept { return fresh_; }

@@ -172,6 +172,14 @@ std::string build_id() {
   return "vmsim " + std::string(VMSIM_VERSION) + " models " + hex(name_hash(os.str()));
 }
 
+std::string Simulation::checkpoint_refusal() const {
+  StateWriter w;
+  const std::string refused = sched_->save(w);
+  if (refused.empty()) return {};
+  const int i = sched_->find(refused);
+  return "task '" + refused + "': " + (i >= 0 ? sched_->task(i).save_refusal() : std::string("cannot save its state"));
+}
+
 std::vector<std::uint8_t> Simulation::checkpoint() const {
   StateWriter w;
   w.tag("VMSIMCKP");
@@ -180,10 +188,7 @@ std::vector<std::uint8_t> Simulation::checkpoint() const {
   w.str(settings_.name);
   w.str(fingerprint());
   const std::string refused = sched_->save(w);
-  if (!refused.empty()) {
-    throw CheckpointError("checkpoint: task '" + refused +
-                          "' cannot save its state (a device or a network peer cannot be rewound)");
-  }
+  if (!refused.empty()) throw CheckpointError("checkpoint: " + checkpoint_refusal());
   w.tag("end");
   return w.take();
 }
@@ -191,6 +196,8 @@ std::vector<std::uint8_t> Simulation::checkpoint() const {
 void Simulation::restore(std::span<const std::uint8_t> blob) {
   if (ended_) throw std::logic_error("Simulation::restore() after finish()");
   StateReader r(blob);
+  // Sources open (and reset) when the run starts: restore after that.
+  start();
   try {
     r.tag("VMSIMCKP");
   } catch (const CheckpointError&) {
@@ -225,7 +232,7 @@ RunOutcome merged(const RunOutcome& first, RunOutcome then) {
 }  // namespace
 
 RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
-  if (started_) throw std::logic_error("Simulation::run() after start(): use step() and finish()");
+  if (ended_) throw std::logic_error("Simulation::run() after finish()");
   std::filesystem::create_directories(settings_.out_dir);
   std::filesystem::remove(std::filesystem::path(settings_.out_dir) / "summary.json");  // none while running
   start();

@@ -128,8 +128,12 @@ class Simulation {
   /// The whole run state (tick, bus, every task's state) as a versioned blob that names the build
   /// and the scenario. Throws CheckpointError when a task cannot save its state.
   std::vector<std::uint8_t> checkpoint() const;
-  /// Continues from a checkpoint of this scenario and build (before start() or between steps).
-  /// Throws CheckpointError for another scenario, another build or a damaged blob.
+  /// Why this simulation cannot be checkpointed ("task 'operator': source 'station' ..."), or
+  /// empty when it can (a trial save, non-RT).
+  std::string checkpoint_refusal() const;
+  /// Continues from a checkpoint of this scenario and build (it starts the simulation first, so
+  /// that sources opened at the start keep the restored state). Throws CheckpointError for another
+  /// scenario, another build or a damaged blob.
   void restore(std::span<const std::uint8_t> blob);
   /// A fingerprint of what the checkpoint must match: the rate table, the signals, the models
   /// with their parameters.

@@ -82,6 +82,8 @@ class Task {
   }
   /// Reads back what save() wrote (the task was built from the same scenario). Throws CheckpointError.
   virtual void restore(StateReader& r) { (void)r; }
+  /// Why save() returns false, for the refusal's message.
+  virtual std::string save_refusal() const { return "its state cannot be saved"; }
 
   /// Sets a value the task holds, from outside the loop between ticks (an operator channel, a
   /// reference, a held model input); true when the task owns `name`. Non-RT.

@@ -8,6 +8,12 @@ with every Nth row of that log, verbatim, so that a change can be shown as numbe
 
   golden.py check  --vmsim build/release/runtime/vmsim scenarios/plant_demo.yaml
   golden.py update --vmsim build/release/runtime/vmsim            (every shipped scenario)
+  golden.py resume --vmsim build/release/runtime/vmsim scenarios/plant_demo.yaml
+
+`resume` checks checkpoints: a run that writes a checkpoint halfway writes the same logs as one
+that does not, and a run resumed from it writes, from the checkpoint's time on, rows byte-identical
+to the uninterrupted run's. A scenario whose operator sources cannot be rewound (a DDS peer, a
+device) must be refused with a message naming the source.
 
 A change of behaviour on purpose is committed together with its updated baselines; the commit
 message says why they changed.
@@ -39,9 +45,11 @@ def scenario_name(path):
     return os.path.splitext(os.path.basename(path))[0]
 
 
-def run_scenario(vmsim, scenario, out_dir, extra):
+def run_scenario(vmsim, scenario, out_dir, extra, expect_rc=0):
     cmd = [vmsim, "run", scenario, "--mode", "sil", "--out", out_dir, "-q"] + extra
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if expect_rc != 0:
+        return p
     if p.returncode != 0:
         sys.stderr.write(p.stdout + p.stderr)
         raise SystemExit("golden: %s exited with %d" % (" ".join(cmd), p.returncode))
@@ -126,13 +134,58 @@ def explain(baseline_csv, new_lines):
     return "\n".join(out)
 
 
+# Scenarios whose operator sources cannot be rewound, and what the refusal must name.
+NOT_RESTORABLE = {"vehicle_dds": "operator source 'station' (dds) cannot be rewound"}
+
+
+def read_lines(path):
+    with open(path, encoding="utf-8") as f:
+        return f.read().splitlines(keepends=True)
+
+
+def resume(vmsim, scenario):
+    """Checkpoint halfway, resume, compare; returns a list of failures."""
+    name = scenario_name(scenario)
+    bad = []
+    with tempfile.TemporaryDirectory(prefix="vmsim-resume-") as tmp:
+        whole, ck_run, resumed = (os.path.join(tmp, d) for d in ("whole", "checkpointed", "resumed"))
+        ck = os.path.join(tmp, "state.vmsimckp")
+        if name in NOT_RESTORABLE:
+            p = run_scenario(vmsim, scenario, ck_run, ["--checkpoint-at", "1", "--checkpoint-out", ck], expect_rc=2)
+            if p.returncode != 2 or NOT_RESTORABLE[name] not in p.stderr:
+                bad.append("  expected a refusal (exit 2) naming \"%s\"; got exit %d: %s"
+                           % (NOT_RESTORABLE[name], p.returncode, p.stderr.strip()))
+            return bad, "refused as expected: " + p.stderr.strip()
+        logs = run_scenario(vmsim, scenario, whole, [])
+        with open(os.path.join(whole, "summary.json"), encoding="utf-8") as f:
+            summary = json.load(f)
+        base = summary["base_rate_hz"]
+        at = round(summary["sim_time_s"] * 0.5 * base) / base  # halfway, on a base tick
+        run_scenario(vmsim, scenario, ck_run, ["--checkpoint-at", repr(at), "--checkpoint-out", ck])
+        run_scenario(vmsim, scenario, resumed, ["--resume", ck])
+        for log in logs:
+            a = read_lines(os.path.join(whole, log))
+            if read_lines(os.path.join(ck_run, log)) != a:
+                bad.append("  %s: the run that wrote the checkpoint wrote another log than the run without" % log)
+            c = read_lines(os.path.join(resumed, log))
+            tail = [row for row in a[1:] if float(row.split(",", 1)[0]) >= at - 1e-9]
+            if not c or c[0] != a[0]:
+                bad.append("  %s: the resumed log's header differs" % log)
+            elif c[1:] != tail:
+                first = next((i for i, (x, y) in enumerate(zip(c[1:], tail)) if x != y), min(len(c), len(tail)) - 1)
+                bad.append("  %s: the resumed rows differ from the uninterrupted run's from t = %g s on "
+                           "(%d rows against %d; first difference in row %d)" % (log, at, len(c) - 1, len(tail), first))
+        size = os.path.getsize(ck)
+    return bad, "checkpoint at t = %g s (%d bytes); %s from then on identical" % (at, size, ", ".join(logs))
+
+
 def update_command(vmsim, scenario):
     return "tests/golden/golden.py update --vmsim %s %s" % (vmsim, os.path.relpath(scenario, ROOT))
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("action", choices=["check", "update"])
+    ap.add_argument("action", choices=["check", "update", "resume"])
     ap.add_argument("scenarios", nargs="*", help="scenario files (default: every file in scenarios/)")
     ap.add_argument("--vmsim", required=True, help="the vmsim binary to run")
     ap.add_argument("--golden", default=HERE, help="folder of the baselines (default: tests/golden)")
@@ -141,6 +194,14 @@ def main():
     failed = 0
     for scenario in scenarios:
         name = scenario_name(scenario)
+        if args.action == "resume":
+            bad, what = resume(args.vmsim, scenario)
+            if bad:
+                failed += 1
+                print("golden: %s: FAIL: resuming from a checkpoint\n%s" % (name, "\n".join(bad)))
+            else:
+                print("golden: %s: %s" % (name, what))
+            continue
         manifest_path = os.path.join(args.golden, name + ".json")
         with tempfile.TemporaryDirectory(prefix="vmsim-golden-") as tmp:
             logs = run_scenario(args.vmsim, scenario, tmp, [])

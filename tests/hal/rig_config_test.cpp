@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/rig.h"
+#include "hal/rig/rig.h"
 #include "tests/support/alloc_counter.h"
 
 namespace vmsim::hal {

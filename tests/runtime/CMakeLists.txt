@@ -1,4 +1,4 @@
-# Runtime tests (issue 4): scheduler, loop on virtual time, scenarios, logs, the CLI.
+# Runtime tests: scheduler, loop on virtual time, scenarios, logs, the CLI.
 find_package(nlohmann_json 3.10 REQUIRED)
 vmsim_add_gtest(runtime_tests SOURCES
   support.cpp
@@ -9,6 +9,7 @@ vmsim_add_gtest(runtime_tests SOURCES
   model_task_test.cpp
   simulation_test.cpp
   log_test.cpp
+  core_test.cpp
   LIBS nlohmann_json::nlohmann_json
   LABELS runtime)
 target_compile_definitions(runtime_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

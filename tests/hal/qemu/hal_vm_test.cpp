@@ -19,7 +19,7 @@
 #include "hal/cli/devices_command.h"
 #include "hal/evdev/evdev_source.h"
 #include "hal/feedback.h"
-#include "hal/rig.h"
+#include "hal/rig/rig.h"
 #include "tests/support/alloc_counter.h"
 #include "uinput_device.h"
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "hal/rig.h"
+#include "hal/rig/rig.h"
 
 namespace vmsim::hal {
 

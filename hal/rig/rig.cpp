@@ -1,4 +1,4 @@
-#include "hal/rig.h"
+#include "hal/rig/rig.h"
 
 #include <algorithm>
 #include <iterator>
