@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
 #include <immintrin.h>
@@ -24,13 +25,27 @@ struct SignalInfo {
   const char* description;
 };
 
-/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...).
+/// An unbounded end of a parameter's range.
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...)
+/// and the values it may take: min_value..max_value, each end excluded when its flag says so
+/// (infinite ends are excluded). The default lies in the range.
 struct ParamInfo {
   const char* name;
   const char* unit;
   const char* description;
   const char* source;
   double default_value;
+  double min_value;    ///< [unit] lower end of the range, -kInfinity when unbounded
+  double max_value;    ///< [unit] upper end of the range, kInfinity when unbounded
+  bool min_exclusive;  ///< true: min_value itself is outside the range
+  bool max_exclusive;  ///< true: max_value itself is outside the range
+
+  /// True when v lies in the range (never for NaN).
+  constexpr bool admits(double v) const noexcept {
+    return (min_exclusive ? v > min_value : v >= min_value) && (max_exclusive ? v < max_value : v <= max_value);
+  }
 };
 
 using InitialStatesFn = void (*)(const double* p, double* x) noexcept;

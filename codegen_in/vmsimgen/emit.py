@@ -133,6 +133,19 @@ def _num(v):
     return r if ("e" in r or "." in r or "inf" in r or "nan" in r) else r + ".0"
 
 
+def _bound(v):
+    """A range end in C++: kInfinity (vmsim_model.h) for the infinite ones."""
+    if v == float("inf"):
+        return "kInfinity"
+    if v == float("-inf"):
+        return "-kInfinity"
+    return _num(v)
+
+
+def _bool(b):
+    return "true" if b else "false"
+
+
 def banner(model_or_none, comment="//"):
     lines = ["-" * 96, "GENERATED FILE: do NOT modify by hand.", f"Generator: {GENERATOR}"]
     if model_or_none is not None:
@@ -569,7 +582,9 @@ def _sig_table(cname, sigs, params=False):
     lines = [f"constexpr {typ} {cname}[] = {{"]
     for s in sigs:
         if params:
-            lines.append(f"    {{{_cstr(s.name)}, {_cstr(s.unit)}, {_cstr(s.description)}, {_cstr(s.source)}, {_num(s.default)}}},")
+            r = s.range
+            lines.append(f"    {{{_cstr(s.name)}, {_cstr(s.unit)}, {_cstr(s.description)}, {_cstr(s.source)}, {_num(s.default)},")
+            lines.append(f"     {_bound(r.lo)}, {_bound(r.hi)}, {_bool(r.lo_open)}, {_bool(r.hi_open)}}},  // {r.text()}")
         else:
             lines.append(f"    {{{_cstr(s.name)}, {_cstr(s.unit)}, {_cstr(s.description)}}},")
     lines.append("};")
@@ -868,9 +883,10 @@ def emit_model(model):
     for title, sigs in (("States", model.states), ("Inputs", model.inputs), ("Outputs", model.outputs)):
         md += [f"## {title}", "", "| # | name | unit | description |", "|---|---|---|---|"]
         md += [f"| {i} | `{s.name}` | {s.unit} | {s.description} |" for i, s in enumerate(sigs)] + [""]
-    md += ["## Parameters", "", "Values tagged [A] are assumptions and [R] reconstructions: defaults to tune, not facts.", "",
-           "| # | name | default | unit | description | source |", "|---|---|---|---|---|---|"]
-    md += [f"| {i} | `{s.name}` | {_num(s.default)} | {s.unit} | {s.description} | {s.source} |"
+    md += ["## Parameters", "", "Values tagged [A] are assumptions and [R] reconstructions: defaults to tune, not facts.",
+           "A value outside its range (in the parameter's unit; a round bracket excludes that end) is refused.", "",
+           "| # | name | default | range | unit | description | source |", "|---|---|---|---|---|---|---|"]
+    md += [f"| {i} | `{s.name}` | {_num(s.default)} | {s.range.text()} | {s.unit} | {s.description} | {s.source} |"
            for i, s in enumerate(model.params)] + [""]
     d = model.name
     return {f"{d}/{d}.h": "\n".join(h), f"{d}/{d}.cpp": "\n".join(cpp), f"{d}/SIGNALS.md": "\n".join(md)}
@@ -886,6 +902,7 @@ class _NoLets:
 COMMON_HEADER = r'''#pragma once
 
 #include <cmath>
+#include <limits>
 
 #if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
 #include <immintrin.h>
@@ -904,13 +921,27 @@ struct SignalInfo {
   const char* description;
 };
 
-/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...).
+/// An unbounded end of a parameter's range.
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...)
+/// and the values it may take: min_value..max_value, each end excluded when its flag says so
+/// (infinite ends are excluded). The default lies in the range.
 struct ParamInfo {
   const char* name;
   const char* unit;
   const char* description;
   const char* source;
   double default_value;
+  double min_value;    ///< [unit] lower end of the range, -kInfinity when unbounded
+  double max_value;    ///< [unit] upper end of the range, kInfinity when unbounded
+  bool min_exclusive;  ///< true: min_value itself is outside the range
+  bool max_exclusive;  ///< true: max_value itself is outside the range
+
+  /// True when v lies in the range (never for NaN).
+  constexpr bool admits(double v) const noexcept {
+    return (min_exclusive ? v > min_value : v >= min_value) && (max_exclusive ? v < max_value : v <= max_value);
+  }
 };
 
 using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
@@ -1033,6 +1064,17 @@ inline v4d v4_exp(v4d x) noexcept {
 '''
 
 
+def _range_summary(m):
+    """One MODELS.md row: how many of a model's parameters have which kind of range."""
+    inf = float("inf")
+    rs = [p.range for p in m.params]
+    both = sum(1 for r in rs if r.lo > -inf and r.hi < inf)
+    pos = sum(1 for r in rs if r.lo == 0 and r.lo_open and r.hi == inf)
+    nonneg = sum(1 for r in rs if r.lo == 0 and not r.lo_open and r.hi == inf)
+    free = sum(1 for r in rs if r.lo == -inf and r.hi == inf)
+    return f"| `{m.name}` | {len(rs)} | {both} | {pos} | {nonneg} | {free} |"
+
+
 def emit_common(models):
     files = {"vmsim_model.h": banner(None) + COMMON_HEADER, "vmsim_lanes.h": banner(None) + LANES_HEADER}
     cm = [banner(None, "#").rstrip(), "",
@@ -1055,5 +1097,16 @@ def emit_common(models):
     files["all_models.h"] = "\n".join(reg)
     files["MODELS.md"] = "\n".join([f"<!-- {GENERATOR}. GENERATED FILE: do NOT modify by hand. -->", "",
                                     "# Generated models", ""] +
-                                   [f"- [`{m.name}`]({m.name}/SIGNALS.md): {m.description}" for m in models]) + "\n"
+                                   [f"- [`{m.name}`]({m.name}/SIGNALS.md): {m.description}" for m in models] +
+                                   ["", "## Parameter ranges", "",
+                                    "Every parameter declares the values it may take, in the `range` column of its model's "
+                                    "parameter table:",
+                                    "`[a, b]` includes both ends, a round bracket excludes its end, `(0, inf)` is any "
+                                    "positive value, `[0, inf)` any value",
+                                    "from zero up. The runtime refuses a value outside the range (a scenario's `params:`, "
+                                    "`vmsim maneuver --param`)",
+                                    "with an error naming the parameter, the value and the range.", "", "| model | "
+                                    "parameters | bounded above and below | positive (`(0, inf)`) | "
+                                    "non-negative (`[0, inf)`) | unbounded |", "|---|---|---|---|---|---|"] +
+                                   [_range_summary(m) for m in models]) + "\n"
     return files

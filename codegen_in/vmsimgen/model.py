@@ -127,6 +127,7 @@ class Model:
                 raise ModelError(f"{name}: parameter {p.name} is defined in more than one parameter file")
             s = Signal(p.name, p.unit, p.description, sp.Symbol(p.name, real=True), p.value)
             s.source = p.source
+            s.range = p.range
             self.params.append(s)
             self._param_by_name[p.name] = s
         self._used_params = set()

@@ -74,65 +74,124 @@ constexpr SignalInfo kOutputInfo[] = {
 };
 
 constexpr ParamInfo kParamInfo[] = {
-    {"ik_damping_max", "m", "damping lambda of the damped least squares at the singularity (grows as sigma_min falls)", "[A] Buss' adaptive damping (physics.md 3.5)", 0.15},
-    {"ik_singular_threshold", "m", "smallest singular value of the 2x3 reach/height Jacobian below which damping sets in", "[A]", 0.3},
-    {"ik_tool_pitch_gain_ps", "1/s", "null-space gain holding the tool pitch at its reference", "[A]", 1.0},
-    {"ik_limit_margin_rad", "rad", "distance from a joint limit where the null-space avoidance starts", "[A]", 0.15},
-    {"ik_limit_gain_ps", "1/s", "null-space gain pushing joints away from their limits", "[A]", 2.0},
-    {"rate_limit_slew_radps", "rad/s", "joint rate limit, slew", "[A] physics.md 3.4", 0.3},
-    {"rate_limit_boom_radps", "rad/s", "joint rate limit, boom", "[A] physics.md 3.4", 0.3},
-    {"rate_limit_arm_radps", "rad/s", "joint rate limit, arm", "[A] physics.md 3.4", 0.4},
-    {"rate_limit_tool_radps", "rad/s", "joint rate limit, tool", "[A] physics.md 3.4", 0.5},
-    {"flow_margin", "1", "share of the pump's flow the controller plans to use", "[A]", 0.9},
-    {"position_gain_slew", "1/rad", "valve command per radian of slew position error", "[A]", 1.0},
-    {"position_gain_boom", "1/rad", "valve command per radian of boom position error", "[A]", 2.0},
-    {"position_gain_arm", "1/rad", "valve command per radian of arm position error", "[A]", 2.0},
-    {"position_gain_tool", "1/rad", "valve command per radian of tool position error", "[A]", 2.0},
-    {"tracking_error_max_rad", "rad", "the integrated position reference stays within this of the measured angle (anti-windup)", "[A] small: a lagging heavy joint must not build up an error that makes it overshoot", 0.01},
-    {"valve_min_pressure_drop_Pa", "Pa", "floor of the valve pressure drop in the flow feed-forward", "[A] physics.md 3.5 (p_min)", 1000000.0},
-    {"accel_limit_slew_radps2", "rad/s^2", "ramp of the desired slew rate (acceleration limit); the slew's oil-spring mode (about 1 Hz) must not be excited", "[A] industrial crane controllers ramp joystick commands", 0.08},
-    {"accel_limit_boom_radps2", "rad/s^2", "ramp of the desired boom rate", "[A]", 0.5},
-    {"accel_limit_arm_radps2", "rad/s^2", "ramp of the desired arm rate", "[A]", 0.5},
-    {"accel_limit_tool_radps2", "rad/s^2", "ramp of the desired tool rate", "[A]", 1.0},
-    {"rate_gain_slew", "s/rad", "valve command per rad/s of slew rate error (damps the slew on its oil springs, about 1 Hz)", "[A] tuned: 2 % overshoot for a 0.1 rad/s slew command", 5.0},
-    {"rate_gain_boom", "s/rad", "valve command per rad/s of boom rate error", "[A] off: the valve's 30 ms lag turns rate feedback at the boom's 10 Hz oil-spring mode into a phase problem", 0.0},
-    {"rate_gain_arm", "s/rad", "valve command per rad/s of arm rate error", "[A] off, as for the boom", 0.0},
-    {"rate_gain_tool", "s/rad", "valve command per rad/s of tool rate error", "[A] off, as for the boom (the tool's oil-spring mode is near 20 Hz)", 0.0},
-    {"boom_length_m", "m", "boom, pivot to elbow", "[A] physics.md 3.3", 3.5},
-    {"arm_length_m", "m", "arm (stick), elbow to tool joint", "[A] physics.md 3.3", 3.0},
-    {"tool_length_m", "m", "tool link, tool joint to tool tip (the end effector)", "[A] physics.md 3.3", 1.0},
-    {"boom_min_rad", "rad", "boom lowest elevation (cylinder retracted)", "[A]", -0.6},
-    {"boom_max_rad", "rad", "boom highest elevation (cylinder extended)", "[A]", 1.2},
-    {"arm_min_rad", "rad", "arm folded down relative to the boom (cylinder retracted)", "[A]", -2.2},
-    {"arm_max_rad", "rad", "arm over-stretched relative to the boom (cylinder extended)", "[A]", 0.25},
-    {"tool_min_rad", "rad", "tool down relative to the arm (cylinder retracted)", "[A]", -1.2},
-    {"tool_max_rad", "rad", "tool up relative to the arm (cylinder extended)", "[A]", 1.2},
-    {"boom_cyl_a_m", "m", "boom cylinder, joint axis to the base pin", "[A] lever arm 0.26-0.45 m over the range (physics.md 2.9, 3.3: r about 0.35 m)", 0.45},
-    {"boom_cyl_c_m", "m", "boom cylinder, joint axis to the rod pin", "[A]", 1.6},
-    {"boom_cyl_gamma0_rad", "rad", "boom cylinder, linkage angle at joint angle 0", "[A]", 1.15},
-    {"arm_cyl_a_m", "m", "arm cylinder, joint axis to the base pin", "[A] lever arm 0.18 m stretched, 0.33 m folded", 0.4},
-    {"arm_cyl_c_m", "m", "arm cylinder, joint axis to the rod pin", "[A]", 1.3},
-    {"arm_cyl_gamma0_rad", "rad", "arm cylinder, linkage angle at joint angle 0", "[A]", 2.55},
-    {"tool_cyl_a_m", "m", "tool cylinder, joint axis to the base pin", "[A] lever arm 0.05-0.19 m", 0.2},
-    {"tool_cyl_c_m", "m", "tool cylinder, joint axis to the rod pin", "[A]", 0.7},
-    {"tool_cyl_gamma0_rad", "rad", "tool cylinder, linkage angle at joint angle 0", "[A]", 1.6},
-    {"boom_bore_m", "m", "boom cylinder bore", "[D] physics.md 3.3 sizing: 110-125 mm for 61 kN m at 200 bar", 0.125},
-    {"boom_rod_m", "m", "boom cylinder rod diameter", "[A]", 0.07},
-    {"arm_bore_m", "m", "arm cylinder bore", "[A] holds the stretched arm (23 kN m at r = 0.18 m) below 120 bar", 0.125},
-    {"arm_rod_m", "m", "arm cylinder rod diameter", "[A]", 0.07},
-    {"tool_bore_m", "m", "tool cylinder bore", "[A]", 0.08},
-    {"tool_rod_m", "m", "tool cylinder rod diameter", "[A]", 0.045},
-    {"slew_motor_displacement_m3prad", "m^3/rad", "slew motor displacement (50 cm^3/rev)", "[A] physics.md 2.6", 7.96e-06},
-    {"slew_gear_ratio", "1", "slew gear ratio, motor to slew ring", "[A] physics.md 2.6", 100.0},
-    {"pump_displacement_m3prad", "m^3/rad", "pump displacement (100 cm^3/rev); 150 L/min at 1500 rpm", "[A] physics.md 2.6 (60-120 L/min per function)", 1.59e-05},
-    {"pump_volumetric_efficiency", "1", "volumetric efficiency of the pump", "[A]", 0.95},
-    {"motor_nominal_speed_radps", "rad/s", "nominal speed of the electric motor driving the pump (1500 rpm)", "[A]", 157.0},
-    {"valve_flow_boom_m3ps", "m^3/s", "nominal flow of the boom valve per edge at full opening and 35 bar (100 L/min)", "[A] physics.md 2.3: 60-200 L/min per function", 0.001667},
-    {"valve_flow_arm_m3ps", "m^3/s", "nominal flow of the arm valve (100 L/min at 35 bar)", "[A]", 0.001667},
-    {"valve_flow_tool_m3ps", "m^3/s", "nominal flow of the tool valve (40 L/min at 35 bar)", "[A]", 0.000667},
-    {"valve_flow_slew_m3ps", "m^3/s", "nominal flow of the slew valve (40 L/min at 35 bar)", "[A]", 0.000667},
-    {"valve_nominal_pressure_Pa", "Pa", "pressure drop per edge at which the nominal flows are given (35 bar)", "[S] Chrono and PATU data sheets (physics.md 2.3)", 3500000.0},
-    {"valve_overlap", "1", "spool overlap (dead band) as a fraction of the stroke; the edges open beyond it", "[A] closed-centre proportional valves have a few per cent overlap", 0.05},
+    {"ik_damping_max", "m", "damping lambda of the damped least squares at the singularity (grows as sigma_min falls)", "[A] Buss' adaptive damping (physics.md 3.5)", 0.15,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"ik_singular_threshold", "m", "smallest singular value of the 2x3 reach/height Jacobian below which damping sets in", "[A]", 0.3,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"ik_tool_pitch_gain_ps", "1/s", "null-space gain holding the tool pitch at its reference", "[A]", 1.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"ik_limit_margin_rad", "rad", "distance from a joint limit where the null-space avoidance starts", "[A]", 0.15,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"ik_limit_gain_ps", "1/s", "null-space gain pushing joints away from their limits", "[A]", 2.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"rate_limit_slew_radps", "rad/s", "joint rate limit, slew", "[A] physics.md 3.4", 0.3,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"rate_limit_boom_radps", "rad/s", "joint rate limit, boom", "[A] physics.md 3.4", 0.3,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"rate_limit_arm_radps", "rad/s", "joint rate limit, arm", "[A] physics.md 3.4", 0.4,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"rate_limit_tool_radps", "rad/s", "joint rate limit, tool", "[A] physics.md 3.4", 0.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"flow_margin", "1", "share of the pump's flow the controller plans to use", "[A]", 0.9,
+     0.0, 1.0, true, false},  // (0, 1]
+    {"position_gain_slew", "1/rad", "valve command per radian of slew position error", "[A]", 1.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"position_gain_boom", "1/rad", "valve command per radian of boom position error", "[A]", 2.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"position_gain_arm", "1/rad", "valve command per radian of arm position error", "[A]", 2.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"position_gain_tool", "1/rad", "valve command per radian of tool position error", "[A]", 2.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"tracking_error_max_rad", "rad", "the integrated position reference stays within this of the measured angle (anti-windup)", "[A] small: a lagging heavy joint must not build up an error that makes it overshoot", 0.01,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_min_pressure_drop_Pa", "Pa", "floor of the valve pressure drop in the flow feed-forward", "[A] physics.md 3.5 (p_min)", 1000000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"accel_limit_slew_radps2", "rad/s^2", "ramp of the desired slew rate (acceleration limit); the slew's oil-spring mode (about 1 Hz) must not be excited", "[A] industrial crane controllers ramp joystick commands", 0.08,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"accel_limit_boom_radps2", "rad/s^2", "ramp of the desired boom rate", "[A]", 0.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"accel_limit_arm_radps2", "rad/s^2", "ramp of the desired arm rate", "[A]", 0.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"accel_limit_tool_radps2", "rad/s^2", "ramp of the desired tool rate", "[A]", 1.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"rate_gain_slew", "s/rad", "valve command per rad/s of slew rate error (damps the slew on its oil springs, about 1 Hz)", "[A] tuned: 2 % overshoot for a 0.1 rad/s slew command", 5.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"rate_gain_boom", "s/rad", "valve command per rad/s of boom rate error", "[A] off: the valve's 30 ms lag turns rate feedback at the boom's 10 Hz oil-spring mode into a phase problem", 0.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"rate_gain_arm", "s/rad", "valve command per rad/s of arm rate error", "[A] off, as for the boom", 0.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"rate_gain_tool", "s/rad", "valve command per rad/s of tool rate error", "[A] off, as for the boom (the tool's oil-spring mode is near 20 Hz)", 0.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"boom_length_m", "m", "boom, pivot to elbow", "[A] physics.md 3.3", 3.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_length_m", "m", "arm (stick), elbow to tool joint", "[A] physics.md 3.3", 3.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_length_m", "m", "tool link, tool joint to tool tip (the end effector)", "[A] physics.md 3.3", 1.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_min_rad", "rad", "boom lowest elevation (cylinder retracted)", "[A]", -0.6,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"boom_max_rad", "rad", "boom highest elevation (cylinder extended)", "[A]", 1.2,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"arm_min_rad", "rad", "arm folded down relative to the boom (cylinder retracted)", "[A]", -2.2,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"arm_max_rad", "rad", "arm over-stretched relative to the boom (cylinder extended)", "[A]", 0.25,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"tool_min_rad", "rad", "tool down relative to the arm (cylinder retracted)", "[A]", -1.2,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"tool_max_rad", "rad", "tool up relative to the arm (cylinder extended)", "[A]", 1.2,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"boom_cyl_a_m", "m", "boom cylinder, joint axis to the base pin", "[A] lever arm 0.26-0.45 m over the range (physics.md 2.9, 3.3: r about 0.35 m)", 0.45,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_cyl_c_m", "m", "boom cylinder, joint axis to the rod pin", "[A]", 1.6,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_cyl_gamma0_rad", "rad", "boom cylinder, linkage angle at joint angle 0", "[A]", 1.15,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"arm_cyl_a_m", "m", "arm cylinder, joint axis to the base pin", "[A] lever arm 0.18 m stretched, 0.33 m folded", 0.4,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_cyl_c_m", "m", "arm cylinder, joint axis to the rod pin", "[A]", 1.3,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_cyl_gamma0_rad", "rad", "arm cylinder, linkage angle at joint angle 0", "[A]", 2.55,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"tool_cyl_a_m", "m", "tool cylinder, joint axis to the base pin", "[A] lever arm 0.05-0.19 m", 0.2,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_cyl_c_m", "m", "tool cylinder, joint axis to the rod pin", "[A]", 0.7,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_cyl_gamma0_rad", "rad", "tool cylinder, linkage angle at joint angle 0", "[A]", 1.6,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"boom_bore_m", "m", "boom cylinder bore", "[D] physics.md 3.3 sizing: 110-125 mm for 61 kN m at 200 bar", 0.125,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_rod_m", "m", "boom cylinder rod diameter", "[A]", 0.07,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"arm_bore_m", "m", "arm cylinder bore", "[A] holds the stretched arm (23 kN m at r = 0.18 m) below 120 bar", 0.125,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_rod_m", "m", "arm cylinder rod diameter", "[A]", 0.07,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"tool_bore_m", "m", "tool cylinder bore", "[A]", 0.08,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_rod_m", "m", "tool cylinder rod diameter", "[A]", 0.045,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"slew_motor_displacement_m3prad", "m^3/rad", "slew motor displacement (50 cm^3/rev)", "[A] physics.md 2.6", 7.96e-06,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_gear_ratio", "1", "slew gear ratio, motor to slew ring", "[A] physics.md 2.6", 100.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"pump_displacement_m3prad", "m^3/rad", "pump displacement (100 cm^3/rev); 150 L/min at 1500 rpm", "[A] physics.md 2.6 (60-120 L/min per function)", 1.59e-05,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"pump_volumetric_efficiency", "1", "volumetric efficiency of the pump", "[A]", 0.95,
+     0.0, 1.0, true, false},  // (0, 1]
+    {"motor_nominal_speed_radps", "rad/s", "nominal speed of the electric motor driving the pump (1500 rpm)", "[A]", 157.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_flow_boom_m3ps", "m^3/s", "nominal flow of the boom valve per edge at full opening and 35 bar (100 L/min)", "[A] physics.md 2.3: 60-200 L/min per function", 0.001667,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_flow_arm_m3ps", "m^3/s", "nominal flow of the arm valve (100 L/min at 35 bar)", "[A]", 0.001667,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_flow_tool_m3ps", "m^3/s", "nominal flow of the tool valve (40 L/min at 35 bar)", "[A]", 0.000667,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_flow_slew_m3ps", "m^3/s", "nominal flow of the slew valve (40 L/min at 35 bar)", "[A]", 0.000667,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_nominal_pressure_Pa", "Pa", "pressure drop per edge at which the nominal flows are given (35 bar)", "[S] Chrono and PATU data sheets (physics.md 2.3)", 3500000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_overlap", "1", "spool overlap (dead band) as a fraction of the stroke; the edges open beyond it", "[A] closed-centre proportional valves have a few per cent overlap", 0.05,
+     0.0, 1.0, false, true},  // [0, 1)
 };
 
 constexpr double kDefaultInputs[] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 2000000.0, 20000000.0};

@@ -272,153 +272,300 @@ constexpr SignalInfo kOutputInfo[] = {
 };
 
 constexpr ParamInfo kParamInfo[] = {
-    {"gravity_mps2", "m/s^2", "gravitational acceleration", "[K] standard gravity, rounded", 9.81},
-    {"road_grade_rad", "rad", "road inclination about the world y axis, positive uphill along +x (gravity gets a -x part)", "[K] flat road; scenarios set slopes", 0.0},
-    {"road_bank_rad", "rad", "road cross slope about the world x axis, positive when the right (-y) side is higher (gravity gets a +y part)", "[K] flat road; scenarios set slopes", 0.0},
-    {"chassis_mass_kg", "kg", "sprung mass of the chassis (cab, frame, body; without axles and arm)", "[A] between the MAN 5t (7085 kg) and MAN 10t (10785 kg) chassis [S] of physics.md 1.8; total vehicle 11.8 t", 10000.0},
-    {"chassis_ixx_kgm2", "kg m^2", "chassis roll inertia about its centre of gravity", "[D] MAN 10t chassis Ixx 5238 kg m^2 [S] scaled by the mass ratio 10000/10785", 4857.0},
-    {"chassis_iyy_kgm2", "kg m^2", "chassis pitch inertia about its centre of gravity", "[D] MAN 10t chassis Iyy 43361 kg m^2 [S] scaled by the mass ratio 10000/10785", 40205.0},
-    {"chassis_izz_kgm2", "kg m^2", "chassis yaw inertia about its centre of gravity", "[D] MAN 10t chassis Izz 44746 kg m^2 [S] scaled by the mass ratio 10000/10785", 41489.0},
-    {"wheelbase_m", "m", "distance from the front to the rear axle", "[S] MAN 5t wheelbase (physics.md 1.8)", 4.5},
-    {"cog_to_front_axle_m", "m", "longitudinal distance from the chassis centre of gravity back to the front axle", "[A] Kraz tractor 2.0 m [S]; MAN 5t 1.748 m, MAN 10t 2.248 m [S]", 2.0},
-    {"cog_height_m", "m", "height of the chassis centre of gravity above the road at the design position", "[A] loaded truck chassis", 1.3},
-    {"roll_centre_height_front_m", "m", "height of the front axle's roll centre (its joint to the chassis) above the road", "[A] rigid axle on leaf springs, near the spring seats", 0.6},
-    {"roll_centre_height_rear_m", "m", "height of the rear axle's roll centre (its joint to the chassis) above the road", "[A] rigid axle on leaf springs, near the spring seats", 0.6},
-    {"front_axle_mass_kg", "kg", "front axle with knuckles and both wheels", "[D] MAN 5t front axle tube 405 kg + knuckles 2 x 145.6 kg + tires 2 x 104 kg [S]", 904.0},
-    {"rear_axle_mass_kg", "kg", "rear axle with both wheels", "[D] MAN 5t rear axle tube 709 kg + tires 2 x 104 kg [S]", 917.0},
-    {"axle_ixx_kgm2", "kg m^2", "roll inertia of an axle about its centre (wheels included)", "[D] MAN 5t rear axle tube Ixx 329 kg m^2 [S] + 2 x 104 kg tires at 1.035 m", 552.0},
-    {"axle_iyy_kgm2", "kg m^2", "pitch inertia of an axle about its centre, without the wheels' spin inertia", "[S] MAN 5t rear axle tube Iyy", 16.5},
-    {"axle_izz_kgm2", "kg m^2", "yaw inertia of an axle about its centre (wheels included)", "[D] MAN 5t rear axle tube Izz 330 kg m^2 [S] + 2 x 104 kg tires at 1.035 m", 553.0},
-    {"track_front_m", "m", "front wheel track (distance between the tire contact centres)", "[S] MAN 5t spindle y = +-1.033 m (physics.md 1.8)", 2.066},
-    {"track_rear_m", "m", "rear wheel track", "[S] MAN 5t spindle y = +-1.035 m (physics.md 1.8)", 2.07},
-    {"spring_track_m", "m", "lateral distance between the left and right spring of an axle", "[D] physics.md 1.4 roll check (s = 1.0 m); MAN 5t 1.14-1.24 m [S]", 1.0},
-    {"spring_rate_front_npm", "N/m", "linear rate of one front spring", "[D] physics.md 1.4 roll check (k = 300 kN/m per spring)", 300000.0},
-    {"spring_rate_rear_npm", "N/m", "linear rate of one rear spring", "[D] physics.md 1.4 roll check (k = 300 kN/m per spring)", 300000.0},
-    {"spring_rate_quadratic_npm2", "N/m^2", "progressive (quadratic) spring term k2 in F = k1 d + k2 d |d|, front and rear", "[A] near the MAN 5t rear spring k2 = 621.6 kN/m^2 [S]", 600000.0},
-    {"damper_compression_nspm", "N s/m", "damper coefficient c in compression, F = c v / (1 + kappa |v|)", "[S] MAN 5t damper, compression (physics.md 1.8)", 52500.0},
-    {"damper_compression_degression_spm", "s/m", "damper degression kappa in compression", "[S] MAN 5t damper, compression (physics.md 1.8)", 3.0},
-    {"damper_expansion_nspm", "N s/m", "damper coefficient c in expansion (rebound)", "[S] MAN 5t damper, expansion (physics.md 1.8)", 98700.0},
-    {"damper_expansion_degression_spm", "s/m", "damper degression kappa in expansion", "[S] MAN 5t damper, expansion (physics.md 1.8)", 4.78},
-    {"bump_stop_rate_npm2", "N/m^2", "quadratic rate of the bump and rebound stops beyond the travel limits", "[D] fits Chrono's truck stop table (12.5 kN at 50 mm beyond the limit) [S] with F = k e^2", 5000000.0},
-    {"travel_compression_m", "m", "spring compression travel from the design position to the bump stop", "[A] truck leaf suspension", 0.08},
-    {"travel_rebound_m", "m", "spring extension travel from the design position to the rebound stop", "[A] truck leaf suspension", 0.1},
-    {"tire_radius_m", "m", "unloaded tire radius", "[D] TMeasy truck guess for 315/80R22.5 (physics.md 1.8)", 0.538},
-    {"tire_rolling_radius_m", "m", "dynamic rolling radius r_D (slip and wheel torque arm)", "[D] r_D = 0.5 r_0 + 0.5 r_static with r_static = 0.503 m (physics.md 1.6, rho = 0.5)", 0.52},
-    {"tire_vertical_stiffness_npm", "N/m", "tire radial stiffness c_z", "[A] between the TMeasy guess 487 kN/m [D] and measured 0.8-1.2 MN/m [A] (physics.md 1.8)", 800000.0},
-    {"tire_vertical_damping_nspm", "N s/m", "tire radial damping d_z", "[A] radial damping ratio about 0.05 on the axle mass", 2000.0},
-    {"tire_long_stiffness_npm", "N/m", "longitudinal stiffness c_x of the contact patch deflection (tire relaxation state)", "[D] c_x = 0.9 c_z, Chrono TMeasy truck rule [S] (physics.md 1.6)", 720000.0},
-    {"tire_lat_stiffness_npm", "N/m", "lateral stiffness c_y of the contact patch deflection", "[D] c_y = 0.8 c_z, Chrono TMeasy truck rule [S] (physics.md 1.6)", 640000.0},
-    {"tire_long_damping_nspm", "N s/m", "longitudinal patch damping d_x at speed", "[D] d = 0.05 sqrt(c_x m_tire) with m_tire = 104 kg, Chrono TMeasy rule [S] (physics.md 1.6)", 433.0},
-    {"tire_lat_damping_nspm", "N s/m", "lateral patch damping d_y at speed", "[D] d = 0.05 sqrt(c_y m_tire) with m_tire = 104 kg, Chrono TMeasy rule [S] (physics.md 1.6)", 408.0},
-    {"tire_standstill_damping_nspm", "N s/m", "extra patch damping at standstill, fading with speed, so the vehicle on its tires does not ring", "[A] damps the chassis-on-tire mode (about 15 rad/s), so a truck stopping under brakes rocks back once, not ringing", 100000.0},
-    {"tire_standstill_speed_mps", "m/s", "contact speed at which the standstill damping has fallen to half", "[A]", 0.5},
-    {"tire_slip_stiffness_per_load", "1", "longitudinal slip stiffness per unit wheel load, dF_x/ds / F_z (linear tire)", "[S] Chrono TMeasy truck guess at the nominal load (physics.md 1.8)", 17.7},
-    {"tire_cornering_stiffness_per_load", "1/rad", "cornering stiffness per unit wheel load, dF_y/ds_y / F_z (linear tire)", "[S] Chrono TMeasy truck guess at the nominal load (physics.md 1.8)", 5.9},
-    {"tire_friction_coefficient", "1", "road friction coefficient; the linear tire force saturates smoothly at mu F_z", "[S] TMeasy default peak friction (physics.md 1.8)", 0.8},
-    {"tire_rolling_resistance", "1", "rolling resistance coefficient (torque f F_z r_D against the spin)", "[S] Chrono TMeasy (physics.md 1.8)", 0.015},
-    {"slip_speed_threshold_mps", "m/s", "numerical threshold v_N in the slip denominator max(|v|, r_D |omega|, v_N) (paper, after Rill)", "[A] physics.md 1.6 recommends 0.01-0.1 m/s with tire deflection states; it sets the creep on a slope, v_N F_x / C", 0.02},
-    {"wheel_spin_inertia_kgm2", "kg m^2", "spin inertia of one wheel about its axle", "[S] MAN 5t 14.00R20 tire Iyy (physics.md 1.8)", 31.7},
-    {"brake_presliding_angle_rad", "rad", "wheel rotation at which a held brake reaches its full torque (bristle stiffness = torque / this)", "[A] holding stiffness of the brake at standstill (LuGre-type bristle state)", 0.01},
-    {"brake_damping_time_s", "s", "bristle damping time of the brake (damping = stiffness x this)", "[A] damps the wheel-on-brake mode; its pole (torque/angle x this / wheel inertia) stays below 2400 1/s", 0.05},
-    {"brake_torque_max_Nm", "N m", "brake torque capacity per wheel; larger commands are clamped", "[A] about 0.5 g deceleration of the loaded truck", 15000.0},
-    {"steering_ratio", "1", "steering-wheel angle per mean road-wheel angle", "[A] physics.md 1.7 (18-24)", 20.0},
-    {"steering_time_constant_s", "s", "first-order lag of the power steering", "[A] physics.md 1.7", 0.1},
-    {"max_road_wheel_angle_rad", "rad", "limit of the mean road-wheel angle (39 deg)", "[S] Chrono MAN 5t (physics.md 1.7)", 0.6807},
-    {"kingpin_track_m", "m", "distance between the front steering axes (Ackermann geometry)", "[A] slightly inside the 2.066 m front track", 1.8},
-    {"slew_bearing_x_m", "m", "slew bearing centre ahead of the chassis centre of gravity (chassis x)", "[A] arm mounted behind the cab", 0.5},
-    {"slew_bearing_y_m", "m", "slew bearing centre left of the chassis centre of gravity (chassis y)", "[A] on the centre line", 0.0},
-    {"slew_bearing_z_m", "m", "slew bearing centre above the chassis centre of gravity (chassis z)", "[A] on top of the frame", 0.3},
-    {"slew_mass_kg", "kg", "slew column (turret) mass", "[A] physics.md 3.3 proposed arm", 400.0},
-    {"slew_com_height_m", "m", "slew column centre of mass above the slew bearing", "[A]", 0.5},
-    {"slew_izz_kgm2", "kg m^2", "slew column inertia about its vertical axis", "[A] about 0.5 m r^2 for r = 0.55 m", 60.0},
-    {"slew_ixx_kgm2", "kg m^2", "slew column inertia about its horizontal axes (at its centre of mass)", "[A]", 50.0},
-    {"boom_pivot_radius_m", "m", "horizontal distance of the boom pivot from the slew axis", "[A] physics.md 3.3 (pivot about 1 m off-centre)", 1.0},
-    {"boom_pivot_height_m", "m", "height of the boom pivot above the slew bearing", "[A]", 1.0},
-    {"boom_length_m", "m", "boom, pivot to elbow", "[A] physics.md 3.3", 3.5},
-    {"boom_mass_kg", "kg", "boom mass (cylinder included)", "[A] physics.md 3.3", 600.0},
-    {"boom_com_m", "m", "boom centre of mass from its pivot, along the boom", "[D] physics.md 3.3 cylinder sizing (600 kg at 1.6 m)", 1.6},
-    {"boom_inertia_kgm2", "kg m^2", "boom inertia about its centre of mass, transverse", "[D] slender rod m L^2 / 12", 612.0},
-    {"arm_length_m", "m", "arm (stick), elbow to tool joint", "[A] physics.md 3.3", 3.0},
-    {"arm_mass_kg", "kg", "arm mass (cylinder included)", "[A] physics.md 3.3", 350.0},
-    {"arm_com_m", "m", "arm centre of mass from the elbow", "[A] mid-length", 1.5},
-    {"arm_inertia_kgm2", "kg m^2", "arm inertia about its centre of mass, transverse", "[D] slender rod m L^2 / 12", 262.5},
-    {"tool_length_m", "m", "tool link, tool joint to tool tip (the end effector)", "[A] physics.md 3.3", 1.0},
-    {"tool_mass_kg", "kg", "tool link with the mower head", "[A] physics.md 3.3", 500.0},
-    {"tool_com_m", "m", "tool centre of mass from the tool joint", "[A] head-heavy", 0.7},
-    {"tool_inertia_kgm2", "kg m^2", "tool inertia about its centre of mass, all axes", "[A]", 60.0},
-    {"segment_axial_inertia_kgm2", "kg m^2", "inertia of boom, arm and tool about their own long axes", "[A] small", 5.0},
-    {"slew_min_rad", "rad", "slew end stop, to the right", "[A] hose-limited slew ring", -2.8},
-    {"slew_max_rad", "rad", "slew end stop, to the left", "[A]", 2.8},
-    {"boom_min_rad", "rad", "boom lowest elevation (cylinder retracted)", "[A]", -0.6},
-    {"boom_max_rad", "rad", "boom highest elevation (cylinder extended)", "[A]", 1.2},
-    {"arm_min_rad", "rad", "arm folded down relative to the boom (cylinder retracted)", "[A]", -2.2},
-    {"arm_max_rad", "rad", "arm over-stretched relative to the boom (cylinder extended)", "[A]", 0.25},
-    {"tool_min_rad", "rad", "tool down relative to the arm (cylinder retracted)", "[A]", -1.2},
-    {"tool_max_rad", "rad", "tool up relative to the arm (cylinder extended)", "[A]", 1.2},
-    {"boom_cyl_a_m", "m", "boom cylinder, joint axis to the base pin", "[A] lever arm 0.26-0.45 m over the range (physics.md 2.9, 3.3: r about 0.35 m)", 0.45},
-    {"boom_cyl_c_m", "m", "boom cylinder, joint axis to the rod pin", "[A]", 1.6},
-    {"boom_cyl_gamma0_rad", "rad", "boom cylinder, linkage angle at joint angle 0", "[A]", 1.15},
-    {"arm_cyl_a_m", "m", "arm cylinder, joint axis to the base pin", "[A] lever arm 0.18 m stretched, 0.33 m folded", 0.4},
-    {"arm_cyl_c_m", "m", "arm cylinder, joint axis to the rod pin", "[A]", 1.3},
-    {"arm_cyl_gamma0_rad", "rad", "arm cylinder, linkage angle at joint angle 0", "[A]", 2.55},
-    {"tool_cyl_a_m", "m", "tool cylinder, joint axis to the base pin", "[A] lever arm 0.05-0.19 m", 0.2},
-    {"tool_cyl_c_m", "m", "tool cylinder, joint axis to the rod pin", "[A]", 0.7},
-    {"tool_cyl_gamma0_rad", "rad", "tool cylinder, linkage angle at joint angle 0", "[A]", 1.6},
-    {"boom_bore_m", "m", "boom cylinder bore", "[D] physics.md 3.3 sizing: 110-125 mm for 61 kN m at 200 bar", 0.125},
-    {"boom_rod_m", "m", "boom cylinder rod diameter", "[A]", 0.07},
-    {"arm_bore_m", "m", "arm cylinder bore", "[A] holds the stretched arm (23 kN m at r = 0.18 m) below 120 bar", 0.125},
-    {"arm_rod_m", "m", "arm cylinder rod diameter", "[A]", 0.07},
-    {"tool_bore_m", "m", "tool cylinder bore", "[A]", 0.08},
-    {"tool_rod_m", "m", "tool cylinder rod diameter", "[A]", 0.045},
-    {"slew_motor_displacement_m3prad", "m^3/rad", "slew motor displacement (50 cm^3/rev)", "[A] physics.md 2.6", 7.96e-06},
-    {"slew_gear_ratio", "1", "slew gear ratio, motor to slew ring", "[A] physics.md 2.6", 100.0},
-    {"slew_motor_efficiency", "1", "hydro-mechanical efficiency of the slew drive", "[A]", 0.9},
-    {"cylinder_stop_stiffness_npm", "N/m", "cylinder end stop stiffness beyond the stroke", "[S] Chrono hydraulic actuator end damper (physics.md 2.7)", 10000000.0},
-    {"cylinder_stop_damping_nspm", "N s/m", "cylinder end stop damping (fades in over the first millimetre)", "[A] Chrono uses 5e3 N s/m [S] on a lighter load", 50000.0},
-    {"slew_stop_stiffness_Nmprad", "N m/rad", "slew end stop stiffness", "[A]", 10000000.0},
-    {"slew_stop_damping_Nmsprad", "N m s/rad", "slew end stop damping (fades in over the first milliradian)", "[A]", 200000.0},
-    {"cyl_coulomb_N", "N", "Coulomb friction F_c of a cylinder", "[A] physics.md 2.8: 0.5-2 % of the maximum force", 1500.0},
-    {"cyl_stiction_N", "N", "static friction F_s of a cylinder", "[A] physics.md 2.8: 1.3-1.6 F_c", 2200.0},
-    {"cyl_stribeck_speed_mps", "m/s", "Stribeck velocity v_s of a cylinder", "[A] physics.md 2.8: 5-20 mm/s", 0.01},
-    {"cyl_viscous_nspm", "N s/m", "viscous friction sigma_2 of a cylinder", "[A] physics.md 2.8: 2e3-2e4 N s/m", 5000.0},
-    {"cyl_bristle_stiffness_npm", "N/m", "LuGre bristle stiffness sigma_0 of a cylinder", "[A] below physics.md 2.8's 1e7-1e8 N/m: the bristle pole -sigma_0 |v| / g must stay inside RK4's region at 2 kHz up to |v| of about 1 m/s (pre-sliding F_c / sigma_0 = 0.75 mm)", 2000000.0},
-    {"cyl_bristle_damping_nspm", "N s/m", "LuGre bristle damping sigma_1 of a cylinder", "[A] well below the micro-damping rule's 2 sqrt(sigma_0 m) on these heavy loads", 100000.0},
-    {"slew_coulomb_Nm", "N m", "Coulomb friction of the slew drive", "[A]", 400.0},
-    {"slew_stiction_Nm", "N m", "static friction of the slew drive", "[A]", 600.0},
-    {"slew_stribeck_speed_radps", "rad/s", "Stribeck velocity of the slew drive", "[A]", 0.01},
-    {"slew_viscous_Nmsprad", "N m s/rad", "viscous friction of the slew drive", "[A]", 2000.0},
-    {"slew_bristle_stiffness_Nmprad", "N m/rad", "LuGre bristle stiffness of the slew drive", "[A] bristle pole -sigma_0 |w| / g inside RK4's region at 2 kHz up to |w| of about 2 rad/s", 200000.0},
-    {"slew_bristle_damping_Nmsprad", "N m s/rad", "LuGre bristle damping of the slew drive", "[A]", 20000.0},
-    {"initial_slew_rad", "rad", "initial slew angle (-pi/2 = arm to the right, over the verge)", "[A] working pose of a verge mower", -1.5708},
-    {"initial_boom_rad", "rad", "initial boom elevation", "[A]", 0.5},
-    {"initial_arm_rad", "rad", "initial arm angle relative to the boom", "[A]", -1.5},
-    {"initial_tool_rad", "rad", "initial tool angle relative to the arm", "[A]", -0.4},
-    {"initial_rod_pressure_Pa", "Pa", "initial rod-side (and slew) chamber pressure; the piston side then holds the static load", "[A] 20 bar back pressure", 2000000.0},
-    {"oil_bulk_modulus_Pa", "Pa", "effective bulk modulus of oil, hoses and cylinder at high pressure", "[S] forwarder loader model 1.2 GPa (physics.md 2.10); mobile machines 0.7-1.2 GPa [A]", 1200000000.0},
-    {"oil_air_pressure_Pa", "Pa", "pressure at which entrained air halves the effective bulk modulus (beta p / (p + this))", "[A] a simple stand-in for the entrained-air law (physics.md 2.4); keeps pressures above zero", 500000.0},
-    {"tank_pressure_Pa", "Pa", "tank (return) pressure", "[S] Chrono 0.1 MPa (physics.md 2.6)", 100000.0},
-    {"pump_displacement_m3prad", "m^3/rad", "pump displacement (100 cm^3/rev); 150 L/min at 1500 rpm", "[A] physics.md 2.6 (60-120 L/min per function)", 1.59e-05},
-    {"pump_volumetric_efficiency", "1", "volumetric efficiency of the pump", "[A]", 0.95},
-    {"pump_pressure_setpoint_Pa", "Pa", "setpoint of the pressure-compensated pump (200 bar)", "[A] physics.md 2.10: 200-250 bar", 20000000.0},
-    {"pump_regulator_band_Pa", "Pa", "pressure band over which the pump's compensator goes from full to zero displacement", "[A]", 1000000.0},
-    {"supply_volume_m3", "m^3", "oil volume of the supply node (pump outlet, lines, valve block)", "[A] physics.md 2.6: 1-5 L", 0.002},
-    {"supply_leakage_m3psPa", "m^3/(s Pa)", "external leakage of the supply node", "[A]", 1e-13},
-    {"relief_pressure_Pa", "Pa", "cracking pressure of the relief valve (220 bar)", "[A] physics.md 2.6 (forwarder 215 bar [S])", 22000000.0},
-    {"relief_conductance_m3psPa", "m^3/(s Pa)", "relief valve flow per pressure above cracking (full pump flow at +15 bar)", "[D] 2.5e-3 m^3/s / 1.5e6 Pa", 1.67e-09},
-    {"motor_nominal_speed_radps", "rad/s", "nominal speed of the electric motor driving the pump (1500 rpm)", "[A]", 157.0},
-    {"motor_time_constant_s", "s", "first-order lag of the electric motor speed", "[A] physics.md 2.6: 50-200 ms", 0.15},
-    {"valve_time_constant_s", "s", "first-order spool lag of the proportional valves", "[A] physics.md 2.2: mobile proportional valves, 5-20 Hz", 0.03},
-    {"valve_flow_boom_m3ps", "m^3/s", "nominal flow of the boom valve per edge at full opening and 35 bar (100 L/min)", "[A] physics.md 2.3: 60-200 L/min per function", 0.001667},
-    {"valve_flow_arm_m3ps", "m^3/s", "nominal flow of the arm valve (100 L/min at 35 bar)", "[A]", 0.001667},
-    {"valve_flow_tool_m3ps", "m^3/s", "nominal flow of the tool valve (40 L/min at 35 bar)", "[A]", 0.000667},
-    {"valve_flow_slew_m3ps", "m^3/s", "nominal flow of the slew valve (40 L/min at 35 bar)", "[A]", 0.000667},
-    {"valve_nominal_pressure_Pa", "Pa", "pressure drop per edge at which the nominal flows are given (35 bar)", "[S] Chrono and PATU data sheets (physics.md 2.3)", 3500000.0},
-    {"valve_laminar_pressure_Pa", "Pa", "transition pressure of the regularised orifice Q = K x dp / (dp^2 + p_tr^2)^(1/4)", "[S] Chrono 2 bar (physics.md 2.3); sets the stiffest pressure pole (physics.md 4.2)", 200000.0},
-    {"valve_leak_opening", "1", "centre leakage of a closed valve as a fraction of full opening, on every edge", "[A] physics.md 2.5; a closed-centre spool with load-holding valves leaks little", 1e-06},
-    {"valve_overlap", "1", "spool overlap (dead band) as a fraction of the stroke; the edges open beyond it", "[A] closed-centre proportional valves have a few per cent overlap", 0.05},
-    {"chamber_dead_volume_m3", "m^3", "dead volume of every chamber incl. its hose (V_A0, V_B0; never 0)", "[A] physics.md 2.10: 0.2-0.3 L dead + hoses; physics.md 4.2 keep V_min >= 1 L", 0.001},
-    {"cylinder_internal_leakage_m3psPa", "m^3/(s Pa)", "internal (across piston) leakage coefficient", "[A] below physics.md 2.5's 1e-13-1e-12 (new seals); 1e-13 lets the stretched boom sink about 10 mrad per minute", 1e-14},
-    {"cylinder_external_leakage_m3psPa", "m^3/(s Pa)", "external (rod seal) leakage coefficient per chamber", "[A]", 1e-15},
+    {"gravity_mps2", "m/s^2", "gravitational acceleration", "[K] standard gravity, rounded", 9.81,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"road_grade_rad", "rad", "road inclination about the world y axis, positive uphill along +x (gravity gets a -x part)", "[K] flat road; scenarios set slopes", 0.0,
+     -1.57, 1.57, false, false},  // [-1.57, 1.57]
+    {"road_bank_rad", "rad", "road cross slope about the world x axis, positive when the right (-y) side is higher (gravity gets a +y part)", "[K] flat road; scenarios set slopes", 0.0,
+     -1.57, 1.57, false, false},  // [-1.57, 1.57]
+    {"chassis_mass_kg", "kg", "sprung mass of the chassis (cab, frame, body; without axles and arm)", "[A] between the MAN 5t (7085 kg) and MAN 10t (10785 kg) chassis [S] of physics.md 1.8; total vehicle 11.8 t", 10000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"chassis_ixx_kgm2", "kg m^2", "chassis roll inertia about its centre of gravity", "[D] MAN 10t chassis Ixx 5238 kg m^2 [S] scaled by the mass ratio 10000/10785", 4857.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"chassis_iyy_kgm2", "kg m^2", "chassis pitch inertia about its centre of gravity", "[D] MAN 10t chassis Iyy 43361 kg m^2 [S] scaled by the mass ratio 10000/10785", 40205.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"chassis_izz_kgm2", "kg m^2", "chassis yaw inertia about its centre of gravity", "[D] MAN 10t chassis Izz 44746 kg m^2 [S] scaled by the mass ratio 10000/10785", 41489.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"wheelbase_m", "m", "distance from the front to the rear axle", "[S] MAN 5t wheelbase (physics.md 1.8)", 4.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"cog_to_front_axle_m", "m", "longitudinal distance from the chassis centre of gravity back to the front axle", "[A] Kraz tractor 2.0 m [S]; MAN 5t 1.748 m, MAN 10t 2.248 m [S]", 2.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"cog_height_m", "m", "height of the chassis centre of gravity above the road at the design position", "[A] loaded truck chassis", 1.3,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"roll_centre_height_front_m", "m", "height of the front axle's roll centre (its joint to the chassis) above the road", "[A] rigid axle on leaf springs, near the spring seats", 0.6,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"roll_centre_height_rear_m", "m", "height of the rear axle's roll centre (its joint to the chassis) above the road", "[A] rigid axle on leaf springs, near the spring seats", 0.6,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"front_axle_mass_kg", "kg", "front axle with knuckles and both wheels", "[D] MAN 5t front axle tube 405 kg + knuckles 2 x 145.6 kg + tires 2 x 104 kg [S]", 904.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"rear_axle_mass_kg", "kg", "rear axle with both wheels", "[D] MAN 5t rear axle tube 709 kg + tires 2 x 104 kg [S]", 917.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"axle_ixx_kgm2", "kg m^2", "roll inertia of an axle about its centre (wheels included)", "[D] MAN 5t rear axle tube Ixx 329 kg m^2 [S] + 2 x 104 kg tires at 1.035 m", 552.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"axle_iyy_kgm2", "kg m^2", "pitch inertia of an axle about its centre, without the wheels' spin inertia", "[S] MAN 5t rear axle tube Iyy", 16.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"axle_izz_kgm2", "kg m^2", "yaw inertia of an axle about its centre (wheels included)", "[D] MAN 5t rear axle tube Izz 330 kg m^2 [S] + 2 x 104 kg tires at 1.035 m", 553.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"track_front_m", "m", "front wheel track (distance between the tire contact centres)", "[S] MAN 5t spindle y = +-1.033 m (physics.md 1.8)", 2.066,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"track_rear_m", "m", "rear wheel track", "[S] MAN 5t spindle y = +-1.035 m (physics.md 1.8)", 2.07,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"spring_track_m", "m", "lateral distance between the left and right spring of an axle", "[D] physics.md 1.4 roll check (s = 1.0 m); MAN 5t 1.14-1.24 m [S]", 1.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"spring_rate_front_npm", "N/m", "linear rate of one front spring", "[D] physics.md 1.4 roll check (k = 300 kN/m per spring)", 300000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"spring_rate_rear_npm", "N/m", "linear rate of one rear spring", "[D] physics.md 1.4 roll check (k = 300 kN/m per spring)", 300000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"spring_rate_quadratic_npm2", "N/m^2", "progressive (quadratic) spring term k2 in F = k1 d + k2 d |d|, front and rear", "[A] near the MAN 5t rear spring k2 = 621.6 kN/m^2 [S]", 600000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"damper_compression_nspm", "N s/m", "damper coefficient c in compression, F = c v / (1 + kappa |v|)", "[S] MAN 5t damper, compression (physics.md 1.8)", 52500.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"damper_compression_degression_spm", "s/m", "damper degression kappa in compression", "[S] MAN 5t damper, compression (physics.md 1.8)", 3.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"damper_expansion_nspm", "N s/m", "damper coefficient c in expansion (rebound)", "[S] MAN 5t damper, expansion (physics.md 1.8)", 98700.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"damper_expansion_degression_spm", "s/m", "damper degression kappa in expansion", "[S] MAN 5t damper, expansion (physics.md 1.8)", 4.78,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"bump_stop_rate_npm2", "N/m^2", "quadratic rate of the bump and rebound stops beyond the travel limits", "[D] fits Chrono's truck stop table (12.5 kN at 50 mm beyond the limit) [S] with F = k e^2", 5000000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"travel_compression_m", "m", "spring compression travel from the design position to the bump stop", "[A] truck leaf suspension", 0.08,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"travel_rebound_m", "m", "spring extension travel from the design position to the rebound stop", "[A] truck leaf suspension", 0.1,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"tire_radius_m", "m", "unloaded tire radius", "[D] TMeasy truck guess for 315/80R22.5 (physics.md 1.8)", 0.538,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_rolling_radius_m", "m", "dynamic rolling radius r_D (slip and wheel torque arm)", "[D] r_D = 0.5 r_0 + 0.5 r_static with r_static = 0.503 m (physics.md 1.6, rho = 0.5)", 0.52,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_vertical_stiffness_npm", "N/m", "tire radial stiffness c_z", "[A] between the TMeasy guess 487 kN/m [D] and measured 0.8-1.2 MN/m [A] (physics.md 1.8)", 800000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_vertical_damping_nspm", "N s/m", "tire radial damping d_z", "[A] radial damping ratio about 0.05 on the axle mass", 2000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"tire_long_stiffness_npm", "N/m", "longitudinal stiffness c_x of the contact patch deflection (tire relaxation state)", "[D] c_x = 0.9 c_z, Chrono TMeasy truck rule [S] (physics.md 1.6)", 720000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_lat_stiffness_npm", "N/m", "lateral stiffness c_y of the contact patch deflection", "[D] c_y = 0.8 c_z, Chrono TMeasy truck rule [S] (physics.md 1.6)", 640000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_long_damping_nspm", "N s/m", "longitudinal patch damping d_x at speed", "[D] d = 0.05 sqrt(c_x m_tire) with m_tire = 104 kg, Chrono TMeasy rule [S] (physics.md 1.6)", 433.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_lat_damping_nspm", "N s/m", "lateral patch damping d_y at speed", "[D] d = 0.05 sqrt(c_y m_tire) with m_tire = 104 kg, Chrono TMeasy rule [S] (physics.md 1.6)", 408.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_standstill_damping_nspm", "N s/m", "extra patch damping at standstill, fading with speed, so the vehicle on its tires does not ring", "[A] damps the chassis-on-tire mode (about 15 rad/s), so a truck stopping under brakes rocks back once, not ringing", 100000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"tire_standstill_speed_mps", "m/s", "contact speed at which the standstill damping has fallen to half", "[A]", 0.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_slip_stiffness_per_load", "1", "longitudinal slip stiffness per unit wheel load, dF_x/ds / F_z (linear tire)", "[S] Chrono TMeasy truck guess at the nominal load (physics.md 1.8)", 17.7,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_cornering_stiffness_per_load", "1/rad", "cornering stiffness per unit wheel load, dF_y/ds_y / F_z (linear tire)", "[S] Chrono TMeasy truck guess at the nominal load (physics.md 1.8)", 5.9,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_friction_coefficient", "1", "road friction coefficient; the linear tire force saturates smoothly at mu F_z", "[S] TMeasy default peak friction (physics.md 1.8)", 0.8,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tire_rolling_resistance", "1", "rolling resistance coefficient (torque f F_z r_D against the spin)", "[S] Chrono TMeasy (physics.md 1.8)", 0.015,
+     0.0, 1.0, false, true},  // [0, 1)
+    {"slip_speed_threshold_mps", "m/s", "numerical threshold v_N in the slip denominator max(|v|, r_D |omega|, v_N) (paper, after Rill)", "[A] physics.md 1.6 recommends 0.01-0.1 m/s with tire deflection states; it sets the creep on a slope, v_N F_x / C", 0.02,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"wheel_spin_inertia_kgm2", "kg m^2", "spin inertia of one wheel about its axle", "[S] MAN 5t 14.00R20 tire Iyy (physics.md 1.8)", 31.7,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"brake_presliding_angle_rad", "rad", "wheel rotation at which a held brake reaches its full torque (bristle stiffness = torque / this)", "[A] holding stiffness of the brake at standstill (LuGre-type bristle state)", 0.01,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"brake_damping_time_s", "s", "bristle damping time of the brake (damping = stiffness x this)", "[A] damps the wheel-on-brake mode; its pole (torque/angle x this / wheel inertia) stays below 2400 1/s", 0.05,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"brake_torque_max_Nm", "N m", "brake torque capacity per wheel; larger commands are clamped", "[A] about 0.5 g deceleration of the loaded truck", 15000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"steering_ratio", "1", "steering-wheel angle per mean road-wheel angle", "[A] physics.md 1.7 (18-24)", 20.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"steering_time_constant_s", "s", "first-order lag of the power steering", "[A] physics.md 1.7", 0.1,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"max_road_wheel_angle_rad", "rad", "limit of the mean road-wheel angle (39 deg)", "[S] Chrono MAN 5t (physics.md 1.7)", 0.6807,
+     0.0, 1.57, false, false},  // [0, 1.57]
+    {"kingpin_track_m", "m", "distance between the front steering axes (Ackermann geometry)", "[A] slightly inside the 2.066 m front track", 1.8,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"slew_bearing_x_m", "m", "slew bearing centre ahead of the chassis centre of gravity (chassis x)", "[A] arm mounted behind the cab", 0.5,
+     -kInfinity, kInfinity, true, true},  // (-inf, inf)
+    {"slew_bearing_y_m", "m", "slew bearing centre left of the chassis centre of gravity (chassis y)", "[A] on the centre line", 0.0,
+     -kInfinity, kInfinity, true, true},  // (-inf, inf)
+    {"slew_bearing_z_m", "m", "slew bearing centre above the chassis centre of gravity (chassis z)", "[A] on top of the frame", 0.3,
+     -kInfinity, kInfinity, true, true},  // (-inf, inf)
+    {"slew_mass_kg", "kg", "slew column (turret) mass", "[A] physics.md 3.3 proposed arm", 400.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_com_height_m", "m", "slew column centre of mass above the slew bearing", "[A]", 0.5,
+     -kInfinity, kInfinity, true, true},  // (-inf, inf)
+    {"slew_izz_kgm2", "kg m^2", "slew column inertia about its vertical axis", "[A] about 0.5 m r^2 for r = 0.55 m", 60.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_ixx_kgm2", "kg m^2", "slew column inertia about its horizontal axes (at its centre of mass)", "[A]", 50.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_pivot_radius_m", "m", "horizontal distance of the boom pivot from the slew axis", "[A] physics.md 3.3 (pivot about 1 m off-centre)", 1.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"boom_pivot_height_m", "m", "height of the boom pivot above the slew bearing", "[A]", 1.0,
+     -kInfinity, kInfinity, true, true},  // (-inf, inf)
+    {"boom_length_m", "m", "boom, pivot to elbow", "[A] physics.md 3.3", 3.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_mass_kg", "kg", "boom mass (cylinder included)", "[A] physics.md 3.3", 600.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_com_m", "m", "boom centre of mass from its pivot, along the boom", "[D] physics.md 3.3 cylinder sizing (600 kg at 1.6 m)", 1.6,
+     -kInfinity, kInfinity, true, true},  // (-inf, inf)
+    {"boom_inertia_kgm2", "kg m^2", "boom inertia about its centre of mass, transverse", "[D] slender rod m L^2 / 12", 612.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_length_m", "m", "arm (stick), elbow to tool joint", "[A] physics.md 3.3", 3.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_mass_kg", "kg", "arm mass (cylinder included)", "[A] physics.md 3.3", 350.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_com_m", "m", "arm centre of mass from the elbow", "[A] mid-length", 1.5,
+     -kInfinity, kInfinity, true, true},  // (-inf, inf)
+    {"arm_inertia_kgm2", "kg m^2", "arm inertia about its centre of mass, transverse", "[D] slender rod m L^2 / 12", 262.5,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_length_m", "m", "tool link, tool joint to tool tip (the end effector)", "[A] physics.md 3.3", 1.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_mass_kg", "kg", "tool link with the mower head", "[A] physics.md 3.3", 500.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_com_m", "m", "tool centre of mass from the tool joint", "[A] head-heavy", 0.7,
+     -kInfinity, kInfinity, true, true},  // (-inf, inf)
+    {"tool_inertia_kgm2", "kg m^2", "tool inertia about its centre of mass, all axes", "[A]", 60.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"segment_axial_inertia_kgm2", "kg m^2", "inertia of boom, arm and tool about their own long axes", "[A] small", 5.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_min_rad", "rad", "slew end stop, to the right", "[A] hose-limited slew ring", -2.8,
+     -6.2832, 6.2832, false, false},  // [-6.2832, 6.2832]
+    {"slew_max_rad", "rad", "slew end stop, to the left", "[A]", 2.8,
+     -6.2832, 6.2832, false, false},  // [-6.2832, 6.2832]
+    {"boom_min_rad", "rad", "boom lowest elevation (cylinder retracted)", "[A]", -0.6,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"boom_max_rad", "rad", "boom highest elevation (cylinder extended)", "[A]", 1.2,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"arm_min_rad", "rad", "arm folded down relative to the boom (cylinder retracted)", "[A]", -2.2,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"arm_max_rad", "rad", "arm over-stretched relative to the boom (cylinder extended)", "[A]", 0.25,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"tool_min_rad", "rad", "tool down relative to the arm (cylinder retracted)", "[A]", -1.2,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"tool_max_rad", "rad", "tool up relative to the arm (cylinder extended)", "[A]", 1.2,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"boom_cyl_a_m", "m", "boom cylinder, joint axis to the base pin", "[A] lever arm 0.26-0.45 m over the range (physics.md 2.9, 3.3: r about 0.35 m)", 0.45,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_cyl_c_m", "m", "boom cylinder, joint axis to the rod pin", "[A]", 1.6,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_cyl_gamma0_rad", "rad", "boom cylinder, linkage angle at joint angle 0", "[A]", 1.15,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"arm_cyl_a_m", "m", "arm cylinder, joint axis to the base pin", "[A] lever arm 0.18 m stretched, 0.33 m folded", 0.4,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_cyl_c_m", "m", "arm cylinder, joint axis to the rod pin", "[A]", 1.3,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_cyl_gamma0_rad", "rad", "arm cylinder, linkage angle at joint angle 0", "[A]", 2.55,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"tool_cyl_a_m", "m", "tool cylinder, joint axis to the base pin", "[A] lever arm 0.05-0.19 m", 0.2,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_cyl_c_m", "m", "tool cylinder, joint axis to the rod pin", "[A]", 0.7,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_cyl_gamma0_rad", "rad", "tool cylinder, linkage angle at joint angle 0", "[A]", 1.6,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"boom_bore_m", "m", "boom cylinder bore", "[D] physics.md 3.3 sizing: 110-125 mm for 61 kN m at 200 bar", 0.125,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"boom_rod_m", "m", "boom cylinder rod diameter", "[A]", 0.07,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"arm_bore_m", "m", "arm cylinder bore", "[A] holds the stretched arm (23 kN m at r = 0.18 m) below 120 bar", 0.125,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"arm_rod_m", "m", "arm cylinder rod diameter", "[A]", 0.07,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"tool_bore_m", "m", "tool cylinder bore", "[A]", 0.08,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"tool_rod_m", "m", "tool cylinder rod diameter", "[A]", 0.045,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"slew_motor_displacement_m3prad", "m^3/rad", "slew motor displacement (50 cm^3/rev)", "[A] physics.md 2.6", 7.96e-06,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_gear_ratio", "1", "slew gear ratio, motor to slew ring", "[A] physics.md 2.6", 100.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_motor_efficiency", "1", "hydro-mechanical efficiency of the slew drive", "[A]", 0.9,
+     0.0, 1.0, true, false},  // (0, 1]
+    {"cylinder_stop_stiffness_npm", "N/m", "cylinder end stop stiffness beyond the stroke", "[S] Chrono hydraulic actuator end damper (physics.md 2.7)", 10000000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"cylinder_stop_damping_nspm", "N s/m", "cylinder end stop damping (fades in over the first millimetre)", "[A] Chrono uses 5e3 N s/m [S] on a lighter load", 50000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"slew_stop_stiffness_Nmprad", "N m/rad", "slew end stop stiffness", "[A]", 10000000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"slew_stop_damping_Nmsprad", "N m s/rad", "slew end stop damping (fades in over the first milliradian)", "[A]", 200000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"cyl_coulomb_N", "N", "Coulomb friction F_c of a cylinder", "[A] physics.md 2.8: 0.5-2 % of the maximum force", 1500.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"cyl_stiction_N", "N", "static friction F_s of a cylinder", "[A] physics.md 2.8: 1.3-1.6 F_c", 2200.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"cyl_stribeck_speed_mps", "m/s", "Stribeck velocity v_s of a cylinder", "[A] physics.md 2.8: 5-20 mm/s", 0.01,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"cyl_viscous_nspm", "N s/m", "viscous friction sigma_2 of a cylinder", "[A] physics.md 2.8: 2e3-2e4 N s/m", 5000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"cyl_bristle_stiffness_npm", "N/m", "LuGre bristle stiffness sigma_0 of a cylinder", "[A] below physics.md 2.8's 1e7-1e8 N/m: the bristle pole -sigma_0 |v| / g must stay inside RK4's region at 2 kHz up to |v| of about 1 m/s (pre-sliding F_c / sigma_0 = 0.75 mm)", 2000000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"cyl_bristle_damping_nspm", "N s/m", "LuGre bristle damping sigma_1 of a cylinder", "[A] well below the micro-damping rule's 2 sqrt(sigma_0 m) on these heavy loads", 100000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"slew_coulomb_Nm", "N m", "Coulomb friction of the slew drive", "[A]", 400.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_stiction_Nm", "N m", "static friction of the slew drive", "[A]", 600.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_stribeck_speed_radps", "rad/s", "Stribeck velocity of the slew drive", "[A]", 0.01,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"slew_viscous_Nmsprad", "N m s/rad", "viscous friction of the slew drive", "[A]", 2000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"slew_bristle_stiffness_Nmprad", "N m/rad", "LuGre bristle stiffness of the slew drive", "[A] bristle pole -sigma_0 |w| / g inside RK4's region at 2 kHz up to |w| of about 2 rad/s", 200000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"slew_bristle_damping_Nmsprad", "N m s/rad", "LuGre bristle damping of the slew drive", "[A]", 20000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"initial_slew_rad", "rad", "initial slew angle (-pi/2 = arm to the right, over the verge)", "[A] working pose of a verge mower", -1.5708,
+     -6.2832, 6.2832, false, false},  // [-6.2832, 6.2832]
+    {"initial_boom_rad", "rad", "initial boom elevation", "[A]", 0.5,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"initial_arm_rad", "rad", "initial arm angle relative to the boom", "[A]", -1.5,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"initial_tool_rad", "rad", "initial tool angle relative to the arm", "[A]", -0.4,
+     -3.1416, 3.1416, false, false},  // [-3.1416, 3.1416]
+    {"initial_rod_pressure_Pa", "Pa", "initial rod-side (and slew) chamber pressure; the piston side then holds the static load", "[A] 20 bar back pressure", 2000000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"oil_bulk_modulus_Pa", "Pa", "effective bulk modulus of oil, hoses and cylinder at high pressure", "[S] forwarder loader model 1.2 GPa (physics.md 2.10); mobile machines 0.7-1.2 GPa [A]", 1200000000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"oil_air_pressure_Pa", "Pa", "pressure at which entrained air halves the effective bulk modulus (beta p / (p + this))", "[A] a simple stand-in for the entrained-air law (physics.md 2.4); keeps pressures above zero", 500000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"tank_pressure_Pa", "Pa", "tank (return) pressure", "[S] Chrono 0.1 MPa (physics.md 2.6)", 100000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"pump_displacement_m3prad", "m^3/rad", "pump displacement (100 cm^3/rev); 150 L/min at 1500 rpm", "[A] physics.md 2.6 (60-120 L/min per function)", 1.59e-05,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"pump_volumetric_efficiency", "1", "volumetric efficiency of the pump", "[A]", 0.95,
+     0.0, 1.0, true, false},  // (0, 1]
+    {"pump_pressure_setpoint_Pa", "Pa", "setpoint of the pressure-compensated pump (200 bar)", "[A] physics.md 2.10: 200-250 bar", 20000000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"pump_regulator_band_Pa", "Pa", "pressure band over which the pump's compensator goes from full to zero displacement", "[A]", 1000000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"supply_volume_m3", "m^3", "oil volume of the supply node (pump outlet, lines, valve block)", "[A] physics.md 2.6: 1-5 L", 0.002,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"supply_leakage_m3psPa", "m^3/(s Pa)", "external leakage of the supply node", "[A]", 1e-13,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"relief_pressure_Pa", "Pa", "cracking pressure of the relief valve (220 bar)", "[A] physics.md 2.6 (forwarder 215 bar [S])", 22000000.0,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"relief_conductance_m3psPa", "m^3/(s Pa)", "relief valve flow per pressure above cracking (full pump flow at +15 bar)", "[D] 2.5e-3 m^3/s / 1.5e6 Pa", 1.67e-09,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"motor_nominal_speed_radps", "rad/s", "nominal speed of the electric motor driving the pump (1500 rpm)", "[A]", 157.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"motor_time_constant_s", "s", "first-order lag of the electric motor speed", "[A] physics.md 2.6: 50-200 ms", 0.15,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_time_constant_s", "s", "first-order spool lag of the proportional valves", "[A] physics.md 2.2: mobile proportional valves, 5-20 Hz", 0.03,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_flow_boom_m3ps", "m^3/s", "nominal flow of the boom valve per edge at full opening and 35 bar (100 L/min)", "[A] physics.md 2.3: 60-200 L/min per function", 0.001667,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_flow_arm_m3ps", "m^3/s", "nominal flow of the arm valve (100 L/min at 35 bar)", "[A]", 0.001667,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_flow_tool_m3ps", "m^3/s", "nominal flow of the tool valve (40 L/min at 35 bar)", "[A]", 0.000667,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_flow_slew_m3ps", "m^3/s", "nominal flow of the slew valve (40 L/min at 35 bar)", "[A]", 0.000667,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_nominal_pressure_Pa", "Pa", "pressure drop per edge at which the nominal flows are given (35 bar)", "[S] Chrono and PATU data sheets (physics.md 2.3)", 3500000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_laminar_pressure_Pa", "Pa", "transition pressure of the regularised orifice Q = K x dp / (dp^2 + p_tr^2)^(1/4)", "[S] Chrono 2 bar (physics.md 2.3); sets the stiffest pressure pole (physics.md 4.2)", 200000.0,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"valve_leak_opening", "1", "centre leakage of a closed valve as a fraction of full opening, on every edge", "[A] physics.md 2.5; a closed-centre spool with load-holding valves leaks little", 1e-06,
+     0.0, 1.0, false, false},  // [0, 1]
+    {"valve_overlap", "1", "spool overlap (dead band) as a fraction of the stroke; the edges open beyond it", "[A] closed-centre proportional valves have a few per cent overlap", 0.05,
+     0.0, 1.0, false, true},  // [0, 1)
+    {"chamber_dead_volume_m3", "m^3", "dead volume of every chamber incl. its hose (V_A0, V_B0; never 0)", "[A] physics.md 2.10: 0.2-0.3 L dead + hoses; physics.md 4.2 keep V_min >= 1 L", 0.001,
+     0.0, kInfinity, true, true},  // (0, inf)
+    {"cylinder_internal_leakage_m3psPa", "m^3/(s Pa)", "internal (across piston) leakage coefficient", "[A] below physics.md 2.5's 1e-13-1e-12 (new seals); 1e-13 lets the stretched boom sink about 10 mrad per minute", 1e-14,
+     0.0, kInfinity, false, true},  // [0, inf)
+    {"cylinder_external_leakage_m3psPa", "m^3/(s Pa)", "external (rod seal) leakage coefficient per chamber", "[A]", 1e-15,
+     0.0, kInfinity, false, true},  // [0, inf)
 };
 
 constexpr double kDefaultInputs[] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 157.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};

@@ -57,8 +57,8 @@ int list_models(const std::string& name) {
     std::printf("\nparameters (%d):\n", m->num_params);
     for (int i = 0; i < m->num_params; ++i) {
       const auto& p = m->params[i];
-      std::printf("  %-36s %14.6g %-10s %s  (%s)\n", p.name, p.default_value, p.unit, p.description,
-                  p.source);
+      std::printf("  %-36s %14.6g %-10s %-20s %s  (%s)\n", p.name, p.default_value, p.unit,
+                  vmsim::format_range(p).c_str(), p.description, p.source);
     }
     return kExitOk;
   }
@@ -236,6 +236,10 @@ int main(int argc, char** argv) {
           return kExitUsage;
         }
         mo.params.emplace_back(a.substr(0, eq), v);
+      }
+      if (const std::string e = vmsim::check_maneuver_params(mo); !e.empty()) {
+        std::fprintf(stderr, "vmsim maneuver: --param: %s\n", e.c_str());
+        return kExitUsage;
       }
       const auto s = vmsim::run_vehicle_maneuver(mo);
       vmsim::print_summary(mo, s, stdout);

@@ -31,6 +31,20 @@ double ramp(double t, std::initializer_list<std::pair<double, double>> knots) {
 
 }  // namespace
 
+std::string check_maneuver_params(const ManeuverOptions& opt) {
+  const gen::ModelInfo* info = find_model("vehicle");
+  if (info == nullptr) return "the vehicle model is not linked into this build";
+  const ModelInstance m(*info);
+  for (const auto& [name, value] : opt.params) {
+    try {
+      if (std::string e = m.param_range_error(m.require_param(name), value); !e.empty()) return e;
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+  }
+  return {};
+}
+
 ManeuverSummary run_vehicle_maneuver(const ManeuverOptions& opt) {
   const gen::ModelInfo* info = find_model("vehicle");
   if (info == nullptr) throw std::runtime_error("the vehicle model is not linked into this build");

@@ -33,6 +33,8 @@ struct ManeuverSummary {
   std::string failure;  ///< empty when the run completed
 };
 
+/// "" when every parameter override names a vehicle parameter and lies in its range, else what is wrong.
+std::string check_maneuver_params(const ManeuverOptions& options);
 ManeuverSummary run_vehicle_maneuver(const ManeuverOptions& options);
 void print_summary(const ManeuverOptions& options, const ManeuverSummary& summary, std::FILE* out);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -33,7 +34,33 @@ template <typename Info>
   throw std::invalid_argument(os.str());
 }
 
+// The shortest text that reads back as v ("0.5", "1e+07", "inf"): a value as the user wrote it.
+std::string number(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// " kg"; nothing for dimensionless parameters (unit "1").
+std::string unit_suffix(const char* unit) {
+  const std::string_view u(unit);
+  return u.empty() || u == "1" ? std::string() : " " + std::string(u);
+}
+
 }  // namespace
+
+std::string format_range(const gen::ParamInfo& p) {
+  return (p.min_exclusive ? "(" : "[") + number(p.min_value) + ", " + number(p.max_value) +
+         (p.max_exclusive ? ")" : "]");
+}
+
+std::string param_range_error(const gen::ParamInfo& p, double value) {
+  if (p.admits(value)) return {};
+  const std::string unit = unit_suffix(p.unit);
+  return std::string(p.name) + " = " + number(value) + unit + " is outside its range " + format_range(p) +
+         unit;
+}
 
 ModelInstance::ModelInstance(const gen::ModelInfo& info)
     : info_(&info),
@@ -95,6 +122,18 @@ int ModelInstance::require_param(std::string_view n) const {
   const int i = param_index(n);
   if (i < 0) unknown(name(), "parameter", n, info_->params, info_->num_params);
   return i;
+}
+
+void ModelInstance::set_param(std::string_view n, double v) {
+  const int i = require_param(n);
+  if (std::string e = param_range_error(i, v); !e.empty())
+    throw std::invalid_argument("model '" + std::string(name()) + "': " + e);
+  p_[sz(i)] = v;
+  params_changed();
+}
+
+std::string ModelInstance::param_range_error(int index, double value) const {
+  return vmsim::param_range_error(info_->params[index], value);
 }
 
 int ModelInstance::first_nonfinite_state() const noexcept {

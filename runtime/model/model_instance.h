@@ -68,10 +68,12 @@ class ModelInstance final : public OdeRhs {
   double output(std::string_view name) const { return y_[static_cast<size_t>(require_output(name))]; }
   double state(std::string_view name) const { return x_[static_cast<size_t>(require_state(name))]; }
   void set_input(std::string_view name, double v) { u_[static_cast<size_t>(require_input(name))] = v; }
-  void set_param(std::string_view name, double v) {
-    p_[static_cast<size_t>(require_param(name))] = v;
-    params_changed();
-  }
+  /// Sets a parameter by name; throws std::invalid_argument for an unknown name or a value outside
+  /// the parameter's range (the message names both, see param_range_error()).
+  void set_param(std::string_view name, double v);
+  /// "" when `value` lies in the range of parameter `index`, else a message naming the parameter,
+  /// the value and the range, e.g. "boom_mass_kg = 0 kg is outside its range (0, inf) kg".
+  std::string param_range_error(int index, double value) const;
   void set_state(std::string_view name, double v) { x_[static_cast<size_t>(require_state(name))] = v; }
 
   /// Index of the first non-finite state, or -1.
@@ -82,6 +84,11 @@ class ModelInstance final : public OdeRhs {
   std::vector<double> x_, u_, p_, y_;
   double t_ = 0.0;
 };
+
+/// A parameter's range in interval notation: "(0, inf)", "[0, 1]", "[-3.1416, 3.1416]" (in its unit).
+std::string format_range(const gen::ParamInfo& p);
+/// "" when `value` lies in p's range, else "<name> = <value> <unit> is outside its range <range> <unit>".
+std::string param_range_error(const gen::ParamInfo& p, double value);
 
 /// Lists "name [unit]  description" lines of a signal table (for `vmsim models`).
 std::string describe_signals(const gen::SignalInfo* s, int n);

@@ -158,7 +158,9 @@ struct Simulation::Builder {
             v.fail(e.what());
           }
         }
-        mi.params()[static_cast<size_t>(i)] = v.as_number(-1e300, 1e300, info->params[i].unit);
+        const double x = v.as_number(-1e300, 1e300, info->params[i].unit);
+        if (const std::string e = mi.param_range_error(i, x); !e.empty()) v.fail(e);
+        mi.params()[static_cast<size_t>(i)] = x;
       }
     }
     mi.reset();

@@ -32,11 +32,13 @@ GOOD = """\
       mass_kg:
         value: 2.0
         unit: kg
+        range: "> 0"
         description: a mass
         source: "[A] a guess"
       stiffness_npm:
         value: 100
         unit: N/m
+        range: "[0, 1e6)"
         description: a spring
         source: "[S] somewhere"
     """
@@ -71,7 +73,54 @@ class ParameterFiles(unittest.TestCase):
     def test_unknown_and_duplicate_keys(self):
         self.assert_error(GOOD.replace("unit: kg", "unit: kg\n        units: kg"), "unknown key 'units'")
         dup = GOOD.replace("      stiffness_npm:", "      mass_kg:")
-        self.assert_error(dup, "duplicate key 'mass_kg'", "line 8")
+        self.assert_error(dup, "duplicate key 'mass_kg'", "line 9")
+
+    def test_ranges(self):
+        _, ps = params.load(write(GOOD))
+        r = ps[0].range
+        self.assertEqual((r.lo, r.lo_open, r.hi, r.hi_open), (0.0, True, float("inf"), True))
+        self.assertEqual(r.text(), "(0, inf)")
+        self.assertEqual(ps[1].range.text(), "[0, 1e6)")
+        for text, inside, outside in ((">= 0", [0, 5], [-1e-300]), ("< 2", [-1e300, 1.999], [2]),
+                                      ("<= 2", [2], [2.0001]), ("[-3.1416, 3.1416]", [-3.1416, 3.1416], [3.1417]),
+                                      ("(0, 1]", [1e-9, 1], [0, 1.1]), ("[0, 1)", [0], [1]),
+                                      ("(-inf, inf)", [-1e300, 0, 1e300], [float("inf"), float("nan")]),
+                                      ("( -1 ,+2.5e3 ]", [-0.5, 2500], [-1])):
+            r = params.parse_range(text)
+            for v in inside:
+                self.assertTrue(r.admits(v), f"{text} admits {v}")
+            for v in outside:
+                self.assertFalse(r.admits(v), f"{text} refuses {v}")
+
+    def test_every_parameter_needs_a_range(self):
+        self.assert_error(GOOD.replace('        range: "> 0"\n', ""), "parameters.mass_kg", ":3:", "missing 'range'")
+
+    def test_malformed_ranges_name_file_line_and_key(self):
+        for bad, fragment in (('"0 .. 1"', "cannot read '0 .. 1'"), ('"> zero"', "cannot read"),
+                              ("[0, 1]", "quote it"), ("5", "expected a quoted string"),
+                              ('"[1, 0]"', "lower end must be below"), ('"[0, 0]"', "lower end must be below"),
+                              ('"[-inf, 0]"', "infinite end is open"), ('"> inf"', "leaves no finite value"),
+                              ('"(0, nan)"', "cannot read")):
+            with self.subTest(bad=bad):
+                self.assert_error(GOOD.replace('range: "> 0"', f"range: {bad}"), "parameters.mass_kg.range", ":6:",
+                                  fragment)
+
+    def test_the_default_must_lie_in_its_range(self):
+        self.assert_error(GOOD.replace('range: "> 0"', 'range: "(2, 3]"'), "parameters.mass_kg.range", ":6:",
+                          "default value 2.0 lies outside (2, 3]")
+        self.assert_error(GOOD.replace('range: "[0, 1e6)"', 'range: "< 0"'), "parameters.stiffness_npm.range",
+                          "default value 100.0 lies outside (-inf, 0)")
+
+    def test_shipped_parameter_files_have_ranges_their_defaults_satisfy(self):
+        files = [os.path.join(r, f) for r, _, fs in os.walk(os.path.join(REPO, "codegen_in")) for f in fs
+                 if f.endswith(".yaml")]
+        self.assertGreaterEqual(len(files), 4)
+        count = 0
+        for f in sorted(files):
+            for p in params.load(f)[1]:
+                self.assertTrue(p.range.admits(p.value), f"{f}: {p.name}")
+                count += 1
+        self.assertGreater(count, 150)
 
 
 class Printing(unittest.TestCase):

@@ -117,6 +117,17 @@ check "vmsim maneuver still runs" test $? -eq 0
 check "and prints its summary" contains "$work/man.txt" "final position"
 $vmsim models vehicle >"$work/models.txt" 2>&1
 check "vmsim models vehicle" contains "$work/models.txt" "chassis_vx_B_mps"
+check "vmsim models vehicle prints the parameters' ranges" grep -qE 'chassis_mass_kg +10000 +kg +\(0, inf\)' \
+  "$work/models.txt"
+$vmsim maneuver --duration 1 --param chassis_mass_kg=0 >"$work/man_bad.txt" 2>&1
+check "an out-of-range --param exits 2" test $? -eq 2
+check "and names the parameter, the value and the range" contains "$work/man_bad.txt" \
+  "vmsim maneuver: --param: chassis_mass_kg = 0 kg is outside its range (0, inf) kg"
+$vmsim maneuver --duration 1 --param chassis_mas_kg=9000 >"$work/man_bad.txt" 2>&1
+check "an unknown --param exits 2" test $? -eq 2
+check "and says which names come close" contains "$work/man_bad.txt" "closest: chassis_mass_kg"
+$vmsim maneuver --duration 1 --param tire_rolling_resistance=0.02 >"$work/man.txt" 2>&1
+check "an in-range --param runs" test $? -eq 0
 
 echo "cli_test: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -97,6 +97,28 @@ TEST(ScenarioSchema, NamesAreCheckedAgainstTheModelAndTheBus) {
   EXPECT_ERROR(std::string(kBase) + "operator: {channels: {axis9: 0}}\n", "unknown operator channel 'axis9'");
 }
 
+TEST(ScenarioSchema, ParametersOutsideTheirRangeAreRefused) {
+  EXPECT_ERROR("scenario: t\nduration_s: 1\nmodel: {name: vehicle, params: {chassis_mass_kg: 0}}\n",
+               "s.yaml:3:50: model.params.chassis_mass_kg: chassis_mass_kg = 0 kg is outside its range "
+               "(0, inf) kg");
+  EXPECT_ERROR(
+      "scenario: t\nduration_s: 1\nmodel:\n  name: plant\n  params:\n    boom_mass_kg: 0\n",
+      "s.yaml:6:19: model.params.boom_mass_kg: boom_mass_kg = 0 kg is outside its range (0, inf) kg");
+  EXPECT_ERROR(
+      "scenario: t\nduration_s: 1\nmodel:\n  name: plant\n  params:\n    pump_pressure_setpoint_Pa: -1\n",
+      "s.yaml:6:32: model.params.pump_pressure_setpoint_Pa: pump_pressure_setpoint_Pa = -1 Pa is outside "
+      "its range [0, inf) Pa");
+  // the second model of a list, a ratio
+  EXPECT_ERROR(
+      "scenario: t\nduration_s: 1\nmodel: [{name: plant}, {name: arm_controller, params: {flow_margin: "
+      "1.5}}]\n",
+      "model[1].params.flow_margin: flow_margin = 1.5 is outside its range (0, 1]");
+  // values inside their ranges, the ends that belong to them included
+  EXPECT_EQ(error_of("scenario: t\nduration_s: 1\nmodel:\n  name: plant\n  params: {boom_mass_kg: 450, "
+                     "pump_pressure_setpoint_Pa: 0, valve_overlap: 0, gravity_mps2: 0}\n"),
+            "");
+}
+
 TEST(ScenarioSchema, SolverChoices) {
   EXPECT_EQ(error_of("scenario: t\nduration_s: 1\nmodel: {name: vehicle, solver: baked}\n"), "");
   EXPECT_EQ(

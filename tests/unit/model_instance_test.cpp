@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "runtime/model/stepper.h"
@@ -54,6 +55,63 @@ TEST(ModelInstance, UnknownNamesGiveHelpfulErrors) {
   }
   EXPECT_EQ(m.output_index("no_such_output"), -1);
   EXPECT_THROW(m.require_input("steering"), std::invalid_argument);
+}
+
+TEST(ParamRanges, EveryDefaultLiesInItsRange) {
+  for (const auto* info : builtin_models()) {
+    ASSERT_GT(info->num_params, 0) << info->name;
+    for (int i = 0; i < info->num_params; ++i) {
+      const auto& p = info->params[i];
+      EXPECT_TRUE(std::isfinite(p.default_value)) << info->name << "." << p.name;
+      EXPECT_TRUE(p.admits(p.default_value))
+          << info->name << "." << p.name << " = " << p.default_value << " outside " << format_range(p);
+      EXPECT_EQ(ModelInstance(*info).param_range_error(i, p.default_value), "") << p.name;
+      EXPECT_LT(p.min_value, p.max_value) << p.name;
+      // an infinite end is never part of the range, a finite one only when it says so
+      EXPECT_TRUE(!std::isinf(p.min_value) || p.min_exclusive) << p.name;
+      EXPECT_TRUE(!std::isinf(p.max_value) || p.max_exclusive) << p.name;
+      EXPECT_EQ(p.admits(p.min_value), !p.min_exclusive) << p.name;
+      EXPECT_EQ(p.admits(p.max_value), !p.max_exclusive) << p.name;
+      EXPECT_FALSE(p.admits(std::nan(""))) << p.name;
+    }
+  }
+}
+
+TEST(ParamRanges, PhysicalQuantitiesHaveTheirPhysicalRanges) {
+  const auto& info = *find_model("plant");
+  const ModelInstance m(info);
+  auto range = [&](const char* name) { return format_range(info.params[m.require_param(name)]); };
+  EXPECT_EQ(range("chassis_mass_kg"), "(0, inf)");
+  EXPECT_EQ(range("oil_bulk_modulus_Pa"), "(0, inf)");  // divides the pressure rates
+  EXPECT_EQ(range("tank_pressure_Pa"), "[0, inf)");
+  EXPECT_EQ(range("pump_volumetric_efficiency"), "(0, 1]");
+  EXPECT_EQ(range("valve_overlap"), "[0, 1)");  // at 1 a valve would never open
+  EXPECT_EQ(range("boom_min_rad"), "[-3.1416, 3.1416]");
+  EXPECT_EQ(range("slew_bearing_x_m"), "(-inf, inf)");
+}
+
+TEST(ParamRanges, OutOfRangeOverridesAreRefusedNamingKeyValueAndRange) {
+  ModelInstance m(*find_model("plant"));
+  const int boom = m.require_param("boom_mass_kg");
+  EXPECT_EQ(m.param_range_error(boom, 0.0), "boom_mass_kg = 0 kg is outside its range (0, inf) kg");
+  EXPECT_EQ(m.param_range_error(boom, 600.5), "");
+  EXPECT_EQ(m.param_range_error(m.require_param("valve_overlap"), 1.0),
+            "valve_overlap = 1 is outside its range [0, 1)");  // dimensionless: no unit
+  EXPECT_EQ(m.param_range_error(m.require_param("pump_pressure_setpoint_Pa"), -1.0),
+            "pump_pressure_setpoint_Pa = -1 Pa is outside its range [0, inf) Pa");
+  EXPECT_NE(m.param_range_error(boom, std::nan("")), "");
+  EXPECT_NE(m.param_range_error(boom, std::numeric_limits<double>::infinity()), "");
+  // set_param refuses and leaves the value as it was
+  const double before = m.params()[static_cast<size_t>(boom)];
+  try {
+    m.set_param("boom_mass_kg", -3.0);
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "model 'plant': boom_mass_kg = -3 kg is outside its range (0, inf) kg");
+  }
+  EXPECT_EQ(m.params()[static_cast<size_t>(boom)], before);
+  m.set_param("boom_mass_kg", 650.0);
+  EXPECT_EQ(m.params()[static_cast<size_t>(boom)], 650.0);
 }
 
 TEST(ModelInstance, RawAndStructEntryPointsAgree) {
