@@ -77,6 +77,7 @@ def build(repo):
               source_files=["codegen_in/arm_controller/model.py", "codegen_in/arm_controller/controller.yaml",
                             "codegen_in/plant/arm_road_maintenance.yaml", "codegen_in/plant/hydraulics.yaml"],
               kind="discrete", sample_time_s=0.001, drop_unused_params=True)
+    m.index_set("joint", JOINTS)
     p = m.p
     I = m.input
     cmd = {"reach": I("cmd_reach_mps", "m/s", "commanded tool-tip speed away from the slew axis (arm plane)"),

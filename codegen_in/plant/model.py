@@ -56,6 +56,7 @@ def build(repo):
                             "codegen_in/vehicle/model.py", "codegen_in/vehicle/truck_12t.yaml",
                             "codegen_in/plant/arm_road_maintenance.yaml", "codegen_in/plant/hydraulics.yaml"],
               solver="ode4", step_s=0.0005)
+    m.index_set("joint", JOINTS)
     p = m.p
     arm_mass = sum(p(f"{j}_mass_kg") for j in ("slew",) + CYLINDERS)
     veh = Vehicle(m, sprung_extra=(arm_mass, p("slew_bearing_x_m")))

@@ -60,6 +60,7 @@ class Vehicle:
         """sprung_extra: (mass, x) of further sprung mass carried by the chassis at chassis x
         (the arm), included in the design position's static spring and tire loads."""
         self.m = m
+        m.index_set("wheel", [w for w, _, _ in WHEELS])
         self.potentials = []  # potential energies of the conservative elements, for the energy output
         p = m.p
         self.g = p("gravity_mps2")

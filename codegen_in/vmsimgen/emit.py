@@ -889,7 +889,84 @@ def emit_model(model):
     md += [f"| {i} | `{s.name}` | {_num(s.default)} | {s.range.text()} | {s.unit} | {s.description} | {s.source} |"
            for i, s in enumerate(model.params)] + [""]
     d = model.name
-    return {f"{d}/{d}.h": "\n".join(h), f"{d}/{d}.cpp": "\n".join(cpp), f"{d}/SIGNALS.md": "\n".join(md)}
+    return {f"{d}/{d}.h": "\n".join(h), f"{d}/{d}.cpp": "\n".join(cpp), f"{d}/SIGNALS.md": "\n".join(md),
+            f"{d}/{d}_signals.h": emit_signals(model)}
+
+
+_CXX_KEYWORDS = frozenset("""alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t
+char16_t char32_t class compl concept const consteval constexpr constinit const_cast continue co_await co_return
+co_yield decltype default delete do double dynamic_cast else enum explicit export extern false float for friend goto
+if inline int long mutable namespace new noexcept not not_eq nullptr operator or or_eq private protected public
+register reinterpret_cast requires return short signed sizeof static static_assert static_cast struct switch
+template this thread_local throw true try typedef typeid typename union unsigned using virtual void volatile wchar_t
+while xor xor_eq""".split())
+
+# The kinds of names in <model>_signals.h: (namespace, what, the model's list of them)
+_SIGNAL_KINDS = (("state", "states", "states"), ("in", "inputs", "inputs"), ("out", "outputs", "outputs"),
+                 ("param", "parameters", "params"))
+
+
+def signal_families(model, names):
+    """Families among `names`: for each index set (set, members) and each name in which the first
+    member stands as whole words (joint_slew_rad), the names with each member in its place, when
+    all exist. Returns [(family name, pattern, [names in member order])], e.g. ("joint_rad",
+    "joint_{joint}_rad", [...]); the family's name is the pattern without the member."""
+    have = set(names)
+    out, seen = [], set()
+    for set_name, members in model.index_sets:
+        first = members[0].split("_")
+        for n in names:
+            words = n.split("_")
+            for i in range(len(words) - len(first) + 1):
+                if words[i:i + len(first)] != first:
+                    continue
+                head, tail = words[:i], words[i + len(first):]
+                family = ["_".join(head + m.split("_") + tail) for m in members]
+                fname = "_".join(head + tail)
+                if not fname or not all(f in have for f in family) or (fname, tuple(family)) in seen:
+                    continue
+                seen.add((fname, tuple(family)))
+                out.append((fname, "_".join(head + ["{" + set_name + "}"] + tail), family))
+    return out
+
+
+def emit_signals(model):
+    """<model>_signals.h: a constexpr std::string_view per state, input, output and parameter name,
+    and arrays of the families the model's index sets define."""
+    ns = f"vmsim::gen::{model.name}::signals"
+    h = [banner(model), "#pragma once", "", "#include <string_view>", "",
+         f"/// The names of model `{model.name}`'s signals as compile-time constants, so that hand-written code",
+         "/// naming one fails to compile when the model renames it: state::, in:: (inputs), out:: (outputs)",
+         "/// and param:: hold one constant per name, equal to its text (out::chassis_roll_rad is",
+         "/// \"chassis_roll_rad\"). Arrays list families of names that differ only in a member of an index set,",
+         "/// in the set's order (index:: lists the sets). Standalone: it needs only <string_view>.",
+         f"namespace {ns} {{", ""]
+    if model.index_sets:
+        h += ["/// The model's index sets: the members that families of names differ in, in order.", "namespace index {"]
+        for set_name, members in model.index_sets:
+            h.append(f"inline constexpr std::string_view {set_name}[] = {{{', '.join(_cstr(m) for m in members)}}};")
+        h += ["}  // namespace index", ""]
+    for space, what, attr in _SIGNAL_KINDS:
+        sigs = getattr(model, attr)
+        names = [s.name for s in sigs]
+        for n in names:
+            if n in _CXX_KEYWORDS:
+                raise ValueError(f"{model.name}: {what[:-1]} name {n!r} is a C++ keyword")
+        h += [f"/// The {what}, in declaration order.", f"namespace {space} {{"]
+        h += [f"inline constexpr std::string_view {s.name}{{{_cstr(s.name)}}};  ///< [{s.unit}] "
+              f"{s.description.rstrip(chr(92))}" for s in sigs]
+        fams = signal_families(model, names)
+        taken = set(names)
+        for fname, pattern, family in fams:
+            if fname in taken:
+                raise ValueError(f"{model.name}: the family {pattern} of {what} would be named {fname!r}, "
+                                 f"which is taken; rename the {what} or the index set")
+            taken.add(fname)
+            h.append(f"/// {pattern} for each {pattern[pattern.index('{') + 1:pattern.index('}')]}")
+            h.append(f"inline constexpr std::string_view {fname}[] = {{{', '.join(family)}}};")
+        h += [f"}}  // namespace {space}", ""]
+    h += [f"}}  // namespace {ns}", ""]
+    return "\n".join(h)
 
 
 class _NoLets:
@@ -1098,6 +1175,9 @@ def emit_common(models):
     files["MODELS.md"] = "\n".join([f"<!-- {GENERATOR}. GENERATED FILE: do NOT modify by hand. -->", "",
                                     "# Generated models", ""] +
                                    [f"- [`{m.name}`]({m.name}/SIGNALS.md): {m.description}" for m in models] +
+                                   ["", "Hand-written code names their signals through compile-time constants in "
+                                    "`<model>/<model>_signals.h`", "(`vmsim::gen::plant::signals::out::chassis_roll_rad`; "
+                                    "codegen_in/README.md, \"Signal-name constants\")."] +
                                    ["", "## Parameter ranges", "",
                                     "Every parameter declares the values it may take, in the `range` column of its model's "
                                     "parameter table:",

@@ -136,6 +136,7 @@ class Model:
         self.outputs = []
         self.lets = []  # (symbol, expr, unit, comment)
         self.lane_groups = []
+        self.index_sets = []  # (name, [member]): families of signal names in <model>_signals.h
         self.ders = {}  # state symbol -> expr
         self.initial = {}  # state symbol -> expr of parameters
         self.mech = None
@@ -182,6 +183,20 @@ class Model:
         g = LaneGroup(self, name, lanes, lane_names)
         self.lane_groups.append(g)
         return g
+
+    def index_set(self, name, members):
+        """Names a set of things the model has several of (the joints slew, boom, arm, tool). Every
+        family of states, inputs, outputs or parameters whose names differ only in the member
+        (joint_slew_rad ... joint_tool_rad) gets an array of those names in this order in the
+        generated <model>_signals.h (out::joint_rad), so hand-written code loops over them."""
+        if any(n == name for n, _ in self.index_sets):
+            raise ModelError(f"{self.name}: index set {name!r} declared twice")
+        if len(members) < 2 or len(set(members)) != len(members):
+            raise ModelError(f"{self.name}: index set {name!r} needs two or more distinct members, not {members}")
+        for mem in members:
+            if not mem.replace("_", "").isalnum() or not mem[0].isalpha() or mem != mem.strip("_"):
+                raise ModelError(f"{self.name}: index set {name!r}: bad member {mem!r}")
+        self.index_sets.append((name, list(members)))
 
     def next(self, state, expr):
         """Discrete models: the state's value at the next sample."""

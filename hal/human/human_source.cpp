@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "generated/plant/plant_signals.h"
+
 namespace vmsim::hal {
 
 HumanSource::HumanSource(const Config& config) : cfg_(config), rng_(config.seed) {
@@ -24,9 +26,15 @@ ChannelSet HumanSource::channels() const noexcept {
 
 std::vector<std::string> HumanSource::observed_signals() const {
   // Order of Obs. The preview reference: the hidden obstacle appears d_reveal ahead (road task).
-  return {"road.active",   "err.vehicle_lateral_m",    "err.heading_rad",
-          "err.steer_rad", "err.ee_lateral_preview_m", "joint_slew_rad",
-          "tool_reach_m",  "automation.design?"};
+  namespace out = gen::plant::signals::out;
+  return {"road.active",
+          "err.vehicle_lateral_m",
+          "err.heading_rad",
+          "err.steer_rad",
+          "err.ee_lateral_preview_m",
+          std::string(out::joint_slew_rad),
+          std::string(out::tool_reach_m),
+          "automation.design?"};
 }
 
 void HumanSource::observe(const double* values) noexcept {

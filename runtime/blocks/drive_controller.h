@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "generated/plant/plant_signals.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim {
@@ -25,14 +26,14 @@ class DriveController final : public Task {
   };
   struct Config {
     Mode mode = Mode::kPedals;
-    std::string reference = "speed_mps";            ///< reference name (ref.<name>) in speed mode
-    std::string speed_signal = "chassis_vx_B_mps";  ///< measured forward speed
-    double kp_Nm_per_mps = 4000.0;                  ///< [N m/(m/s)] total over the driven wheels
-    double ki_Nm_per_m = 800.0;                     ///< [N m/m]
-    double integral_limit_m = 20.0;                 ///< [m] anti-windup clamp of the integral
-    double max_drive_torque_Nm = 6000.0;            ///< [N m] total, split over the driven wheels
-    double min_drive_torque_Nm = -3000.0;           ///< [N m] total (engine braking)
-    double max_brake_torque_Nm = 4000.0;            ///< [N m] per wheel at full pedal
+    std::string reference = "speed_mps";  ///< reference name (ref.<name>) in speed mode
+    std::string speed_signal{gen::plant::signals::out::chassis_vx_B_mps};  ///< measured forward speed
+    double kp_Nm_per_mps = 4000.0;         ///< [N m/(m/s)] total over the driven wheels
+    double ki_Nm_per_m = 800.0;            ///< [N m/m]
+    double integral_limit_m = 20.0;        ///< [m] anti-windup clamp of the integral
+    double max_drive_torque_Nm = 6000.0;   ///< [N m] total, split over the driven wheels
+    double min_drive_torque_Nm = -3000.0;  ///< [N m] total (engine braking)
+    double max_brake_torque_Nm = 4000.0;   ///< [N m] per wheel at full pedal
     bool front_drive = false, rear_drive = true;
   };
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "generated/vehicle/vehicle_signals.h"
 #include "runtime/log/csv_log.h"
 #include "runtime/model/stepper.h"
 
@@ -53,25 +54,24 @@ ManeuverSummary run_vehicle_maneuver(const ManeuverOptions& opt) {
   m.reset();
   Stepper stepper(m, opt.method, opt.substeps);
 
-  const int i_steer = m.require_input("steering_wheel_angle_rad");
-  const int i_drive[2] = {m.require_input("drive_torque_rl_Nm"), m.require_input("drive_torque_rr_Nm")};
-  const char* brakes[4] = {"brake_torque_fl_Nm", "brake_torque_fr_Nm", "brake_torque_rl_Nm",
-                           "brake_torque_rr_Nm"};
+  namespace in = gen::vehicle::signals::in;
+  namespace out = gen::vehicle::signals::out;
+  const int i_steer = m.require_input(in::steering_wheel_angle_rad);
+  // rear-wheel drive: the wheels rl and rr (index::wheel is fl, fr, rl, rr)
+  const int i_drive[2] = {m.require_input(in::drive_torque_Nm[2]), m.require_input(in::drive_torque_Nm[3])};
   int i_brake[4];
-  for (int k = 0; k < 4; ++k) i_brake[k] = m.require_input(brakes[k]);
-  const int o_speed = m.require_output("chassis_vx_B_mps");
-  const int o_ay = m.require_output("chassis_ay_B_mps2");
-  const int o_roll = m.require_output("chassis_roll_rad");
-  const int o_pitch = m.require_output("chassis_pitch_rad");
-  const int o_x = m.require_output("chassis_x_W_m");
-  const int o_y = m.require_output("chassis_y_W_m");
-  const int o_yaw = m.require_output("chassis_yaw_rad");
-  const char* loads[4] = {"wheel_load_fl_N", "wheel_load_fr_N", "wheel_load_rl_N", "wheel_load_rr_N"};
-  const char* slips[4] = {"slip_x_fl", "slip_x_fr", "slip_x_rl", "slip_x_rr"};
+  for (int k = 0; k < 4; ++k) i_brake[k] = m.require_input(in::brake_torque_Nm[k]);
+  const int o_speed = m.require_output(out::chassis_vx_B_mps);
+  const int o_ay = m.require_output(out::chassis_ay_B_mps2);
+  const int o_roll = m.require_output(out::chassis_roll_rad);
+  const int o_pitch = m.require_output(out::chassis_pitch_rad);
+  const int o_x = m.require_output(out::chassis_x_W_m);
+  const int o_y = m.require_output(out::chassis_y_W_m);
+  const int o_yaw = m.require_output(out::chassis_yaw_rad);
   int o_load[4], o_slip[4];
   for (int k = 0; k < 4; ++k) {
-    o_load[k] = m.require_output(loads[k]);
-    o_slip[k] = m.require_output(slips[k]);
+    o_load[k] = m.require_output(out::wheel_load_N[k]);
+    o_slip[k] = m.require_output(out::slip_x[k]);
   }
 
   CsvLog log;

@@ -5,9 +5,14 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <initializer_list>
+#include <iterator>
+#include <span>
 #include <stdexcept>
+#include <string_view>
 
 #include "generated/all_models.h"
+#include "generated/plant/plant_signals.h"
 #include "runtime/blocks/operator_channels.h"
 #include "runtime/dds/commands.h"
 #include "runtime/dds/operator_msg.h"
@@ -33,11 +38,18 @@ void point(Seq& seq, std::vector<T>& storage) noexcept {
   seq._release = false;
 }
 
-const std::vector<std::string> kOdomSignals = {
-    "chassis_x_W_m",     "chassis_y_W_m",      "chassis_z_W_m",      "chassis_roll_rad",
-    "chassis_pitch_rad", "chassis_yaw_rad",    "chassis_vx_B_mps",   "chassis_vy_B_mps",
-    "chassis_vz_B_mps",  "chassis_wx_B_radps", "chassis_wy_B_radps", "chassis_wz_B_radps"};
+namespace out = gen::plant::signals::out;  // the vehicle's outputs carry the same names
+
+constexpr std::string_view kOdomNames[] = {
+    out::chassis_x_W_m,     out::chassis_y_W_m,      out::chassis_z_W_m,      out::chassis_roll_rad,
+    out::chassis_pitch_rad, out::chassis_yaw_rad,    out::chassis_vx_B_mps,   out::chassis_vy_B_mps,
+    out::chassis_vz_B_mps,  out::chassis_wx_B_radps, out::chassis_wy_B_radps, out::chassis_wz_B_radps};
+const std::vector<std::string> kOdomSignals(std::begin(kOdomNames), std::end(kOdomNames));
 constexpr int kActuatorValues = 7;  // p_A, p_B, Q_A, Q_B, valve, valve_cmd, power
+
+void append(std::vector<std::string>& names, std::span<const std::string_view> more) {
+  for (const auto n : more) names.emplace_back(n);
+}
 
 }  // namespace
 
@@ -114,9 +126,9 @@ void PublishTask::connect(const SignalBus& bus) {
   };
 
   std::vector<std::string> names;
-  for (const char* j : kJoints) names.push_back(std::string("joint_") + j + "_rad");
-  for (const char* j : kJoints) names.push_back(std::string("joint_") + j + "_rate_radps");
-  for (const char* j : kJoints) names.push_back(std::string(j) + "_joint_torque_Nm");
+  append(names, out::joint_rad);
+  append(names, out::joint_rate_radps);
+  append(names, out::joint_torque_Nm);
   joints_ = add_topic("joint_states", names, {});
   odom_ = add_topic("odom", kOdomSignals, {});
   if (wanted("tf")) {
@@ -133,10 +145,10 @@ void PublishTask::connect(const SignalBus& bus) {
         odom_ = add_topic("odom_for_tf", kOdomSignals, {}, true);
         enabled_.pop_back();
       }
-      arm_tf_ = joints_ >= 0 || bus.find("joint_slew_rad") >= 0;
+      arm_tf_ = joints_ >= 0 || bus.find(out::joint_slew_rad) >= 0;
       if (arm_tf_ && joints_ < 0) {
         std::vector<std::string> q;
-        for (const char* j : kJoints) q.push_back(std::string("joint_") + j + "_rad");
+        append(q, out::joint_rad);
         joints_ = add_topic("joints_for_tf", q, {}, true);
         enabled_.pop_back();
       }
@@ -144,14 +156,16 @@ void PublishTask::connect(const SignalBus& bus) {
   }
   clock_ = wanted("clock");
   if (clock_) enabled_.emplace_back("clock");
-  names = {"p_supply_Pa", "pump_flow_m3ps", "relief_flow_m3ps", "pump_motor_speed_radps"};
+  names.clear();
+  append(names, std::initializer_list<std::string_view>{out::p_supply_Pa, out::pump_flow_m3ps,
+                                                        out::relief_flow_m3ps, out::pump_motor_speed_radps});
   std::vector<bool> optional(4, false);
-  for (const char* j : kJoints) {
-    const std::string s(j);
-    for (const auto& n : {"p_A_" + s + "_Pa", "p_B_" + s + "_Pa", "Q_A_" + s + "_m3ps", "Q_B_" + s + "_m3ps",
-                          "valve_" + s, "valve_cmd_" + s, "hydraulic_power_" + s + "_W"}) {
-      names.push_back(n);
-      optional.push_back(n.rfind("valve_cmd_", 0) == 0);  // a plant input: on the bus only with a controller
+  namespace in = gen::plant::signals::in;
+  for (size_t j = 0; j < kJoints.size(); ++j) {
+    for (const auto n : {out::p_A_Pa[j], out::p_B_Pa[j], out::Q_A_m3ps[j], out::Q_B_m3ps[j], out::valve[j],
+                         in::valve_cmd[j], out::hydraulic_power_W[j]}) {
+      names.emplace_back(n);
+      optional.push_back(n == in::valve_cmd[j]);  // a plant input: on the bus only with a controller
     }
   }
   hydraulics_ = add_topic("hydraulics", names, optional);

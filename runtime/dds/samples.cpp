@@ -2,9 +2,24 @@
 
 #include <cmath>
 
+#include "generated/plant/plant_signals.h"
 #include "generated/vmsim_model.h"
 
 namespace vmsim::dds {
+
+namespace {
+namespace param = gen::plant::signals::param;
+
+constexpr bool joints_are_the_plants() {
+  const auto& joint = gen::plant::signals::index::joint;
+  if (std::size(joint) != kJoints.size()) return false;
+  for (size_t j = 0; j < kJoints.size(); ++j) {
+    if (joint[j] != kJoints[j]) return false;
+  }
+  return true;
+}
+static_assert(joints_are_the_plants(), "the published joints must be the plant's joints, in order");
+}  // namespace
 
 Time to_time(double t_s) noexcept {
   double sec = std::floor(t_s);
@@ -48,7 +63,7 @@ std::array<double, 3> rotate(const Quat& q, const std::array<double, 3>& v) noex
 }
 
 bool ArmGeometry::from_model(const gen::ModelInfo& info) {
-  auto param = [&](std::string_view name, double& out) {
+  auto get = [&](std::string_view name, double& out) {
     for (int i = 0; i < info.num_params; ++i) {
       if (name == info.params[i].name) {
         out = info.params[i].default_value;
@@ -57,14 +72,14 @@ bool ArmGeometry::from_model(const gen::ModelInfo& info) {
     }
     return false;
   };
-  bool ok = param("slew_bearing_x_m", slew_bearing_m[0]) && param("slew_bearing_y_m", slew_bearing_m[1]) &&
-            param("slew_bearing_z_m", slew_bearing_m[2]) &&
-            param("boom_pivot_radius_m", boom_pivot_radius_m) &&
-            param("boom_pivot_height_m", boom_pivot_height_m) && param("boom_length_m", boom_length_m) &&
-            param("arm_length_m", arm_length_m) && param("tool_length_m", tool_length_m);
+  bool ok =
+      get(param::slew_bearing_x_m, slew_bearing_m[0]) && get(param::slew_bearing_y_m, slew_bearing_m[1]) &&
+      get(param::slew_bearing_z_m, slew_bearing_m[2]) &&
+      get(param::boom_pivot_radius_m, boom_pivot_radius_m) &&
+      get(param::boom_pivot_height_m, boom_pivot_height_m) && get(param::boom_length_m, boom_length_m) &&
+      get(param::arm_length_m, arm_length_m) && get(param::tool_length_m, tool_length_m);
   for (size_t j = 0; j < kJoints.size() && ok; ++j) {
-    ok = param(std::string(kJoints[j]) + "_min_rad", limits_rad[j][0]) &&
-         param(std::string(kJoints[j]) + "_max_rad", limits_rad[j][1]);
+    ok = get(param::min_rad[j], limits_rad[j][0]) && get(param::max_rad[j], limits_rad[j][1]);
   }
   return ok;
 }

@@ -18,7 +18,8 @@ namespace vmsim::dds {
 
 using Time = builtin_interfaces_msg_dds__Time_;
 
-/// The arm's joints, in JointState / Hydraulics order.
+/// The arm's joints, in JointState / Hydraulics order: the plant's joints (samples.cpp checks it
+/// against gen::plant::signals::index::joint at compile time).
 inline constexpr std::array<const char*, 4> kJoints = {"slew", "boom", "arm", "tool"};
 
 /// A simulated time as a ROS builtin_interfaces/Time (floor to whole seconds, nanoseconds in [0, 1e9)).

@@ -489,8 +489,8 @@ int bench(const BenchOptions& o, std::FILE* out) {
     const dds_entity_t ws = dds_create_waitset(pp->handle());
     dds_waitset_attach(ws, dds_create_readcondition(rd, DDS_ANY_STATE), 0);
     // a JointState as vmsim publishes it: 4 joints
-    char* names[4] = {const_cast<char*>("slew"), const_cast<char*>("boom"), const_cast<char*>("arm"),
-                      const_cast<char*>("tool")};
+    char* names[4] = {const_cast<char*>(kJoints[0]), const_cast<char*>(kJoints[1]),
+                      const_cast<char*>(kJoints[2]), const_cast<char*>(kJoints[3])};
     double pos[4] = {0.1, 0.2, 0.3, 0.4}, vel[4] = {0, 0, 0, 0}, eff[4] = {1, 2, 3, 4};
     sensor_msgs_msg_dds__JointState_ m{};
     m.header.frame_id = const_cast<char*>("base_link");

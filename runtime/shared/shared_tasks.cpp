@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+
+#include "generated/plant/plant_signals.h"
 
 namespace vmsim::shared {
 
@@ -31,9 +34,11 @@ void RoadTask::declare(SignalBus& bus) {
 }
 
 void RoadTask::connect(const SignalBus& bus) {
-  const char* names[kNumIn] = {"wheel_centre_rl_x_W_m", "wheel_centre_rl_y_W_m",   "wheel_centre_rr_x_W_m",
-                               "wheel_centre_rr_y_W_m", "chassis_yaw_rad",         "tool_tip_x_W_m",
-                               "tool_tip_y_W_m",        "road_wheel_angle_fl_rad", "road_wheel_angle_fr_rad"};
+  namespace out = gen::plant::signals::out;
+  const std::string_view names[kNumIn] = {
+      out::wheel_centre_rl_x_W_m, out::wheel_centre_rl_y_W_m,   out::wheel_centre_rr_x_W_m,
+      out::wheel_centre_rr_y_W_m, out::chassis_yaw_rad,         out::tool_tip_x_W_m,
+      out::tool_tip_y_W_m,        out::road_wheel_angle_fl_rad, out::road_wheel_angle_fr_rad};
   for (int i = 0; i < kNumIn; ++i) in_[static_cast<size_t>(i)] = bus.require(names[i], "road task");
 }
 
@@ -96,7 +101,7 @@ void AutomationTask::connect(const SignalBus& bus) {
   kappa_ = bus.require("road.kappa_1pm", "automation");
   dkappa_ = bus.require("road.dkappa_1pm2", "automation");
   ee_ = bus.require("err.ee_lateral_m", "automation");
-  speed_in_ = bus.require("chassis_vx_B_mps", "automation");
+  speed_in_ = bus.require(gen::plant::signals::out::chassis_vx_B_mps, "automation");
 }
 
 void AutomationTask::step(TaskIo& io) noexcept {

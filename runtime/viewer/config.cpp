@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "generated/arm_controller/arm_controller_signals.h"
+#include "generated/plant/plant_signals.h"
 #include "runtime/scenario/config_node.h"
 
 namespace vmsim::viewer {
@@ -14,7 +16,6 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kBar = 1e-5;
 constexpr double kLpm = 60000.0;  // m^3/s -> L/min
-constexpr const char* kJoints[] = {"slew", "boom", "arm", "tool"};
 
 }  // namespace
 
@@ -27,10 +28,13 @@ ViewerConfig default_config() {
   PlotSpec qd{"Joint velocities (dashed: desired)", "deg/s", {}};
   PlotSpec p{"Actuator pressures (A solid, B dashed)", "bar", {{"hyd.p_supply_pa", "supply", kBar, false}}};
   PlotSpec q{"Actuator flows into A", "L/min", {{"hyd.pump_flow_m3ps", "pump", kLpm, false}}};
-  for (const char* j : kJoints) {
-    const std::string s = j;
+  // the joints as the JointState topic names them (the plant's), and the arm controller's desired rates
+  const auto& joints = gen::plant::signals::index::joint;
+  for (size_t j = 0; j < std::size(joints); ++j) {
+    const std::string s(joints[j]);
     qd.series.push_back({"joint." + s + ".velocity_radps", s, kDeg, false});
-    qd.series.push_back({"rate_ref_" + s + "_radps", s + " des", kDeg, true});
+    qd.series.push_back(
+        {std::string(gen::arm_controller::signals::out::rate_ref_radps[j]), s + " des", kDeg, true});
     p.series.push_back({"hyd." + s + ".p_a_pa", s + " A", kBar, false});
     p.series.push_back({"hyd." + s + ".p_b_pa", s + " B", kBar, true});
     q.series.push_back({"hyd." + s + ".q_a_m3ps", s, kLpm, false});

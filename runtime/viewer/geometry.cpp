@@ -4,6 +4,7 @@
 #include <string>
 
 #include "generated/plant/plant.h"
+#include "generated/plant/plant_signals.h"
 
 namespace vmsim::viewer {
 
@@ -42,23 +43,24 @@ Geometry Geometry::plant_defaults() {
 
 bool Geometry::set_parameter(std::string_view name, double value) {
   struct Field {
-    const char* name;
+    std::string_view name;
     double Geometry::*member;
   };
-  static constexpr Field kFields[] = {{"wheelbase_m", &Geometry::wheelbase_m},
-                                      {"cog_to_front_axle_m", &Geometry::cog_to_front_axle_m},
-                                      {"cog_height_m", &Geometry::cog_height_m},
-                                      {"track_front_m", &Geometry::track_front_m},
-                                      {"track_rear_m", &Geometry::track_rear_m},
-                                      {"tire_radius_m", &Geometry::tire_radius_m},
-                                      {"slew_bearing_x_m", &Geometry::slew_bearing_x_m},
-                                      {"slew_bearing_y_m", &Geometry::slew_bearing_y_m},
-                                      {"slew_bearing_z_m", &Geometry::slew_bearing_z_m},
-                                      {"boom_pivot_radius_m", &Geometry::boom_pivot_radius_m},
-                                      {"boom_pivot_height_m", &Geometry::boom_pivot_height_m},
-                                      {"boom_length_m", &Geometry::boom_length_m},
-                                      {"arm_length_m", &Geometry::arm_length_m},
-                                      {"tool_length_m", &Geometry::tool_length_m}};
+  namespace param = gen::plant::signals::param;
+  static constexpr Field kFields[] = {{param::wheelbase_m, &Geometry::wheelbase_m},
+                                      {param::cog_to_front_axle_m, &Geometry::cog_to_front_axle_m},
+                                      {param::cog_height_m, &Geometry::cog_height_m},
+                                      {param::track_front_m, &Geometry::track_front_m},
+                                      {param::track_rear_m, &Geometry::track_rear_m},
+                                      {param::tire_radius_m, &Geometry::tire_radius_m},
+                                      {param::slew_bearing_x_m, &Geometry::slew_bearing_x_m},
+                                      {param::slew_bearing_y_m, &Geometry::slew_bearing_y_m},
+                                      {param::slew_bearing_z_m, &Geometry::slew_bearing_z_m},
+                                      {param::boom_pivot_radius_m, &Geometry::boom_pivot_radius_m},
+                                      {param::boom_pivot_height_m, &Geometry::boom_pivot_height_m},
+                                      {param::boom_length_m, &Geometry::boom_length_m},
+                                      {param::arm_length_m, &Geometry::arm_length_m},
+                                      {param::tool_length_m, &Geometry::tool_length_m}};
   if (!std::isfinite(value)) return false;
   for (const Field& f : kFields) {
     if (name == f.name) {

@@ -207,6 +207,64 @@ class Models(unittest.TestCase):
         self.assertEqual(build(), build())
 
 
+class SignalConstants(unittest.TestCase):
+    def model(self):
+        m = Model("t", "test", [write(GOOD)], ["x"])
+        m.index_set("side", ["left", "right"])
+        k, mass = m.p("stiffness_npm"), m.p("mass_kg")
+        xs = [m.state(f"x_{side}_m", "m", "position", initial=1) for side in ("left", "right")]
+        for x in xs:
+            m.der(x, -k / mass * x)
+        m.input("force_left_N", "N", "push")
+        m.output("gap_m", "m", "distance", xs[0] - xs[1])
+        for side, x in zip(("left", "right"), xs):
+            m.output(f"x_{side}_m", "m", "position", x)
+        return m
+
+    def test_constants_and_families_compile_standalone(self):
+        if shutil.which("g++") is None:
+            self.fail("g++ is needed to compile the generated code (ci/setup installs it)")
+        text = emit.emit_model(self.model())["t/t_signals.h"]
+        self.assertIn("#include <string_view>", text)
+        self.assertNotIn('#include "', text)
+        self.assertIn('inline constexpr std::string_view gap_m{"gap_m"};', text)
+        self.assertIn("inline constexpr std::string_view x_m[] = {x_left_m, x_right_m};", text)
+        self.assertNotIn("force_N[]", text)  # a family needs every member
+        main = textwrap.dedent("""\
+            #include "t/t_signals.h"
+            namespace s = vmsim::gen::t::signals;
+            static_assert(s::out::gap_m == "gap_m" && s::in::force_left_N == "force_left_N");
+            static_assert(s::state::x_m[1] == "x_right_m" && s::out::x_m[0] == s::out::x_left_m);
+            static_assert(s::param::mass_kg == "mass_kg" && s::index::side[1] == "right");
+            static_assert(std::size(s::out::x_m) == std::size(s::index::side));
+            int main() { return 0; }
+            """)
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "t"))
+            with open(os.path.join(d, "t", "t_signals.h"), "w") as f:
+                f.write(text)
+            with open(os.path.join(d, "main.cpp"), "w") as f:
+                f.write(main)
+            subprocess.run(["g++", "-std=c++20", "-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Werror",
+                            "-fsyntax-only", "-I", d, os.path.join(d, "main.cpp")], check=True)
+
+    def test_a_family_named_like_a_signal_is_refused(self):
+        m = self.model()
+        m.output("x_m", "m", "taken", m.p("mass_kg") * 0)
+        with self.assertRaisesRegex(ValueError, "x_\\{side\\}_m .* 'x_m', which is taken"):
+            emit.emit_model(m)
+
+    def test_bad_index_sets_are_refused(self):
+        m = Model("t", "test", [write(GOOD)], ["x"])
+        with self.assertRaisesRegex(ModelError, "two or more distinct"):
+            m.index_set("one", ["a"])
+        with self.assertRaisesRegex(ModelError, "bad member"):
+            m.index_set("bad", ["a", "b c"])
+        m.index_set("side", ["l", "r"])
+        with self.assertRaisesRegex(ModelError, "twice"):
+            m.index_set("side", ["a", "b"])
+
+
 LANES = ("a", "b", "c")  # three lanes: the vector's fourth is padding
 
 

@@ -7,8 +7,11 @@
 #include <limits>
 #include <string>
 
+#include "arm_controller/arm_controller_signals.h"
+#include "plant/plant_signals.h"
 #include "runtime/model/stepper.h"
 #include "vehicle/vehicle.h"
+#include "vehicle/vehicle_signals.h"
 
 namespace vmsim {
 namespace {
@@ -112,6 +115,29 @@ TEST(ParamRanges, OutOfRangeOverridesAreRefusedNamingKeyValueAndRange) {
   EXPECT_EQ(m.params()[static_cast<size_t>(boom)], before);
   m.set_param("boom_mass_kg", 650.0);
   EXPECT_EQ(m.params()[static_cast<size_t>(boom)], 650.0);
+}
+
+TEST(SignalConstants, NameTheModelsSignalsInTheirIndexSetsOrder) {
+  namespace ps = gen::plant::signals;
+  const ModelInstance m(*find_model("plant"));
+  ASSERT_EQ(std::size(ps::index::joint), 4u);
+  for (size_t j = 0; j < std::size(ps::index::joint); ++j) {
+    const std::string joint(ps::index::joint[j]);
+    EXPECT_EQ(ps::out::joint_rad[j], "joint_" + joint + "_rad");
+    EXPECT_EQ(ps::out::joint_torque_Nm[j], joint + "_joint_torque_Nm");
+    EXPECT_EQ(ps::param::min_rad[j], joint + "_min_rad");
+    EXPECT_GE(m.output_index(ps::out::joint_rad[j]), 0);
+    EXPECT_GE(m.state_index(ps::state::joint_rad[j]), 0);
+    EXPECT_GE(m.input_index(ps::in::valve_cmd[j]), 0);
+    EXPECT_GE(m.param_index(ps::param::max_rad[j]), 0);
+  }
+  for (size_t w = 0; w < std::size(ps::index::wheel); ++w)
+    EXPECT_EQ(gen::vehicle::signals::out::wheel_load_N[w],
+              "wheel_load_" + std::string(ps::index::wheel[w]) + "_N");
+  EXPECT_EQ(m.output_index(ps::out::chassis_vx_B_mps), m.output_index("chassis_vx_B_mps"));
+  EXPECT_EQ(m.param_index(ps::param::boom_mass_kg), m.param_index("boom_mass_kg"));
+  static_assert(gen::arm_controller::signals::out::valve_cmd_boom == ps::in::valve_cmd_boom,
+                "the controller's outputs feed the plant's inputs by name");
 }
 
 TEST(ModelInstance, RawAndStructEntryPointsAgree) {
