@@ -55,6 +55,7 @@ using UpdateFn = void (*)(double t, const double* x, const double* u, const doub
 using DerivedFn = void (*)(double* p) noexcept;
 using OutputsDxFn = void (*)(double t, const double* x, const double* u, const double* p, const double* dx,
                              double* y) noexcept;
+using StepFn = void (*)(double t, double* x, const double* u, const double* p, double* y) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -89,6 +90,11 @@ struct ModelInfo {
   /// Continuous models: outputs from derivatives dx already evaluated at (t, x, u), e.g. the first
   /// Runge-Kutta stage of the next step (nullptr for discrete models).
   OutputsDxFn outputs_dx;
+  /// Continuous models: one base step of baked_step_s with the baked-in solver, the model's own
+  /// step() on arrays. Writes the outputs at (t, x) into y (unless y is nullptr) from the first
+  /// stage's derivatives, then advances x in place to t + baked_step_s with u held; non-finite
+  /// states stay in x for the caller to diagnose (nullptr for discrete models).
+  StepFn step_raw;
 };
 
 namespace detail {

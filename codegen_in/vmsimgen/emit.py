@@ -748,6 +748,7 @@ def emit_model(model):
               "void derivatives(const Model& m, States& dX) noexcept;",
               f"/// One base step with the baked-in {model.solver} at kBakedStep_s: outputs at t, then the states",
               "/// advance to t + h with U held. Sets error_status and stops advancing when a state turns non-finite.",
+              "/// It is step_raw() on a copy of the states.",
               "void step(Model& m) noexcept;"]
     h += ["/// Nothing to release; present for the Embedded Coder life cycle.",
           "void terminate(Model& m) noexcept;", "",
@@ -762,7 +763,11 @@ def emit_model(model):
     if not discrete:
         h += ["/// Outputs when the derivatives dx at (t, x, u) are at hand (saves evaluating them again).",
               "void outputs_dx_raw(double t, const double* x, const double* u, const double* p, const double* dx,",
-              "                    double* y) noexcept;"]
+              "                    double* y) noexcept;",
+              f"/// One base step of kBakedStep_s with the baked-in {model.solver}: y (unless nullptr) the outputs at",
+              "/// (t, x) from the first stage's derivatives, then x advanced in place to t + kBakedStep_s with u",
+              "/// held. Non-finite states are left in x for the caller to diagnose.",
+              "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;"]
     h += [""]
     h += rb_decl + ([""] if rb_decl else [])
     h += ["/// Names, units and descriptions of every signal and parameter, and the entry points.",
@@ -789,31 +794,36 @@ def emit_model(model):
     else:
         A, bt, c = TABLEAUS[model.solver]
         st = len(bt)
-        step_lines = ["void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;",
-                      "  const double h = kBakedStep_s;", "  const double t = m.t_s;",
-                      "  double* x = reinterpret_cast<double*>(&m.X);",
-                      "  const double* u = reinterpret_cast<const double*>(&m.U);",
-                      "  const double* p = reinterpret_cast<const double*>(&m.P);",
-                      f"  double k[{st}][kNumStates];", "  double xs[kNumStates];"]
+        step_lines = ["void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept {",
+                      "  const double h = kBakedStep_s;", f"  double k[{st}][kNumStates];"]
+        if st > 1:
+            step_lines.append("  double xs[kNumStates];")
         for i in range(st):
             if i == 0:
                 step_lines += ["  derivatives_raw(t, x, u, p, k[0]);",
                                "  // outputs at t from the first stage's derivatives (no second evaluation)",
-                               "  outputs_dx_raw(t, x, u, p, k[0], reinterpret_cast<double*>(&m.Y));"]
+                               "  if (y != nullptr) outputs_dx_raw(t, x, u, p, k[0], y);"]
                 continue
             terms = " + ".join(f"{cxx(sp.sympify(a))} * k[{j}][i]" for j, a in enumerate(A[i - 1]) if a != 0)
             step_lines.append(f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});")
             step_lines.append(f"  derivatives_raw(t + {cxx(sp.sympify(c[i]))} * h, xs, u, p, k[{i}]);")
         terms = " + ".join(f"{cxx(sp.sympify(bb))} * k[{j}][i]" for j, bb in enumerate(bt) if bb != 0)
-        step_lines += [f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});",
+        step_lines += [f"  for (int i = 0; i < kNumStates; ++i) x[i] = x[i] + h * ({terms});", "}", "",
+                       "void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;",
+                       "  double x[kNumStates];",
+                       "  const double* x0 = reinterpret_cast<const double*>(&m.X);",
+                       "  for (int i = 0; i < kNumStates; ++i) x[i] = x0[i];",
+                       "  step_raw(m.t_s, x, reinterpret_cast<const double*>(&m.U), reinterpret_cast<const double*>(&m.P),",
+                       "           reinterpret_cast<double*>(&m.Y));",
                        "  for (int i = 0; i < kNumStates; ++i) {",
-                       "    if (!std::isfinite(xs[i])) {",
+                       "    if (!std::isfinite(x[i])) {",
                        "      m.error_status = \"non-finite state\";",
                        "      return;",
                        "    }",
                        "  }",
-                       "  for (int i = 0; i < kNumStates; ++i) x[i] = xs[i];",
-                       "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * h;", "}"]
+                       "  double* xm = reinterpret_cast<double*>(&m.X);",
+                       "  for (int i = 0; i < kNumStates; ++i) xm[i] = x[i];",
+                       "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * kBakedStep_s;", "}"]
 
     cpp = [banner(model), f'#include "{model.name}/{model.name}.h"', "", "#include <algorithm>", "#include <cmath>",
            ""] + (['#include "vmsim_lanes.h"', ""] if model.lane_groups else []) + [f"namespace {ns} {{", "", "namespace {", ""]
@@ -870,6 +880,7 @@ def emit_model(model):
             "      &update_raw," if discrete else "      nullptr,",
             "      kNumParamSlots,", "      &update_derived_raw,",
             "      nullptr," if discrete else "      &outputs_dx_raw,",
+            "      nullptr," if discrete else "      &step_raw,",
             "  };", "  return kInfo;", "}",
             "", f"}}  // namespace {ns}", ""]
 
@@ -1028,6 +1039,7 @@ using UpdateFn = void (*)(double t, const double* x, const double* u, const doub
 using DerivedFn = void (*)(double* p) noexcept;
 using OutputsDxFn = void (*)(double t, const double* x, const double* u, const double* p, const double* dx,
                              double* y) noexcept;
+using StepFn = void (*)(double t, double* x, const double* u, const double* p, double* y) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -1062,6 +1074,11 @@ struct ModelInfo {
   /// Continuous models: outputs from derivatives dx already evaluated at (t, x, u), e.g. the first
   /// Runge-Kutta stage of the next step (nullptr for discrete models).
   OutputsDxFn outputs_dx;
+  /// Continuous models: one base step of baked_step_s with the baked-in solver, the model's own
+  /// step() on arrays. Writes the outputs at (t, x) into y (unless y is nullptr) from the first
+  /// stage's derivatives, then advances x in place to t + baked_step_s with u held; non-finite
+  /// states stay in x for the caller to diagnose (nullptr for discrete models).
+  StepFn step_raw;
 };
 
 namespace detail {

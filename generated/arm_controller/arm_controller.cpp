@@ -844,6 +844,7 @@ const ModelInfo& info() noexcept {
       kNumParamSlots,
       &update_derived_raw,
       nullptr,
+      nullptr,
   };
   return kInfo;
 }

@@ -2724,34 +2724,39 @@ void derivatives(const Model& m, States& dX) noexcept {
                   reinterpret_cast<const double*>(&m.P), reinterpret_cast<double*>(&dX));
 }
 
-void step(Model& m) noexcept {
-  if (m.error_status != nullptr) return;
+void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept {
   const double h = kBakedStep_s;
-  const double t = m.t_s;
-  double* x = reinterpret_cast<double*>(&m.X);
-  const double* u = reinterpret_cast<const double*>(&m.U);
-  const double* p = reinterpret_cast<const double*>(&m.P);
   double k[4][kNumStates];
   double xs[kNumStates];
   derivatives_raw(t, x, u, p, k[0]);
   // outputs at t from the first stage's derivatives (no second evaluation)
-  outputs_dx_raw(t, x, u, p, k[0], reinterpret_cast<double*>(&m.Y));
+  if (y != nullptr) outputs_dx_raw(t, x, u, p, k[0], y);
   for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * (0.5 * k[0][i]);
   derivatives_raw(t + 0.5 * h, xs, u, p, k[1]);
   for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * (0.5 * k[1][i]);
   derivatives_raw(t + 0.5 * h, xs, u, p, k[2]);
   for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * (1.0 * k[2][i]);
   derivatives_raw(t + 1.0 * h, xs, u, p, k[3]);
-  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ((1.0/6.0) * k[0][i] + (1.0/3.0) * k[1][i] + (1.0/3.0) * k[2][i] + (1.0/6.0) * k[3][i]);
+  for (int i = 0; i < kNumStates; ++i) x[i] = x[i] + h * ((1.0/6.0) * k[0][i] + (1.0/3.0) * k[1][i] + (1.0/3.0) * k[2][i] + (1.0/6.0) * k[3][i]);
+}
+
+void step(Model& m) noexcept {
+  if (m.error_status != nullptr) return;
+  double x[kNumStates];
+  const double* x0 = reinterpret_cast<const double*>(&m.X);
+  for (int i = 0; i < kNumStates; ++i) x[i] = x0[i];
+  step_raw(m.t_s, x, reinterpret_cast<const double*>(&m.U), reinterpret_cast<const double*>(&m.P),
+           reinterpret_cast<double*>(&m.Y));
   for (int i = 0; i < kNumStates; ++i) {
-    if (!std::isfinite(xs[i])) {
+    if (!std::isfinite(x[i])) {
       m.error_status = "non-finite state";
       return;
     }
   }
-  for (int i = 0; i < kNumStates; ++i) x[i] = xs[i];
+  double* xm = reinterpret_cast<double*>(&m.X);
+  for (int i = 0; i < kNumStates; ++i) xm[i] = x[i];
   ++m.tick;
-  m.t_s = static_cast<double>(m.tick) * h;
+  m.t_s = static_cast<double>(m.tick) * kBakedStep_s;
 }
 
 void terminate(Model& m) noexcept { (void)m; }
@@ -2781,6 +2786,7 @@ const ModelInfo& info() noexcept {
       kNumParamSlots,
       &update_derived_raw,
       &outputs_dx_raw,
+      &step_raw,
   };
   return kInfo;
 }

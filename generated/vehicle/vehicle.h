@@ -262,6 +262,7 @@ void outputs(Model& m) noexcept;
 void derivatives(const Model& m, States& dX) noexcept;
 /// One base step with the baked-in ode4 at kBakedStep_s: outputs at t, then the states
 /// advance to t + h with U held. Sets error_status and stops advancing when a state turns non-finite.
+/// It is step_raw() on a copy of the states.
 void step(Model& m) noexcept;
 /// Nothing to release; present for the Embedded Coder life cycle.
 void terminate(Model& m) noexcept;
@@ -275,6 +276,10 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
 /// Outputs when the derivatives dx at (t, x, u) are at hand (saves evaluating them again).
 void outputs_dx_raw(double t, const double* x, const double* u, const double* p, const double* dx,
                     double* y) noexcept;
+/// One base step of kBakedStep_s with the baked-in ode4: y (unless nullptr) the outputs at
+/// (t, x) from the first stage's derivatives, then x advanced in place to t + kBakedStep_s with u
+/// held. Non-finite states are left in x for the caller to diagnose.
+void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;
 
 /// Names, units and descriptions of every signal and parameter, and the entry points.
 const ModelInfo& info() noexcept;

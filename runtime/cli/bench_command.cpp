@@ -145,6 +145,10 @@ int run_bench(const BenchArgs& a) {
                  },
                  meth == Method::kRosenbrock ? std::max(1, n_calls / 10) : n_calls));
     }
+    if (info->step_raw != nullptr) {  // what `solver: baked` runs: its outputs from the first stage
+      m.reset();
+      report(std::string("baked ") + info->baked_solver, median_us([&] { m.baked_steps(1); }, n_calls));
+    }
     m.reset();
     report("outputs()", median_us([&] { m.compute_outputs(); }, n_calls));
   }

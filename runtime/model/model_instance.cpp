@@ -86,6 +86,13 @@ void ModelInstance::compute_outputs() noexcept {
   info_->outputs_fn(t_, x_.data(), u_.data(), p_.data(), y_.data());
 }
 
+void ModelInstance::baked_steps(int n) noexcept {
+  const double h = info_->baked_step_s, t0 = t_;
+  for (int k = 0; k < n; ++k)
+    info_->step_raw(t0 + k * h, x_.data(), u_.data(), p_.data(), k == 0 ? y_.data() : nullptr);
+  t_ = t0 + n * h;
+}
+
 void ModelInstance::derivatives(double t, const double* x, double* dx) noexcept {
   info_->derivatives(t, x, u_.data(), p_.data(), dx);
 }

@@ -48,6 +48,10 @@ class ModelInstance final : public OdeRhs {
   void reset() noexcept;
   /// Outputs from the current states, inputs and parameters.
   void compute_outputs() noexcept;
+  /// Continuous models: n base steps of the solver baked into the generated code
+  /// (ModelInfo::step_raw, baked_step_s each) from time(), with the outputs at time() from the first
+  /// step's first stage (no separate outputs call); time advances by n * baked_step_s.
+  void baked_steps(int n) noexcept;
 
   // OdeRhs: the model's own derivatives with the current inputs and parameters.
   int size() const noexcept override { return info_->num_states; }

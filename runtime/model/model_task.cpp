@@ -7,7 +7,10 @@
 namespace vmsim {
 
 ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, double period_s)
-    : model_(info), substeps_(solver.substeps), baked_(solver.baked) {
+    : model_(info),
+      substeps_(solver.substeps),
+      baked_(solver.baked),
+      discrete_(info.kind == gen::ModelKind::kDiscrete) {
   Method m = solver.method;
   bad_inputs_.resize(static_cast<size_t>(info.num_inputs));
   if (info.kind == gen::ModelKind::kDiscrete) {
@@ -19,6 +22,7 @@ ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, dou
       throw std::invalid_argument(os.str());
     }
     substeps_ = 1;
+    baked_ = false;
     x_next_.resize(static_cast<size_t>(info.num_states));
     return;
   }
@@ -27,6 +31,9 @@ ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, dou
     if (!bm) {
       throw std::invalid_argument(std::string("model '") + info.name + "': its baked-in solver '" +
                                   info.baked_solver + "' is not one the runtime can run");
+    }
+    if (info.step_raw == nullptr) {
+      throw std::invalid_argument(std::string("model '") + info.name + "' has no generated step (step_raw)");
     }
     m = *bm;
     const double ratio = period_s / info.baked_step_s;
@@ -41,7 +48,8 @@ ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, dou
     substeps_ = static_cast<int>(n);
   }
   if (substeps_ < 1) throw std::invalid_argument("substeps must be >= 1, got " + std::to_string(substeps_));
-  integrator_ = std::make_unique<Integrator>(m, model_.size());
+  method_ = m;
+  if (!baked_) integrator_ = std::make_unique<Integrator>(m, model_.size());
 }
 
 void ModelTask::connect_input(const std::string& input, const std::string& signal, double gain,
@@ -98,20 +106,23 @@ void ModelTask::step(TaskIo& io) noexcept {
     if (in_ids_[i] >= 0) u[i] = in_gain_[i] * io.read(in_ids_[i]) + in_offset_[i];
   }
   const double t0 = io.t_s();
-  model_.set_time(t0);
-  model_.compute_outputs();
-  const auto y = model_.outputs();
-  for (size_t i = 0; i < out_ids_.size(); ++i) io.write(out_ids_[i], y[i]);
   const double dt = io.period_s();
+  model_.set_time(t0);
   double* x = model_.states().data();
-  if (integrator_) {
+  if (baked_) {
+    model_.baked_steps(substeps_);  // the outputs at t0 come from the first step's first stage
+  } else if (integrator_) {
+    model_.compute_outputs();
     const double h = dt / substeps_;
     for (int k = 0; k < substeps_; ++k) integrator_->step(model_, t0 + k * h, h, x);
   } else {
+    model_.compute_outputs();
     const auto& info = model_.info();
     info.update(t0, x, u.data(), model_.param_slots().data(), x_next_.data());
     for (size_t i = 0; i < x_next_.size(); ++i) x[i] = x_next_[i];
   }
+  const auto y = model_.outputs();  // at t0
+  for (size_t i = 0; i < out_ids_.size(); ++i) io.write(out_ids_[i], y[i]);
   model_.set_time(t0 + dt);
   if (const int bad = model_.first_nonfinite_state(); bad >= 0) {
     bad_state_ = bad;

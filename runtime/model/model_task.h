@@ -20,7 +20,9 @@ struct SolverChoice {
 
 /// A generated model as a scheduler task. Each run, in Embedded Coder's order: read its inputs
 /// from the bus, compute and write its outputs at t, then advance the states to t + period
-/// (continuous models: integrate; discrete models: their update, once per sample time).
+/// (continuous models: integrate; discrete models: their update, once per sample time). With the
+/// baked solver the task calls the generated step (ModelInfo::step_raw) once per baked step, whose
+/// first stage also gives the outputs; otherwise the outputs, then the runtime's integrator.
 ///
 /// Outputs go on the bus under their own names (e.g. `chassis_vx_B_mps`). An input reads, in
 /// this order: the bus signal connect_input() named (times a gain, plus an offset), else a signal
@@ -49,9 +51,9 @@ class ModelTask final : public Task {
   void connect_input(const std::string& input, const std::string& signal, double gain = 1.0,
                      double offset = 0.0);
   /// A discrete model (update at its sample time) rather than a continuous one.
-  bool discrete() const noexcept { return integrator_ == nullptr; }
+  bool discrete() const noexcept { return discrete_; }
   /// Effective solver (after resolving `baked`); meaningless for discrete models.
-  Method method() const noexcept { return integrator_ ? integrator_->method() : Method::kEuler; }
+  Method method() const noexcept { return method_; }
   /// "rk4", "baked ode4", "discrete".
   std::string solver_name() const;
   int substeps() const noexcept { return substeps_; }
@@ -60,9 +62,11 @@ class ModelTask final : public Task {
 
  private:
   ModelInstance model_;
-  std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<Integrator> integrator_;  // the runtime's solver; none when baked or discrete
   int substeps_;
   bool baked_;
+  bool discrete_;
+  Method method_ = Method::kEuler;
   struct ExplicitInput {
     int input;
     std::string signal;

@@ -1,12 +1,18 @@
 // Step cost of the generated models: one derivatives() call, one RK4 step (four derivative
-// evaluations, the runtime integrator), the baked step() (outputs + RK4) and one outputs() call.
+// evaluations, the runtime integrator), the baked step() (outputs + RK4) and one outputs() call;
+// and one tick of the model as a scheduler task (ModelTask) with `solver: baked` (the generated
+// step_raw, its first stage shared with the outputs) against the runtime's RK4 (outputs, then
+// four stages): the cost of a plant tick in a scenario.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <memory>
 #include <vector>
 
 #include "plant/plant.h"
 #include "runtime/integrate/integrator.h"
+#include "runtime/model/model_task.h"
+#include "runtime/sched/scheduler.h"
 #include "vehicle/vehicle.h"
 
 namespace {
@@ -113,6 +119,32 @@ void outputs_bench(benchmark::State& state, M m) {
   }
 }
 
+// One 2 kHz tick of a scheduler running the model as its only task, started from `m`'s state
+// and inputs; the same trajectory for both solvers.
+template <typename M>
+void task_bench(benchmark::State& state, const vmsim::gen::ModelInfo& info, const M& m, bool baked) {
+  vmsim::SolverChoice solver;
+  solver.baked = baked;
+  vmsim::Scheduler s(2000.0);
+  auto task = std::make_unique<vmsim::ModelTask>(info, solver, 0.0005);
+  vmsim::ModelInstance& mi = task->model();
+  const double* x = reinterpret_cast<const double*>(&m.X);
+  const double* u = reinterpret_cast<const double*>(&m.U);
+  std::copy(x, x + info.num_states, mi.states().begin());
+  std::copy(u, u + info.num_inputs, mi.inputs().begin());
+  s.add(std::move(task), vmsim::TaskSpec{});
+  s.connect();
+  vmsim::MonotonicClock clock;
+  for (auto _ : state) {
+    if (s.tick(clock) != vmsim::Scheduler::TickResult::kOk) {
+      state.SkipWithError("the model failed");
+      break;
+    }
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(0.0005 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 void BM_VehicleDerivatives(benchmark::State& s) {
   derivatives_bench<veh::Model, veh::States>(s, vehicle_state());
 }
@@ -123,6 +155,10 @@ void BM_PlantDerivatives(benchmark::State& s) { derivatives_bench<pl::Model, pl:
 void BM_PlantRk4Step(benchmark::State& s) { rk4_bench<PlantNs>(s, plant_state(), pl::kBakedStep_s); }
 void BM_PlantBakedStep(benchmark::State& s) { baked_bench(s, plant_state(), pl::kBakedStep_s); }
 void BM_PlantOutputs(benchmark::State& s) { outputs_bench(s, plant_state()); }
+void BM_VehicleTaskBaked(benchmark::State& s) { task_bench(s, veh::info(), vehicle_state(), true); }
+void BM_VehicleTaskRk4(benchmark::State& s) { task_bench(s, veh::info(), vehicle_state(), false); }
+void BM_PlantTaskBaked(benchmark::State& s) { task_bench(s, pl::info(), plant_state(), true); }
+void BM_PlantTaskRk4(benchmark::State& s) { task_bench(s, pl::info(), plant_state(), false); }
 
 // The machine is shared: besides mean and median, the fastest repetition is what the code costs
 // when nothing else runs (run with --benchmark_repetitions=N).
@@ -137,6 +173,10 @@ VMSIM_BENCH(BM_PlantDerivatives);
 VMSIM_BENCH(BM_PlantRk4Step);
 VMSIM_BENCH(BM_PlantBakedStep);
 VMSIM_BENCH(BM_PlantOutputs);
+VMSIM_BENCH(BM_VehicleTaskBaked);
+VMSIM_BENCH(BM_VehicleTaskRk4);
+VMSIM_BENCH(BM_PlantTaskBaked);
+VMSIM_BENCH(BM_PlantTaskRk4);
 
 }  // namespace
 

@@ -318,6 +318,70 @@ int main() {
 """
 
 
+STEP_MAIN = r"""
+#include <cmath>
+#include <cstdio>
+#include "t/t.h"
+namespace t = vmsim::gen::t;
+int main() {
+  t::Model m;
+  t::initialize(m);
+  double x[t::kNumStates], y[t::kNumOutputs];
+  const double* xm = reinterpret_cast<const double*>(&m.X);
+  const double* ym = reinterpret_cast<const double*>(&m.Y);
+  for (int i = 0; i < t::kNumStates; ++i) x[i] = xm[i];
+  double diff = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    t::info().step_raw(m.t_s, x, reinterpret_cast<const double*>(&m.U), reinterpret_cast<const double*>(&m.P), y);
+    t::step(m);
+    for (int i = 0; i < t::kNumStates; ++i) diff += std::abs(x[i] - xm[i]);
+    for (int i = 0; i < t::kNumOutputs; ++i) diff += std::abs(y[i] - ym[i]);
+  }
+  std::printf("%.17g %.17g\n", diff, xm[0]);
+}
+"""
+
+
+class BakedStep(unittest.TestCase):
+    def test_step_raw_is_step_for_every_solver(self):
+        """step_raw (ModelInfo::step_raw) advances as step() does, with the outputs at the start
+        of the step, for every baked solver (ode1 has a single stage and no stage states)."""
+        if shutil.which("g++") is None:
+            self.fail("g++ is needed to compile the generated code (ci/setup installs it)")
+        results = {}
+        for solver in ("ode1", "ode2", "ode3", "ode4", "ode5"):
+            with self.subTest(solver=solver):
+                m = Model("t", "test", [write(GOOD)], ["x"], solver=solver, step_s=0.01)
+                x = m.state("x_m", "m", "position", initial=1)
+                v = m.state("v_mps", "m/s", "velocity")
+                k, mass = m.p("stiffness_npm"), m.p("mass_kg")
+                m.der(x, v)
+                m.der(v, -k / mass * x)
+                m.output("a_mps2", "m/s^2", "acceleration", m.dot(v))
+                files = emit.emit_model(m)
+                files.update(emit.emit_common([m]))
+                self.assertIn("void step_raw(double t, double* x", files["t/t.h"])
+                with tempfile.TemporaryDirectory() as d:
+                    for rel, text in files.items():
+                        os.makedirs(os.path.dirname(os.path.join(d, rel)), exist_ok=True)
+                        with open(os.path.join(d, rel), "w") as f:
+                            f.write(text)
+                    with open(os.path.join(d, "main.cpp"), "w") as f:
+                        f.write(STEP_MAIN)
+                    exe = os.path.join(d, "t_main")
+                    subprocess.run(["g++", "-std=c++20", "-O2", "-Wall", "-Wextra", "-Werror", "-I", d,
+                                    os.path.join(d, "main.cpp"), os.path.join(d, "t", "t.cpp"), "-o", exe],
+                                   check=True)
+                    out = subprocess.run([exe], check=True, capture_output=True, text=True).stdout.split()
+                self.assertEqual(float(out[0]), 0.0)
+                results[solver] = float(out[1])
+        # and the solvers differ: x(0.5 s) of the oscillator (omega = sqrt(50)), cos(3.54) = -0.92
+        exact = sp.cos(sp.sqrt(50) * sp.Rational(1, 2))
+        errors = [abs(results[s] - float(exact)) for s in ("ode1", "ode2", "ode4")]
+        self.assertGreater(errors[0], errors[1])
+        self.assertGreater(errors[1], errors[2])
+
+
 class LaneGroups(unittest.TestCase):
     def run_model(self, model, flags):
         files = emit.emit_model(model)

@@ -1,5 +1,6 @@
-// Models as tasks: the baked-in solver reproduces the generated step(), runtime solvers with
-// sub-steps converge to it, and the non-finite guard names state, time and inputs.
+// Models as tasks: the baked-in solver is the generated step() (bit for bit, through step_raw),
+// runtime solvers with sub-steps converge to it, and the non-finite guard names state, time and
+// inputs.
 #include "runtime/model/model_task.h"
 
 #include <gtest/gtest.h>
@@ -48,14 +49,11 @@ TEST(ModelTask, BakedSolverReproducesTheGeneratedStep) {
   baked.baked = true;
   const auto x = run_task(baked, 2000.0, n);
   const double* xr = &ref.X.x_W_m;
-  double worst = 0.0;
-  for (size_t i = 0; i < x.size(); ++i)
-    worst = std::max(worst, std::abs(x[i] - xr[i]) / (1.0 + std::abs(xr[i])));
-  // Equal up to rounding: generated code may be built with FMA contraction, the runtime without.
-  EXPECT_LT(worst, 1e-12) << "baked mode must be the generated ode4 at 0.5 ms";
+  // The task calls the generated step: the same code on the same numbers, bit for bit.
+  for (size_t i = 0; i < x.size(); ++i) EXPECT_EQ(x[i], xr[i]) << veh::info().states[i].name;
   // At 1 kHz the baked step runs twice per tick, and still equals the generated step.
   const auto x2 = run_task(baked, 1000.0, n / 2);
-  for (size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(x2[i], xr[i], 1e-9 * (1.0 + std::abs(xr[i]))) << i;
+  for (size_t i = 0; i < x.size(); ++i) EXPECT_EQ(x2[i], xr[i]) << veh::info().states[i].name;
   EXPECT_GT(std::abs(ref.X.x_W_m), 0.1) << "the test drive must move the truck";
 }
 
@@ -80,14 +78,69 @@ TEST(ModelTask, BakedSolverReproducesTheCoupledPlantsGeneratedStep) {
   MonotonicClock clock;
   for (int k = 0; k < n; ++k) ASSERT_EQ(s.tick(clock), Scheduler::TickResult::kOk);
   const double* xr = reinterpret_cast<const double*>(&ref.X);
-  double worst = 0.0;
-  for (int i = 0; i < pl::kNumStates; ++i) {
-    const double x = m->model().states()[static_cast<size_t>(i)];
-    worst = std::max(worst, std::abs(x - xr[i]) / (1.0 + std::abs(xr[i])));
-  }
-  EXPECT_LT(worst, 1e-9);
+  for (int i = 0; i < pl::kNumStates; ++i)
+    EXPECT_EQ(m->model().states()[static_cast<size_t>(i)], xr[i]) << pl::info().states[i].name;
+  // The outputs on the bus are those at the start of the last step, as the generated step's Y.
+  const double* yr = reinterpret_cast<const double*>(&ref.Y);
+  for (int i = 0; i < pl::kNumOutputs; ++i)
+    EXPECT_EQ(s.bus().read(s.bus().find(pl::info().outputs[i].name)), yr[i]) << pl::info().outputs[i].name;
   EXPECT_GT(std::abs(m->model().state("joint_boom_rad") - pl::Params{}.initial_boom_rad), 1e-3)
       << "the valve commands must move the boom";
+}
+
+// Entry points of the plant that count their calls, to see which path a ModelTask takes.
+struct Calls {
+  int steps = 0, steps_with_outputs = 0, derivatives = 0, outputs = 0;
+};
+Calls g_calls;
+void counting_step(double t, double* x, const double* u, const double* p, double* y) noexcept {
+  ++g_calls.steps;
+  if (y != nullptr) ++g_calls.steps_with_outputs;
+  gen::plant::step_raw(t, x, u, p, y);
+}
+void counting_derivatives(double t, const double* x, const double* u, const double* p, double* dx) noexcept {
+  ++g_calls.derivatives;
+  gen::plant::derivatives_raw(t, x, u, p, dx);
+}
+void counting_outputs(double t, const double* x, const double* u, const double* p, double* y) noexcept {
+  ++g_calls.outputs;
+  gen::plant::outputs_raw(t, x, u, p, y);
+}
+
+// Calls made by `ticks` ticks of a plant task at 1 kHz (two baked steps per tick).
+Calls plant_task_calls(const SolverChoice& solver, int ticks) {
+  static gen::ModelInfo counted = [] {
+    gen::ModelInfo i = gen::plant::info();
+    i.step_raw = &counting_step;
+    i.derivatives = &counting_derivatives;
+    i.outputs_fn = &counting_outputs;
+    return i;
+  }();
+  Scheduler s(1000.0);
+  auto t = std::make_unique<ModelTask>(counted, solver, 0.001);
+  t->model().set_input("valve_cmd_boom", 0.3);
+  s.add(std::move(t), TaskSpec{});
+  s.connect();
+  g_calls = {};
+  MonotonicClock clock;
+  for (int k = 0; k < ticks; ++k) EXPECT_EQ(s.tick(clock), Scheduler::TickResult::kOk);
+  return g_calls;
+}
+
+TEST(ModelTask, BakedSolverCallsTheGeneratedStepAndNothingElse) {
+  SolverChoice baked;
+  baked.baked = true;
+  const Calls b = plant_task_calls(baked, 10);
+  EXPECT_EQ(b.steps, 20) << "two baked steps of 0.5 ms per 1 ms tick";
+  EXPECT_EQ(b.steps_with_outputs, 10) << "the outputs at t come from the first step of each tick";
+  EXPECT_EQ(b.derivatives, 0);
+  EXPECT_EQ(b.outputs, 0) << "no separate outputs call: the first stage's derivatives are shared";
+  SolverChoice rk4;
+  rk4.substeps = 2;
+  const Calls r = plant_task_calls(rk4, 10);
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_EQ(r.derivatives, 10 * 2 * 4) << "the runtime's RK4: four stages per sub-step";
+  EXPECT_EQ(r.outputs, 10);
 }
 
 TEST(ModelTask, SubstepsConvergeToTheReference) {
@@ -156,6 +209,7 @@ TEST(ModelTask, BakedStepMustDivideThePeriod) {
   baked.baked = true;
   EXPECT_THROW(ModelTask(veh::info(), baked, 0.0003), std::invalid_argument);
   EXPECT_EQ(ModelTask(veh::info(), baked, 0.002).substeps(), 4);
+  EXPECT_EQ(ModelTask(veh::info(), baked, 0.002).solver_name(), "baked ode4");
 }
 
 }  // namespace

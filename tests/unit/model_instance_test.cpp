@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "arm_controller/arm_controller_signals.h"
 #include "plant/plant_signals.h"
@@ -170,6 +173,82 @@ TEST(Stepper, StopsAndReportsNonFiniteStates) {
   EXPECT_FALSE(st.step(0.0005));
   EXPECT_GE(m.first_nonfinite_state(), 0);
   EXPECT_THROW(Stepper(m, Method::kRk4, 0), std::invalid_argument);
+}
+
+// Random states around the model's initial ones: angles, rates, speeds, pressures and spools of
+// plausible size, so that every part of the equations is exercised. The chassis and the axles
+// stay within millimetres of their design attitude: a wheel lifting off keeps a load of a fraction
+// of a newton, what is left of a smoothed max(0, F) of tens of kilonewtons, whose last bits any
+// reordering of the arithmetic changes.
+void randomise(ModelInstance& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  const auto& info = m.info();
+  auto x = m.states();
+  for (int i = 0; i < info.num_states; ++i) {
+    const std::string_view unit = info.states[i].unit, name = info.states[i].name;
+    const bool attitude = name.find("roll") != name.npos || name.find("pitch") != name.npos;
+    double& v = x[static_cast<size_t>(i)];
+    if (unit == "rad") v += (attitude ? 0.002 : 0.1) * r(rng);
+    if (unit == "rad/s") v += 0.5 * r(rng);
+    if (unit == "m/s") v += r(rng);
+    if (unit == "m") v += 0.002 * r(rng);
+    if (unit == "Pa") v *= 1.0 + 0.2 * r(rng);
+    if (unit == "1") v = 0.5 * r(rng);
+  }
+  for (double& u : m.inputs()) u += 0.2 * r(rng) * (1.0 + std::abs(u));
+}
+
+// The generated baked step (step_raw) against the runtime's RK4 and a separate outputs call at
+// the start of the step: the same method in other code, equal to rounding (FMA contraction).
+TEST(BakedStep, EqualsTheRuntimesRk4AndOutputsOnRandomStates) {
+  std::mt19937 rng(7);
+  for (const char* name : {"vehicle", "plant"}) {
+    const gen::ModelInfo& info = *find_model(name);
+    ASSERT_NE(info.step_raw, nullptr) << name;
+    ModelInstance m(info);
+    Integrator rk4(Method::kRk4, m.size());
+    double worst_x = 0.0, worst_y = 0.0;
+    for (int trial = 0; trial < 20; ++trial) {
+      m.reset();
+      randomise(m, rng);
+      const double t = 0.37 + trial;
+      std::vector<double> x(m.states().begin(), m.states().end()), y(m.outputs().size());
+      info.step_raw(t, x.data(), m.inputs().data(), m.param_slots().data(), y.data());
+      m.set_time(t);
+      m.compute_outputs();
+      rk4.step(m, t, info.baked_step_s, m.states().data());
+      for (size_t i = 0; i < x.size(); ++i) {
+        ASSERT_TRUE(std::isfinite(x[i])) << name << " " << info.states[i].name;
+        worst_x = std::max(worst_x, std::abs(x[i] - m.states()[i]) / (1.0 + std::abs(m.states()[i])));
+      }
+      for (size_t i = 0; i < y.size(); ++i) {
+        const double e = std::abs(y[i] - m.outputs()[i]) / (1.0 + std::abs(m.outputs()[i]));
+        worst_y = std::max(worst_y, e);
+      }
+    }
+    EXPECT_LT(worst_x, 1e-12) << name;
+    EXPECT_LT(worst_y, 1e-12) << name;
+    std::printf(
+        "%s: baked step vs runtime RK4 + outputs, worst relative difference: states %.2g, outputs %.2g\n",
+        name, worst_x, worst_y);
+  }
+}
+
+TEST(BakedStep, StepRawWithoutOutputsAndTheStructStepAgree) {
+  veh::Model s;
+  veh::initialize(s);
+  s.U.steering_wheel_angle_rad = 0.4;
+  s.U.drive_torque_rl_Nm = s.U.drive_torque_rr_Nm = 800.0;
+  std::vector<double> x(reinterpret_cast<const double*>(&s.X),
+                        reinterpret_cast<const double*>(&s.X) + veh::kNumStates);
+  for (int k = 0; k < 100; ++k) {
+    veh::step_raw(s.t_s, x.data(), reinterpret_cast<const double*>(&s.U),
+                  reinterpret_cast<const double*>(&s.P), nullptr);
+    veh::step(s);
+  }
+  const double* xs = reinterpret_cast<const double*>(&s.X);
+  for (int i = 0; i < veh::kNumStates; ++i) EXPECT_EQ(x[static_cast<size_t>(i)], xs[i]) << i;
+  EXPECT_EQ(find_model("arm_controller")->step_raw, nullptr) << "discrete models have no baked step";
 }
 
 TEST(BakedStep, SetsErrorStatusOnNonFiniteState) {
