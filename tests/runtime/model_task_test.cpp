@@ -178,6 +178,23 @@ TEST(ModelTask, NonFiniteGuardDiagnosesStateTimeAndInputs) {
   EXPECT_NE(f.find("brake_torque_fl_Nm=1234.5"), std::string::npos) << f;
 }
 
+TEST(ModelTask, NonFiniteGuardDiagnosesTheBakedStepToo) {
+  Scheduler s(1000.0);
+  SolverChoice baked;
+  baked.baked = true;
+  auto t = std::make_unique<ModelTask>(veh::info(), baked, 0.001);
+  ModelTask* m = t.get();
+  s.add(std::move(t), TaskSpec{});
+  s.connect();
+  MonotonicClock clock;
+  EXPECT_EQ(s.tick(clock), Scheduler::TickResult::kOk);
+  m->model().set_state("vx_B_mps", std::numeric_limits<double>::infinity());
+  EXPECT_EQ(s.tick(clock), Scheduler::TickResult::kFailed);
+  const std::string f = m->failure();
+  EXPECT_NE(f.find("model 'vehicle': state "), std::string::npos) << f;
+  EXPECT_NE(f.find("at t = 0.002 s (step from 0.001 s, baked ode4, 2 substep(s))"), std::string::npos) << f;
+}
+
 TEST(ModelTask, DiscreteModelsUpdateOncePerSampleLikeTheirGeneratedStep) {
   namespace ac = gen::arm_controller;
   ac::Model ref;
