@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
 #include <immintrin.h>
@@ -24,13 +25,27 @@ struct SignalInfo {
   const char* description;
 };
 
-/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...).
+/// An unbounded end of a parameter's range.
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...)
+/// and the values it may take: min_value..max_value, each end excluded when its flag says so
+/// (infinite ends are excluded). The default lies in the range.
 struct ParamInfo {
   const char* name;
   const char* unit;
   const char* description;
   const char* source;
   double default_value;
+  double min_value;    ///< [unit] lower end of the range, -kInfinity when unbounded
+  double max_value;    ///< [unit] upper end of the range, kInfinity when unbounded
+  bool min_exclusive;  ///< true: min_value itself is outside the range
+  bool max_exclusive;  ///< true: max_value itself is outside the range
+
+  /// True when v lies in the range (never for NaN).
+  constexpr bool admits(double v) const noexcept {
+    return (min_exclusive ? v > min_value : v >= min_value) && (max_exclusive ? v < max_value : v <= max_value);
+  }
 };
 
 using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
@@ -40,6 +55,7 @@ using UpdateFn = void (*)(double t, const double* x, const double* u, const doub
 using DerivedFn = void (*)(double* p) noexcept;
 using OutputsDxFn = void (*)(double t, const double* x, const double* u, const double* p, const double* dx,
                              double* y) noexcept;
+using StepFn = void (*)(double t, double* x, const double* u, const double* p, double* y) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -74,6 +90,11 @@ struct ModelInfo {
   /// Continuous models: outputs from derivatives dx already evaluated at (t, x, u), e.g. the first
   /// Runge-Kutta stage of the next step (nullptr for discrete models).
   OutputsDxFn outputs_dx;
+  /// Continuous models: one base step of baked_step_s with the baked-in solver, the model's own
+  /// step() on arrays. Writes the outputs at (t, x) into y (unless y is nullptr) from the first
+  /// stage's derivatives, then advances x in place to t + baked_step_s with u held; non-finite
+  /// states stay in x for the caller to diagnose (nullptr for discrete models).
+  StepFn step_raw;
 };
 
 namespace detail {

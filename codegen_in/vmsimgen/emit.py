@@ -133,6 +133,19 @@ def _num(v):
     return r if ("e" in r or "." in r or "inf" in r or "nan" in r) else r + ".0"
 
 
+def _bound(v):
+    """A range end in C++: kInfinity (vmsim_model.h) for the infinite ones."""
+    if v == float("inf"):
+        return "kInfinity"
+    if v == float("-inf"):
+        return "-kInfinity"
+    return _num(v)
+
+
+def _bool(b):
+    return "true" if b else "false"
+
+
 def banner(model_or_none, comment="//"):
     lines = ["-" * 96, "GENERATED FILE: do NOT modify by hand.", f"Generator: {GENERATOR}"]
     if model_or_none is not None:
@@ -569,7 +582,9 @@ def _sig_table(cname, sigs, params=False):
     lines = [f"constexpr {typ} {cname}[] = {{"]
     for s in sigs:
         if params:
-            lines.append(f"    {{{_cstr(s.name)}, {_cstr(s.unit)}, {_cstr(s.description)}, {_cstr(s.source)}, {_num(s.default)}}},")
+            r = s.range
+            lines.append(f"    {{{_cstr(s.name)}, {_cstr(s.unit)}, {_cstr(s.description)}, {_cstr(s.source)}, {_num(s.default)},")
+            lines.append(f"     {_bound(r.lo)}, {_bound(r.hi)}, {_bool(r.lo_open)}, {_bool(r.hi_open)}}},  // {r.text()}")
         else:
             lines.append(f"    {{{_cstr(s.name)}, {_cstr(s.unit)}, {_cstr(s.description)}}},")
     lines.append("};")
@@ -733,6 +748,7 @@ def emit_model(model):
               "void derivatives(const Model& m, States& dX) noexcept;",
               f"/// One base step with the baked-in {model.solver} at kBakedStep_s: outputs at t, then the states",
               "/// advance to t + h with U held. Sets error_status and stops advancing when a state turns non-finite.",
+              "/// It is step_raw() on a copy of the states.",
               "void step(Model& m) noexcept;"]
     h += ["/// Nothing to release; present for the Embedded Coder life cycle.",
           "void terminate(Model& m) noexcept;", "",
@@ -747,7 +763,11 @@ def emit_model(model):
     if not discrete:
         h += ["/// Outputs when the derivatives dx at (t, x, u) are at hand (saves evaluating them again).",
               "void outputs_dx_raw(double t, const double* x, const double* u, const double* p, const double* dx,",
-              "                    double* y) noexcept;"]
+              "                    double* y) noexcept;",
+              f"/// One base step of kBakedStep_s with the baked-in {model.solver}: y (unless nullptr) the outputs at",
+              "/// (t, x) from the first stage's derivatives, then x advanced in place to t + kBakedStep_s with u",
+              "/// held. Non-finite states are left in x for the caller to diagnose.",
+              "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;"]
     h += [""]
     h += rb_decl + ([""] if rb_decl else [])
     h += ["/// Names, units and descriptions of every signal and parameter, and the entry points.",
@@ -774,31 +794,36 @@ def emit_model(model):
     else:
         A, bt, c = TABLEAUS[model.solver]
         st = len(bt)
-        step_lines = ["void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;",
-                      "  const double h = kBakedStep_s;", "  const double t = m.t_s;",
-                      "  double* x = reinterpret_cast<double*>(&m.X);",
-                      "  const double* u = reinterpret_cast<const double*>(&m.U);",
-                      "  const double* p = reinterpret_cast<const double*>(&m.P);",
-                      f"  double k[{st}][kNumStates];", "  double xs[kNumStates];"]
+        step_lines = ["void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept {",
+                      "  const double h = kBakedStep_s;", f"  double k[{st}][kNumStates];"]
+        if st > 1:
+            step_lines.append("  double xs[kNumStates];")
         for i in range(st):
             if i == 0:
                 step_lines += ["  derivatives_raw(t, x, u, p, k[0]);",
                                "  // outputs at t from the first stage's derivatives (no second evaluation)",
-                               "  outputs_dx_raw(t, x, u, p, k[0], reinterpret_cast<double*>(&m.Y));"]
+                               "  if (y != nullptr) outputs_dx_raw(t, x, u, p, k[0], y);"]
                 continue
             terms = " + ".join(f"{cxx(sp.sympify(a))} * k[{j}][i]" for j, a in enumerate(A[i - 1]) if a != 0)
             step_lines.append(f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});")
             step_lines.append(f"  derivatives_raw(t + {cxx(sp.sympify(c[i]))} * h, xs, u, p, k[{i}]);")
         terms = " + ".join(f"{cxx(sp.sympify(bb))} * k[{j}][i]" for j, bb in enumerate(bt) if bb != 0)
-        step_lines += [f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});",
+        step_lines += [f"  for (int i = 0; i < kNumStates; ++i) x[i] = x[i] + h * ({terms});", "}", "",
+                       "void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;",
+                       "  double x[kNumStates];",
+                       "  const double* x0 = reinterpret_cast<const double*>(&m.X);",
+                       "  for (int i = 0; i < kNumStates; ++i) x[i] = x0[i];",
+                       "  step_raw(m.t_s, x, reinterpret_cast<const double*>(&m.U), reinterpret_cast<const double*>(&m.P),",
+                       "           reinterpret_cast<double*>(&m.Y));",
                        "  for (int i = 0; i < kNumStates; ++i) {",
-                       "    if (!std::isfinite(xs[i])) {",
+                       "    if (!std::isfinite(x[i])) {",
                        "      m.error_status = \"non-finite state\";",
                        "      return;",
                        "    }",
                        "  }",
-                       "  for (int i = 0; i < kNumStates; ++i) x[i] = xs[i];",
-                       "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * h;", "}"]
+                       "  double* xm = reinterpret_cast<double*>(&m.X);",
+                       "  for (int i = 0; i < kNumStates; ++i) xm[i] = x[i];",
+                       "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * kBakedStep_s;", "}"]
 
     cpp = [banner(model), f'#include "{model.name}/{model.name}.h"', "", "#include <algorithm>", "#include <cmath>",
            ""] + (['#include "vmsim_lanes.h"', ""] if model.lane_groups else []) + [f"namespace {ns} {{", "", "namespace {", ""]
@@ -855,6 +880,7 @@ def emit_model(model):
             "      &update_raw," if discrete else "      nullptr,",
             "      kNumParamSlots,", "      &update_derived_raw,",
             "      nullptr," if discrete else "      &outputs_dx_raw,",
+            "      nullptr," if discrete else "      &step_raw,",
             "  };", "  return kInfo;", "}",
             "", f"}}  // namespace {ns}", ""]
 
@@ -868,12 +894,90 @@ def emit_model(model):
     for title, sigs in (("States", model.states), ("Inputs", model.inputs), ("Outputs", model.outputs)):
         md += [f"## {title}", "", "| # | name | unit | description |", "|---|---|---|---|"]
         md += [f"| {i} | `{s.name}` | {s.unit} | {s.description} |" for i, s in enumerate(sigs)] + [""]
-    md += ["## Parameters", "", "Values tagged [A] are assumptions and [R] reconstructions: defaults to tune, not facts.", "",
-           "| # | name | default | unit | description | source |", "|---|---|---|---|---|---|"]
-    md += [f"| {i} | `{s.name}` | {_num(s.default)} | {s.unit} | {s.description} | {s.source} |"
+    md += ["## Parameters", "", "Values tagged [A] are assumptions and [R] reconstructions: defaults to tune, not facts.",
+           "A value outside its range (in the parameter's unit; a round bracket excludes that end) is refused.", "",
+           "| # | name | default | range | unit | description | source |", "|---|---|---|---|---|---|---|"]
+    md += [f"| {i} | `{s.name}` | {_num(s.default)} | {s.range.text()} | {s.unit} | {s.description} | {s.source} |"
            for i, s in enumerate(model.params)] + [""]
     d = model.name
-    return {f"{d}/{d}.h": "\n".join(h), f"{d}/{d}.cpp": "\n".join(cpp), f"{d}/SIGNALS.md": "\n".join(md)}
+    return {f"{d}/{d}.h": "\n".join(h), f"{d}/{d}.cpp": "\n".join(cpp), f"{d}/SIGNALS.md": "\n".join(md),
+            f"{d}/{d}_signals.h": emit_signals(model)}
+
+
+_CXX_KEYWORDS = frozenset("""alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t
+char16_t char32_t class compl concept const consteval constexpr constinit const_cast continue co_await co_return
+co_yield decltype default delete do double dynamic_cast else enum explicit export extern false float for friend goto
+if inline int long mutable namespace new noexcept not not_eq nullptr operator or or_eq private protected public
+register reinterpret_cast requires return short signed sizeof static static_assert static_cast struct switch
+template this thread_local throw true try typedef typeid typename union unsigned using virtual void volatile wchar_t
+while xor xor_eq""".split())
+
+# The kinds of names in <model>_signals.h: (namespace, what, the model's list of them)
+_SIGNAL_KINDS = (("state", "states", "states"), ("in", "inputs", "inputs"), ("out", "outputs", "outputs"),
+                 ("param", "parameters", "params"))
+
+
+def signal_families(model, names):
+    """Families among `names`: for each index set (set, members) and each name in which the first
+    member stands as whole words (joint_slew_rad), the names with each member in its place, when
+    all exist. Returns [(family name, pattern, [names in member order])], e.g. ("joint_rad",
+    "joint_{joint}_rad", [...]); the family's name is the pattern without the member."""
+    have = set(names)
+    out, seen = [], set()
+    for set_name, members in model.index_sets:
+        first = members[0].split("_")
+        for n in names:
+            words = n.split("_")
+            for i in range(len(words) - len(first) + 1):
+                if words[i:i + len(first)] != first:
+                    continue
+                head, tail = words[:i], words[i + len(first):]
+                family = ["_".join(head + m.split("_") + tail) for m in members]
+                fname = "_".join(head + tail)
+                if not fname or not all(f in have for f in family) or (fname, tuple(family)) in seen:
+                    continue
+                seen.add((fname, tuple(family)))
+                out.append((fname, "_".join(head + ["{" + set_name + "}"] + tail), family))
+    return out
+
+
+def emit_signals(model):
+    """<model>_signals.h: a constexpr std::string_view per state, input, output and parameter name,
+    and arrays of the families the model's index sets define."""
+    ns = f"vmsim::gen::{model.name}::signals"
+    h = [banner(model), "#pragma once", "", "#include <string_view>", "",
+         f"/// The names of model `{model.name}`'s signals as compile-time constants, so that hand-written code",
+         "/// naming one fails to compile when the model renames it: state::, in:: (inputs), out:: (outputs)",
+         "/// and param:: hold one constant per name, equal to its text (out::chassis_roll_rad is",
+         "/// \"chassis_roll_rad\"). Arrays list families of names that differ only in a member of an index set,",
+         "/// in the set's order (index:: lists the sets). Standalone: it needs only <string_view>.",
+         f"namespace {ns} {{", ""]
+    if model.index_sets:
+        h += ["/// The model's index sets: the members that families of names differ in, in order.", "namespace index {"]
+        for set_name, members in model.index_sets:
+            h.append(f"inline constexpr std::string_view {set_name}[] = {{{', '.join(_cstr(m) for m in members)}}};")
+        h += ["}  // namespace index", ""]
+    for space, what, attr in _SIGNAL_KINDS:
+        sigs = getattr(model, attr)
+        names = [s.name for s in sigs]
+        for n in names:
+            if n in _CXX_KEYWORDS:
+                raise ValueError(f"{model.name}: {what[:-1]} name {n!r} is a C++ keyword")
+        h += [f"/// The {what}, in declaration order.", f"namespace {space} {{"]
+        h += [f"inline constexpr std::string_view {s.name}{{{_cstr(s.name)}}};  ///< [{s.unit}] "
+              f"{s.description.rstrip(chr(92))}" for s in sigs]
+        fams = signal_families(model, names)
+        taken = set(names)
+        for fname, pattern, family in fams:
+            if fname in taken:
+                raise ValueError(f"{model.name}: the family {pattern} of {what} would be named {fname!r}, "
+                                 f"which is taken; rename the {what} or the index set")
+            taken.add(fname)
+            h.append(f"/// {pattern} for each {pattern[pattern.index('{') + 1:pattern.index('}')]}")
+            h.append(f"inline constexpr std::string_view {fname}[] = {{{', '.join(family)}}};")
+        h += [f"}}  // namespace {space}", ""]
+    h += [f"}}  // namespace {ns}", ""]
+    return "\n".join(h)
 
 
 class _NoLets:
@@ -886,6 +990,7 @@ class _NoLets:
 COMMON_HEADER = r'''#pragma once
 
 #include <cmath>
+#include <limits>
 
 #if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
 #include <immintrin.h>
@@ -904,13 +1009,27 @@ struct SignalInfo {
   const char* description;
 };
 
-/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...).
+/// An unbounded end of a parameter's range.
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// A tunable parameter: SignalInfo plus where its default value comes from ([S], [D], [A], [R] ...)
+/// and the values it may take: min_value..max_value, each end excluded when its flag says so
+/// (infinite ends are excluded). The default lies in the range.
 struct ParamInfo {
   const char* name;
   const char* unit;
   const char* description;
   const char* source;
   double default_value;
+  double min_value;    ///< [unit] lower end of the range, -kInfinity when unbounded
+  double max_value;    ///< [unit] upper end of the range, kInfinity when unbounded
+  bool min_exclusive;  ///< true: min_value itself is outside the range
+  bool max_exclusive;  ///< true: max_value itself is outside the range
+
+  /// True when v lies in the range (never for NaN).
+  constexpr bool admits(double v) const noexcept {
+    return (min_exclusive ? v > min_value : v >= min_value) && (max_exclusive ? v < max_value : v <= max_value);
+  }
 };
 
 using InitialStatesFn = void (*)(const double* p, double* x) noexcept;
@@ -920,6 +1039,7 @@ using UpdateFn = void (*)(double t, const double* x, const double* u, const doub
 using DerivedFn = void (*)(double* p) noexcept;
 using OutputsDxFn = void (*)(double t, const double* x, const double* u, const double* p, const double* dx,
                              double* y) noexcept;
+using StepFn = void (*)(double t, double* x, const double* u, const double* p, double* y) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -954,6 +1074,11 @@ struct ModelInfo {
   /// Continuous models: outputs from derivatives dx already evaluated at (t, x, u), e.g. the first
   /// Runge-Kutta stage of the next step (nullptr for discrete models).
   OutputsDxFn outputs_dx;
+  /// Continuous models: one base step of baked_step_s with the baked-in solver, the model's own
+  /// step() on arrays. Writes the outputs at (t, x) into y (unless y is nullptr) from the first
+  /// stage's derivatives, then advances x in place to t + baked_step_s with u held; non-finite
+  /// states stay in x for the caller to diagnose (nullptr for discrete models).
+  StepFn step_raw;
 };
 
 namespace detail {
@@ -1033,6 +1158,17 @@ inline v4d v4_exp(v4d x) noexcept {
 '''
 
 
+def _range_summary(m):
+    """One MODELS.md row: how many of a model's parameters have which kind of range."""
+    inf = float("inf")
+    rs = [p.range for p in m.params]
+    both = sum(1 for r in rs if r.lo > -inf and r.hi < inf)
+    pos = sum(1 for r in rs if r.lo == 0 and r.lo_open and r.hi == inf)
+    nonneg = sum(1 for r in rs if r.lo == 0 and not r.lo_open and r.hi == inf)
+    free = sum(1 for r in rs if r.lo == -inf and r.hi == inf)
+    return f"| `{m.name}` | {len(rs)} | {both} | {pos} | {nonneg} | {free} |"
+
+
 def emit_common(models):
     files = {"vmsim_model.h": banner(None) + COMMON_HEADER, "vmsim_lanes.h": banner(None) + LANES_HEADER}
     cm = [banner(None, "#").rstrip(), "",
@@ -1055,5 +1191,19 @@ def emit_common(models):
     files["all_models.h"] = "\n".join(reg)
     files["MODELS.md"] = "\n".join([f"<!-- {GENERATOR}. GENERATED FILE: do NOT modify by hand. -->", "",
                                     "# Generated models", ""] +
-                                   [f"- [`{m.name}`]({m.name}/SIGNALS.md): {m.description}" for m in models]) + "\n"
+                                   [f"- [`{m.name}`]({m.name}/SIGNALS.md): {m.description}" for m in models] +
+                                   ["", "Hand-written code names their signals through compile-time constants in "
+                                    "`<model>/<model>_signals.h`", "(`vmsim::gen::plant::signals::out::chassis_roll_rad`; "
+                                    "codegen_in/README.md, \"Signal-name constants\")."] +
+                                   ["", "## Parameter ranges", "",
+                                    "Every parameter declares the values it may take, in the `range` column of its model's "
+                                    "parameter table:",
+                                    "`[a, b]` includes both ends, a round bracket excludes its end, `(0, inf)` is any "
+                                    "positive value, `[0, inf)` any value",
+                                    "from zero up. The runtime refuses a value outside the range (a scenario's `params:`, "
+                                    "`vmsim maneuver --param`)",
+                                    "with an error naming the parameter, the value and the range.", "", "| model | "
+                                    "parameters | bounded above and below | positive (`(0, inf)`) | "
+                                    "non-negative (`[0, inf)`) | unbounded |", "|---|---|---|---|---|---|"] +
+                                   [_range_summary(m) for m in models]) + "\n"
     return files

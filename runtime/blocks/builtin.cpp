@@ -115,7 +115,9 @@ void read_params(const ConfigNode& m, ModelInstance& mi) {
     const int i = index_of(
         v, k, [&](const std::string& n) { return mi.param_index(n); },
         [&](const std::string& n) { return mi.require_param(n); });
-    mi.params()[static_cast<size_t>(i)] = v.as_number(-1e300, 1e300, info.params[i].unit);
+    const double x = v.as_number(-1e300, 1e300, info.params[i].unit);
+    if (const std::string e = mi.param_range_error(i, x); !e.empty()) v.fail(e);
+    mi.params()[static_cast<size_t>(i)] = x;
   }
 }
 

@@ -127,7 +127,8 @@ std::string OperatorTask::save_refusal() const {
   StateWriter w;
   for (const auto& s : sources_) {
     if (!s.source->save(w)) {
-      return "operator source '" + s.name + "' (" + (s.kind.empty() ? std::string(s.source->name()) : s.kind) +
+      return "operator source '" + s.name + "' (" +
+             (s.kind.empty() ? std::string(s.source->name()) : s.kind) +
              ") cannot be rewound: a device or a network peer has no state to restore";
     }
   }

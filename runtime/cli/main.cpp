@@ -56,8 +56,8 @@ int list_models(const std::string& name) {
     std::printf("\nparameters (%d):\n", m->num_params);
     for (int i = 0; i < m->num_params; ++i) {
       const auto& p = m->params[i];
-      std::printf("  %-36s %14.6g %-10s %s  (%s)\n", p.name, p.default_value, p.unit, p.description,
-                  p.source);
+      std::printf("  %-36s %14.6g %-10s %-20s %s  (%s)\n", p.name, p.default_value, p.unit,
+                  vmsim::format_range(p).c_str(), p.description, p.source);
     }
     return kExitOk;
   }

@@ -177,7 +177,8 @@ std::string Simulation::checkpoint_refusal() const {
   const std::string refused = sched_->save(w);
   if (refused.empty()) return {};
   const int i = sched_->find(refused);
-  return "task '" + refused + "': " + (i >= 0 ? sched_->task(i).save_refusal() : std::string("cannot save its state"));
+  return "task '" + refused +
+         "': " + (i >= 0 ? sched_->task(i).save_refusal() : std::string("cannot save its state"));
 }
 
 std::vector<std::uint8_t> Simulation::checkpoint() const {

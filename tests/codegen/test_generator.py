@@ -32,11 +32,13 @@ GOOD = """\
       mass_kg:
         value: 2.0
         unit: kg
+        range: "> 0"
         description: a mass
         source: "[A] a guess"
       stiffness_npm:
         value: 100
         unit: N/m
+        range: "[0, 1e6)"
         description: a spring
         source: "[S] somewhere"
     """
@@ -71,7 +73,54 @@ class ParameterFiles(unittest.TestCase):
     def test_unknown_and_duplicate_keys(self):
         self.assert_error(GOOD.replace("unit: kg", "unit: kg\n        units: kg"), "unknown key 'units'")
         dup = GOOD.replace("      stiffness_npm:", "      mass_kg:")
-        self.assert_error(dup, "duplicate key 'mass_kg'", "line 8")
+        self.assert_error(dup, "duplicate key 'mass_kg'", "line 9")
+
+    def test_ranges(self):
+        _, ps = params.load(write(GOOD))
+        r = ps[0].range
+        self.assertEqual((r.lo, r.lo_open, r.hi, r.hi_open), (0.0, True, float("inf"), True))
+        self.assertEqual(r.text(), "(0, inf)")
+        self.assertEqual(ps[1].range.text(), "[0, 1e6)")
+        for text, inside, outside in ((">= 0", [0, 5], [-1e-300]), ("< 2", [-1e300, 1.999], [2]),
+                                      ("<= 2", [2], [2.0001]), ("[-3.1416, 3.1416]", [-3.1416, 3.1416], [3.1417]),
+                                      ("(0, 1]", [1e-9, 1], [0, 1.1]), ("[0, 1)", [0], [1]),
+                                      ("(-inf, inf)", [-1e300, 0, 1e300], [float("inf"), float("nan")]),
+                                      ("( -1 ,+2.5e3 ]", [-0.5, 2500], [-1])):
+            r = params.parse_range(text)
+            for v in inside:
+                self.assertTrue(r.admits(v), f"{text} admits {v}")
+            for v in outside:
+                self.assertFalse(r.admits(v), f"{text} refuses {v}")
+
+    def test_every_parameter_needs_a_range(self):
+        self.assert_error(GOOD.replace('        range: "> 0"\n', ""), "parameters.mass_kg", ":3:", "missing 'range'")
+
+    def test_malformed_ranges_name_file_line_and_key(self):
+        for bad, fragment in (('"0 .. 1"', "cannot read '0 .. 1'"), ('"> zero"', "cannot read"),
+                              ("[0, 1]", "quote it"), ("5", "expected a quoted string"),
+                              ('"[1, 0]"', "lower end must be below"), ('"[0, 0]"', "lower end must be below"),
+                              ('"[-inf, 0]"', "infinite end is open"), ('"> inf"', "leaves no finite value"),
+                              ('"(0, nan)"', "cannot read")):
+            with self.subTest(bad=bad):
+                self.assert_error(GOOD.replace('range: "> 0"', f"range: {bad}"), "parameters.mass_kg.range", ":6:",
+                                  fragment)
+
+    def test_the_default_must_lie_in_its_range(self):
+        self.assert_error(GOOD.replace('range: "> 0"', 'range: "(2, 3]"'), "parameters.mass_kg.range", ":6:",
+                          "default value 2.0 lies outside (2, 3]")
+        self.assert_error(GOOD.replace('range: "[0, 1e6)"', 'range: "< 0"'), "parameters.stiffness_npm.range",
+                          "default value 100.0 lies outside (-inf, 0)")
+
+    def test_shipped_parameter_files_have_ranges_their_defaults_satisfy(self):
+        files = [os.path.join(r, f) for r, _, fs in os.walk(os.path.join(REPO, "codegen_in")) for f in fs
+                 if f.endswith(".yaml")]
+        self.assertGreaterEqual(len(files), 4)
+        count = 0
+        for f in sorted(files):
+            for p in params.load(f)[1]:
+                self.assertTrue(p.range.admits(p.value), f"{f}: {p.name}")
+                count += 1
+        self.assertGreater(count, 150)
 
 
 class Printing(unittest.TestCase):
@@ -158,6 +207,64 @@ class Models(unittest.TestCase):
         self.assertEqual(build(), build())
 
 
+class SignalConstants(unittest.TestCase):
+    def model(self):
+        m = Model("t", "test", [write(GOOD)], ["x"])
+        m.index_set("side", ["left", "right"])
+        k, mass = m.p("stiffness_npm"), m.p("mass_kg")
+        xs = [m.state(f"x_{side}_m", "m", "position", initial=1) for side in ("left", "right")]
+        for x in xs:
+            m.der(x, -k / mass * x)
+        m.input("force_left_N", "N", "push")
+        m.output("gap_m", "m", "distance", xs[0] - xs[1])
+        for side, x in zip(("left", "right"), xs):
+            m.output(f"x_{side}_m", "m", "position", x)
+        return m
+
+    def test_constants_and_families_compile_standalone(self):
+        if shutil.which("g++") is None:
+            self.fail("g++ is needed to compile the generated code (ci/setup installs it)")
+        text = emit.emit_model(self.model())["t/t_signals.h"]
+        self.assertIn("#include <string_view>", text)
+        self.assertNotIn('#include "', text)
+        self.assertIn('inline constexpr std::string_view gap_m{"gap_m"};', text)
+        self.assertIn("inline constexpr std::string_view x_m[] = {x_left_m, x_right_m};", text)
+        self.assertNotIn("force_N[]", text)  # a family needs every member
+        main = textwrap.dedent("""\
+            #include "t/t_signals.h"
+            namespace s = vmsim::gen::t::signals;
+            static_assert(s::out::gap_m == "gap_m" && s::in::force_left_N == "force_left_N");
+            static_assert(s::state::x_m[1] == "x_right_m" && s::out::x_m[0] == s::out::x_left_m);
+            static_assert(s::param::mass_kg == "mass_kg" && s::index::side[1] == "right");
+            static_assert(std::size(s::out::x_m) == std::size(s::index::side));
+            int main() { return 0; }
+            """)
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "t"))
+            with open(os.path.join(d, "t", "t_signals.h"), "w") as f:
+                f.write(text)
+            with open(os.path.join(d, "main.cpp"), "w") as f:
+                f.write(main)
+            subprocess.run(["g++", "-std=c++20", "-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Werror",
+                            "-fsyntax-only", "-I", d, os.path.join(d, "main.cpp")], check=True)
+
+    def test_a_family_named_like_a_signal_is_refused(self):
+        m = self.model()
+        m.output("x_m", "m", "taken", m.p("mass_kg") * 0)
+        with self.assertRaisesRegex(ValueError, "x_\\{side\\}_m .* 'x_m', which is taken"):
+            emit.emit_model(m)
+
+    def test_bad_index_sets_are_refused(self):
+        m = Model("t", "test", [write(GOOD)], ["x"])
+        with self.assertRaisesRegex(ModelError, "two or more distinct"):
+            m.index_set("one", ["a"])
+        with self.assertRaisesRegex(ModelError, "bad member"):
+            m.index_set("bad", ["a", "b c"])
+        m.index_set("side", ["l", "r"])
+        with self.assertRaisesRegex(ModelError, "twice"):
+            m.index_set("side", ["a", "b"])
+
+
 LANES = ("a", "b", "c")  # three lanes: the vector's fourth is padding
 
 
@@ -209,6 +316,70 @@ int main() {
   for (int i = 0; i < vmsim::gen::t::kNumOutputs; ++i) std::printf("%.17g\n", y[i]);
 }
 """
+
+
+STEP_MAIN = r"""
+#include <cmath>
+#include <cstdio>
+#include "t/t.h"
+namespace t = vmsim::gen::t;
+int main() {
+  t::Model m;
+  t::initialize(m);
+  double x[t::kNumStates], y[t::kNumOutputs];
+  const double* xm = reinterpret_cast<const double*>(&m.X);
+  const double* ym = reinterpret_cast<const double*>(&m.Y);
+  for (int i = 0; i < t::kNumStates; ++i) x[i] = xm[i];
+  double diff = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    t::info().step_raw(m.t_s, x, reinterpret_cast<const double*>(&m.U), reinterpret_cast<const double*>(&m.P), y);
+    t::step(m);
+    for (int i = 0; i < t::kNumStates; ++i) diff += std::abs(x[i] - xm[i]);
+    for (int i = 0; i < t::kNumOutputs; ++i) diff += std::abs(y[i] - ym[i]);
+  }
+  std::printf("%.17g %.17g\n", diff, xm[0]);
+}
+"""
+
+
+class BakedStep(unittest.TestCase):
+    def test_step_raw_is_step_for_every_solver(self):
+        """step_raw (ModelInfo::step_raw) advances as step() does, with the outputs at the start
+        of the step, for every baked solver (ode1 has a single stage and no stage states)."""
+        if shutil.which("g++") is None:
+            self.fail("g++ is needed to compile the generated code (ci/setup installs it)")
+        results = {}
+        for solver in ("ode1", "ode2", "ode3", "ode4", "ode5"):
+            with self.subTest(solver=solver):
+                m = Model("t", "test", [write(GOOD)], ["x"], solver=solver, step_s=0.01)
+                x = m.state("x_m", "m", "position", initial=1)
+                v = m.state("v_mps", "m/s", "velocity")
+                k, mass = m.p("stiffness_npm"), m.p("mass_kg")
+                m.der(x, v)
+                m.der(v, -k / mass * x)
+                m.output("a_mps2", "m/s^2", "acceleration", m.dot(v))
+                files = emit.emit_model(m)
+                files.update(emit.emit_common([m]))
+                self.assertIn("void step_raw(double t, double* x", files["t/t.h"])
+                with tempfile.TemporaryDirectory() as d:
+                    for rel, text in files.items():
+                        os.makedirs(os.path.dirname(os.path.join(d, rel)), exist_ok=True)
+                        with open(os.path.join(d, rel), "w") as f:
+                            f.write(text)
+                    with open(os.path.join(d, "main.cpp"), "w") as f:
+                        f.write(STEP_MAIN)
+                    exe = os.path.join(d, "t_main")
+                    subprocess.run(["g++", "-std=c++20", "-O2", "-Wall", "-Wextra", "-Werror", "-I", d,
+                                    os.path.join(d, "main.cpp"), os.path.join(d, "t", "t.cpp"), "-o", exe],
+                                   check=True)
+                    out = subprocess.run([exe], check=True, capture_output=True, text=True).stdout.split()
+                self.assertEqual(float(out[0]), 0.0)
+                results[solver] = float(out[1])
+        # and the solvers differ: x(0.5 s) of the oscillator (omega = sqrt(50)), cos(3.54) = -0.92
+        exact = sp.cos(sp.sqrt(50) * sp.Rational(1, 2))
+        errors = [abs(results[s] - float(exact)) for s in ("ode1", "ode2", "ode4")]
+        self.assertGreater(errors[0], errors[1])
+        self.assertGreater(errors[1], errors[2])
 
 
 class LaneGroups(unittest.TestCase):

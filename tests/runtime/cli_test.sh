@@ -113,6 +113,47 @@ check "bench writes its JSON" contains "$work/bench.json" '"step_cost"'
 
 $vmsim models vehicle >"$work/models.txt" 2>&1
 check "vmsim models vehicle" contains "$work/models.txt" "chassis_vx_B_mps"
+check "vmsim models vehicle prints the parameters' ranges" grep -qE 'chassis_mass_kg +10000 +kg +\(0, inf\)' \
+  "$work/models.txt"
+# --set: any key by its dotted path, checked like the file
+demo=scenarios/vehicle_demo.yaml
+$vmsim run $demo --duration 1 --out "$work/set_bad" --set model.params.chassis_mass_kg=0 >"$work/set_bad.txt" 2>&1
+check "an out-of-range parameter given with --set exits 2" test $? -eq 2
+check "and names the assignment, the parameter, the value and the range" contains "$work/set_bad.txt" \
+  "--set model.params.chassis_mass_kg=0: model.params.chassis_mass_kg: chassis_mass_kg = 0 kg is outside its range (0, inf) kg"
+$vmsim run $demo --duration 1 --out "$work/set_bad" --set model.params.chassis_mas_kg=9000 >"$work/set_bad.txt" 2>&1
+check "an unknown parameter given with --set exits 2" test $? -eq 2
+check "and says which names come close" contains "$work/set_bad.txt" "closest: chassis_mass_kg"
+$vmsim run $demo --duration 1 --out "$work/set_bad" --set model[0].solver=rk4 >"$work/set_bad.txt" 2>&1
+check "an index into a map is refused" contains "$work/set_bad.txt" "--set model[0].solver=rk4: model is not a list"
+$vmsim run $demo --duration 1 --out "$work/set_ok" -q --set model.params.tire_rolling_resistance=0.02 \
+  --set controller.drive.kp_Nm_per_mps=3000 >"$work/set_ok.txt" 2>&1
+check "in-range --set values run" test $? -eq 0
+$vmsim validate scenarios/validation.yaml --set model[0].params.boom_mass_kg=2000 \
+  --set operator.sources.human.delay_s=0.3 >"$work/set_val.txt" 2>&1
+check "validate takes --set too, list items included" test $? -eq 0
+
+# vmsim schema: every block's keys from its declaration
+$vmsim schema >"$work/schema.txt" 2>&1
+check "vmsim schema lists the blocks" contains "$work/schema.txt" "drive"
+$vmsim schema drive >"$work/schema_drive.txt" 2>&1
+check "vmsim schema drive prints the drive controller's keys with units and defaults" \
+  grep -qE 'kp_Nm_per_mps +number, \[0, 1e\+07\] N m/\(m/s\), default 4000' "$work/schema_drive.txt"
+$vmsim schema drvie >/dev/null 2>"$work/schema_bad.txt"
+check "an unknown block exits 2 with a suggestion" contains "$work/schema_bad.txt" "did you mean 'drive'?"
+$vmsim --version >"$work/version.txt" 2>&1
+check "vmsim --version" grep -qE '^vmsim [0-9]+\.[0-9]+\.[0-9]+' "$work/version.txt"
+
+# checkpoints: save halfway, resume, refuse what does not fit (tests/golden/golden.py resume checks the rows)
+$vmsim run $demo --duration 4 --out "$work/ck" -q --checkpoint-at 2 --checkpoint-out "$work/ck.bin" >"$work/ck.txt" 2>&1
+check "--checkpoint-at writes a checkpoint and the run completes" test $? -eq 0 -a -s "$work/ck.bin"
+$vmsim run $demo --duration 4 --out "$work/resumed" -q --resume "$work/ck.bin" >"$work/resumed.txt" 2>&1
+check "--resume continues it" contains "$work/resumed.txt" "status: completed"
+$vmsim run scenarios/vehicle_pedals.yaml --duration 4 --out "$work/other" -q --resume "$work/ck.bin" >"$work/other.txt" 2>&1
+check "another scenario's checkpoint exits 2" test $? -eq 2
+check "and says why" contains "$work/other.txt" "made by scenario 'vehicle_demo'"
+$vmsim run $demo --duration 4 --out "$work/ck2" -q --checkpoint-at 9 >"$work/ck_late.txt" 2>&1
+check "a checkpoint time outside the run exits 2" test $? -eq 2
 
 echo "cli_test: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
