@@ -63,6 +63,18 @@ if(VMSIM_PYTHON)
   set_tests_properties(layering.no_folder_cycles PROPERTIES LABELS layering TIMEOUT 60)
 endif()
 
+# The key tables in docs/ are printed from the blocks' schemas (tests/docs/schema_docs.py).
+if(VMSIM_PYTHON)
+  add_test(NAME docs.schema_tables
+           COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/schema_docs.py check --vmsim $<TARGET_FILE:vmsim>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.schema_tables PROPERTIES LABELS docs TIMEOUT 120)
+  add_custom_target(update_docs
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/schema_docs.py update --vmsim $<TARGET_FILE:vmsim>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DEPENDS vmsim
+    COMMENT "Rewriting the generated key tables in docs/ from the blocks' schemas" USES_TERMINAL)
+endif()
+
 # Golden baselines: every shipped scenario's SIL logs, byte for byte (tests/golden/golden.py).
 # `cmake --build <dir> --target update_golden` rewrites them after a change of behaviour on purpose.
 if(VMSIM_PYTHON)
