@@ -23,11 +23,21 @@ namespace {
 const char* kSolverForms =
     "baked, a method (euler, heun, rk3, rk4, dopri5, rosenbrock, ode1..ode5), or {method, substeps}";
 
+Schema solver_schema() {
+  Schema s("the map form of solver");
+  s.key("method").string().required().doc("baked, euler, heun, rk3, rk4, dopri5, rosenbrock, ode1..ode5");
+  s.key("substeps")
+      .integer(Range::between(1, 1000))
+      .def(1)
+      .doc("inner steps per task period (not with baked)");
+  return s;
+}
+
 Schema model_schema() {
   Schema s("a generated model (`vmsim models` lists them) as a task");
   s.key("name").string().required().doc("the model: vehicle, plant, arm_controller ...");
   s.key("solver")
-      .custom(kSolverForms)
+      .custom(kSolverForms, solver_schema())
       .def("rk4")
       .doc(
           "continuous models: the runtime's fixed-step method, or the one baked into the model's step(); "
@@ -43,11 +53,9 @@ Schema model_schema() {
       .doc(
           "where each input comes from; unlisted inputs read cmd.<input>, else a signal of their own name, "
           "else hold");
-  s.key("rate")
-      .custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}")
-      .doc(
-          "default: plant for continuous models, controller for discrete ones (which must equal their sample "
-          "time)");
+  add_rate_key(s, "",
+               "default: plant for continuous models, controller for discrete ones (which must equal their "
+               "sample time)");
   return s;
 }
 
@@ -75,9 +83,8 @@ SolverChoice read_solver(const ConfigNode& m, const gen::ModelInfo& info) {
   }
   if (!s->is_map()) s->fail(std::string("expected ") + kSolverForms);
   method_of(s->at("method"), solver);
-  solver.substeps = static_cast<int>(s->integer("substeps", 1, 1000, 1));
+  solver.substeps = static_cast<int>(s->integer("substeps"));
   if (solver.baked && s->has("substeps")) s->at("substeps").fail("substeps do not apply to the baked solver");
-  s->done();
   return solver;
 }
 
@@ -182,6 +189,22 @@ Schema channel_schema() {
   return s;
 }
 
+Schema channels_schema() {
+  Schema s("the operator channels (hal/operator.h), each from a function or a source");
+  for (const auto& c : hal::kOperatorChannels) {
+    if (c.kind == hal::ChannelKind::kValid) {
+      s.key(c.name).custom("(computed)").doc(std::string(c.description));
+      continue;
+    }
+    s.key(c.name)
+        .custom(
+            "a number in " + Range::between(c.lo, c.hi).text(c.unit) + ", a function or {source, channel}",
+            channel_schema())
+        .doc(c.description);
+  }
+  return s;
+}
+
 Schema operator_schema() {
   Schema s(
       "operator input: the sources (devices, the simulated human, replay, DDS) and where each channel comes "
@@ -189,18 +212,11 @@ Schema operator_schema() {
   s.key("sources")
       .entries("source name -> {kind, ...} (`vmsim schema source`)")
       .doc("the operator sources, by name; each is polled at the operator rate");
-  std::string channels;
-  for (const auto& c : hal::kOperatorChannels) {
-    if (c.kind != hal::ChannelKind::kValid) channels += (channels.empty() ? "" : ", ") + std::string(c.name);
-  }
   s.key("channels")
-      .entries("channel -> " + std::string(kChannelFunctionForms) + ", or {source: NAME, channel: C}",
-               channel_schema())
-      .doc("channels: " + channels + "; unlisted ones are neutral (0); operator.valid is computed");
-  s.key("rate")
-      .custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}")
-      .def("operator")
-      .doc("how often the sources are polled");
+      .map(channels_schema())
+      .doc("where each channel comes from: " + std::string(kChannelFunctionForms) +
+           ", or {source: NAME, channel: C}; unlisted channels are neutral (0)");
+  add_rate_key(s, "operator", "how often the sources are polled");
   return s;
 }
 
@@ -221,13 +237,9 @@ std::vector<OperatorTask::NamedSource> read_sources(const ConfigNode& op, const 
 
 ChannelAssignment read_channel(const std::string& cname, const ConfigNode& node,
                                const std::vector<OperatorTask::NamedSource>& sources, std::uint64_t seed) {
-  const int i = hal::operator_channel_index(cname);
+  const int i = hal::operator_channel_index(cname);  // the schema admits only channel names
   std::vector<std::string_view> names;
   for (const auto& c : hal::kOperatorChannels) names.emplace_back(c.name);
-  if (i < 0) {
-    node.fail("unknown operator channel '" + cname + "'" + did_you_mean(cname, names) + " (" +
-              closest_names(cname, names, names.size()) + ")");
-  }
   if (i == hal::kValidChannel) node.fail("'valid' is computed from the sources, not assigned");
   const auto& info = hal::kOperatorChannels[static_cast<size_t>(i)];
   ChannelAssignment a;
@@ -298,10 +310,7 @@ const Schema& reference_value_schema() {
 
 Schema references_schema() {
   Schema s("scripted references: each NAME becomes the signal ref.NAME");
-  s.key("rate")
-      .custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}")
-      .def("reference")
-      .doc("how often the references are computed");
+  add_rate_key(s, "reference", "how often the references are computed");
   s.other_keys("NAME", std::string(kChannelFunctionForms) + ", with unit",
                "a reference: a-z, 0-9 and _, with a unit suffix (speed_mps)", reference_value_schema());
   return s;

@@ -195,7 +195,9 @@ ConfigNode ConfigNode::child(const YAML::Node& value, std::string path, YAML::Ma
     }
   }
   c.field_ = field;
-  if (field != nullptr && field->type == ValueType::kMap) c.schema_ = field->schema.get();
+  if (field != nullptr &&
+      (field->type == ValueType::kMap || (field->type == ValueType::kCustom && value.IsMap())))
+    c.schema_ = field->schema.get();
   return c;
 }
 
@@ -354,7 +356,8 @@ void ConfigNode::check_value(const Field& f) const {
       }
       break;
     case ValueType::kCustom:
-      break;  // the block reads it itself
+      if (f.schema && is_map()) check(*f.schema);  // the map form; other forms the block reads itself
+      break;
   }
 }
 

@@ -64,8 +64,13 @@ std::string Field::type_text() const {
   switch (type) {
     case ValueType::kNumber:
       return range.unbounded() ? with_unit("number", unit) : "number, " + range.text(unit);
-    case ValueType::kInteger:
-      return range.unbounded() ? "integer" : "integer, " + range.text();
+    case ValueType::kInteger: {
+      if (range.unbounded()) return "integer";
+      auto i = [](double v) { return std::to_string(static_cast<long long>(v)); };
+      if (std::isinf(range.hi)) return "integer, >= " + i(range.lo);
+      if (std::isinf(range.lo)) return "integer, <= " + i(range.hi);
+      return "integer, [" + i(range.lo) + ", " + i(range.hi) + "]";
+    }
     case ValueType::kBool:
       return "true or false";
     case ValueType::kString:
@@ -82,7 +87,7 @@ std::string Field::type_text() const {
     case ValueType::kEntries:
       return "map: " + forms;
     case ValueType::kCustom:
-      return forms;
+      return see.empty() ? forms : forms + " (`vmsim schema " + see + "`)";
   }
   return "?";
 }
@@ -146,6 +151,15 @@ FieldBuilder& FieldBuilder::entries(std::string forms, Schema values) {
 FieldBuilder& FieldBuilder::custom(std::string forms) {
   f().type = ValueType::kCustom;
   f().forms = std::move(forms);
+  return *this;
+}
+FieldBuilder& FieldBuilder::custom(std::string forms, Schema map_form) {
+  custom(std::move(forms));
+  f().schema = std::make_shared<const Schema>(std::move(map_form));
+  return *this;
+}
+FieldBuilder& FieldBuilder::see(std::string name) {
+  f().see = std::move(name);
   return *this;
 }
 FieldBuilder& FieldBuilder::required() {
@@ -260,6 +274,7 @@ std::string Schema::text(int indent) const {
     }
     os << "\n";
     if (!f.description.empty()) os << pad << "    " << f.description << "\n";
+    if (!f.see.empty()) continue;
     if (f.schema && f.type != ValueType::kEntries && f.type != ValueType::kCustom)
       os << f.schema->text(indent + 2);
     if (f.schema && (f.type == ValueType::kEntries || f.type == ValueType::kCustom)) {
@@ -280,7 +295,7 @@ void Schema::markdown_rows(const std::string& prefix, std::string& out) const {
     if (!f.required && !def.empty()) def = "`" + def + "`";
     out += "| `" + name + (f.type == ValueType::kList ? "[]" : "") + "` | " + cell(f.type_text()) + " | " +
            cell(def) + " | " + cell(f.description) + " |\n";
-    if (!f.schema) continue;
+    if (!f.schema || !f.see.empty()) continue;
     if (f.type == ValueType::kList) {
       f.schema->markdown_rows(name + "[].", out);
     } else if (f.type == ValueType::kEntries || f.type == ValueType::kCustom) {

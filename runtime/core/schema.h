@@ -73,9 +73,10 @@ struct Field {
   Range range;                       ///< numbers and integers
   std::vector<std::string> choices;  ///< kChoice
   Value default_value;               ///< monostate: no default (required, or absent means "not given")
-  std::shared_ptr<const Schema>
-      schema;         ///< kMap: its keys; kList: each element's keys; kEntries: each value's keys, if maps
+  /// kMap: its keys; kList: each element's keys; kEntries, kCustom: the keys of a value that is a map.
+  std::shared_ptr<const Schema> schema;
   std::string forms;  ///< kEntries, kCustom: the forms a value takes, for messages and docs
+  std::string see;    ///< a `vmsim schema` name that documents the nested keys instead
 
   /// "number, [0, 1] m", "one of skip, catch_up, stop", "map", "list of maps" ...
   std::string type_text() const;
@@ -101,6 +102,8 @@ class FieldBuilder {
   FieldBuilder& entries(std::string forms);
   FieldBuilder& entries(std::string forms, Schema values);
   FieldBuilder& custom(std::string forms);
+  /// A value of several forms whose map form has the keys of `map_form` (checked when it is a map).
+  FieldBuilder& custom(std::string forms, Schema map_form);
 
   /// The default (after the type): a number, integer, bool or text.
   template <typename T>
@@ -114,6 +117,8 @@ class FieldBuilder {
   FieldBuilder& def(const char* text) { return set_default(Field::Value(std::string(text))); }
   FieldBuilder& def(std::string text) { return set_default(Field::Value(std::move(text))); }
   FieldBuilder& required();
+  /// The nested keys are documented under `vmsim schema NAME`; tables do not repeat them.
+  FieldBuilder& see(std::string name);
   FieldBuilder& doc(std::string description);
 
  private:

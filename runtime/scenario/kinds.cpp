@@ -214,6 +214,12 @@ InputSource parse_input_source(const ConfigNode& node, const std::string& unit) 
   return src;
 }
 
+void add_rate_key(Schema& schema, const std::string& default_class, std::string description) {
+  FieldBuilder f = schema.key("rate");
+  f.custom(kRateForms, RateTable::rate_schema()).see("rate").doc(std::move(description));
+  if (!default_class.empty()) f.def(default_class);
+}
+
 void declare_scenario_categories(Registry& registry) {
   registry.add_category({category::kBlock, "scenario block", "a section of the scenario"});
   registry.add_category({category::kSource, "operator source kind", "operator.sources.NAME.kind"});
@@ -238,10 +244,7 @@ Schema with_common_keys(const char* category, const std::string& name, const std
   }
   s.include(own);
   if (!rate_class.empty() && own.find("rate") == nullptr) {
-    s.key("rate")
-        .custom("a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}")
-        .def(rate_class)
-        .doc("how often the task runs; the rate divides the base rate");
+    add_rate_key(s, rate_class, "how often the task runs; the rate divides the base rate");
   }
   return s;
 }

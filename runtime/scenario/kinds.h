@@ -128,6 +128,12 @@ InputSource parse_input_source(const ConfigNode& node, const std::string& unit);
 /// Declares the categories above (once, on a fresh registry).
 void declare_scenario_categories(Registry& registry);
 
+/// How a task's `rate:` is written, for schemas.
+inline constexpr const char* kRateForms =
+    "a rate class, a number of Hz, or {class | hz | period_s, budget_us, priority}";
+/// Declares a task's `rate` key: its forms, the map form's keys, the default class (or none) and its meaning.
+void add_rate_key(Schema& schema, const std::string& default_class, std::string description);
+
 /// Registers a kind of a task-building category (block, controller, automation, task, log):
 /// its schema gets the selecting key (`kind` or `mode`, where the category has one) and `rate`.
 void add_task_kind(Registry& registry, const char* category, std::string name, std::string description,

@@ -446,6 +446,25 @@ TEST(ErtScenario, TheModelStepMustDivideTheTick) {
   }
   e = error_of([&] { Simulation::load(scenario("msd", "nonsense"), reg); });
   EXPECT_NE(e.find("s.yaml:7:"), std::string::npos) << e;
+  // A model at a rate of its own (200 Hz, 10 Hz), without touching any rate class: its 1 ms step
+  // runs 5 or 100 times per tick, and the other tasks keep their classes.
+  for (const auto& [rate, n] :
+       {std::pair<std::string, int>{"200", 5}, {"10", 100}, {"{period_s: 0.005}", 5}}) {
+    auto sim = Simulation::load(scenario("msd", rate), reg);
+    const int i = sim->scheduler().find("msd");
+    ASSERT_GE(i, 0) << rate;
+    EXPECT_EQ(sim->scheduler().spec(i).divisor, 2000 / (1000 / n)) << rate;
+    EXPECT_EQ(dynamic_cast<ErtTask*>(&sim->scheduler().task(i))->substeps(), n) << rate;
+    EXPECT_EQ(sim->scheduler().spec(sim->scheduler().find("operator")).divisor, 20)
+        << "the operator class is untouched";
+    sim->run_until(0.1);
+    EXPECT_TRUE(sim->done());
+    sim->finish();
+  }
+  e = error_of([&] { Simulation::load(scenario("msd", "300"), reg); });
+  EXPECT_NE(e.find("s.yaml:7:11: tasks[0].rate: 300 Hz does not divide the base rate 2000 Hz"),
+            std::string::npos)
+      << e;
 }
 
 TEST(ErtScenario, InputsAreWiredCheckedAndSignalsNamedLikeVmsimModels) {

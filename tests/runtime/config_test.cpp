@@ -97,7 +97,8 @@ TEST(ScenarioSchema, NamesAreCheckedAgainstTheModelAndTheBus) {
                "no signal 'chasis_vx_B_mps' (closest: chassis_vx_B_mps");
   EXPECT_ERROR(std::string(kBase) + "controller: {drive: {mode: speed}}\n",
                "controller.drive: task 'drive': drive (speed mode): no signal 'ref.speed_mps'");
-  EXPECT_ERROR(std::string(kBase) + "operator: {channels: {axis9: 0}}\n", "unknown operator channel 'axis9'");
+  EXPECT_ERROR(std::string(kBase) + "operator: {channels: {axis9: 0}}\n",
+               "operator.channels.axis9: unknown key 'axis9' (did you mean 'axis0'?)");
 }
 
 TEST(ScenarioSchema, ParametersOutsideTheirRangeAreRefused) {

@@ -78,10 +78,7 @@ Schema publish_schema() {
       .integer(Range::between(4, 1 << 20))
       .def(static_cast<long long>(d.ring_rows))
       .doc("rows the publisher thread may lag behind the loop; a full ring drops the row and counts it");
-  s.key("rate")
-      .custom("a rate class, a number of Hz (at most 500), or {class | hz | period_s, budget_us, priority}")
-      .def("publish")
-      .doc("how often the machine is published");
+  add_rate_key(s, "publish", "how often the machine is published (at most 500 Hz)");
   return s;
 }
 
