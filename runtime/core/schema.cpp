@@ -61,6 +61,11 @@ std::string Range::text(std::string_view unit) const {
 }
 
 std::string Field::type_text() const {
+  const std::string t = own_type_text();
+  return see.empty() ? t : t + " (`vmsim schema " + see + "`)";
+}
+
+std::string Field::own_type_text() const {
   switch (type) {
     case ValueType::kNumber:
       return range.unbounded() ? with_unit("number", unit) : "number, " + range.text(unit);
@@ -87,7 +92,7 @@ std::string Field::type_text() const {
     case ValueType::kEntries:
       return "map: " + forms;
     case ValueType::kCustom:
-      return see.empty() ? forms : forms + " (`vmsim schema " + see + "`)";
+      return forms;
   }
   return "?";
 }

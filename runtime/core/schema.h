@@ -82,6 +82,9 @@ struct Field {
   std::string type_text() const;
   /// The default as a user writes it, or "" when there is none.
   std::string default_text() const;
+
+ private:
+  std::string own_type_text() const;
 };
 
 /// Fluent declaration of one field: `schema.key("speed_mps").number("m/s",

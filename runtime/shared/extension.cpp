@@ -208,7 +208,8 @@ Schema automation_schema(bool cooperative) {
   s.key("game")
       .map(game_schema())
       .required()
-      .doc("the linear game (the human's game, e.g. by a YAML anchor)");
+      .see("human")
+      .doc("the linear game, the same as the human's (e.g. by a YAML anchor)");
   s.key("speed_mps").number("m/s", Range::between(0, 30)).doc("speed once active (default: the game's)");
   s.key("accel_mps2")
       .number("m/s^2", Range::between(0.01, 10))
