@@ -392,9 +392,14 @@ double ConfigNode::as_number() const {
 long long ConfigNode::as_integer(long long lo, long long hi, std::string_view unit) const {
   if (!node_.IsScalar()) fail("expected an integer, got " + kind());
   const std::string& s = node_.Scalar();
+  // Decimal, or hexadecimal with 0x as YAML 1.2 writes it (CAN identifiers, USB ids); a leading
+  // 0 is no octal prefix.
+  const size_t digits = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  const bool hex =
+      s.size() > digits + 2 && s[digits] == '0' && (s[digits + 1] == 'x' || s[digits + 1] == 'X');
   char* end = nullptr;
   errno = 0;
-  const long long v = std::strtoll(s.c_str(), &end, 10);
+  const long long v = std::strtoll(s.c_str(), &end, hex ? 16 : 10);
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
     fail("expected an integer, got '" + s + "'");
   if (v < lo || v > hi) {

@@ -85,7 +85,7 @@ class ConfigNode {
   double as_number(const Range& range, std::string_view unit) const;
   /// This scalar as a number in the range of its field (bound nodes).
   double as_number() const;
-  /// This scalar as an integer in [lo, hi].
+  /// This scalar as an integer in [lo, hi]: decimal, or hexadecimal with 0x (0x18FF0133).
   long long as_integer(long long lo, long long hi, std::string_view unit = "") const;
   bool as_bool() const;
   std::string as_string() const;

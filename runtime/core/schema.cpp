@@ -35,6 +35,15 @@ std::string cell(std::string s) {
   return out;
 }
 
+// An integer's range with its ends written out in full (0x1FFFFFFF is no 5.36871e+08).
+std::string integer_range(const Range& r) {
+  auto n = [](double v) { return std::to_string(static_cast<long long>(v)); };
+  if (r.unbounded()) return "any";
+  if (std::isinf(r.hi)) return (r.lo_open ? "> " : ">= ") + n(r.lo);
+  if (std::isinf(r.lo)) return (r.hi_open ? "< " : "<= ") + n(r.hi);
+  return std::string(r.lo_open ? "(" : "[") + n(r.lo) + ", " + n(r.hi) + (r.hi_open ? ")" : "]");
+}
+
 }  // namespace
 
 bool Range::contains(double v) const noexcept {
@@ -65,7 +74,7 @@ std::string Field::type_text() const {
     case ValueType::kNumber:
       return range.unbounded() ? with_unit("number", unit) : "number, " + range.text(unit);
     case ValueType::kInteger:
-      return range.unbounded() ? "integer" : "integer, " + range.text();
+      return range.unbounded() ? "integer" : "integer, " + integer_range(range);
     case ValueType::kBool:
       return "true or false";
     case ValueType::kString:

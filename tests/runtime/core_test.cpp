@@ -76,6 +76,23 @@ TEST(Schema, BindEnforcesTypesRangesChoicesRequiredAndUnknownKeysEverywhere) {
             std::string::npos);
 }
 
+TEST(ConfigNode, IntegersAreDecimalOrHexadecimal) {
+  const ConfigNode n =
+      ConfigNode::parse_string("a: 0x18FF0133\nb: -0x10\nc: 010\nd: 0x\ne: 0x1g\n", "f.yaml");
+  EXPECT_EQ(n.at("a").as_integer(0, 0x1FFFFFFF), 0x18FF0133);
+  EXPECT_EQ(n.at("b").as_integer(-100, 100), -16);
+  EXPECT_EQ(n.at("c").as_integer(0, 100), 10) << "a leading 0 is no octal prefix";
+  EXPECT_EQ(error_of([&] { n.at("d").as_integer(0, 100); }), "f.yaml:4:4: d: expected an integer, got '0x'");
+  EXPECT_EQ(error_of([&] { n.at("e").as_integer(0, 100); }),
+            "f.yaml:5:4: e: expected an integer, got '0x1g'");
+  EXPECT_EQ(error_of([&] { n.at("a").as_integer(0, 0x7FF); }),
+            "f.yaml:1:4: a: 0x18FF0133 is out of range: must be in [0, 2047]");
+  Schema s;
+  s.key("id").integer(Range::between(0, 0x1FFFFFFF)).required().doc("an identifier");
+  EXPECT_NE(s.markdown().find("| `id` | integer, [0, 536870911] | required |"), std::string::npos)
+      << "integer bounds in full: " << s.markdown();
+}
+
 TEST(Schema, TablesComeFromTheDeclaration) {
   const std::string md = sample_schema().markdown();
   EXPECT_NE(md.find("| `speed_mps` | number, [0, 10] m/s | `2.5` | a speed |"), std::string::npos) << md;
