@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +13,8 @@
 #include "hal/feedback.h"
 #include "hal/operator.h"
 #include "hal/replay/replay_source.h"
+#include "runtime/core/config_node.h"
+#include "runtime/core/schema.h"
 
 /// A rig: the operator devices of one simulator set-up, configured from a YAML file, combined
 /// into one OperatorSource for the runtime.
@@ -26,14 +29,35 @@ struct RigConfig {
   SteeringFeel steering_feel;  ///< for steering_torque_command()
 };
 
-/// Reads a rig config (format in docs/hal.md). Throws std::runtime_error "FILE:LINE:COLUMN: KEY:
-/// message" naming the value at fault: unknown keys, wrong types, values out of range, unknown
-/// axis/button names, two sources feeding one channel or button bit. Relative replay paths are
-/// taken from the config file's folder.
+/// Reads a rig config (format in docs/hal.md), checked against rig_file_schema() and the schema of
+/// each source's type. Throws ConfigError (a std::runtime_error) "FILE:LINE:COLUMN: KEY: message"
+/// naming the value at fault: unknown keys (with the closest known one), wrong types, values out
+/// of range, unknown axis/button names, two sources feeding one channel or button bit; and
+/// std::runtime_error when the file cannot be read. Relative replay paths are taken from the
+/// config file's folder.
 RigConfig load_rig_config(const std::string& path);
 /// The same from YAML text; `origin` names it in messages; relative paths from `base_dir`.
 RigConfig parse_rig_config(const std::string& yaml_text, const std::string& origin,
                            const std::string& base_dir = ".");
+
+/// One type of source in a rig file: the keys of a `sources[]` item of that `type` (and, for CAN,
+/// `protocol`), and the reader that turns such an item into its SourceConfig.
+struct RigSourceType {
+  std::string name;                    ///< evdev, can-j1939, can-generic, replay (`vmsim schema NAME`)
+  std::string type;                    ///< the item's `type:`
+  std::vector<std::string> protocols;  ///< CAN: the `protocol:` values it covers; the first is the default
+  std::string description;
+  Schema schema;
+  /// Reads an item bound to `schema`; relative paths from `base_dir`. Throws ConfigError.
+  std::function<SourceConfig(const ConfigNode& item, const std::string& base_dir)> read;
+};
+/// The category of the source types in the registry, for `vmsim schema rig-source/evdev`.
+inline constexpr const char* kRigSourceCategory = "rig-source";
+/// The rig file's top-level keys; each `sources[]` item has `name` and `type`, its other keys are
+/// those of its type in rig_source_types().
+const Schema& rig_file_schema();
+/// The source types, in the order the docs list them.
+const std::vector<RigSourceType>& rig_source_types();
 
 /// Builds one source (throws std::invalid_argument / std::runtime_error on a bad config or log).
 std::unique_ptr<OperatorSource> make_source(const SourceConfig& config);

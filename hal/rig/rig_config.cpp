@@ -1,8 +1,8 @@
-// The rig config loader: YAML (yaml-cpp) to RigConfig, strict, with FILE:LINE:COLUMN messages.
-#include <yaml-cpp/yaml.h>
-
+// The rig file: the schemas of its top level and of each source type, and the reader that binds an
+// item to the schema of its type (ConfigNode checks keys, types, ranges and choices; the checks
+// here are the ones a schema cannot express: codes, channel ownership, calibration order).
+#include <array>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -17,416 +17,638 @@ namespace vmsim::hal {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kRawLimit = 1e12;  // calibration and signal offsets, in the device's own units
+constexpr double kFullScaleRad = 7.853981633974483;  // 900 deg lock to lock [A: G29]
+constexpr const char* kSteeringChannel = kOperatorChannels[0].name;
 
-struct Ctx {
-  std::string origin;
-  std::string base_dir;
+/// Other names a rig file may give a channel in `to:` (the channel names are kOperatorChannels').
+struct ChannelAlias {
+  const char* alias;
+  Channel channel;
+};
+constexpr std::array<ChannelAlias, 2> kChannelAliases{{
+    {"steering_wheel_angle", Channel::steering_wheel_angle},
+    {"steering", Channel::steering_wheel_angle},
+}};
+
+// The analog channels of kOperatorChannels, then the aliases.
+std::vector<std::string> channel_names() {
+  std::vector<std::string> names;
+  for (int i = 0; i < kNumChannels; ++i)
+    names.emplace_back(kOperatorChannels[static_cast<std::size_t>(i)].name);
+  for (const auto& a : kChannelAliases) names.emplace_back(a.alias);
+  return names;
+}
+
+Channel channel_named(const std::string& name) {
+  for (const auto& a : kChannelAliases) {
+    if (name == a.alias) return a.channel;
+  }
+  const int i = operator_channel_index(name);
+  if (i < 0 || i >= kNumChannels) throw std::logic_error("rig file: '" + name + "' is no analog channel");
+  return static_cast<Channel>(i);
+}
+
+bool is_pedal(Channel c) { return c == Channel::throttle || c == Channel::brake || c == Channel::clutch; }
+
+// ------------------------------------------------------------------------------------ schemas
+
+// Where an axis' calibration comes from when the file does not give it.
+enum class Calibration {
+  kFromDevice,  // evdev: the axis' absinfo at open
+  kJ1939,       // the J1939 fields' normalised -1..1
+  kGeneric      // a frame layout of the joystick's own: min and max required
 };
 
-[[noreturn]] void fail(const Ctx& ctx, const YAML::Node& n, const std::string& key, const std::string& what) {
-  std::ostringstream os;
-  os << ctx.origin;
-  if (n.IsDefined() && n.Mark().line >= 0) os << ":" << n.Mark().line + 1 << ":" << n.Mark().column + 1;
-  os << ": " << key << ": " << what;
-  throw std::runtime_error(os.str());
-}
-
-std::string show(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a mapping";
-  return "nothing";
-}
-
-/// Reads one YAML mapping; every key must be read, else finish() reports the unknown ones.
-class MapReader {
- public:
-  MapReader(const Ctx& ctx, const YAML::Node& node, std::string where)
-      : ctx_(ctx), node_(node), where_(std::move(where)) {
-    if (!node_.IsMap()) fail(ctx_, node_, where_, "expected a mapping, got " + show(node_));
+void add_axis_mapping_keys(Schema& s, Calibration cal) {
+  s.key("to")
+      .choice(channel_names())
+      .required()
+      .doc(
+          "the channel the axis drives (steering_wheel_angle and steering name the steering wheel); each "
+          "channel "
+          "is fed by one axis of one source");
+  s.key("unipolar")
+      .boolean()
+      .doc(
+          "0..1 from min to max instead of -1..1 around center; default: true for throttle, brake and "
+          "clutch, "
+          "else false");
+  s.key("invert").boolean().def(false).doc("bipolar: x -> -x; unipolar: x -> 1 - x");
+  const Range raw = Range::between(-kRawLimit, kRawLimit);
+  const char* units =
+      cal == Calibration::kGeneric ? "in the signal's physical units" : "in the device's raw units";
+  FieldBuilder min = s.key("min");
+  FieldBuilder center = s.key("center");
+  FieldBuilder max = s.key("max");
+  min.number("", raw);
+  center.number("", raw);
+  max.number("", raw);
+  switch (cal) {
+    case Calibration::kFromDevice:
+      min.doc(std::string("calibrated end stop (left, back, pedal released) ") + units +
+              "; default: the device's");
+      center.doc(
+          std::string("calibrated rest position (bipolar only) ") + units +
+          "; default: the middle of the device's range. The bipolar mapping is piecewise linear, so an "
+          "off-centre rest position still reads 0");
+      max.doc(std::string("calibrated end stop (right, forward, pedal floored) ") + units +
+              "; default: the device's");
+      break;
+    case Calibration::kJ1939:
+      min.def(-1.0).doc("calibrated end stop (left, back) of the field, normalised");
+      center.def(0.0).doc("calibrated rest position of the field, normalised (bipolar only)");
+      max.def(1.0).doc("calibrated end stop (right, forward) of the field, normalised");
+      break;
+    case Calibration::kGeneric:
+      min.required().doc(std::string("calibrated end stop (left, back, pedal released) ") + units);
+      center.def(0.0).doc(std::string("calibrated rest position (bipolar only) ") + units);
+      max.required().doc(std::string("calibrated end stop (right, forward, pedal floored) ") + units);
+      break;
   }
-  std::string key(const std::string& k) const { return where_.empty() ? k : where_ + "." + k; }
-  YAML::Node get(const std::string& k) {
-    used_.insert(k);
-    return node_[k];
-  }
-  bool has(const std::string& k) const { return node_[k].IsDefined() && !node_[k].IsNull(); }
-
-  std::string string(const std::string& k, const std::string& def, bool required = false) {
-    const YAML::Node n = get(k);
-    if (!n.IsDefined() || n.IsNull()) {
-      if (required) fail(ctx_, node_, key(k), "missing (required)");
-      return def;
-    }
-    if (!n.IsScalar() || n.Scalar().empty())
-      fail(ctx_, n, key(k), "expected a non-empty string, got " + show(n));
-    return n.Scalar();
-  }
-  double number(const std::string& k, double def, double lo, double hi, bool required = false) {
-    const YAML::Node n = get(k);
-    if (!n.IsDefined() || n.IsNull()) {
-      if (required) fail(ctx_, node_, key(k), "missing (required)");
-      return def;
-    }
-    char* end = nullptr;
-    const std::string s = n.IsScalar() ? n.Scalar() : "";
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v))
-      fail(ctx_, n, key(k), show(n) + " is not a finite number");
-    if (v < lo || v > hi) {
-      std::ostringstream os;
-      os << show(n) << " is outside [" << lo << ", " << hi << "]";
-      fail(ctx_, n, key(k), os.str());
-    }
-    return v;
-  }
-  long integer(const std::string& k, long def, long lo, long hi, bool required = false) {
-    const YAML::Node n = get(k);
-    if (!n.IsDefined() || n.IsNull()) {
-      if (required) fail(ctx_, node_, key(k), "missing (required)");
-      return def;
-    }
-    char* end = nullptr;
-    const std::string s = n.IsScalar() ? n.Scalar() : "";
-    const long v = std::strtol(s.c_str(), &end, 0);  // 0x046d works
-    if (s.empty() || *end != '\0') fail(ctx_, n, key(k), show(n) + " is not an integer");
-    if (v < lo || v > hi)
-      fail(ctx_, n, key(k), show(n) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-  }
-  bool boolean(const std::string& k, bool def) {
-    const YAML::Node n = get(k);
-    if (!n.IsDefined() || n.IsNull()) return def;
-    if (n.IsScalar() && (n.Scalar() == "true" || n.Scalar() == "false")) return n.Scalar() == "true";
-    fail(ctx_, n, key(k), show(n) + " is not true or false");
-  }
-  YAML::Node list(const std::string& k, bool required = false) {
-    const YAML::Node n = get(k);
-    if (!n.IsDefined() || n.IsNull()) {
-      if (required) fail(ctx_, node_, key(k), "missing (required)");
-      return YAML::Node(YAML::NodeType::Sequence);
-    }
-    if (!n.IsSequence()) fail(ctx_, n, key(k), "expected a list, got " + show(n));
-    return n;
-  }
-  void finish() const {
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.Scalar();
-      if (!used_.count(k)) fail(ctx_, kv.first, key(k), "unknown key");
-    }
-  }
-  const YAML::Node& node() const { return node_; }
-  const Ctx& ctx() const { return ctx_; }
-
- private:
-  const Ctx& ctx_;
-  YAML::Node node_;
-  std::string where_;
-  std::set<std::string> used_;
-};
-
-Channel parse_channel(MapReader& r, const std::string& k) {
-  const YAML::Node n = r.get(k);
-  if (!n.IsDefined() || n.IsNull())
-    fail(r.ctx(), r.node(), r.key(k), "missing (required): the channel to drive");
-  const std::string s = n.IsScalar() ? n.Scalar() : "";
-  if (s == "steering_wheel_angle" || s == "steering") return Channel::steering_wheel_angle;
-  if (s == "throttle") return Channel::throttle;
-  if (s == "brake") return Channel::brake;
-  if (s == "clutch") return Channel::clutch;
-  if (s.size() == 5 && s.rfind("axis", 0) == 0 && s[4] >= '0' && s[4] <= '7')
-    return static_cast<Channel>(static_cast<int>(Channel::axis0) + (s[4] - '0'));
-  fail(r.ctx(), n, r.key(k),
-       show(n) + " is not a channel (steering_wheel_angle, throttle, brake, clutch, axis0..axis7)");
-}
-
-// The mapping keys shared by every backend. Calibration defaults are NaN for evdev ("from the
-// device") and the given values for CAN.
-AxisMapping read_axis_mapping(MapReader& r, double def_min, double def_center, double def_max,
-                              double def_dz) {
-  AxisMapping m;
-  m.target = parse_channel(r, "to");
-  const bool pedal =
-      m.target == Channel::throttle || m.target == Channel::brake || m.target == Channel::clutch;
-  m.unipolar = r.boolean("unipolar", pedal);
-  m.invert = r.boolean("invert", false);
-  constexpr double big = 1e12;
-  m.min = r.number("min", def_min, -big, big);
-  m.center = r.number("center", def_center, -big, big);
-  m.max = r.number("max", def_max, -big, big);
-  m.dead_zone = r.number("dead_zone", def_dz, 0.0, 0.95);
-  m.filter_tau_s = r.number("filter_tau_s", 0.0, 0.0, 10.0);
-  if (m.target == Channel::steering_wheel_angle) {
-    m.full_scale =
-        r.number("full_scale_rad", 7.853981633974483, 0.01, 50.0);  // 900 deg lock to lock [A: G29]
-  } else if (r.has("full_scale_rad")) {
-    fail(r.ctx(), r.node()["full_scale_rad"], r.key("full_scale_rad"),
-         "only for the steering_wheel_angle channel");
-  }
-  // Calibration order, where known now (NaN: from the device at open).
-  if (!std::isnan(m.min) && !std::isnan(m.max) && !(m.min < m.max))
-    fail(r.ctx(), r.node(), r.key("min"), "min must be below max");
-  if (!m.unipolar && !std::isnan(m.center) && !std::isnan(m.min) && !std::isnan(m.max) &&
-      !(m.min < m.center && m.center < m.max))
-    fail(r.ctx(), r.node(), r.key("center"), "center must lie strictly between min and max");
-  return m;
-}
-
-ButtonMapping read_button_mapping(MapReader& r) {
-  ButtonMapping b;
-  b.bit = static_cast<int>(r.integer("bit", 0, 0, 31, true));
-  b.invert = r.boolean("invert", false);
-  return b;
-}
-
-evdev::EvdevSourceConfig read_evdev(MapReader& r, const std::string& name) {
-  evdev::EvdevSourceConfig c;
-  c.name = name;
-  {
-    MapReader d(r.ctx(), r.get("device"), r.key("device"));
-    c.match.path = d.string("path", "");
-    c.match.name = d.string("name", "");
-    c.match.vendor = static_cast<int>(d.integer("vendor", -1, 0, 0xFFFF));
-    c.match.product = static_cast<int>(d.integer("product", -1, 0, 0xFFFF));
-    d.finish();
-    if (c.match.path.empty() && c.match.name.empty() && c.match.vendor < 0 && c.match.product < 0)
-      fail(r.ctx(), d.node(), r.key("device"), "give at least one of path, name, vendor, product");
-  }
-  c.grab = r.boolean("grab", false);
-  c.timeout_s = r.number("timeout_s", 0.0, 0.0, 3600.0);
-  c.reopen_interval_s = r.number("reopen_interval_s", 0.5, 0.01, 60.0);
-  if (r.has("force_feedback")) {
-    MapReader f(r.ctx(), r.get("force_feedback"), r.key("force_feedback"));
-    c.ff.enabled = f.boolean("enabled", true);
-    c.ff.gain = f.number("gain", 1.0, 0.0, 1.0);
-    c.ff.invert = f.boolean("invert", false);
-    c.ff.update_hz = f.number("update_hz", 500.0, 1.0, 2000.0);
-    f.finish();
+  FieldBuilder dz = s.key("dead_zone");
+  dz.number("1", Range::between(0.0, 0.95));
+  const char* dz_doc =
+      "part of the normalised range around rest that reads 0; rescaled outside, so full deflection still "
+      "reads 1";
+  if (cal == Calibration::kFromDevice) {
+    dz.doc(std::string(dz_doc) + "; default: the axis' flat / half its range");
   } else {
-    r.get("force_feedback");
+    dz.def(0.0).doc(dz_doc);
   }
-  std::set<int> abs_seen, key_seen;
-  const YAML::Node axes = r.list("axes");
-  for (std::size_t i = 0; i < axes.size(); ++i) {
-    MapReader a(r.ctx(), axes[i], r.key("axes[" + std::to_string(i) + "]"));
-    const std::string code = a.string("code", "", true);
-    const int ev = evdev::event_code_from_name(EV_ABS, code);
-    if (ev < 0)
-      fail(r.ctx(), axes[i]["code"], a.key("code"),
-           "'" + code + "' is not an absolute axis (ABS_X, ABS_RZ, ...)");
-    if (!abs_seen.insert(ev).second)
-      fail(r.ctx(), axes[i]["code"], a.key("code"), "'" + code + "' is mapped twice");
-    c.mapping.axes.push_back({ev, read_axis_mapping(a, kNaN, kNaN, kNaN, kNaN)});
-    a.finish();
-  }
-  const YAML::Node buttons = r.list("buttons");
-  for (std::size_t i = 0; i < buttons.size(); ++i) {
-    MapReader b(r.ctx(), buttons[i], r.key("buttons[" + std::to_string(i) + "]"));
-    const std::string code = b.string("code", "", true);
-    const int ev = evdev::event_code_from_name(EV_KEY, code);
-    if (ev < 0)
-      fail(r.ctx(), buttons[i]["code"], b.key("code"),
-           "'" + code + "' is not a key or button (BTN_TRIGGER, ...)");
-    if (!key_seen.insert(ev).second)
-      fail(r.ctx(), buttons[i]["code"], b.key("code"), "'" + code + "' is mapped twice");
-    c.mapping.buttons.push_back({ev, read_button_mapping(b)});
-    b.finish();
-  }
-  return c;
+  s.key("full_scale_rad")
+      .number("rad", Range::between(0.01, 50.0))
+      .def(kFullScaleRad)
+      .doc(
+          "steering wheel only: the angle at full lock, half the lock-to-lock rotation (default: 900 degrees "
+          "lock to lock [A])");
+  s.key("filter_tau_s")
+      .number("s", Range::between(0.0, 10.0))
+      .def(0.0)
+      .doc("first-order low-pass time constant, exact for any HAL period; 0: no filter");
 }
 
-can::CanSignal read_signal(MapReader& r, bool fd) {
-  can::CanSignal s;
-  s.extended = r.boolean("extended", false);
-  s.id = static_cast<std::uint32_t>(r.integer("id", 0, 0, s.extended ? 0x1FFFFFFF : 0x7FF, true));
-  s.field.start_bit = static_cast<int>(r.integer("start_bit", 0, 0, fd ? 511 : 63, true));
-  s.field.length = static_cast<int>(r.integer("length", 16, 1, 64));
-  const std::string order = r.string("byte_order", "little");
-  if (order != "little" && order != "big")
-    fail(r.ctx(), r.node()["byte_order"], r.key("byte_order"),
-         "'" + order + "' is neither little (Intel) nor big (Motorola)");
-  s.field.big_endian = order == "big";
-  s.field.is_signed = r.boolean("signed", false);
-  s.field.scale = r.number("scale", 1.0, -1e9, 1e9);
-  s.field.offset = r.number("offset", 0.0, -1e12, 1e12);
-  s.valid_min = r.number("valid_min", -1e300, -1e300, 1e300);
-  s.valid_max = r.number("valid_max", 1e300, -1e300, 1e300);
-  if (can::bytes_needed(s.field) > (fd ? 64 : 8))
-    fail(r.ctx(), r.node(), r.key("start_bit"),
-         "the signal does not fit a " + std::string(fd ? "64" : "8") + "-byte frame");
+void add_button_mapping_keys(Schema& s) {
+  s.key("bit")
+      .integer(Range::between(0, 31))
+      .required()
+      .doc("the bit of the button mask it sets; several buttons may set one bit");
+  s.key("invert").boolean().def(false).doc("the bit is set while the button is released");
+}
+
+// The frame and bits of a generic CAN signal.
+void add_signal_keys(Schema& s) {
+  const can::CanSignal sig;
+  s.key("id")
+      .integer(Range::between(0, 0x1FFFFFFF))
+      .required()
+      .doc("CAN identifier of the frame (0..0x7FF unless extended)");
+  s.key("extended").boolean().def(sig.extended).doc("a 29-bit identifier; false: 11-bit");
+  s.key("start_bit")
+      .integer(Range::between(0, 511))
+      .required()
+      .doc("little endian: the LSB; big endian: the MSB (DBC numbering); up to 63 unless fd");
+  s.key("length").integer(Range::between(1, 64)).def(sig.field.length).doc("bits");
+  s.key("byte_order")
+      .choice({"little", "big"})
+      .def(sig.field.big_endian ? "big" : "little")
+      .doc("little: Intel; big: Motorola");
+  s.key("signed").boolean().def(sig.field.is_signed).doc("two's complement");
+  s.key("scale")
+      .number("", Range::between(-1e9, 1e9))
+      .def(sig.field.scale)
+      .doc("physical = raw * scale + offset");
+  s.key("offset").number("", Range::between(-kRawLimit, kRawLimit)).def(sig.field.offset).doc("see scale");
+  s.key("valid_min")
+      .number("", Range::between(-1e300, 1e300))
+      .doc(
+          "a physical value below rejects the frame (joysticks that signal faults out of range); default: "
+          "none");
+  s.key("valid_max")
+      .number("", Range::between(-1e300, 1e300))
+      .doc("a physical value above rejects the frame; default: none");
+}
+
+std::vector<std::string> source_types();
+
+// `name` and `type`: the keys of every source (`type_doc` says which type a table is of).
+Schema source_keys(std::string description, std::string type_doc) {
+  Schema s(std::move(description));
+  s.key("name").string().required().doc("unique in the file; names the source in messages and status");
+  s.key("type").choice(source_types()).required().doc(std::move(type_doc));
   return s;
 }
 
-can::CanSourceConfig read_can(MapReader& r, const std::string& name) {
-  can::CanSourceConfig c;
-  c.name = name;
-  c.interface = r.string("interface", "", true);
-  c.fd = r.boolean("fd", false);
-  const std::string proto = r.string("protocol", "j1939_bjm");
-  if (proto == "j1939_bjm") {
-    c.protocol = can::Protocol::j1939_bjm;
-  } else if (proto == "j1939_ejm") {
-    c.protocol = can::Protocol::j1939_ejm;
-  } else if (proto == "generic") {
-    c.protocol = can::Protocol::generic;
+Schema evdev_schema() {
+  const evdev::EvdevSourceConfig def;
+  Schema s = source_keys("a steering wheel, pedals or a joystick on Linux evdev", "evdev");
+  Schema device("which device: every given criterion must hold; give at least one");
+  device.key("path").string().def("").doc("/dev/input/eventN or a stable /dev/input/by-id/... link");
+  device.key("name").string().def("").doc("the exact device name, as `vmsim devices` prints it");
+  device.key("vendor")
+      .integer(Range::between(0, 0xFFFF))
+      .doc("USB vendor id (0x046d: Logitech); default: any");
+  device.key("product").integer(Range::between(0, 0xFFFF)).doc("USB product id (0xc24f: G29); default: any");
+  s.key("device").map(std::move(device)).required().doc("which device");
+  s.key("grab").boolean().def(def.grab).doc("exclusive access: the desktop stops seeing the device");
+  s.key("timeout_s")
+      .number("s", Range::between(0.0, 3600.0))
+      .def(def.timeout_s)
+      .doc("neutral and a fault after this long without events; 0: none (evdev devices send only changes)");
+  s.key("reopen_interval_s")
+      .number("s", Range::between(0.01, 60.0))
+      .def(def.reopen_interval_s)
+      .doc("between scans for the device while it is absent");
+  Schema ff("force feedback");
+  ff.key("enabled").boolean().def(true).doc("the block's presence enables it; false turns it off again");
+  ff.key("gain")
+      .number("1", Range::between(0.0, 1.0))
+      .def(def.ff.gain)
+      .doc("FF_GAIN: part of the device's full force");
+  ff.key("invert")
+      .boolean()
+      .def(def.ff.invert)
+      .doc("direction 0xC000 instead of 0x4000, for wheels that turn the other way");
+  ff.key("update_hz")
+      .number("Hz", Range::between(1.0, 2000.0))
+      .def(def.ff.update_hz)
+      .doc("at most this often the constant force is uploaded again, when it changed");
+  s.key("force_feedback").map(std::move(ff)).doc("force feedback of a wheel; absent: none");
+  Schema axis;
+  axis.key("code").string().required().doc("the absolute axis: ABS_X, ABS_RZ, ... or its number");
+  add_axis_mapping_keys(axis, Calibration::kFromDevice);
+  s.key("axes").list(std::move(axis)).doc("the axes read");
+  Schema button;
+  button.key("code").string().required().doc("the key or button: BTN_TRIGGER, KEY_A, ... or its number");
+  add_button_mapping_keys(button);
+  s.key("buttons").list(std::move(button)).doc("the buttons read");
+  return s;
+}
+
+void add_can_keys(Schema& s, std::vector<std::string> protocols, const char* protocol_doc) {
+  const can::CanSourceConfig def;
+  s.key("interface").string().required().doc("the SocketCAN interface: can0, vcan0 ...");
+  s.key("fd").boolean().def(def.fd).doc("also accept CAN FD frames (the interface needs MTU 72)");
+  const std::string first = protocols.front();
+  const bool generic = first == "generic";
+  FieldBuilder p = s.key("protocol");
+  p.choice(std::move(protocols));
+  if (generic) {
+    p.required();
   } else {
-    fail(r.ctx(), r.node()["protocol"], r.key("protocol"),
-         "'" + proto + "' is not j1939_bjm, j1939_ejm or generic");
+    p.def(first);
   }
-  c.timeout_s = r.number("timeout_s", 0.1, 0.001, 60.0);
-  c.reopen_interval_s = r.number("reopen_interval_s", 0.5, 0.01, 60.0);
-  const bool j1939 = c.protocol != can::Protocol::generic;
-  if (j1939) {
-    c.message = static_cast<int>(r.integer("message", 1, 1, 3));
-    c.source_address = static_cast<int>(r.integer("source_address", -1, 0, 253));
+  p.doc(protocol_doc);
+  s.key("timeout_s")
+      .number("s", Range::between(0.001, 60.0))
+      .def(def.timeout_s)
+      .doc("no valid frame for this long: neutral and a fault");
+  s.key("reopen_interval_s")
+      .number("s", Range::between(0.01, 60.0))
+      .def(def.reopen_interval_s)
+      .doc("between attempts to reopen a vanished interface");
+}
+
+Schema can_j1939_schema() {
+  const can::CanSourceConfig def;
+  Schema s = source_keys("a J1939 joystick on SocketCAN: BJM or EJM messages", "can");
+  add_can_keys(
+      s, {"j1939_bjm", "j1939_ejm"},
+      "j1939_bjm: basic joystick message (PGN 0xFDD6 + 2(n-1)); j1939_ejm: extended (0xFDD7 + 2(n-1)); "
+      "generic has a table of its own (can-generic)");
+  s.key("message").integer(Range::between(1, 3)).def(def.message).doc("n: BJM1..3 or EJM1..3 (2, 3 [A])");
+  s.key("source_address")
+      .integer(Range::between(0, 253))
+      .doc("the J1939 source address to accept; default: any");
+  Schema axis;
+  axis.key("field").choice({"x", "y", "theta"}).required().doc("x, y; EJM also theta");
+  add_axis_mapping_keys(axis, Calibration::kJ1939);
+  s.key("axes").list(std::move(axis)).doc("the fields read");
+  Schema button;
+  button.key("button").integer(Range::between(1, 12)).required().doc("the BJM button (EJM has none)");
+  add_button_mapping_keys(button);
+  s.key("buttons").list(std::move(button)).doc("the buttons read");
+  return s;
+}
+
+Schema can_generic_schema() {
+  Schema s = source_keys("a CAN joystick with a frame layout of its own", "can");
+  add_can_keys(s, {"generic"}, "generic: every axis and button names its frame and bits");
+  Schema axis;
+  add_signal_keys(axis);
+  add_axis_mapping_keys(axis, Calibration::kGeneric);
+  s.key("axes").list(std::move(axis)).doc("the signals read as axes");
+  Schema button;
+  add_signal_keys(button);
+  add_button_mapping_keys(button);
+  s.key("buttons").list(std::move(button)).doc("the signals read as buttons (non-zero: pressed)");
+  return s;
+}
+
+Schema replay_schema() {
+  const replay::ReplayConfig def;
+  Schema s = source_keys("a recorded operator-input CSV log, played back by time", "replay");
+  s.key("file").string().required().doc("the log, relative to the rig file's folder");
+  s.key("loop").boolean().def(def.loop).doc("start again at the end; else neutral and not valid after it");
+  s.key("interpolate")
+      .boolean()
+      .def(def.interpolate)
+      .doc("linear between rows for the analog channels; false: hold the previous row");
+  s.key("start_at_s")
+      .number("s", Range::between(-kRawLimit, kRawLimit))
+      .doc("the log time played at the first poll; default: the first row's");
+  return s;
+}
+
+// ------------------------------------------------------------------------------------ reading
+
+// A string key that must not be empty.
+std::string nonempty(const ConfigNode& m, std::string_view key) {
+  std::string v = m.string(key);
+  if (v.empty()) m.at(key).fail("expected a non-empty string");
+  return v;
+}
+
+// A number key of a bound map: its value or its schema default, else `absent` (NaN: "from the
+// device").
+double number_or(const ConfigNode& m, std::string_view key, double absent) {
+  const Field* f = m.schema()->find(key);
+  if (m.get(key) || std::holds_alternative<double>(f->default_value)) return m.number(key);
+  return absent;
+}
+
+// The value of a key where given, else the map: the place a message about the key points to.
+ConfigNode at_or_map(const ConfigNode& m, std::string_view key) {
+  if (auto v = m.get(key)) return *v;
+  return m;
+}
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+std::vector<ConfigNode> list_items(const ConfigNode& s, std::string_view key) {
+  if (auto l = s.get(key)) return l->items();
+  return {};
+}
+
+AxisMapping read_axis_mapping(const ConfigNode& a) {
+  AxisMapping m;
+  m.target = channel_named(a.choice("to"));
+  m.unipolar = a.boolean("unipolar", is_pedal(m.target));
+  m.invert = a.boolean("invert");
+  m.min = number_or(a, "min", kNaN);
+  m.center = number_or(a, "center", kNaN);
+  m.max = number_or(a, "max", kNaN);
+  m.dead_zone = number_or(a, "dead_zone", kNaN);
+  m.filter_tau_s = a.number("filter_tau_s");
+  if (m.target == Channel::steering_wheel_angle) {
+    m.full_scale = a.number("full_scale_rad");
+  } else if (auto f = a.get("full_scale_rad")) {
+    f->fail(std::string("only for the ") + kSteeringChannel + " channel");
   }
-  const YAML::Node axes = r.list("axes");
-  std::set<int> fields;
-  for (std::size_t i = 0; i < axes.size(); ++i) {
-    MapReader a(r.ctx(), axes[i], r.key("axes[" + std::to_string(i) + "]"));
-    int source = 0;
-    if (j1939) {
-      const std::string f = a.string("field", "", true);
-      source = f == "x" ? 0 : f == "y" ? 1 : f == "theta" ? 2 : -1;
-      if (source < 0 || (source == 2 && c.protocol == can::Protocol::j1939_bjm))
-        fail(r.ctx(), axes[i]["field"], a.key("field"),
-             "'" + f + "' is not a field of " +
-                 (c.protocol == can::Protocol::j1939_bjm ? "BJM (x, y)" : "EJM (x, y, theta)"));
-      if (!fields.insert(source).second)
-        fail(r.ctx(), axes[i]["field"], a.key("field"), "'" + f + "' is mapped twice");
-      c.mapping.axes.push_back({source, read_axis_mapping(a, -1.0, 0.0, 1.0, 0.0)});
-    } else {
-      c.axis_signals.push_back(read_signal(a, c.fd));
-      source = static_cast<int>(c.axis_signals.size() - 1);
-      // Generic signals need their calibration: a joystick's own units are unknown here.
-      if (!a.has("min") || !a.has("max"))
-        fail(r.ctx(), axes[i], a.key("min"),
-             "a generic signal needs min and max (and center) in its physical units");
-      c.mapping.axes.push_back({source, read_axis_mapping(a, kNaN, 0.0, kNaN, 0.0)});
-    }
-    a.finish();
+  // Calibration order, where known now (NaN: from the device at open).
+  if (!std::isnan(m.min) && !std::isnan(m.max) && !(m.min < m.max))
+    at_or_map(a, "max").fail("min (" + num(m.min) + ") must be below max (" + num(m.max) + ")");
+  if (!m.unipolar && !std::isnan(m.center) && !std::isnan(m.min) && !std::isnan(m.max) &&
+      !(m.min < m.center && m.center < m.max))
+    at_or_map(a, "center")
+        .fail("center (" + num(m.center) + ") must lie strictly between min (" + num(m.min) + ") and max (" +
+              num(m.max) + ")");
+  return m;
+}
+
+ButtonMapping read_button_mapping(const ConfigNode& b) {
+  ButtonMapping m;
+  m.bit = static_cast<int>(b.integer("bit"));
+  m.invert = b.boolean("invert");
+  return m;
+}
+
+// An evdev code of `type` (EV_ABS, EV_KEY), once per source.
+int read_code(const ConfigNode& item, int type, std::set<int>& seen, const char* what) {
+  const std::string code = nonempty(item, "code");
+  const int ev = evdev::event_code_from_name(type, code);
+  if (ev < 0) item.at("code").fail("'" + code + "' is not " + what);
+  if (!seen.insert(ev).second) item.at("code").fail("'" + code + "' is mapped twice");
+  return ev;
+}
+
+SourceConfig read_evdev(const ConfigNode& s, const std::string& /*base_dir*/) {
+  evdev::EvdevSourceConfig c;
+  c.name = s.string("name");
+  const ConfigNode d = s.at("device");
+  c.match.path = d.string("path");
+  c.match.name = d.string("name");
+  if (d.get("vendor")) c.match.vendor = static_cast<int>(d.integer("vendor"));
+  if (d.get("product")) c.match.product = static_cast<int>(d.integer("product"));
+  if (c.match.path.empty() && c.match.name.empty() && c.match.vendor < 0 && c.match.product < 0)
+    d.fail("give at least one of path, name, vendor, product");
+  c.grab = s.boolean("grab");
+  c.timeout_s = s.number("timeout_s");
+  c.reopen_interval_s = s.number("reopen_interval_s");
+  if (auto f = s.get("force_feedback")) {
+    c.ff.enabled = f->boolean("enabled");
+    c.ff.gain = f->number("gain");
+    c.ff.invert = f->boolean("invert");
+    c.ff.update_hz = f->number("update_hz");
   }
-  const YAML::Node buttons = r.list("buttons");
-  std::set<int> numbers;
-  for (std::size_t i = 0; i < buttons.size(); ++i) {
-    MapReader b(r.ctx(), buttons[i], r.key("buttons[" + std::to_string(i) + "]"));
-    int source = 0;
-    if (j1939) {
-      if (c.protocol == can::Protocol::j1939_ejm)
-        fail(r.ctx(), buttons[i], b.key("button"), "EJM messages carry no buttons");
-      source = static_cast<int>(b.integer("button", 0, 1, 12, true));
-      if (!numbers.insert(source).second)
-        fail(r.ctx(), buttons[i]["button"], b.key("button"),
-             "button " + std::to_string(source) + " is mapped twice");
-    } else {
-      c.button_signals.push_back(read_signal(b, c.fd));
-      source = static_cast<int>(c.button_signals.size() - 1);
-    }
-    c.mapping.buttons.push_back({source, read_button_mapping(b)});
-    b.finish();
+  std::set<int> abs_seen, key_seen;
+  for (const auto& a : list_items(s, "axes")) {
+    const int ev = read_code(a, EV_ABS, abs_seen, "an absolute axis (ABS_X, ABS_RZ, ...)");
+    c.mapping.axes.push_back({ev, read_axis_mapping(a)});
   }
-  if (c.mapping.axes.empty() && c.mapping.buttons.empty())
-    fail(r.ctx(), r.node(), r.key("axes"), "the source maps no axis and no button");
+  for (const auto& b : list_items(s, "buttons")) {
+    const int ev = read_code(b, EV_KEY, key_seen, "a key or button (BTN_TRIGGER, ...)");
+    c.mapping.buttons.push_back({ev, read_button_mapping(b)});
+  }
   return c;
 }
 
-replay::ReplayConfig read_replay(MapReader& r, const std::string& name, const Ctx& ctx) {
-  replay::ReplayConfig c;
-  c.name = name;
-  const std::string file = r.string("file", "", true);
-  const std::filesystem::path p(file);
-  c.path = p.is_absolute() ? file : (std::filesystem::path(ctx.base_dir) / p).string();
-  c.loop = r.boolean("loop", false);
-  c.interpolate = r.boolean("interpolate", true);
-  c.start_at_s = r.number("start_at_s", -1e300, -1e12, 1e12);
+can::CanSourceConfig read_can_common(const ConfigNode& s) {
+  can::CanSourceConfig c;
+  c.name = s.string("name");
+  c.interface = nonempty(s, "interface");
+  c.fd = s.boolean("fd");
+  c.timeout_s = s.number("timeout_s");
+  c.reopen_interval_s = s.number("reopen_interval_s");
   return c;
 }
+
+void require_some_mapping(const ConfigNode& s, const can::CanSourceConfig& c) {
+  if (c.mapping.axes.empty() && c.mapping.buttons.empty()) s.fail("the source maps no axis and no button");
+}
+
+SourceConfig read_can_j1939(const ConfigNode& s, const std::string& /*base_dir*/) {
+  can::CanSourceConfig c = read_can_common(s);
+  c.protocol = s.choice("protocol") == "j1939_ejm" ? can::Protocol::j1939_ejm : can::Protocol::j1939_bjm;
+  const bool bjm = c.protocol == can::Protocol::j1939_bjm;
+  c.message = static_cast<int>(s.integer("message"));
+  if (s.get("source_address")) c.source_address = static_cast<int>(s.integer("source_address"));
+  std::set<int> fields;
+  for (const auto& a : list_items(s, "axes")) {
+    const std::string f = a.choice("field");
+    const int field = f == "x" ? 0 : f == "y" ? 1 : 2;
+    if (field == 2 && bjm) a.at("field").fail("'theta' is not a field of BJM (x, y); EJM has it");
+    if (!fields.insert(field).second) a.at("field").fail("'" + f + "' is mapped twice");
+    c.mapping.axes.push_back({field, read_axis_mapping(a)});
+  }
+  const std::vector<ConfigNode> buttons = list_items(s, "buttons");
+  if (!bjm && !buttons.empty()) s.at("buttons").fail("EJM messages carry no buttons");
+  std::set<int> numbers;
+  for (const auto& b : buttons) {
+    const int button = static_cast<int>(b.integer("button"));
+    if (!numbers.insert(button).second)
+      b.at("button").fail("button " + std::to_string(button) + " is mapped twice");
+    c.mapping.buttons.push_back({button, read_button_mapping(b)});
+  }
+  require_some_mapping(s, c);
+  return c;
+}
+
+can::CanSignal read_signal(const ConfigNode& a, bool fd) {
+  can::CanSignal s;
+  s.extended = a.boolean("extended");
+  const long long id = a.integer("id");
+  if (!s.extended && id > 0x7FF)
+    a.at("id").fail(
+        a.at("id").text() +
+        " is out of range: must be in [0, 2047] for an 11-bit identifier (extended: true for 29 bits)");
+  s.id = static_cast<std::uint32_t>(id);
+  s.field.start_bit = static_cast<int>(a.integer("start_bit"));
+  if (!fd && s.field.start_bit > 63)
+    a.at("start_bit")
+        .fail(a.at("start_bit").text() +
+              " is out of range: must be in [0, 63] in a CAN frame (fd: true for 511)");
+  s.field.length = static_cast<int>(a.integer("length"));
+  s.field.big_endian = a.choice("byte_order") == "big";
+  s.field.is_signed = a.boolean("signed");
+  s.field.scale = a.number("scale");
+  s.field.offset = a.number("offset");
+  if (a.get("valid_min")) s.valid_min = a.number("valid_min");
+  if (a.get("valid_max")) s.valid_max = a.number("valid_max");
+  if (can::bytes_needed(s.field) > (fd ? 64 : 8))
+    at_or_map(a, "length")
+        .fail("the signal (start_bit " + std::to_string(s.field.start_bit) + ", length " +
+              std::to_string(s.field.length) + ") does not fit a frame of " + (fd ? "64" : "8") + " bytes");
+  return s;
+}
+
+SourceConfig read_can_generic(const ConfigNode& s, const std::string& /*base_dir*/) {
+  can::CanSourceConfig c = read_can_common(s);
+  c.protocol = can::Protocol::generic;
+  for (const auto& a : list_items(s, "axes")) {
+    c.axis_signals.push_back(read_signal(a, c.fd));
+    c.mapping.axes.push_back({static_cast<int>(c.axis_signals.size() - 1), read_axis_mapping(a)});
+  }
+  for (const auto& b : list_items(s, "buttons")) {
+    c.button_signals.push_back(read_signal(b, c.fd));
+    c.mapping.buttons.push_back({static_cast<int>(c.button_signals.size() - 1), read_button_mapping(b)});
+  }
+  require_some_mapping(s, c);
+  return c;
+}
+
+SourceConfig read_replay(const ConfigNode& s, const std::string& base_dir) {
+  replay::ReplayConfig c;
+  c.name = s.string("name");
+  const std::string file = nonempty(s, "file");
+  const std::filesystem::path p(file);
+  c.path = p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).string();
+  c.loop = s.boolean("loop");
+  c.interpolate = s.boolean("interpolate");
+  if (s.get("start_at_s")) c.start_at_s = s.number("start_at_s");
+  return c;
+}
+
+std::vector<std::string> source_types() {
+  // (not from rig_source_types(): its schemas are being built with this list)
+  return {"evdev", "can", "replay"};
+}
+
+// The type of a `sources[]` item: by `type`, and for CAN by `protocol`.
+const RigSourceType& type_of(const ConfigNode& item) {
+  const std::string type = item.choice("type");
+  std::vector<std::string> protocols;
+  for (const auto& t : rig_source_types()) {
+    if (t.type == type) protocols.insert(protocols.end(), t.protocols.begin(), t.protocols.end());
+  }
+  std::string protocol;
+  if (!protocols.empty())
+    protocol = item.get("protocol") ? item.at("protocol").as_choice(protocols) : protocols[0];
+  for (const auto& t : rig_source_types()) {
+    if (t.type != type) continue;
+    if (protocol.empty()) return t;
+    for (const auto& p : t.protocols) {
+      if (p == protocol) return t;
+    }
+  }
+  throw std::logic_error("rig file: no source type '" + type + "'");
+}
+
+const SourceMapping* mapping_of(const SourceConfig& cfg) {
+  if (const auto* e = std::get_if<evdev::EvdevSourceConfig>(&cfg)) return &e->mapping;
+  if (const auto* c = std::get_if<can::CanSourceConfig>(&cfg)) return &c->mapping;
+  return nullptr;  // replay: its channels are known once the log loads
+}
+
+// One channel, one source: the composite takes each channel and button bit from exactly one device.
+// Axes and buttons of a mapping are in the order of the item's lists.
+class Owners {
+ public:
+  void claim(const ConfigNode& s, const std::string& name, const SourceMapping& m) {
+    const std::vector<ConfigNode> axes = list_items(s, "axes"), buttons = list_items(s, "buttons");
+    for (std::size_t a = 0; a < m.axes.size(); ++a) {
+      const auto c = static_cast<std::size_t>(m.axes[a].map.target);
+      for (std::size_t b = 0; b < a; ++b) {
+        if (m.axes[b].map.target == m.axes[a].map.target)
+          axes[a].at("to").fail("the channel is already the target of axes[" + std::to_string(b) + "]");
+      }
+      if (!channel_[c].empty())
+        axes[a].at("to").fail(std::string(kOperatorChannels[c].name) + " is already fed by source '" +
+                              channel_[c] + "'");
+    }
+    for (std::size_t i = 0; i < m.buttons.size(); ++i) {
+      const auto bit = static_cast<std::size_t>(m.buttons[i].map.bit);
+      if (!bit_[bit].empty() && bit_[bit] != name)
+        buttons[i].at("bit").fail("button bit " + std::to_string(bit) + " is already fed by source '" +
+                                  bit_[bit] + "'");
+    }
+    for (const auto& a : m.axes) channel_[static_cast<std::size_t>(a.map.target)] = name;
+    for (const auto& b : m.buttons) bit_[static_cast<std::size_t>(b.map.bit)] = name;
+  }
+
+ private:
+  std::array<std::string, kNumChannels> channel_;
+  std::array<std::string, 32> bit_;
+};
 
 }  // namespace
 
+const Schema& rig_file_schema() {
+  static const Schema schema = [] {
+    const SteeringFeel feel;
+    Schema s("the operator devices of a rig: its sources and the steering feel (docs/hal.md)");
+    Schema f("the steering wheel's centring spring and damping, for hal::steering_torque_command() [A]");
+    f.key("stiffness_Nm_per_rad")
+        .number("N m/rad", Range::between(0.0, 100.0))
+        .def(feel.stiffness_Nm_per_rad)
+        .doc("centring spring [A]");
+    f.key("damping_Nm_s_per_rad")
+        .number("N m s/rad", Range::between(0.0, 100.0))
+        .def(feel.damping_Nm_s_per_rad)
+        .doc("viscous damping [A]");
+    f.key("device_max_torque_Nm")
+        .number("N m", Range::between(0.01, 100.0))
+        .def(feel.device_max_torque_Nm)
+        .doc("the wheel's full force (G29 about 2.2 N m [A])");
+    f.key("max_command")
+        .number("1", Range::between(0.0, 1.0))
+        .def(feel.max_command)
+        .doc("clamp of the normalised force command");
+    s.key("steering_feel").map(std::move(f)).doc("the steering feel; absent: the defaults");
+    Schema item = source_keys("one source", "the source type; its other keys are in the table of its type");
+    std::string types;
+    for (const auto& t : rig_source_types())
+      types += (types.empty() ? "" : ", ") + (kRigSourceCategory + ("/" + t.name));
+    item.other_keys(
+        "KEY", "the keys of the source's type",
+        "the other keys of a source, by its type (and protocol for can): `vmsim schema` " + types);
+    s.key("sources").list(std::move(item)).required().doc("the sources, at least one");
+    return s;
+  }();
+  return schema;
+}
+
+const std::vector<RigSourceType>& rig_source_types() {
+  static const std::vector<RigSourceType> types = [] {
+    std::vector<RigSourceType> t;
+    t.push_back(
+        {"evdev", "evdev", {}, "a wheel, pedals or a joystick on Linux evdev", evdev_schema(), read_evdev});
+    t.push_back({"can-j1939",
+                 "can",
+                 {"j1939_bjm", "j1939_ejm"},
+                 "a J1939 joystick (BJM, EJM) on SocketCAN",
+                 can_j1939_schema(),
+                 read_can_j1939});
+    t.push_back({"can-generic",
+                 "can",
+                 {"generic"},
+                 "a CAN joystick with a frame layout of its own",
+                 can_generic_schema(),
+                 read_can_generic});
+    t.push_back({"replay", "replay", {}, "a recorded operator-input CSV log", replay_schema(), read_replay});
+    return t;
+  }();
+  return types;
+}
+
 RigConfig parse_rig_config(const std::string& yaml_text, const std::string& origin,
                            const std::string& base_dir) {
-  Ctx ctx{origin, base_dir};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(origin + ":" + std::to_string(e.mark.line + 1) + ":" +
-                             std::to_string(e.mark.column + 1) + ": YAML syntax: " + e.msg);
-  }
+  const ConfigNode top = ConfigNode::parse_string(yaml_text, origin).bind(rig_file_schema());
   RigConfig rig;
   rig.path = origin;
-  MapReader top(ctx, root, "");
-  if (top.has("steering_feel")) {
-    MapReader f(ctx, top.get("steering_feel"), "steering_feel");
-    rig.steering_feel.stiffness_Nm_per_rad =
-        f.number("stiffness_Nm_per_rad", rig.steering_feel.stiffness_Nm_per_rad, 0.0, 100.0);
-    rig.steering_feel.damping_Nm_s_per_rad =
-        f.number("damping_Nm_s_per_rad", rig.steering_feel.damping_Nm_s_per_rad, 0.0, 100.0);
-    rig.steering_feel.device_max_torque_Nm =
-        f.number("device_max_torque_Nm", rig.steering_feel.device_max_torque_Nm, 0.01, 100.0);
-    rig.steering_feel.max_command = f.number("max_command", rig.steering_feel.max_command, 0.0, 1.0);
-    f.finish();
-  } else {
-    top.get("steering_feel");
+  if (auto f = top.get("steering_feel")) {
+    rig.steering_feel.stiffness_Nm_per_rad = f->number("stiffness_Nm_per_rad");
+    rig.steering_feel.damping_Nm_s_per_rad = f->number("damping_Nm_s_per_rad");
+    rig.steering_feel.device_max_torque_Nm = f->number("device_max_torque_Nm");
+    rig.steering_feel.max_command = f->number("max_command");
   }
-  const YAML::Node sources = top.list("sources", true);
-  if (sources.size() == 0) fail(ctx, sources, "sources", "the list is empty");
+  const ConfigNode sources = top.at("sources");
+  if (sources.items().empty()) sources.fail("the list is empty");
   std::set<std::string> names;
-  std::uint32_t analog_used = 0, buttons_used = 0;
-  std::vector<std::string> owner(64);
-  for (std::size_t i = 0; i < sources.size(); ++i) {
-    MapReader s(ctx, sources[i], "sources[" + std::to_string(i) + "]");
-    const std::string name = s.string("name", "", true);
-    if (!names.insert(name).second)
-      fail(ctx, sources[i]["name"], s.key("name"), "'" + name + "' is used by two sources");
-    const std::string type = s.string("type", "", true);
-    SourceConfig cfg;
-    if (type == "evdev") {
-      cfg = read_evdev(s, name);
-    } else if (type == "can") {
-      cfg = read_can(s, name);
-    } else if (type == "replay") {
-      cfg = read_replay(s, name, ctx);
-    } else {
-      fail(ctx, sources[i]["type"], s.key("type"), "'" + type + "' is not evdev, can or replay");
-    }
-    s.finish();
-    const SourceMapping* mapping = nullptr;
-    if (const auto* e = std::get_if<evdev::EvdevSourceConfig>(&cfg)) mapping = &e->mapping;
-    if (const auto* c = std::get_if<can::CanSourceConfig>(&cfg)) mapping = &c->mapping;
-    if (mapping != nullptr) {
-      for (std::size_t a = 0; a < mapping->axes.size(); ++a)
-        for (std::size_t b = 0; b < a; ++b)
-          if (mapping->axes[a].map.target == mapping->axes[b].map.target)
-            fail(ctx, sources[i]["axes"][a], s.key("axes[" + std::to_string(a) + "].to"),
-                 "the channel is already the target of axes[" + std::to_string(b) + "]");
-    }
-    // One channel, one source: the composite takes each channel from exactly one device.
-    ChannelSet set;
-    if (const auto* e = std::get_if<evdev::EvdevSourceConfig>(&cfg)) set = e->mapping.channels();
-    if (const auto* c = std::get_if<can::CanSourceConfig>(&cfg)) set = c->mapping.channels();
-    if (std::holds_alternative<replay::ReplayConfig>(cfg)) set = ChannelSet{};  // known once the log loads
-    for (int c = 0; c < kNumChannels; ++c) {
-      if (!set.has(static_cast<Channel>(c))) continue;
-      if ((analog_used >> c) & 1u)
-        fail(ctx, sources[i], s.key("axes"),
-             "a channel is already fed by source '" + owner[static_cast<std::size_t>(c)] + "'");
-      analog_used |= 1u << c;
-      owner[static_cast<std::size_t>(c)] = name;
-    }
-    for (int b = 0; b < 32; ++b) {
-      if (!((set.buttons >> b) & 1u)) continue;
-      if ((buttons_used >> b) & 1u)
-        fail(ctx, sources[i], s.key("buttons"),
-             "button bit " + std::to_string(b) + " is already fed by source '" +
-                 owner[static_cast<std::size_t>(32 + b)] + "'");
-      buttons_used |= 1u << b;
-      owner[static_cast<std::size_t>(32 + b)] = name;
-    }
+  Owners owners;
+  for (const ConfigNode& item : sources.items()) {
+    const RigSourceType& type = type_of(item);
+    const ConfigNode s = item.bind(type.schema);
+    const std::string name = nonempty(s, "name");
+    if (!names.insert(name).second) s.at("name").fail("'" + name + "' is used by two sources");
+    SourceConfig cfg = type.read(s, base_dir);
+    if (const SourceMapping* m = mapping_of(cfg)) owners.claim(s, name, *m);
     rig.sources.push_back(std::move(cfg));
   }
-  top.finish();
   return rig;
 }
 

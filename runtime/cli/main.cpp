@@ -143,11 +143,13 @@ int main(int argc, char** argv) {
   std::string schema_name;
   bool schema_md = false;
   auto* schema =
-      app.add_subcommand("schema", "the keys of a scenario block: type, unit, range, default, meaning");
+      app.add_subcommand("schema",
+                         "the keys of a scenario block or a configuration file: type, unit, range, "
+                         "default, meaning");
   schema->add_option(
       "name", schema_name,
       "a block (model, operator, drive, csv, human, dds ...), a section (scenario, rates, realtime, "
-      "outputs) or CATEGORY/KIND; without it, the list");
+      "outputs), a configuration file (rig-file) or CATEGORY/KIND; without it, the list");
   schema->add_flag("--markdown", schema_md, "print a Markdown table (as in docs/)");
   schema->footer(kExitCodes);
   val->footer(kExitCodes);

@@ -221,6 +221,7 @@ void declare_scenario_categories(Registry& registry) {
   registry.add_category({category::kAutomation, "automation mode", "automation.mode"});
   registry.add_category({category::kTask, "task kind", "tasks[].kind"});
   registry.add_category({category::kLog, "log kind", "outputs.logs[].kind"});
+  registry.add_category({category::kFile, "configuration file", "a file of its own"});
 }
 
 namespace {

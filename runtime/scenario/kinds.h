@@ -109,7 +109,12 @@ inline constexpr const char* kController = "controller";  ///< controller.NAME, 
 inline constexpr const char* kAutomation = "automation";  ///< automation, by `mode:`
 inline constexpr const char* kTask = "task";              ///< tasks[], by `kind:`
 inline constexpr const char* kLog = "log";                ///< outputs.logs[], by `kind:` (default csv)
+inline constexpr const char* kFile = "file";              ///< a configuration file of its own (a rig file)
 }  // namespace category
+
+/// Reads and checks a configuration file of a `file` kind; throws ConfigError naming the file, line,
+/// column and key of the fault.
+using FileCheck = std::function<void(const std::string& path)>;
 
 /// Where a model input comes from, as an `inputs:` entry says: a number (held), a bus signal
 /// name, or `{signal, gain, offset}`.

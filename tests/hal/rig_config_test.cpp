@@ -95,26 +95,151 @@ TEST(RigConfig, ReadsEveryBackend) {
 TEST(RigConfig, ErrorsNameFileLineKeyAndValue) {
   EXPECT_EQ(error_of("sources:\n  - {name: a, type: can, interface: can0, axes: [{field: x, to: axis0, "
                      "dead_zone: 1.5}]}\n"),
-            "rig.yaml:2:83: sources[0].axes[0].dead_zone: '1.5' is outside [0, 0.95]");
+            "rig.yaml:2:83: sources[0].axes[0].dead_zone: 1.5 is out of range: must be in [0, 0.95]");
   EXPECT_EQ(error_of("sources:\n  - name: a\n    type: evdev\n    device: {name: x}\n    axes:\n      - "
                      "{code: ABS_Q, to: axis0}\n"),
             "rig.yaml:6:16: sources[0].axes[0].code: 'ABS_Q' is not an absolute axis (ABS_X, ABS_RZ, ...)");
-  EXPECT_EQ(error_of("sources:\n  - name: a\n    type: evdev\n    device: {name: x}\n    axis: []\n"),
-            "rig.yaml:5:5: sources[0].axis: unknown key");
+  EXPECT_EQ(
+      error_of("sources:\n  - name: a\n    type: evdev\n    device: {name: x}\n    axis: []\n"),
+      "rig.yaml:5:5: sources[0].axis: unknown key 'axis' (did you mean 'axes'?) (known here: name, type, "
+      "device, grab, timeout_s, reopen_interval_s, force_feedback, axes, buttons)");
   EXPECT_EQ(error_of("sources:\n  - {name: a, type: joystick}\n"),
-            "rig.yaml:2:21: sources[0].type: 'joystick' is not evdev, can or replay");
-  EXPECT_EQ(error_of("sources:\n  - {name: a, type: can, interface: can0, axes: [{field: x, to: wheel}]}\n"),
-            "rig.yaml:2:65: sources[0].axes[0].to: 'wheel' is not a channel (steering_wheel_angle, throttle, "
-            "brake, "
-            "clutch, axis0..axis7)");
+            "rig.yaml:2:21: sources[0].type: expected one of evdev, can, replay, got 'joystick'");
+  EXPECT_EQ(
+      error_of("sources:\n  - {name: a, type: can, interface: can0, axes: [{field: x, to: wheel}]}\n"),
+      "rig.yaml:2:65: sources[0].axes[0].to: expected one of steering_wheel_angle_rad, throttle, brake, "
+      "clutch, axis0, axis1, axis2, axis3, axis4, axis5, axis6, axis7, steering_wheel_angle, steering, "
+      "got 'wheel'");
   EXPECT_EQ(error_of("sources:\n  - {name: a, type: can, interface: can0, source_address: 300, axes: "
                      "[{field: x, to: axis0}]}\n"),
-            "rig.yaml:2:59: sources[0].source_address: '300' is outside [0, 253]");
+            "rig.yaml:2:59: sources[0].source_address: 300 is out of range: must be in [0, 253]");
   EXPECT_NE(error_of("sources: [\n").find("rig.yaml:2:1: YAML syntax"), std::string::npos)
       << error_of("sources: [\n");
-  EXPECT_EQ(error_of("{}\n"), "rig.yaml:1:1: sources: missing (required)");
+  EXPECT_EQ(error_of("{}\n"), "rig.yaml:1:1: (top level): missing key 'sources' (list of maps)");
   EXPECT_EQ(error_of("sources:\n  - {name: a, type: evdev, device: {}}\n"),
             "rig.yaml:2:36: sources[0].device: give at least one of path, name, vendor, product");
+  EXPECT_EQ(error_of("sources: []\n"), "rig.yaml:1:10: sources: the list is empty");
+  EXPECT_EQ(error_of("sources:\n  - {name: '', type: replay, file: x.csv}\n"),
+            "rig.yaml:2:12: sources[0].name: expected a non-empty string");
+}
+
+TEST(RigConfig, NestedKeysAreCheckedWithSuggestions) {
+  EXPECT_EQ(
+      error_of("sources:\n  - {name: a, type: evdev, device: {name: x}, force_feedback: {gian: 0.5}}\n"),
+      "rig.yaml:2:64: sources[0].force_feedback.gian: unknown key 'gian' (did you mean 'gain'?) (known "
+      "here: enabled, gain, invert, update_hz)");
+  EXPECT_EQ(
+      error_of("steering_feel: {stifness_Nm_per_rad: 1}\nsources: [{name: r, type: replay, file: x}]\n"),
+      "rig.yaml:1:17: steering_feel.stifness_Nm_per_rad: unknown key 'stifness_Nm_per_rad' (did you mean "
+      "'stiffness_Nm_per_rad'?) (known here: stiffness_Nm_per_rad, damping_Nm_s_per_rad, "
+      "device_max_torque_Nm, max_command)");
+  EXPECT_EQ(
+      error_of("sources:\n  - {name: a, type: can, interface: c, protocol: j1939, axes: [{field: x, to: "
+               "axis0}]}\n"),
+      "rig.yaml:2:50: sources[0].protocol: expected one of j1939_bjm, j1939_ejm, generic, got 'j1939'");
+  // the keys of one protocol are unknown to the other
+  EXPECT_NE(
+      error_of("sources:\n  - {name: a, type: can, interface: c, axes: [{field: x, to: axis0, id: 5}]}\n")
+          .find("sources[0].axes[0].id: unknown key 'id'"),
+      std::string::npos);
+  EXPECT_NE(error_of("sources:\n  - {name: a, type: can, interface: c, protocol: generic, message: 2, axes: "
+                     "[{id: 5, start_bit: 0, min: 0, max: 1, to: axis0}]}\n")
+                .find("sources[0].message: unknown key 'message'"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("sources:\n  - {name: a, type: can, interface: c, protocol: j1939_ejm, buttons: [{button: 1, "
+               "bit: 0}]}\n")
+          .find("sources[0].buttons: EJM messages carry no buttons"),
+      std::string::npos);
+  EXPECT_NE(error_of("sources:\n  - {name: a, type: can, interface: c, axes: [{field: theta, to: axis0}]}\n")
+                .find("sources[0].axes[0].field: 'theta' is not a field of BJM"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("sources:\n  - {name: a, type: can, interface: c, axes: [{field: x, to: axis0, min: 1, max: "
+               "-1}]}\n")
+          .find("sources[0].axes[0].max: min (1) must be below max (-1)"),
+      std::string::npos);
+  EXPECT_NE(error_of("sources:\n  - {name: a, type: can, interface: c, axes: [{field: x, to: axis0, "
+                     "full_scale_rad: 2}]}\n")
+                .find("sources[0].axes[0].full_scale_rad: only for the steering_wheel_angle_rad channel"),
+            std::string::npos);
+}
+
+TEST(RigConfig, ChannelNamesAreTheOperatorChannels) {
+  for (int i = 0; i < kNumChannels; ++i) {
+    const std::string name = kOperatorChannels[static_cast<std::size_t>(i)].name;
+    const RigConfig rig = parse_rig_config(
+        "sources:\n  - {name: a, type: can, interface: c, axes: [{field: x, to: " + name + "}]}\n",
+        "rig.yaml");
+    EXPECT_EQ(std::get<can::CanSourceConfig>(rig.sources[0]).mapping.axes[0].map.target,
+              static_cast<Channel>(i))
+        << name;
+  }
+  for (const char* alias : {"steering_wheel_angle", "steering"}) {
+    const RigConfig rig = parse_rig_config(
+        std::string("sources:\n  - {name: a, type: can, interface: c, axes: [{field: x, to: ") + alias +
+            "}]}\n",
+        "rig.yaml");
+    EXPECT_EQ(std::get<can::CanSourceConfig>(rig.sources[0]).mapping.axes[0].map.target,
+              Channel::steering_wheel_angle)
+        << alias;
+  }
+  EXPECT_NE(error_of("sources:\n  - {name: a, type: can, interface: c, axes: [{field: x, to: buttons}]}\n")
+                .find("got 'buttons'"),
+            std::string::npos)
+      << "not an analog channel";
+}
+
+TEST(RigConfig, DefaultsAreTheSchemas) {
+  const RigConfig rig = parse_rig_config(
+      "sources:\n  - {name: w, type: evdev, device: {vendor: 0x046d}, force_feedback: {}, axes: [{code: "
+      "ABS_X, to: "
+      "steering}]}\n  - {name: r, type: replay, file: logs/x.csv}\n",
+      "rig.yaml", "/rigs");
+  const SteeringFeel feel;
+  EXPECT_DOUBLE_EQ(rig.steering_feel.stiffness_Nm_per_rad, feel.stiffness_Nm_per_rad);
+  EXPECT_DOUBLE_EQ(rig.steering_feel.device_max_torque_Nm, feel.device_max_torque_Nm);
+  const auto& w = std::get<evdev::EvdevSourceConfig>(rig.sources[0]);
+  EXPECT_EQ(w.match.vendor, 0x046d);
+  EXPECT_EQ(w.match.product, -1) << "any";
+  EXPECT_TRUE(w.ff.enabled) << "the block's presence enables it";
+  EXPECT_DOUBLE_EQ(w.ff.update_hz, 500.0);
+  EXPECT_DOUBLE_EQ(w.reopen_interval_s, 0.5);
+  EXPECT_NEAR(w.mapping.axes[0].map.full_scale, 7.853981633974483, 1e-15);
+  EXPECT_FALSE(w.mapping.axes[0].map.unipolar);
+  EXPECT_TRUE(std::isnan(w.mapping.axes[0].map.dead_zone)) << "from the device";
+  const auto& r = std::get<replay::ReplayConfig>(rig.sources[1]);
+  EXPECT_EQ(r.path, "/rigs/logs/x.csv");
+  EXPECT_TRUE(r.interpolate);
+  EXPECT_FALSE(r.loop);
+  EXPECT_EQ(r.start_at_s, -1e300) << "the first row";
+  const RigConfig no_ff =
+      parse_rig_config("sources: [{name: w, type: evdev, device: {path: /dev/x}}]\n", "rig.yaml");
+  EXPECT_FALSE(std::get<evdev::EvdevSourceConfig>(no_ff.sources[0]).ff.enabled);
+}
+
+TEST(RigConfig, SchemasDescribeEveryKey) {
+  const std::string top = rig_file_schema().markdown();
+  EXPECT_NE(top.find("| `steering_feel.stiffness_Nm_per_rad` | number, [0, 100] N m/rad | `0.35` |"),
+            std::string::npos)
+      << top;
+  EXPECT_NE(top.find("| `sources[].type` | one of evdev, can, replay | required |"), std::string::npos)
+      << top;
+  std::vector<std::string> names;
+  for (const auto& t : rig_source_types()) {
+    names.push_back(t.name);
+    EXPECT_NE(t.schema.find("name"), nullptr) << t.name;
+    EXPECT_NE(t.schema.find("type"), nullptr) << t.name;
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"evdev", "can-j1939", "can-generic", "replay"}));
+  const std::string evdev = rig_source_types()[0].schema.markdown();
+  EXPECT_NE(evdev.find("| `axes[].dead_zone` | number, [0, 0.95] |  |"), std::string::npos) << evdev;
+  const std::string j1939 = rig_source_types()[1].schema.markdown();
+  EXPECT_NE(j1939.find("| `axes[].min` | number, [-1e+12, 1e+12] | `-1` |"), std::string::npos) << j1939;
+  EXPECT_NE(j1939.find("| `source_address` | integer, [0, 253] |  |"), std::string::npos) << j1939;
+  const std::string generic = rig_source_types()[2].schema.markdown();
+  EXPECT_NE(generic.find("| `axes[].min` | number, [-1e+12, 1e+12] | required |"), std::string::npos)
+      << generic;
 }
 
 TEST(RigConfig, OneChannelOneSource) {
@@ -122,7 +247,7 @@ TEST(RigConfig, OneChannelOneSource) {
   - {name: a, type: can, interface: can0, axes: [{field: x, to: axis0}]}
   - {name: b, type: can, interface: can1, axes: [{field: y, to: axis0}]}
 )";
-  EXPECT_EQ(error_of(two), "rig.yaml:3:5: sources[1].axes: a channel is already fed by source 'a'");
+  EXPECT_EQ(error_of(two), "rig.yaml:3:65: sources[1].axes[0].to: axis0 is already fed by source 'a'");
   const std::string same =
       "sources:\n  - {name: a, type: can, interface: can0, axes: [{field: x, to: axis0}, {field: y, to: "
       "axis0}]}\n";
@@ -133,7 +258,12 @@ TEST(RigConfig, OneChannelOneSource) {
   - {name: a, type: can, interface: can0, buttons: [{button: 1, bit: 3}]}
   - {name: b, type: can, interface: can1, buttons: [{button: 2, bit: 3}]}
 )";
-  EXPECT_EQ(error_of(bits), "rig.yaml:3:5: sources[1].buttons: button bit 3 is already fed by source 'a'");
+  EXPECT_EQ(error_of(bits),
+            "rig.yaml:3:70: sources[1].buttons[0].bit: button bit 3 is already fed by source 'a'");
+  const std::string one_source_two_buttons =
+      "sources:\n  - {name: a, type: can, interface: can0, buttons: [{button: 1, bit: 3}, {button: 2, bit: "
+      "3}]}\n";
+  EXPECT_EQ(error_of(one_source_two_buttons), "no error") << "several buttons of one source may set one bit";
   EXPECT_NE(error_of("sources:\n  - {name: a, type: can, interface: c, axes: [{field: x, to: axis0}]}\n  - "
                      "{name: a, type: can, interface: c, axes: [{field: y, to: axis1}]}\n")
                 .find("'a' is used by two sources"),
@@ -144,12 +274,27 @@ TEST(RigConfig, GenericSignalsNeedTheirCalibration) {
   const std::string e = error_of(
       "sources:\n  - {name: a, type: can, interface: c, protocol: generic, axes: [{id: 0x100, start_bit: 0, "
       "to: axis0}]}\n");
-  EXPECT_NE(e.find("needs min and max"), std::string::npos) << e;
+  EXPECT_NE(e.find("sources[0].axes[0]: missing key 'min'"), std::string::npos) << e;
   const std::string big = error_of(
       "sources:\n  - {name: a, type: can, interface: c, protocol: generic, axes: [{id: 0x800, start_bit: 0, "
       "min: 0, max: 1, "
       "to: axis0}]}\n");
-  EXPECT_NE(big.find("'0x800' is outside [0, 2047]"), std::string::npos) << big;
+  EXPECT_NE(
+      big.find("sources[0].axes[0].id: 0x800 is out of range: must be in [0, 2047] for an 11-bit identifier"),
+      std::string::npos)
+      << big;
+  const std::string bit = error_of(
+      "sources:\n  - {name: a, type: can, interface: c, protocol: generic, axes: [{id: 1, start_bit: 64, "
+      "min: 0, "
+      "max: 1, to: axis0}]}\n");
+  EXPECT_NE(bit.find("sources[0].axes[0].start_bit: 64 is out of range: must be in [0, 63]"),
+            std::string::npos)
+      << bit;
+  const std::string fit = error_of(
+      "sources:\n  - {name: a, type: can, interface: c, protocol: generic, axes: [{id: 1, start_bit: 60, "
+      "min: 0, "
+      "max: 1, to: axis0}]}\n");
+  EXPECT_NE(fit.find("does not fit a frame of 8 bytes"), std::string::npos) << fit;
 }
 
 /// A configurable mock source for the composite (style: ros2_control's GenericSystem).
