@@ -63,6 +63,30 @@ if(VMSIM_PYTHON)
   set_tests_properties(layering.no_folder_cycles PROPERTIES LABELS layering TIMEOUT 60)
 endif()
 
+# The key tables in docs/ generated from the schemas (tests/docs/schema_docs.py): every
+# `<!-- vmsim schema NAME -->` ... `<!-- end -->` block of docs/*.md must be what
+# `vmsim schema --markdown NAME` prints; `cmake --build <dir> --target update_schema_docs` rewrites them.
+if(VMSIM_PYTHON)
+  add_test(NAME docs.schema_tables
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/schema_docs.py check --vmsim $<TARGET_FILE:vmsim>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.schema_tables PROPERTIES LABELS "docs;hal" TIMEOUT 120)
+  add_test(NAME docs.schema_docs_checker
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_schema_docs.py --vmsim $<TARGET_FILE:vmsim>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.schema_docs_checker PROPERTIES LABELS "docs;hal" TIMEOUT 120)
+  add_custom_target(update_schema_docs
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/schema_docs.py update --vmsim $<TARGET_FILE:vmsim>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DEPENDS vmsim
+    COMMENT "Rewriting the generated key tables in docs/*.md from the schemas"
+    USES_TERMINAL)
+else()
+  add_test(NAME docs.python_missing COMMAND ${CMAKE_COMMAND} -E echo
+    "FAIL: /usr/bin/python3 is needed to check the generated key tables in docs/; run ci/setup")
+  set_tests_properties(docs.python_missing PROPERTIES LABELS "docs;hal" WILL_FAIL ON)
+endif()
+
 # Golden baselines: every shipped scenario's SIL logs, byte for byte (tests/golden/golden.py).
 # `cmake --build <dir> --target update_golden` rewrites them after a change of behaviour on purpose.
 if(VMSIM_PYTHON)
