@@ -35,6 +35,15 @@ std::string cell(std::string s) {
   return out;
 }
 
+// An integer's range with its ends written out in full (0x1FFFFFFF is no 5.36871e+08).
+std::string integer_range(const Range& r) {
+  auto n = [](double v) { return std::to_string(static_cast<long long>(v)); };
+  if (r.unbounded()) return "any";
+  if (std::isinf(r.hi)) return (r.lo_open ? "> " : ">= ") + n(r.lo);
+  if (std::isinf(r.lo)) return (r.hi_open ? "< " : "<= ") + n(r.hi);
+  return std::string(r.lo_open ? "(" : "[") + n(r.lo) + ", " + n(r.hi) + (r.hi_open ? ")" : "]");
+}
+
 }  // namespace
 
 bool Range::contains(double v) const noexcept {
@@ -69,13 +78,8 @@ std::string Field::own_type_text() const {
   switch (type) {
     case ValueType::kNumber:
       return range.unbounded() ? with_unit("number", unit) : "number, " + range.text(unit);
-    case ValueType::kInteger: {
-      if (range.unbounded()) return "integer";
-      auto i = [](double v) { return std::to_string(static_cast<long long>(v)); };
-      if (std::isinf(range.hi)) return "integer, >= " + i(range.lo);
-      if (std::isinf(range.lo)) return "integer, <= " + i(range.hi);
-      return "integer, [" + i(range.lo) + ", " + i(range.hi) + "]";
-    }
+    case ValueType::kInteger:
+      return range.unbounded() ? "integer" : "integer, " + integer_range(range);
     case ValueType::kBool:
       return "true or false";
     case ValueType::kString:

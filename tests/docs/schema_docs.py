@@ -1,77 +1,129 @@
 #!/usr/bin/env python3
-"""The key tables in docs/ are printed from the blocks' declared schemas.
+"""The key tables in docs/ that are generated from the blocks' schemas, checked or rewritten.
 
-A generated table sits between two marker lines:
+A generated table sits between two marker lines in a Markdown file:
 
     <!-- vmsim schema NAME -->
     | Key | Type | Default | Meaning |
     ...
     <!-- end -->
 
-and is exactly what `vmsim schema --markdown NAME` prints.
+and is exactly what `vmsim schema --markdown NAME` prints (NAME: a block, a section, a
+configuration file such as rig-file, or CATEGORY/KIND).
 
-  schema_docs.py check  --vmsim build/release/runtime/vmsim    fail, naming each stale table
-  schema_docs.py update --vmsim build/release/runtime/vmsim    rewrite the tables in place
+  schema_docs.py check  --vmsim BIN [FILE.md ...]   exit 1 naming each table that differs (a diff) and
+                                                    the command that updates them
+  schema_docs.py update --vmsim BIN [FILE.md ...]   rewrite the tables from the schemas
+  (without files: every docs/*.md)
 """
 
 import argparse
+import difflib
+import glob
 import os
 import re
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-BLOCK = re.compile(r"(<!-- vmsim schema ([^ ]+) -->\n)(.*?)(<!-- end -->)", re.S)
+BEGIN = re.compile(r"^<!-- vmsim schema (\S+) -->\s*$")
+END = re.compile(r"^<!-- end -->\s*$")
+UPDATE = ("cmake --build build/<preset> --target update_schema_docs  "
+          "(or: tests/docs/schema_docs.py update --vmsim build/<preset>/runtime/vmsim)")
 
 
-def printed(vmsim, name):
-    p = subprocess.run([vmsim, "schema", "--markdown", name], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       text=True)
-    if p.returncode != 0:
-        raise SystemExit("schema_docs: `vmsim schema --markdown %s` failed: %s" % (name, p.stderr.strip()))
-    return p.stdout
+class DocError(Exception):
+    pass
 
 
-def docs_files():
-    d = os.path.join(ROOT, "docs")
-    return sorted(os.path.join(d, f) for f in os.listdir(d) if f.endswith(".md"))
+def blocks(path, lines):
+    """(name, first line index of the table, index of the end marker) of every generated table."""
+    out = []
+    i = 0
+    while i < len(lines):
+        m = BEGIN.match(lines[i])
+        if END.match(lines[i]):
+            raise DocError("%s:%d: '<!-- end -->' without a '<!-- vmsim schema NAME -->' before it" % (path, i + 1))
+        if not m:
+            i += 1
+            continue
+        j = i + 1
+        while j < len(lines) and not END.match(lines[j]):
+            if BEGIN.match(lines[j]):
+                raise DocError("%s:%d: a '<!-- vmsim schema %s -->' block is not closed before line %d"
+                               % (path, i + 1, m.group(1), j + 1))
+            j += 1
+        if j == len(lines):
+            raise DocError("%s:%d: '<!-- vmsim schema %s -->' has no '<!-- end -->'" % (path, i + 1, m.group(1)))
+        out.append((m.group(1), i + 1, j))
+        i = j + 1
+    return out
 
 
-def main():
+def generated(vmsim, name, cache):
+    if name not in cache:
+        r = subprocess.run([vmsim, "schema", "--markdown", name], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise DocError("`vmsim schema --markdown %s` failed (exit %d): %s"
+                           % (name, r.returncode, (r.stderr or r.stdout).strip()))
+        cache[name] = r.stdout.splitlines(keepends=True)
+    return cache[name]
+
+
+def process(path, vmsim, update, cache):
+    """Returns the messages about stale tables (check) or rewrites them (update)."""
+    with open(path, encoding="utf-8") as f:
+        lines = f.readlines()
+    stale = []
+    new = list(lines)
+    for name, start, end in reversed(blocks(os.path.relpath(path, ROOT), lines)):
+        want = generated(vmsim, name, cache)
+        have = lines[start:end]
+        if have == want:
+            continue
+        rel = os.path.relpath(path, ROOT)
+        diff = "".join(difflib.unified_diff(have, want, "%s (line %d)" % (rel, start + 1),
+                                            "vmsim schema --markdown %s" % name, n=1))
+        stale.append("%s:%d: the table of `vmsim schema --markdown %s` differs from the schema:\n%s"
+                     % (rel, start, name, diff))
+        new[start:end] = want
+    if update and stale:
+        with open(path, "w", encoding="utf-8") as f:
+            f.writelines(new)
+    return list(reversed(stale))
+
+
+def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("action", choices=["check", "update"])
-    ap.add_argument("--vmsim", required=True)
-    args = ap.parse_args()
-    stale, tables = [], 0
-    for path in docs_files():
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-
-        def replace(m):
-            nonlocal tables
-            tables += 1
-            want = printed(args.vmsim, m.group(2))
-            if m.group(3) != want:
-                stale.append("%s: table of `vmsim schema %s`" % (os.path.relpath(path, ROOT), m.group(2)))
-            return m.group(1) + want + m.group(4)
-
-        new = BLOCK.sub(replace, text)
-        if args.action == "update" and new != text:
-            with open(path, "w", encoding="utf-8") as f:
-                f.write(new)
-    if args.action == "update":
-        print("schema_docs: %d tables, %d rewritten" % (tables, len(stale)))
+    ap.add_argument("--vmsim", required=True, help="the vmsim binary")
+    ap.add_argument("files", nargs="*", help="Markdown files (default: docs/*.md)")
+    a = ap.parse_intermixed_args(argv)
+    files = a.files or sorted(glob.glob(os.path.join(ROOT, "docs", "*.md")))
+    cache = {}
+    stale = []
+    tables = 0
+    try:
+        for path in files:
+            with open(path, encoding="utf-8") as f:
+                tables += len(blocks(os.path.relpath(path, ROOT), f.readlines()))
+            stale += process(path, a.vmsim, a.action == "update", cache)
+    except (DocError, OSError) as e:
+        print("FAIL: %s" % e, file=sys.stderr)
+        return 1
+    if a.action == "update":
+        print("%d of %d generated tables rewritten" % (len(stale), tables))
         return 0
     if stale:
-        print("schema_docs: FAIL: these tables differ from the schemas the blocks declare:")
         for s in stale:
-            print("  " + s)
-        print("Update them with: tests/docs/schema_docs.py update --vmsim %s" % args.vmsim)
+            print(s, file=sys.stderr)
+        print("FAIL: %d of %d generated tables differ from the schemas; update them with\n  %s"
+              % (len(stale), tables, UPDATE), file=sys.stderr)
         return 1
     if tables == 0:
-        print("schema_docs: FAIL: no generated table found in docs/ (markers <!-- vmsim schema NAME -->)")
+        print("FAIL: no '<!-- vmsim schema NAME -->' tables in %s" % ", ".join(files), file=sys.stderr)
         return 1
-    print("schema_docs: %d tables match the schemas" % tables)
+    print("%d generated tables match the schemas" % tables)
     return 0
 
 
