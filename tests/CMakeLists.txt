@@ -17,6 +17,7 @@ endfunction()
 vmsim_add_gtest(unit_tests SOURCES
   unit/integrator_test.cpp
   unit/model_instance_test.cpp
+  unit/arm_kinematics_test.cpp
   unit/csv_log_test.cpp
   LABELS unit)
 

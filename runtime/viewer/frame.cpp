@@ -70,7 +70,7 @@ SceneInput make_scene(ViewerModel& m, const Geometry& g, const SceneSpec& spec, 
   SceneInput in;
   in.geometry = g;
   in.stale = stale;
-  in.links = forward_kinematics(g, chassis_pose(m, g), joint_angles(m));
+  in.links = kinematics::forward_kinematics(g.arm, chassis_pose(m, g), joint_angles(m));
   tip_trail.push(in.links.tip_W);
   in.tip_trail_W = tip_trail.points();
 

@@ -279,13 +279,13 @@ void SceneRenderer::build(const SceneInput& in) {
     }
 
   // Arm: slew column, boom, arm, tool with its mower head.
-  add_cylinder(l.slew, 2, {0, 0, 0}, g.boom_pivot_height_m, 0.4, kArmColour);
-  add_box(l.slew, {0.0, -0.25, g.boom_pivot_height_m - 0.3},
-          {g.boom_pivot_radius_m + 0.2, 0.25, g.boom_pivot_height_m + 0.2}, kArmColour);
-  add_box(l.boom, {-0.2, -0.17, -0.2}, {g.boom_length_m + 0.15, 0.17, 0.2}, kArmColour);
-  add_box(l.arm, {-0.15, -0.14, -0.15}, {g.arm_length_m + 0.1, 0.14, 0.15}, kArmColour);
-  add_box(l.tool, {-0.1, -0.12, -0.12}, {g.tool_length_m * 0.6, 0.12, 0.12}, kArmColour);
-  add_box(l.tool, {g.tool_length_m * 0.6, -0.7, -0.25}, {g.tool_length_m, 0.7, 0.1},
+  add_cylinder(l.slew, 2, {0, 0, 0}, g.arm.boom_pivot_height_m, 0.4, kArmColour);
+  add_box(l.slew, {0.0, -0.25, g.arm.boom_pivot_height_m - 0.3},
+          {g.arm.boom_pivot_radius_m + 0.2, 0.25, g.arm.boom_pivot_height_m + 0.2}, kArmColour);
+  add_box(l.boom, {-0.2, -0.17, -0.2}, {g.arm.boom_length_m + 0.15, 0.17, 0.2}, kArmColour);
+  add_box(l.arm, {-0.15, -0.14, -0.15}, {g.arm.arm_length_m + 0.1, 0.14, 0.15}, kArmColour);
+  add_box(l.tool, {-0.1, -0.12, -0.12}, {g.arm.tool_length_m * 0.6, 0.12, 0.12}, kArmColour);
+  add_box(l.tool, {g.arm.tool_length_m * 0.6, -0.7, -0.25}, {g.arm.tool_length_m, 0.7, 0.1},
           kChassisColour);  // mower head
 
   // References and the obstacle.

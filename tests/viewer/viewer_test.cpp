@@ -6,7 +6,6 @@
 #include <fstream>
 #include <string>
 
-#include "generated/plant/plant.h"
 #include "runtime/core/config_node.h"
 #include "runtime/viewer/config.h"
 #include "runtime/viewer/frame.h"
@@ -137,43 +136,15 @@ TEST(ViewerModel, SimulatorRestartClearsHistoriesAndIsCounted) {
   EXPECT_EQ(m.time_s(), 0.0);
 }
 
-// The viewer's drawing kinematics against the generated plant's own tool-tip output.
-TEST(Geometry, TipMatchesThePlantModel) {
-  const Geometry g = Geometry::plant_defaults();
-  gen::plant::Model pm;
-  gen::plant::initialize(pm);
-  const double cases[][10] = {
-      // x, y, z, roll, pitch, yaw, slew, boom, arm, tool
-      {0, 0, 1.3, 0, 0, 0, 0, 0, 0, 0},
-      {12.0, -3.0, 1.25, 0.05, -0.03, 0.4, -1.5708, 0.5, -1.5, -0.4},
-      {-4.0, 2.0, 1.35, -0.1, 0.08, -2.0, 2.0, 1.0, -0.3, 0.9},
-  };
-  for (const auto& c : cases) {
-    pm.X.x_W_m = c[0];
-    pm.X.y_W_m = c[1];
-    pm.X.z_W_m = c[2];
-    pm.X.roll_rad = c[3];
-    pm.X.pitch_rad = c[4];
-    pm.X.yaw_rad = c[5];
-    pm.X.joint_slew_rad = c[6];
-    pm.X.joint_boom_rad = c[7];
-    pm.X.joint_arm_rad = c[8];
-    pm.X.joint_tool_rad = c[9];
-    gen::plant::outputs(pm);
-    const Links l = forward_kinematics(g, {c[0], c[1], c[2], c[3], c[4], c[5]}, {c[6], c[7], c[8], c[9]});
-    EXPECT_NEAR(l.tip_W.x, pm.Y.tool_tip_x_W_m, 1e-9);
-    EXPECT_NEAR(l.tip_W.y, pm.Y.tool_tip_y_W_m, 1e-9);
-    EXPECT_NEAR(l.tip_W.z, pm.Y.tool_tip_z_W_m, 1e-9);
-  }
-}
-
 TEST(Geometry, DescriptionParametersOverrideTheDefaults) {
   Geometry g = Geometry::plant_defaults();
   EXPECT_TRUE(g.set_parameter("boom_length_m", 5.0));
-  EXPECT_EQ(g.boom_length_m, 5.0);
+  EXPECT_EQ(g.arm.boom_length_m, 5.0);
+  EXPECT_TRUE(g.set_parameter("wheelbase_m", 4.5));
+  EXPECT_EQ(g.wheelbase_m, 4.5);
   EXPECT_FALSE(g.set_parameter("chassis_mass_kg", 1.0));
   EXPECT_FALSE(g.set_parameter("arm_length_m", NAN));
-  EXPECT_EQ(g.arm_length_m, Geometry::plant_defaults().arm_length_m);
+  EXPECT_EQ(g.arm.arm_length_m, Geometry::plant_defaults().arm.arm_length_m);
 }
 
 class ConfigFile : public ::testing::Test {
