@@ -16,6 +16,7 @@
 #include "runtime/blocks/builtin.h"
 #include "runtime/dds/cli/dds_commands.h"
 #include "runtime/dds/commands.h"
+#include "runtime/dds/operator_msg.h"
 #include "runtime/dds/publish_task.h"
 #include "runtime/dds/samples.h"
 #include "runtime/model/model_instance.h"
@@ -95,6 +96,32 @@ TEST(Stamps, SimulatedTimeAsRosTime) {
   EXPECT_EQ(t.sec, 3);
   EXPECT_EQ(t.nanosec, 0u);
   EXPECT_DOUBLE_EQ(to_seconds(to_time(12.01)), 12.01);
+}
+
+// ---- the operator message: every channel of the table through the IDL
+
+TEST(OperatorMessage, EveryChannelGoesThroughTheIdlAndBack) {
+  hal::OperatorInputs in;
+  for (int i = 0; i < hal::kNumChannels; ++i) hal::set_operator_channel(in, i, 0.01 * (i + 1));
+  in.buttons = 0xA5A5F00Fu;
+  in.valid = true;
+  vmsim_msg_dds__OperatorInputs_ m{};
+  to_msg(in, m);
+  EXPECT_EQ(m.steering_wheel_angle_rad, in.steering_wheel_angle_rad);
+  EXPECT_EQ(m.clutch, in.clutch);
+  EXPECT_EQ(m.axes[7], in.axes[7]);
+  EXPECT_EQ(m.buttons, 0xA5A5F00Fu);
+  EXPECT_TRUE(m.valid);
+  const hal::OperatorInputs back = from_msg(m);
+  for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i) {
+    EXPECT_EQ(hal::operator_channel(back, i), hal::operator_channel(in, i)) << hal::kOperatorChannels[i].name;
+  }
+  // each IDL field is the channel of its name
+  std::vector<std::string> names;
+  for_each_channel(
+      m, [&](int i, auto&) { names.emplace_back(hal::kOperatorChannels[static_cast<size_t>(i)].name); });
+  ASSERT_EQ(names.size(), hal::kOperatorChannels.size());
+  for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(names[i], hal::kOperatorChannels[i].name);
 }
 
 // ---- commands: checks, counters, staleness on virtual time
