@@ -64,7 +64,8 @@ if(VMSIM_PYTHON)
   set_tests_properties(layering.no_folder_cycles PROPERTIES LABELS layering TIMEOUT 60)
 endif()
 
-# The key tables in docs/ are printed from the blocks' schemas (tests/docs/schema_docs.py).
+# The key tables in docs/ are printed from the blocks' schemas, docs/dds.md's topic table from the
+# DDS topic table (tests/docs/schema_docs.py).
 if(VMSIM_PYTHON)
   add_test(NAME docs.schema_tables
            COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/schema_docs.py check --vmsim $<TARGET_FILE:vmsim>
@@ -73,7 +74,7 @@ if(VMSIM_PYTHON)
   add_custom_target(update_docs
     COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/schema_docs.py update --vmsim $<TARGET_FILE:vmsim>
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DEPENDS vmsim
-    COMMENT "Rewriting the generated key tables in docs/ from the blocks' schemas" USES_TERMINAL)
+    COMMENT "Rewriting the generated tables in docs/ (the blocks' schemas, the DDS topic table)" USES_TERMINAL)
 endif()
 
 # Golden baselines: every shipped scenario's SIL logs, byte for byte (tests/golden/golden.py).

@@ -14,8 +14,10 @@ add_dependencies(vmsim_dds_types vmsim_dds_idl_generate)
 target_include_directories(vmsim_dds_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(vmsim_dds_types PUBLIC CycloneDDS::ddsc)
 
-# The bridge: domain configuration, the `dds` publishing task, the command readers, echo/send/bench.
+# The bridge: the topic table, domain configuration, the `dds` publishing task, the command readers,
+# echo/topics/send/bench.
 add_library(vmsim_dds STATIC
+  topics.cpp
   domain.cpp
   samples.cpp
   publish_task.cpp
@@ -26,7 +28,7 @@ target_link_libraries(vmsim_dds
   PUBLIC vmsim_runtime vmsim_dds_types CycloneDDS::ddsc Threads::Threads
   PRIVATE vmsim_warnings)
 
-# The `echo`, `dds-send` and `dds-bench` subcommands and the scenario kinds, plugged into vmsim.
+# The `echo`, `dds-topics`, `dds-send` and `dds-bench` subcommands and the scenario kinds, plugged into vmsim.
 add_library(vmsim_dds_cli STATIC cli/extension.cpp)
 target_link_libraries(vmsim_dds_cli PUBLIC vmsim_dds CLI11::CLI11 PRIVATE vmsim_warnings)
 vmsim_add_extension(NAME dds TARGET vmsim_dds_cli)

@@ -4,7 +4,7 @@
 
 #include "hal/operator.h"
 #include "runtime/dds/operator_msg.h"
-#include "vmsim_types.h"  // idlc
+#include "runtime/dds/topic_types.h"
 
 namespace vmsim::dds {
 
@@ -54,7 +54,7 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
   out.fill(0.0);
   const double steer_max = limits.max_steering_wheel_angle_rad;
   if (kind == CommandKind::kAutomation) {
-    const auto& m = *static_cast<const vmsim_msg_dds__AutomationCommand_*>(sample);
+    const auto& m = *static_cast<const Message<Topic::kAutomationCmd>*>(sample);
     if (!finite_in(m.steering_wheel_angle_rad, -steer_max, steer_max) ||
         !finite_in(m.speed_mps, limits.min_speed_mps, limits.max_speed_mps)) {
       return false;
@@ -64,7 +64,7 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
     out[14] = m.sequence_number;
     return true;
   }
-  const auto& m = *static_cast<const vmsim_msg_dds__OperatorInputs_*>(sample);
+  const auto& m = *static_cast<const Message<Topic::kOperatorCmd>*>(sample);
   if (!finite_in(m.steering_wheel_angle_rad, -steer_max, steer_max) || !finite_in(m.throttle, 0, 1) ||
       !finite_in(m.brake, 0, 1) || !finite_in(m.clutch, 0, 1)) {
     return false;
@@ -89,10 +89,9 @@ CommandReader::~CommandReader() { stop(); }
 void CommandReader::start() {
   if (thread_.joinable()) return;
   pp_ = Participant::get(config_.domain);
-  const dds_topic_descriptor_t* type = kind_ == CommandKind::kAutomation
-                                           ? &vmsim_msg_dds__AutomationCommand__desc
-                                           : &vmsim_msg_dds__OperatorInputs__desc;
-  reader_ = make_reader(*pp_, type, config_.topic, TopicQos::kCommand);
+  // The type and QoS of the table's command topic; the name is the configuration's.
+  const TopicInfo& t = topic(kind_ == CommandKind::kAutomation ? Topic::kAutomationCmd : Topic::kOperatorCmd);
+  reader_ = make_reader(*pp_, descriptor(t.type), config_.topic, t.qos);
   waitset_ = check(dds_create_waitset(pp_->handle()), "DDS waitset");
   guard_ = check(dds_create_guardcondition(pp_->handle()), "DDS guard condition");
   const dds_entity_t rc = check(dds_create_readcondition(reader_, DDS_ANY_STATE), "DDS read condition");

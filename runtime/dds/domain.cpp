@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "runtime/core/config_node.h"
+#include "runtime/dds/topic_types.h"
 
 namespace vmsim::dds {
 
@@ -146,29 +147,12 @@ dds_entity_t Participant::topic(const dds_topic_descriptor_t* type, const std::s
 }
 
 dds_qos_t* make_qos(TopicQos kind) {
+  const QosProfile p = qos_profile(kind);
   dds_qos_t* q = dds_create_qos();
-  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  dds_qset_durability(q, p.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   // max_blocking_time 0: a full writer history returns DDS_RETCODE_TIMEOUT at once.
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, 0);
-  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 10);
-  switch (kind) {
-    case TopicQos::kState:
-      break;
-    case TopicQos::kTf:
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 100);
-      break;
-    case TopicQos::kClock:
-      dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
-      break;
-    case TopicQos::kDescription:
-      dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
-      break;
-    case TopicQos::kCommand:
-      dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
-      break;
-  }
+  dds_qset_reliability(q, p.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, p.history_depth);
   // Plain CDR (XCDR1), as rmw_cyclonedds.
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(q, 1, &xcdr1);
@@ -197,6 +181,14 @@ dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, co
 dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
                          TopicQos kind) {
   return make_endpoint(false, pp, type, topic, kind);
+}
+
+dds_entity_t make_writer(Participant& pp, const TopicInfo& topic) {
+  return make_endpoint(true, pp, descriptor(topic.type), std::string(topic.name), topic.qos);
+}
+
+dds_entity_t make_reader(Participant& pp, const TopicInfo& topic) {
+  return make_endpoint(false, pp, descriptor(topic.type), std::string(topic.name), topic.qos);
 }
 
 }  // namespace vmsim::dds

@@ -9,10 +9,11 @@
 
 #include "runtime/core/config_node.h"
 #include "runtime/core/schema.h"
+#include "runtime/dds/topics.h"
 
 /// Cyclone DDS domains and participants for vmsim: configuration (domain id, interfaces, the
 /// loopback-only test configuration), one shared participant per domain and process, and the QoS
-/// of every vmsim topic (docs/dds.md).
+/// profiles of the topic table (runtime/dds/topics.h).
 namespace vmsim::dds {
 
 /// Where and how to talk DDS.
@@ -62,16 +63,8 @@ class Participant {
   std::vector<std::pair<std::string, dds_entity_t>> topics_;
 };
 
-/// How a vmsim topic is delivered (docs/dds.md: the QoS column).
-enum class TopicQos {
-  kState,        ///< reliable, keep last 10, volatile (ROS default publisher)
-  kTf,           ///< reliable, keep last 100, volatile (ROS /tf)
-  kClock,        ///< best effort, keep last 1
-  kDescription,  ///< reliable, transient-local, keep last 1 (late joiners get it; ROS /tf_static)
-  kCommand,      ///< reliable, keep last 1, volatile (only the latest command counts)
-};
-
-/// A new QoS object for that kind (dds_delete_qos it). Writers never block: max_blocking_time 0.
+/// A new QoS object for that profile (qos_profile(); dds_delete_qos it). Writers never block:
+/// max_blocking_time 0; plain CDR (XCDR1), as rmw_cyclonedds.
 dds_qos_t* make_qos(TopicQos kind);
 
 /// A writer / reader on `topic` with the QoS of `kind`; throws std::runtime_error naming the topic.
@@ -79,6 +72,9 @@ dds_entity_t make_writer(Participant& pp, const dds_topic_descriptor_t* type, co
                          TopicQos kind);
 dds_entity_t make_reader(Participant& pp, const dds_topic_descriptor_t* type, const std::string& topic,
                          TopicQos kind);
+/// A writer / reader on a topic of the table (its name, type and QoS).
+dds_entity_t make_writer(Participant& pp, const TopicInfo& topic);
+dds_entity_t make_reader(Participant& pp, const TopicInfo& topic);
 
 /// Puts the calling (helper) thread into SCHED_BATCH: the loop thread it wakes or runs next to is
 /// not preempted by it (CFS wake-up preemption); without effect under a SCHED_FIFO loop anyway.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <iterator>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string_view>
@@ -16,7 +17,7 @@
 #include "hal/operator.h"
 #include "runtime/dds/commands.h"
 #include "runtime/dds/operator_msg.h"
-#include "vmsim_types.h"  // idlc
+#include "runtime/dds/topic_types.h"
 
 namespace vmsim::dds {
 
@@ -51,33 +52,38 @@ void append(std::vector<std::string>& names, std::span<const std::string_view> m
   for (const auto n : more) names.emplace_back(n);
 }
 
+/// The `topics:` key of a topic.
+const char* key(Topic t) noexcept { return topic(t).key.data(); }
+
 }  // namespace
 
+/// One writer per topic of the table (0: not written).
 struct PublishTask::Writers {
-  dds_entity_t joints = 0, odom = 0, tf = 0, clock = 0, hydraulics = 0, op = 0, refs = 0, signals = 0,
-               status = 0, description = 0;
+  std::array<dds_entity_t, kNumTopics> of{};
+  dds_entity_t operator[](Topic t) const noexcept { return of[static_cast<size_t>(t)]; }
 };
 
 struct PublishTask::Messages {
-  sensor_msgs_msg_dds__JointState_ joints{};
+  Message<Topic::kJointStates> joints{};
   std::vector<char*> joint_names;
   std::vector<double> position, velocity, effort;
-  nav_msgs_msg_dds__Odometry_ odom{};
-  tf2_msgs_msg_dds__TFMessage_ tf{};
+  Message<Topic::kOdom> odom{};
+  Message<Topic::kTf> tf{};
   std::vector<geometry_msgs_msg_dds__TransformStamped_> transforms;
-  rosgraph_msgs_msg_dds__Clock_ clock{};
-  vmsim_msg_dds__Hydraulics_ hydraulics{};
+  Message<Topic::kClock> clock{};
+  Message<Topic::kHydraulics> hydraulics{};
   std::vector<vmsim_msg_dds__ActuatorHydraulics_> actuators;
-  vmsim_msg_dds__OperatorInputs_ op{};
-  vmsim_msg_dds__Signals_ refs{}, signals{};
+  Message<Topic::kOperatorInputs> op{};
+  Message<Topic::kReferences> refs{};
+  Message<Topic::kSignals> signals{};
   std::vector<double> ref_values, signal_values;
-  vmsim_msg_dds__RunStatus_ status{};
+  Message<Topic::kStatus> status{};
 };
 
 PublishTask::PublishTask(PublishConfig config) : config_(std::move(config)) {
   for (const auto& t : config_.topics) {
-    if (std::find_if(kTopicKeys.begin(), kTopicKeys.end(), [&](const char* k) { return t == k; }) ==
-        kTopicKeys.end()) {
+    if (std::none_of(kTopics.begin(), kTopics.end(),
+                     [&](const TopicInfo& k) { return periodic_out(k) && t == k.key; })) {
       throw std::invalid_argument("unknown DDS topic '" + t + "'");
     }
   }
@@ -129,9 +135,9 @@ void PublishTask::connect(const SignalBus& bus) {
   append(names, out::joint_rad);
   append(names, out::joint_rate_radps);
   append(names, out::joint_torque_Nm);
-  joints_ = add_topic("joint_states", names, {});
-  odom_ = add_topic("odom", kOdomSignals, {});
-  if (wanted("tf")) {
+  joints_ = add_topic(key(Topic::kJointStates), names, {});
+  odom_ = add_topic(key(Topic::kOdom), kOdomSignals, {});
+  if (wanted(key(Topic::kTf))) {
     // tf needs the chassis pose (from odom's signals) and, when there is an arm, the joints
     bool ok = true;
     for (const auto& n : kOdomSignals) ok = ok && bus.find(n) >= 0;
@@ -140,7 +146,7 @@ void PublishTask::connect(const SignalBus& bus) {
           "DDS topic 'tf' needs the chassis pose signals (chassis_*_W_m, chassis_*_rad)");
     if (ok) {
       tf_ = true;
-      enabled_.emplace_back("tf");
+      enabled_.emplace_back(key(Topic::kTf));
       if (odom_ < 0) {
         odom_ = add_topic("odom_for_tf", kOdomSignals, {}, true);
         enabled_.pop_back();
@@ -154,8 +160,8 @@ void PublishTask::connect(const SignalBus& bus) {
       }
     }
   }
-  clock_ = wanted("clock");
-  if (clock_) enabled_.emplace_back("clock");
+  clock_ = wanted(key(Topic::kClock));
+  if (clock_) enabled_.emplace_back(key(Topic::kClock));
   names.clear();
   append(names, std::initializer_list<std::string_view>{out::p_supply_Pa, out::pump_flow_m3ps,
                                                         out::relief_flow_m3ps, out::pump_motor_speed_radps});
@@ -168,10 +174,10 @@ void PublishTask::connect(const SignalBus& bus) {
       optional.push_back(n == in::valve_cmd[j]);  // a plant input: on the bus only with a controller
     }
   }
-  hydraulics_ = add_topic("hydraulics", names, optional);
+  hydraulics_ = add_topic(key(Topic::kHydraulics), names, optional);
   names.clear();
   for (const auto& c : hal::kOperatorChannels) names.push_back(std::string("operator.") + c.name);
-  operator_ = add_topic("operator_inputs", names, {});
+  operator_ = add_topic(key(Topic::kOperatorInputs), names, {});
   auto globbed = [&](const std::vector<std::string>& globs, std::vector<std::string>& out) {
     out.clear();
     for (const auto& g : globs) {
@@ -182,21 +188,25 @@ void PublishTask::connect(const SignalBus& bus) {
     return out;
   };
   globbed(config_.references, reference_names_);
-  if (!reference_names_.empty() || (!all && wanted("references"))) {
-    refs_ = add_topic("references", reference_names_, {});
+  if (!reference_names_.empty() || (!all && wanted(key(Topic::kReferences)))) {
+    refs_ = add_topic(key(Topic::kReferences), reference_names_, {});
   }
   globbed(config_.signals, signal_names_);
   if (!config_.signals.empty() && signal_names_.empty()) {
     throw std::invalid_argument("DDS signals: no bus signal matches the patterns given");
   }
-  if (!signal_names_.empty() || (!all && wanted("signals")))
-    signals_ = add_topic("signals", signal_names_, {});
-  status_ = wanted("status");
-  if (status_) enabled_.emplace_back("status");
+  if (!signal_names_.empty() || (!all && wanted(key(Topic::kSignals))))
+    signals_ = add_topic(key(Topic::kSignals), signal_names_, {});
+  status_ = wanted(key(Topic::kStatus));
+  if (status_) enabled_.emplace_back(key(Topic::kStatus));
 
+  std::optional<kinematics::ArmGeometry> arm;
   for (int i = 0; i < gen::kNumModels; ++i) {
-    if (config_.model == gen::model_info(i).name) arm_tf_ = arm_.from_model(gen::model_info(i)) && arm_tf_;
+    if (config_.model == gen::model_info(i).name)
+      arm = kinematics::ArmGeometry::from_model(gen::model_info(i));
   }
+  arm_tf_ = arm_tf_ && arm.has_value();
+  if (arm) arm_ = *arm;
   row_.assign(static_cast<size_t>(kHead) + ids_.size(), 0.0);
 }
 
@@ -219,12 +229,12 @@ void PublishTask::start() {
   m.joints.header.frame_id = str("base_link");
   m.odom.header.frame_id = str("odom");
   m.odom.child_frame_id = str("base_link");
-  m.transforms.resize(arm_tf_ ? 1 + kArmFrames : 1);
+  m.transforms.resize(arm_tf_ ? 1 + kinematics::kArmFrames : 1);
   m.transforms[0].header.frame_id = str("odom");
   m.transforms[0].child_frame_id = str("base_link");
   if (arm_tf_) {
-    const auto frames = arm_frames(arm_, {0, 0, 0, 0});
-    for (int i = 0; i < kArmFrames; ++i) {
+    const auto frames = kinematics::arm_frames(arm_, {0, 0, 0, 0});
+    for (int i = 0; i < kinematics::kArmFrames; ++i) {
       m.transforms[static_cast<size_t>(i) + 1].header.frame_id = str(frames[static_cast<size_t>(i)].parent);
       m.transforms[static_cast<size_t>(i) + 1].child_frame_id = str(frames[static_cast<size_t>(i)].child);
     }
@@ -248,33 +258,16 @@ void PublishTask::start() {
     pp_ = Participant::get(config_.domain);
     Participant& pp = *pp_;
     Writers& w = *writers_;
-    if (joints_ >= 0 && std::find(enabled_.begin(), enabled_.end(), "joint_states") != enabled_.end()) {
-      w.joints = make_writer(pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states", TopicQos::kState);
+    // A writer for every topic enabled, and the description.
+    for (const TopicInfo& t : kTopics) {
+      if (std::find(enabled_.begin(), enabled_.end(), t.key) != enabled_.end() ||
+          t.id == Topic::kDescription) {
+        w.of[static_cast<size_t>(t.id)] = make_writer(pp, t);
+      }
     }
-    if (std::find(enabled_.begin(), enabled_.end(), "odom") != enabled_.end()) {
-      w.odom = make_writer(pp, &nav_msgs_msg_dds__Odometry__desc, "rt/odom", TopicQos::kState);
-    }
-    if (tf_) w.tf = make_writer(pp, &tf2_msgs_msg_dds__TFMessage__desc, "rt/tf", TopicQos::kTf);
-    if (clock_) w.clock = make_writer(pp, &rosgraph_msgs_msg_dds__Clock__desc, "rt/clock", TopicQos::kClock);
-    if (hydraulics_ >= 0) {
-      w.hydraulics =
-          make_writer(pp, &vmsim_msg_dds__Hydraulics__desc, "rt/vmsim/hydraulics", TopicQos::kState);
-    }
-    if (operator_ >= 0) {
-      w.op =
-          make_writer(pp, &vmsim_msg_dds__OperatorInputs__desc, "rt/vmsim/operator_inputs", TopicQos::kState);
-    }
-    if (refs_ >= 0)
-      w.refs = make_writer(pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/references", TopicQos::kState);
-    if (signals_ >= 0)
-      w.signals = make_writer(pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/signals", TopicQos::kState);
-    if (status_)
-      w.status = make_writer(pp, &vmsim_msg_dds__RunStatus__desc, "rt/vmsim/status", TopicQos::kState);
-    w.description = make_writer(pp, &vmsim_msg_dds__MachineDescription__desc, "rt/vmsim/description",
-                                TopicQos::kDescription);
 
     // The static description, once: the transient-local writer keeps it for late joiners.
-    vmsim_msg_dds__MachineDescription_ d{};
+    Message<Topic::kDescription> d{};
     d.header.stamp = to_time(0.0);
     d.header.frame_id = str("base_link");
     d.scenario = str(config_.scenario);
@@ -284,16 +277,15 @@ void PublishTask::start() {
     d.base_frame = str("base_link");
     std::vector<vmsim_msg_dds__JointInfo_> joints;
     if (arm_tf_) {
-      const auto frames = arm_frames(arm_, {0, 0, 0, 0});
+      const auto frames = kinematics::arm_frames(arm_, {0, 0, 0, 0});
       for (size_t j = 0; j < kJoints.size(); ++j) {
         vmsim_msg_dds__JointInfo_ ji{};
         ji.name = str(kJoints[j]);
         ji.type = str("revolute");
         ji.parent_frame = str(frames[j].parent);
         ji.child_frame = str(frames[j].child);
-        ji.origin_m = {frames[j].translation_m[0], frames[j].translation_m[1], frames[j].translation_m[2]};
-        ji.axis =
-            j == 0 ? geometry_msgs_msg_dds__Vector3_{0, 0, 1} : geometry_msgs_msg_dds__Vector3_{0, -1, 0};
+        ji.origin_m = {frames[j].origin_m.x, frames[j].origin_m.y, frames[j].origin_m.z};
+        ji.axis = {frames[j].axis.x, frames[j].axis.y, frames[j].axis.z};
         ji.min_position_rad = arm_.limits_rad[j][0];
         ji.max_position_rad = arm_.limits_rad[j][1];
         joints.push_back(ji);
@@ -320,7 +312,8 @@ void PublishTask::start() {
     point(d.reference_names, ref);
     d.signals_layout_id = layout_id(signal_names_);
     d.references_layout_id = layout_id(reference_names_);
-    check(dds_write(w.description, &d), "DDS write of rt/vmsim/description");
+    check(dds_write(w[Topic::kDescription], &d),
+          "DDS write of " + std::string(topic(Topic::kDescription).name));
   }
   stop_.store(false);
   thread_ = std::thread([this] {
@@ -385,13 +378,13 @@ void PublishTask::publish(std::span<const double> r) noexcept {
   if (joints_ >= 0) {
     for (int j = 0; j < 4; ++j) {
       m.position[static_cast<size_t>(j)] = v(joints_, j);
-      if (w.joints > 0) {
+      if (w[Topic::kJointStates] > 0) {
         m.velocity[static_cast<size_t>(j)] = v(joints_, 4 + j);
         m.effort[static_cast<size_t>(j)] = v(joints_, 8 + j);
       }
     }
     m.joints.header.stamp = stamp;
-    write(w.joints, &m.joints);
+    write(w[Topic::kJointStates], &m.joints);
   }
   if (odom_ >= 0) {
     const Quat q = quat_from_rpy(v(odom_, 3), v(odom_, 4), v(odom_, 5));
@@ -401,29 +394,29 @@ void PublishTask::publish(std::span<const double> r) noexcept {
     o.pose.pose.orientation = {q.x, q.y, q.z, q.w};
     o.twist.twist.linear = {v(odom_, 6), v(odom_, 7), v(odom_, 8)};
     o.twist.twist.angular = {v(odom_, 9), v(odom_, 10), v(odom_, 11)};
-    write(w.odom, &o);
+    write(w[Topic::kOdom], &o);
     if (tf_) {
       auto& t0 = m.transforms[0];
       t0.header.stamp = stamp;
       t0.transform.translation = {o.pose.pose.position.x, o.pose.pose.position.y, o.pose.pose.position.z};
       t0.transform.rotation = o.pose.pose.orientation;
       if (arm_tf_) {
-        const auto frames = arm_frames(arm_, {m.position[0], m.position[1], m.position[2], m.position[3]});
+        const auto frames =
+            kinematics::arm_frames(arm_, {m.position[0], m.position[1], m.position[2], m.position[3]});
         for (size_t i = 0; i < frames.size(); ++i) {
           auto& t = m.transforms[i + 1];
           t.header.stamp = stamp;
-          t.transform.translation = {frames[i].translation_m[0], frames[i].translation_m[1],
-                                     frames[i].translation_m[2]};
-          t.transform.rotation = {frames[i].rotation.x, frames[i].rotation.y, frames[i].rotation.z,
-                                  frames[i].rotation.w};
+          t.transform.translation = {frames[i].origin_m.x, frames[i].origin_m.y, frames[i].origin_m.z};
+          const Quat rot = rotation(frames[i]);
+          t.transform.rotation = {rot.x, rot.y, rot.z, rot.w};
         }
       }
-      write(w.tf, &m.tf);
+      write(w[Topic::kTf], &m.tf);
     }
   }
   if (clock_) {
     m.clock.clock = stamp;
-    write(w.clock, &m.clock);
+    write(w[Topic::kClock], &m.clock);
   }
   if (hydraulics_ >= 0) {
     auto& h = m.hydraulics;
@@ -443,7 +436,7 @@ void PublishTask::publish(std::span<const double> r) noexcept {
       a.valve_cmd = r[static_cast<size_t>(o + 5)];
       a.power_w = r[static_cast<size_t>(o + 6)];
     }
-    write(w.hydraulics, &h);
+    write(w[Topic::kHydraulics], &h);
   }
   if (operator_ >= 0) {
     hal::OperatorInputs in;
@@ -453,17 +446,17 @@ void PublishTask::publish(std::span<const double> r) noexcept {
     o.header.stamp = stamp;
     o.sequence_number = static_cast<std::uint32_t>(r[1]);
     to_msg(in, o);
-    write(w.op, &o);
+    write(w[Topic::kOperatorInputs], &o);
   }
   if (refs_ >= 0) {
     for (size_t i = 0; i < m.ref_values.size(); ++i) m.ref_values[i] = v(refs_, static_cast<int>(i));
     m.refs.header.stamp = stamp;
-    write(w.refs, &m.refs);
+    write(w[Topic::kReferences], &m.refs);
   }
   if (signals_ >= 0) {
     for (size_t i = 0; i < m.signal_values.size(); ++i) m.signal_values[i] = v(signals_, static_cast<int>(i));
     m.signals.header.stamp = stamp;
-    write(w.signals, &m.signals);
+    write(w[Topic::kSignals], &m.signals);
   }
   const double wall_s = 1e-9 * r[3];
   const double dt = r[0] - last_t_s_, dwall = wall_s - last_wall_s_;
@@ -485,7 +478,7 @@ void PublishTask::publish(std::span<const double> r) noexcept {
     const int stale_now = c.stale_now.load(std::memory_order_relaxed);
     s.faults = static_cast<std::uint32_t>(std::max(stale_now, 0));
     s.last_fault = str(stale_now > 0 ? "command stale: fallback active" : "");
-    write(w.status, &s);
+    write(w[Topic::kStatus], &s);
   }
   last_t_s_ = r[0];
   last_wall_s_ = wall_s;
@@ -498,9 +491,7 @@ void PublishTask::finish() noexcept {
     thread_.join();
   }
   if (writers_) {
-    const Writers& w = *writers_;
-    for (dds_entity_t e :
-         {w.joints, w.odom, w.tf, w.clock, w.hydraulics, w.op, w.refs, w.signals, w.status, w.description}) {
+    for (dds_entity_t e : writers_->of) {
       if (e > 0) dds_delete(e);
     }
     writers_.reset();

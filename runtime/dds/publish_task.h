@@ -12,19 +12,16 @@
 #include "runtime/core/spsc_ring.h"
 #include "runtime/dds/domain.h"
 #include "runtime/dds/samples.h"
+#include "runtime/dds/topics.h"
+#include "runtime/model/arm_kinematics.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim::dds {
 
-/// The periodic topics of the `dds` task (docs/dds.md), by their scenario key.
-inline constexpr std::array<const char*, 9> kTopicKeys = {"joint_states", "odom",       "tf",
-                                                          "clock",        "hydraulics", "operator_inputs",
-                                                          "references",   "signals",    "status"};
-
 /// Configuration of the `dds` task.
 struct PublishConfig {
   DomainOptions domain;
-  /// Topic keys (kTopicKeys); empty: every topic whose signals the bus has.
+  /// Keys of the periodic topics of kTopics (periodic_out); empty: every topic whose signals the bus has.
   std::vector<std::string> topics;
   std::vector<std::string> signals;              ///< globs for rt/vmsim/signals
   std::vector<std::string> references{"ref.*"};  ///< globs for rt/vmsim/references
@@ -81,7 +78,7 @@ class PublishTask final : public Task {
   int joints_ = -1, odom_ = -1, hydraulics_ = -1, operator_ = -1, refs_ = -1, signals_ = -1;
   bool tf_ = false, clock_ = false, status_ = false, arm_tf_ = false;
   std::vector<std::string> signal_names_, reference_names_;
-  ArmGeometry arm_;
+  kinematics::ArmGeometry arm_;
   std::unique_ptr<SpscRing> ring_;
   std::unique_ptr<Writers> writers_;
   std::unique_ptr<Messages> msgs_;

@@ -3,12 +3,10 @@
 #include <cmath>
 
 #include "generated/plant/plant_signals.h"
-#include "generated/vmsim_model.h"
 
 namespace vmsim::dds {
 
 namespace {
-namespace param = gen::plant::signals::param;
 
 constexpr bool joints_are_the_plants() {
   const auto& joint = gen::plant::signals::index::joint;
@@ -62,40 +60,8 @@ std::array<double, 3> rotate(const Quat& q, const std::array<double, 3>& v) noex
   return {r.x, r.y, r.z};
 }
 
-bool ArmGeometry::from_model(const gen::ModelInfo& info) {
-  auto get = [&](std::string_view name, double& out) {
-    for (int i = 0; i < info.num_params; ++i) {
-      if (name == info.params[i].name) {
-        out = info.params[i].default_value;
-        return true;
-      }
-    }
-    return false;
-  };
-  bool ok =
-      get(param::slew_bearing_x_m, slew_bearing_m[0]) && get(param::slew_bearing_y_m, slew_bearing_m[1]) &&
-      get(param::slew_bearing_z_m, slew_bearing_m[2]) &&
-      get(param::boom_pivot_radius_m, boom_pivot_radius_m) &&
-      get(param::boom_pivot_height_m, boom_pivot_height_m) && get(param::boom_length_m, boom_length_m) &&
-      get(param::arm_length_m, arm_length_m) && get(param::tool_length_m, tool_length_m);
-  for (size_t j = 0; j < kJoints.size() && ok; ++j) {
-    ok = get(param::min_rad[j], limits_rad[j][0]) && get(param::max_rad[j], limits_rad[j][1]);
-  }
-  return ok;
-}
-
-std::array<Frame, kArmFrames> arm_frames(const ArmGeometry& g, const std::array<double, 4>& q) noexcept {
-  // Boom, arm and tool turn about -y: a positive angle raises the link's x axis.
-  return {{
-      {"base_link", "slew_link", g.slew_bearing_m, quat_axis_angle(0, 0, 1, q[0])},
-      {"slew_link",
-       "boom_link",
-       {g.boom_pivot_radius_m, 0.0, g.boom_pivot_height_m},
-       quat_axis_angle(0, -1, 0, q[1])},
-      {"boom_link", "arm_link", {g.boom_length_m, 0.0, 0.0}, quat_axis_angle(0, -1, 0, q[2])},
-      {"arm_link", "tool_link", {g.arm_length_m, 0.0, 0.0}, quat_axis_angle(0, -1, 0, q[3])},
-      {"tool_link", "tool_tip", {g.tool_length_m, 0.0, 0.0}, Quat{}},
-  }};
+Quat rotation(const kinematics::JointFrame& f) noexcept {
+  return quat_axis_angle(f.axis.x, f.axis.y, f.axis.z, f.angle_rad);
 }
 
 std::uint32_t layout_id(const std::vector<std::string>& names) noexcept {

@@ -3,14 +3,16 @@
 #include <time.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <thread>
+#include <utility>
 
 #include "runtime/dds/samples.h"
-#include "vmsim_types.h"  // idlc
+#include "runtime/dds/topic_types.h"
 
 namespace vmsim::dds {
 
@@ -119,16 +121,14 @@ const T& as(const void* p) {
   return *static_cast<const T*>(p);
 }
 
-void print_joints(Json& j, const void* p) {
-  const auto& m = as<sensor_msgs_msg_dds__JointState_>(p);
+void print(Json& j, const sensor_msgs_msg_dds__JointState_& m) {
   j.header(m.header);
   j.texts("name", m.name._buffer, m.name._length);
   j.numbers("position", m.position._buffer, m.position._length);
   j.numbers("velocity", m.velocity._buffer, m.velocity._length);
   j.numbers("effort", m.effort._buffer, m.effort._length);
 }
-void print_odom(Json& j, const void* p) {
-  const auto& m = as<nav_msgs_msg_dds__Odometry_>(p);
+void print(Json& j, const nav_msgs_msg_dds__Odometry_& m) {
   j.header(m.header);
   j.text("child_frame_id", m.child_frame_id);
   const auto& ps = m.pose.pose;
@@ -138,8 +138,7 @@ void print_odom(Json& j, const void* p) {
   j.vec3("linear", t.linear.x, t.linear.y, t.linear.z);
   j.vec3("angular", t.angular.x, t.angular.y, t.angular.z);
 }
-void print_tf(Json& j, const void* p) {
-  const auto& m = as<tf2_msgs_msg_dds__TFMessage_>(p);
+void print(Json& j, const tf2_msgs_msg_dds__TFMessage_& m) {
   j.objects("transforms", m.transforms._length, [&](std::uint32_t i) {
     const auto& t = m.transforms._buffer[i];
     j.header(t.header);
@@ -149,11 +148,8 @@ void print_tf(Json& j, const void* p) {
     j.quat("rotation", t.transform.rotation);
   });
 }
-void print_clock(Json& j, const void* p) {
-  j.num("clock", to_seconds(as<rosgraph_msgs_msg_dds__Clock_>(p).clock));
-}
-void print_hydraulics(Json& j, const void* p) {
-  const auto& m = as<vmsim_msg_dds__Hydraulics_>(p);
+void print(Json& j, const rosgraph_msgs_msg_dds__Clock_& m) { j.num("clock", to_seconds(m.clock)); }
+void print(Json& j, const vmsim_msg_dds__Hydraulics_& m) {
   j.header(m.header);
   j.num("p_supply_pa", m.p_supply_pa);
   j.num("pump_flow_m3ps", m.pump_flow_m3ps);
@@ -171,8 +167,7 @@ void print_hydraulics(Json& j, const void* p) {
     j.num("power_w", a.power_w);
   });
 }
-void print_operator(Json& j, const void* p) {
-  const auto& m = as<vmsim_msg_dds__OperatorInputs_>(p);
+void print(Json& j, const vmsim_msg_dds__OperatorInputs_& m) {
   j.header(m.header);
   j.integer("sequence_number", m.sequence_number);
   j.num("steering_wheel_angle_rad", m.steering_wheel_angle_rad);
@@ -183,21 +178,18 @@ void print_operator(Json& j, const void* p) {
   j.integer("buttons", m.buttons);
   j.integer("valid", m.valid ? 1 : 0);
 }
-void print_automation(Json& j, const void* p) {
-  const auto& m = as<vmsim_msg_dds__AutomationCommand_>(p);
+void print(Json& j, const vmsim_msg_dds__AutomationCommand_& m) {
   j.header(m.header);
   j.integer("sequence_number", m.sequence_number);
   j.num("steering_wheel_angle_rad", m.steering_wheel_angle_rad);
   j.num("speed_mps", m.speed_mps);
 }
-void print_signals(Json& j, const void* p) {
-  const auto& m = as<vmsim_msg_dds__Signals_>(p);
+void print(Json& j, const vmsim_msg_dds__Signals_& m) {
   j.header(m.header);
   j.integer("layout_id", m.layout_id);
   j.numbers("values", m.values._buffer, m.values._length);
 }
-void print_status(Json& j, const void* p) {
-  const auto& m = as<vmsim_msg_dds__RunStatus_>(p);
+void print(Json& j, const vmsim_msg_dds__RunStatus_& m) {
   j.header(m.header);
   j.num("sim_time_s", m.sim_time_s);
   j.num("wall_time_s", m.wall_time_s);
@@ -211,8 +203,7 @@ void print_status(Json& j, const void* p) {
   j.integer("faults", m.faults);
   j.text("last_fault", m.last_fault);
 }
-void print_description(Json& j, const void* p) {
-  const auto& m = as<vmsim_msg_dds__MachineDescription_>(p);
+void print(Json& j, const vmsim_msg_dds__MachineDescription_& m) {
   j.header(m.header);
   j.text("scenario", m.scenario);
   j.text("model", m.model);
@@ -244,72 +235,31 @@ void print_description(Json& j, const void* p) {
   j.texts("reference_names", m.reference_names._buffer, m.reference_names._length);
 }
 
+/// A sample's simulated time for gap counting (NaN: none): its header's stamp, but not the
+/// description's (written once, at its start); the clock and tf carry theirs elsewhere.
 template <typename T>
-double header_stamp(const void* p) {
-  return to_seconds(as<T>(p).header.stamp);
+double stamp(const T& m) {
+  return to_seconds(m.header.stamp);
 }
-double no_stamp(const void*) { return std::nan(""); }
-double clock_stamp(const void* p) { return to_seconds(as<rosgraph_msgs_msg_dds__Clock_>(p).clock); }
-double tf_stamp(const void* p) {
-  const auto& m = as<tf2_msgs_msg_dds__TFMessage_>(p);
+double stamp(const vmsim_msg_dds__MachineDescription_&) { return std::nan(""); }
+double stamp(const rosgraph_msgs_msg_dds__Clock_& m) { return to_seconds(m.clock); }
+double stamp(const tf2_msgs_msg_dds__TFMessage_& m) {
   return m.transforms._length > 0 ? to_seconds(m.transforms._buffer[0].header.stamp) : std::nan("");
 }
 
-struct TopicView {
-  EchoTopic topic;
+/// How echo prints a sample of a type and finds its simulated time: print() and stamp() of the
+/// tag's IDL type.
+struct TypeView {
   Printer print;
   Stamper stamp;
 };
-
-const std::vector<TopicView>& views() {
-  static const std::vector<TopicView> v = {
-      {{"joint_states", "rt/joint_states", &sensor_msgs_msg_dds__JointState__desc, TopicQos::kState},
-       print_joints,
-       header_stamp<sensor_msgs_msg_dds__JointState_>},
-      {{"odom", "rt/odom", &nav_msgs_msg_dds__Odometry__desc, TopicQos::kState},
-       print_odom,
-       header_stamp<nav_msgs_msg_dds__Odometry_>},
-      {{"tf", "rt/tf", &tf2_msgs_msg_dds__TFMessage__desc, TopicQos::kTf}, print_tf, tf_stamp},
-      {{"clock", "rt/clock", &rosgraph_msgs_msg_dds__Clock__desc, TopicQos::kClock},
-       print_clock,
-       clock_stamp},
-      {{"hydraulics", "rt/vmsim/hydraulics", &vmsim_msg_dds__Hydraulics__desc, TopicQos::kState},
-       print_hydraulics,
-       header_stamp<vmsim_msg_dds__Hydraulics_>},
-      {{"operator_inputs", "rt/vmsim/operator_inputs", &vmsim_msg_dds__OperatorInputs__desc,
-        TopicQos::kState},
-       print_operator,
-       header_stamp<vmsim_msg_dds__OperatorInputs_>},
-      {{"references", "rt/vmsim/references", &vmsim_msg_dds__Signals__desc, TopicQos::kState},
-       print_signals,
-       header_stamp<vmsim_msg_dds__Signals_>},
-      {{"signals", "rt/vmsim/signals", &vmsim_msg_dds__Signals__desc, TopicQos::kState},
-       print_signals,
-       header_stamp<vmsim_msg_dds__Signals_>},
-      {{"status", "rt/vmsim/status", &vmsim_msg_dds__RunStatus__desc, TopicQos::kState},
-       print_status,
-       header_stamp<vmsim_msg_dds__RunStatus_>},
-      {{"description", "rt/vmsim/description", &vmsim_msg_dds__MachineDescription__desc,
-        TopicQos::kDescription},
-       print_description,
-       no_stamp},
-      {{"automation_cmd", "rt/vmsim/automation_cmd", &vmsim_msg_dds__AutomationCommand__desc,
-        TopicQos::kCommand},
-       print_automation,
-       header_stamp<vmsim_msg_dds__AutomationCommand_>},
-      {{"operator_cmd", "rt/vmsim/operator_cmd", &vmsim_msg_dds__OperatorInputs__desc, TopicQos::kCommand},
-       print_operator,
-       header_stamp<vmsim_msg_dds__OperatorInputs_>},
-  };
-  return v;
+template <std::size_t... I>
+constexpr std::array<TypeView, sizeof...(I)> type_views(std::index_sequence<I...>) {
+  return {TypeView{
+      [](Json& j, const void* p) { print(j, as<typename std::tuple_element_t<I, IdlTypes>::type>(p)); },
+      [](const void* p) { return stamp(as<typename std::tuple_element_t<I, IdlTypes>::type>(p)); }}...};
 }
-
-const TopicView* find_view(const std::string& k) {
-  for (const auto& v : views()) {
-    if (k == v.topic.key || k == v.topic.name || k == std::string("/") + (v.topic.name + 3)) return &v;
-  }
-  return nullptr;
-}
+constexpr auto kTypeViews = type_views(std::make_index_sequence<kNumTopicTypes>{});
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
@@ -320,25 +270,11 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
-const std::vector<EchoTopic>& echo_topics() {
-  static const std::vector<EchoTopic> t = [] {
-    std::vector<EchoTopic> out;
-    for (const auto& v : views()) out.push_back(v.topic);
-    return out;
-  }();
-  return t;
-}
-
-const EchoTopic* find_echo_topic(const std::string& key_or_name) {
-  const TopicView* v = find_view(key_or_name);
-  return v ? &v->topic : nullptr;
-}
-
 int echo(const EchoOptions& o, std::FILE* out) {
-  const TopicView* view = find_view(o.topic);
-  if (view == nullptr) {
+  const TopicInfo* topic = find_topic(o.topic);
+  if (topic == nullptr) {
     std::string known;
-    for (const auto& v : views()) known += std::string(known.empty() ? "" : ", ") + v.topic.key;
+    for (const auto& t : kTopics) known += (known.empty() ? "" : ", ") + std::string(t.key);
     std::fprintf(stderr, "vmsim echo: unknown topic '%s' (topics: %s)\n", o.topic.c_str(), known.c_str());
     return 2;
   }
@@ -352,7 +288,8 @@ int echo(const EchoOptions& o, std::FILE* out) {
     auto pp = Participant::get(o.domain);
     // Best effort for the periodic topics would match every writer; reliable gets us every sample
     // from vmsim's reliable writers and still matches them (RxO).
-    const dds_entity_t rd = make_reader(*pp, view->topic.type, view->topic.name, view->topic.qos);
+    const dds_entity_t rd = make_reader(*pp, *topic);
+    const TypeView& type = kTypeViews[static_cast<size_t>(topic->type)];
     const dds_entity_t ws = dds_create_waitset(pp->handle());
     dds_waitset_attach(ws, dds_create_readcondition(rd, DDS_ANY_STATE), 0);
     const auto start = std::chrono::steady_clock::now();
@@ -367,7 +304,7 @@ int echo(const EchoOptions& o, std::FILE* out) {
           latency_us.push_back(1e-3 * static_cast<double>(now - info[0].source_timestamp));
           ++n;
           last_rx = std::chrono::steady_clock::now();
-          const double s = view->stamp(samples[0]);
+          const double s = type.stamp(samples[0]);
           if (std::isfinite(s)) {
             if (std::isfinite(last_stamp) && s > last_stamp) {
               const double d = s - last_stamp;
@@ -379,9 +316,9 @@ int echo(const EchoOptions& o, std::FILE* out) {
           if (!o.quiet) {
             Json j{out};
             std::fputc('{', out);
-            j.text("topic", view->topic.name);
+            j.text("topic", topic->name.data());
             j.num("latency_us", latency_us.back());
-            view->print(j, samples[0]);
+            type.print(j, samples[0]);
             std::fputs("}\n", out);
             std::fflush(out);
           }
@@ -409,10 +346,10 @@ int echo(const EchoOptions& o, std::FILE* out) {
     std::fprintf(stderr,
                  "{\"topic\":\"%s\",\"samples\":%ld,\"expected\":%ld,\"missing\":%ld,\"period_s\":%.9g,"
                  "\"latency_p50_us\":%.1f,\"latency_p99_us\":%.1f,\"latency_max_us\":%.1f}\n",
-                 view->topic.name, n, expected, gaps, std::isfinite(period) ? period : 0.0,
+                 topic->name.data(), n, expected, gaps, std::isfinite(period) ? period : 0.0,
                  percentile(latency_us, 0.5), percentile(latency_us, 0.99), percentile(latency_us, 1.0));
   }
-  if (n == 0) std::fprintf(stderr, "vmsim echo: no sample on %s\n", view->topic.name);
+  if (n == 0) std::fprintf(stderr, "vmsim echo: no sample on %s\n", topic->name.data());
   return n > 0 ? 0 : 1;
 }
 
@@ -420,10 +357,7 @@ int send(const SendOptions& o) {
   try {
     auto pp = Participant::get(o.domain);
     const bool automation = o.kind == "automation";
-    const dds_entity_t wr = automation ? make_writer(*pp, &vmsim_msg_dds__AutomationCommand__desc,
-                                                     "rt/vmsim/automation_cmd", TopicQos::kCommand)
-                                       : make_writer(*pp, &vmsim_msg_dds__OperatorInputs__desc,
-                                                     "rt/vmsim/operator_cmd", TopicQos::kCommand);
+    const dds_entity_t wr = make_writer(*pp, topic(automation ? Topic::kAutomationCmd : Topic::kOperatorCmd));
     if (o.wait_for_reader) {
       dds_publication_matched_status_t st{};
       for (int i = 0; i < 1000 && st.current_count == 0; ++i) {
@@ -445,7 +379,7 @@ int send(const SendOptions& o) {
       const double nan = std::nan("");
       const Time stamp = to_time(1e-9 * static_cast<double>(realtime_ns()));
       if (automation) {
-        vmsim_msg_dds__AutomationCommand_ m{};
+        Message<Topic::kAutomationCmd> m{};
         m.header.stamp = stamp;
         m.header.frame_id = const_cast<char*>("");
         m.sequence_number = static_cast<std::uint32_t>(i);
@@ -453,7 +387,7 @@ int send(const SendOptions& o) {
         m.speed_mps = o.speed_mps;
         check(dds_write(wr, &m), "DDS write");
       } else {
-        vmsim_msg_dds__OperatorInputs_ m{};
+        Message<Topic::kOperatorCmd> m{};
         m.header.stamp = stamp;
         m.header.frame_id = const_cast<char*>("");
         m.sequence_number = static_cast<std::uint32_t>(i);
@@ -480,19 +414,19 @@ int bench(const BenchOptions& o, std::FILE* out) {
   try {
     auto pp = Participant::get(o.domain);
     const bool ping = o.role == "ping";
-    const dds_entity_t wr =
-        make_writer(*pp, &sensor_msgs_msg_dds__JointState__desc,
-                    ping ? "rt/vmsim_bench/ping" : "rt/vmsim_bench/pong", TopicQos::kState);
-    const dds_entity_t rd =
-        make_reader(*pp, &sensor_msgs_msg_dds__JointState__desc,
-                    ping ? "rt/vmsim_bench/pong" : "rt/vmsim_bench/ping", TopicQos::kState);
+    // rt/joint_states' type and QoS on topics of the bench's own
+    const TopicInfo& joints = topic(Topic::kJointStates);
+    const dds_entity_t wr = make_writer(*pp, descriptor(joints.type),
+                                        ping ? "rt/vmsim_bench/ping" : "rt/vmsim_bench/pong", joints.qos);
+    const dds_entity_t rd = make_reader(*pp, descriptor(joints.type),
+                                        ping ? "rt/vmsim_bench/pong" : "rt/vmsim_bench/ping", joints.qos);
     const dds_entity_t ws = dds_create_waitset(pp->handle());
     dds_waitset_attach(ws, dds_create_readcondition(rd, DDS_ANY_STATE), 0);
     // a JointState as vmsim publishes it: 4 joints
     char* names[4] = {const_cast<char*>(kJoints[0]), const_cast<char*>(kJoints[1]),
                       const_cast<char*>(kJoints[2]), const_cast<char*>(kJoints[3])};
     double pos[4] = {0.1, 0.2, 0.3, 0.4}, vel[4] = {0, 0, 0, 0}, eff[4] = {1, 2, 3, 4};
-    sensor_msgs_msg_dds__JointState_ m{};
+    Message<Topic::kJointStates> m{};
     m.header.frame_id = const_cast<char*>("base_link");
     m.name = {4, 4, names, false};
     m.position = {4, 4, pos, false};

@@ -9,20 +9,9 @@
 /// Tools for people and tests: print live samples of a vmsim topic, send commands, measure latency.
 namespace vmsim::dds {
 
-/// The topics `echo` knows: topic name, scenario key, type name.
-struct EchoTopic {
-  const char* key;   ///< "joint_states", "status", ... (also accepted: "rt/joint_states", "/joint_states")
-  const char* name;  ///< "rt/joint_states"
-  const dds_topic_descriptor_t* type;
-  TopicQos qos;
-};
-const std::vector<EchoTopic>& echo_topics();
-/// The topic for a key or name; nullptr when unknown.
-const EchoTopic* find_echo_topic(const std::string& key_or_name);
-
 struct EchoOptions {
   DomainOptions domain;
-  std::string topic;
+  std::string topic;         ///< a key or name of kTopics (find_topic)
   long count = 0;            ///< stop after this many samples (0: no limit)
   double timeout_s = 0.0;    ///< [s] give up when nothing arrived for this long (0: wait forever)
   double idle_exit_s = 0.0;  ///< [s] after the first sample, stop when nothing came for this long (0: never)

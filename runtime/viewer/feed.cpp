@@ -1,13 +1,12 @@
 #include "runtime/viewer/feed.h"
 
-#include <ros_types.h>
-#include <vmsim_types.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <string>
+
+#include "runtime/dds/topic_types.h"
 
 namespace vmsim::viewer {
 
@@ -46,16 +45,20 @@ int take(dds_entity_t reader, F&& f) {
   return valid;
 }
 
-/// A reader like the dds library's for `kind`, but keeping the last 200 samples: at 100 Hz that
+using dds::Message;
+using dds::Topic;
+
+/// A reader of a topic of the table with its QoS, but keeping the last 200 samples: at 100 Hz that
 /// covers frames of up to 2 s (a slow software renderer) without losing plot points.
-dds_entity_t make_deep_reader(dds::Participant& pp, const dds_topic_descriptor_t* type,
-                              const std::string& topic) {
-  const dds_entity_t t = pp.topic(type, topic);
-  dds_qos_t* q = dds::make_qos(dds::TopicQos::kState);
+dds_entity_t make_deep_reader(dds::Participant& pp, Topic id) {
+  const dds::TopicInfo& info = dds::topic(id);
+  const std::string name(info.name);
+  const dds_entity_t t = pp.topic(dds::descriptor(info.type), name);
+  dds_qos_t* q = dds::make_qos(info.qos);
   dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 200);
   const dds_entity_t r = dds_create_reader(pp.handle(), t, q, nullptr);
   dds_delete_qos(q);
-  return dds::check(r, "DDS reader on '" + topic + "'");
+  return dds::check(r, "DDS reader on '" + name + "'");
 }
 
 }  // namespace
@@ -67,7 +70,7 @@ struct DdsFeed::Impl {
   std::map<std::uint32_t, std::vector<std::string>> layouts;
   std::uint64_t rejected = 0;
 
-  void set_signals(ViewerModel& m, const vmsim_msg_dds__Signals_& s, int stream) {
+  void set_signals(ViewerModel& m, const Message<Topic::kSignals>& s, int stream) {
     auto it = layouts.find(s.layout_id);
     if (it == layouts.end() || it->second.size() != s.values._length) {
       ++rejected;  // before the description arrived, or from another run's layout
@@ -82,15 +85,13 @@ struct DdsFeed::Impl {
 DdsFeed::DdsFeed(const dds::DomainOptions& options) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.pp = dds::Participant::get(options);
-  using dds::TopicQos;
-  d.joints = make_deep_reader(*d.pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states");
-  d.odom = make_deep_reader(*d.pp, &nav_msgs_msg_dds__Odometry__desc, "rt/odom");
-  d.hydraulics = make_deep_reader(*d.pp, &vmsim_msg_dds__Hydraulics__desc, "rt/vmsim/hydraulics");
-  d.status = make_deep_reader(*d.pp, &vmsim_msg_dds__RunStatus__desc, "rt/vmsim/status");
-  d.signals = make_deep_reader(*d.pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/signals");
-  d.references = make_deep_reader(*d.pp, &vmsim_msg_dds__Signals__desc, "rt/vmsim/references");
-  d.description = dds::make_reader(*d.pp, &vmsim_msg_dds__MachineDescription__desc, "rt/vmsim/description",
-                                   TopicQos::kDescription);
+  d.joints = make_deep_reader(*d.pp, Topic::kJointStates);
+  d.odom = make_deep_reader(*d.pp, Topic::kOdom);
+  d.hydraulics = make_deep_reader(*d.pp, Topic::kHydraulics);
+  d.status = make_deep_reader(*d.pp, Topic::kStatus);
+  d.signals = make_deep_reader(*d.pp, Topic::kSignals);
+  d.references = make_deep_reader(*d.pp, Topic::kReferences);
+  d.description = dds::make_reader(*d.pp, dds::topic(Topic::kDescription));
 }
 
 DdsFeed::~DdsFeed() {
@@ -106,20 +107,19 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
   d.wall_s = wall_s;
   int n = 0;
   // The description first: a restarted simulator sends a new one before its first signals.
-  n += take<vmsim_msg_dds__MachineDescription_>(
-      d.description, [&](const vmsim_msg_dds__MachineDescription_& s) {
-        for (std::uint32_t i = 0; i < s.parameters._length; ++i)
-          g.set_parameter(s.parameters._buffer[i].name, s.parameters._buffer[i].value);
-        auto names = [](const dds_sequence_string& seq) {
-          std::vector<std::string> out;
-          for (std::uint32_t i = 0; i < seq._length; ++i) out.emplace_back(seq._buffer[i]);
-          return out;
-        };
-        d.layouts[s.signals_layout_id] = names(s.signal_names);
-        d.layouts[s.references_layout_id] = names(s.reference_names);
-        m.status().scenario = s.scenario;
-      });
-  n += take<nav_msgs_msg_dds__Odometry_>(d.odom, [&](const nav_msgs_msg_dds__Odometry_& s) {
+  n += take<Message<Topic::kDescription>>(d.description, [&](const Message<Topic::kDescription>& s) {
+    for (std::uint32_t i = 0; i < s.parameters._length; ++i)
+      g.set_parameter(s.parameters._buffer[i].name, s.parameters._buffer[i].value);
+    auto names = [](const dds_sequence_string& seq) {
+      std::vector<std::string> out;
+      for (std::uint32_t i = 0; i < seq._length; ++i) out.emplace_back(seq._buffer[i]);
+      return out;
+    };
+    d.layouts[s.signals_layout_id] = names(s.signal_names);
+    d.layouts[s.references_layout_id] = names(s.reference_names);
+    m.status().scenario = s.scenario;
+  });
+  n += take<Message<Topic::kOdom>>(d.odom, [&](const Message<Topic::kOdom>& s) {
     m.begin_sample(stamp_s(s.header.stamp), wall_s, kStreamOdom);
     const auto& p = s.pose.pose.position;
     const auto& q = s.pose.pose.orientation;
@@ -132,7 +132,7 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
     m.set("chassis.yaw_rad", std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)));
     m.set("chassis.vx_B_mps", s.twist.twist.linear.x);
   });
-  n += take<sensor_msgs_msg_dds__JointState_>(d.joints, [&](const sensor_msgs_msg_dds__JointState_& s) {
+  n += take<Message<Topic::kJointStates>>(d.joints, [&](const Message<Topic::kJointStates>& s) {
     m.begin_sample(stamp_s(s.header.stamp), wall_s, kStreamJoints);
     for (std::uint32_t i = 0; i < s.name._length; ++i) {
       const std::string base = std::string("joint.") + s.name._buffer[i];
@@ -141,7 +141,7 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
       if (i < s.effort._length) m.set(base + ".effort_Nm", s.effort._buffer[i]);
     }
   });
-  n += take<vmsim_msg_dds__Hydraulics_>(d.hydraulics, [&](const vmsim_msg_dds__Hydraulics_& s) {
+  n += take<Message<Topic::kHydraulics>>(d.hydraulics, [&](const Message<Topic::kHydraulics>& s) {
     m.begin_sample(stamp_s(s.header.stamp), wall_s, kStreamHydraulics);
     m.set("hyd.p_supply_pa", s.p_supply_pa);
     m.set("hyd.pump_flow_m3ps", s.pump_flow_m3ps);
@@ -156,7 +156,7 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
       m.set(base + ".valve", a.valve);
     }
   });
-  n += take<vmsim_msg_dds__RunStatus_>(d.status, [&](const vmsim_msg_dds__RunStatus_& s) {
+  n += take<Message<Topic::kStatus>>(d.status, [&](const Message<Topic::kStatus>& s) {
     m.begin_sample(stamp_s(s.header.stamp), wall_s, kStreamStatus);
     RunStatus& st = m.status();
     st.received = true;
@@ -169,10 +169,10 @@ int DdsFeed::poll(ViewerModel& m, Geometry& g, double wall_s) {
     m.set("status.real_time_factor", s.real_time_factor);
     m.set("status.overruns", static_cast<double>(s.overruns));
   });
-  n += take<vmsim_msg_dds__Signals_>(
-      d.signals, [&](const vmsim_msg_dds__Signals_& s) { d.set_signals(m, s, kStreamSignals); });
-  n += take<vmsim_msg_dds__Signals_>(
-      d.references, [&](const vmsim_msg_dds__Signals_& s) { d.set_signals(m, s, kStreamReferences); });
+  n += take<Message<Topic::kSignals>>(
+      d.signals, [&](const Message<Topic::kSignals>& s) { d.set_signals(m, s, kStreamSignals); });
+  n += take<Message<Topic::kReferences>>(
+      d.references, [&](const Message<Topic::kReferences>& s) { d.set_signals(m, s, kStreamReferences); });
   return n;
 }
 

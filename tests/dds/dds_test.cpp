@@ -13,12 +13,14 @@
 #include <thread>
 
 #include "generated/all_models.h"
+#include "generated/plant/plant_signals.h"
 #include "runtime/blocks/builtin.h"
 #include "runtime/dds/cli/dds_commands.h"
 #include "runtime/dds/commands.h"
 #include "runtime/dds/operator_msg.h"
 #include "runtime/dds/publish_task.h"
 #include "runtime/dds/samples.h"
+#include "runtime/dds/topic_types.h"
 #include "runtime/model/model_instance.h"
 #include "runtime/scenario/kinds.h"
 #include "runtime/scenario/simulation.h"
@@ -35,9 +37,11 @@ namespace fs = std::filesystem;
 
 // ---- geometry: what rt/tf says must be where the plant has its bodies
 
-std::array<double, 3> transform_point(const Frame& f, const std::array<double, 3>& p) {
-  auto r = rotate(f.rotation, p);
-  return {r[0] + f.translation_m[0], r[1] + f.translation_m[1], r[2] + f.translation_m[2]};
+/// A tf transform as published: translation, then the quaternion.
+std::array<double, 3> transform_point(const std::array<double, 3>& translation_m, const Quat& q,
+                                      const std::array<double, 3>& p) {
+  auto r = rotate(q, p);
+  return {r[0] + translation_m[0], r[1] + translation_m[1], r[2] + translation_m[2]};
 }
 
 TEST(Geometry, QuaternionFollowsThePlantsEulerAngles) {
@@ -52,36 +56,40 @@ TEST(Geometry, QuaternionFollowsThePlantsEulerAngles) {
   EXPECT_NEAR(z[1], std::sin(0.5), 1e-12);
 }
 
+// The tf chain as the publisher writes it (each arm frame's origin and quaternion, odom->base_link
+// from the chassis pose) ends at the plant's tool tip. The kinematics itself is checked against the
+// plant in tests/unit/arm_kinematics_test.cpp; this checks its conversion to tf.
 TEST(Geometry, ArmFramesEndAtThePlantsToolTip) {
+  namespace sig = gen::plant::signals;
   ModelInstance plant(gen::plant::info());
-  ArmGeometry g;
-  ASSERT_TRUE(g.from_model(plant.info()));
-  for (const std::array<double, 4> q :
-       {std::array<double, 4>{0.3, 0.4, -1.0, 0.2}, {-1.2, 0.9, -0.3, -0.8}}) {
+  const auto g = kinematics::ArmGeometry::from_model(plant.info());
+  ASSERT_TRUE(g.has_value());
+  for (const kinematics::JointAngles q :
+       {kinematics::JointAngles{0.3, 0.4, -1.0, 0.2}, {-1.2, 0.9, -0.3, -0.8}}) {
     plant.reset();
-    for (size_t j = 0; j < kJoints.size(); ++j)
-      plant.set_state(std::string("joint_") + kJoints[j] + "_rad", q[j]);
-    plant.set_state("roll_rad", 0.05);
-    plant.set_state("pitch_rad", -0.03);
-    plant.set_state("yaw_rad", 0.7);
+    for (size_t j = 0; j < kJoints.size(); ++j) plant.set_state(sig::state::joint_rad[j], q[j]);
+    plant.set_state(sig::state::roll_rad, 0.05);
+    plant.set_state(sig::state::pitch_rad, -0.03);
+    plant.set_state(sig::state::yaw_rad, 0.7);
     plant.compute_outputs();
-    const auto frames = arm_frames(g, q);
+    const auto frames = kinematics::arm_frames(*g, q);
     std::array<double, 3> p{0, 0, 0};
-    for (int i = kArmFrames - 1; i >= 0; --i) p = transform_point(frames[static_cast<size_t>(i)], p);
-    EXPECT_NEAR(p[0], plant.output("tool_tip_x_C_m"), 1e-9);
-    EXPECT_NEAR(p[1], plant.output("tool_tip_y_C_m"), 1e-9);
-    EXPECT_NEAR(p[2], plant.output("tool_tip_z_C_m"), 1e-9);
-    // and odom -> base_link from the chassis pose, as rt/tf and rt/odom publish it
-    const Frame base{
-        "odom",
-        "base_link",
-        {plant.output("chassis_x_W_m"), plant.output("chassis_y_W_m"), plant.output("chassis_z_W_m")},
-        quat_from_rpy(plant.output("chassis_roll_rad"), plant.output("chassis_pitch_rad"),
-                      plant.output("chassis_yaw_rad"))};
-    const auto w = transform_point(base, p);
-    EXPECT_NEAR(w[0], plant.output("tool_tip_x_W_m"), 1e-9);
-    EXPECT_NEAR(w[1], plant.output("tool_tip_y_W_m"), 1e-9);
-    EXPECT_NEAR(w[2], plant.output("tool_tip_z_W_m"), 1e-9);
+    for (int i = kinematics::kArmFrames - 1; i >= 0; --i) {
+      const auto& f = frames[static_cast<size_t>(i)];
+      p = transform_point({f.origin_m.x, f.origin_m.y, f.origin_m.z}, rotation(f), p);
+    }
+    EXPECT_NEAR(p[0], plant.output(sig::out::tool_tip_x_C_m), 1e-9);
+    EXPECT_NEAR(p[1], plant.output(sig::out::tool_tip_y_C_m), 1e-9);
+    EXPECT_NEAR(p[2], plant.output(sig::out::tool_tip_z_C_m), 1e-9);
+    const auto w = transform_point(
+        {plant.output(sig::out::chassis_x_W_m), plant.output(sig::out::chassis_y_W_m),
+         plant.output(sig::out::chassis_z_W_m)},
+        quat_from_rpy(plant.output(sig::out::chassis_roll_rad), plant.output(sig::out::chassis_pitch_rad),
+                      plant.output(sig::out::chassis_yaw_rad)),
+        p);
+    EXPECT_NEAR(w[0], plant.output(sig::out::tool_tip_x_W_m), 1e-9);
+    EXPECT_NEAR(w[1], plant.output(sig::out::tool_tip_y_W_m), 1e-9);
+    EXPECT_NEAR(w[2], plant.output(sig::out::tool_tip_z_W_m), 1e-9);
   }
 }
 
@@ -98,7 +106,99 @@ TEST(Stamps, SimulatedTimeAsRosTime) {
   EXPECT_DOUBLE_EQ(to_seconds(to_time(12.01)), 12.01);
 }
 
-// ---- the operator message: every channel of the table through the IDL
+// ---- the topic table: type tags, QoS profiles, lookup, the operator message
+
+TEST(Topics, TypeTagsMapToTheIdlTypesWithRos2Names) {
+  // the ROS 2 type names (rmw_cyclonedds: <pkg>::msg::dds_::<Type>_) each tag must carry
+  const std::map<TopicType, std::string> ros = {
+      {TopicType::kJointState, "sensor_msgs::msg::dds_::JointState_"},
+      {TopicType::kOdometry, "nav_msgs::msg::dds_::Odometry_"},
+      {TopicType::kTfMessage, "tf2_msgs::msg::dds_::TFMessage_"},
+      {TopicType::kClock, "rosgraph_msgs::msg::dds_::Clock_"},
+      {TopicType::kHydraulics, "vmsim::msg::dds_::Hydraulics_"},
+      {TopicType::kOperatorInputs, "vmsim::msg::dds_::OperatorInputs_"},
+      {TopicType::kSignals, "vmsim::msg::dds_::Signals_"},
+      {TopicType::kRunStatus, "vmsim::msg::dds_::RunStatus_"},
+      {TopicType::kMachineDescription, "vmsim::msg::dds_::MachineDescription_"},
+      {TopicType::kAutomationCommand, "vmsim::msg::dds_::AutomationCommand_"},
+  };
+  ASSERT_EQ(ros.size(), static_cast<size_t>(kNumTopicTypes));
+  for (const auto& [tag, name] : ros) {
+    ASSERT_NE(descriptor(tag), nullptr);
+    EXPECT_EQ(type_name(tag), name);
+  }
+  // each tag's C struct is the one of its descriptor
+  const auto sizes = []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::array<std::size_t, sizeof...(I)>{sizeof(typename Idl<static_cast<TopicType>(I)>::type)...};
+  }
+  (std::make_index_sequence<kNumTopicTypes>{});
+  for (int i = 0; i < kNumTopicTypes; ++i) {
+    const auto tag = static_cast<TopicType>(i);
+    EXPECT_EQ(sizes[static_cast<size_t>(i)], descriptor(tag)->m_size) << type_name(tag);
+  }
+  static_assert(std::is_same_v<Message<Topic::kOdom>, nav_msgs_msg_dds__Odometry_>);
+  static_assert(std::is_same_v<Message<Topic::kOperatorCmd>, vmsim_msg_dds__OperatorInputs_>);
+}
+
+TEST(Topics, QosObjectsAreTheProfiles) {
+  for (const TopicQos kind :
+       {TopicQos::kState, TopicQos::kTf, TopicQos::kClock, TopicQos::kDescription, TopicQos::kCommand}) {
+    const QosProfile p = qos_profile(kind);
+    dds_qos_t* q = make_qos(kind);
+    dds_reliability_kind_t r;
+    dds_duration_t blocking = -1;
+    ASSERT_TRUE(dds_qget_reliability(q, &r, &blocking));
+    EXPECT_EQ(r, p.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT);
+    EXPECT_EQ(blocking, 0) << "writers never block";
+    dds_durability_kind_t d;
+    ASSERT_TRUE(dds_qget_durability(q, &d));
+    EXPECT_EQ(d, p.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+    dds_history_kind_t h;
+    int32_t depth = 0;
+    ASSERT_TRUE(dds_qget_history(q, &h, &depth));
+    EXPECT_EQ(h, DDS_HISTORY_KEEP_LAST);
+    EXPECT_EQ(depth, p.history_depth);
+    dds_delete_qos(q);
+  }
+  EXPECT_EQ(qos_text(TopicQos::kState), "reliable, keep last 10, volatile");
+  EXPECT_EQ(qos_text(TopicQos::kClock), "best effort, keep last 1, volatile");
+  EXPECT_EQ(qos_text(TopicQos::kDescription), "reliable, keep last 1, transient-local");
+}
+
+TEST(Topics, FoundByKeyDdsNameAndRosName) {
+  EXPECT_EQ(find_topic("joint_states"), &topic(Topic::kJointStates));
+  EXPECT_EQ(find_topic("rt/vmsim/status"), &topic(Topic::kStatus));
+  EXPECT_EQ(find_topic("/vmsim/operator_cmd"), &topic(Topic::kOperatorCmd));
+  EXPECT_EQ(find_topic("/tf"), &topic(Topic::kTf));
+  EXPECT_EQ(find_topic("nope"), nullptr);
+  EXPECT_EQ(find_topic("/"), nullptr);
+  // the dds task publishes the periodic out topics; a command topic is not one of its keys
+  EXPECT_TRUE(periodic_out(topic(Topic::kSignals)));
+  EXPECT_FALSE(periodic_out(topic(Topic::kDescription)));
+  EXPECT_FALSE(periodic_out(topic(Topic::kAutomationCmd)));
+  PublishConfig c;
+  c.topics = {"automation_cmd"};
+  EXPECT_THROW(PublishTask{c}, std::invalid_argument);
+  c.topics = {"odom", "status"};
+  EXPECT_NO_THROW(PublishTask{c});
+}
+
+TEST(Topics, MarkdownHasOneRowPerTopic) {
+  const std::string md = topics_text(true, 100.0);
+  std::istringstream in(md);
+  std::string line;
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 2 + static_cast<int>(kNumTopics));
+  EXPECT_NE(md.find("| `joint_states` | `rt/joint_states` | `sensor_msgs::msg::dds_::JointState_` | out | "
+                    "reliable, keep last 10, volatile | the task's `rate` (default 100 Hz) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find("| `operator_cmd` | `rt/vmsim/operator_cmd` | `vmsim::msg::dds_::OperatorInputs_` | in | "),
+      std::string::npos)
+      << md;
+}
 
 TEST(OperatorMessage, EveryChannelGoesThroughTheIdlAndBack) {
   hal::OperatorInputs in;
@@ -440,15 +540,14 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
   d.domain_id = 76;
   d.loopback = true;
   auto pp = Participant::get(d);
-  const dds_entity_t rd = make_reader(*pp, &vmsim_msg_dds__MachineDescription__desc, "rt/vmsim/description",
-                                      TopicQos::kDescription);
+  const dds_entity_t rd = make_reader(*pp, topic(Topic::kDescription));
   void* samples[1] = {nullptr};
   dds_sample_info_t info[1];
   int got = 0;
   for (int i = 0; i < 500 && got == 0; ++i) {
     if (dds_take(rd, samples, info, 1, 1) > 0) {
       if (info[0].valid_data) {
-        const auto& m = *static_cast<const vmsim_msg_dds__MachineDescription_*>(samples[0]);
+        const auto& m = *static_cast<const Message<Topic::kDescription>*>(samples[0]);
         ++got;
         ASSERT_EQ(m.joints._length, 4u);
         EXPECT_STREQ(m.joints._buffer[1].name, "boom");
@@ -471,6 +570,8 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
       dds_create_reader(pp->handle(), DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
   std::map<std::string, std::string> types;
   std::map<std::string, dds_durability_kind_t> durability;
+  std::map<std::string, dds_reliability_kind_t> reliability;
+  std::map<std::string, int> depth;
   for (int i = 0; i < 300 && types.size() < 5; ++i) {
     while (dds_take(pubs, samples, info, 1, 1) > 0) {
       if (info[0].valid_data) {
@@ -478,10 +579,26 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
         types[e.topic_name] = e.type_name;
         dds_durability_kind_t k;
         if (dds_qget_durability(e.qos, &k)) durability[e.topic_name] = k;
+        dds_reliability_kind_t r;
+        if (dds_qget_reliability(e.qos, &r, nullptr)) reliability[e.topic_name] = r;
+        dds_history_kind_t h;
+        int32_t n = 0;
+        if (dds_qget_history(e.qos, &h, &n)) depth[e.topic_name] = n;
       }
       dds_return_loan(pubs, samples, 1);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  // every publication seen is a topic of the table, with the table's type and QoS
+  for (const auto& [name, type] : types) {
+    const TopicInfo* t = find_topic(name);
+    ASSERT_NE(t, nullptr) << name << " is not in kTopics";
+    const QosProfile q = qos_profile(t->qos);
+    EXPECT_EQ(type, type_name(t->type)) << name;
+    EXPECT_EQ(durability[name], q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE)
+        << name;
+    EXPECT_EQ(reliability[name], q.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT) << name;
+    EXPECT_EQ(depth[name], q.history_depth) << name;
   }
   EXPECT_EQ(types["rt/joint_states"], "sensor_msgs::msg::dds_::JointState_");
   EXPECT_EQ(types["rt/odom"], "nav_msgs::msg::dds_::Odometry_");
@@ -504,10 +621,8 @@ TEST(Wire, JointStateIsPlainCdrInRosFieldOrder) {
   d.domain_id = 77;
   d.loopback = true;
   auto pp = Participant::get(d);
-  const dds_entity_t rd =
-      make_reader(*pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states", TopicQos::kState);
-  const dds_entity_t wr =
-      make_writer(*pp, &sensor_msgs_msg_dds__JointState__desc, "rt/joint_states", TopicQos::kState);
+  const dds_entity_t rd = make_reader(*pp, topic(Topic::kJointStates));
+  const dds_entity_t wr = make_writer(*pp, topic(Topic::kJointStates));
   char* names[2] = {const_cast<char*>("slew"), const_cast<char*>("boom")};
   double pos[2] = {0.5, -1.0}, eff[1] = {2.0};
   sensor_msgs_msg_dds__JointState_ m{};

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The key tables in docs/ are printed from the blocks' declared schemas.
+"""The generated tables in docs/ are printed by vmsim: the key tables from the blocks' declared
+schemas, the DDS topic table from the topic table (runtime/dds/topics.h).
 
 A generated table sits between two marker lines:
 
@@ -8,7 +9,8 @@ A generated table sits between two marker lines:
     ...
     <!-- end -->
 
-and is exactly what `vmsim schema --markdown NAME` prints.
+and is exactly what `vmsim schema --markdown NAME` prints; likewise `<!-- vmsim dds-topics -->`
+and `vmsim dds-topics --markdown`.
 
   schema_docs.py check  --vmsim build/release/runtime/vmsim    fail, naming each stale table
   schema_docs.py update --vmsim build/release/runtime/vmsim    rewrite the tables in place
@@ -21,14 +23,16 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-BLOCK = re.compile(r"(<!-- vmsim schema ([^ ]+) -->\n)(.*?)(<!-- end -->)", re.S)
+BLOCK = re.compile(r"(<!-- vmsim ((?:schema [^ ]+)|dds-topics) -->\n)(.*?)(<!-- end -->)", re.S)
 
 
-def printed(vmsim, name):
-    p = subprocess.run([vmsim, "schema", "--markdown", name], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                       text=True)
+def printed(vmsim, what):
+    """`vmsim schema --markdown NAME` for "schema NAME", `vmsim dds-topics --markdown` for "dds-topics"."""
+    words = what.split()
+    cmd = [vmsim, words[0], "--markdown"] + words[1:]
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if p.returncode != 0:
-        raise SystemExit("schema_docs: `vmsim schema --markdown %s` failed: %s" % (name, p.stderr.strip()))
+        raise SystemExit("schema_docs: `%s` failed: %s" % (" ".join(["vmsim"] + cmd[1:]), p.stderr.strip()))
     return p.stdout
 
 
@@ -52,7 +56,7 @@ def main():
             tables += 1
             want = printed(args.vmsim, m.group(2))
             if m.group(3) != want:
-                stale.append("%s: table of `vmsim schema %s`" % (os.path.relpath(path, ROOT), m.group(2)))
+                stale.append("%s: table of `vmsim %s`" % (os.path.relpath(path, ROOT), m.group(2)))
             return m.group(1) + want + m.group(4)
 
         new = BLOCK.sub(replace, text)
@@ -63,15 +67,17 @@ def main():
         print("schema_docs: %d tables, %d rewritten" % (tables, len(stale)))
         return 0
     if stale:
-        print("schema_docs: FAIL: these tables differ from the schemas the blocks declare:")
+        print("schema_docs: FAIL: these tables differ from what vmsim prints "
+              "(the blocks' schemas, the DDS topic table):")
         for s in stale:
             print("  " + s)
         print("Update them with: tests/docs/schema_docs.py update --vmsim %s" % args.vmsim)
         return 1
     if tables == 0:
-        print("schema_docs: FAIL: no generated table found in docs/ (markers <!-- vmsim schema NAME -->)")
+        print("schema_docs: FAIL: no generated table found in docs/ (markers <!-- vmsim schema NAME -->, "
+              "<!-- vmsim dds-topics -->)")
         return 1
-    print("schema_docs: %d tables match the schemas" % tables)
+    print("schema_docs: %d tables match what vmsim prints" % tables)
     return 0
 
 

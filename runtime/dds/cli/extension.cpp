@@ -1,7 +1,8 @@
 // DDS's part of the `vmsim` command: the `dds` task kind, the `external` automation mode, the `dds`
-// operator-source kind, and the `echo`, `dds-send` and `dds-bench` subcommands.
+// operator-source kind, and the `echo`, `dds-topics`, `dds-send` and `dds-bench` subcommands.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "runtime/dds/domain.h"
 #include "runtime/dds/publish_task.h"
 #include "runtime/dds/tools.h"
+#include "runtime/dds/topic_types.h"
 #include "runtime/scenario/kinds.h"
 
 namespace vmsim::dds {
@@ -61,7 +63,9 @@ Schema publish_schema() {
   Schema s("publishes the machine on DDS with ROS 2's topic and type names (docs/dds.md); an observer");
   s.include(DomainOptions::schema());
   std::string keys;
-  for (const char* k : kTopicKeys) keys += (keys.empty() ? "" : ", ") + std::string(k);
+  for (const auto& t : kTopics) {
+    if (periodic_out(t)) keys += (keys.empty() ? "" : ", ") + std::string(t.key);
+  }
   s.key("topics")
       .custom("a list of topic keys: " + keys)
       .doc("what to publish (default: every topic whose signals the bus has)");
@@ -107,7 +111,7 @@ BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
 
 Schema external_schema() {
   const CommandLimits d;
-  Schema s = command_schema("rt/vmsim/automation_cmd", "automation commands");
+  Schema s = command_schema(topic(Topic::kAutomationCmd).name.data(), "automation commands");
   s.key("min_speed_mps")
       .number("m/s", Range::between(-100, 0))
       .def(d.min_speed_mps)
@@ -151,7 +155,7 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     auto o = std::make_shared<EchoOptions>();
     auto cfg = std::make_shared<std::string>();
     std::string topics;
-    for (const auto& t : echo_topics()) topics += std::string(topics.empty() ? "" : ", ") + t.key;
+    for (const auto& t : kTopics) topics += (topics.empty() ? "" : ", ") + std::string(t.key);
     CLI::App* sub = app.add_subcommand("echo", "print live samples of a vmsim DDS topic as JSON lines");
     sub->add_option("topic", o->topic, "topic key or name (" + topics + ")")->required();
     domain_options(sub, o->domain, *cfg);
@@ -165,6 +169,18 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     bind(sub, [o, cfg] {
       o->domain.config_file = *cfg;
       return echo(*o, stdout);
+    });
+  }
+  {
+    auto markdown = std::make_shared<bool>(false);
+    CLI::App* sub = app.add_subcommand(
+        prefix + "topics", "list vmsim's DDS topics: key, name, type, direction, QoS (docs/dds.md)");
+    sub->add_flag("--markdown", *markdown, "as the Markdown table of docs/dds.md, with rate and content");
+    bind(sub, [markdown] {
+      // The default rate of the periodic topics: the `dds` task's rate class.
+      const RateTable rates(BuildContext{}.base_rate_hz);
+      std::fputs(topics_text(*markdown, rates.find(kPublishRateClass)->hz).c_str(), stdout);
+      return 0;
     });
   }
   {
@@ -207,14 +223,15 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
 
 void add_dds_kinds(Registry& registry) {
   add_task_kind(registry, category::kTask, "dds", "publishes the simulation on DDS, ROS 2 compatible",
-                "publish", publish_schema(), make_publish_task);
+                kPublishRateClass, publish_schema(), make_publish_task);
   Schema ext = external_schema();
   add_task_kind(registry, category::kAutomation, "external",
-                "steering and speed from rt/vmsim/automation_cmd over DDS", "automation", std::move(ext),
-                make_external_automation);
-  Schema op("operator inputs from rt/vmsim/operator_cmd over DDS (an operator station, another program)");
-  op.include(command_schema("rt/vmsim/operator_cmd", "operator inputs"));
-  add_source_kind(registry, "dds", "operator inputs from rt/vmsim/operator_cmd over DDS", std::move(op),
+                "steering and speed from " + std::string(topic(Topic::kAutomationCmd).name) + " over DDS",
+                "automation", std::move(ext), make_external_automation);
+  const std::string op_topic(topic(Topic::kOperatorCmd).name);
+  Schema op("operator inputs from " + op_topic + " over DDS (an operator station, another program)");
+  op.include(command_schema(op_topic.c_str(), "operator inputs"));
+  add_source_kind(registry, "dds", "operator inputs from " + op_topic + " over DDS", std::move(op),
                   make_operator_source);
 }
 

@@ -1,4 +1,4 @@
-// vmsim-dds: the DDS tools without the simulator (echo, send, bench), e.g. on an operator PC.
+// vmsim-dds: the DDS tools without the simulator (echo, topics, send, bench), e.g. on an operator PC.
 #include <CLI/CLI.hpp>
 #include <functional>
 
