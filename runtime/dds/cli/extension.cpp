@@ -82,7 +82,7 @@ Schema publish_schema() {
       .integer(Range::between(4, 1 << 20))
       .def(static_cast<long long>(d.ring_rows))
       .doc("rows the publisher thread may lag behind the loop; a full ring drops the row and counts it");
-  add_rate_key(s, "publish", "how often the machine is published (at most 500 Hz)");
+  add_rate_key(s, kPublishRateClass, "how often the machine is published (at most 500 Hz)");
   return s;
 }
 
