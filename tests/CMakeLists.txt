@@ -17,6 +17,7 @@ endfunction()
 vmsim_add_gtest(unit_tests SOURCES
   unit/integrator_test.cpp
   unit/model_instance_test.cpp
+  unit/arm_kinematics_test.cpp
   unit/csv_log_test.cpp
   LABELS unit)
 
@@ -63,9 +64,8 @@ if(VMSIM_PYTHON)
   set_tests_properties(layering.no_folder_cycles PROPERTIES LABELS layering TIMEOUT 60)
 endif()
 
-# The key tables in docs/ generated from the schemas (tests/docs/schema_docs.py): every
-# `<!-- vmsim schema NAME -->` ... `<!-- end -->` block of docs/*.md must be what
-# `vmsim schema --markdown NAME` prints; `cmake --build <dir> --target update_schema_docs` rewrites them.
+# The key tables in docs/ are printed from the blocks' schemas, docs/dds.md's topic table from the
+# DDS topic table (tests/docs/schema_docs.py).
 if(VMSIM_PYTHON)
   add_test(NAME docs.schema_tables
     COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/schema_docs.py check --vmsim $<TARGET_FILE:vmsim>

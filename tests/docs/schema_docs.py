@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The key tables in docs/ that are generated from the blocks' schemas, checked or rewritten.
+"""The tables in docs/ that vmsim prints, checked or rewritten: the key tables from the blocks'
+schemas, and the DDS topic table from the one topic table (runtime/dds/topics.h).
 
 A generated table sits between two marker lines in a Markdown file:
 
@@ -9,7 +10,8 @@ A generated table sits between two marker lines in a Markdown file:
     <!-- end -->
 
 and is exactly what `vmsim schema --markdown NAME` prints (NAME: a block, a section, a
-configuration file such as rig-file, or CATEGORY/KIND).
+configuration file such as rig-file, or CATEGORY/KIND). Likewise `<!-- vmsim dds-topics -->` and
+`vmsim dds-topics --markdown`.
 
   schema_docs.py check  --vmsim BIN [FILE.md ...]   exit 1 naming each table that differs (a diff) and
                                                     the command that updates them
@@ -26,7 +28,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-BEGIN = re.compile(r"^<!-- vmsim schema (\S+) -->\s*$")
+BEGIN = re.compile(r"^<!-- vmsim (schema \S+|dds-topics) -->\s*$")
 END = re.compile(r"^<!-- end -->\s*$")
 UPDATE = ("cmake --build build/<preset> --target update_schema_docs  "
           "(or: tests/docs/schema_docs.py update --vmsim build/<preset>/runtime/vmsim)")
@@ -43,18 +45,18 @@ def blocks(path, lines):
     while i < len(lines):
         m = BEGIN.match(lines[i])
         if END.match(lines[i]):
-            raise DocError("%s:%d: '<!-- end -->' without a '<!-- vmsim schema NAME -->' before it" % (path, i + 1))
+            raise DocError("%s:%d: '<!-- end -->' without a '<!-- vmsim schema NAME -->' or '<!-- vmsim dds-topics -->' before it" % (path, i + 1))
         if not m:
             i += 1
             continue
         j = i + 1
         while j < len(lines) and not END.match(lines[j]):
             if BEGIN.match(lines[j]):
-                raise DocError("%s:%d: a '<!-- vmsim schema %s -->' block is not closed before line %d"
+                raise DocError("%s:%d: a '<!-- vmsim %s -->' block is not closed before line %d"
                                % (path, i + 1, m.group(1), j + 1))
             j += 1
         if j == len(lines):
-            raise DocError("%s:%d: '<!-- vmsim schema %s -->' has no '<!-- end -->'" % (path, i + 1, m.group(1)))
+            raise DocError("%s:%d: '<!-- vmsim %s -->' has no '<!-- end -->'" % (path, i + 1, m.group(1)))
         out.append((m.group(1), i + 1, j))
         i = j + 1
     return out
@@ -62,10 +64,11 @@ def blocks(path, lines):
 
 def generated(vmsim, name, cache):
     if name not in cache:
-        r = subprocess.run([vmsim, "schema", "--markdown", name], capture_output=True, text=True)
+        words = name.split()
+        r = subprocess.run([vmsim, words[0], "--markdown"] + words[1:], capture_output=True, text=True)
         if r.returncode != 0:
-            raise DocError("`vmsim schema --markdown %s` failed (exit %d): %s"
-                           % (name, r.returncode, (r.stderr or r.stdout).strip()))
+            raise DocError("`vmsim %s --markdown %s` failed (exit %d): %s"
+                           % (words[0], " ".join(words[1:]), r.returncode, (r.stderr or r.stdout).strip()))
         cache[name] = r.stdout.splitlines(keepends=True)
     return cache[name]
 
@@ -83,8 +86,8 @@ def process(path, vmsim, update, cache):
             continue
         rel = os.path.relpath(path, ROOT)
         diff = "".join(difflib.unified_diff(have, want, "%s (line %d)" % (rel, start + 1),
-                                            "vmsim schema --markdown %s" % name, n=1))
-        stale.append("%s:%d: the table of `vmsim schema --markdown %s` differs from the schema:\n%s"
+                                            "vmsim %s --markdown" % name, n=1))
+        stale.append("%s:%d: the table of `vmsim %s --markdown` differs from what vmsim prints:\n%s"
                      % (rel, start, name, diff))
         new[start:end] = want
     if update and stale:
@@ -121,7 +124,7 @@ def main(argv=None):
               % (len(stale), tables, UPDATE), file=sys.stderr)
         return 1
     if tables == 0:
-        print("FAIL: no '<!-- vmsim schema NAME -->' tables in %s" % ", ".join(files), file=sys.stderr)
+        print("FAIL: no '<!-- vmsim schema NAME -->' or '<!-- vmsim dds-topics -->' tables in %s" % ", ".join(files), file=sys.stderr)
         return 1
     print("%d generated tables match the schemas" % tables)
     return 0

@@ -52,7 +52,7 @@ class SchemaDocs(unittest.TestCase):
         path = self.doc("# Doc\n\ntext\n\n<!-- vmsim schema rig-file -->\n" + stale + "<!-- end -->\n\nafter\n")
         rc, msg = run("check", path)
         self.assertEqual(rc, 1, msg)
-        self.assertIn("doc.md:5: the table of `vmsim schema --markdown rig-file` differs", msg)
+        self.assertIn("doc.md:5: the table of `vmsim schema rig-file --markdown` differs", msg)
         self.assertIn("-| `steering_feel.stiffness_Nm_per_rad`", msg)
         self.assertIn("update_schema_docs", msg)
         rc, msg = run("update", path)
@@ -84,7 +84,7 @@ class SchemaDocs(unittest.TestCase):
         self.assertIn("did you mean 'rig-file'?", msg)
         rc, msg = run("check", self.doc("no tables\n"))
         self.assertEqual(rc, 1)
-        self.assertIn("no '<!-- vmsim schema NAME -->' tables", msg)
+        self.assertIn("no '<!-- vmsim schema NAME -->' or '<!-- vmsim dds-topics -->' tables", msg)
 
 
 if __name__ == "__main__":
