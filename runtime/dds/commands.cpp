@@ -65,14 +65,15 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
     return true;
   }
   const auto& m = *static_cast<const Message<Topic::kOperatorCmd>*>(sample);
-  if (!finite_in(m.steering_wheel_angle_rad, -steer_max, steer_max) || !finite_in(m.throttle, 0, 1) ||
-      !finite_in(m.brake, 0, 1) || !finite_in(m.clutch, 0, 1)) {
-    return false;
-  }
-  for (double a : m.axes) {
-    if (!finite_in(a, -1, 1)) return false;
-  }
   const hal::OperatorInputs in = from_msg(m);
+  // The steering wheel inside the configured limit, every other analog channel inside the channel
+  // table's range.
+  for (int i = 1; i < hal::kNumChannels; ++i) {
+    const auto& c = hal::kOperatorChannels[static_cast<size_t>(i)];
+    const double v = hal::operator_channel(in, i);
+    if (!finite_in(v, c.lo, c.hi)) return false;
+  }
+  if (!finite_in(m.steering_wheel_angle_rad, -steer_max, steer_max)) return false;
   for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i)
     out[static_cast<size_t>(i)] = hal::operator_channel(in, i);
   out[14] = m.sequence_number;

@@ -1,4 +1,5 @@
 #include "runtime/ert/ert_config.h"
+#include "runtime/core/rates.h"
 
 #include <cctype>
 #include <cmath>
@@ -233,9 +234,8 @@ Config load_config(const std::string& path) {
       Rate rate;
       const ConfigNode pn = r.at("period_s");
       rate.period_s = pn.as_number(1e-7, 1e6, "s");
-      const double ratio = rate.period_s / c.base_step_s;
-      const long n = std::lround(ratio);
-      if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
+      const long n = whole_ratio(rate.period_s, c.base_step_s);
+      if (n == 0) {
         std::ostringstream os;
         os << "a rate's period must be a whole multiple of base_step_s (" << c.base_step_s << " s)";
         pn.fail(os.str());

@@ -1,4 +1,5 @@
 #include "runtime/ert/ert_task.h"
+#include "runtime/core/rates.h"
 
 #include <cmath>
 #include <filesystem>
@@ -12,9 +13,8 @@ namespace vmsim::ert {
 ErtTask::ErtTask(std::unique_ptr<ErtModel> model, std::string name, std::string prefix, double period_s)
     : model_(std::move(model)), name_(std::move(name)), prefix_(std::move(prefix)) {
   const Config& c = model_->config();
-  const double ratio = period_s / c.base_step_s;
-  const long n = std::lround(ratio);
-  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
+  const long n = whole_ratio(period_s, c.base_step_s);
+  if (n == 0) {
     std::ostringstream os;
     os << "model '" << c.name << "': its fixed step " << c.base_step_s * 1e3 << " ms (base_step_s in "
        << c.file << ") does not divide the task's tick " << period_s * 1e3

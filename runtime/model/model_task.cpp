@@ -1,4 +1,5 @@
 #include "runtime/model/model_task.h"
+#include "runtime/core/rates.h"
 
 #include <nlohmann/json.hpp>
 
@@ -38,9 +39,8 @@ ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, dou
       throw std::invalid_argument(std::string("model '") + info.name + "' has no generated step (step_raw)");
     }
     m = *bm;
-    const double ratio = period_s / info.baked_step_s;
-    const long n = std::lround(ratio);
-    if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio) {
+    const long n = whole_ratio(period_s, info.baked_step_s);
+    if (n == 0) {
       std::ostringstream os;
       os << "model '" << info.name << "': its baked-in step " << info.baked_step_s
          << " s does not divide the task period " << period_s
