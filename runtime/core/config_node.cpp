@@ -272,7 +272,8 @@ void ConfigNode::fail_unknown_key(const std::string& key, const ConfigNode& wher
   where.fail(msg);
 }
 
-void ConfigNode::done() const {
+template <typename F>
+void ConfigNode::each_key(F&& f) const {
   require_map();
   std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
@@ -280,13 +281,20 @@ void ConfigNode::done() const {
     const std::string p = path_.empty() ? k : path_ + "." + k;
     const ConfigNode key = child(it->first, p, it->first.Mark(), nullptr);
     if (!seen.insert(k).second) key.fail("duplicate key '" + k + "'");
-    if (known_->count(k) == 0 &&
-        (schema_ == nullptr || (schema_->find(k) == nullptr && schema_->other() == nullptr))) {
-      std::vector<std::string_view> known(known_->begin(), known_->end());
-      if (schema_ != nullptr) known = schema_->keys();
-      fail_unknown_key(k, key, known);
-    }
+    f(k, key, it->second, p, it->first.Mark());
   }
+}
+
+void ConfigNode::done() const {
+  each_key(
+      [&](const std::string& k, const ConfigNode& key, const YAML::Node&, const std::string&, YAML::Mark) {
+        if (known_->count(k) == 0 &&
+            (schema_ == nullptr || (schema_->find(k) == nullptr && schema_->other() == nullptr))) {
+          std::vector<std::string_view> known(known_->begin(), known_->end());
+          if (schema_ != nullptr) known = schema_->keys();
+          fail_unknown_key(k, key, known);
+        }
+      });
 }
 
 ConfigNode ConfigNode::bind(const Schema& schema) const {
@@ -297,23 +305,20 @@ ConfigNode ConfigNode::bind(const Schema& schema) const {
 }
 
 void ConfigNode::check(const Schema& schema) const {
-  require_map();
   std::set<std::string> seen;
-  for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
-    const std::string p = path_.empty() ? k : path_ + "." + k;
-    const ConfigNode key = child(it->first, p, it->first.Mark(), nullptr);
-    if (!seen.insert(k).second) key.fail("duplicate key '" + k + "'");
+  each_key([&](const std::string& k, const ConfigNode& key, const YAML::Node& v, const std::string& p,
+               YAML::Mark m) {
+    seen.insert(k);
     const Field* f = schema.find(k);
     if (f == nullptr) f = schema.other();
     if (f == nullptr) fail_unknown_key(k, key, schema.keys());
-    const ConfigNode value = child(it->second, p, it->first.Mark(), f);
-    if (f == schema.other()) {
-      if (f->schema && value.is_map()) value.check(*f->schema);
-      continue;
+    const ConfigNode value = child(v, p, m, f);
+    if (f != schema.other()) {
+      value.check_value(*f);
+    } else if (f->schema && value.is_map()) {
+      value.check(*f->schema);
     }
-    value.check_value(*f);
-  }
+  });
   for (const auto& f : schema.fields()) {
     if (f.required && seen.count(f.key) == 0) fail("missing key '" + f.key + "' (" + f.type_text() + ")");
   }

@@ -123,6 +123,9 @@ class ConfigNode {
   void require_map() const;
   const Field& schema_field(std::string_view key, ValueType type) const;
   void check(const Schema& schema) const;
+  /// f(key, key node, value, path, mark) for every key of this map, failing on a duplicate key.
+  template <typename F>
+  void each_key(F&& f) const;
   void check_value(const Field& field) const;
   [[noreturn]] void fail_unknown_key(const std::string& key, const ConfigNode& where,
                                      std::vector<std::string_view> known) const;

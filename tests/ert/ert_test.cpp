@@ -4,6 +4,8 @@
 // several models with the same global names in one process with vmsim's own plant.
 #include <gtest/gtest.h>
 
+#include "tests/support/error_of.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -48,14 +50,7 @@ std::string write(const fs::path& p, const std::string& text) {
   return p.string();
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 // m x'' + c x' + k x = F from rest: m 1 kg, k 100 N/m, c 2 N s/m (the fixture's parameters).
 double msd_position_m(double t_s, double force_N) {

@@ -3,6 +3,8 @@
 // checkpoint/restore in-process.
 #include <gtest/gtest.h>
 
+#include "tests/support/error_of.h"
+
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -21,14 +23,7 @@
 namespace vmsim {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 Schema sample_schema() {
   Schema inner;
