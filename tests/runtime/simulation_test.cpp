@@ -90,7 +90,7 @@ TEST(Simulation, TheDemoScenarioMatchesTheManoeuvre) {
   EXPECT_EQ(tasks["drive"]["runs"], 45000);
   EXPECT_EQ(tasks["operator"]["rate_hz"], 100.0);
   EXPECT_GT(tasks["vehicle"]["exec"]["count"], 0);
-  // The last row: the truck stopped after the curve, near where `vmsim maneuver` leaves it
+  // The last row: the truck stopped after the curve, where the manoeuvre leaves it
   // (64.26 m, 65.27 m): the scenario's controller runs at 1 kHz on held signals, the built-in one at 2 kHz.
   const std::string log = test::slurp(dir / "log.csv");
   const auto header_end = log.find('\n');
