@@ -89,14 +89,29 @@ endif()
 
 # Golden baselines: every shipped scenario's SIL logs, byte for byte (tests/golden/golden.py).
 # `cmake --build <dir> --target update_golden` rewrites them after a change of behaviour on purpose.
+# The baselines hold what one build computes: floating point differs at rounding level with another
+# compiler, other flags for the generated code or sanitizer instrumentation. A build of another
+# flavour reports the check as skipped, saying which flavour the baselines need.
+if(VMSIM_HOST_HAS_X86_64_V3 AND VMSIM_GENERATED_ARCH STREQUAL "auto")
+  set(_vmsim_arch "x86-64-v3")
+else()
+  set(_vmsim_arch "${VMSIM_GENERATED_ARCH}")
+endif()
+set(_vmsim_sanitize "${VMSIM_SANITIZE}")
+if(NOT _vmsim_sanitize)
+  set(_vmsim_sanitize "none")
+endif()
+set(VMSIM_BUILD_FLAVOR
+    "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}, generated code ${_vmsim_arch}, sanitizers ${_vmsim_sanitize}")
 if(VMSIM_PYTHON)
   file(GLOB _vmsim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
   foreach(scenario IN LISTS _vmsim_scenarios)
     get_filename_component(name ${scenario} NAME_WE)
     add_test(NAME golden.${name}
-      COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check --vmsim $<TARGET_FILE:vmsim> ${scenario}
+      COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check --vmsim $<TARGET_FILE:vmsim>
+              --flavor "${VMSIM_BUILD_FLAVOR}" ${scenario}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(golden.${name} PROPERTIES LABELS golden TIMEOUT 900)
+    set_tests_properties(golden.${name} PROPERTIES LABELS golden TIMEOUT 900 SKIP_RETURN_CODE 77)
     add_test(NAME resume.${name}
       COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py resume --vmsim $<TARGET_FILE:vmsim> ${scenario}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -104,6 +119,7 @@ if(VMSIM_PYTHON)
   endforeach()
   add_custom_target(update_golden
     COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py update --vmsim $<TARGET_FILE:vmsim>
+            --flavor "${VMSIM_BUILD_FLAVOR}"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DEPENDS vmsim
     COMMENT "Rewriting the golden baselines in tests/golden/ from the shipped scenarios"

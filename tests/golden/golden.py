@@ -189,9 +189,12 @@ def main():
     ap.add_argument("scenarios", nargs="*", help="scenario files (default: every file in scenarios/)")
     ap.add_argument("--vmsim", required=True, help="the vmsim binary to run")
     ap.add_argument("--golden", default=HERE, help="folder of the baselines (default: tests/golden)")
+    ap.add_argument("--flavor", default="",
+                    help="the build's flavour (compiler, build type, flags of the generated code, sanitizers); "
+                         "a check against baselines of another flavour is skipped (exit 77), saying so")
     args = ap.parse_intermixed_args()
     scenarios = [os.path.abspath(s) for s in args.scenarios] or shipped_scenarios()
-    failed = 0
+    failed = skipped = 0
     for scenario in scenarios:
         name = scenario_name(scenario)
         if args.action == "resume":
@@ -209,6 +212,7 @@ def main():
             if args.action == "update":
                 manifest = {
                     "format": FORMAT,
+                    "flavor": args.flavor,
                     "scenario": os.path.relpath(scenario, ROOT),
                     "command": "vmsim run %s --mode sil" % os.path.relpath(scenario, ROOT),
                     "logs": {log: d for log, (d, _) in described.items()},
@@ -228,6 +232,12 @@ def main():
                 continue
             with open(manifest_path, encoding="utf-8") as f:
                 manifest = json.load(f)
+            if args.flavor and manifest.get("flavor", "") != args.flavor:
+                print("golden: %s: SKIPPED: the baselines hold what a build of flavour \"%s\" computes; this "
+                      "build is \"%s\", whose floating point differs at rounding level. Run the check in "
+                      "that build (the release preset)." % (name, manifest.get("flavor", "?"), args.flavor))
+                skipped += 1
+                continue
             want = manifest["logs"]
             bad = []
             if sorted(want) != logs:
@@ -249,7 +259,9 @@ def main():
                       % update_command(args.vmsim, scenario))
             else:
                 print("golden: %s: %s identical to the baseline" % (name, ", ".join(logs)))
-    return 1 if failed else 0
+    if failed:
+        return 1
+    return 77 if skipped else 0
 
 
 if __name__ == "__main__":
