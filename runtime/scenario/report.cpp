@@ -151,13 +151,13 @@ void write_atomically(const std::string& path, const std::string& text) {
   fs::rename(part, path);
 }
 
-RunMonitor::RunMonitor(Loop& loop, const Scheduler& sched, bool realtime, double duration_s, bool progress,
-                       std::atomic<bool>* dump, std::FILE* out)
+RunMonitor::RunMonitor(Loop& loop, const Scheduler& sched, bool realtime, double duration_s,
+                       std::FILE* progress, std::atomic<bool>* dump, std::FILE* out)
     : loop_(loop),
       sched_(sched),
       realtime_(realtime),
       duration_s_(duration_s),
-      progress_(progress && out != nullptr),
+      progress_(progress),
       dump_(dump),
       out_(out),
       thread_([this] { main(); }) {}
@@ -168,8 +168,9 @@ RunMonitor::~RunMonitor() {
 }
 
 void RunMonitor::main() {
-  const bool tty = out_ != nullptr && isatty(fileno(out_)) != 0;
+  const bool tty = progress_ != nullptr && isatty(fileno(progress_)) != 0;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::uint64_t tick0 = sched_.ticks();  // a resumed run starts later
   auto last = t0;
   StatsSnapshot snap;
   bool waiting = false;
@@ -185,17 +186,19 @@ void RunMonitor::main() {
                    format_stats(sched_, realtime_, snap.loop, snap.tasks).c_str());
     }
     const auto now = std::chrono::steady_clock::now();
-    if (progress_ && now - last >= std::chrono::seconds(1)) {
+    if (progress_ != nullptr && now - last >= std::chrono::seconds(1)) {
       last = now;
-      const double sim_t = static_cast<double>(loop_.progress()) * sched_.base_period_s();
+      const std::uint64_t ticks = loop_.progress();
+      const double sim_t = static_cast<double>(ticks) * sched_.base_period_s();
+      const double run_t = static_cast<double>(ticks - std::min(ticks, tick0)) * sched_.base_period_s();
       const double wall = std::chrono::duration<double>(now - t0).count();
-      std::fprintf(out_, "%st = %.1f / %.1f s (%.0f%%), %.1fx real time%s", tty ? "\r" : "", sim_t,
-                   duration_s_, duration_s_ > 0 ? 100.0 * sim_t / duration_s_ : 100.0, sim_t / wall,
+      std::fprintf(progress_, "%st = %.1f / %.1f s (%.0f%%), %.1fx real time%s", tty ? "\r" : "", sim_t,
+                   duration_s_, duration_s_ > 0 ? 100.0 * sim_t / duration_s_ : 100.0, run_t / wall,
                    tty ? "" : "\n");
-      std::fflush(out_);
+      std::fflush(progress_);
     }
   }
-  if (progress_ && tty) std::fprintf(out_, "\n");
+  if (progress_ != nullptr && tty) std::fprintf(progress_, "\n");
 }
 
 }  // namespace vmsim

@@ -36,7 +36,8 @@ void write_atomically(const std::string& path, const std::string& text);
 /// statistics when `dump` is set (SIGUSR1). Stops on destruction.
 class RunMonitor {
  public:
-  RunMonitor(Loop& loop, const Scheduler& sched, bool realtime, double duration_s, bool progress,
+  /// `progress`: where the progress line goes (null: none); `out`: where statistics go.
+  RunMonitor(Loop& loop, const Scheduler& sched, bool realtime, double duration_s, std::FILE* progress,
              std::atomic<bool>* dump, std::FILE* out);
   ~RunMonitor();
   RunMonitor(const RunMonitor&) = delete;
@@ -48,7 +49,7 @@ class RunMonitor {
   const Scheduler& sched_;
   bool realtime_;
   double duration_s_;
-  bool progress_;
+  std::FILE* progress_;
   std::atomic<bool>* dump_;
   std::FILE* out_;
   std::atomic<bool> done_{false};

@@ -87,8 +87,8 @@ void Simulation::start() {
   if (started_) return;
   started_ = true;
   for (int i = 0; i < sched_->size(); ++i) sched_->task(i).start();
-  virtual_clock_ = std::make_unique<MonotonicClock>();
-  loop_ = std::make_unique<Loop>(*sched_, *virtual_clock_);
+  step_clock_ = std::make_unique<MonotonicClock>();
+  loop_ = std::make_unique<Loop>(*sched_, *step_clock_);
 }
 
 RunOutcome Simulation::step(std::uint64_t ticks) {
@@ -243,7 +243,7 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
   RunOutcome o;
   {
     RunMonitor monitor(loop, *sched_, settings_.mode == RunMode::kRealtime, settings_.duration_s,
-                       ctl.progress, ctl.dump, ctl.report);
+                       ctl.progress ? ctl.progress_to : nullptr, ctl.dump, ctl.report);
     if (settings_.mode == RunMode::kSil) {
       o = run_sil_with_checkpoint(loop, left, ctl);
     } else {

@@ -39,8 +39,9 @@ struct ScenarioOverrides {
 struct RunControl {
   const std::atomic<bool>* stop = nullptr;  ///< set by SIGINT/SIGTERM: finish the tick, stop
   std::atomic<bool>* dump = nullptr;        ///< set by SIGUSR1: print the statistics now
-  bool progress = false;                    ///< a throttled progress line on stderr
-  std::FILE* report = stderr;               ///< where warnings, progress and statistics go
+  bool progress = false;                    ///< a throttled progress line, to progress_to
+  std::FILE* report = stderr;               ///< where warnings and statistics go
+  std::FILE* progress_to = stderr;          ///< where the progress line goes
   /// SIL: write a checkpoint when simulated time reaches this [s], to checkpoint_path, and go on.
   std::optional<double> checkpoint_at_s;
   std::string checkpoint_path;
@@ -154,8 +155,8 @@ class Simulation {
 
   ScenarioSettings settings_;
   std::unique_ptr<Scheduler> sched_;
-  std::unique_ptr<Clock> virtual_clock_;
-  std::unique_ptr<Loop> loop_;  // of step(): one loop, so its statistics cover every step
+  std::unique_ptr<Clock> step_clock_;  // times the tasks in step(); virtual time is the tick
+  std::unique_ptr<Loop> loop_;         // of step(): one loop, so its statistics cover every step
   RunOutcome last_;
   bool started_ = false, ended_ = false;
 };
