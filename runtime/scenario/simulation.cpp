@@ -66,7 +66,12 @@ std::unique_ptr<Simulation> Simulation::load(const ConfigNode& root, const Regis
 }
 
 Simulation::~Simulation() {
-  if (started_ && !ended_) finish();
+  if (!started_ || ended_) return;
+  try {
+    finish();  // closes the logs (kept as .part when incomplete) and writes the summary
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vmsim: while ending the run: %s\n", e.what());
+  }
 }
 
 std::string Simulation::describe() const { return describe_simulation(*this); }
@@ -114,7 +119,10 @@ RunReport Simulation::finish() {
   start();
   if (ended_) throw std::logic_error("Simulation::finish() called twice");
   sched_->finish();
-  RunReport rep = report(last_, *loop_, {}, nullptr);
+  RunOutcome o = last_;
+  if (o.reason == StopReason::kCompleted && sched_->ticks() < total_ticks())
+    o.reason = StopReason::kEndedEarly;
+  RunReport rep = report(o, *loop_, {}, nullptr);
   ended_ = true;
   return rep;
 }

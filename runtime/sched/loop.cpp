@@ -22,6 +22,8 @@ const char* stop_reason_name(StopReason r) noexcept {
       return "task_stopped";
     case StopReason::kOverrun:
       return "overrun";
+    case StopReason::kEndedEarly:
+      return "ended_early";
   }
   return "?";
 }

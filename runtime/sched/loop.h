@@ -40,7 +40,14 @@ struct LoopStats {
 };
 
 /// Why a run ended.
-enum class StopReason { kCompleted, kSignal, kTaskFailed, kTaskStopped, kOverrun };
+enum class StopReason {
+  kCompleted,    ///< the duration was reached
+  kSignal,       ///< SIGINT/SIGTERM
+  kTaskFailed,   ///< a task called fail() (e.g. a non-finite state)
+  kTaskStopped,  ///< a task asked to stop (e.g. a replay that ran out)
+  kOverrun,      ///< a tick overran with overrun policy stop
+  kEndedEarly    ///< the program stepping the simulation ended it before its duration
+};
 const char* stop_reason_name(StopReason r) noexcept;
 
 struct RunOutcome {
