@@ -15,10 +15,12 @@ option(VMSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 # --- flags for project code ----------------------------------------------------------------------
 add_library(vmsim_warnings INTERFACE)
+# GCC and clang (the `clang` preset) share most warnings; -Wduplicated-cond and -Wlogical-op are
+# GCC's alone (clang has no such options and would fail on them under -Werror).
 target_compile_options(vmsim_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
   -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
-  -Wmisleading-indentation -Wduplicated-cond -Wlogical-op
+  -Wmisleading-indentation "$<$<CXX_COMPILER_ID:GNU>:-Wduplicated-cond;-Wlogical-op>"
   $<$<BOOL:${VMSIM_WERROR}>:-Werror>)
 
 if(VMSIM_SANITIZE)
@@ -45,9 +47,12 @@ target_link_libraries(vmsim_generated_flags INTERFACE vmsim_warnings)
 # GCC does not schedule before register allocation on x86 by default. The models' derivatives are
 # one basic block of thousands of instructions whose chains (mass matrix, its factorisation,
 # forces) are independent: scheduling with register pressure in view interleaves them. Measure
-# its effect with FLAGS_A="" tests/bench/ab_derivatives.sh HEAD (codegen_in/README.md).
-target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=fast -fschedule-insns
-                                                       -fsched-pressure ${_vmsim_march})
+# its effect with FLAGS_A="" tests/bench/ab_derivatives.sh HEAD (codegen_in/README.md). The two
+# options are GCC's (clang's machine scheduler runs before register allocation anyway, and clang
+# rejects them as unsupported optimisation flags).
+target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=fast
+                                                       "$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns;-fsched-pressure>"
+                                                       ${_vmsim_march})
 # glibc's vector math library computes the models' sines and cosines four at a time on AVX2
 # (vmsim_model.h, detail::sin_cos); without it, or on other targets, the scalar std::sin and std::cos.
 find_library(VMSIM_LIBMVEC mvec)

@@ -28,8 +28,10 @@ add_library(vmsim_runtime STATIC
   scenario/simulation.cpp)
 target_include_directories(vmsim_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 # The Runge-Kutta stage sums are loops over the state vector: vectorise them even with an epilogue
-# (-O2 only vectorises loops it can prove need none).
-set_source_files_properties(integrate/integrator.cpp PROPERTIES COMPILE_OPTIONS "-fvect-cost-model=dynamic")
+# (GCC's -O2 only vectorises loops it can prove need none; clang's -O2 vectorises them already and
+# has no such option).
+set_source_files_properties(integrate/integrator.cpp PROPERTIES COMPILE_OPTIONS
+                            "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
 target_link_libraries(vmsim_runtime
   PUBLIC vmsim_generated vmsim_hal_interface vmsim_hal_replay Eigen3::Eigen yaml-cpp Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json vmsim_warnings)

@@ -8,6 +8,7 @@ import re
 
 import sympy as sp
 from sympy.printing.cxx import CXX17CodePrinter
+from sympy.printing.precedence import precedence
 
 from . import GENERATOR
 
@@ -67,6 +68,31 @@ class _Printer(CXX17CodePrinter):
         if e == sp.Rational(3, 4):
             return f"({self._print(sp.Pow(b, sp.Rational(1, 2), evaluate=False))}*{self._sqrt}({self._sqrt}({self._print(b)})))"
         return f"std::pow({self._print(b)}, {self._print(e)})"
+
+    def _truth(self, c):
+        # A condition the CSE took out of a Piecewise is a double temporary holding 0.0 or 1.0: test
+        # it explicitly (the implicit double-to-bool conversion is what compilers warn about).
+        if isinstance(c, sp.Symbol):
+            return f"{self._print(c)} != 0.0"
+        return self._print(c)
+
+    def _print_Piecewise(self, expr):
+        if expr.args[-1].cond != True:  # noqa: E712 (SymPy's true)
+            raise ValueError(f"Piecewise without a default (expr, True) branch: {expr}")
+        pairs = [f"(({self._truth(c)}) ? (\n{self._print(e)}\n)\n" for e, c in expr.args[:-1]]
+        return ": ".join(pairs) + f": (\n{self._print(expr.args[-1].expr)}\n)" + ")" * len(pairs)
+
+    def _truth_arg(self, c, prec):
+        return f"({self._truth(c)})" if isinstance(c, sp.Symbol) else self.parenthesize(c, prec)
+
+    def _print_Not(self, expr):
+        return "!" + self._truth_arg(expr.args[0], precedence(expr))
+
+    def _print_And(self, expr):
+        return " && ".join(self._truth_arg(a, precedence(expr)) for a in sorted(expr.args, key=sp.default_sort_key))
+
+    def _print_Or(self, expr):
+        return " || ".join(self._truth_arg(a, precedence(expr)) for a in sorted(expr.args, key=sp.default_sort_key))
 
     def _print_Rational(self, expr):
         p, q = int(expr.p), int(expr.q)

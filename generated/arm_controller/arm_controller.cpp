@@ -393,55 +393,55 @@ void update_raw(double t, const double* x, const double* u, const double* p, dou
   const double accel_limit_tool_radps2 = p[19];
   const double cse45 = ((1.0/1000.0))*accel_limit_tool_radps2;
   xn[0] = 1.0;  // next started
-  xn[1] = ((cse40) ? (
+  xn[1] = ((cse40 != 0.0) ? (
    joint_slew_rad
 )
 : (
    std::max(cse41 + joint_slew_rad, std::min(joint_slew_rad + tracking_error_max_rad, joint_slew_ref_rad + ((1.0/1000.0))*rate_ref_slew_radps))
 ));  // next joint_slew_ref_rad
-  xn[2] = ((cse40) ? (
+  xn[2] = ((cse40 != 0.0) ? (
    joint_boom_rad
 )
 : (
    std::max(cse41 + joint_boom_rad, std::min(joint_boom_rad + tracking_error_max_rad, joint_boom_ref_rad + ((1.0/1000.0))*rate_ref_boom_radps))
 ));  // next joint_boom_ref_rad
-  xn[3] = ((cse40) ? (
+  xn[3] = ((cse40 != 0.0) ? (
    joint_arm_rad
 )
 : (
    std::max(cse41 + joint_arm_rad, std::min(joint_arm_rad + tracking_error_max_rad, joint_arm_ref_rad + ((1.0/1000.0))*rate_ref_arm_radps))
 ));  // next joint_arm_ref_rad
-  xn[4] = ((cse40) ? (
+  xn[4] = ((cse40 != 0.0) ? (
    joint_tool_rad
 )
 : (
    std::max(cse41 + joint_tool_rad, std::min(joint_tool_rad + tracking_error_max_rad, joint_tool_ref_rad + ((1.0/1000.0))*rate_ref_tool_radps))
 ));  // next joint_tool_ref_rad
-  xn[5] = ((cse40) ? (
+  xn[5] = ((cse40 != 0.0) ? (
    cse3
 )
 : (
    ((1.0/1000.0))*cmd_tool_pitch_radps + tool_pitch_ref_rad
 ));  // next tool_pitch_ref_rad
-  xn[6] = ((cse40) ? (
+  xn[6] = ((cse40 != 0.0) ? (
    0.0
 )
 : (
    rate_ramp_slew_radps + std::max(-cse42, std::min(cse42, cmd_slew_radps*ik_scale - rate_ramp_slew_radps))
 ));  // next rate_ramp_slew_radps
-  xn[7] = ((cse40) ? (
+  xn[7] = ((cse40 != 0.0) ? (
    0.0
 )
 : (
    rate_ramp_boom_radps + std::max(-cse43, std::min(cse43, ik_rate_boom_radps*ik_scale - rate_ramp_boom_radps))
 ));  // next rate_ramp_boom_radps
-  xn[8] = ((cse40) ? (
+  xn[8] = ((cse40 != 0.0) ? (
    0.0
 )
 : (
    rate_ramp_arm_radps + std::max(-cse44, std::min(cse44, ik_rate_arm_radps*ik_scale - rate_ramp_arm_radps))
 ));  // next rate_ramp_arm_radps
-  xn[9] = ((cse40) ? (
+  xn[9] = ((cse40 != 0.0) ? (
    0.0
 )
 : (
@@ -471,7 +471,7 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double joint_slew_ref_rad = x[1];
   const double started = x[0];
   const double cse40 = started == 0.0;
-  const double cse41 = ((cse40) ? (
+  const double cse41 = ((cse40 != 0.0) ? (
    joint_slew_rad
 )
 : (
@@ -489,7 +489,7 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double valve_flow_boom_m3ps = p[53];
   const double valve_overlap = p[58];
   const double joint_boom_ref_rad = x[2];
-  const double cse42 = ((cse40) ? (
+  const double cse42 = ((cse40 != 0.0) ? (
    joint_boom_rad
 )
 : (
@@ -505,7 +505,7 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double boom_lever_m = derived10*(cse0*derived8 + cse1*derived9)/std::sqrt(-2.0*derived10*(-cse0*derived9 + cse1*derived8) + derived11);  // [m] cylinder lever arm
   const double derived22 = p[81];
   const double derived23 = p[82];
-  const double cse44 = boom_lever_m*rate_ref_boom_radps*((cse43) ? (
+  const double cse44 = boom_lever_m*rate_ref_boom_radps*((cse43 != 0.0) ? (
    derived22
 )
 : (
@@ -522,7 +522,7 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double rate_ref_arm_radps = rate_ramp_arm_radps;  // [rad/s] arm desired rate
   const double valve_flow_arm_m3ps = p[54];
   const double joint_arm_ref_rad = x[3];
-  const double cse45 = ((cse40) ? (
+  const double cse45 = ((cse40 != 0.0) ? (
    joint_arm_rad
 )
 : (
@@ -538,7 +538,7 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double arm_lever_m = derived14*(cse32*derived12 + cse33*derived13)/std::sqrt(-2.0*derived14*(-cse32*derived13 + cse33*derived12) + derived15);  // [m] cylinder lever arm
   const double derived20 = p[79];
   const double derived21 = p[80];
-  const double cse47 = arm_lever_m*rate_ref_arm_radps*((cse46) ? (
+  const double cse47 = arm_lever_m*rate_ref_arm_radps*((cse46 != 0.0) ? (
    derived20
 )
 : (
@@ -555,7 +555,7 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double rate_ref_tool_radps = rate_ramp_tool_radps;  // [rad/s] tool desired rate
   const double valve_flow_tool_m3ps = p[55];
   const double joint_tool_ref_rad = x[4];
-  const double cse48 = ((cse40) ? (
+  const double cse48 = ((cse40 != 0.0) ? (
    joint_tool_rad
 )
 : (
@@ -571,7 +571,7 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   const double cse34 = std::sin(joint_tool_rad);
   const double cse35 = std::cos(joint_tool_rad);
   const double tool_lever_m = derived18*(cse34*derived16 + cse35*derived17)/std::sqrt(-2.0*derived18*(-cse34*derived17 + cse35*derived16) + derived19);  // [m] cylinder lever arm
-  const double cse50 = rate_ref_tool_radps*tool_lever_m*((cse49) ? (
+  const double cse50 = rate_ref_tool_radps*tool_lever_m*((cse49 != 0.0) ? (
    derived25
 )
 : (
@@ -679,19 +679,19 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
 : (
    p_B_slew_Pa
 )))) + position_gain_slew*(cse41 - joint_slew_rad) + rate_gain_slew*(-joint_slew_rate_radps + rate_ref_slew_radps)));  // valve_cmd_slew
-  y[1] = std::max(-1.0, std::min(1.0, cse44*derived30/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse43) ? (
+  y[1] = std::max(-1.0, std::min(1.0, cse44*derived30/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse43 != 0.0) ? (
    p_A_boom_Pa
 )
 : (
    p_B_boom_Pa
 )))) + cse44*valve_overlap/(((1.0/1000.0))*valve_flow_boom_m3ps + std::fabs(cse44)) + position_gain_boom*(cse42 - joint_boom_rad) + rate_gain_boom*(-joint_boom_rate_radps + rate_ref_boom_radps)));  // valve_cmd_boom
-  y[2] = std::max(-1.0, std::min(1.0, cse47*derived31/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse46) ? (
+  y[2] = std::max(-1.0, std::min(1.0, cse47*derived31/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse46 != 0.0) ? (
    p_A_arm_Pa
 )
 : (
    p_B_arm_Pa
 )))) + cse47*valve_overlap/(((1.0/1000.0))*valve_flow_arm_m3ps + std::fabs(cse47)) + position_gain_arm*(cse45 - joint_arm_rad) + rate_gain_arm*(-joint_arm_rate_radps + rate_ref_arm_radps)));  // valve_cmd_arm
-  y[3] = std::max(-1.0, std::min(1.0, cse50*derived32/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse49) ? (
+  y[3] = std::max(-1.0, std::min(1.0, cse50*derived32/std::sqrt(std::max(valve_min_pressure_drop_Pa, p_supply_Pa - ((cse49 != 0.0) ? (
    p_A_tool_Pa
 )
 : (
@@ -711,7 +711,7 @@ void outputs_raw(double t, const double* x, const double* u, const double* p, do
   y[15] = cse48;  // joint_tool_ref_rad
   y[16] = ik_scale;  // ik_scale
   y[17] = std::sqrt(std::max(0.0, ik_sigma_min_sq));  // ik_sigma_min
-  y[18] = ((cse40) ? (
+  y[18] = ((cse40 != 0.0) ? (
    cse3
 )
 : (

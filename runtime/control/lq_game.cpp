@@ -153,20 +153,20 @@ NashSolution solve_feedback_nash(const Eigen::MatrixXd& A, const LqPlayer& p0, c
                                std::to_string(it) + " (max Re lambda " + fmt(abscissa) + ")");
     }
     std::array<Eigen::MatrixXd, 2> P;
-    for (int i = 0; i < 2; ++i) {
-      const int j = 1 - i;
+    for (size_t i = 0; i < 2; ++i) {
+      const size_t j = 1 - i;
       const Eigen::MatrixXd M =
           pl[i]->Q + s.K[i].transpose() * pl[i]->R_own * s.K[i] + s.K[j].transpose() * Rx[i] * s.K[j];
       P[i] = solve_lyapunov(s.A_closed, M);
     }
     double change = 0.0;
     if (s.P[0].size() != 0) {
-      for (int i = 0; i < 2; ++i) change = std::max(change, rel(P[i] - s.P[i], P[i]));
+      for (size_t i = 0; i < 2; ++i) change = std::max(change, rel(P[i] - s.P[i], P[i]));
     } else {
       change = 1.0;
     }
     s.P = P;
-    for (int i = 0; i < 2; ++i) s.K[i] = pl[i]->R_own.llt().solve(pl[i]->B.transpose() * s.P[i]);
+    for (size_t i = 0; i < 2; ++i) s.K[i] = pl[i]->R_own.llt().solve(pl[i]->B.transpose() * s.P[i]);
     s.iterations = it;
     if (change < opt.tolerance) break;
     if (it == opt.max_iterations) {
@@ -175,15 +175,15 @@ NashSolution solve_feedback_nash(const Eigen::MatrixXd& A, const LqPlayer& p0, c
     }
   }
   s.A_closed = A - p0.B * s.K[0] - p1.B * s.K[1];
-  for (int i = 0; i < 2; ++i) {
-    const int j = 1 - i;
+  for (size_t i = 0; i < 2; ++i) {
+    const size_t j = 1 - i;
     const Eigen::MatrixXd Si = pl[i]->B * pl[i]->R_own.llt().solve(pl[i]->B.transpose());
     const Eigen::MatrixXd res = s.A_closed.transpose() * s.P[i] + s.P[i] * s.A_closed + pl[i]->Q +
                                 s.P[i] * Si * s.P[i] + s.K[j].transpose() * Rx[i] * s.K[j];
-    s.residual[static_cast<size_t>(i)] = rel(res, pl[i]->Q + s.P[i] * Si * s.P[i]);
-    if (!(s.residual[static_cast<size_t>(i)] < 1e-8)) {
+    s.residual[i] = rel(res, pl[i]->Q + s.P[i] * Si * s.P[i]);
+    if (!(s.residual[i] < 1e-8)) {
       throw std::runtime_error("Nash game: residual of " + pl[i]->name + "'s Riccati equation " +
-                               fmt(s.residual[static_cast<size_t>(i)]) + " too large");
+                               fmt(s.residual[i]) + " too large");
     }
   }
   const double abscissa = spectral_abscissa(s.A_closed);

@@ -88,8 +88,8 @@ ChannelFunction parse_channel(const ConfigNode& node, double lo, double hi, cons
 
 std::uint64_t name_hash(const std::string& s) noexcept {
   std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) {
-    h ^= c;
+  for (const char c : s) {
+    h ^= static_cast<unsigned char>(c);
     h *= 1099511628211ULL;
   }
   return h;

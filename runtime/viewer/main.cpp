@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <string>
 #include <thread>
@@ -68,10 +69,11 @@ bool write_screenshot(const std::string& path, int w, int h) {
 void handle_camera_input(Camera& cam) {
   const ImGuiIO& io = ImGui::GetIO();
   if (!ImGui::IsItemHovered()) return;
-  if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) cam.orbit(io.MouseDelta.x, io.MouseDelta.y);
+  if (ImGui::IsMouseDown(ImGuiMouseButton_Left))
+    cam.orbit(static_cast<double>(io.MouseDelta.x), static_cast<double>(io.MouseDelta.y));
   if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle))
-    cam.pan(io.MouseDelta.x, io.MouseDelta.y);
-  if (io.MouseWheel != 0.0f) cam.zoom(io.MouseWheel);
+    cam.pan(static_cast<double>(io.MouseDelta.x), static_cast<double>(io.MouseDelta.y));
+  if (io.MouseWheel != 0.0f) cam.zoom(static_cast<double>(io.MouseWheel));
 }
 
 void draw_status(const ViewerModel& m, const ViewerConfig& cfg, const Options& o, double wall_s,
@@ -162,7 +164,7 @@ int run(const Options& o) {
     Trail tip_trail, ref_trail, tool_ref_trail;
     std::uint64_t restarts_seen = 0;
     const double start_wall = wall_now_s();
-    double first_sample_t = NAN;
+    double first_sample_t = std::numeric_limits<double>::quiet_NaN();
     double frame_ms = 0.0;
     FramePacer pacer(o.fps, start_wall);
     std::vector<FillRect> fills;
@@ -191,7 +193,7 @@ int run(const Options& o) {
         tip_trail.clear();
         ref_trail.clear();
         tool_ref_trail.clear();
-        first_sample_t = NAN;
+        first_sample_t = std::numeric_limits<double>::quiet_NaN();
       }
       if (model.samples() > 0 && std::isnan(first_sample_t)) {
         first_sample_t = model.time_s();

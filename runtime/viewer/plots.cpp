@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -104,7 +105,7 @@ void draw_plot(const PlotSpec& spec, const ViewerModel& model, double window_s, 
 
   const double t1 = model.time_s(), t0 = t1 - window_s;
   // Y range over the visible samples.
-  double lo = INFINITY, hi = -INFINITY;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const SeriesSpec& s : spec.series) {
     const Channel* c = model.channel(s.signal);
     if (!c) continue;

@@ -31,7 +31,7 @@ std::size_t History::lower_bound(double t_s) const noexcept {
 
 ViewerModel::ViewerModel(double history_s, double rate_hz)
     : history_capacity_(static_cast<std::size_t>(std::max(2.0, std::ceil(history_s * rate_hz)))) {
-  stream_t_s_.fill(NAN);
+  stream_t_s_.fill(std::numeric_limits<double>::quiet_NaN());
 }
 
 void ViewerModel::begin_sample(double t_s, double wall_s, int stream) {
@@ -103,7 +103,7 @@ void ViewerModel::clear() {
   status_ = RunStatus{};
   status_.scenario = scenario;
   t_s_ = sample_t_s_ = 0.0;
-  stream_t_s_.fill(NAN);
+  stream_t_s_.fill(std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace vmsim::viewer

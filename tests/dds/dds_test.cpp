@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -113,8 +114,8 @@ TEST(Commands, NonFiniteAndOutOfRangeAreRejectedAndCounted) {
   EXPECT_TRUE(accept_command(CommandKind::kAutomation, &ok, lim, v));
   EXPECT_EQ(v[0], 0.5);
   EXPECT_EQ(v[1], 3.0);
-  for (auto bad : {automation(std::nan(""), 1), automation(0, INFINITY), automation(16.0, 1),
-                   automation(0, 31), automation(0, -6)}) {
+  for (auto bad : {automation(std::nan(""), 1), automation(0, std::numeric_limits<double>::infinity()),
+                   automation(16.0, 1), automation(0, 31), automation(0, -6)}) {
     EXPECT_FALSE(accept_command(CommandKind::kAutomation, &bad, lim, v));
   }
   vmsim_msg_dds__OperatorInputs_ op{};
@@ -306,6 +307,7 @@ LoopResult run_loop(const std::string& file, const fs::path& out, double duratio
 TEST(RealTimePath, CountingWorks) {
   test::Counting c;
   auto* p = new std::vector<int>(100);
+  test::keep(p);
   delete p;
   EXPECT_GE(c.allocations(), 1) << "the counter must see allocations, or the tests below prove nothing";
 }

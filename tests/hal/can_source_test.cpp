@@ -351,7 +351,8 @@ TEST(CanSource, PollAllocatesNothing) {
     for (int i = 0; i < 4000; ++i, t += 0.0005) src.poll(t, in);
     bus.available = true;
     for (int i = 0; i < 10; ++i, t += 0.0005) src.poll(t, in);
-    EXPECT_EQ(guard.allocations(), 0) << (test::counts_malloc() ? "" : "(operator new only under ASan)");
+    EXPECT_EQ(guard.allocations(), 0)
+        << (test::counts_malloc() ? "" : "(operator new only in a sanitizer build)");
   }
   EXPECT_EQ(bus.opens, 2);
 }

@@ -424,18 +424,20 @@ TEST(ArmTipForce, EntersTheEquationsAsTheJacobianTransposedTimesTheForce) {
   m.X.yaw_rad = 0.4;
   m.X.front_axle_roll_rad = 0.02;
   const gen::ModelInfo& info = pl::info();
-  auto state = [&](const std::string& name) {
+  // indices into the state and output vectors
+  auto state = [&](const std::string& name) -> size_t {
     for (int i = 0; i < info.num_states; ++i)
-      if (name == info.states[i].name) return i;
+      if (name == info.states[i].name) return static_cast<size_t>(i);
     ADD_FAILURE() << "no state " << name;
     return 0;
   };
-  auto output = [&](const std::string& name) {
+  auto output = [&](const std::string& name) -> size_t {
     for (int i = 0; i < info.num_outputs; ++i)
-      if (name == info.outputs[i].name) return i;
+      if (name == info.outputs[i].name) return static_cast<size_t>(i);
     ADD_FAILURE() << "no output " << name;
     return 0;
   };
+  constexpr size_t kDof = pl::kNumDof;
   // the generalised velocities in the mass matrix's order
   const std::array<const char*, pl::kNumDof> dof = {"wx_B_radps",
                                                     "wy_B_radps",
@@ -451,14 +453,14 @@ TEST(ArmTipForce, EntersTheEquationsAsTheJacobianTransposedTimesTheForce) {
                                                     "joint_boom_rate_radps",
                                                     "joint_arm_rate_radps",
                                                     "joint_tool_rate_radps"};
-  std::array<int, pl::kNumDof> u_index{};
-  for (int k = 0; k < pl::kNumDof; ++k) u_index[k] = state(dof[k]);
-  const std::array<int, 3> tip_v = {output("tool_tip_vx_W_mps"), output("tool_tip_vy_W_mps"),
-                                    output("tool_tip_vz_W_mps")};
+  std::array<size_t, kDof> u_index{};
+  for (size_t k = 0; k < kDof; ++k) u_index[k] = state(dof[k]);
+  const std::array<size_t, 3> tip_v = {output("tool_tip_vx_W_mps"), output("tool_tip_vy_W_mps"),
+                                       output("tool_tip_vz_W_mps")};
   const double* p = reinterpret_cast<const double*>(&m.P);
   std::vector<double> x(reinterpret_cast<const double*>(&m.X),
                         reinterpret_cast<const double*>(&m.X) + pl::kNumStates);
-  for (int i : u_index) x[i] = 0.0;
+  for (size_t i : u_index) x[i] = 0.0;
   pl::Inputs u0 = m.U;
   pl::Inputs uF = m.U;
   const std::array<double, 3> F = {1.5e3, -2.0e3, -4.0e3};  // N, world frame
@@ -468,11 +470,11 @@ TEST(ArmTipForce, EntersTheEquationsAsTheJacobianTransposedTimesTheForce) {
   // J column by column: the tip velocity for one unit generalised velocity
   std::array<std::array<double, pl::kNumDof>, 3> J{};
   std::vector<double> y(pl::kNumOutputs);
-  for (int k = 0; k < pl::kNumDof; ++k) {
+  for (size_t k = 0; k < kDof; ++k) {
     std::vector<double> xk = x;
     xk[u_index[k]] = 1.0;
     pl::outputs_raw(0.0, xk.data(), reinterpret_cast<const double*>(&u0), p, y.data());
-    for (int r = 0; r < 3; ++r) J[r][k] = y[tip_v[r]];
+    for (size_t r = 0; r < 3; ++r) J[r][k] = y[tip_v[r]];
   }
   std::vector<double> dx0(pl::kNumStates), dxF(pl::kNumStates);
   pl::derivatives_raw(0.0, x.data(), reinterpret_cast<const double*>(&u0), p, dx0.data());
@@ -481,14 +483,14 @@ TEST(ArmTipForce, EntersTheEquationsAsTheJacobianTransposedTimesTheForce) {
   pl::mass_matrix_raw(0.0, x.data(), reinterpret_cast<const double*>(&u0), p, M.data());
   double scale = 0.0;
   std::array<double, pl::kNumDof> JtF{};
-  for (int k = 0; k < pl::kNumDof; ++k) {
-    for (int r = 0; r < 3; ++r) JtF[k] += J[r][k] * F[r];
+  for (size_t k = 0; k < kDof; ++k) {
+    for (size_t r = 0; r < 3; ++r) JtF[k] += J[r][k] * F[r];
     scale = std::max(scale, std::abs(JtF[k]));
   }
   ASSERT_GT(scale, 1e3);  // the force does work on the machine
-  for (int k = 0; k < pl::kNumDof; ++k) {
+  for (size_t k = 0; k < kDof; ++k) {
     double Mda = 0.0;
-    for (int j = 0; j < pl::kNumDof; ++j) Mda += M[k * pl::kNumDof + j] * (dxF[u_index[j]] - dx0[u_index[j]]);
+    for (size_t j = 0; j < kDof; ++j) Mda += M[k * kDof + j] * (dxF[u_index[j]] - dx0[u_index[j]]);
     EXPECT_NEAR(Mda, JtF[k], 1e-9 * scale) << dof[k];
   }
 }

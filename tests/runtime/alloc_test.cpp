@@ -42,10 +42,12 @@ long allocations_in_loop(const std::string& file, RunMode mode, double duration_
 }
 
 TEST(RealTimePath, CountingWorks) {
-  std::printf("counting operator new%s\n",
-              test::counts_malloc() ? " and malloc/calloc/realloc" : " (ASan build: malloc is ASan's)");
+  std::printf("counting operator new%s\n", test::counts_malloc()
+                                               ? " and malloc/calloc/realloc"
+                                               : " (sanitizer build: malloc is the sanitizer's)");
   test::Counting counting;
   auto* p = new std::vector<int>(100);
+  test::keep(p);
   counting.stop();
   delete p;
   EXPECT_GE(counting.allocations(), 2)

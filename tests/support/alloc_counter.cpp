@@ -10,7 +10,9 @@
 // (which calls malloc) is correct, whatever GCC infers after inlining.
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
-#if defined(__SANITIZE_ADDRESS__)
+// A sanitizer's runtime owns malloc (ASan's and TSan's interceptors): replacing it there would hand
+// their free() memory they never allocated.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define VMSIM_TEST_COUNT_MALLOC 0
 #else
 #define VMSIM_TEST_COUNT_MALLOC 1
@@ -50,6 +52,7 @@ long Counting::allocations() const noexcept { return g_count.load(); }
 void Counting::reset() noexcept { g_count.store(0); }
 void Counting::stop() noexcept { t_armed = 0; }
 bool counts_malloc() noexcept { return VMSIM_TEST_COUNT_MALLOC != 0; }
+void keep(const void* p) noexcept { asm volatile("" : : "r"(p) : "memory"); }
 }  // namespace vmsim::test
 
 #if VMSIM_TEST_COUNT_MALLOC

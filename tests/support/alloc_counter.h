@@ -19,7 +19,11 @@ class Counting {
   void stop() noexcept;
 };
 
-/// False under AddressSanitizer: only operator new is counted there.
+/// False under AddressSanitizer and ThreadSanitizer: only operator new is counted there.
 bool counts_malloc() noexcept;
+
+/// Hides `p` from the optimiser. A compiler may elide a new/delete pair whose memory is never used
+/// (clang does), so the counter's self-tests pass what they allocate here to be sure it happens.
+void keep(const void* p) noexcept;
 
 }  // namespace vmsim::test

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace vmsim {
@@ -83,7 +84,7 @@ double real_axis_limit(Method m) {
     case Method::kDopri5:
       return -3.3066;  // fixed-step Dormand-Prince (5th order weights)
     case Method::kRosenbrock:
-      return -INFINITY;  // L-stable
+      return -std::numeric_limits<double>::infinity();  // L-stable
   }
   return 0;
 }

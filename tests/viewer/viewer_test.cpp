@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "generated/plant/plant.h"
@@ -172,7 +173,7 @@ TEST(Geometry, DescriptionParametersOverrideTheDefaults) {
   EXPECT_TRUE(g.set_parameter("boom_length_m", 5.0));
   EXPECT_EQ(g.boom_length_m, 5.0);
   EXPECT_FALSE(g.set_parameter("chassis_mass_kg", 1.0));
-  EXPECT_FALSE(g.set_parameter("arm_length_m", NAN));
+  EXPECT_FALSE(g.set_parameter("arm_length_m", std::numeric_limits<double>::quiet_NaN()));
   EXPECT_EQ(g.arm_length_m, Geometry::plant_defaults().arm_length_m);
 }
 
@@ -239,7 +240,7 @@ TEST(DefaultConfig, AutomationModeText) {
   EXPECT_EQ(automation_mode_text(s, true, 1.0), "non-cooperative");
   EXPECT_EQ(automation_mode_text(s, true, 7.0), "7");
   EXPECT_EQ(automation_mode_text(s, true, 1.5), "1.5");
-  EXPECT_EQ(automation_mode_text(s, true, NAN), "invalid");
+  EXPECT_EQ(automation_mode_text(s, true, std::numeric_limits<double>::quiet_NaN()), "invalid");
 }
 
 TEST(Frame, WorldReferencesGiveTheTipError) {
@@ -291,7 +292,7 @@ TEST(Frame, ObstacleFromTheRoadTask) {
   EXPECT_FALSE(in.has_obstacle);
   m.begin_sample(1.02, 1.02);
   m.set(spec.obstacle_radius, 0.3);
-  m.set(spec.obstacle_x, NAN);
+  m.set(spec.obstacle_x, std::numeric_limits<double>::quiet_NaN());
   in = make_scene(m, g, spec, tip, ref, tool_ref, false);
   EXPECT_FALSE(in.has_obstacle);
 }
@@ -426,9 +427,10 @@ ScreenMap test_map() {
 
 // Vertical distance of a screen point from the polyline at its x (the nearest one over a column).
 double distance_px(const std::vector<ScreenPoint>& line, double x, double y) {
-  double best = INFINITY;
+  double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < line.size(); ++i) {
-    const double x0 = line[i - 1].x, x1 = line[i].x, y0 = line[i - 1].y, y1 = line[i].y;
+    const double x0 = static_cast<double>(line[i - 1].x), x1 = static_cast<double>(line[i].x);
+    const double y0 = static_cast<double>(line[i - 1].y), y1 = static_cast<double>(line[i].y);
     if (x < std::min(x0, x1) || x > std::max(x0, x1)) continue;
     if (x1 == x0) {
       const double lo = std::min(y0, y1), hi = std::max(y0, y1);

@@ -246,7 +246,7 @@ TEST(VmCan, PollAllocatesNothingOnRealSockets) {
     poll_until(src, in, 0.3, [] { return false; });
     allocations = guard.allocations();
   }
-  EXPECT_EQ(allocations, 0) << (test::counts_malloc() ? "" : "(operator new only under ASan)");
+  EXPECT_EQ(allocations, 0) << (test::counts_malloc() ? "" : "(operator new only in a sanitizer build)");
   EXPECT_EQ(src.status().timeouts, 1u);
 }
 
@@ -367,7 +367,7 @@ TEST(VmEvdev, PollAllocatesNothingWithRealEventsAndResyncs) {
     }
     allocations = guard.allocations();
   }
-  EXPECT_EQ(allocations, 0) << (test::counts_malloc() ? "" : "(operator new only under ASan)");
+  EXPECT_EQ(allocations, 0) << (test::counts_malloc() ? "" : "(operator new only in a sanitizer build)");
   EXPECT_GE(src.status().resyncs, 1u);
 }
 
