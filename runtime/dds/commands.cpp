@@ -14,13 +14,17 @@ CommandTotals& command_totals() noexcept {
 }
 
 // ---- LatestSlot: a seqlock over atomics (no data race, no lock)
+//
+// Without fences (which ThreadSanitizer cannot follow): the writer marks the slot odd, then stores
+// the values with release; a reader that loads any value of a newer write with acquire therefore
+// sees that write's odd sequence number when it loads the sequence again, and retries. On x86 the
+// release stores and acquire loads are the plain moves that relaxed ones are.
 
 void LatestSlot::store(const CommandValues& v) noexcept {
   const std::uint64_t s = seq_.load(std::memory_order_relaxed);
   seq_.store(s + 1, std::memory_order_relaxed);
-  std::atomic_thread_fence(std::memory_order_release);
-  for (size_t i = 0; i < kCommandWidth; ++i) v_[i].store(v[i], std::memory_order_relaxed);
-  count_.store(count_.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+  for (size_t i = 0; i < kCommandWidth; ++i) v_[i].store(v[i], std::memory_order_release);
+  count_.store(count_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   seq_.store(s + 2, std::memory_order_release);
 }
 
@@ -28,11 +32,10 @@ std::uint64_t LatestSlot::load(CommandValues& out, std::uint64_t known_count) co
   for (int attempt = 0; attempt < 4; ++attempt) {
     const std::uint64_t s0 = seq_.load(std::memory_order_acquire);
     if (s0 & 1u) continue;
-    const std::uint64_t count = count_.load(std::memory_order_relaxed);
+    const std::uint64_t count = count_.load(std::memory_order_acquire);
     if (count == known_count) return count;  // nothing new: no copy
     CommandValues tmp;
-    for (size_t i = 0; i < kCommandWidth; ++i) tmp[i] = v_[i].load(std::memory_order_relaxed);
-    std::atomic_thread_fence(std::memory_order_acquire);
+    for (size_t i = 0; i < kCommandWidth; ++i) tmp[i] = v_[i].load(std::memory_order_acquire);
     if (seq_.load(std::memory_order_relaxed) == s0) {
       out = tmp;
       return count;
