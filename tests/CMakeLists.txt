@@ -2,7 +2,18 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
-# One test binary per folder of unit, physics and integration tests.
+# The label `threads` marks the tests that start threads (the loop, log writers, DDS, the run's
+# monitor, the evdev helper, the viewer's feed): the tsan test preset runs those under
+# ThreadSanitizer. The target `threads_tests` builds what they run (the tsan build preset builds
+# only that): vmsim_threads_targets(<target>...) adds to it.
+add_custom_target(threads_tests)
+function(vmsim_threads_targets)
+  add_dependencies(threads_tests ${ARGN})
+endfunction()
+
+# One test binary per folder of unit, physics and integration tests. LABELS may be several
+# ("runtime;threads"): gtest_discover_tests() cannot pass a list-valued property, so the labels are
+# set on the discovered tests by an include file that CTest reads after the discovered list.
 function(vmsim_add_gtest name)
   cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${A_SOURCES})
@@ -11,7 +22,14 @@ function(vmsim_add_gtest name)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_list PROPERTIES TIMEOUT ${A_TIMEOUT})
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_file}
+    "if(DEFINED ${name}_list)\n  set_tests_properties(\${${name}_list} PROPERTIES LABELS \"${A_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
+  if("threads" IN_LIST A_LABELS)
+    vmsim_threads_targets(${name})
+  endif()
 endfunction()
 
 vmsim_add_gtest(unit_tests SOURCES
@@ -37,6 +55,11 @@ foreach(area runtime hal dds control plant integration ert viewer)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# ThreadSanitizer builds (the tsan preset): the check that the suppressions leave our code checked.
+if(VMSIM_SANITIZE MATCHES "thread")
+  add_subdirectory(tsan)
+endif()
 
 # The generator: drift of generated/ against codegen_in/, under two hash seeds (determinism).
 if(VMSIM_PYTHON)

@@ -10,20 +10,22 @@ vmsim_add_gtest(runtime_tests SOURCES
   simulation_test.cpp
   log_test.cpp
   LIBS nlohmann_json::nlohmann_json
-  LABELS runtime)
+  LABELS "runtime;threads")
 target_compile_definitions(runtime_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Counts heap allocations on the loop thread (operator new/delete replaced, and malloc where no
 # sanitizer owns it): the real-time path must allocate nothing.
-vmsim_add_gtest(runtime_alloc_tests SOURCES alloc_test.cpp support.cpp LIBS vmsim_test_alloc LABELS runtime)
+vmsim_add_gtest(runtime_alloc_tests SOURCES alloc_test.cpp support.cpp LIBS vmsim_test_alloc LABELS "runtime;threads")
 target_compile_definitions(runtime_alloc_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The vmsim command line: exit codes, error messages, SIGINT and SIGUSR1 handling.
 add_test(NAME runtime.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vmsim>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
-set_tests_properties(runtime.cli PROPERTIES LABELS runtime TIMEOUT 300)
+set_tests_properties(runtime.cli PROPERTIES LABELS "runtime;threads" TIMEOUT 300)
+vmsim_threads_targets(vmsim)
 
-# Every scenario in scenarios/ is validated and run briefly in SIL.
+# Every scenario in scenarios/ is validated and run briefly in SIL (the run's monitor thread, and the
+# DDS publisher's in the DDS scenarios).
 file(GLOB vmsim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 if(NOT vmsim_scenarios)
   message(FATAL_ERROR "no scenarios/*.yaml found for the scenario smoke tests")
@@ -34,6 +36,6 @@ foreach(f IN LISTS vmsim_scenarios)
            COMMAND $<TARGET_FILE:vmsim> run ${f} --mode sil --duration 1 --quiet
                    --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/${n}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(runtime.scenario_smoke.${n} PROPERTIES LABELS "runtime;scenario" TIMEOUT 120
+  set_tests_properties(runtime.scenario_smoke.${n} PROPERTIES LABELS "runtime;scenario;threads" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "status: completed")
 endforeach()

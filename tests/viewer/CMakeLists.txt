@@ -11,7 +11,8 @@ else()
   add_test(NAME viewer.screenshot
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh $<TARGET_FILE:vmsim-viewer>
                    $<TARGET_FILE:vmsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/screenshot /usr/bin/python3)
-  set_tests_properties(viewer.screenshot PROPERTIES LABELS viewer TIMEOUT 600 RUN_SERIAL ON)
+  set_tests_properties(viewer.screenshot PROPERTIES LABELS "viewer;threads" TIMEOUT 600 RUN_SERIAL ON)
+  vmsim_threads_targets(vmsim-viewer vmsim)
 endif()
 if(TARGET vmsim-viewer)
   add_test(NAME viewer.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vmsim-viewer>

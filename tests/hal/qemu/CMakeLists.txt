@@ -11,4 +11,6 @@ add_test(NAME hal.qemu_vcan_uinput
     --devices $<TARGET_FILE:vmsim-devices>
     --work ${CMAKE_CURRENT_BINARY_DIR}/vm)
 # At most 2 minutes (the script's own qemu timeout is shorter, so it reports what happened).
-set_tests_properties(hal.qemu_vcan_uinput PROPERTIES LABELS "hal;integration;qemu" TIMEOUT 120)
+# Labelled `threads`: it is the test of the evdev source's helper thread (the tsan preset runs it).
+set_tests_properties(hal.qemu_vcan_uinput PROPERTIES LABELS "hal;integration;qemu;threads" TIMEOUT 120)
+vmsim_threads_targets(hal_vm_tests vmsim-devices)
