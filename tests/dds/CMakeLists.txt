@@ -1,11 +1,23 @@
 # DDS tests (issue 7). In-process: geometry, command checks, staleness, the real-time path (no
 # allocation, no blocking, loop statistics unchanged), QoS and ROS names. With real processes on
 # loopback: delivery >= 99 %, command round trip, staleness fallback, crash and restart.
-# Each test has its own DDS domain id so parallel ctest runs do not cross-talk.
-vmsim_add_gtest(dds_tests SOURCES dds_test.cpp LIBS vmsim_dds_cli vmsim_test_alloc LABELS dds)
+# Each test has its own DDS domain id so parallel ctest runs do not cross-talk; the process tests
+# move theirs by a multiple of 6 per run (process_test.py, run_domain) so that a run in another build
+# or checkout on the same machine rarely meets them.
+vmsim_add_gtest(dds_tests SOURCES dds_test.cpp LIBS vmsim_dds_cli vmsim_test_alloc LABELS "dds;threads")
 target_compile_definitions(dds_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 find_program(VMSIM_DDS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# Under ThreadSanitizer every process is several times slower: the same simulated timeline runs at a
+# third of real-time speed there (process_test.py --time-scale), and alone (RUN_SERIAL: not beside
+# the qemu test bed, which takes a whole core), so discovery and the subscribers keep up as in the
+# normal build.
+set(_dds_time_scale 1)
+set(_dds_serial OFF)
+if(VMSIM_SANITIZE MATCHES "thread")
+  set(_dds_time_scale 3)
+  set(_dds_serial ON)
+endif()
 set(_dds_procs stream:70 commands:71 crash:72)
 foreach(entry IN LISTS _dds_procs)
   string(REPLACE ":" ";" parts ${entry})
@@ -15,10 +27,12 @@ foreach(entry IN LISTS _dds_procs)
     add_test(NAME dds.process.${name}
              COMMAND ${VMSIM_DDS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/process_test.py ${name}
                      --vmsim $<TARGET_FILE:vmsim> --tool $<TARGET_FILE:vmsim-dds> --domain ${domain}
-                     --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/process_${name})
+                     --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/process_${name}
+                     --time-scale ${_dds_time_scale})
   else()
     add_test(NAME dds.process.${name} COMMAND ${CMAKE_COMMAND} -E echo "FAIL: /usr/bin/python3 is needed")
     set_tests_properties(dds.process.${name} PROPERTIES WILL_FAIL ON)
   endif()
-  set_tests_properties(dds.process.${name} PROPERTIES LABELS dds TIMEOUT 300)
+  set_tests_properties(dds.process.${name} PROPERTIES LABELS "dds;threads" TIMEOUT 600 RUN_SERIAL ${_dds_serial})
 endforeach()
+vmsim_threads_targets(vmsim vmsim-dds)

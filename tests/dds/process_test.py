@@ -10,9 +10,15 @@
   crash     the simulator survives a subscriber's crash (SIGKILL) and restart; a subscriber survives
             the simulator's crash and receives the next run
 
-No timing is asserted in wall-clock terms: counts and simulated-time stamps only.
+No timing is asserted in wall-clock terms: counts and simulated-time stamps only. With
+--time-scale K (the ThreadSanitizer build, whose processes are several times slower) the same
+simulated timeline runs K times slower on the wall clock: the simulator at --speed 1/K, the senders
+at 1/K of their rate for K times as long, every wait K times longer. Every process
+that is not killed on purpose must exit 0 (in the ThreadSanitizer build a report makes it exit 66,
+and its output is shown).
 """
 import argparse
+import atexit
 import csv
 import json
 import os
@@ -22,6 +28,32 @@ import signal
 import subprocess
 import sys
 import time
+
+
+TIME_SCALE = 1.0  # --time-scale
+CHILDREN = []  # every process started, ended at exit (a failed check leaves none behind)
+
+
+def start(*args, **kwargs):
+    p = subprocess.Popen(*args, **kwargs)
+    CHILDREN.append(p)
+    return p
+
+
+@atexit.register
+def end_children():
+    for p in CHILDREN:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+
+
+def run_domain(base):
+    """The DDS domain of this run: `base` (70, 71, 72 for the three tests) moved by a multiple of 6
+    chosen from the process id, so that a run of these tests in another build or checkout on the same
+    machine is unlikely to share it. Stays within 70..144: clear of dds_tests' 74 and 75 (never
+    70 + 6k + 4 or 5) and of the viewer test's 150 and up; the three tests' domains stay distinct."""
+    return base + 6 * (os.getpid() % 13)
 
 
 def fail(msg):
@@ -42,6 +74,14 @@ class Env:
         shutil.rmtree(self.work, ignore_errors=True)
         os.makedirs(self.work)
         self.dom = ["--domain", str(a.domain), "--loopback"]
+        self.k = a.time_scale
+
+    def wall(self, seconds):
+        """A wall-clock duration of the normal build in this build's time scale."""
+        return seconds * self.k
+
+    def arg(self, seconds):
+        return "%g" % self.wall(seconds)
 
     def scenario(self, name, signals=None, extra="", log_signals=None):
         text = open(os.path.join(self.a.source, "scenarios", "plant_dds.yaml")).read()
@@ -56,14 +96,23 @@ class Env:
         return path
 
     def sim(self, scenario, duration, out):
-        return subprocess.Popen([self.a.vmsim, "run", scenario, "--mode", "realtime", "--duration", str(duration),
-                                 "--out", os.path.join(self.work, out)],
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        return start([self.a.vmsim, "run", scenario, "--mode", "realtime", "--duration", str(duration),
+                      "--speed", "%g" % (1.0 / self.k), "--out", os.path.join(self.work, out)],
+                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
     def echo(self, topic, name, *extra):
         out = open(os.path.join(self.work, name + ".jsonl"), "w")
         err = open(os.path.join(self.work, name + ".err"), "w")
-        return subprocess.Popen([self.a.tool, "echo", topic] + self.dom + list(extra), stdout=out, stderr=err)
+        p = start([self.a.tool, "echo", topic] + self.dom + list(extra), stdout=out, stderr=err)
+        p.err_path = err.name
+        return p
+
+    def done(self, p, what):
+        """Waits for a subscriber and checks that it ended normally (its stderr shown otherwise)."""
+        rc, _ = finish(p, what)
+        if rc != 0:
+            print(open(p.err_path).read(), flush=True)
+        check(rc == 0, "%s exited normally (rc %d)" % (what, rc))
 
     def lines(self, name):
         with open(os.path.join(self.work, name + ".jsonl")) as f:
@@ -85,24 +134,32 @@ def read_log(path):
 
 def finish(p, what, timeout=120):
     try:
-        out, _ = p.communicate(timeout=timeout)
+        out, _ = p.communicate(timeout=timeout * TIME_SCALE)
     except subprocess.TimeoutExpired:
         p.kill()
         fail(what + " did not end")
     return p.returncode, out
 
 
+def check_run(rc, out, msg, want_completed=True):
+    """A simulator's exit: rc 0 (and 'status: completed'), else its output is shown."""
+    ok = rc == 0 and (not want_completed or "status: completed" in out)
+    if not ok:
+        print(out, flush=True)
+    check(ok, "%s (rc %d)" % (msg, rc))
+
+
 def test_stream(env):
     scen = env.scenario("stream")
-    sub = env.echo("joint_states", "joints", "--idle-exit", "3", "--timeout", "60", "--summary")
-    time.sleep(1.0)  # the subscriber is up before the simulator writes its first sample
+    sub = env.echo("joint_states", "joints", "--idle-exit", env.arg(3), "--timeout", env.arg(60), "--summary")
+    time.sleep(env.wall(1.0))  # the subscriber is up before the simulator writes its first sample
     sim = env.sim(scen, 10, "out")
-    time.sleep(3.0)
-    late = env.echo("description", "description", "--count", "1", "--timeout", "20")
+    time.sleep(env.wall(3.0))
+    late = env.echo("description", "description", "--count", "1", "--timeout", env.arg(20))
     rc, out = finish(sim, "the simulator")
-    check(rc == 0 and "status: completed" in out, "simulator completed (rc %d)" % rc)
-    finish(sub, "the subscriber")
-    finish(late, "the late joiner")
+    check_run(rc, out, "simulator completed")
+    env.done(sub, "the subscriber")
+    env.done(late, "the late joiner")
     samples = env.lines("joints")
     stamps = {round(s["stamp"] * 100) for s in samples}
     expected = set(range(0, 1000))  # 10 s at 100 Hz, stamps 0.00 .. 9.99
@@ -142,22 +199,22 @@ def test_commands(env):
         "operator:\n  sources:\n    remote: {kind: dds, domain: %d, loopback: true, deadline_s: 0.2}\n"
         "  channels:\n    axis3: {source: remote}\n" % env.a.domain)
     open(scen, "w").write(text)
-    desc = env.echo("description", "description", "--count", "1", "--timeout", "30")
-    sig = env.echo("signals", "signals", "--idle-exit", "3", "--timeout", "60")
-    status = env.echo("status", "status", "--idle-exit", "3", "--timeout", "60")
-    time.sleep(1.0)
+    desc = env.echo("description", "description", "--count", "1", "--timeout", env.arg(30))
+    sig = env.echo("signals", "signals", "--idle-exit", env.arg(3), "--timeout", env.arg(60))
+    status = env.echo("status", "status", "--idle-exit", env.arg(3), "--timeout", env.arg(60))
+    time.sleep(env.wall(1.0))
     sim = env.sim(scen, 8, "out")
-    send_a = subprocess.Popen([env.a.tool, "send", "automation"] + env.dom +
-                              ["--steering", "0.5", "--speed", "2", "--rate", "50", "--duration", "2",
-                               "--invalid", "5"])
-    send_o = subprocess.Popen([env.a.tool, "send", "operator"] + env.dom +
-                              ["--axes", "0", "0", "0", "0.6", "--rate", "50", "--duration", "2"])
+    rate = ["--rate", "%g" % (50 / env.k), "--duration", env.arg(2)]  # 100 samples, 50 Hz simulated
+    send_a = start([env.a.tool, "send", "automation"] + env.dom +
+                   ["--steering", "0.5", "--speed", "2", "--invalid", "5"] + rate)
+    send_o = start([env.a.tool, "send", "operator"] + env.dom + ["--axes", "0", "0", "0", "0.6"] + rate)
     check(finish(send_a, "automation sender")[0] == 0, "automation commands sent")
     check(finish(send_o, "operator sender")[0] == 0, "operator commands sent")
     rc, out = finish(sim, "the simulator")
-    check(rc == 0 and "status: completed" in out, "simulator completed (rc %d)" % rc)
-    for p in (desc, sig, status):
-        finish(p, "a subscriber")
+    check_run(rc, out, "simulator completed")
+    for p, what in ((desc, "the description subscriber"), (sig, "the signals subscriber"),
+                    (status, "the status subscriber")):
+        env.done(p, what)
     names = env.lines("description")[0]["signal_names"]
     idx = {n: i for i, n in enumerate(names)}
     for n in ("automation.speed_mps", "automation.steering_wheel_angle_rad", "automation.command_fresh",
@@ -192,33 +249,36 @@ def test_crash(env):
     scen = env.scenario("crash")
     # (a) the simulator survives a subscriber's crash and restart
     sim = env.sim(scen, 8, "out_a")
-    s1 = env.echo("joint_states", "first", "--timeout", "60")
-    time.sleep(3.0)
+    s1 = env.echo("joint_states", "first", "--timeout", env.arg(60))
+    time.sleep(env.wall(3.0))
     check(s1.poll() is None, "first subscriber running")
     s1.send_signal(signal.SIGKILL)
     s1.wait()
-    s2 = env.echo("joint_states", "second", "--idle-exit", "3", "--timeout", "60", "--summary")
+    s2 = env.echo("joint_states", "second", "--idle-exit", env.arg(3), "--timeout", env.arg(60), "--summary")
     rc, out = finish(sim, "the simulator")
-    check(rc == 0 and "status: completed" in out, "simulator completed after its subscriber crashed (rc %d)" % rc)
-    finish(s2, "the restarted subscriber")
+    check_run(rc, out, "simulator completed after its subscriber crashed")
+    env.done(s2, "the restarted subscriber")
     check(len(env.lines("first")) > 0, "the first subscriber had received samples before its crash")
     summ = env.summary("second")
     check(summ["samples"] > 100 and summ["missing"] <= 0.01 * summ["expected"],
           "the restarted subscriber receives (%s)" % summ)
     # (b) a subscriber survives the simulator's crash and receives the next run
-    sub = env.echo("joint_states", "survivor", "--timeout", "60")
-    time.sleep(1.0)
+    sub = env.echo("joint_states", "survivor", "--timeout", env.arg(60))
+    time.sleep(env.wall(1.0))
     sim1 = env.sim(scen, 30, "out_b1")
-    time.sleep(3.0)
+    time.sleep(env.wall(3.0))
+    check(sim1.poll() is None, "the first simulator runs until it is killed")
     sim1.send_signal(signal.SIGKILL)
     sim1.wait()
     sim2 = env.sim(scen, 3, "out_b2")
     rc, out = finish(sim2, "the second simulator")
-    check(rc == 0, "second simulator run completed")
-    time.sleep(1.0)
+    check_run(rc, out, "second simulator run completed", want_completed=False)
+    time.sleep(env.wall(1.0))
     check(sub.poll() is None, "the subscriber is still running after the simulator's crash")
     sub.send_signal(signal.SIGINT)
-    sub.wait(timeout=30)
+    sub.wait(timeout=env.wall(30))
+    if sub.returncode != 0:
+        print(open(sub.err_path).read(), flush=True)
     check(sub.returncode == 0, "the subscriber ends normally on SIGINT")
     stamps = [s["stamp"] for s in env.lines("survivor")]
     restart = [i for i in range(1, len(stamps)) if stamps[i] < stamps[i - 1]]
@@ -234,7 +294,14 @@ def main():
     ap.add_argument("--domain", type=int, required=True)
     ap.add_argument("--source", required=True)
     ap.add_argument("--work", required=True)
+    ap.add_argument("--time-scale", type=float, default=1.0, help="wall-clock stretch of the whole test (>= 1)")
     a = ap.parse_args()
+    if a.time_scale < 1:
+        ap.error("--time-scale must be at least 1")
+    global TIME_SCALE
+    TIME_SCALE = a.time_scale
+    a.domain = run_domain(a.domain)
+    print("DDS domain %d" % a.domain, flush=True)
     env = Env(a)
     {"stream": test_stream, "commands": test_commands, "crash": test_crash}[a.test](env)
     print("PASS " + a.test)

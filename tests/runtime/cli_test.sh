@@ -118,5 +118,13 @@ check "and prints its summary" contains "$work/man.txt" "final position"
 $vmsim models vehicle >"$work/models.txt" 2>&1
 check "vmsim models vehicle" contains "$work/models.txt" "chassis_vx_B_mps"
 
+# In a sanitizer build a report fails the process (its exit code fails a check above); show it.
+for f in "$work"/*.txt; do
+  if grep -qE "^SUMMARY: [A-Za-z]+Sanitizer:" "$f"; then
+    cat "$f" >&2
+    check "no sanitizer report in $(basename "$f")" false
+  fi
+done
+
 echo "cli_test: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -120,9 +120,18 @@ copy_with_libs "$tests" hal_vm_tests
 copy_with_libs "$devices" vmsim-devices
 for t in cansend canplayer candump; do copy_with_libs "$(command -v $t)" $t; done
 for m in $modules; do cp "$kdir/$(basename "$m").ko" "$root/lib/modules/"; done
+# The sanitizers' options go into the guest; a ThreadSanitizer suppressions file goes with them.
+tsan_options=${TSAN_OPTIONS:-}
+if [[ "$tsan_options" =~ (^|:)suppressions=([^:]+) ]]; then
+  supp=${BASH_REMATCH[2]}
+  [ -f "$supp" ] || die "TSAN_OPTIONS names the suppressions file '$supp', which does not exist"
+  cp "$supp" "$root/etc/tsan_suppressions.txt"
+  tsan_options=${tsan_options/suppressions=$supp/suppressions=/etc/tsan_suppressions.txt}
+fi
 {
   printf 'export ASAN_OPTIONS=%q\n' "${ASAN_OPTIONS:-}"
   printf 'export UBSAN_OPTIONS=%q\n' "${UBSAN_OPTIONS:-}"
+  printf 'export TSAN_OPTIONS=%q\n' "$tsan_options"
   printf 'GTEST_ARGS=%q\n' "${filter:+--gtest_filter=$filter}"
 } >"$root/etc/test.env"
 cat >"$root/init" <<'EOF'
