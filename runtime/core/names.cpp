@@ -41,8 +41,8 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string_vi
 
 std::uint64_t name_hash(std::string_view s) noexcept {
   std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) {
-    h ^= c;
+  for (const char c : s) {
+    h ^= static_cast<unsigned char>(c);
     h *= 1099511628211ULL;
   }
   return h;

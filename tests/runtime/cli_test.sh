@@ -155,5 +155,13 @@ check "and says why" contains "$work/other.txt" "made by scenario 'vehicle_demo'
 $vmsim run $demo --duration 4 --out "$work/ck2" -q --checkpoint-at 9 >"$work/ck_late.txt" 2>&1
 check "a checkpoint time outside the run exits 2" test $? -eq 2
 
+# In a sanitizer build a report fails the process (its exit code fails a check above); show it.
+for f in "$work"/*.txt; do
+  if grep -qE "^SUMMARY: [A-Za-z]+Sanitizer:" "$f"; then
+    cat "$f" >&2
+    check "no sanitizer report in $(basename "$f")" false
+  fi
+done
+
 echo "cli_test: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
