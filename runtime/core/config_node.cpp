@@ -13,14 +13,6 @@
 namespace vmsim {
 namespace {
 
-// "[lo, hi] unit"; dimensionless ("1" or "") values get no unit.
-std::string range(double lo, double hi, std::string_view unit) {
-  std::ostringstream os;  // (not string concatenation: GCC 12 -O3 warns falsely, -Wrestrict)
-  os << "[" << lo << ", " << hi << "]";
-  if (!unit.empty() && unit != "1") os << " " << unit;
-  return os.str();
-}
-
 // One step of a --set key path: a map key, or a list index.
 struct PathStep {
   std::string key;  // empty for an index
@@ -381,14 +373,7 @@ double ConfigNode::as_number(const Range& r, std::string_view unit) const {
 }
 
 double ConfigNode::as_number(double lo, double hi, std::string_view unit) const {
-  if (!node_.IsScalar()) fail("expected a number, got " + kind());
-  const std::string& s = node_.Scalar();
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-    fail("expected a number, got '" + s + "'");
-  if (v < lo || v > hi) fail(s + " is out of range: must be in " + range(lo, hi, unit));
-  return v;
+  return as_number(Range::between(lo, hi), unit);
 }
 
 double ConfigNode::as_number() const {

@@ -160,6 +160,7 @@ RunMonitor::RunMonitor(Loop& loop, const Scheduler& sched, bool realtime, double
       progress_(progress),
       dump_(dump),
       out_(out),
+      tick0_(sched.ticks()),
       thread_([this] { main(); }) {}
 
 RunMonitor::~RunMonitor() {
@@ -170,7 +171,6 @@ RunMonitor::~RunMonitor() {
 void RunMonitor::main() {
   const bool tty = progress_ != nullptr && isatty(fileno(progress_)) != 0;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::uint64_t tick0 = sched_.ticks();  // a resumed run starts later
   auto last = t0;
   StatsSnapshot snap;
   bool waiting = false;
@@ -190,7 +190,7 @@ void RunMonitor::main() {
       last = now;
       const std::uint64_t ticks = loop_.progress();
       const double sim_t = static_cast<double>(ticks) * sched_.base_period_s();
-      const double run_t = static_cast<double>(ticks - std::min(ticks, tick0)) * sched_.base_period_s();
+      const double run_t = static_cast<double>(ticks - std::min(ticks, tick0_)) * sched_.base_period_s();
       const double wall = std::chrono::duration<double>(now - t0).count();
       std::fprintf(progress_, "%st = %.1f / %.1f s (%.0f%%), %.1fx real time%s", tty ? "\r" : "", sim_t,
                    duration_s_, duration_s_ > 0 ? 100.0 * sim_t / duration_s_ : 100.0, run_t / wall,

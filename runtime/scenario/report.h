@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -52,6 +53,8 @@ class RunMonitor {
   std::FILE* progress_;
   std::atomic<bool>* dump_;
   std::FILE* out_;
+  std::uint64_t tick0_;  // the tick the run starts at (a resumed run starts later): read before the
+                         // loop runs, since the loop thread writes the scheduler's count
   std::atomic<bool> done_{false};
   std::thread thread_;
 };

@@ -268,6 +268,23 @@ class SignalConstants(unittest.TestCase):
 LANES = ("a", "b", "c")  # three lanes: the vector's fourth is padding
 
 
+def compile_and_run(files, main, flags=()):
+    """Writes the emitted files and main.cpp to a temporary folder, builds them with g++ and
+    returns what the program prints, split at white space."""
+    with tempfile.TemporaryDirectory() as d:
+        for rel, text in files.items():
+            os.makedirs(os.path.dirname(os.path.join(d, rel)), exist_ok=True)
+            with open(os.path.join(d, rel), "w") as f:
+                f.write(text)
+        with open(os.path.join(d, "main.cpp"), "w") as f:
+            f.write(main)
+        exe = os.path.join(d, "t_main")
+        cmd = ["g++", "-std=c++20", "-O2", "-Wall", "-Wextra", "-Werror", *flags, "-I", d,
+               os.path.join(d, "main.cpp"), os.path.join(d, "t", "t.cpp"), "-o", exe]
+        subprocess.run(cmd, check=True)
+        return subprocess.run([exe], check=True, capture_output=True, text=True).stdout.split()
+
+
 def oscillators(vector):
     """Three damped oscillators with a stiffening spring and exponential damping; as a lane group
     (vector=True) or as ordinary scalar lets."""
@@ -361,18 +378,7 @@ class BakedStep(unittest.TestCase):
                 files = emit.emit_model(m)
                 files.update(emit.emit_common([m]))
                 self.assertIn("void step_raw(double t, double* x", files["t/t.h"])
-                with tempfile.TemporaryDirectory() as d:
-                    for rel, text in files.items():
-                        os.makedirs(os.path.dirname(os.path.join(d, rel)), exist_ok=True)
-                        with open(os.path.join(d, rel), "w") as f:
-                            f.write(text)
-                    with open(os.path.join(d, "main.cpp"), "w") as f:
-                        f.write(STEP_MAIN)
-                    exe = os.path.join(d, "t_main")
-                    subprocess.run(["g++", "-std=c++20", "-O2", "-Wall", "-Wextra", "-Werror", "-I", d,
-                                    os.path.join(d, "main.cpp"), os.path.join(d, "t", "t.cpp"), "-o", exe],
-                                   check=True)
-                    out = subprocess.run([exe], check=True, capture_output=True, text=True).stdout.split()
+                out = compile_and_run(files, STEP_MAIN)
                 self.assertEqual(float(out[0]), 0.0)
                 results[solver] = float(out[1])
         # and the solvers differ: x(0.5 s) of the oscillator (omega = sqrt(50)), cos(3.54) = -0.92
@@ -386,19 +392,8 @@ class LaneGroups(unittest.TestCase):
     def run_model(self, model, flags):
         files = emit.emit_model(model)
         files.update(emit.emit_common([model]))
-        with tempfile.TemporaryDirectory() as d:
-            for rel, text in files.items():
-                os.makedirs(os.path.dirname(os.path.join(d, rel)), exist_ok=True)
-                with open(os.path.join(d, rel), "w") as f:
-                    f.write(text)
-            with open(os.path.join(d, "main.cpp"), "w") as f:
-                f.write(MAIN)
-            exe = os.path.join(d, "t_main")
-            cmd = ["g++", "-std=c++20", "-O2", "-Wall", "-Wextra", "-Werror", *flags, "-I", d,
-                   os.path.join(d, "main.cpp"), os.path.join(d, "t", "t.cpp"), "-o", exe]
-            subprocess.run(cmd, check=True)
-            out = subprocess.run([exe], check=True, capture_output=True, text=True).stdout
-        return [float(v) for v in out.split()], files["t/t.cpp"]
+        out = compile_and_run(files, MAIN, flags)
+        return [float(v) for v in out], files["t/t.cpp"]
 
     def test_vector_code_computes_what_the_scalar_code_does(self):
         if shutil.which("g++") is None:

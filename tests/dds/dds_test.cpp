@@ -215,7 +215,8 @@ TEST(OperatorMessage, EveryChannelGoesThroughTheIdlAndBack) {
   EXPECT_TRUE(m.valid);
   const hal::OperatorInputs back = from_msg(m);
   for (int i = 0; i < static_cast<int>(hal::kOperatorChannels.size()); ++i) {
-    EXPECT_EQ(hal::operator_channel(back, i), hal::operator_channel(in, i)) << hal::kOperatorChannels[i].name;
+    EXPECT_EQ(hal::operator_channel(back, i), hal::operator_channel(in, i))
+        << hal::kOperatorChannels[static_cast<std::size_t>(i)].name;
   }
   // each IDL field is the channel of its name
   std::vector<std::string> names;
