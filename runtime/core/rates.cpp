@@ -26,4 +26,13 @@ int rate_divisor(double hz, double base_hz) {
   return static_cast<int>(n);
 }
 
+int step_divisor(double step_s, double base_hz, int max_steps) noexcept {
+  if (!(step_s > 0) || !(base_hz > 0)) return 0;
+  for (int n = 1; n <= max_steps; ++n) {
+    const long d = whole_ratio(n * step_s * base_hz, 1.0);
+    if (d > 0 && d <= 1000000000L) return static_cast<int>(d);
+  }
+  return 0;
+}
+
 }  // namespace vmsim

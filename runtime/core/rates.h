@@ -11,4 +11,9 @@ long whole_ratio(double whole, double part) noexcept;
 /// that would do, when `hz` is not the base rate divided by a whole number (or is above it).
 int rate_divisor(double hz, double base_hz);
 
+/// The fastest rate of a `base_hz` base rate whose period is a whole multiple (up to `max_steps`)
+/// of `step_s`, as its divisor (base ticks per run), or 0 when there is none: the rate at which a
+/// model with that fixed step can run.
+int step_divisor(double step_s, double base_hz, int max_steps = 1000) noexcept;
+
 }  // namespace vmsim

@@ -47,20 +47,17 @@ std::string c_name(const ConfigNode& n, const char* what) {
 
 // Fields in declaration order; offsets with natural alignment (each scalar aligned to its size),
 // the struct padded to its largest member: the layout C compilers use on every vmsim target.
-StructLayout read_struct(const ConfigNode& node, std::set<std::string>& signals) {
+StructLayout read_struct(const ConfigNode& node, std::set<std::string>& signals, bool outputs) {
   StructLayout s;
   if (auto sym = node.get("symbol")) s.symbol = c_name(*sym, "a global of the library, e.g. rtU");
   if (auto sz = node.get("size_symbol")) s.size_symbol = c_name(*sz, "a const size_t of the library");
-  const ConfigNode fields = node.at("fields");
   std::size_t offset = 0, align = 1;
   std::set<std::string> names;
-  for (const auto& f : fields.items()) {
+  for (const auto& f : node.at("fields").items()) {
     Field fld;
     fld.name = c_name(f.at("name"), "the struct's field name");
     if (!names.insert(fld.name).second) f.at("name").fail("a second field named '" + fld.name + "'");
-    std::string type = f.choice(
-        "type", {"double", "single", "int8", "uint8", "int16", "uint16", "int32", "uint32", "boolean"},
-        "double");
+    const std::string type = f.choice("type");
     std::size_t size = 8;
     for (const auto& t : kTypes) {
       if (type == t.name) {
@@ -70,11 +67,11 @@ StructLayout read_struct(const ConfigNode& node, std::set<std::string>& signals)
     }
     fld.signal = f.string("signal", fld.name);
     if (!valid_signal_name(fld.signal))
-      f.fail("signal name '" + fld.signal + "': use letters, digits, '_' and '.'");
+      f.at("signal").fail("signal name '" + fld.signal + "': use letters, digits, '_' and '.'");
     if (!signals.insert(fld.signal).second) f.fail("a second port with the signal name '" + fld.signal + "'");
     fld.unit = f.string("unit");
-    fld.description = f.string("description", "");
-    f.done();
+    fld.description = f.string("description");
+    if (outputs && f.choice("timing") == "step_end") fld.timing = Timing::kStepEnd;
     offset = (offset + size - 1) / size * size;
     fld.offset = offset;
     offset += size;
@@ -82,7 +79,6 @@ StructLayout read_struct(const ConfigNode& node, std::set<std::string>& signals)
     s.fields.push_back(std::move(fld));
   }
   s.size = (offset + align - 1) / align * align;
-  node.done();
   return s;
 }
 
@@ -99,6 +95,7 @@ class EntryReader {
     }
     e.symbol = c_name(n.at("symbol"), "a function of the library");
     if (auto a = n.get("args")) {
+      if (!a->is_sequence()) a->fail("args: a list, e.g. [instance, inputs, outputs]");
       for (const auto& item : a->items()) e.args.push_back(arg(item));
     }
     if (auto r = n.get("returns")) {
@@ -112,7 +109,6 @@ class EntryReader {
         r->fail("returns: 'instance' (the RT_MODEL pointer) or 'out.FIELD' (an output), got '" + v + "'");
       }
     }
-    n.done();
     return e;
   }
 
@@ -181,24 +177,128 @@ int StructLayout::find(const std::string& name) const noexcept {
   return -1;
 }
 
+namespace {
+
+Schema entry_point_form() {
+  Schema e("an entry point with arguments");
+  e.key("symbol").string().required().doc("the C function");
+  e.key("args")
+      .custom("a list of: instance, inputs, outputs, tid, in.FIELD, &in.FIELD, out.FIELD")
+      .doc("its arguments in order, each passed as C passes it (table below); default none");
+  e.key("returns").string().doc("out.FIELD: the return value goes to that output; instance: create only");
+  return e;
+}
+
+constexpr const char* kEntryForms = "a function name (void f(void)), or {symbol, args, returns}";
+
+Schema struct_schema(bool outputs) {
+  Schema f(outputs ? "one output field" : "one input field");
+  f.key("name").string().required().doc("the C field name, in declaration order");
+  f.key("type")
+      .choice({"double", "single", "int8", "uint8", "int16", "uint16", "int32", "uint32", "boolean"})
+      .def("double")
+      .doc("its C type: real_T, real32_T, int8_T ... boolean_T");
+  f.key("signal").string().doc(
+      "the bus name (default: the field name); with a unit suffix, e.g. boom_angle_rad");
+  f.key("unit").string().required().doc("its unit (\"1\" for none)");
+  f.key("description").string().def("").doc("free text");
+  if (outputs) {
+    f.key("timing")
+        .choice({"tick", "step_end"})
+        .def("tick")
+        .doc(
+            "when the value read after the step belongs to: tick (the tick's time), or step_end (a port the "
+            "combined step leaves at the solver's last stage: put on the bus one model step later)");
+  }
+  Schema s(outputs ? "the root outputs (ExtY)" : "the root inputs (ExtU)");
+  s.key("symbol").string().doc(
+      std::string("the global structure of the library (") + (outputs ? "rtY, model_Y" : "rtU, model_U") +
+      " ...); absent: vmsim owns it and passes it as the argument " + (outputs ? "outputs" : "inputs"));
+  s.key("size_symbol").string().doc("a const size_t of the library holding sizeof the structure, checked");
+  s.key("fields").list(std::move(f)).required().doc("the fields in declaration order");
+  return s;
+}
+
+}  // namespace
+
+const Schema& ert_model_schema() {
+  static const Schema schema = [] {
+    Schema s("an Embedded Coder model's C interface: library, entry points, I/O fields, step (docs/ert.md)");
+    s.key("name").string().required().doc(
+        "the model's name: task name and writer of its signals (letters, digits, _, .)");
+    s.key("description").string().def("").doc("free text");
+    s.key("library").string().required().doc(
+        "the model's shared library, relative to this file's folder (./libX.so or libX.so), or absolute");
+    s.key("base_step_s")
+        .number("s", Range::between(1e-7, 1e4))
+        .required()
+        .doc("the model's fixed (base) step, as generated (Solver pane, Fixed-step size)");
+    s.key("solver").string().def("unknown").doc(
+        "the solver compiled in (ode3, ode4, ode5, ode14x, discrete ...): shown by validate, not used");
+    Schema inst("reusable code: the RT_MODEL instance");
+    inst.key("create")
+        .custom(kEntryForms, entry_point_form())
+        .required()
+        .doc("the function returning the RT_MODEL pointer (returns: instance implied)");
+    inst.key("destroy")
+        .custom(kEntryForms, entry_point_form())
+        .doc("frees the instance after terminate (e.g. the C++ bridge's delete); argument instance implied");
+    s.key("instance").map(std::move(inst)).doc("reusable code (absent: the model keeps its data in globals)");
+    Schema ep("the model's entry points");
+    ep.key("initialize").custom(kEntryForms, entry_point_form()).required().doc("model_initialize");
+    ep.key("step")
+        .custom(kEntryForms, entry_point_form())
+        .doc("one rate, the combined output and update (\"Single output/update function\" on)");
+    ep.key("output")
+        .custom(kEntryForms, entry_point_form())
+        .doc("one rate, with update: \"Single output/update function\" off");
+    ep.key("update").custom(kEntryForms, entry_point_form()).doc("with output");
+    Schema rate("one rate of a multitasking model");
+    rate.key("period_s")
+        .number("s", Range::between(1e-7, 1e6))
+        .required()
+        .doc("its period, a whole multiple of base_step_s");
+    rate.key("step")
+        .custom(kEntryForms, entry_point_form())
+        .required()
+        .doc("its step: model_stepN, or model_step with args [tid]");
+    ep.key("rates")
+        .list(std::move(rate))
+        .doc("multi-rate: one step per rate, fastest first; the first period is base_step_s");
+    ep.key("terminate").custom(kEntryForms, entry_point_form()).doc("model_terminate (optional)");
+    s.key("entry_points")
+        .map(std::move(ep))
+        .required()
+        .doc("initialize, then exactly one of step, output + update, or rates; terminate");
+    s.key("inputs").map(struct_schema(false)).doc("the root inputs");
+    s.key("outputs").map(struct_schema(true)).doc("the root outputs");
+    return s;
+  }();
+  return schema;
+}
+
 Config load_config(const std::string& path) {
-  const ConfigNode root = ConfigNode::parse_file(path);
-  if (!root.is_map())
-    root.fail("an ERT model config is a map (name, library, base_step_s, entry_points ...)");
+  const ConfigNode parsed = ConfigNode::parse_file(path);
+  if (!parsed.is_map())
+    parsed.fail("an ERT model config is a map (name, library, base_step_s, entry_points ...)");
+  const ConfigNode root = parsed.bind(ert_model_schema());
   Config c;
   c.file = path;
   c.name = root.string("name");
   if (!valid_signal_name(c.name)) root.at("name").fail("a model name uses letters, digits, '_' and '.'");
-  c.description = root.string("description", "");
+  c.description = root.string("description");
   fs::path lib = root.string("library");
-  if (lib.is_relative()) lib = fs::path(path).parent_path() / lib;
+  c.library_where = root.at("library").where();
+  // Absolute: "./libX.so" normalised would be "libX.so", which dlopen() looks for on the system's
+  // library path instead of in this folder.
+  if (lib.is_relative()) lib = fs::absolute(fs::path(path).parent_path() / lib);
   c.library = lib.lexically_normal().string();
-  c.solver = root.string("solver", "unknown");
-  c.base_step_s = root.number("base_step_s", 1e-7, 1e4, "s");
+  c.solver = root.string("solver");
+  c.base_step_s = root.number("base_step_s");
 
   std::set<std::string> signals;
-  if (auto in = root.get("inputs")) c.inputs = read_struct(*in, signals);
-  if (auto out = root.get("outputs")) c.outputs = read_struct(*out, signals);
+  if (auto in = root.get("inputs")) c.inputs = read_struct(*in, signals, false);
+  if (auto out = root.get("outputs")) c.outputs = read_struct(*out, signals, true);
 
   const EntryReader reader(c.inputs, c.outputs);
   const ConfigNode ep = root.at("entry_points");
@@ -211,7 +311,6 @@ Config load_config(const std::string& path) {
       c.destroy = reader.read(*d);
       if (c.destroy.args.empty()) c.destroy.args.push_back({Arg::Kind::kInstance, -1});
     }
-    inst->done();
   }
   c.initialize = reader.read(ep.at("initialize"));
   if (auto t = ep.get("terminate")) c.terminate = reader.read(*t);
@@ -233,7 +332,7 @@ Config load_config(const std::string& path) {
     for (const auto& r : rn.items()) {
       Rate rate;
       const ConfigNode pn = r.at("period_s");
-      rate.period_s = pn.as_number(1e-7, 1e6, "s");
+      rate.period_s = r.number("period_s");
       const long n = whole_ratio(rate.period_s, c.base_step_s);
       if (n == 0) {
         std::ostringstream os;
@@ -246,12 +345,10 @@ Config load_config(const std::string& path) {
       if (!c.rates.empty() && rate.ratio <= c.rates.back().ratio)
         pn.fail("list the rates fastest first, each slower than the one before");
       rate.step = reader.read(r.at("step"));
-      r.done();
       c.rates.push_back(std::move(rate));
     }
     if (c.rates.empty()) rn.fail("list at least the base rate");
   }
-  ep.done();
   // An instance argument needs something that provides it.
   auto check_instance = [&](const EntryPoint& e) {
     for (const auto& a : e.args) {
@@ -262,7 +359,13 @@ Config load_config(const std::string& path) {
   };
   for (const auto* e : {&c.initialize, &c.output, &c.update, &c.terminate, &c.destroy}) check_instance(*e);
   for (const auto& r : c.rates) check_instance(r.step);
-  root.done();
+  bool step_end = false;
+  for (const auto& f : c.outputs.fields) step_end = step_end || f.timing == Timing::kStepEnd;
+  if (step_end && !has_step && !has_rates) {
+    throw ConfigError(root.at("outputs").where() +
+                      ": timing: step_end is for the combined step (entry_points.step); with output + "
+                      "update the outputs are read between the two, at the tick's time");
+  }
   return c;
 }
 

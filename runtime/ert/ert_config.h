@@ -27,6 +27,12 @@ std::size_t type_size(FieldType t) noexcept;
 /// The config spelling ("double", "int32" ...).
 const char* type_name(FieldType t) noexcept;
 
+/// When the value an output field holds after the model's step belongs to (docs/ert.md, "Timing").
+enum class Timing {
+  kTick,    ///< the tick's time: the split form's outputs, and ports computed at the major step
+  kStepEnd  ///< the end of the step: a port the combined step leaves at the solver's last stage
+};
+
 /// One scalar field of ExtU/ExtY (or of the argument list of a custom step prototype).
 struct Field {
   std::string name;    ///< C field name (Simulink's port name)
@@ -34,7 +40,8 @@ struct Field {
   std::string unit;
   std::string description;
   FieldType type = FieldType::kDouble;
-  std::size_t offset = 0;  ///< byte offset in the struct, natural C alignment
+  std::size_t offset = 0;         ///< byte offset in the struct, natural C alignment
+  Timing timing = Timing::kTick;  ///< outputs only
 };
 
 /// A root I/O structure: its fields in declaration order, and either a global of the library
@@ -90,11 +97,12 @@ struct Rate {
 
 /// A model's configuration file (docs/ert.md, "Config reference").
 struct Config {
-  std::string file;         ///< the config file
-  std::string name;         ///< the model's name: task name and writer of its signals
-  std::string description;  ///< free text
-  std::string library;      ///< absolute path of the shared library
-  std::string solver;       ///< the solver baked in ("ode4", "discrete" ...), informational
+  std::string file;           ///< the config file
+  std::string name;           ///< the model's name: task name and writer of its signals
+  std::string description;    ///< free text
+  std::string library;        ///< absolute path of the shared library
+  std::string library_where;  ///< "FILE:LINE:COLUMN: library" of the config, for errors found at load
+  std::string solver;         ///< the solver baked in ("ode4", "discrete" ...), informational
   double base_step_s = 0.0;
   EntryPoint create;      ///< reusable code: returns the RT_MODEL pointer (optional)
   EntryPoint destroy;     ///< frees the instance after terminate (optional; e.g. a C++ object)
@@ -108,7 +116,11 @@ struct Config {
   bool uses_globals() const noexcept { return !create.present(); }
 };
 
-/// Reads a model config file. Relative paths in it are relative to its folder. Throws ConfigError
+/// The keys of a model config file (`vmsim schema ert-model`), which load_config() enforces.
+const Schema& ert_model_schema();
+
+/// Reads a model config file. `library` is relative to the file's folder and made absolute (a name
+/// without a folder would send dlopen() to the system's library path). Throws ConfigError
 /// ("FILE:LINE:COLUMN: KEY: message") for anything wrong.
 Config load_config(const std::string& path);
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -133,6 +134,11 @@ struct ErtModel::Call {
 
 ErtModel::ErtModel(Config config) : config_(std::move(config)) {
   const std::string who = config_.file + ": model '" + config_.name + "'";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(config_.library, ec)) {
+    throw std::runtime_error(config_.library_where + ": no file " + config_.library +
+                             " (a relative library is relative to the folder of " + config_.file + ")");
+  }
   // RTLD_LOCAL: the library's symbols (its rtU, rtY, rt_nonfinite ...) do not enter the process's
   // global scope, so another model's copies never bind to them. RTLD_NOW: missing symbols fail here.
   handle_ = dlopen(config_.library.c_str(), RTLD_NOW | RTLD_LOCAL);

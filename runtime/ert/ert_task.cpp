@@ -10,7 +10,22 @@
 
 namespace vmsim::ert {
 
-ErtTask::ErtTask(std::unique_ptr<ErtModel> model, std::string name, std::string prefix, double period_s)
+std::string rate_for_step(double step_s, double base_hz) {
+  const int d = step_divisor(step_s, base_hz);
+  if (d == 0) return {};
+  std::ostringstream os;
+  os.precision(12);
+  const double hz = base_hz / d;
+  if (hz == std::round(hz)) {
+    os << hz;
+  } else {
+    os << "{period_s: " << d / base_hz << "}";
+  }
+  return os.str();
+}
+
+ErtTask::ErtTask(std::unique_ptr<ErtModel> model, std::string name, std::string prefix, double period_s,
+                 double base_rate_hz)
     : model_(std::move(model)), name_(std::move(name)), prefix_(std::move(prefix)) {
   const Config& c = model_->config();
   const long n = whole_ratio(period_s, c.base_step_s);
@@ -18,18 +33,29 @@ ErtTask::ErtTask(std::unique_ptr<ErtModel> model, std::string name, std::string 
     std::ostringstream os;
     os << "model '" << c.name << "': its fixed step " << c.base_step_s * 1e3 << " ms (base_step_s in "
        << c.file << ") does not divide the task's tick " << period_s * 1e3
-       << " ms, and its solver is compiled in: generate the model at the tick divided by a whole number "
-          "(it then runs several steps per tick), or run it at a rate whose period is a multiple of its step "
-          "("
-       << 1.0 / c.base_step_s << " Hz / N)";
+       << " ms, and its solver is compiled in: ";
+    const std::string rate = base_rate_hz > 0 ? rate_for_step(c.base_step_s, base_rate_hz) : "";
+    if (!rate.empty()) {
+      const std::string slower = rate_for_step(2.0 * c.base_step_s, base_rate_hz);
+      os << "give the task `rate: " << rate
+         << "` (one step per run; any rate whose period is a whole multiple "
+         << "of the step will do, e.g. `rate: " << slower << "`), or ";
+    } else if (base_rate_hz > 0) {
+      os << "no rate of the base rate " << base_rate_hz
+         << " Hz has a period that is a whole multiple of it; ";
+    }
+    os << "generate the model at the tick divided by a whole number (it then runs several steps per tick)";
     throw std::invalid_argument(os.str());
   }
   substeps_ = static_cast<int>(n);
   held_.assign(c.inputs.fields.size(), 0.0);
+  held_given_.assign(c.inputs.fields.size(), false);
   for (std::size_t i = 0; i < c.outputs.fields.size(); ++i) {
-    const FieldType t = c.outputs.fields[i].type;
-    if (t == FieldType::kDouble || t == FieldType::kSingle) checked_.push_back(static_cast<int>(i));
+    const Field& f = c.outputs.fields[i];
+    floating_.push_back(f.type == FieldType::kDouble || f.type == FieldType::kSingle ? 1 : 0);
+    (f.timing == Timing::kStepEnd ? step_end_outputs_ : tick_outputs_).push_back(static_cast<int>(i));
   }
+  step_end_values_.assign(step_end_outputs_.size(), 0.0);
 }
 
 int ErtTask::require_input(const std::string& input) const {
@@ -48,7 +74,9 @@ void ErtTask::connect_input(const std::string& input, const std::string& signal,
 }
 
 void ErtTask::hold_input(const std::string& input, double value) {
-  held_[static_cast<std::size_t>(require_input(input))] = value;
+  const auto i = static_cast<std::size_t>(require_input(input));
+  held_[i] = value;
+  held_given_[i] = true;
 }
 
 void ErtTask::declare(SignalBus& bus) {
@@ -64,6 +92,7 @@ void ErtTask::connect(const SignalBus& bus) {
   in_gain_.assign(n, 1.0);
   in_offset_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
+    if (held_given_[i]) continue;  // a number given for the input is that input
     const std::string sig = prefix_ + fields[i].signal;
     SignalId id = bus.find("cmd." + sig);
     if (id < 0) {
@@ -88,6 +117,19 @@ void ErtTask::start() {
   model_->initialize();
   // The held values replace what initialize() left in ExtU.
   for (std::size_t i = 0; i < held_.size(); ++i) model_->set_input(static_cast<int>(i), held_[i]);
+  // step_end outputs at t = 0: no step has run yet, so the values initialize() left.
+  for (std::size_t j = 0; j < step_end_outputs_.size(); ++j)
+    step_end_values_[j] = model_->output(step_end_outputs_[j]);
+}
+
+void ErtTask::put(TaskIo& io, int output, double value) noexcept {
+  io.write(out_ids_[static_cast<std::size_t>(output)], value);
+  if (floating_[static_cast<std::size_t>(output)] != 0 && !std::isfinite(value) && bad_output_ < 0) {
+    bad_output_ = output;
+    bad_value_ = value;
+    bad_t_ = io.t_s();
+    io.fail();
+  }
 }
 
 void ErtTask::step(TaskIo& io) noexcept {
@@ -95,21 +137,18 @@ void ErtTask::step(TaskIo& io) noexcept {
     if (in_ids_[i] >= 0)
       model_->set_input(static_cast<int>(i), in_gain_[i] * io.read(in_ids_[i]) + in_offset_[i]);
   }
+  // Read after the previous run's last step, these belong to this tick's time.
+  for (std::size_t j = 0; j < step_end_outputs_.size(); ++j)
+    put(io, step_end_outputs_[j], step_end_values_[j]);
   for (int k = 0; k < substeps_; ++k) {
     model_->output_phase();
     if (k == 0) {
-      for (std::size_t i = 0; i < out_ids_.size(); ++i)
-        io.write(out_ids_[i], model_->output(static_cast<int>(i)));
-      for (int i : checked_) {
-        if (!std::isfinite(model_->output(i)) && bad_output_ < 0) {
-          bad_output_ = i;
-          bad_t_ = io.t_s();
-          io.fail();
-        }
-      }
+      for (int i : tick_outputs_) put(io, i, model_->output(i));
     }
     model_->update_phase();
   }
+  for (std::size_t j = 0; j < step_end_outputs_.size(); ++j)
+    step_end_values_[j] = model_->output(step_end_outputs_[j]);
 }
 
 void ErtTask::finish() noexcept { model_->terminate(); }
@@ -120,8 +159,8 @@ std::string ErtTask::failure() const {
   std::ostringstream os;
   os.precision(9);
   os << "model '" << name_ << "': output " << prefix_ << f.signal << " [" << f.unit << "] turned "
-     << model_->output(bad_output_) << " at t = " << bad_t_ << " s (Embedded Coder model "
-     << model_->config().file << ", solver " << model_->config().solver << ")";
+     << bad_value_ << " at t = " << bad_t_ << " s (Embedded Coder model " << model_->config().file
+     << ", solver " << model_->config().solver << ")";
   return os.str();
 }
 
@@ -144,6 +183,11 @@ std::string ErtTask::wiring() const {
     }
     os << "\n";
   }
+  std::string step_end;
+  for (int i : step_end_outputs_)
+    step_end +=
+        (step_end.empty() ? "" : ", ") + prefix_ + c.outputs.fields[static_cast<std::size_t>(i)].signal;
+  if (!step_end.empty()) os << "  at the end of the step (timing: step_end): " << step_end << "\n";
   return os.str();
 }
 
@@ -175,7 +219,8 @@ BuiltTask make_ert_task(const ConfigNode& node, const BuildContext& context) {
   std::unique_ptr<ErtTask> task;
   try {
     auto model = std::make_unique<ErtModel>(std::move(cfg));
-    task = std::make_unique<ErtTask>(std::move(model), name, prefix, bt.spec.divisor / context.base_rate_hz);
+    task = std::make_unique<ErtTask>(std::move(model), name, prefix, bt.spec.divisor / context.base_rate_hz,
+                                     context.base_rate_hz);
   } catch (const std::invalid_argument& e) {
     rate_node.fail(e.what());
   } catch (const std::exception& e) {

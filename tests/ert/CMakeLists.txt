@@ -29,8 +29,21 @@ vmsim_add_ert_model(ert_gain SOURCES ${fx}/gain/gain.c ${fx_shared} INCLUDE_DIRS
 vmsim_add_ert_model(ert_integ SOURCES ${fx}/integ/integ.cpp ${fx}/integ/vmsim_bridge.cpp INCLUDE_DIRS ${fx}/integ
   EXPORTS integ_new integ_initialize integ_step integ_terminate integ_delete integ_sizeof_ExtU integ_sizeof_ExtY
   OUTPUT_DIRECTORY ${fx_out})
-list(APPEND ert_fixture_targets ert_mr ert_lag ert_gain ert_integ)
-foreach(m mr lag gain integ)
+# Shapes of genuine R2014b-R2018a output: the folder's own old-style rtwtypes.h with ode5 at 5 ms
+# and the combined step (swing), ode3 at 100 ms (tank), a non-inlined S-function with a customized
+# step function and the -D flags of defines.txt (valve).
+vmsim_add_ert_model(ert_swing SOURCES ${fx}/swing/swing.c ${fx}/swing/swing_data.c ${fx}/swing/rt_nonfinite.c
+    ${fx}/swing/rtGetInf.c ${fx}/swing/rtGetNaN.c
+  INCLUDE_DIRS ${fx}/swing DEFINES_FILE ${fx}/swing/defines.txt
+  EXPORTS swing_initialize swing_step swing_terminate swing_U swing_Y OUTPUT_DIRECTORY ${fx_out})
+vmsim_add_ert_model(ert_tank SOURCES ${fx}/tank/tank.c ${fx}/tank/tank_data.c
+  INCLUDE_DIRS ${fx}/tank DEFINES_FILE ${fx}/tank/defines.txt
+  EXPORTS tank_initialize tank_step tank_terminate rtU rtY OUTPUT_DIRECTORY ${fx_out})
+vmsim_add_ert_model(ert_valve SOURCES ${fx}/valve/valve.c ${fx}/valve/sfun_orifice.c
+  INCLUDE_DIRS ${fx}/valve DEFINES_FILE ${fx}/valve/defines.txt
+  EXPORTS valve_initialize valve_flow valve_terminate OUTPUT_DIRECTORY ${fx_out})
+list(APPEND ert_fixture_targets ert_mr ert_lag ert_gain ert_integ ert_swing ert_tank ert_valve)
+foreach(m mr lag gain integ swing tank valve)
   configure_file(${fx}/${m}/model.yaml ${fx_out}/${m}.yaml COPYONLY)
 endforeach()
 configure_file(${fx}/mr/model_tid.yaml ${fx_out}/mr_tid.yaml COPYONLY)
@@ -57,3 +70,12 @@ set_tests_properties(ert.cli_refuses_step PROPERTIES LABELS ert TIMEOUT 120 WILL
 add_test(NAME ert.cli_refuses_step_message COMMAND $<TARGET_FILE:vmsim> validate ${fx_out}/ert_bad_step.yaml)
 set_tests_properties(ert.cli_refuses_step_message PROPERTIES LABELS ert TIMEOUT 120
   PASS_REGULAR_EXPRESSION "ert_bad_step.yaml:[0-9]+:[0-9]+: tasks\\[0\\]\\.rate: .*fixed step 1 ms .*does not divide the task's tick 0.5 ms")
+
+# A model YAML's library relative to its folder from any working directory, never one of the same
+# name on the system's library path; and `vmsim validate -v` printing an ERT task's wiring.
+add_test(NAME ert.library_path COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/library_path_test.sh $<TARGET_FILE:vmsim>
+         ${fx_out} ${CMAKE_CURRENT_BINARY_DIR}/library_path)
+set_tests_properties(ert.library_path PROPERTIES LABELS ert TIMEOUT 120)
+add_test(NAME ert.cli_validate_wiring COMMAND $<TARGET_FILE:vmsim> validate -v ${fx_out}/ert_demo.yaml)
+set_tests_properties(ert.cli_validate_wiring PROPERTIES LABELS ert TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "model lag_b \\(Embedded Coder, [^)]*libert_lag.so\\): solver discrete compiled in, step 0.001 s, 1 step\\(s\\) per tick, 1 rate\\(s\\)\n  b.lag_u <- a.lag_y\n")

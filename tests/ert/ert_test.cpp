@@ -323,7 +323,14 @@ TEST(ErtConfig, ErrorsNameFileLineAndKey) {
                                  "name: m\nlibrary: nowhere.so\nbase_step_s: 0.001\n"
                                  "entry_points: {initialize: a, step: b}\n")));
   });
-  EXPECT_NE(e.find("cannot load"), std::string::npos) << e;
+  EXPECT_NE(e.find("n.yaml:2:10: library: no file " + (d / "nowhere.so").string()), std::string::npos) << e;
+  EXPECT_NE(e.find("relative to the folder of"), std::string::npos) << e;
+  e = error_of([&] {
+    ErtModel m(load_config(
+        write(d / "x.yaml", "name: m\nlibrary: " + std::string(VMSIM_ERT_FIXTURES) +
+                                "/msd.yaml\nbase_step_s: 0.001\nentry_points: {initialize: a, step: b}\n")));
+  });
+  EXPECT_NE(e.find("cannot load"), std::string::npos) << "a file that is no library: " << e;
 }
 
 TEST(ErtConfig, LayoutUsesNaturalAlignment) {
@@ -428,6 +435,10 @@ TEST(ErtScenario, TheModelStepMustDivideTheTick) {
   EXPECT_NE(e.find("s.yaml:7:"), std::string::npos) << e;
   EXPECT_NE(e.find("fixed step 1 ms"), std::string::npos) << e;
   EXPECT_NE(e.find("tick 0.5 ms"), std::string::npos) << e;
+  EXPECT_NE(e.find("give the task `rate: 1000`"), std::string::npos) << "how to get such a rate: " << e;
+  EXPECT_NE(e.find("`rate: 500`"), std::string::npos) << e;
+  EXPECT_EQ(error_of([&] { Simulation::load(scenario("msd", "1000"), reg); }), "(no error)")
+      << "the advice works";
   // 1 ms model at the 1 kHz controller rate: one step per tick
   EXPECT_EQ(error_of([&] { Simulation::load(scenario("msd", "controller"), reg); }), "(no error)");
   // 0.25 ms model at 0.5 ms: two steps per tick; at 1 kHz: four
@@ -462,6 +473,16 @@ TEST(ErtScenario, TheModelStepMustDivideTheTick) {
       << e;
 }
 
+TEST(ErtScenario, TheRateForAStepIsTheFastestWhosePeriodIsAWholeMultiple) {
+  EXPECT_EQ(rate_for_step(0.001, 2000), "1000");
+  EXPECT_EQ(rate_for_step(0.00025, 2000), "2000") << "two steps per tick";
+  EXPECT_EQ(rate_for_step(0.005, 2000), "200");
+  EXPECT_EQ(rate_for_step(0.1, 2000), "10");
+  EXPECT_EQ(rate_for_step(0.0003, 2000), "{period_s: 0.0015}") << "5 steps in 3 ticks: 666.7 Hz";
+  EXPECT_EQ(rate_for_step(1.0 / 3.0 * 1e-3, 1000), "1000") << "three steps per tick";
+  EXPECT_EQ(rate_for_step(std::sqrt(2.0) * 1e-3, 2000), "") << "no period of the base rate fits";
+}
+
 TEST(ErtScenario, InputsAreWiredCheckedAndSignalsNamedLikeVmsimModels) {
   const auto d = temp_dir("wiring");
   const std::string cfg = std::string(VMSIM_ERT_FIXTURES) + "/lag.yaml";
@@ -485,9 +506,162 @@ TEST(ErtScenario, InputsAreWiredCheckedAndSignalsNamedLikeVmsimModels) {
   auto* task = dynamic_cast<ErtTask*>(&sim->scheduler().task(sim->scheduler().find("lag")));
   ASSERT_NE(task, nullptr);
   EXPECT_NE(task->wiring().find("lag_u = 2 (held)"), std::string::npos) << task->wiring();
+  EXPECT_EQ(task->describe(), task->wiring()) << "what vmsim validate -v prints";
+  EXPECT_NE(sim->describe().find("model lag (Embedded Coder, "), std::string::npos) << sim->describe();
+  EXPECT_NE(sim->describe().find("  lag_u = 2 (held)"), std::string::npos) << sim->describe();
   sim = Simulation::load(scenario("{lag_u: {signal: operator.throttle, gain: 2}}"), reg);
   task = dynamic_cast<ErtTask*>(&sim->scheduler().task(sim->scheduler().find("lag")));
   EXPECT_NE(task->wiring().find("lag_u <- 2 * operator.throttle"), std::string::npos) << task->wiring();
+}
+
+TEST(ErtScenario, ANumberGivenForAnInputIsThatInputWhateverWritesASignalOfItsName) {
+  // The lag's input reads the signal mr_integral by default (mr writes it); held at 2, it is 2.
+  const auto d = temp_dir("held");
+  const std::string lag = write(d / "lag_on_mr.yaml",
+                                "name: lag\nlibrary: " + std::string(VMSIM_ERT_FIXTURES) +
+                                    "/libert_lag.so\nbase_step_s: 0.001\ninstance: {create: lag}\n"
+                                    "entry_points:\n  initialize: {symbol: lag_initialize, args: [instance, "
+                                    "inputs, outputs]}\n  step: {symbol: lag_step, args: [instance, inputs, "
+                                    "outputs]}\n  terminate: {symbol: lag_terminate, args: [instance]}\n"
+                                    "inputs: {fields: [{name: u, signal: mr_integral, unit: '1'}]}\n"
+                                    "outputs: {fields: [{name: y, signal: lag_y, unit: '1'}]}\n");
+  auto scenario = [&](const std::string& inputs) {
+    return write(d / "h.yaml", "scenario: h\nduration_s: 0.5\nmodel: []\ntasks:\n  - {kind: ert, config: " +
+                                   std::string(VMSIM_ERT_FIXTURES) + "/mr.yaml, inputs: {mr_rate_1ps: 1}}\n" +
+                                   "  - {kind: ert, config: " + lag + ", rate: 1000" + inputs + "}\n");
+  };
+  const Registry reg = registry_with_ert();
+  auto sim = Simulation::load(scenario(""), reg);
+  EXPECT_NE(sim->describe().find("mr_integral <- mr_integral"), std::string::npos) << sim->describe();
+  sim.reset();  // mr keeps its data in globals: one instance at a time
+  sim = Simulation::load(scenario(", inputs: {mr_integral: 2}"), reg);
+  EXPECT_NE(sim->describe().find("mr_integral = 2 (held)"), std::string::npos) << sim->describe();
+  sim->run_until(0.5);
+  EXPECT_NEAR(sim->get("lag_y"), 2.0 * (1.0 - std::pow(0.95, 500)), 1e-9) << "the lag follows the held 2";
+  EXPECT_NEAR(sim->get("mr_integral"), 0.5, 1e-3) << "while mr_integral is about 0.5";
+  sim->finish();
+}
+
+// The damped second-order response of the fixture 'swing' to a step of its command from rest.
+double swing_angle_rad(double t_s, double cmd_rad) {
+  const double w = 3.0, zeta = 0.2, wd = w * std::sqrt(1.0 - zeta * zeta);
+  return cmd_rad *
+         (1.0 - std::exp(-zeta * w * t_s) * (std::cos(wd * t_s) + zeta * w / wd * std::sin(wd * t_s)));
+}
+
+// The fixture 'tank' from empty with a constant pump flow: p = R q (1 - e^(-t / (R C))), R C = 1 s.
+double tank_pressure_Pa(double t_s, double flow_m3ps) { return 2e10 * flow_m3ps * (1.0 - std::exp(-t_s)); }
+
+TEST(ErtTiming, TheCombinedStepLeavesOde5OutputsAtTheEndOfTheStep) {
+  // After swing_step() returns, ports computed in the solver's stages hold the last stage's values,
+  // at t + h for ode5; the port computed at the major step (steps) holds the value at t.
+  auto m = load("swing");
+  const auto& cfg = m->config();
+  m->initialize();
+  m->set_input(0, 0.5);
+  const int angle = cfg.outputs.find("slew_angle_rad"), envelope = cfg.outputs.find("envelope_rad");
+  const int steps = cfg.outputs.find("steps");
+  const double h = 0.005;
+  double at_t = 0.0, at_t_plus_h = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    m->output_phase();
+    const double t = k * h;
+    EXPECT_NEAR(m->output(envelope), 0.5 * std::exp(-0.6 * (t + h)), 1e-15)
+        << "the stage's time t + h, step " << k;
+    EXPECT_EQ(m->output(steps), k) << "the major step's port";
+    at_t = std::max(at_t, std::abs(m->output(angle) - swing_angle_rad(t, 0.5)));
+    at_t_plus_h = std::max(at_t_plus_h, std::abs(m->output(angle) - swing_angle_rad(t + h, 0.5)));
+    m->update_phase();
+  }
+  std::printf(
+      "swing (ode5, 5 ms, combined step), max |angle - theta|: against theta(t) %.3g rad, "
+      "theta(t + h) %.3g rad\n",
+      at_t, at_t_plus_h);
+  EXPECT_GT(at_t, 100.0 * at_t_plus_h) << "the angle belongs to t + h";
+  EXPECT_LT(at_t_plus_h, 1e-6);
+}
+
+TEST(ErtTiming, TheCombinedStepLeavesOde3OutputsAtThreeQuartersOfTheStep) {
+  auto m = load("tank");
+  const auto& cfg = m->config();
+  m->initialize();
+  m->set_input(cfg.inputs.find("pump_flow_m3ps"), 1e-4);  // 6 L/min, 20 bar at rest [A]
+  const int p = cfg.outputs.find("tank_pressure_Pa"), sampled = cfg.outputs.find("pressure_sampled_Pa");
+  const int clock = cfg.outputs.find("clock_s"), relief = cfg.outputs.find("relief_open");
+  const double h = 0.1;
+  double ode3 = 0.0, stage_vs_t = 0.0, stage_vs_3q = 0.0;
+  for (int k = 0; k < 80; ++k) {
+    m->output_phase();
+    const double t = k * h;
+    EXPECT_NEAR(m->output(clock), t + 0.75 * h, 1e-12) << "the last stage's time, step " << k;
+    ode3 = std::max(ode3, std::abs(m->output(sampled) - tank_pressure_Pa(t, 1e-4)));
+    stage_vs_t = std::max(stage_vs_t, std::abs(m->output(p) - tank_pressure_Pa(t, 1e-4)));
+    stage_vs_3q = std::max(stage_vs_3q, std::abs(m->output(p) - tank_pressure_Pa(t + 0.75 * h, 1e-4)));
+    EXPECT_EQ(m->output(relief), m->output(sampled) > 1.8e6 ? 1.0 : 0.0) << "step " << k;
+    m->update_phase();
+  }
+  std::printf(
+      "tank (ode3, 100 ms, combined step), max error: sampled port (ode3 at t) %.3g Pa; stage port "
+      "against p(t) %.3g Pa, against p(t + 0.75 h) %.3g Pa\n",
+      ode3, stage_vs_t, stage_vs_3q);
+  EXPECT_LT(ode3, 2e-3 * 2e6) << "third order at h / tau = 0.1";
+  EXPECT_GT(ode3, 1e-9 * 2e6) << "an error this small means the test does not see the solver";
+  EXPECT_GT(stage_vs_t, 10.0 * stage_vs_3q) << "the stage port belongs to t + 0.75 h";
+}
+
+TEST(ErtTiming, StepEndPutsThePortsOfTheLastStageAtTheTimeTheyBelongTo) {
+  const auto out = temp_dir("step_end");
+  const std::string scen =
+      write(out / "s.yaml",
+            "scenario: s\nduration_s: 3\nmodel: []\ntasks:\n  - {kind: ert, config: " +
+                std::string(VMSIM_ERT_FIXTURES) +
+                "/swing.yaml, rate: 200, inputs: {slew_cmd_rad: 0.5}}\n"
+                "outputs:\n  logs: [{file: s.csv, signals: [slew_*, envelope_rad, steps], rate: 200}]\n");
+  const RunReport r = run(scen, out);
+  ASSERT_EQ(r.status, "completed") << r.failure;
+  const auto rows = read_csv(out / "s.csv");
+  ASSERT_EQ(rows.size(), 601u);
+  const int angle = column(rows[0], "slew_angle_rad"), env = column(rows[0], "envelope_rad");
+  const int steps = column(rows[0], "steps");
+  double worst = 0.0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double t = std::stod(rows[i][0]);
+    const double e = std::stod(rows[i][static_cast<std::size_t>(env)]);
+    // step_end: the row at t holds the value of t (at t = 0 what initialize() left: 0)
+    EXPECT_NEAR(e, i == 1 ? 0.0 : 0.5 * std::exp(-0.6 * t), 1e-15) << "t " << t;
+    EXPECT_EQ(std::stod(rows[i][static_cast<std::size_t>(steps)]), static_cast<double>(i - 1)) << "tick port";
+    worst = std::max(worst,
+                     std::abs(std::stod(rows[i][static_cast<std::size_t>(angle)]) - swing_angle_rad(t, 0.5)));
+  }
+  std::printf("swing logged with timing: step_end, max |angle - theta(t)| %.3g rad\n", worst);
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(ErtTiming, AnInputWrittenAtATickReachesTheModelAtItsNextRun) {
+  // The pump starts at t = 1 s (a reference at 100 Hz writes it in the tick of t = 1); the tank at
+  // 10 Hz reads it in its run at t = 1.1 s.
+  const auto out = temp_dir("input_timing");
+  const std::string scen =
+      write(out / "s.yaml",
+            "scenario: s\nduration_s: 1.5\nmodel: []\nreferences:\n  flow_m3ps: {script: [[0, 0], "
+            "[1, 1e-4]], interpolate: hold}\ntasks:\n  - {kind: ert, config: " +
+                std::string(VMSIM_ERT_FIXTURES) +
+                "/tank.yaml, rate: 10, inputs: {pump_flow_m3ps: ref.flow_m3ps}}\n"
+                "outputs:\n  logs: [{file: s.csv, signals: [ref.flow_m3ps, tank_pressure_Pa, "
+                "pressure_sampled_Pa], rate: 100}]\n");
+  const RunReport r = run(scen, out);
+  ASSERT_EQ(r.status, "completed") << r.failure;
+  const auto rows = read_csv(out / "s.csv");
+  const int ref = column(rows[0], "ref.flow_m3ps"), p = column(rows[0], "tank_pressure_Pa");
+  const int sampled = column(rows[0], "pressure_sampled_Pa");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double t = std::stod(rows[i][0]);
+    const auto at = [&](int c) { return std::stod(rows[i][static_cast<std::size_t>(c)]); };
+    EXPECT_EQ(at(ref) > 0, t >= 1.0 - 1e-9) << "t " << t;
+    // the run at 1.1 s is the first with the flow: its stages (t + 0.75 h) see it, its major step not
+    EXPECT_EQ(at(p) > 0, t >= 1.1 - 1e-9) << "t " << t;
+    EXPECT_EQ(at(sampled) > 0, t >= 1.2 - 1e-9) << "t " << t;
+  }
 }
 
 }  // namespace

@@ -5,10 +5,17 @@
  * from the documented and generated-code-visible names only (docs/ert.md, "Compatibility
  * headers"); no MathWorks file was copied. The types' layouts are private to the rtsi* macros of
  * rtw_solver.h, so any layout works as long as model code uses the macros. */
-#ifndef VMSIM_ERT_COMPAT_RTW_CONTINUOUS_H
+/* Also skipped when MathWorks' own rtw_continuous.h came first (its guard RTW_CONTINUOUS_H__), as in a
+ * folder packaged with its MathWorks headers. */
+#if !defined(VMSIM_ERT_COMPAT_RTW_CONTINUOUS_H) && !defined(RTW_CONTINUOUS_H__)
 #define VMSIM_ERT_COMPAT_RTW_CONTINUOUS_H
+#define RTW_CONTINUOUS_H__
 
-#include "rtwtypes.h"
+/* Angle brackets: the include path's first rtwtypes.h, i.e. the model folder's own when it has one
+ * (the folder comes before this one). With quotes the compiler would take the fallback next to
+ * this file first, and the model's own definitions (int64_T as long long, creal_T ...) would then
+ * meet different ones. */
+#include <rtwtypes.h>
 
 /* Whether the solver is at a major step (states accepted) or evaluating a stage (minor step). */
 typedef enum { MINOR_TIME_STEP, MAJOR_TIME_STEP } SimTimeStep;
@@ -24,4 +31,4 @@ typedef struct RTWRTModelMethodsInfo_tag {
   void* rtModelPtr;
 } RTWRTModelMethodsInfo;
 
-#endif /* VMSIM_ERT_COMPAT_RTW_CONTINUOUS_H */
+#endif /* !VMSIM_ERT_COMPAT_RTW_CONTINUOUS_H && !RTW_CONTINUOUS_H__ */

@@ -7,10 +7,13 @@
  * stored time pointer); no MathWorks file was copied. It is a superset covering the names seen in
  * code from R2014b on (docs/ert.md lists them); a name missing here shows up as an implicit
  * function declaration, which vmsim's model builds treat as an error. */
-#ifndef VMSIM_ERT_COMPAT_RTW_SOLVER_H
+/* Also skipped when MathWorks' own rtw_solver.h came first (its guard RTW_SOLVER_H__). */
+#if !defined(VMSIM_ERT_COMPAT_RTW_SOLVER_H) && !defined(RTW_SOLVER_H__)
 #define VMSIM_ERT_COMPAT_RTW_SOLVER_H
+#define RTW_SOLVER_H__
 
-#include "rtw_continuous.h"
+/* Angle brackets: the include path's first one (see rtw_continuous.h). */
+#include <rtw_continuous.h>
 
 typedef struct RTWSolverInfo_tag {
   void* rtModelPtr;
@@ -47,6 +50,9 @@ typedef struct RTWSolverInfo_tag {
   int_T* massMatrixJc;
   real_T* massMatrixPr;
 } RTWSolverInfo;
+
+/* The name simstruc.h (models with non-inlined S-functions) gives the same solver information. */
+typedef RTWSolverInfo ssSolverInfo;
 
 /* the model and the solver's own data */
 #define rtsiSetRTModelPtr(S, rtm) ((S)->rtModelPtr = (void*)(rtm))
@@ -138,4 +144,4 @@ typedef struct RTWSolverInfo_tag {
 #define rtsiSetSolverMassMatrixPr(S, pr) ((S)->massMatrixPr = (pr))
 #define rtsiGetSolverMassMatrixPr(S) ((S)->massMatrixPr)
 
-#endif /* VMSIM_ERT_COMPAT_RTW_SOLVER_H */
+#endif /* !VMSIM_ERT_COMPAT_RTW_SOLVER_H && !RTW_SOLVER_H__ */

@@ -3,10 +3,16 @@
  * Written from the documented type names (Embedded Coder "rtwtypes.h" data type reference); no
  * MathWorks file was copied. Embedded Coder normally generates rtwtypes.h next to model.c; since
  * R2023a it can omit it ("Use C data types with fixed-width integers"). A model folder's own
- * rtwtypes.h wins over this one: #include "rtwtypes.h" searches the including file's folder first.
+ * rtwtypes.h wins over this one: the model's files include it from their own folder, vmsim's
+ * compat headers with angle brackets (the include path's first one, and the model's folder comes
+ * before this one). Should a model's own one be processed before this file anyway, its guard
+ * (RTWTYPES_H, or __RTWTYPES_H__ in older releases) keeps this one out, and this file sets both,
+ * so one set of definitions is ever seen.
  * Assumes an LP64 or ILP32 target with IEEE-754 float/double (every vmsim target). */
-#ifndef VMSIM_ERT_COMPAT_RTWTYPES_H
+#if !defined(VMSIM_ERT_COMPAT_RTWTYPES_H) && !defined(RTWTYPES_H) && !defined(__RTWTYPES_H__)
 #define VMSIM_ERT_COMPAT_RTWTYPES_H
+#define RTWTYPES_H
+#define __RTWTYPES_H__
 
 #include <stddef.h>
 #include <stdint.h>
@@ -68,4 +74,4 @@ typedef struct {
 #define MIN_int64_T ((int64_T)(-9223372036854775807LL - 1LL))
 #define MAX_uint64_T ((uint64_T)(0xFFFFFFFFFFFFFFFFULL))
 
-#endif /* VMSIM_ERT_COMPAT_RTWTYPES_H */
+#endif /* !VMSIM_ERT_COMPAT_RTWTYPES_H && !RTWTYPES_H && !__RTWTYPES_H__ */
