@@ -1,12 +1,16 @@
 # Embedded Coder (ERT) models in the runtime (issue 9, docs/ert.md): the adapter that loads a
 # model's shared library (dlopen RTLD_LOCAL) and calls its entry points as its YAML config
-# describes them (libffi), the scenario task kind `ert`, and the compat headers in compat/.
+# describes them (libffi), the scenario task kind `ert`, `vmsim ert init` (which reads a generated
+# folder with c_decls and builds it), and the compat headers in compat/.
 find_library(VMSIM_FFI_LIBRARY ffi REQUIRED)
 find_path(VMSIM_FFI_INCLUDE ffi.h PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE} REQUIRED)
 
-add_library(vmsim_ert STATIC ert_config.cpp ert_model.cpp ert_task.cpp extension.cpp)
+add_library(vmsim_ert STATIC ert_config.cpp ert_model.cpp ert_task.cpp ert_init.cpp c_decls.cpp extension.cpp)
 target_include_directories(vmsim_ert PRIVATE ${VMSIM_FFI_INCLUDE})
-target_link_libraries(vmsim_ert PUBLIC vmsim_runtime PRIVATE ${VMSIM_FFI_LIBRARY} ${CMAKE_DL_LIBS} vmsim_warnings)
+# `vmsim ert init` builds models against the compat headers of this source tree.
+target_compile_definitions(vmsim_ert PRIVATE VMSIM_ERT_COMPAT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/compat")
+target_link_libraries(vmsim_ert PUBLIC vmsim_runtime PRIVATE ${VMSIM_FFI_LIBRARY} ${CMAKE_DL_LIBS} CLI11::CLI11
+                      vmsim_warnings)
 vmsim_add_extension(NAME ert TARGET vmsim_ert)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/VmsimErtModel.cmake)
