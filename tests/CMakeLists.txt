@@ -2,7 +2,18 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
-# One test binary per folder of unit, physics and integration tests.
+# The label `threads` marks the tests that start threads (the loop, log writers, DDS, the run's
+# monitor, the evdev helper, the viewer's feed): the tsan test preset runs those under
+# ThreadSanitizer. The target `threads_tests` builds what they run (the tsan build preset builds
+# only that): vmsim_threads_targets(<target>...) adds to it.
+add_custom_target(threads_tests)
+function(vmsim_threads_targets)
+  add_dependencies(threads_tests ${ARGN})
+endfunction()
+
+# One test binary per folder of unit, physics and integration tests. LABELS may be several
+# ("runtime;threads"): gtest_discover_tests() cannot pass a list-valued property, so the labels are
+# set on the discovered tests by an include file that CTest reads after the discovered list.
 function(vmsim_add_gtest name)
   cmake_parse_arguments(A "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${A_SOURCES})
@@ -11,7 +22,14 @@ function(vmsim_add_gtest name)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 600)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${A_TIMEOUT} LABELS "${A_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_list PROPERTIES TIMEOUT ${A_TIMEOUT})
+  set(labels_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${labels_file}
+    "if(DEFINED ${name}_list)\n  set_tests_properties(\${${name}_list} PROPERTIES LABELS \"${A_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${labels_file})
+  if("threads" IN_LIST A_LABELS)
+    vmsim_threads_targets(${name})
+  endif()
 endfunction()
 
 vmsim_add_gtest(unit_tests SOURCES
@@ -38,6 +56,11 @@ foreach(area runtime hal dds control plant integration ert viewer)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# ThreadSanitizer builds (the tsan preset): the check that the suppressions leave our code checked.
+if(VMSIM_SANITIZE MATCHES "thread")
+  add_subdirectory(tsan)
+endif()
 
 # The generator: drift of generated/ against codegen_in/, under two hash seeds (determinism).
 if(VMSIM_PYTHON)
@@ -89,14 +112,29 @@ endif()
 
 # Golden baselines: every shipped scenario's SIL logs, byte for byte (tests/golden/golden.py).
 # `cmake --build <dir> --target update_golden` rewrites them after a change of behaviour on purpose.
+# The baselines hold what one build computes: floating point differs at rounding level with another
+# compiler, other flags for the generated code or sanitizer instrumentation. A build of another
+# flavour reports the check as skipped, saying which flavour the baselines need.
+if(VMSIM_HOST_HAS_X86_64_V3 AND VMSIM_GENERATED_ARCH STREQUAL "auto")
+  set(_vmsim_arch "x86-64-v3")
+else()
+  set(_vmsim_arch "${VMSIM_GENERATED_ARCH}")
+endif()
+set(_vmsim_sanitize "${VMSIM_SANITIZE}")
+if(NOT _vmsim_sanitize)
+  set(_vmsim_sanitize "none")
+endif()
+set(VMSIM_BUILD_FLAVOR
+    "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_BUILD_TYPE}, generated code ${_vmsim_arch}, sanitizers ${_vmsim_sanitize}")
 if(VMSIM_PYTHON)
   file(GLOB _vmsim_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
   foreach(scenario IN LISTS _vmsim_scenarios)
     get_filename_component(name ${scenario} NAME_WE)
     add_test(NAME golden.${name}
-      COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check --vmsim $<TARGET_FILE:vmsim> ${scenario}
+      COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py check --vmsim $<TARGET_FILE:vmsim>
+              --flavor "${VMSIM_BUILD_FLAVOR}" ${scenario}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(golden.${name} PROPERTIES LABELS golden TIMEOUT 900)
+    set_tests_properties(golden.${name} PROPERTIES LABELS golden TIMEOUT 900 SKIP_RETURN_CODE 77)
     add_test(NAME resume.${name}
       COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py resume --vmsim $<TARGET_FILE:vmsim> ${scenario}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -104,6 +142,7 @@ if(VMSIM_PYTHON)
   endforeach()
   add_custom_target(update_golden
     COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.py update --vmsim $<TARGET_FILE:vmsim>
+            --flavor "${VMSIM_BUILD_FLAVOR}"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DEPENDS vmsim
     COMMENT "Rewriting the golden baselines in tests/golden/ from the shipped scenarios"
