@@ -238,6 +238,13 @@ std::string yaml_string(const std::string& s) {
   return q + "\"";
 }
 
+// When the last stage of a fixed-step solver that runs the output code falls in its step.
+std::string stage_time(const std::string& solver) {
+  if (solver == "ode3") return "t + 0.75 h";
+  if (solver == "ode2" || solver == "ode4" || solver == "ode5" || solver == "ode8") return "t + h";
+  return "within the step";
+}
+
 class Reader {
  public:
   Reader(const InitOptions& o, InitResult& res) : o_(o), res_(res) {}
@@ -263,7 +270,8 @@ class Reader {
     if (dir_.has_filename() == false) dir_ = dir_.parent_path();
     if (!fs::is_directory(dir_, ec))
       throw InitRefusal(o_.dir + ": no such folder (give the generated folder, model_ert_rtw)");
-    if (fs::exists(dir_ / "defines.txt")) defines_ = read_defines(dir_ / "defines.txt");
+    has_defines_txt_ = fs::exists(dir_ / "defines.txt");
+    if (has_defines_txt_) defines_ = read_defines(dir_ / "defines.txt");
     for (const auto& d : o_.defines) defines_.push_back(d);
     model_ = o_.model.empty() ? define_value(defines_, "MODEL") : o_.model;
     if (model_.empty()) {
@@ -330,8 +338,10 @@ class Reader {
     if (cc.empty()) cc = "cc";
     cc_ = words(cc);
     if (!defines_.empty())
-      res_.notes.push_back("defines (defines.txt" + std::string(o_.defines.empty() ? "" : " and -D") +
-                           "): " + std::to_string(defines_.size()) + " -D flags");
+      res_.notes.push_back("defines (" + std::string(has_defines_txt_ ? "defines.txt" : "") +
+                           (has_defines_txt_ && !o_.defines.empty() ? " and " : "") +
+                           (o_.defines.empty() ? "" : "-D") + "): " + std::to_string(defines_.size()) +
+                           " -D flags");
   }
 
   Ran compiler(std::vector<std::string> args) const {
@@ -743,12 +753,12 @@ class Reader {
         for (const auto& p : stage_ports_) list += (list.empty() ? "" : ", ") + p;
         res_.checks.push_back(
             "outputs computed in the solver's stages too (" + list +
-            "): with the combined step they hold the "
-            "values of the " +
-            solver_ +
-            " solver's last stage when the step returns, not those of the tick; "
-            "`timing: step_end` puts them on the bus at the time they belong to, or generate the code with "
-            "\"Single output/update function\" off (docs/ert.md, \"Timing\")");
+            "): with the combined step they hold "
+            "the values of the " +
+            solver_ + " solver's last stage when the step returns (" + stage_time(solver_) +
+            "), not those of the tick, so they are marked timing: step_end (on the bus one step later, at "
+            "the time they belong to); for outputs of the tick's time generate the code with \"Single "
+            "output/update function\" off (docs/ert.md, \"Timing\")");
       }
     }
   }
@@ -924,11 +934,11 @@ class Reader {
     std::string s = "    - {name: " + f.name + ", type: " + f.type + ", unit: \"1\"";
     const bool stage =
         output && std::find(stage_ports_.begin(), stage_ports_.end(), f.name) != stage_ports_.end();
-    if (stage) s += ", timing: tick";
+    if (stage) s += ", timing: step_end";
     s += "}";
     std::string comment = "  # CHECK unit";
     if (!f.comment.empty()) comment += "; " + f.comment;
-    if (stage) comment += "; computed in the solver's stages (step_end?)";
+    if (stage) comment += "; computed in the solver's stages too";
     return s + comment + "\n";
   }
 
@@ -1040,6 +1050,7 @@ class Reader {
   std::vector<EntryOut> steps_;
   std::vector<double> periods_;
   std::string create_, u_symbol_, y_symbol_, y_param_, interface_, shape_, solver_;
+  bool has_defines_txt_ = false;
   bool in_by_arg_ = false, out_by_arg_ = false, custom_args_ = false, combined_ = false, tid_step_ = false;
   std::vector<FieldOut> inputs_, outputs_, in_args_, out_args_;
   std::vector<std::string> stage_ports_;

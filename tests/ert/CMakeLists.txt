@@ -79,3 +79,14 @@ set_tests_properties(ert.library_path PROPERTIES LABELS ert TIMEOUT 120)
 add_test(NAME ert.cli_validate_wiring COMMAND $<TARGET_FILE:vmsim> validate -v ${fx_out}/ert_demo.yaml)
 set_tests_properties(ert.cli_validate_wiring PROPERTIES LABELS ert TIMEOUT 120
   PASS_REGULAR_EXPRESSION "model lag_b \\(Embedded Coder, [^)]*libert_lag.so\\): solver discrete compiled in, step 0.001 s, 1 step\\(s\\) per tick, 1 rate\\(s\\)\n  b.lag_u <- a.lag_y\n")
+
+# `vmsim ert init` on every fixture (init, validate, run of its starter scenario), the CMake
+# helper's and docs/ert.md's gcc line's libraries, each run's log equal to the fixture's example
+# main; the C++ class fixture refused.
+if(VMSIM_PYTHON)
+  add_test(NAME ert.init COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/init_test.py --vmsim $<TARGET_FILE:vmsim>
+           --source ${PROJECT_SOURCE_DIR} --fixtures ${fx_out} --work ${CMAKE_CURRENT_BINARY_DIR}/init_test)
+  set_tests_properties(ert.init PROPERTIES LABELS ert TIMEOUT 600 ENVIRONMENT "CC=${CMAKE_C_COMPILER}")
+else()
+  message(WARNING "python3 not found: the test ert.init (vmsim ert init on every fixture) is not built")
+endif()
