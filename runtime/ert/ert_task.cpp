@@ -194,7 +194,7 @@ std::string ErtTask::wiring() const {
 Schema ert_task_schema() {
   Schema s("an Embedded Coder model from its own shared library, described by a model YAML (docs/ert.md)");
   s.key("config").string().required().doc(
-      "the model YAML (entry points, fields, base step), relative to the scenario");
+      "the model YAML (entry points, fields, base step), relative to the scenario's folder");
   s.key("name").string().doc("the task's name (default: the model's name)");
   s.key("prefix").string().def("").doc("prefix of its signals on the bus, e.g. ctrl. for ctrl.<output>");
   s.key("inputs")

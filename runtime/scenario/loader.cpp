@@ -39,7 +39,9 @@ const Schema& realtime_schema() {
 const Schema& outputs_schema() {
   static const Schema s = [] {
     Schema k("where a run writes");
-    k.key("folder").string().doc("output folder (default out/<scenario>); logs and summary.json go there");
+    k.key("folder").string().doc(
+        "output folder, relative to the working directory (default out/<scenario>); logs and summary.json go "
+        "there");
     k.key("summary").boolean().def(true).doc("write summary.json at the end");
     k.key("logs").custom("a list of logs (`vmsim schema csv`)").doc("the logs, each an observer task");
     return k;

@@ -48,6 +48,14 @@ FIXTURES = {
              ["gain.c", SHARED + "/rt_nonfinite.c"], "gain_initialize gain_custom", "gain.yaml"),
 }
 REFUSED = {"integ": ("C++ class interface", "vmsim_ert_bridge.h")}
+# Shapes init does not handle, made from a fixture by one edit of its header: (fixture, header, the
+# line, its replacement, words of the message)
+EDITED = {
+    "swing_int64": ("swing", "swing.h", "real_T slew_cmd_rad;", "int64_T slew_cmd_rad;",
+                    ["input field 'slew_cmd_rad'", "int64_T", "convert it in the model"]),
+    "tank_bus": ("tank", "tank.h", "real_T pump_flow_m3ps;", "creal_T pump_flow_m3ps;",
+                 ["input field 'pump_flow_m3ps'", "structure (a bus port)"]),
+}
 
 failures = []
 
@@ -248,6 +256,29 @@ def check_refused(name, vmsim, source, work_root):
         print("%s: refused: %s" % (name, r.stderr.strip().splitlines()[0][:160]), flush=True)
 
 
+def check_edited(name, vmsim, source, work_root):
+    fixture, header, line, new, words = EDITED[name]
+    work = os.path.join(work_root, name)
+    shutil.rmtree(work, ignore_errors=True)
+    fx = os.path.join(work, fixture + "_ert_rtw")
+    shutil.copytree(os.path.join(source, "tests", "ert", "fixtures", fixture), fx)
+    path = os.path.join(fx, header)
+    text = open(path).read()
+    if line not in text:
+        fail(name, "%s has no line %r" % (header, line))
+        return
+    open(path, "w").write(text.replace(line, new))
+    r = run([vmsim, "ert", "init", fx])
+    missing = [w for w in words if w not in r.stderr]
+    if r.returncode != 2 or missing:
+        fail(name, "vmsim ert init should refuse it (exit 2, naming %s); exit %d:\n%s%s"
+             % (missing, r.returncode, r.stdout, r.stderr))
+    elif os.path.exists(os.path.join(fx, fixture + ".yaml")):
+        fail(name, "refused, but wrote %s.yaml" % fixture)
+    else:
+        print("%s: refused: %s" % (name, r.stderr.strip().splitlines()[0][:200]), flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--vmsim", required=True)
@@ -256,10 +287,12 @@ def main():
     ap.add_argument("--work", required=True)
     ap.add_argument("names", nargs="*")
     a = ap.parse_args()
-    names = a.names or list(FIXTURES) + list(REFUSED)
+    names = a.names or list(FIXTURES) + list(REFUSED) + list(EDITED)
     for n in names:
         if n in REFUSED:
             check_refused(n, a.vmsim, a.source, a.work)
+        elif n in EDITED:
+            check_edited(n, a.vmsim, a.source, a.work)
         elif n in FIXTURES:
             check_fixture(n, a.vmsim, a.source, a.fixtures, a.work)
         else:
