@@ -355,7 +355,8 @@ class Parser {
     if (eat(";")) return true;
     if (at("_Static_assert") || at("__asm__") || at("asm")) return false;
     const int file = t_[i_].file;
-    const bool keep = file >= 0 && static_cast<std::size_t>(file) < keep_.size() && keep_[file];
+    const bool keep =
+        file >= 0 && static_cast<std::size_t>(file) < keep_.size() && keep_[static_cast<std::size_t>(file)];
     Type base;
     bool is_typedef = false, is_extern = false;
     for (std::size_t k = i_; k < t_.size() && k < i_ + 4; ++k)

@@ -380,6 +380,11 @@ class Reader {
   // A scalar config type of a field or argument, or a refusal naming it.
   std::string scalar(const c::Type& t, const std::string& what) const {
     const c::Resolved r = resolve(t);
+    const bool complex = !r.names.empty() && r.names.front().rfind("creal", 0) == 0;
+    if (r.kind == c::Resolved::Kind::kStruct && complex)
+      refuse(what + " is complex (" + r.names.front() +
+             "): vmsim takes real scalar ports (docs/ert.md, \"Limits\"); split it into its real and "
+             "imaginary parts in the model (Complex to Real-Imag)");
     if (r.kind == c::Resolved::Kind::kStruct)
       refuse(what +
              " is a structure (a bus port): vmsim takes scalar ports (docs/ert.md, \"Limits\"); make "

@@ -49,7 +49,7 @@ endforeach()
 configure_file(${fx}/mr/model_tid.yaml ${fx_out}/mr_tid.yaml COPYONLY)
 add_custom_target(ert_fixtures DEPENDS ${ert_fixture_targets})
 
-vmsim_add_gtest(ert_tests SOURCES ert_test.cpp LIBS vmsim_ert LABELS ert)
+vmsim_add_gtest(ert_tests SOURCES ert_test.cpp c_decls_test.cpp LIBS vmsim_ert LABELS ert)
 target_compile_definitions(ert_tests PRIVATE VMSIM_ERT_FIXTURES="${fx_out}")
 add_dependencies(ert_tests ert_fixtures)
 

@@ -53,7 +53,9 @@ REFUSED = {"integ": ("C++ class interface", "vmsim_ert_bridge.h")}
 EDITED = {
     "swing_int64": ("swing", "swing.h", "real_T slew_cmd_rad;", "int64_T slew_cmd_rad;",
                     ["input field 'slew_cmd_rad'", "int64_T", "convert it in the model"]),
-    "tank_bus": ("tank", "tank.h", "real_T pump_flow_m3ps;", "creal_T pump_flow_m3ps;",
+    "swing_complex": ("swing", "swing.h", "real_T slew_angle_rad;", "creal_T slew_angle_rad;",
+                      ["output field 'slew_angle_rad'", "complex (creal_T)"]),
+    "tank_bus": ("tank", "tank.h", "real_T pump_flow_m3ps;", "struct { real_T q; real_T p; } pump_flow_m3ps;",
                  ["input field 'pump_flow_m3ps'", "structure (a bus port)"]),
 }
 
@@ -94,7 +96,8 @@ def doc_gcc_block(source):
 def main_loop(name, fx, cflags, sources, steps, args, work):
     """The example main compiled with the model's sources: its rows of outputs."""
     exe = os.path.join(work, "ert_main")
-    r = run(["cc", "-O2"] + cflags + sources + [os.path.join(fx, "ert_main.c"), "-o", exe, "-lm"])
+    cc = os.environ.get("CC", "cc").split()  # the compiler init builds with
+    r = run(cc + ["-O2"] + cflags + sources + [os.path.join(fx, "ert_main.c"), "-o", exe, "-lm"])
     if r.returncode != 0:
         fail(name, "building ert_main.c failed:\n" + r.stderr)
         return None
