@@ -11,6 +11,11 @@ target_include_directories(vmsim_ert PRIVATE ${VMSIM_FFI_INCLUDE})
 target_compile_definitions(vmsim_ert PRIVATE VMSIM_ERT_COMPAT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/compat")
 target_link_libraries(vmsim_ert PUBLIC vmsim_runtime PRIVATE ${VMSIM_FFI_LIBRARY} ${CMAKE_DL_LIBS} CLI11::CLI11
                       vmsim_warnings)
+# GCC 12 under -fsanitize warns about std::regex's own internals (-Wmaybe-uninitialized inside
+# libstdc++'s std::function, a false positive); ert_init reads generated C with std::regex.
+if(VMSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(ert_init.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 vmsim_add_extension(NAME ert TARGET vmsim_ert)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/VmsimErtModel.cmake)
