@@ -27,10 +27,19 @@ struct PathStep {
   long index = -1;
 };
 
-std::vector<PathStep> parse_key_path(const std::string& key, const std::string& origin) {
+// An error in a --set assignment itself (not in a value the schema checks).
+[[noreturn]] void override_error(const std::string& file, const std::string& origin, std::string why) {
+  ConfigError::Place p;
+  p.file = file;
+  p.origin = origin;
+  throw ConfigError(std::move(p), std::move(why));
+}
+
+std::vector<PathStep> parse_key_path(const std::string& key, const std::string& file,
+                                     const std::string& origin) {
   std::vector<PathStep> steps;
   size_t i = 0;
-  auto bad = [&](const std::string& why) { throw ConfigError(origin + ": " + why); };
+  auto bad = [&](const std::string& why) { override_error(file, origin, why); };
   while (i < key.size()) {
     if (key[i] == '[') {
       const size_t close = key.find(']', i);
@@ -59,19 +68,19 @@ std::vector<PathStep> parse_key_path(const std::string& key, const std::string& 
 }
 
 // Applies one KEY=VALUE to the document; returns the node that now holds VALUE.
-YAML::Node apply_override(YAML::Node root, const std::string& assignment) {
+YAML::Node apply_override(YAML::Node root, const std::string& assignment, const std::string& file) {
   const std::string origin = "--set " + assignment;
   const size_t eq = assignment.find('=');
-  if (eq == std::string::npos) throw ConfigError(origin + ": expected KEY=VALUE");
+  if (eq == std::string::npos) override_error(file, origin, "expected KEY=VALUE");
   const std::string key = assignment.substr(0, eq);
-  const std::vector<PathStep> steps = parse_key_path(key, origin);
+  const std::vector<PathStep> steps = parse_key_path(key, file, origin);
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw ConfigError(origin + ": the value is not valid YAML: " + e.msg);
+    override_error(file, origin, "the value is not valid YAML: " + e.msg);
   }
-  if (!value.IsDefined() || value.IsNull()) throw ConfigError(origin + ": no value after '='");
+  if (!value.IsDefined() || value.IsNull()) override_error(file, origin, "no value after '='");
   YAML::Node cur = root;
   std::string path;
   for (size_t s = 0; s < steps.size(); ++s) {
@@ -79,12 +88,14 @@ YAML::Node apply_override(YAML::Node root, const std::string& assignment) {
     const bool last = s + 1 == steps.size();
     if (st.index >= 0) {
       if (!cur.IsSequence()) {
-        throw ConfigError(origin + ": " + (path.empty() ? "the top level" : path) +
-                          " is not a list, so it has no item [" + std::to_string(st.index) + "]");
+        override_error(file, origin,
+                       (path.empty() ? "the top level" : path) + " is not a list, so it has no item [" +
+                           std::to_string(st.index) + "]");
       }
       if (static_cast<size_t>(st.index) >= cur.size()) {
-        throw ConfigError(origin + ": " + path + " has " + std::to_string(cur.size()) + " item(s); [" +
-                          std::to_string(st.index) + "] is not one of them");
+        override_error(file, origin,
+                       path + " has " + std::to_string(cur.size()) + " item(s); [" +
+                           std::to_string(st.index) + "] is not one of them");
       }
       path += "[" + std::to_string(st.index) + "]";
       if (last) {
@@ -96,9 +107,10 @@ YAML::Node apply_override(YAML::Node root, const std::string& assignment) {
     }
     if (cur.IsNull() || !cur.IsDefined()) cur = YAML::Node(YAML::NodeType::Map);
     if (!cur.IsMap()) {
-      throw ConfigError(origin + ": " + (path.empty() ? "the top level" : path) + " is " +
-                        (cur.IsSequence() ? "a list (give an index, e.g. " + path + "[0])" : "not a map") +
-                        ", so it has no key '" + st.key + "'");
+      override_error(file, origin,
+                     (path.empty() ? "the top level" : path) + " is " +
+                         (cur.IsSequence() ? "a list (give an index, e.g. " + path + "[0])" : "not a map") +
+                         ", so it has no key '" + st.key + "'");
     }
     path += (path.empty() ? "" : ".") + st.key;
     if (last) {
@@ -127,14 +139,17 @@ ConfigNode ConfigNode::parse_string(const std::string& text, const std::string& 
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    std::ostringstream os;
-    os << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax error: " << e.msg;
-    throw ConfigError(os.str());
+    ConfigError::Place p;
+    p.file = name;
+    p.has_position = true;
+    p.line = e.mark.line + 1;
+    p.column = e.mark.column + 1;
+    throw ConfigError(std::move(p), "YAML syntax error: " + e.msg);
   }
   auto applied = std::make_shared<Overrides>();
   for (const auto& a : overrides) {
-    if (!root.IsMap()) throw ConfigError("--set " + a + ": " + name + " is not a map of keys");
-    applied->push_back({apply_override(root, a), "--set " + a});
+    if (!root.IsMap()) override_error(name, "--set " + a, name + " is not a map of keys");
+    applied->push_back({apply_override(root, a, name), "--set " + a});
   }
   YAML::Mark m = root.Mark();
   if (m.line < 0) m = YAML::Mark();
@@ -145,24 +160,60 @@ ConfigNode ConfigNode::parse_string(const std::string& text, const std::string& 
 
 ConfigNode ConfigNode::parse_file(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream f(path);
-  if (!f) throw ConfigError(path + ": cannot open the file");
+  if (!f) {
+    ConfigError::Place p;
+    p.file = path;
+    throw ConfigError(std::move(p), "cannot open the file");
+  }
   std::stringstream ss;
   ss << f.rdbuf();
   return parse_string(ss.str(), path, overrides);
 }
 
-std::string ConfigNode::where() const {
+ConfigError::ConfigError(Place place, std::string message)
+    : std::runtime_error(format_place(place) + ": " + message),
+      place_(std::move(place)),
+      message_(std::move(message)) {}
+
+ConfigError::ConfigError(const std::string& what) : std::runtime_error(what), message_(what) {}
+
+std::string ConfigError::format_place(const Place& p) {
   std::ostringstream os;
-  if (!origin_.empty()) {
-    os << origin_ << ": " << (path_.empty() ? "(top level)" : path_);
-    return os.str();
+  if (!p.origin.empty()) {
+    os << p.origin;
+  } else {
+    os << p.file;
+    if (p.has_position) os << ":" << p.line << ":" << p.column;
   }
-  os << file_ << ":" << mark_.line + 1 << ":" << mark_.column + 1 << ": "
-     << (path_.empty() ? "(top level)" : path_);
+  if (p.key) os << ": " << (p.key->empty() ? "(top level)" : *p.key);
   return os.str();
 }
 
-void ConfigNode::fail(const std::string& message) const { throw ConfigError(where() + ": " + message); }
+namespace {
+
+ConfigError::Place place_of(const std::string& file, const std::string& path, const YAML::Mark& mark,
+                            const std::string& origin) {
+  ConfigError::Place p;
+  p.file = file;
+  p.key = path;
+  p.origin = origin;
+  if (origin.empty()) {
+    p.has_position = true;
+    p.line = mark.line + 1;
+    p.column = mark.column + 1;
+  }
+  return p;
+}
+
+}  // namespace
+
+std::string ConfigNode::where() const {
+  return ConfigError::format_place(place_of(file_, path_, mark_, origin_));
+}
+
+void ConfigNode::fail(const std::string& message) const {
+  throw ConfigError(place_of(file_, path_, mark_, origin_), message);
+}
 
 std::string ConfigNode::kind() const {
   if (!node_.IsDefined() || node_.IsNull()) return "nothing";

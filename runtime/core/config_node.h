@@ -18,10 +18,44 @@
 namespace vmsim {
 
 /// A configuration error. what() is "FILE:LINE:COLUMN: KEY.PATH: message" (or "--set KEY=VALUE:
-/// KEY.PATH: message" for a value given on the command line).
+/// KEY.PATH: message" for a value given on the command line); its parts are also fields, for
+/// programs that report errors in their own form (the Python module's ScenarioError).
 class ConfigError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// Where the fault is. A part that is not known stays empty (no position, no key path).
+  struct Place {
+    std::string file;                ///< the file read (for a --set value: the file it applies to)
+    bool has_position = false;       ///< line and column are known
+    int line = 0;                    ///< 1-based
+    int column = 0;                  ///< 1-based
+    std::optional<std::string> key;  ///< the key path ("" the top level), when the fault has one
+    std::string origin;              ///< "--set KEY=VALUE" for a value given as an override, else empty
+  };
+
+  /// An error at a place: what() is built from it as described above.
+  ConfigError(Place place, std::string message);
+  /// An error with a text of its own (no parts known but the message, which is the whole text).
+  explicit ConfigError(const std::string& what);
+
+  const Place& place() const noexcept { return place_; }
+  const std::string& file() const noexcept { return place_.file; }
+  /// 0 when has_position() is false.
+  int line() const noexcept { return place_.line; }
+  int column() const noexcept { return place_.column; }
+  bool has_position() const noexcept { return place_.has_position; }
+  /// The key path, or nullptr when the fault has none.
+  const std::string* key() const noexcept { return place_.key ? &*place_.key : nullptr; }
+  const std::string& origin() const noexcept { return place_.origin; }
+  /// The text after the place: what is wrong.
+  const std::string& message() const noexcept { return message_; }
+
+  /// "FILE:LINE:COLUMN: KEY.PATH" of a place, as what() starts ("--set KEY=VALUE: KEY.PATH" for an
+  /// override; parts that are unknown are left out).
+  static std::string format_place(const Place& place);
+
+ private:
+  Place place_;
+  std::string message_;
 };
 
 /// One node of a YAML document with its file and key path. Reading a key marks it known; done()

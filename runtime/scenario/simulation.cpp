@@ -60,7 +60,9 @@ std::unique_ptr<Simulation> Simulation::load(const ConfigNode& root, const Regis
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
-    throw ConfigError(root.file() + ": " + e.what());
+    ConfigError::Place where;
+    where.file = root.file();
+    throw ConfigError(std::move(where), e.what());
   }
   return sim;
 }

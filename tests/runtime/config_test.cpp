@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "runtime/blocks/builtin.h"
@@ -159,6 +160,65 @@ TEST(ScenarioSchema, SyntaxErrorsAndDuplicateKeys) {
   EXPECT_ERROR("scenario: t\nduration_s: [1\n", "s.yaml:3:1: YAML syntax error");
   EXPECT_ERROR("scenario: t\nduration_s: 1\nduration_s: 2\nmodel: {name: vehicle}\n",
                "s.yaml:3:1: duration_s: duplicate key 'duration_s'");
+}
+
+// The parts of an error as fields, for programs that report in their own form (Python's
+// ScenarioError): the same as what() says, which stays as it was.
+ConfigError error_from(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no ConfigError";
+  return ConfigError("none");
+}
+
+TEST(ScenarioSchema, ErrorsCarryFileLineColumnKeyAndMessage) {
+  const auto dir = test::temp_dir("config_fields");
+  const std::string file = test::write_file(
+      dir / "s.yaml", "scenario: t\nduration_s: 1\nmodel:\n  name: vehicle\n  solver: {substeps: -1}\n");
+  const ConfigError e = error_from([&] { Simulation::load(file, default_registry()); });
+  EXPECT_EQ(e.file(), file);
+  EXPECT_TRUE(e.has_position());
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.column(), 22);
+  ASSERT_NE(e.key(), nullptr);
+  EXPECT_EQ(*e.key(), "model.solver.substeps");
+  EXPECT_EQ(e.message(), "-1 is out of range: must be in [1, 1000]");
+  EXPECT_TRUE(e.origin().empty());
+  EXPECT_EQ(std::string(e.what()), file + ":5:22: model.solver.substeps: " + e.message());
+
+  // A value given as an override: its origin instead of a position.
+  ScenarioOverrides ov;
+  ov.set = {"model.solver.substeps=0"};
+  const std::string good = test::write_file(dir / "g.yaml", kBase);
+  const ConfigError o = error_from([&] { Simulation::load(good, default_registry(), ov); });
+  EXPECT_EQ(o.origin(), "--set model.solver.substeps=0");
+  EXPECT_FALSE(o.has_position());
+  EXPECT_EQ(o.file(), good);
+  ASSERT_NE(o.key(), nullptr);
+  EXPECT_EQ(*o.key(), "model.solver.substeps");
+  EXPECT_EQ(std::string(o.what()), "--set model.solver.substeps=0: model.solver.substeps: " + o.message());
+
+  // A syntax error has a position and no key; a missing file neither.
+  const std::string bad = test::write_file(dir / "b.yaml", "scenario: t\nduration_s: [1\n");
+  const ConfigError y = error_from([&] { Simulation::load(bad, default_registry()); });
+  EXPECT_TRUE(y.has_position());
+  EXPECT_EQ(y.line(), 3);
+  EXPECT_EQ(y.key(), nullptr);
+  EXPECT_EQ(std::string(y.what()), bad + ":3:1: " + y.message());
+  const ConfigError m =
+      error_from([&] { Simulation::load((dir / "none.yaml").string(), default_registry()); });
+  EXPECT_FALSE(m.has_position());
+  EXPECT_EQ(m.key(), nullptr);
+  EXPECT_EQ(m.message(), "cannot open the file");
+  EXPECT_EQ(std::string(m.what()), (dir / "none.yaml").string() + ": cannot open the file");
+  // An assignment that is not one names itself.
+  const ConfigError a = error_from([&] { ConfigNode::parse_string("a: 1", "f.yaml", {"a"}); });
+  EXPECT_EQ(a.origin(), "--set a");
+  EXPECT_EQ(a.message(), "expected KEY=VALUE");
+  EXPECT_EQ(std::string(a.what()), "--set a: expected KEY=VALUE");
 }
 
 // A kind registered by another library: its own keys, checked strictly after its factory returns.
