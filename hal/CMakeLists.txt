@@ -31,7 +31,12 @@ target_link_libraries(vmsim_hal
   PUBLIC vmsim_hal_interface vmsim_hal_replay PkgConfig::LIBEVDEV Threads::Threads
   PRIVATE yaml-cpp vmsim_warnings)
 
-# `vmsim devices` and the `rig` source kind, plugged into the runtime's vmsim CLI.
+# The `rig` source kind and the rig file's schemas, for every front end (vmsim, the Python module).
+add_library(vmsim_hal_kinds STATIC cli/kinds.cpp)
+target_link_libraries(vmsim_hal_kinds PUBLIC vmsim_hal vmsim_runtime PRIVATE vmsim_warnings)
+vmsim_add_kinds(TARGET vmsim_hal_kinds HEADER hal/cli/kinds.h FUNCTION vmsim::hal::register_kinds)
+
+# `vmsim devices`, plugged into the runtime's vmsim CLI.
 add_library(vmsim_hal_cli STATIC cli/devices_command.cpp cli/extension.cpp)
 target_link_libraries(vmsim_hal_cli PUBLIC vmsim_hal CLI11::CLI11 vmsim_runtime PRIVATE vmsim_warnings)
 vmsim_add_extension(NAME hal TARGET vmsim_hal_cli)

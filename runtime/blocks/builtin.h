@@ -10,7 +10,8 @@ namespace vmsim {
 /// controller, the `csv` log and the automation mode `none`.
 void register_builtin_blocks(Registry& registry);
 
-/// The process-wide registry with the built-in blocks; `vmsim` adds its extensions' kinds here.
+/// The process-wide registry with the built-in blocks; the vmsim command and the Python module add
+/// the other libraries' kinds here (register_library_kinds(), runtime/cli/library_kinds.h).
 Registry& default_registry();
 
 }  // namespace vmsim

@@ -13,6 +13,7 @@
 #include "runtime/blocks/builtin.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/extension.h"
+#include "runtime/cli/library_kinds.h"
 #include "runtime/model/model_instance.h"
 
 // Entry points of the libraries linked in with vmsim_add_extension() (runtime/CMakeLists.txt).
@@ -177,7 +178,8 @@ int main(int argc, char** argv) {
   bench->add_option("--json", ba.json_path, "also write the results to this JSON file");
   bench->footer(kExitCodes);
 
-  // Subcommands and registry entries of the libraries linked in.
+  // The scenario kinds and the subcommands of the libraries linked in.
+  vmsim::register_library_kinds(vmsim::default_registry());
   std::vector<std::pair<CLI::App*, std::function<int()>>> ext_commands;
   vmsim::Extension ext{app, vmsim::default_registry(), [&](CLI::App* sub, std::function<int()> fn) {
                          ext_commands.emplace_back(sub, std::move(fn));

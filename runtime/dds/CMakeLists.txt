@@ -15,8 +15,9 @@ target_include_directories(vmsim_dds_types SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_
 target_link_libraries(vmsim_dds_types PUBLIC CycloneDDS::ddsc)
 
 # The bridge: the topic table, domain configuration, the `dds` publishing task, the command readers,
-# echo/topics/send/bench.
+# echo/topics/send/bench, and the scenario kinds (for every front end: vmsim, the Python module).
 add_library(vmsim_dds STATIC
+  kinds.cpp
   topics.cpp
   domain.cpp
   samples.cpp
@@ -28,7 +29,9 @@ target_link_libraries(vmsim_dds
   PUBLIC vmsim_runtime vmsim_dds_types CycloneDDS::ddsc Threads::Threads
   PRIVATE vmsim_warnings)
 
-# The `echo`, `dds-topics`, `dds-send` and `dds-bench` subcommands and the scenario kinds, plugged into vmsim.
+vmsim_add_kinds(TARGET vmsim_dds HEADER runtime/dds/kinds.h FUNCTION vmsim::dds::add_dds_kinds)
+
+# The `echo`, `dds-topics`, `dds-send` and `dds-bench` subcommands, plugged into vmsim.
 add_library(vmsim_dds_cli STATIC cli/extension.cpp)
 target_link_libraries(vmsim_dds_cli PUBLIC vmsim_dds CLI11::CLI11 PRIVATE vmsim_warnings)
 vmsim_add_extension(NAME dds TARGET vmsim_dds_cli)

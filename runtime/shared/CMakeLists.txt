@@ -1,8 +1,12 @@
-# Shared control (issue 5): the road task, the automations and the simulated human's kind.
-add_library(vmsim_shared STATIC road.cpp shared_tasks.cpp extension.cpp)
-target_link_libraries(vmsim_shared PUBLIC vmsim_runtime vmsim_control vmsim_hal_human
-  PRIVATE CLI11::CLI11 vmsim_warnings)
-# `vmsim sweep` and `vmsim validation` run the metrics and plotting tool of the source tree.
-target_compile_definitions(vmsim_shared PRIVATE
+# Shared control: the road task, the automations and the simulated human's kind.
+add_library(vmsim_shared STATIC road.cpp shared_tasks.cpp kinds.cpp)
+target_link_libraries(vmsim_shared PUBLIC vmsim_runtime vmsim_control vmsim_hal_human PRIVATE vmsim_warnings)
+vmsim_add_kinds(TARGET vmsim_shared HEADER runtime/shared/register.h FUNCTION vmsim::shared::register_kinds)
+
+# `vmsim sweep` and `vmsim validation`, which run the metrics and plotting tool of the source tree.
+add_library(vmsim_shared_cli STATIC extension.cpp)
+target_include_directories(vmsim_shared_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(vmsim_shared_cli PRIVATE CLI11::CLI11 vmsim_warnings)
+target_compile_definitions(vmsim_shared_cli PRIVATE
   VMSIM_SHARED_CONTROL_TOOL="${PROJECT_SOURCE_DIR}/runtime/tools/shared_control.py")
-vmsim_add_extension(NAME shared TARGET vmsim_shared)
+vmsim_add_extension(NAME shared TARGET vmsim_shared_cli)

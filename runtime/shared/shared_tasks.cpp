@@ -81,11 +81,15 @@ void RoadTask::step(TaskIo& io) noexcept {
   }
 }
 
-AutomationTask::AutomationTask(const Config& config) : cfg_(config) {
-  control::AutomationWeights w = cfg_.weights;
-  if (!cfg_.cooperative) w.q_ee = 0.0;  // non-cooperative: only its own reference
-  gains_ = control::solve_arm_game(cfg_.model, cfg_.human, w);
+control::ArmGameGains AutomationTask::design(const control::ArmGameModel& model,
+                                             const control::HumanWeights& human,
+                                             control::AutomationWeights weights, bool cooperative) {
+  if (!cooperative) weights.q_ee = 0.0;  // non-cooperative: only its own reference
+  return control::solve_arm_game(model, human, weights);
 }
+
+AutomationTask::AutomationTask(const Config& config)
+    : cfg_(config), gains_(design(cfg_.model, cfg_.human, cfg_.weights, cfg_.cooperative)) {}
 
 void AutomationTask::declare(SignalBus& bus) {
   steer_ = bus.add("automation.steering_wheel_angle_rad", "rad", "automation");

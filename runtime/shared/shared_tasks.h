@@ -92,6 +92,10 @@ class AutomationTask final : public Task {
   };
   /// Solves the game; throws std::runtime_error when it has no stabilising equilibrium.
   explicit AutomationTask(const Config& config);
+  /// The game's solution this automation steers by: the non-cooperative design leaves the end
+  /// effector out of its cost (q_ee = 0), the cooperative one keeps it. Throws as the constructor.
+  static control::ArmGameGains design(const control::ArmGameModel& model, const control::HumanWeights& human,
+                                      control::AutomationWeights weights, bool cooperative);
   std::string_view name() const noexcept override { return "automation"; }
   void declare(SignalBus& bus) override;
   void connect(const SignalBus& bus) override;

@@ -23,6 +23,7 @@
 #include "runtime/ert/ert_config.h"
 #include "runtime/ert/ert_model.h"
 #include "runtime/ert/ert_task.h"
+#include "runtime/ert/kinds.h"
 #include "runtime/scenario/simulation.h"
 
 namespace vmsim::ert {
@@ -348,7 +349,7 @@ TEST(ErtConfig, LayoutUsesNaturalAlignment) {
 // Scenarios in-process with the `ert` task kind registered as the vmsim command does.
 Registry registry_with_ert() {
   Registry r = default_registry();
-  add_task_kind(r, category::kTask, "ert", "Embedded Coder model", "plant", ert_task_schema(), make_ert_task);
+  register_kinds(r);
   return r;
 }
 

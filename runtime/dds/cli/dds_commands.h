@@ -7,14 +7,7 @@ namespace CLI {
 class App;
 }
 
-namespace vmsim {
-class Registry;
-}
-
 namespace vmsim::dds {
-
-/// Registers the task kind `dds`, the automation mode `external` and the operator-source kind `dds`.
-void add_dds_kinds(Registry& registry);
 
 /// Adds `echo`, `<prefix>topics`, `<prefix>send` and `<prefix>bench` (vmsim: prefix "dds-"; the
 /// standalone vmsim-dds: no prefix) to `app`; `bind(sub, run)` arranges that run() is the

@@ -1,0 +1,155 @@
+// DDS's scenario kinds: the `dds` publishing task, the `external` automation mode and the `dds`
+// operator-source kind, for every front end (the vmsim command, the Python module).
+#include "runtime/dds/kinds.h"
+
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "runtime/dds/commands.h"
+#include "runtime/dds/domain.h"
+#include "runtime/dds/publish_task.h"
+#include "runtime/dds/topic_types.h"
+#include "runtime/scenario/kinds.h"
+
+namespace vmsim::dds {
+
+namespace {
+
+std::vector<std::string> strings(const ConfigNode& c, std::string_view key,
+                                 std::vector<std::string> fallback) {
+  auto n = c.get(key);
+  if (!n) return fallback;
+  std::vector<std::string> out;
+  if (n->is_scalar()) return {n->as_string()};
+  for (const auto& i : n->items()) out.push_back(i.as_string());
+  return out;
+}
+
+Schema command_schema(const char* topic, const char* what) {
+  const CommandConfig d;
+  Schema s;
+  s.include(DomainOptions::schema());
+  s.key("topic").string().def(topic).doc(std::string("the DDS topic of the ") + what);
+  s.key("deadline_s")
+      .number("s", Range::between(1e-3, 60))
+      .def(d.deadline_s)
+      .doc("a command older than this is stale");
+  s.key("max_steering_wheel_angle_rad")
+      .number("rad", Range::between(0, 100))
+      .def(d.limits.max_steering_wheel_angle_rad)
+      .doc("commands beyond it are rejected and counted");
+  return s;
+}
+
+CommandConfig command_config(const ConfigNode& c, const BuildContext& ctx) {
+  CommandConfig cc;
+  cc.domain = DomainOptions::from_config(c, ctx.scenario_dir);
+  cc.topic = c.string("topic");
+  cc.deadline_s = c.number("deadline_s");
+  cc.limits.max_steering_wheel_angle_rad = c.number("max_steering_wheel_angle_rad");
+  return cc;
+}
+
+// The fastest the publisher is built for: it formats every sample on its thread.
+constexpr double kMaxPublishRateHz = 500.0;
+
+Schema publish_schema() {
+  const PublishConfig d;
+  Schema s("publishes the machine on DDS with ROS 2's topic and type names (docs/dds.md); an observer");
+  s.include(DomainOptions::schema());
+  std::string keys;
+  for (const auto& t : kTopics) {
+    if (periodic_out(t)) keys += (keys.empty() ? "" : ", ") + std::string(t.key);
+  }
+  s.key("topics")
+      .custom("a list of topic keys: " + keys)
+      .doc("what to publish (default: every topic whose signals the bus has)");
+  s.key("signals").custom("a signal name or glob, or a list of them").doc("the signals of rt/vmsim/signals");
+  s.key("references")
+      .custom("a signal name or glob, or a list of them")
+      .def("ref.*")
+      .doc("the signals of rt/vmsim/references");
+  s.key("model")
+      .choice({"plant", "vehicle"})
+      .def(d.model)
+      .doc("the generated model whose geometry the description and tf use");
+  s.key("ring_rows")
+      .integer(Range::between(4, 1 << 20))
+      .def(static_cast<long long>(d.ring_rows))
+      .doc("rows the publisher thread may lag behind the loop; a full ring drops the row and counts it");
+  add_rate_key(s, kPublishRateClass, "how often the machine is published (at most 500 Hz)");
+  return s;
+}
+
+BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
+  PublishConfig pc;
+  pc.domain = DomainOptions::from_config(c, ctx.scenario_dir);
+  const TaskSpec spec = ctx.rate();
+  pc.rate_hz = ctx.base_rate_hz / spec.divisor;
+  if (pc.rate_hz > kMaxPublishRateHz) {
+    std::ostringstream os;
+    os << pc.rate_hz << " Hz is above the publisher's " << kMaxPublishRateHz << " Hz";
+    c.at("rate").fail(os.str());
+  }
+  pc.topics = strings(c, "topics", {});
+  pc.signals = strings(c, "signals", {});
+  pc.references = strings(c, "references", pc.references);
+  pc.model = c.choice("model");
+  pc.ring_rows = static_cast<size_t>(c.integer("ring_rows"));
+  pc.scenario = std::filesystem::path(c.file()).stem().string();
+  try {
+    return {std::make_unique<PublishTask>(std::move(pc)), spec};
+  } catch (const std::invalid_argument& e) {
+    c.fail(e.what());
+  }
+}
+
+Schema external_schema() {
+  const CommandLimits d;
+  Schema s = command_schema(topic(Topic::kAutomationCmd).name.data(), "automation commands");
+  s.key("min_speed_mps")
+      .number("m/s", Range::between(-100, 0))
+      .def(d.min_speed_mps)
+      .doc("slower commands are rejected");
+  s.key("max_speed_mps")
+      .number("m/s", Range::between(0, 100))
+      .def(d.max_speed_mps)
+      .doc("faster commands are rejected");
+  s.key("fallback")
+      .choice({"hold", "stop", "zero"})
+      .def("stop")
+      .doc("without a fresh command: hold the last one, stop (speed 0, steering held), or zero both");
+  return s;
+}
+
+BuiltTask make_external_automation(const ConfigNode& c, const BuildContext& ctx) {
+  CommandConfig cc = command_config(c, ctx);
+  cc.limits.min_speed_mps = c.number("min_speed_mps");
+  cc.limits.max_speed_mps = c.number("max_speed_mps");
+  const std::string fb = c.choice("fallback");
+  const Fallback f = fb == "hold" ? Fallback::kHold : fb == "zero" ? Fallback::kZero : Fallback::kStop;
+  return {std::make_unique<ExternalAutomation>(std::move(cc), f), ctx.rate()};
+}
+
+std::unique_ptr<hal::OperatorSource> make_operator_source(const ConfigNode& c, const BuildContext& ctx) {
+  return std::make_unique<DdsOperatorSource>(command_config(c, ctx));
+}
+
+}  // namespace
+
+void add_dds_kinds(Registry& registry) {
+  add_task_kind(registry, category::kTask, "dds", "publishes the simulation on DDS, ROS 2 compatible",
+                kPublishRateClass, publish_schema(), make_publish_task);
+  Schema ext = external_schema();
+  add_task_kind(registry, category::kAutomation, "external",
+                "steering and speed from " + std::string(topic(Topic::kAutomationCmd).name) + " over DDS",
+                "automation", std::move(ext), make_external_automation);
+  const std::string op_topic(topic(Topic::kOperatorCmd).name);
+  Schema op("operator inputs from " + op_topic + " over DDS (an operator station, another program)");
+  op.include(command_schema(op_topic.c_str(), "operator inputs"));
+  add_source_kind(registry, "dds", "operator inputs from " + op_topic + " over DDS", std::move(op),
+                  make_operator_source);
+}
+
+}  // namespace vmsim::dds

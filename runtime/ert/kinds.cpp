@@ -1,0 +1,10 @@
+// The ERT adapter's scenario kind `ert`, for every front end (the vmsim command, the Python module).
+#include "runtime/ert/kinds.h"
+
+#include "runtime/ert/ert_task.h"
+#include "runtime/scenario/kinds.h"
+
+void vmsim::ert::register_kinds(Registry& registry) {
+  add_task_kind(registry, category::kTask, "ert", "an Embedded Coder model from its shared library", "plant",
+                ert_task_schema(), make_ert_task);
+}
