@@ -68,7 +68,12 @@ std::unique_ptr<Simulation> Simulation::load(const ConfigNode& root, const Regis
 }
 
 Simulation::~Simulation() {
-  if (started_ && !ended_) finish();
+  if (!started_ || ended_) return;
+  try {
+    finish();  // closes the logs (kept as .part when incomplete) and writes the summary
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vmsim: while ending the run: %s\n", e.what());
+  }
 }
 
 std::string Simulation::describe() const { return describe_simulation(*this); }
@@ -89,8 +94,8 @@ void Simulation::start() {
   if (started_) return;
   started_ = true;
   for (int i = 0; i < sched_->size(); ++i) sched_->task(i).start();
-  virtual_clock_ = std::make_unique<MonotonicClock>();
-  loop_ = std::make_unique<Loop>(*sched_, *virtual_clock_);
+  step_clock_ = std::make_unique<MonotonicClock>();
+  loop_ = std::make_unique<Loop>(*sched_, *step_clock_);
 }
 
 RunOutcome Simulation::step(std::uint64_t ticks) {
@@ -116,7 +121,10 @@ RunReport Simulation::finish() {
   start();
   if (ended_) throw std::logic_error("Simulation::finish() called twice");
   sched_->finish();
-  RunReport rep = report(last_, *loop_, {}, nullptr);
+  RunOutcome o = last_;
+  if (o.reason == StopReason::kCompleted && sched_->ticks() < total_ticks())
+    o.reason = StopReason::kEndedEarly;
+  RunReport rep = report(o, *loop_, {}, nullptr);
   ended_ = true;
   return rep;
 }
@@ -245,7 +253,7 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
   RunOutcome o;
   {
     RunMonitor monitor(loop, *sched_, settings_.mode == RunMode::kRealtime, settings_.duration_s,
-                       ctl.progress, ctl.dump, ctl.report);
+                       ctl.progress ? ctl.progress_to : nullptr, ctl.dump, ctl.report);
     if (settings_.mode == RunMode::kSil) {
       o = run_sil_with_checkpoint(loop, left, ctl);
     } else {

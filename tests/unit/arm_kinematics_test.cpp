@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "generated/plant/plant.h"
@@ -97,7 +98,7 @@ TEST(ArmKinematics, GeometryIsTheModelsParameters) {
   EXPECT_TRUE(h.set_parameter(sig::param::tool_min_rad, -1.0));
   EXPECT_EQ(h.limits_rad[3][0], -1.0);
   EXPECT_FALSE(h.set_parameter(sig::param::chassis_mass_kg, 1.0));
-  EXPECT_FALSE(h.set_parameter(sig::param::boom_length_m, NAN));
+  EXPECT_FALSE(h.set_parameter(sig::param::boom_length_m, std::numeric_limits<double>::quiet_NaN()));
   EXPECT_EQ(h.boom_length_m, g.boom_length_m);
 }
 
