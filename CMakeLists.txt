@@ -12,6 +12,17 @@ option(VMSIM_WERROR "Treat warnings on project code as errors" ON)
 set(VMSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(VMSIM_BUILD_TESTS "Build the tests" ON)
 option(VMSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The Python module links the static libraries into a shared object: they are position independent.
+# Sanitizer builds leave it out (Debian's python3 does not load an ASan or TSan runtime first).
+if(VMSIM_SANITIZE)
+  set(_vmsim_python_default OFF)
+else()
+  set(_vmsim_python_default ON)
+endif()
+option(VMSIM_BUILD_PYTHON "Build the Python module vmsim (docs/python.md)" ${_vmsim_python_default})
+if(VMSIM_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # --- flags for project code ----------------------------------------------------------------------
 add_library(vmsim_warnings INTERFACE)
@@ -83,6 +94,11 @@ endif()
 # The live viewer (optional: SDL2, Dear ImGui, OpenGL), after runtime/dds which it uses.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/viewer/CMakeLists.txt)
   add_subdirectory(runtime/viewer)
+endif()
+
+# The Python module, after every library whose kinds it registers.
+if(VMSIM_BUILD_PYTHON)
+  add_subdirectory(runtime/python)
 endif()
 
 if(VMSIM_BUILD_TESTS)

@@ -51,7 +51,7 @@ target_include_directories(vmsim_test_alloc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_test_alloc PRIVATE vmsim_warnings)
 
 # Test folders of the other areas, each with its own CMakeLists.txt.
-foreach(area runtime hal dds control plant integration ert viewer)
+foreach(area runtime hal dds control plant integration ert viewer python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
@@ -152,4 +152,8 @@ endif()
 if(VMSIM_BUILD_BENCHMARKS)
   add_executable(model_bench bench/model_bench.cpp)
   target_link_libraries(model_bench PRIVATE vmsim_runtime benchmark::benchmark vmsim_warnings)
+  # Simulation::step(2000) in C++, the reference of tests/bench/python_bench.py.
+  add_executable(step_bench bench/step_bench.cpp)
+  target_include_directories(step_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(step_bench PRIVATE vmsim_runtime vmsim_kinds vmsim_warnings)
 endif()

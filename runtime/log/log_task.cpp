@@ -82,6 +82,10 @@ void LogTask::step(TaskIo& io) noexcept {
   }
 }
 
+void LogTask::flush() noexcept {
+  if (writing_ == Writing::kDirect && log_.is_open()) log_.flush();
+}
+
 void LogTask::finish() noexcept {
   if (writer_.joinable()) {
     stop_writer_.store(true, std::memory_order_release);

@@ -48,6 +48,11 @@ class LogTask final : public Task {
   /// Returns an error message, or empty. Call after the run (finish() only stops the thread).
   std::string close_outputs(bool complete) override;
 
+  /// Between ticks, direct writing (SIL): pushes the rows written so far to the file (`.part`
+  /// while the run goes), so that a reader sees them. Threaded writing: nothing (its thread flushes).
+  void flush() noexcept;
+  /// The file being written: `.part` until a completed run renamed it.
+  std::string current_path() const { return complete_ ? path_ : path_ + ".part"; }
   const std::string& path() const noexcept { return path_; }
   long rows() const noexcept { return written_.load(); }
   std::uint64_t dropped() const noexcept { return dropped_.load(); }

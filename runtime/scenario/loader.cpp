@@ -208,12 +208,31 @@ void ScenarioLoader::connect(const ConfigNode& root) {
   }
 }
 
-void ScenarioLoader::load(const ConfigNode& document) {
+void ScenarioLoader::external(const ConfigNode& root, std::span<const ExternalTask> tasks) {
+  for (const auto& t : tasks) {
+    BuildContext ctx = ctx_;
+    ctx.rate_class = t.rate_class;
+    std::unique_ptr<Task> task;
+    TaskSpec spec;
+    try {
+      spec = ctx.rate();
+      task = t.build(ctx);
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const std::exception& e) {
+      root.fail(e.what());
+    }
+    add({std::move(task), spec}, root);
+  }
+}
+
+void ScenarioLoader::load(const ConfigNode& document, std::span<const ExternalTask> tasks) {
   if (!document.is_map()) document.fail("a scenario is a map of keys (scenario, duration_s, model, ...)");
   sim_.settings_.file = document.file();
   const ConfigNode root = document.bind(scenario_schema());
   settings(root);
   blocks(root);
+  external(root, tasks);
   connect(root);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 namespace vmsim {
 
 class Simulation;
+struct ExternalTask;
 
 /// The scenario's own keys (name, duration, seed, mode, rates, sections), the real-time options
 /// and the outputs section: for the loader, `vmsim schema` and the docs.
@@ -25,11 +27,12 @@ const Schema& outputs_schema();
 /// tasks, logs), then connects the rate table. Internal to Simulation::load.
 struct ScenarioLoader {
   ScenarioLoader(Simulation& sim, const Registry& registry);
-  void load(const ConfigNode& document);
+  void load(const ConfigNode& document, std::span<const ExternalTask> tasks = {});
 
  private:
   void settings(const ConfigNode& root);
   void blocks(const ConfigNode& root);
+  void external(const ConfigNode& root, std::span<const ExternalTask> tasks);
   void connect(const ConfigNode& root);
   void build_kind(const BlockKind& kind, const ConfigNode& section, int index = 0);
   void add(BuiltTask built, const ConfigNode& node);

@@ -49,14 +49,16 @@ std::vector<std::string> ScenarioOverrides::assignments() const {
 }
 
 std::unique_ptr<Simulation> Simulation::load(const std::string& path, const Registry& registry,
-                                             const ScenarioOverrides& overrides) {
-  return load(ConfigNode::parse_file(path, overrides.assignments()), registry);
+                                             const ScenarioOverrides& overrides,
+                                             std::span<const ExternalTask> tasks) {
+  return load(ConfigNode::parse_file(path, overrides.assignments()), registry, tasks);
 }
 
-std::unique_ptr<Simulation> Simulation::load(const ConfigNode& root, const Registry& registry) {
+std::unique_ptr<Simulation> Simulation::load(const ConfigNode& root, const Registry& registry,
+                                             std::span<const ExternalTask> tasks) {
   std::unique_ptr<Simulation> sim(new Simulation());
   try {
-    ScenarioLoader(*sim, registry).load(root);
+    ScenarioLoader(*sim, registry).load(root, tasks);
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -70,6 +71,14 @@ struct ScenarioSettings {
   bool write_summary = true;
 };
 
+/// A task added to a scenario from outside its file (the Python module's tasks): built after the
+/// scenario's blocks and before the rate table connects, at the row of a rate class (`rates:`).
+struct ExternalTask {
+  std::string rate_class;  ///< "automation", "controller" ... (`vmsim schema rates`)
+  /// Builds the task; the context gives the mode, the rates and the seed. May throw.
+  std::function<std::unique_ptr<Task>(const BuildContext& context)> build;
+};
+
 /// A bus signal as the simulation offers it.
 struct SignalInfo {
   std::string name, unit, writer;
@@ -82,10 +91,13 @@ struct SignalInfo {
 class Simulation {
  public:
   /// Throws ConfigError ("FILE:LINE:COLUMN: KEY.PATH: message") for anything wrong.
+  /// `tasks` are added to the scenario's own (ExternalTask).
   static std::unique_ptr<Simulation> load(const std::string& path, const Registry& registry,
-                                          const ScenarioOverrides& overrides = {});
+                                          const ScenarioOverrides& overrides = {},
+                                          std::span<const ExternalTask> tasks = {});
   /// The same from a parsed document (its overrides already applied).
-  static std::unique_ptr<Simulation> load(const ConfigNode& root, const Registry& registry);
+  static std::unique_ptr<Simulation> load(const ConfigNode& root, const Registry& registry,
+                                          std::span<const ExternalTask> tasks = {});
   ~Simulation();
 
   const ScenarioSettings& settings() const noexcept { return settings_; }
