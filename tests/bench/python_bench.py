@@ -2,7 +2,8 @@
 """Benchmark of the Python module (not a test: figures for the README).
 
 - sim.step(2000) against the same ticks stepped in C++ (tests/bench/step_bench.cpp), same scenario,
-  same overrides, best of the repeats;
+  same overrides, rounds of both interleaved, the best of each; times are CPU time of the stepping
+  thread (the machine is shared: CPU time is less noisy than wall time);
 - the per-call overhead of sim.step(1) (over a C++ tick's own cost);
 - the per-call cost of a Python task (add_task) that reads and writes, over the same run without it.
 
@@ -28,19 +29,19 @@ def best(fn, repeats):
 def py_step2000(path, calls):
     sim = vmsim.Simulation(path, set=SET)
     sim.step(2000)
-    t0 = time.perf_counter()
+    t0 = time.thread_time()
     for _ in range(calls):
         sim.step(2000)
-    return (time.perf_counter() - t0) / calls
+    return (time.thread_time() - t0) / calls
 
 
 def py_step1(path, calls):
     sim = vmsim.Simulation(path, set=SET)
     sim.step(2000)
-    t0 = time.perf_counter()
+    t0 = time.thread_time()
     for _ in range(calls):
         sim.step(1)
-    return (time.perf_counter() - t0) / calls
+    return (time.thread_time() - t0) / calls
 
 
 def py_task(path, ticks, with_task):
@@ -55,9 +56,9 @@ def py_task(path, ticks, with_task):
     sim = vmsim.Simulation(path, set=SET, tasks=tasks)
     sim.step(2000)
     calls[0] = 0
-    t0 = time.perf_counter()
+    t0 = time.thread_time()
     sim.step(ticks)
-    return time.perf_counter() - t0, calls[0]
+    return time.thread_time() - t0, calls[0]
 
 
 def main():
@@ -67,15 +68,20 @@ def main():
     p.add_argument("--calls", type=int, default=20)
     p.add_argument("--repeats", type=int, default=5)
     a = p.parse_args()
-    cpp = json.loads(subprocess.run([str(pathlib.Path(a.build) / "tests" / "step_bench"), a.scenario,
-                                     str(a.calls), str(a.repeats)], check=True, capture_output=True,
-                                    text=True).stdout)["step2000_s"]
-    py = best(lambda: py_step2000(a.scenario, a.calls), a.repeats)
-    step1 = best(lambda: py_step1(a.scenario, 20000), a.repeats)
-    base = best(lambda: py_task(a.scenario, 20000, False)[0], a.repeats)
-    with_task = [py_task(a.scenario, 20000, True) for _ in range(a.repeats)]
-    t_task = min(t for t, _ in with_task)
-    n_calls = with_task[0][1]
+    def cpp_step2000():
+        out = subprocess.run([str(pathlib.Path(a.build) / "tests" / "step_bench"), a.scenario, str(a.calls), "1"],
+                             check=True, capture_output=True, text=True).stdout
+        return json.loads(out)["step2000_s"]
+
+    cpp = py = step1 = base = t_task = float("inf")
+    n_calls = 0
+    for _ in range(a.repeats):  # interleaved, so that both see the same neighbours
+        cpp = min(cpp, cpp_step2000())
+        py = min(py, py_step2000(a.scenario, a.calls))
+        step1 = min(step1, py_step1(a.scenario, 20000))
+        base = min(base, py_task(a.scenario, 20000, False)[0])
+        t, n_calls = py_task(a.scenario, 20000, True)
+        t_task = min(t_task, t)
     r = {
         "scenario": pathlib.Path(a.scenario).name,
         "cpp_step2000_ms": cpp * 1e3,

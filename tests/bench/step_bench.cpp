@@ -1,8 +1,9 @@
 // The C++ reference of tests/bench/python_bench.py: a scenario's Simulation stepped 2000 base ticks
-// per call, as the Python module's sim.step(2000) does. Prints the best of the repeats.
+// per call, as the Python module's sim.step(2000) does. Prints the best of the repeats, in CPU time
+// of the stepping thread (the machine is shared: CPU time is less noisy than wall time).
 //   step_bench SCENARIO [CALLS] [REPEATS]
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -10,6 +11,12 @@
 #include "runtime/blocks/builtin.h"
 #include "runtime/cli/library_kinds.h"
 #include "runtime/scenario/simulation.h"
+
+static double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -27,9 +34,9 @@ int main(int argc, char** argv) {
     o.set.push_back("outputs.logs=[]");
     auto sim = vmsim::Simulation::load(argv[1], vmsim::default_registry(), o);
     sim->step(2000);  // start-up outside the timing
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_cpu_s();
     for (int c = 0; c < calls; ++c) sim->step(2000);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = thread_cpu_s() - t0;
     best_s = std::min(best_s, s / calls);
   }
   std::printf("{\"scenario\": \"%s\", \"step2000_s\": %.6e}\n", argv[1], best_s);
