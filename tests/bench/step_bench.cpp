@@ -3,9 +3,9 @@
 // of the stepping thread (the machine is shared: CPU time is less noisy than wall time).
 //   step_bench SCENARIO [CALLS] [REPEATS]
 #include <algorithm>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "runtime/blocks/builtin.h"
