@@ -7,6 +7,9 @@ if(TARGET vmsim_python)
     set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 900
       ENVIRONMENT "PYTHONPATH=${VMSIM_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  add_test(NAME python.install
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${VMSIM_PYTHON_INSTALL_DIR})
+  set_tests_properties(python.install PROPERTIES LABELS python TIMEOUT 300)
 else()
   # Reported as not run (skipped), never as passed.
   if(VMSIM_SANITIZE)
