@@ -5,7 +5,8 @@
 find_library(VMSIM_FFI_LIBRARY ffi REQUIRED)
 find_path(VMSIM_FFI_INCLUDE ffi.h PATH_SUFFIXES ${CMAKE_LIBRARY_ARCHITECTURE} REQUIRED)
 
-add_library(vmsim_ert STATIC ert_config.cpp ert_model.cpp ert_task.cpp ert_init.cpp c_decls.cpp extension.cpp)
+add_library(vmsim_ert STATIC ert_config.cpp ert_model.cpp ert_task.cpp ert_init.cpp c_decls.cpp extension.cpp
+            kinds.cpp)
 target_include_directories(vmsim_ert PRIVATE ${VMSIM_FFI_INCLUDE})
 # `vmsim ert init` builds models against the compat headers of this source tree.
 target_compile_definitions(vmsim_ert PRIVATE VMSIM_ERT_COMPAT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/compat")
@@ -16,6 +17,7 @@ target_link_libraries(vmsim_ert PUBLIC vmsim_runtime PRIVATE ${VMSIM_FFI_LIBRARY
 if(VMSIM_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(ert_init.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
+vmsim_add_kinds(TARGET vmsim_ert HEADER runtime/ert/kinds.h FUNCTION vmsim::ert::register_kinds)
 vmsim_add_extension(NAME ert TARGET vmsim_ert)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/VmsimErtModel.cmake)

@@ -1,14 +1,11 @@
-// The ERT adapter's part of the `vmsim` command: the scenario task kind `ert`, the model YAML's
-// schema (`vmsim schema ert-model`) and `vmsim ert init`.
+// The ERT adapter's part of the `vmsim` command: `vmsim ert init` (its scenario kind `ert` and the
+// model YAML's schema are in kinds.cpp, for every front end).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 
 #include "runtime/cli/extension.h"
-#include "runtime/ert/ert_config.h"
 #include "runtime/ert/ert_init.h"
-#include "runtime/ert/ert_task.h"
-#include "runtime/scenario/kinds.h"
 
 namespace {
 
@@ -37,15 +34,6 @@ int run_init(const vmsim::ert::InitOptions& o) {
 }  // namespace
 
 void vmsim_extension_ert(vmsim::Extension& ext) {
-  vmsim::add_task_kind(ext.registry, vmsim::category::kTask, "ert",
-                       "an Embedded Coder model from its shared library", "plant",
-                       vmsim::ert::ert_task_schema(), vmsim::ert::make_ert_task);
-  ext.registry.add(
-      vmsim::category::kFile, "ert-model",
-      "an Embedded Coder model's YAML: its library, entry points, I/O fields and step (docs/ert.md)",
-      vmsim::ert::ert_model_schema(),
-      vmsim::FileCheck([](const std::string& path) { (void)vmsim::ert::load_config(path); }));
-
   auto* ert =
       ext.app.add_subcommand("ert", "Embedded Coder models: `vmsim ert init DIR` reads generated code");
   ert->require_subcommand(1);
