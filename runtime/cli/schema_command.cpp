@@ -30,7 +30,6 @@ void print(const std::string& heading, const std::string& description, const Sch
     return;
   }
   std::printf("%s: %s\n\n%s", heading.c_str(), description.c_str(), schema.text(2).c_str());
-  if (const Field* other = schema.other()) (void)other;
 }
 
 int list_all(const Registry& reg) {
@@ -73,8 +72,9 @@ int print_schema(const Registry& reg, const std::string& name, bool markdown) {
     return kExitOk;
   }
   if (found.empty()) {
+    const std::vector<Named> secs = sections();  // the names below point into it
     std::vector<std::string_view> names;
-    for (const auto& s : sections()) names.emplace_back(s.name);
+    for (const auto& s : secs) names.emplace_back(s.name);
     for (const auto* k : reg.kinds()) names.emplace_back(k->name);
     std::fprintf(stderr, "vmsim schema: no block '%s'%s (`vmsim schema` lists them)\n", name.c_str(),
                  did_you_mean(kind, names).c_str());
