@@ -260,8 +260,12 @@ def test_crash(env):
     env.done(s2, "the restarted subscriber")
     check(len(env.lines("first")) > 0, "the first subscriber had received samples before its crash")
     summ = env.summary("second")
-    check(summ["samples"] > 100 and summ["missing"] <= 0.01 * summ["expected"],
-          "the restarted subscriber receives (%s)" % summ)
+    # joint_states keeps the last 10 samples (ROS's default QoS): a reader slowed down by
+    # instrumentation (time scale > 1) on a loaded machine falls behind by more at times, and loses
+    # the oldest
+    allowed = 0.01 if TIME_SCALE <= 1 else 0.05
+    check(summ["samples"] > 100 and summ["missing"] <= allowed * summ["expected"],
+          "the restarted subscriber receives at most %.0f %% missing (%s)" % (100 * allowed, summ))
     # (b) a subscriber survives the simulator's crash and receives the next run
     sub = env.echo("joint_states", "survivor", "--timeout", env.arg(60))
     time.sleep(env.wall(1.0))
