@@ -52,13 +52,17 @@ class PythonTask final : public Task {
   explicit PythonTask(std::shared_ptr<Spec> spec) : spec_(std::move(spec)) {}
   ~PythonTask() override {
     py::gil_scoped_acquire gil;
-    inputs_ = py::object();
+    keys_.clear();
+    write_keys_.clear();
     error_ = py::object();
   }
 
   std::string_view name() const noexcept override { return spec_->name; }
   void declare(SignalBus& bus) override {
-    for (const auto& [n, unit] : spec_->writes) out_.push_back(bus.add(n, unit, spec_->name));
+    for (const auto& [n, unit] : spec_->writes) {
+      out_.push_back(bus.add(n, unit, spec_->name));
+      write_keys_.push_back(py::str(n));
+    }
   }
   void connect(const SignalBus& bus) override {
     for (const auto& n : spec_->reads) {
@@ -76,8 +80,7 @@ class PythonTask final : public Task {
       if (py::isinstance<py::dict>(r)) {
         auto d = r.cast<py::dict>();
         for (size_t i = 0; i < out_.size(); ++i) {
-          py::str key(spec_->writes[i].first);
-          if (d.contains(key)) io.write(out_[i], d[key].cast<double>());
+          if (d.contains(write_keys_[i])) io.write(out_[i], d[write_keys_[i]].cast<double>());
         }
       } else if (!r.is_none()) {
         auto seq = r.cast<py::sequence>();
@@ -112,8 +115,8 @@ class PythonTask final : public Task {
  private:
   std::shared_ptr<Spec> spec_;
   std::vector<SignalId> in_, out_;
-  std::vector<py::str> keys_;
-  py::object inputs_, error_;
+  std::vector<py::str> keys_, write_keys_;  // built once: no string conversion per call
+  py::object error_;
   std::string message_;
   bool failed_ = false;
 };

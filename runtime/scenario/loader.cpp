@@ -214,17 +214,9 @@ void ScenarioLoader::external(const ConfigNode& root, std::span<const ExternalTa
   for (const auto& t : tasks) {
     BuildContext ctx = ctx_;
     ctx.rate_class = t.rate_class;
-    std::unique_ptr<Task> task;
-    TaskSpec spec;
-    try {
-      spec = ctx.rate();
-      task = t.build(ctx);
-    } catch (const ConfigError&) {
-      throw;
-    } catch (const std::exception& e) {
-      root.fail(e.what());
-    }
-    add({std::move(task), spec}, root);
+    // Errors other than ConfigError get the scenario file from Simulation::load.
+    TaskSpec spec = ctx.rate();
+    add({t.build(ctx), spec}, root);
   }
 }
 

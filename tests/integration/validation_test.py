@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """SIL test of the paper's claims on the reconstructed validation scenario (scenarios/validation.yaml),
-run for both automations with the simulated human (see /work/shared/reference/README.md, Results).
+run for both automations with the simulated human (docs/shared-control.md, "The paper's claims").
 
 Usage: validation_test.py --vmsim BIN --scenario scenarios/validation.yaml --work DIR
 Exit 0 when every claim holds; otherwise 1, listing the failed checks with the measured values.
