@@ -42,6 +42,20 @@ add_library(vmsim_runtime STATIC
   scenario/simulation.cpp)
 target_include_directories(vmsim_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vmsim_runtime PRIVATE VMSIM_VERSION="${PROJECT_VERSION}")
+# `git describe` of the source tree at configure time, for --version and summary.json (empty
+# outside a git checkout). Only report.cpp sees it: checkpoints name the project version alone.
+find_package(Git QUIET)
+set(VMSIM_GIT_DESCRIBE "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE VMSIM_GIT_DESCRIBE
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _vmsim_git_rc)
+  if(NOT _vmsim_git_rc EQUAL 0)
+    set(VMSIM_GIT_DESCRIBE "")
+  endif()
+endif()
+set_property(SOURCE scenario/report.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             VMSIM_GIT_DESCRIBE="${VMSIM_GIT_DESCRIBE}")
 # The Runge-Kutta stage sums are loops over the state vector: vectorise them even with an epilogue
 # (GCC's -O2 only vectorises loops it can prove need none; clang's -O2 vectorises them already and
 # has no such option).
@@ -52,10 +66,9 @@ target_link_libraries(vmsim_runtime
          nlohmann_json::nlohmann_json
   PRIVATE vmsim_warnings)
 
-add_executable(vmsim cli/main.cpp cli/run_command.cpp cli/bench_command.cpp cli/schema_command.cpp)
+add_executable(vmsim cli/main.cpp cli/run_command.cpp cli/bench_command.cpp cli/schema_command.cpp cli/usage.cpp)
 target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 nlohmann_json::nlohmann_json vmsim_warnings)
 target_include_directories(vmsim PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_compile_definitions(vmsim PRIVATE VMSIM_VERSION="${PROJECT_VERSION}")
 
 # Scenario kinds from other libraries, for every front end (the vmsim command, the Python module).
 # A library calls, in its CMakeLists.txt,

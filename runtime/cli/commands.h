@@ -7,6 +7,10 @@
 
 #include "runtime/scenario/simulation.h"
 
+namespace CLI {
+class App;
+}
+
 // The built-in subcommands of `vmsim` (internal to the CLI).
 namespace vmsim::cli {
 
@@ -22,6 +26,8 @@ struct RunArgs {
   std::optional<double> checkpoint_at_s;  ///< --checkpoint-at
   std::string checkpoint_out;             ///< --checkpoint-out (default OUT/checkpoint.vmsimckp)
   std::string resume;                     ///< --resume
+  /// The real-time options given (--speed, --fifo ...): refused unless the run is in real time.
+  std::vector<std::string> realtime_options;
 };
 int run_scenario(const RunArgs& args);
 int validate_scenarios(const std::vector<std::string>& files, const std::vector<std::string>& set,
@@ -40,6 +46,10 @@ struct BenchArgs {
   std::string json_path;
 };
 int run_bench(const BenchArgs& args);
+
+/// After a failed parse: "vmsim run: unknown option '--mdoe' (did you mean '--mode'?); ..." for the
+/// first argument the deepest subcommand reached did not take, or "" when every argument was taken.
+std::string unknown_argument_message(const CLI::App& root);
 
 /// Installs SIGINT/SIGTERM (stop after the tick) and SIGUSR1 (statistics now) handlers.
 void install_signal_handlers();

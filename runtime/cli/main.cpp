@@ -11,10 +11,12 @@
 #include <utility>
 
 #include "runtime/blocks/builtin.h"
+#include "runtime/cli/checks.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/extension.h"
 #include "runtime/cli/library_kinds.h"
 #include "runtime/model/model_instance.h"
+#include "runtime/scenario/report.h"
 
 // Entry points of the libraries linked in with vmsim_add_extension() (runtime/CMakeLists.txt).
 #define VMSIM_EXTENSION(name) void vmsim_extension_##name(vmsim::Extension& ext);
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
   CLI::App app{"vmsim: real-time simulator of large vehicle manipulators"};
   app.footer(kExitCodes);
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", "vmsim " VMSIM_VERSION);
+  app.set_version_flag("--version", "vmsim " + vmsim::version_text());
 
   std::string model_name;
   auto* models =
@@ -102,7 +104,8 @@ int main(int argc, char** argv) {
       run->add_option("--out", out_dir, "output folder (logs, summary.json); default from the scenario");
   auto* o_dur = run->add_option("--duration", duration, "simulated time [s], instead of the scenario's")
                     ->check(CLI::Range(0.0, 1e7));
-  auto* o_seed = run->add_option("--seed", seed, "seed of every random source, instead of the scenario's");
+  auto* o_seed = run->add_option("--seed", seed, "seed of every random source, instead of the scenario's")
+                     ->check(vmsim::cli::seed_check());
   auto* o_over =
       run->add_option("--overrun", overrun, "real-time overrun policy: skip (default), catch_up, stop")
           ->check(CLI::IsMember({"skip", "catch_up", "stop"}));
@@ -124,9 +127,13 @@ int main(int argc, char** argv) {
          "--resume", ra.resume,
          "continue from a checkpoint of this scenario and build (its logs start at the checkpoint's time)")
       ->check(CLI::ExistingFile);
-  run->add_flag("--progress", ra.progress,
-                "print a progress line to stderr (default: on a terminal, for SIL runs of 60 s or more)");
-  run->add_flag("-q,--quiet", ra.quiet, "print no statistics (the summary is still written)");
+  run->add_flag(
+      "--progress", ra.progress,
+      "print a progress line to stderr, in real time a status line with the overruns (default: on a "
+      "terminal, for real-time runs and SIL runs of 60 s or more; also with -q)");
+  run->add_flag("-q,--quiet", ra.quiet,
+                "print no statistics and no default progress line (the summary and the real-time verdict "
+                "are still written)");
   run->footer(std::string("SIGINT/SIGTERM finish the tick, flush the logs, print the statistics and exit 0; "
                           "SIGUSR1 prints the statistics without stopping.\n") +
               kExitCodes);
@@ -194,6 +201,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();  // a subcommand that did its work inside parse() (vmsim devices) failed
   } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) {
+      // A misspelt subcommand or option: name it and the closest spelling.
+      if (const std::string why = vmsim::cli::unknown_argument_message(app); !why.empty()) {
+        std::fprintf(stderr, "%s\n", why.c_str());
+        return kExitUsage;
+      }
+    }
     const int rc = app.exit(e);
     return rc == 0 ? kExitOk : kExitUsage;
   }
@@ -211,6 +225,8 @@ int main(int argc, char** argv) {
       if (*o_fifo) ov.fifo_priority = fifo;
       if (*o_cpu) ov.cpu = cpu;
       if (*o_mlock) ov.lock_memory = mlock;
+      for (const CLI::Option* o : {o_speed, o_over, o_fifo, o_cpu, o_mlock})
+        if (*o) ra.realtime_options.push_back(o->get_name());
       return vmsim::cli::run_scenario(ra);
     }
     if (*val) return vmsim::cli::validate_scenarios(vfiles, vset, verbose);

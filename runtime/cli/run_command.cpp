@@ -98,6 +98,14 @@ int run_scenario(const RunArgs& args) {
     std::fprintf(stderr, "vmsim run: %s\n", e.what());
     return kExitUsage;
   }
+  if (!args.realtime_options.empty() && sim->mode() != RunMode::kRealtime) {
+    std::string names;
+    for (const auto& o : args.realtime_options) names += (names.empty() ? "" : ", ") + o;
+    std::fprintf(stderr,
+                 "vmsim run: %s: real-time options, but this run is in SIL (%s); add --mode realtime\n",
+                 names.c_str(), args.overrides.mode ? "--mode sil" : "the scenario's mode");
+    return kExitUsage;
+  }
   RunControl ctl;
   if (const std::string err = prepare_checkpoints(*sim, args, ctl); !err.empty()) {
     std::fprintf(stderr, "vmsim run: %s\n", err.c_str());
@@ -107,8 +115,9 @@ int run_scenario(const RunArgs& args) {
   MonotonicClock clock;
   ctl.stop = stop_flag();
   ctl.dump = dump_flag();
-  ctl.progress = args.progress || (sim->mode() == RunMode::kSil && !args.quiet &&
-                                   isatty(STDERR_FILENO) != 0 && sim->duration_s() >= 60.0);
+  // On a terminal by default: the status line of every real-time run, the progress of long SIL runs.
+  ctl.progress = args.progress || (!args.quiet && isatty(STDERR_FILENO) != 0 &&
+                                   (sim->mode() == RunMode::kRealtime || sim->duration_s() >= 60.0));
   if (!args.quiet) {
     std::fprintf(
         stderr, "vmsim run %s: %.3f s %s, seed %llu, output in %s/%s\n", sim->name().c_str(),
@@ -134,6 +143,7 @@ int run_scenario(const RunArgs& args) {
     std::fprintf(stderr, "vmsim run: FAILED: %s\n", rep.failure.c_str());
   for (const auto& l : rep.logs) std::printf("log: %s\n", l.c_str());
   if (!rep.summary_path.empty()) std::printf("summary: %s\n", rep.summary_path.c_str());
+  if (!rep.realtime_verdict.empty()) std::printf("real time: %s\n", rep.realtime_verdict.c_str());
   std::printf("status: %s\n", rep.status.c_str());
   return rep.exit_code;
 }

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -57,6 +58,49 @@ std::string format_stats(const Scheduler& sched, bool realtime, const LoopStats&
 
 namespace {
 
+// A duration for people: "85.2 us", "1.250 ms".
+std::string duration_text(std::int64_t ns) {
+  char b[64];
+  if (ns >= 1'000'000) {
+    std::snprintf(b, sizeof b, "%.3f ms", static_cast<double>(ns) / 1e6);
+  } else {
+    std::snprintf(b, sizeof b, "%.1f us", static_cast<double>(ns) / 1e3);
+  }
+  return b;
+}
+
+}  // namespace
+
+RealtimeVerdict realtime_verdict(const LoopStats& loop) {
+  RealtimeVerdict v;
+  v.kept = loop.overruns == 0;
+  char b[320];
+  if (v.kept) {
+    std::snprintf(b, sizeof b,
+                  "kept: all %llu ticks ended before their next deadline (wake-up latency max %s)",
+                  static_cast<unsigned long long>(loop.ticks),
+                  duration_text(loop.wake_latency.count() > 0 ? loop.wake_latency.max_ns() : 0).c_str());
+  } else {
+    std::snprintf(
+        b, sizeof b,
+        "NOT kept: %llu of %llu ticks overran their next deadline (%.2f %%), %llu periods missed, "
+        "%llu catch-up ticks, max lateness %s",
+        static_cast<unsigned long long>(loop.overruns), static_cast<unsigned long long>(loop.ticks),
+        loop.ticks > 0 ? 100.0 * static_cast<double>(loop.overruns) / static_cast<double>(loop.ticks) : 100.0,
+        static_cast<unsigned long long>(loop.missed_periods),
+        static_cast<unsigned long long>(loop.catchup_ticks), duration_text(loop.max_lateness_ns).c_str());
+  }
+  v.text = b;
+  return v;
+}
+
+std::string version_text() {
+  const std::string git = VMSIM_GIT_DESCRIBE;
+  return git.empty() ? std::string(VMSIM_VERSION) : std::string(VMSIM_VERSION) + " (git " + git + ")";
+}
+
+namespace {
+
 nlohmann::json histogram_json(const Histogram& h) {
   nlohmann::json j;
   j["count"] = h.count();
@@ -102,6 +146,7 @@ nlohmann::json summary_json(const Simulation& sim, const RunReport& rep, const L
   const Scheduler& sched = sim.scheduler();
   nlohmann::json j;
   j["vmsim_summary_version"] = 1;
+  j["vmsim_version"] = version_text();
   j["scenario"] = s.name;
   j["file"] = s.file;
   j["seed"] = s.seed;
@@ -124,6 +169,9 @@ nlohmann::json summary_json(const Simulation& sim, const RunReport& rep, const L
                      {"cpu", rt.cpu},
                      {"lock_memory", rt.lock_memory},
                      {"warnings", rep.warnings}};
+    const RealtimeVerdict v = realtime_verdict(ls);
+    j["realtime"]["kept_real_time"] = v.kept;
+    j["realtime"]["verdict"] = v.text;
   }
   j["tasks"] = tasks_json(sched, stats);
   j["loop"] = {{"ticks", ls.ticks},
@@ -171,9 +219,12 @@ RunMonitor::~RunMonitor() {
 void RunMonitor::main() {
   const bool tty = progress_ != nullptr && isatty(fileno(progress_)) != 0;
   const auto t0 = std::chrono::steady_clock::now();
+  // Real time: a status line twice a second; SIL: a progress line once a second.
+  const auto every = realtime_ ? std::chrono::milliseconds(500) : std::chrono::milliseconds(1000);
   auto last = t0;
   StatsSnapshot snap;
   bool waiting = false;
+  bool printed = false;
   while (!done_.load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (dump_ != nullptr && dump_->exchange(false)) {
@@ -182,23 +233,34 @@ void RunMonitor::main() {
     }
     if (waiting && loop_.take_snapshot(snap) && out_ != nullptr) {
       waiting = false;
-      std::fprintf(out_, "\nvmsim: statistics at t = %.3f s\n%s", snap.sim_s,
+      std::fprintf(out_, "%svmsim: statistics at t = %.3f s\n%s", printed && tty ? "\n" : "", snap.sim_s,
                    format_stats(sched_, realtime_, snap.loop, snap.tasks).c_str());
     }
     const auto now = std::chrono::steady_clock::now();
-    if (progress_ != nullptr && now - last >= std::chrono::seconds(1)) {
+    if (progress_ != nullptr && now - last >= every) {
       last = now;
       const std::uint64_t ticks = loop_.progress();
       const double sim_t = static_cast<double>(ticks) * sched_.base_period_s();
       const double run_t = static_cast<double>(ticks - std::min(ticks, tick0_)) * sched_.base_period_s();
       const double wall = std::chrono::duration<double>(now - t0).count();
-      std::fprintf(progress_, "%st = %.1f / %.1f s (%.0f%%), %.1fx real time%s", tty ? "\r" : "", sim_t,
-                   duration_s_, duration_s_ > 0 ? 100.0 * sim_t / duration_s_ : 100.0, run_t / wall,
-                   tty ? "" : "\n");
+      char rt[128] = "";
+      if (realtime_) {
+        const std::uint64_t overruns = loop_.overruns_so_far();
+        std::snprintf(rt, sizeof rt, ", overruns %llu", static_cast<unsigned long long>(overruns));
+        if (overruns > 0) {
+          const std::string late = ", max lateness " + duration_text(loop_.max_lateness_so_far_ns());
+          std::snprintf(rt + std::strlen(rt), sizeof rt - std::strlen(rt), "%s", late.c_str());
+        }
+      }
+      // On a terminal the line is rewritten in place (\r, then clear to the end of the line).
+      std::fprintf(progress_, "%st = %.1f / %.1f s (%.0f%%), %.*fx real time%s%s", tty ? "\r" : "", sim_t,
+                   duration_s_, duration_s_ > 0 ? 100.0 * sim_t / duration_s_ : 100.0, realtime_ ? 2 : 1,
+                   run_t / wall, rt, tty ? "\033[K" : "\n");
       std::fflush(progress_);
+      printed = true;
     }
   }
-  if (progress_ != nullptr && tty) std::fprintf(progress_, "\n");
+  if (progress_ != nullptr && tty && printed) std::fprintf(progress_, "\n");
 }
 
 }  // namespace vmsim

@@ -30,10 +30,24 @@ std::string format_stats(const Scheduler& sched, bool realtime, const LoopStats&
 nlohmann::json summary_json(const Simulation& sim, const RunReport& report, const LoopStats& loop,
                             const std::vector<TaskStats>& tasks);
 
+/// Whether a real-time run kept real time: it did when every tick ended before its next deadline.
+struct RealtimeVerdict {
+  bool kept = true;
+  /// "kept: all 4000 ticks ended before their next deadline ..." or "NOT kept: 12 of 4000 ticks
+  /// overran ..., max lateness 1.250 ms".
+  std::string text;
+};
+RealtimeVerdict realtime_verdict(const LoopStats& loop);
+
+/// This build's version: the project's ("0.1.0"), with `git describe` of the source tree at
+/// configure time when it was a git checkout ("0.1.0 (git 80c8193-dirty)").
+std::string version_text();
+
 /// Writes `text` to PATH.part, then renames it to PATH: a reader never sees half a file.
 void write_atomically(const std::string& path, const std::string& text);
 
-/// A thread beside the loop (never touching its data): a progress line once a second, and the
+/// A thread beside the loop (never touching its data): a progress line once a second in SIL, a
+/// status line twice a second in real time (time, real-time factor, overruns), and the
 /// statistics when `dump` is set (SIGUSR1). Stops on destruction.
 class RunMonitor {
  public:

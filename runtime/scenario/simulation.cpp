@@ -312,6 +312,7 @@ RunReport Simulation::report(const RunOutcome& o, const Loop& loop, std::vector<
     rep.failure += (rep.failure.empty() ? "" : "; ") + err;
   }
   rep.exit_code = rep.status == "failed" ? 1 : 0;
+  if (settings_.mode == RunMode::kRealtime) rep.realtime_verdict = realtime_verdict(loop.stats()).text;
   std::vector<TaskStats> stats(static_cast<size_t>(sched_->size()));
   sched_->copy_stats(stats);
   nlohmann::json summary = summary_json(*this, rep, loop.stats(), stats);

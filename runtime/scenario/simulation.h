@@ -40,9 +40,9 @@ struct ScenarioOverrides {
 struct RunControl {
   const std::atomic<bool>* stop = nullptr;  ///< set by SIGINT/SIGTERM: finish the tick, stop
   std::atomic<bool>* dump = nullptr;        ///< set by SIGUSR1: print the statistics now
-  bool progress = false;                    ///< a throttled progress line, to progress_to
-  std::FILE* report = stderr;               ///< where warnings and statistics go
-  std::FILE* progress_to = stderr;          ///< where the progress line goes
+  bool progress = false;            ///< a throttled progress (SIL) or status (real time) line, to progress_to
+  std::FILE* report = stderr;       ///< where warnings and statistics go
+  std::FILE* progress_to = stderr;  ///< where the progress line goes
   /// SIL: write a checkpoint when simulated time reaches this [s], to checkpoint_path, and go on.
   std::optional<double> checkpoint_at_s;
   std::string checkpoint_path;
@@ -56,7 +56,8 @@ struct RunReport {
   std::string summary_path;
   std::vector<std::string> logs;  ///< final (or .part) output paths
   std::vector<std::string> warnings;
-  int exit_code = 0;  ///< 0 completed or stopped, 1 failed
+  std::string realtime_verdict;  ///< real-time runs: RealtimeVerdict::text (empty in SIL)
+  int exit_code = 0;             ///< 0 completed or stopped, 1 failed
 };
 
 /// The scenario-wide settings, as loaded.

@@ -110,6 +110,8 @@ RunOutcome Loop::run_realtime(std::uint64_t ticks, const RealtimeOptions& opt) n
       ++stats_.overruns;
       const std::int64_t late = end - next;
       if (late > stats_.max_lateness_ns) stats_.max_lateness_ns = late;
+      overruns_.store(stats_.overruns, std::memory_order_relaxed);
+      max_lateness_.store(stats_.max_lateness_ns, std::memory_order_relaxed);
       const std::int64_t behind = (late + period - 1) / period;  // deadlines that have passed
       switch (opt.overrun) {
         case OverrunPolicy::kStop:

@@ -82,6 +82,12 @@ class Loop {
   const LoopStats& stats() const noexcept { return stats_; }
   /// Base ticks done so far (readable from another thread, for progress lines).
   std::uint64_t progress() const noexcept { return progress_.load(std::memory_order_relaxed); }
+  /// Overruns so far and the worst lateness so far [ns] (readable from another thread, for the
+  /// live status line of a real-time run).
+  std::uint64_t overruns_so_far() const noexcept { return overruns_.load(std::memory_order_relaxed); }
+  std::int64_t max_lateness_so_far_ns() const noexcept {
+    return max_lateness_.load(std::memory_order_relaxed);
+  }
 
   /// From another thread: asks the loop to copy its statistics at the end of the next tick.
   void request_snapshot() noexcept { snapshot_requested_.store(true, std::memory_order_relaxed); }
@@ -97,6 +103,8 @@ class Loop {
   const std::atomic<bool>* stop_;
   LoopStats stats_;
   std::atomic<std::uint64_t> progress_{0};
+  std::atomic<std::uint64_t> overruns_{0};     // copies of stats_'s, for other threads
+  std::atomic<std::int64_t> max_lateness_{0};  // [ns]
   std::atomic<bool> snapshot_requested_{false};
   std::atomic<bool> snapshot_ready_{false};
   StatsSnapshot snapshot_;

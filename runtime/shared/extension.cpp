@@ -5,12 +5,14 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "runtime/cli/checks.h"
 #include "runtime/cli/extension.h"
 
 namespace {
@@ -41,7 +43,7 @@ struct ToolArgs {
   std::string scenario, out;
   std::vector<std::string> grid;
   int jobs = 0;
-  std::string seed;
+  std::uint64_t seed = 0;
 };
 
 }  // namespace
@@ -69,10 +71,12 @@ void vmsim_extension_shared(vmsim::Extension& ext) {
       "run a scenario for both automations: metrics table and the paper's figures (shared control)");
   val->add_option("scenario", a->scenario, "scenario file (scenarios/validation.yaml)")->required();
   val->add_option("--out", a->out, "output folder (default out/validation)");
-  val->add_option("--seed", a->seed, "seed of both runs");
-  ext.add_command(val, [a] {
+  // An integer, checked here as for `vmsim run --seed`: a bad value is refused before the tool runs.
+  auto* seed = val->add_option("--seed", a->seed, "seed of both runs, instead of the scenario's")
+                   ->check(vmsim::cli::seed_check());
+  ext.add_command(val, [a, seed] {
     std::vector<std::string> args = {a->scenario, "--out", a->out.empty() ? "out/validation" : a->out};
-    if (!a->seed.empty()) args.insert(args.end(), {"--seed", a->seed});
+    if (*seed) args.insert(args.end(), {"--seed", std::to_string(a->seed)});
     return exec_tool("run", args);
   });
 }

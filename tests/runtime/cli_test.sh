@@ -33,6 +33,38 @@ check "an unknown subcommand exits 2" test $? -eq 2
 $vmsim run scenarios/vehicle_demo.yaml --mode fast >/dev/null 2>&1
 check "a bad --mode exits 2" test $? -eq 2
 
+# misspelt subcommands and options: exit 2 and the closest spelling
+typo() {  # typo "MESSAGE" ARGS...: vmsim ARGS exits 2 and says MESSAGE on stderr
+  local want=$1
+  shift
+  $vmsim "$@" >"$work/typo.txt" 2>&1
+  local rc=$?
+  check "vmsim $* exits 2" test $rc -eq 2
+  check "vmsim $* says: $want" contains "$work/typo.txt" "$want"
+}
+typo "vmsim: unknown subcommand 'rnu' (did you mean 'run'?)" rnu scenarios/vehicle_demo.yaml
+typo "vmsim run: unknown option '--mdoe' (did you mean '--mode'?)" run scenarios/vehicle_demo.yaml --mdoe sil
+typo "vmsim run: unknown option '--mdoe' (did you mean '--mode'?)" run scenarios/vehicle_demo.yaml --mdoe=sil
+typo "vmsim validate: unknown option '--verbsoe' (did you mean '--verbose'?)" validate scenarios/vehicle_demo.yaml --verbsoe
+typo "vmsim: unknown option '--verison' (did you mean '--version'?)" --verison
+typo "vmsim: unknown subcommand 'frobnicate'; vmsim --help lists what it takes" frobnicate
+if $vmsim --help | grep -q '^  ert '; then
+  typo "vmsim ert: unknown subcommand 'inti' (did you mean 'init'?)" ert inti
+fi
+
+# real-time options in a SIL run are refused, not ignored
+for opt in "--speed 2" "--fifo 10" "--cpu 0" "--mlock" "--overrun stop"; do
+  # shellcheck disable=SC2086
+  $vmsim run scenarios/vehicle_demo.yaml --duration 1 $opt --out "$work/rt_in_sil" >"$work/rt_in_sil.txt" 2>&1
+  check "$opt without --mode realtime exits 2" test $? -eq 2
+  check "$opt without --mode realtime says why" contains "$work/rt_in_sil.txt" \
+    "vmsim run: ${opt%% *}: real-time options, but this run is in SIL (the scenario's mode); add --mode realtime"
+done
+$vmsim run scenarios/vehicle_demo.yaml --mode sil --speed 2 --fifo 5 >"$work/rt_in_sil.txt" 2>&1
+check "--speed with --mode sil exits 2" test $? -eq 2
+check "and names both options and --mode sil" contains "$work/rt_in_sil.txt" "--speed, --fifo: real-time options, but this run is in SIL (--mode sil)"
+check "a refused run starts nothing" test ! -e "$work/rt_in_sil"
+
 # validate
 $vmsim validate scenarios/*.yaml >"$work/validate.txt" 2>&1
 check "every scenario in scenarios/ validates" test $? -eq 0
@@ -84,8 +116,17 @@ check "it prints the wake-up latency" contains "$work/rt.txt" "wake-up latency:"
 check "its log is complete" test -s "$work/rt/log.csv"
 check "its summary says signal" contains "$work/rt/summary.json" '"stop_reason": "signal"'
 
-# SIGTERM works the same way; SIGUSR1 prints the statistics without stopping
-$vmsim run scenarios/vehicle_demo.yaml --mode realtime --speed 2 --out "$work/rt2" >"$work/rt2.txt" 2>&1 &
+check "it ends with a real-time verdict" grep -qE '^real time: (kept: all [0-9]+ ticks|NOT kept: [0-9]+ of [0-9]+ ticks)' "$work/rt.txt"
+check "its summary holds the verdict" grep -qE '"verdict": "(NOT )?kept: ' "$work/rt/summary.json"
+if grep -q '"overruns": 0,' "$work/rt/summary.json"; then
+  check "no overrun: the verdict is kept" grep -q '"kept_real_time": true' "$work/rt/summary.json"
+else
+  check "overruns: the verdict is not kept" grep -q '"kept_real_time": false' "$work/rt/summary.json"
+fi
+
+# SIGTERM works the same way; SIGUSR1 prints the statistics without stopping; --progress shows the
+# real-time status line
+$vmsim run scenarios/vehicle_demo.yaml --mode realtime --speed 2 --progress --out "$work/rt2" >"$work/rt2.txt" 2>&1 &
 pid=$!
 sleep 1
 kill -USR1 $pid
@@ -95,9 +136,14 @@ wait $pid
 check "SIGTERM ends a real-time run with exit 0" test $? -eq 0
 check "SIGUSR1 printed the statistics while running" contains "$work/rt2.txt" "vmsim: statistics at t ="
 check "the summary records the speed" contains "$work/rt2/summary.json" '"speed": 2.0'
+check "the real-time status line shows time, real-time factor and overruns" \
+  grep -qE '^t = [0-9.]+ / 45.0 s \([0-9]+%\), [0-9.]+x real time, overruns [0-9]+' "$work/rt2.txt"
+$vmsim run scenarios/vehicle_demo.yaml --mode realtime --duration 0.3 -q --out "$work/rt3" >"$work/rt3.txt" 2>&1
+check "a quiet real-time run exits 0" test $? -eq 0
+check "and still prints its verdict" grep -qE '^real time: (NOT )?kept: ' "$work/rt3.txt"
 
-# the progress line, when asked for (stderr is not a terminal here)
-$vmsim run scenarios/vehicle_demo.yaml --duration 200 --progress --out "$work/prog" >/dev/null 2>"$work/prog.txt"
+# the progress line, when asked for (stderr is not a terminal here), also with -q
+$vmsim run scenarios/vehicle_demo.yaml --duration 200 --progress -q --out "$work/prog" >/dev/null 2>"$work/prog.txt"
 check "a long SIL run with --progress exits 0" test $? -eq 0
 check "it printed a progress line" contains "$work/prog.txt" "x real time"
 check "the progress line shows the simulated time" grep -qE '^t = [0-9.]+ / 200.0 s' "$work/prog.txt"
@@ -142,7 +188,31 @@ check "vmsim schema drive prints the drive controller's keys with units and defa
 $vmsim schema drvie >/dev/null 2>"$work/schema_bad.txt"
 check "an unknown block exits 2 with a suggestion" contains "$work/schema_bad.txt" "did you mean 'drive'?"
 $vmsim --version >"$work/version.txt" 2>&1
-check "vmsim --version" grep -qE '^vmsim [0-9]+\.[0-9]+\.[0-9]+' "$work/version.txt"
+check "vmsim --version exits 0" test $? -eq 0
+check "vmsim --version: the project's version, and git describe in a checkout" \
+  grep -qE '^vmsim [0-9]+\.[0-9]+\.[0-9]+( \(git [0-9A-Za-z._-]+\))?$' "$work/version.txt"
+check "summary.json names the same version" contains "$work/short/summary.json" \
+  "\"vmsim_version\": \"$(sed 's/^vmsim //' "$work/version.txt")\""
+
+# integer seeds for vmsim validation, checked before the tool runs; echo's and dds-send's defaults
+if $vmsim --help | grep -q '^  validation '; then
+  for bad in abc -1 1.5; do
+    $vmsim validation scenarios/validation.yaml --seed "$bad" --out "$work/val_seed" >"$work/val_seed.txt" 2>&1
+    check "vmsim validation --seed $bad exits 2" test $? -eq 2
+    check "vmsim validation --seed $bad names the option" contains "$work/val_seed.txt" "--seed"
+    check "vmsim validation --seed $bad: no usage of the tool behind it" \
+      test "$(grep -c 'shared_control.py' "$work/val_seed.txt")" -eq 0
+  done
+fi
+$vmsim run scenarios/vehicle_demo.yaml --seed -1 --out "$work/neg_seed" >"$work/neg_seed.txt" 2>&1
+check "vmsim run --seed -1 exits 2" test $? -eq 2
+if $vmsim --help | grep -q '^  echo '; then
+  $vmsim echo --help >"$work/echo_help.txt" 2>&1
+  check "vmsim echo --help shows the defaults" grep -qE -- '--timeout FLOAT.*=0' "$work/echo_help.txt"
+  $vmsim dds-send --help >"$work/send_help.txt" 2>&1
+  check "vmsim dds-send --help shows the rate's default" grep -qE -- '--rate FLOAT.*=50' "$work/send_help.txt"
+  check "vmsim dds-send --help shows the duration's default" grep -qE -- '--duration FLOAT.*=5' "$work/send_help.txt"
+fi
 
 # checkpoints: save halfway, resume, refuse what does not fit (tests/golden/golden.py resume checks the rows)
 $vmsim run $demo --duration 4 --out "$work/ck" -q --checkpoint-at 2 --checkpoint-out "$work/ck.bin" >"$work/ck.txt" 2>&1

@@ -1,11 +1,13 @@
 // The loop on virtual time: absolute deadlines, wake-up latency, overrun policies, scaled real
-// time, the stop flag and on-demand statistics. No wall-clock assertions.
+// time, the stop flag, on-demand statistics and the real-time verdict. No wall-clock assertions.
 #include "runtime/sched/loop.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <thread>
+
+#include "runtime/scenario/report.h"
 
 namespace vmsim {
 namespace {
@@ -149,6 +151,41 @@ TEST(Loop, SnapshotsOnDemandWhileRunning) {
   ASSERT_EQ(snap.tasks.size(), 1u);
   EXPECT_EQ(snap.tasks[0].runs, 1u);
   EXPECT_FALSE(loop.take_snapshot(snap));
+}
+
+TEST(Loop, AVerdictSaysWhetherTheRunKeptRealTime) {
+  {
+    Rig rig;
+    rig.clock.wake_latency_ns = 30'000;
+    Loop loop(rig.sched, rig.clock);
+    loop.run_realtime(100, RealtimeOptions{});
+    const RealtimeVerdict v = realtime_verdict(loop.stats());
+    EXPECT_TRUE(v.kept);
+    EXPECT_EQ(v.text, "kept: all 100 ticks ended before their next deadline (wake-up latency max 30.0 us)");
+    EXPECT_EQ(loop.overruns_so_far(), 0u);
+  }
+  {
+    // Late wake-ups alone are no overrun: the tick still ends before its next deadline.
+    Rig rig;
+    rig.clock.wake_latency_ns = 350'000;
+    Loop loop(rig.sched, rig.clock);
+    loop.run_realtime(20, RealtimeOptions{});
+    EXPECT_TRUE(realtime_verdict(loop.stats()).kept);
+  }
+  {
+    Rig rig;
+    rig.load->spikes = {{10, 1'200'000}, {20, 2'000'000}};  // ticks 10 and 20 end 0.8 and 1.6 ms late
+    Loop loop(rig.sched, rig.clock);
+    loop.run_realtime(40, RealtimeOptions{});
+    const RealtimeVerdict v = realtime_verdict(loop.stats());
+    EXPECT_FALSE(v.kept);
+    EXPECT_EQ(v.text,
+              "NOT kept: 2 of 40 ticks overran their next deadline (5.00 %), 6 periods missed, 0 catch-up "
+              "ticks, max lateness 1.600 ms");
+    // What the live status line reads from another thread, here after the run.
+    EXPECT_EQ(loop.overruns_so_far(), 2u);
+    EXPECT_EQ(loop.max_lateness_so_far_ns(), 1'600'000);
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/core/config_node.h"
+#include "runtime/scenario/report.h"
 #include "support.h"
 
 namespace vmsim {
@@ -215,6 +216,47 @@ TEST(Simulation, RealTimeModeOnAVirtualClockUsesTheThreadedLogger) {
   EXPECT_EQ(j["logs"][0]["dropped_rows"], 0);
   const std::string log = test::slurp(dir / "log.csv");
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 201);
+}
+
+TEST(Simulation, ARealTimeRunEndsWithAVerdictInItsReportAndSummary) {
+  {
+    const auto dir = test::temp_dir("verdict_kept");
+    VirtualClock clock;
+    clock.wake_latency_ns = 20'000;
+    const auto r = run_file(test::scenario_path("vehicle_demo.yaml"), dir, 1.0, std::nullopt, &clock,
+                            RunMode::kRealtime);
+    ASSERT_EQ(r.status, "completed") << r.failure;
+    EXPECT_EQ(r.realtime_verdict.rfind("kept: all 2000 ticks ended before their next deadline", 0), 0u)
+        << r.realtime_verdict;
+    const auto j = summary(dir);
+    EXPECT_EQ(j["realtime"]["kept_real_time"], true);
+    EXPECT_EQ(j["realtime"]["verdict"], r.realtime_verdict);
+  }
+  {
+    // Every wake-up 0.6 ms late at 2 kHz: every tick ends after its next deadline.
+    const auto dir = test::temp_dir("verdict_not_kept");
+    VirtualClock clock;
+    clock.wake_latency_ns = 600'000;
+    const auto r = run_file(test::scenario_path("vehicle_demo.yaml"), dir, 1.0, std::nullopt, &clock,
+                            RunMode::kRealtime);
+    ASSERT_EQ(r.status, "completed") << r.failure;
+    const auto j = summary(dir);
+    EXPECT_EQ(j["realtime"]["kept_real_time"], false);
+    EXPECT_EQ(j["loop"]["overruns"], 2000);
+    EXPECT_EQ(
+        r.realtime_verdict.rfind("NOT kept: 2000 of 2000 ticks overran their next deadline (100.00 %)", 0),
+        0u)
+        << r.realtime_verdict;
+    EXPECT_EQ(j["realtime"]["verdict"], r.realtime_verdict);
+  }
+  {
+    // SIL runs have none.
+    const auto dir = test::temp_dir("verdict_sil");
+    const auto r = run_file(test::scenario_path("vehicle_demo.yaml"), dir, 0.1);
+    EXPECT_TRUE(r.realtime_verdict.empty());
+    EXPECT_FALSE(summary(dir).contains("realtime"));
+    EXPECT_EQ(summary(dir)["vmsim_version"], version_text());
+  }
 }
 
 }  // namespace

@@ -17,7 +17,9 @@ namespace vmsim::dds {
 namespace {
 
 void domain_options(CLI::App* sub, DomainOptions& d, std::string& config) {
-  sub->add_option("--domain", d.domain_id, "DDS domain id (ROS_DOMAIN_ID)")->check(CLI::Range(0, 232));
+  sub->add_option("--domain", d.domain_id, "DDS domain id (ROS_DOMAIN_ID)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
   sub->add_flag("--loopback", d.loopback, "unicast on 127.0.0.1 only, shared memory off");
   sub->add_option("--interface", d.interfaces, "network interface name or address (repeatable)");
   sub->add_option("--config", config, "Cyclone DDS XML configuration file")->check(CLI::ExistingFile);
@@ -35,10 +37,13 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     CLI::App* sub = app.add_subcommand("echo", "print live samples of a vmsim DDS topic as JSON lines");
     sub->add_option("topic", o->topic, "topic key or name (" + topics + ")")->required();
     domain_options(sub, o->domain, *cfg);
-    sub->add_option("--count", o->count, "stop after N samples");
-    sub->add_option("--timeout", o->timeout_s, "[s] give up when no sample arrived for this long");
+    sub->add_option("--count", o->count, "stop after N samples (0: no limit)")->capture_default_str();
+    sub->add_option("--timeout", o->timeout_s,
+                    "[s] give up when no sample arrived for this long (0: wait forever)")
+        ->capture_default_str();
     sub->add_option("--idle-exit", o->idle_exit_s,
-                    "[s] after the first sample, stop when none came for this long");
+                    "[s] after the first sample, stop when none came for this long (0: never)")
+        ->capture_default_str();
     sub->add_flag("--summary", o->summary,
                   "a JSON summary on stderr: samples, missing stamps, latency p50/p99");
     sub->add_flag("--quiet", o->quiet, "no sample lines");
@@ -65,16 +70,19 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     CLI::App* sub =
         app.add_subcommand(prefix + "send", "send automation or operator commands at a fixed rate");
     sub->add_option("kind", o->kind, "automation or operator")
-        ->check(CLI::IsMember({"automation", "operator"}));
+        ->check(CLI::IsMember({"automation", "operator"}))
+        ->capture_default_str();
     domain_options(sub, o->domain, *cfg);
-    sub->add_option("--rate", o->rate_hz, "[Hz]")->check(CLI::Range(0.1, 2000.0));
-    sub->add_option("--duration", o->duration_s, "[s]")->check(CLI::Range(0.0, 1e6));
-    sub->add_option("--steering", o->steering_wheel_angle_rad, "[rad] steering-wheel angle");
-    sub->add_option("--speed", o->speed_mps, "[m/s] automation speed");
-    sub->add_option("--throttle", o->throttle, "[1] operator throttle");
-    sub->add_option("--brake", o->brake, "[1] operator brake");
-    sub->add_option("--axes", o->axes, "[1] operator axes 0..7");
-    sub->add_option("--invalid", o->invalid, "first send this many samples with a non-finite steering angle");
+    sub->add_option("--rate", o->rate_hz, "[Hz]")->check(CLI::Range(0.1, 2000.0))->capture_default_str();
+    sub->add_option("--duration", o->duration_s, "[s]")->check(CLI::Range(0.0, 1e6))->capture_default_str();
+    sub->add_option("--steering", o->steering_wheel_angle_rad, "[rad] steering-wheel angle")
+        ->capture_default_str();
+    sub->add_option("--speed", o->speed_mps, "[m/s] automation speed")->capture_default_str();
+    sub->add_option("--throttle", o->throttle, "[1] operator throttle")->capture_default_str();
+    sub->add_option("--brake", o->brake, "[1] operator brake")->capture_default_str();
+    sub->add_option("--axes", o->axes, "[1] operator axes 0..7 (the rest 0)");
+    sub->add_option("--invalid", o->invalid, "first send this many samples with a non-finite steering angle")
+        ->capture_default_str();
     bind(sub, [o, cfg] {
       o->domain.config_file = *cfg;
       return send(*o);
@@ -88,8 +96,10 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     sub->add_option("role", o->role, "ping (measures) or pong (echoes)")
         ->check(CLI::IsMember({"ping", "pong"}));
     domain_options(sub, o->domain, *cfg);
-    sub->add_option("--samples", o->samples, "round trips");
-    sub->add_option("--rate", o->rate_hz, "[Hz] ping rate")->check(CLI::Range(0.1, 100000.0));
+    sub->add_option("--samples", o->samples, "round trips")->capture_default_str();
+    sub->add_option("--rate", o->rate_hz, "[Hz] ping rate")
+        ->check(CLI::Range(0.1, 100000.0))
+        ->capture_default_str();
     bind(sub, [o, cfg] {
       o->domain.config_file = *cfg;
       return bench(*o, stdout);
