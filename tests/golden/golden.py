@@ -15,6 +15,10 @@ that does not, and a run resumed from it writes, from the checkpoint's time on, 
 to the uninterrupted run's. A scenario whose operator sources cannot be rewound (a DDS peer, a
 device) must be refused with a message naming the source.
 
+A variant of a shipped scenario (VARIANTS: the same scenario with a task that only watches, such
+as a `dds` task for the viewer) has no baseline of its own: it must equal its original apart from
+that task, and write the same logs.
+
 A change of behaviour on purpose is committed together with its updated baselines; the commit
 message says why they changed.
 """
@@ -29,6 +33,8 @@ import os
 import subprocess
 import sys
 import tempfile
+
+import yaml  # python3-yaml (ci/packages/core.txt)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -134,6 +140,54 @@ def explain(baseline_csv, new_lines):
     return "\n".join(out)
 
 
+# Scenarios that are another shipped scenario with tasks that only watch (a `dds` task for the
+# viewer) added: the file must equal its original apart from those tasks, the name, the description
+# and the output folder, and its logs must equal the original's byte for byte. Both run for a few
+# simulated seconds only (the original's own baseline covers the whole run).
+VARIANTS = {"validation_live": ("validation", 10.0)}
+VARIANT_KEYS = ("scenario", "description")
+VARIANT_TASKS = ("dds",)
+
+
+def load_yaml(path):
+    with open(path, encoding="utf-8") as f:
+        return yaml.safe_load(f)
+
+
+def variant_differences(scenario, original):
+    """What differs between a variant and its original besides what may; a list of failures."""
+    a, b = load_yaml(scenario), load_yaml(original)
+    for doc in (a, b):
+        for key in VARIANT_KEYS:
+            doc.pop(key, None)
+        doc.get("outputs", {}).pop("folder", None)
+        doc["tasks"] = [t for t in doc.get("tasks", []) if t.get("kind") not in VARIANT_TASKS]
+    bad = []
+    for key in sorted(set(a) | set(b)):
+        if a.get(key) != b.get(key):
+            bad.append("  %s: `%s` differs from %s's" % (os.path.basename(scenario), key, os.path.basename(original)))
+    return bad
+
+
+def check_variant(vmsim, scenario):
+    """A variant against its original: the files, then the first seconds' logs; a list of failures."""
+    original_name, duration = VARIANTS[scenario_name(scenario)]
+    original = os.path.join(SCENARIOS, original_name + ".yaml")
+    bad = variant_differences(scenario, original)
+    with tempfile.TemporaryDirectory(prefix="vmsim-variant-") as tmp:
+        mine, theirs = os.path.join(tmp, "variant"), os.path.join(tmp, "original")
+        extra = ["--duration", repr(duration)]
+        logs = run_scenario(vmsim, scenario, mine, extra)
+        their_logs = run_scenario(vmsim, original, theirs, extra)
+        if logs != their_logs:
+            bad.append("  logs written: %s; %s writes %s" % (", ".join(logs), original_name, ", ".join(their_logs)))
+        for log in set(logs) & set(their_logs):
+            if read_lines(os.path.join(mine, log)) != read_lines(os.path.join(theirs, log)):
+                bad.append("  %s: the first %g s differ from %s's" % (log, duration, original_name))
+    return bad, "the same as %s apart from its watching tasks; the first %g s of %s identical" % (
+        original_name, duration, ", ".join(logs))
+
+
 # Scenarios whose operator sources cannot be rewound, and what the refusal must name.
 NOT_RESTORABLE = {"vehicle_dds": "operator source 'station' (dds) cannot be rewound"}
 
@@ -146,6 +200,8 @@ def read_lines(path):
 def resume(vmsim, scenario):
     """Checkpoint halfway, resume, compare; returns a list of failures."""
     name = scenario_name(scenario)
+    # a variant is resumed over its short run (its original's resume covers the whole)
+    short = ["--duration", repr(VARIANTS[name][1])] if name in VARIANTS else []
     bad = []
     with tempfile.TemporaryDirectory(prefix="vmsim-resume-") as tmp:
         whole, ck_run, resumed = (os.path.join(tmp, d) for d in ("whole", "checkpointed", "resumed"))
@@ -156,13 +212,13 @@ def resume(vmsim, scenario):
                 bad.append("  expected a refusal (exit 2) naming \"%s\"; got exit %d: %s"
                            % (NOT_RESTORABLE[name], p.returncode, p.stderr.strip()))
             return bad, "refused as expected: " + p.stderr.strip()
-        logs = run_scenario(vmsim, scenario, whole, [])
+        logs = run_scenario(vmsim, scenario, whole, short)
         with open(os.path.join(whole, "summary.json"), encoding="utf-8") as f:
             summary = json.load(f)
         base = summary["base_rate_hz"]
         at = round(summary["sim_time_s"] * 0.5 * base) / base  # halfway, on a base tick
-        run_scenario(vmsim, scenario, ck_run, ["--checkpoint-at", repr(at), "--checkpoint-out", ck])
-        run_scenario(vmsim, scenario, resumed, ["--resume", ck])
+        run_scenario(vmsim, scenario, ck_run, short + ["--checkpoint-at", repr(at), "--checkpoint-out", ck])
+        run_scenario(vmsim, scenario, resumed, short + ["--resume", ck])
         for log in logs:
             a = read_lines(os.path.join(whole, log))
             if read_lines(os.path.join(ck_run, log)) != a:
@@ -202,6 +258,18 @@ def main():
             if bad:
                 failed += 1
                 print("golden: %s: FAIL: resuming from a checkpoint\n%s" % (name, "\n".join(bad)))
+            else:
+                print("golden: %s: %s" % (name, what))
+            continue
+        if name in VARIANTS:
+            if args.action == "update":
+                print("golden: %s: no baseline of its own (checked against %s)" % (name, VARIANTS[name][0]))
+                continue
+            bad, what = check_variant(args.vmsim, scenario)
+            if bad:
+                failed += 1
+                print("golden: %s: FAIL: it is no longer %s with watching tasks\n%s"
+                      % (name, VARIANTS[name][0], "\n".join(bad)))
             else:
                 print("golden: %s: %s" % (name, what))
             continue
