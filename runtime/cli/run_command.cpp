@@ -101,9 +101,12 @@ int run_scenario(const RunArgs& args) {
   if (!args.realtime_options.empty() && sim->mode() != RunMode::kRealtime) {
     std::string names;
     for (const auto& o : args.realtime_options) names += (names.empty() ? "" : ", ") + o;
+    const bool one = args.realtime_options.size() == 1;
     std::fprintf(stderr,
-                 "vmsim run: %s: real-time options, but this run is in SIL (%s); add --mode realtime\n",
-                 names.c_str(), args.overrides.mode ? "--mode sil" : "the scenario's mode");
+                 "vmsim run: %s %s to real-time runs only, and this one is in SIL (%s); run with --mode "
+                 "realtime or leave %s out\n",
+                 names.c_str(), one ? "applies" : "apply",
+                 args.overrides.mode ? "--mode sil" : "the scenario's mode", one ? "it" : "them");
     return kExitUsage;
   }
   RunControl ctl;

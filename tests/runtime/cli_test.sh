@@ -58,11 +58,11 @@ for opt in "--speed 2" "--fifo 10" "--cpu 0" "--mlock" "--overrun stop"; do
   $vmsim run scenarios/vehicle_demo.yaml --duration 1 $opt --out "$work/rt_in_sil" >"$work/rt_in_sil.txt" 2>&1
   check "$opt without --mode realtime exits 2" test $? -eq 2
   check "$opt without --mode realtime says why" contains "$work/rt_in_sil.txt" \
-    "vmsim run: ${opt%% *}: real-time options, but this run is in SIL (the scenario's mode); add --mode realtime"
+    "vmsim run: ${opt%% *} applies to real-time runs only, and this one is in SIL (the scenario's mode); run with --mode realtime or leave it out"
 done
 $vmsim run scenarios/vehicle_demo.yaml --mode sil --speed 2 --fifo 5 >"$work/rt_in_sil.txt" 2>&1
 check "--speed with --mode sil exits 2" test $? -eq 2
-check "and names both options and --mode sil" contains "$work/rt_in_sil.txt" "--speed, --fifo: real-time options, but this run is in SIL (--mode sil)"
+check "and names both options and --mode sil" contains "$work/rt_in_sil.txt" "vmsim run: --speed, --fifo apply to real-time runs only, and this one is in SIL (--mode sil); run with --mode realtime or leave them out"
 check "a refused run starts nothing" test ! -e "$work/rt_in_sil"
 
 # validate
