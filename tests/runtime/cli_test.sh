@@ -138,8 +138,17 @@ check "SIGUSR1 printed the statistics while running" contains "$work/rt2.txt" "v
 check "the summary records the speed" contains "$work/rt2/summary.json" '"speed": 2.0'
 check "the real-time status line shows time, real-time factor and overruns" \
   grep -qE '^t = [0-9.]+ / 45.0 s \([0-9]+%\), [0-9.]+x real time, overruns [0-9]+' "$work/rt2.txt"
-$vmsim run scenarios/vehicle_demo.yaml --mode realtime --duration 0.3 -q --out "$work/rt3" >"$work/rt3.txt" 2>&1
-check "a quiet real-time run exits 0" test $? -eq 0
+# on a terminal (script(1) gives the run one): the status line by default, rewritten in place; none with -q
+check "script(1) is there to give a run a terminal (bsdutils)" command -v script
+script -qec "$vmsim run scenarios/vehicle_demo.yaml --mode realtime --duration 1 --out $work/tty" /dev/null \
+  >"$work/tty.txt" 2>&1
+check "a real-time run on a terminal exits 0" test $? -eq 0
+check "it shows the status line by default, in place" grep -qE $'\rt = [0-9.]+ / 1.0 s .*x real time, overruns [0-9]+' \
+  "$work/tty.txt"
+script -qec "$vmsim run scenarios/vehicle_demo.yaml --mode realtime --duration 0.6 -q --out $work/rt3" /dev/null \
+  >"$work/rt3.txt" 2>&1
+check "a quiet real-time run on a terminal exits 0" test $? -eq 0
+check "it shows no status line" test "$(grep -c 'x real time' "$work/rt3.txt")" -eq 0
 check "and still prints its verdict" grep -qE '^real time: (NOT )?kept: ' "$work/rt3.txt"
 
 # the progress line, when asked for (stderr is not a terminal here), also with -q
