@@ -169,9 +169,10 @@ nlohmann::json summary_json(const Simulation& sim, const RunReport& rep, const L
                      {"cpu", rt.cpu},
                      {"lock_memory", rt.lock_memory},
                      {"warnings", rep.warnings}};
-    const RealtimeVerdict v = realtime_verdict(ls);
-    j["realtime"]["kept_real_time"] = v.kept;
-    j["realtime"]["verdict"] = v.text;
+    if (!rep.realtime_verdict.empty()) {  // the loop ran against the wall clock (not stepped)
+      j["realtime"]["kept_real_time"] = realtime_verdict(ls).kept;
+      j["realtime"]["verdict"] = rep.realtime_verdict;
+    }
   }
   j["tasks"] = tasks_json(sched, stats);
   j["loop"] = {{"ticks", ls.ticks},

@@ -126,7 +126,7 @@ RunReport Simulation::finish() {
   RunOutcome o = last_;
   if (o.reason == StopReason::kCompleted && sched_->ticks() < total_ticks())
     o.reason = StopReason::kEndedEarly;
-  RunReport rep = report(o, *loop_, {}, nullptr);
+  RunReport rep = report(o, *loop_, false, {}, nullptr);  // stepped: virtual time
   ended_ = true;
   return rep;
 }
@@ -267,7 +267,7 @@ RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
   }
   last_ = o;
   sched_->finish();
-  RunReport rep = report(o, loop, std::move(warnings), ctl.report);
+  RunReport rep = report(o, loop, settings_.mode == RunMode::kRealtime, std::move(warnings), ctl.report);
   ended_ = true;
   return rep;
 }
@@ -287,8 +287,8 @@ RunOutcome Simulation::run_sil_with_checkpoint(Loop& loop, std::uint64_t ticks, 
   return merged(first, loop.run_sil(ticks - before));
 }
 
-RunReport Simulation::report(const RunOutcome& o, const Loop& loop, std::vector<std::string> warnings,
-                             std::FILE* out) {
+RunReport Simulation::report(const RunOutcome& o, const Loop& loop, bool real_time,
+                             std::vector<std::string> warnings, std::FILE* out) {
   RunReport rep;
   rep.outcome = o;
   rep.warnings = std::move(warnings);
@@ -312,7 +312,7 @@ RunReport Simulation::report(const RunOutcome& o, const Loop& loop, std::vector<
     rep.failure += (rep.failure.empty() ? "" : "; ") + err;
   }
   rep.exit_code = rep.status == "failed" ? 1 : 0;
-  if (settings_.mode == RunMode::kRealtime) rep.realtime_verdict = realtime_verdict(loop.stats()).text;
+  if (real_time) rep.realtime_verdict = realtime_verdict(loop.stats()).text;
   std::vector<TaskStats> stats(static_cast<size_t>(sched_->size()));
   sched_->copy_stats(stats);
   nlohmann::json summary = summary_json(*this, rep, loop.stats(), stats);

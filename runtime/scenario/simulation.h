@@ -163,8 +163,10 @@ class Simulation {
   friend struct ScenarioLoader;
   std::uint64_t total_ticks() const noexcept;
   RunOutcome run_sil_with_checkpoint(Loop& loop, std::uint64_t ticks, const RunControl& control);
-  RunReport report(const RunOutcome& outcome, const Loop& loop, std::vector<std::string> warnings,
-                   std::FILE* out);
+  /// `real_time`: the loop ran against the wall clock (run() in real-time mode), so the report
+  /// has a verdict on keeping it.
+  RunReport report(const RunOutcome& outcome, const Loop& loop, bool real_time,
+                   std::vector<std::string> warnings, std::FILE* out);
 
   ScenarioSettings settings_;
   std::unique_ptr<Scheduler> sched_;
