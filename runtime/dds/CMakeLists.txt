@@ -39,3 +39,14 @@ vmsim_add_extension(NAME dds TARGET vmsim_dds_cli)
 # The same tools standalone (a subscriber / commander on another PC, and the test processes).
 add_executable(vmsim-dds cli/vmsim_dds_main.cpp)
 target_link_libraries(vmsim-dds PRIVATE vmsim_dds_cli vmsim_warnings)
+
+# The ROS 2 package `vmsim` in docs/ros2/vmsim (messages from the IDL, the URDF from the parameter
+# files, the loopback Cyclone configuration from domain_xml()); tests/dds checks it is current.
+if(VMSIM_PYTHON)
+  add_custom_target(update_ros2_files
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ros2_files.py update --tool $<TARGET_FILE:vmsim-dds>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DEPENDS vmsim-dds
+    COMMENT "Rewriting docs/ros2/vmsim from the IDL, the parameter files and the DDS configuration"
+    USES_TERMINAL)
+endif()

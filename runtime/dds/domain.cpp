@@ -4,6 +4,7 @@
 #include <sched.h>
 
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,11 +17,47 @@
 
 namespace vmsim::dds {
 
+namespace {
+// Cyclone maps domain ids to UDP ports; 0..232 is the range that fits (RTPS port formula).
+constexpr long long kMaxDomainId = 232;
+
+/// ROS_DOMAIN_ID's text, or nullptr when unset or empty (ROS 2 then uses 0 too).
+const char* ros_domain_env() {
+  const char* v = std::getenv("ROS_DOMAIN_ID");
+  return (v != nullptr && *v != '\0') ? v : nullptr;
+}
+}  // namespace
+
+std::uint32_t default_domain_id() {
+  const char* v = ros_domain_env();
+  if (v == nullptr) return 0;
+  const std::string text(v);
+  std::size_t used = 0;
+  long long id = -1;
+  try {
+    id = std::stoll(text, &used, 10);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || id < 0 || id > kMaxDomainId) {
+    throw std::runtime_error("environment variable ROS_DOMAIN_ID='" + text +
+                             "' is not a DDS domain id (an integer in 0..232)");
+  }
+  return static_cast<std::uint32_t>(id);
+}
+
+std::string default_domain_origin() {
+  const char* v = ros_domain_env();
+  return v != nullptr ? "ROS_DOMAIN_ID=" + std::string(v) : "the default, ROS_DOMAIN_ID unset";
+}
+
 const Schema& DomainOptions::schema() {
   static const Schema s = [] {
     Schema k("where and how to talk DDS");
-    // Cyclone maps domain ids to UDP ports; 0..232 is the range that fits (RTPS port formula).
-    k.key("domain").integer(Range::between(0, 232)).def(0).doc("DDS domain id (ROS_DOMAIN_ID)");
+    // No schema default: absent means ROS_DOMAIN_ID, else 0 (default_domain_id()).
+    k.key("domain")
+        .integer(Range::between(0, 232))
+        .doc("DDS domain id; absent: the environment's ROS_DOMAIN_ID, else 0");
     k.key("loopback")
         .boolean()
         .def(false)
@@ -36,7 +73,15 @@ const Schema& DomainOptions::schema() {
 
 DomainOptions DomainOptions::from_config(const ConfigNode& config, const std::string& base_dir) {
   DomainOptions o;
-  o.domain_id = static_cast<std::uint32_t>(config.integer("domain"));
+  if (auto d = config.get("domain")) {
+    o.domain_id = static_cast<std::uint32_t>(d->as_integer(0, kMaxDomainId));
+  } else {
+    try {
+      o.domain_id = default_domain_id();
+    } catch (const std::runtime_error& e) {
+      config.fail(std::string(e.what()) + " (or set the key `domain`)");
+    }
+  }
   o.loopback = config.boolean("loopback");
   if (auto i = config.get("interfaces")) {
     for (const auto& item : i->items()) o.interfaces.push_back(item.as_string());
@@ -52,26 +97,34 @@ DomainOptions DomainOptions::from_config(const ConfigNode& config, const std::st
 
 std::string domain_xml(const DomainOptions& options) {
   std::ostringstream x;
-  x << "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\">";
+  x << "<CycloneDDS xmlns=\"https://cdds.io/config\">\n"
+       "  <Domain Id=\"any\">\n";
   if (options.loopback) {
     // Unicast discovery on 127.0.0.1: works without a multicast-capable interface (sandboxes,
     // network namespaces, CI). Each process on the host takes its own participant index.
-    x << "<General><Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
-         "<AllowMulticast>false</AllowMulticast></General>"
-         "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
-         "<MaxAutoParticipantIndex>30</MaxAutoParticipantIndex>"
-         "<Peers><Peer Address=\"127.0.0.1\"/></Peers></Discovery>";
+    x << "    <General>\n"
+         "      <Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>\n"
+         "      <AllowMulticast>false</AllowMulticast>\n"
+         "    </General>\n"
+         "    <Discovery>\n"
+         "      <ParticipantIndex>auto</ParticipantIndex>\n"
+         "      <MaxAutoParticipantIndex>30</MaxAutoParticipantIndex>\n"
+         "      <Peers><Peer Address=\"127.0.0.1\"/></Peers>\n"
+         "    </Discovery>\n";
   } else if (!options.interfaces.empty()) {
-    x << "<General><Interfaces>";
+    x << "    <General>\n"
+         "      <Interfaces>\n";
     for (const auto& i : options.interfaces) {
       const bool address = !i.empty() && (std::isdigit(static_cast<unsigned char>(i[0])) != 0);
-      x << "<NetworkInterface " << (address ? "address" : "name") << "=\"" << i << "\"/>";
+      x << "        <NetworkInterface " << (address ? "address" : "name") << "=\"" << i << "\"/>\n";
     }
-    x << "</Interfaces></General>";
+    x << "      </Interfaces>\n"
+         "    </General>\n";
   }
-  x << "<SharedMemory><Enable>false</Enable></SharedMemory>"
-       "<Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>"
-       "</Domain></CycloneDDS>";
+  x << "    <SharedMemory><Enable>false</Enable></SharedMemory>\n"
+       "    <Tracing><Verbosity>warning</Verbosity><OutputFile>stderr</OutputFile></Tracing>\n"
+       "  </Domain>\n"
+       "</CycloneDDS>\n";
   return x.str();
 }
 

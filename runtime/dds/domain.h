@@ -18,7 +18,7 @@ namespace vmsim::dds {
 
 /// Where and how to talk DDS.
 struct DomainOptions {
-  std::uint32_t domain_id = 0;  ///< DDS domain = ROS_DOMAIN_ID
+  std::uint32_t domain_id = 0;  ///< DDS domain = ROS_DOMAIN_ID (default_domain_id() where not given)
   /// Unicast on 127.0.0.1 only, shared memory off (tests, one machine); overrides `interfaces`.
   bool loopback = false;
   /// Network interfaces by name or address (empty: Cyclone's choice, or the config file's).
@@ -30,13 +30,23 @@ struct DomainOptions {
   /// talks DDS.
   static const Schema& schema();
   /// Reads those keys of a section bound to a schema that includes schema() (relative paths from
-  /// `base_dir`). Throws ConfigError for bad values.
+  /// `base_dir`); without `domain`, default_domain_id(). Throws ConfigError for bad values.
   static DomainOptions from_config(const ConfigNode& config, const std::string& base_dir);
   bool operator==(const DomainOptions&) const = default;
 };
 
+/// The domain id where none is given: ROS_DOMAIN_ID when it is set and not empty (as ROS 2 reads
+/// it), else 0. Precedence everywhere: an explicit option or scenario key > ROS_DOMAIN_ID > 0.
+/// Throws std::runtime_error naming the variable and its value when it is not an id in 0..232.
+std::uint32_t default_domain_id();
+/// Where default_domain_id() came from, for messages: "ROS_DOMAIN_ID=7" or "the default, ROS_DOMAIN_ID
+/// unset".
+std::string default_domain_origin();
+
 /// The Cyclone XML configuration of these options ("" when Cyclone's defaults apply). Shared
 /// memory (iceoryx) is always off: nothing may try to reach a RouDi daemon.
+/// Indented, one element a line: `vmsim dds-config` prints it and docs/ros2/cyclonedds-loopback.xml
+/// is its loopback form, for ROS 2 nodes (CYCLONEDDS_URI).
 std::string domain_xml(const DomainOptions& options);
 
 /// A DDS participant; deleting it deletes its topics, readers and writers.

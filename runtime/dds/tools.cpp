@@ -268,6 +268,31 @@ double percentile(std::vector<double> v, double q) {
       std::min<double>(static_cast<double>(v.size()) - 1, q * static_cast<double>(v.size())))];
 }
 
+/// "sensor_msgs/msg/JointState" for "sensor_msgs::msg::dds_::JointState_": the name ROS 2 users know.
+std::string ros_type_name(TopicType type) {
+  std::string t = type_name(type);
+  const std::string dds = "::msg::dds_::";
+  if (auto i = t.find(dds); i != std::string::npos) t.replace(i, dds.size(), "/msg/");
+  if (!t.empty() && t.back() == '_') t.pop_back();
+  return t;
+}
+
+/// How the participant of these options reaches others, in words.
+std::string transport_text(const DomainOptions& d) {
+  std::string t;
+  if (d.loopback) {
+    t = "unicast on 127.0.0.1 only (--loopback)";
+  } else if (!d.interfaces.empty()) {
+    for (const auto& i : d.interfaces) t += (t.empty() ? "interfaces " : ", ") + i;
+  } else if (!d.config_file.empty()) {
+    return "as the configuration " + d.config_file + " says";
+  } else {
+    t = "Cyclone's default network interface, multicast discovery";
+  }
+  if (!d.config_file.empty()) t += " (and the configuration " + d.config_file + ")";
+  return t;
+}
+
 }  // namespace
 
 int echo(const EchoOptions& o, std::FILE* out) {
@@ -292,8 +317,18 @@ int echo(const EchoOptions& o, std::FILE* out) {
     const TypeView& type = kTypeViews[static_cast<size_t>(topic->type)];
     const dds_entity_t ws = dds_create_waitset(pp->handle());
     dds_waitset_attach(ws, dds_create_readcondition(rd, DDS_ANY_STATE), 0);
+    if (!o.domain_origin.empty()) {
+      std::fprintf(
+          stderr,
+          "vmsim echo: waiting for %s (%s) on DDS domain %u (%s), %s. Another domain: --domain N or "
+          "ROS_DOMAIN_ID; a run with `loopback: true` needs --loopback; --timeout S gives up, Ctrl-C "
+          "stops.\n",
+          topic->name.data(), ros_type_name(topic->type).c_str(), o.domain.domain_id, o.domain_origin.c_str(),
+          transport_text(o.domain).c_str());
+    }
     const auto start = std::chrono::steady_clock::now();
     auto last_rx = start;
+    bool reminded = o.domain_origin.empty();
     while (!g_interrupted.load() && (o.count == 0 || n < o.count)) {
       dds_waitset_wait(ws, nullptr, 0, DDS_MSECS(100));
       void* samples[1] = {nullptr};
@@ -327,6 +362,15 @@ int echo(const EchoOptions& o, std::FILE* out) {
       }
       const double idle = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_rx).count();
       if (n == 0 && o.timeout_s > 0 && idle > o.timeout_s) break;
+      if (n == 0 && !reminded && idle > 5.0) {
+        reminded = true;
+        std::fprintf(
+            stderr,
+            "vmsim echo: nothing on %s after 5 s: is a simulator publishing it (a `dds` task with this "
+            "topic) on domain %u, with the same `loopback` setting? `vmsim dds-topics` lists the "
+            "topics.\n",
+            topic->name.data(), o.domain.domain_id);
+      }
       if (n > 0 && o.idle_exit_s > 0 && idle > o.idle_exit_s) break;
     }
   } catch (const std::exception& e) {

@@ -17,8 +17,13 @@ struct EchoOptions {
   double idle_exit_s = 0.0;  ///< [s] after the first sample, stop when nothing came for this long (0: never)
   bool summary = false;      ///< a summary line on stderr at the end (samples, stamp gaps, latency p50/p99)
   bool quiet = false;        ///< no sample lines (with summary: only the figures)
+  /// Where domain.domain_id came from ("--domain", "ROS_DOMAIN_ID=7" ...), for the waiting line on
+  /// stderr ("" prints none).
+  std::string domain_origin;
 };
-/// Prints every sample as one JSON line on `out` until a limit is reached or SIGINT. Returns 0
+/// Says on stderr what it waits for (topic, type, domain and its origin, transport, how to change
+/// them), and again after 5 s without a sample. Prints every sample as one JSON line on `out`
+/// until a limit is reached or SIGINT. Returns 0
 /// when at least one sample arrived, 1 when none did, 2 on a DDS error (message on stderr).
 int echo(const EchoOptions& options, std::FILE* out);
 

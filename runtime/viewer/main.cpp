@@ -344,8 +344,8 @@ int main(int argc, char** argv) {
       "(docs/viewer.md). Mouse on the 3D view: drag turns, right drag pans, wheel zooms; "
       "keys F (follow the machine), R (reset the camera), Q / Esc (quit)."};
   Options o;
-  app.add_option("--domain", o.dds.domain_id, "DDS domain (ROS_DOMAIN_ID) of the simulator")
-      ->capture_default_str();
+  auto* domain = app.add_option("--domain", o.dds.domain_id,
+                                "DDS domain of the simulator (default: ROS_DOMAIN_ID, else 0)");
   app.add_flag("--loopback", o.dds.loopback, "DDS on 127.0.0.1 only (simulator on this machine, tests)");
   app.add_option("--interface", o.dds.interfaces, "network interface(s) for DDS, by name or address");
   app.add_option("--dds-config", o.dds.config_file, "Cyclone DDS XML configuration file");
@@ -373,6 +373,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, as vmsim
   }
   try {
+    if (domain->count() == 0) o.dds.domain_id = vmsim::dds::default_domain_id();
     return run(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vmsim-viewer: %s\n", e.what());

@@ -5,13 +5,17 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "generated/all_models.h"
 #include "generated/plant/plant_signals.h"
@@ -710,6 +714,168 @@ TEST(Config, BadKeysAndValuesNameTheFileAndKey) {
   EXPECT_NE(load("tasks:\n  - {kind: dds, domian: 3}\n").find("domian"), std::string::npos);
   EXPECT_NE(load("tasks:\n  - {kind: dds, domain: 300}\n").find("bad.yaml"), std::string::npos);
   EXPECT_EQ(load("tasks:\n  - {kind: dds, rate: 500, topics: [joint_states, tf]}\n"), "loaded");
+}
+
+// ---- the URDF (docs/ros2/vmsim/urdf/vmsim.urdf, from the parameter files by runtime/dds/ros2_files.py)
+
+/// One element of a small XML reader: enough for a URDF (elements, attributes; text is ignored).
+struct XmlElement {
+  std::string name;
+  std::map<std::string, std::string> attributes;
+  std::vector<XmlElement> children;
+  const XmlElement* child(const std::string& n) const {
+    for (const auto& c : children)
+      if (c.name == n) return &c;
+    return nullptr;
+  }
+};
+
+XmlElement parse_xml(const std::string& text) {
+  XmlElement root;
+  std::vector<XmlElement*> open{&root};
+  size_t i = 0;
+  while ((i = text.find('<', i)) != std::string::npos) {
+    if (text.compare(i, 4, "<!--") == 0) {
+      i = text.find("-->", i);
+      if (i == std::string::npos) throw std::runtime_error("unterminated XML comment");
+      continue;
+    }
+    const size_t end = text.find('>', i);
+    if (end == std::string::npos) throw std::runtime_error("unterminated XML tag");
+    std::string tag = text.substr(i + 1, end - i - 1);
+    i = end + 1;
+    if (tag.empty() || tag[0] == '?') continue;
+    if (tag[0] == '/') {
+      if (open.size() < 2 || open.back()->name != tag.substr(1))
+        throw std::runtime_error("mismatched </" + tag);
+      open.pop_back();
+      continue;
+    }
+    const bool closed = tag.back() == '/';
+    if (closed) tag.pop_back();
+    std::istringstream in(tag);
+    XmlElement e;
+    in >> e.name;
+    std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (size_t k = 0; (k = rest.find('=', k)) != std::string::npos;) {
+      size_t ks = rest.find_last_of(" \t\n", k);
+      ks = ks == std::string::npos ? 0 : ks + 1;
+      const size_t q1 = rest.find('"', k), q2 = rest.find('"', q1 + 1);
+      if (q1 == std::string::npos || q2 == std::string::npos)
+        throw std::runtime_error("bad attribute in <" + tag);
+      e.attributes[rest.substr(ks, k - ks)] = rest.substr(q1 + 1, q2 - q1 - 1);
+      k = q2 + 1;
+    }
+    open.back()->children.push_back(std::move(e));
+    if (!closed) open.push_back(&open.back()->children.back());
+  }
+  if (open.size() != 1) throw std::runtime_error("unclosed XML element <" + open.back()->name + ">");
+  return root;
+}
+
+kinematics::Vec3 xyz(const XmlElement* e, const char* attribute) {
+  kinematics::Vec3 v;
+  if (e == nullptr || e->attributes.count(attribute) == 0) return v;
+  std::istringstream in(e->attributes.at(attribute));
+  in >> v.x >> v.y >> v.z;
+  return v;
+}
+
+// The URDF's kinematic chain, composed from its joint origins (xyz, rpy) and axes, ends at the
+// plant's own tool tip; its joints and frames are the names vmsim publishes (rt/joint_states,
+// rt/tf) and its limits the plant's end stops.
+TEST(Urdf, ChainEndsAtThePlantsToolTipWithRos2Names) {
+  namespace sig = gen::plant::signals;
+  using kinematics::Pose;
+  const XmlElement doc = parse_xml(slurp(fs::path(VMSIM_SOURCE_DIR) / "docs/ros2/vmsim/urdf/vmsim.urdf"));
+  const XmlElement* robot = doc.child("robot");
+  ASSERT_NE(robot, nullptr);
+  std::map<std::string, const XmlElement*> joint_of_child;
+  for (const auto& e : robot->children) {
+    if (e.name == "joint") joint_of_child[e.child("child")->attributes.at("link")] = &e;
+  }
+  std::vector<const XmlElement*> chain;  // base_link ... tool_tip
+  for (std::string link = "tool_tip"; joint_of_child.count(link) > 0;) {
+    chain.insert(chain.begin(), joint_of_child[link]);
+    link = joint_of_child[link]->child("parent")->attributes.at("link");
+    ASSERT_LT(chain.size(), 10u) << "a cycle in the URDF";
+  }
+  ASSERT_EQ(chain.size(), static_cast<size_t>(kinematics::kArmFrames));
+  EXPECT_EQ(chain.front()->child("parent")->attributes.at("link"), "base_link");
+
+  ModelInstance plant(gen::plant::info());
+  const auto g = kinematics::ArmGeometry::from_model(plant.info());
+  ASSERT_TRUE(g.has_value());
+  const auto frames = kinematics::arm_frames(*g, {});
+  for (size_t i = 0; i < chain.size(); ++i) {
+    EXPECT_EQ(chain[i]->child("parent")->attributes.at("link"), frames[i].parent);
+    EXPECT_EQ(chain[i]->child("child")->attributes.at("link"), frames[i].child);
+    if (i < kJoints.size()) {
+      EXPECT_EQ(chain[i]->attributes.at("name"), kJoints[i]);
+      EXPECT_EQ(chain[i]->attributes.at("type"), "revolute");
+      const XmlElement* limit = chain[i]->child("limit");
+      ASSERT_NE(limit, nullptr);
+      EXPECT_NEAR(std::stod(limit->attributes.at("lower")), g->limits_rad[i][0], 1e-12);
+      EXPECT_NEAR(std::stod(limit->attributes.at("upper")), g->limits_rad[i][1], 1e-12);
+    } else {
+      EXPECT_EQ(chain[i]->attributes.at("type"), "fixed");
+    }
+  }
+  for (const kinematics::JointAngles q :
+       {kinematics::JointAngles{0.3, 0.4, -1.0, 0.2}, {-1.2, 0.9, -0.3, -0.8}, {2.5, -0.5, 0.2, 1.1}}) {
+    plant.reset();
+    for (size_t j = 0; j < kJoints.size(); ++j) plant.set_state(sig::state::joint_rad[j], q[j]);
+    plant.compute_outputs();
+    Pose
+        tip;  // tool_tip in base_link: origin (rpy as URDF: Rz(yaw) Ry(pitch) Rx(roll)) then the joint's turn
+    for (size_t i = 0; i < chain.size(); ++i) {
+      const XmlElement* origin = chain[i]->child("origin");
+      const auto rpy = xyz(origin, "rpy");
+      Pose step = kinematics::compose(
+          kinematics::compose(kinematics::rot_z(rpy.z, xyz(origin, "xyz")), kinematics::rot_y(rpy.y)),
+          kinematics::rot_x(rpy.x));
+      if (i < kJoints.size())
+        step = kinematics::compose(step, kinematics::axis_angle(xyz(chain[i]->child("axis"), "xyz"), q[i]));
+      tip = kinematics::compose(tip, step);
+    }
+    EXPECT_NEAR(tip.p.x, plant.output(sig::out::tool_tip_x_C_m), 1e-9);
+    EXPECT_NEAR(tip.p.y, plant.output(sig::out::tool_tip_y_C_m), 1e-9);
+    EXPECT_NEAR(tip.p.z, plant.output(sig::out::tool_tip_z_C_m), 1e-9);
+  }
+}
+
+// ---- the domain id: an explicit key or option > ROS_DOMAIN_ID > 0
+
+TEST(Domain, RosDomainIdIsTheDefaultAndAnExplicitDomainWins) {
+  auto read = [](const std::string& yaml) {
+    const auto c = ConfigNode::parse_string(yaml, "test.yaml").bind(DomainOptions::schema());
+    return DomainOptions::from_config(c, "").domain_id;
+  };
+  unsetenv("ROS_DOMAIN_ID");
+  EXPECT_EQ(default_domain_id(), 0u);
+  EXPECT_EQ(read("loopback: true\n"), 0u);
+  setenv("ROS_DOMAIN_ID", "", 1);  // empty: unset, as ROS 2 reads it
+  EXPECT_EQ(read("loopback: true\n"), 0u);
+  setenv("ROS_DOMAIN_ID", "17", 1);
+  EXPECT_EQ(default_domain_id(), 17u);
+  EXPECT_EQ(default_domain_origin(), "ROS_DOMAIN_ID=17");
+  EXPECT_EQ(read("loopback: true\n"), 17u);
+  EXPECT_EQ(read("domain: 5\n"), 5u);
+  EXPECT_EQ(read("domain: 0\n"), 0u);
+  for (const char* bad : {"abc", "300", "-1", "7x"}) {
+    setenv("ROS_DOMAIN_ID", bad, 1);
+    EXPECT_THROW(default_domain_id(), std::runtime_error) << bad;
+    try {
+      read("loopback: true\n");
+      ADD_FAILURE() << "ROS_DOMAIN_ID=" << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("ROS_DOMAIN_ID='" + std::string(bad) + "'"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(read("domain: 9\n"), 9u);  // an explicit key does not read the variable
+  }
+  unsetenv("ROS_DOMAIN_ID");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// DDS's part of the `vmsim` command: the `echo`, `dds-topics`, `dds-send` and `dds-bench`
-// subcommands (the scenario kinds are in runtime/dds/kinds.cpp).
+// DDS's part of the `vmsim` command: the `echo`, `dds-topics`, `dds-send`, `dds-bench` and
+// `dds-config` subcommands (the scenario kinds are in runtime/dds/kinds.cpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
@@ -17,12 +17,25 @@ namespace vmsim::dds {
 namespace {
 
 void domain_options(CLI::App* sub, DomainOptions& d, std::string& config) {
-  sub->add_option("--domain", d.domain_id, "DDS domain id (ROS_DOMAIN_ID)")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
+  sub->add_option("--domain", d.domain_id, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")
+      ->check(CLI::Range(0, 232));
   sub->add_flag("--loopback", d.loopback, "unicast on 127.0.0.1 only, shared memory off");
   sub->add_option("--interface", d.interfaces, "network interface name or address (repeatable)");
   sub->add_option("--config", config, "Cyclone DDS XML configuration file")->check(CLI::ExistingFile);
+}
+
+/// Completes the parsed domain options: the config file, and without --domain the environment's
+/// ROS_DOMAIN_ID (else 0). Returns where the domain id came from, or "" after printing an error.
+std::string finish_domain(const CLI::App* sub, DomainOptions& d, const std::string& config) {
+  d.config_file = config;
+  if (sub->count("--domain") > 0) return "--domain";
+  try {
+    d.domain_id = default_domain_id();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vmsim %s: %s (or pass --domain N)\n", sub->get_name().c_str(), e.what());
+    return "";
+  }
+  return default_domain_origin();
 }
 
 }  // namespace
@@ -47,8 +60,9 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     sub->add_flag("--summary", o->summary,
                   "a JSON summary on stderr: samples, missing stamps, latency p50/p99");
     sub->add_flag("--quiet", o->quiet, "no sample lines");
-    bind(sub, [o, cfg] {
-      o->domain.config_file = *cfg;
+    bind(sub, [o, cfg, sub] {
+      o->domain_origin = finish_domain(sub, o->domain, *cfg);
+      if (o->domain_origin.empty()) return 2;
       return echo(*o, stdout);
     });
   }
@@ -83,10 +97,7 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     sub->add_option("--axes", o->axes, "[1] operator axes 0..7 (the rest 0)");
     sub->add_option("--invalid", o->invalid, "first send this many samples with a non-finite steering angle")
         ->capture_default_str();
-    bind(sub, [o, cfg] {
-      o->domain.config_file = *cfg;
-      return send(*o);
-    });
+    bind(sub, [o, cfg, sub] { return finish_domain(sub, o->domain, *cfg).empty() ? 2 : send(*o); });
   }
   {
     auto o = std::make_shared<BenchOptions>();
@@ -100,9 +111,19 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
     sub->add_option("--rate", o->rate_hz, "[Hz] ping rate")
         ->check(CLI::Range(0.1, 100000.0))
         ->capture_default_str();
-    bind(sub, [o, cfg] {
-      o->domain.config_file = *cfg;
-      return bench(*o, stdout);
+    bind(sub, [o, cfg, sub] { return finish_domain(sub, o->domain, *cfg).empty() ? 2 : bench(*o, stdout); });
+  }
+  {
+    auto o = std::make_shared<DomainOptions>();
+    CLI::App* sub = app.add_subcommand(
+        prefix + "config",
+        "print the Cyclone DDS XML these options configure (with --loopback: what a ROS 2 node needs in "
+        "CYCLONEDDS_URI to meet a run with `loopback: true`)");
+    sub->add_flag("--loopback", o->loopback, "unicast on 127.0.0.1 only, shared memory off");
+    sub->add_option("--interface", o->interfaces, "network interface name or address (repeatable)");
+    bind(sub, [o] {
+      std::fputs(domain_xml(*o).c_str(), stdout);
+      return 0;
     });
   }
 }
