@@ -47,7 +47,8 @@ if(VMSIM_DDS_PYTHON)
   add_test(NAME dds.ros2.domain_and_config
            COMMAND ${VMSIM_DDS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ros2_test.py --tool $<TARGET_FILE:vmsim-dds>
                    --source ${PROJECT_SOURCE_DIR} --domain 78)
-  set_tests_properties(dds.ros2.files_current PROPERTIES LABELS dds TIMEOUT 60)
+  add_test(NAME dds.ros2.generator_rejects COMMAND ${VMSIM_DDS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_ros2_files.py)
+  set_tests_properties(dds.ros2.files_current dds.ros2.generator_rejects PROPERTIES LABELS dds TIMEOUT 60)
   set_tests_properties(dds.ros2.domain_and_config PROPERTIES LABELS "dds;threads" TIMEOUT 120)
 endif()
 vmsim_threads_targets(vmsim vmsim-dds)
