@@ -44,3 +44,4 @@ vmsim_add_extension(NAME hal TARGET vmsim_hal_cli)
 # The same subcommand standalone, for tests and for a rig PC without the full vmsim.
 add_executable(vmsim-devices cli/vmsim_devices_main.cpp)
 target_link_libraries(vmsim-devices PRIVATE vmsim_hal_cli vmsim_warnings)
+install(TARGETS vmsim-devices RUNTIME DESTINATION bin)

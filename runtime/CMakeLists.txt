@@ -56,6 +56,26 @@ add_executable(vmsim cli/main.cpp cli/run_command.cpp cli/bench_command.cpp cli/
 target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 nlohmann_json::nlohmann_json vmsim_warnings)
 target_include_directories(vmsim PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(vmsim PRIVATE VMSIM_VERSION="${PROJECT_VERSION}")
+install(TARGETS vmsim RUNTIME DESTINATION bin)
+
+# The Python tools `vmsim study`, `sweep` and `validation` run (and plot_log.py). vmsim finds them in
+# ../share/vmsim/tools relative to itself: build/<preset>/share/vmsim/tools in the build tree (vmsim
+# is build/<preset>/runtime/vmsim), <prefix>/share/vmsim/tools once installed.
+set(_vmsim_tools study.py shared_control.py plot_log.py)
+set(_vmsim_tools_out "")
+foreach(f IN LISTS _vmsim_tools)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/vmsim/tools/${f}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/tools/${f}
+            ${CMAKE_BINARY_DIR}/share/vmsim/tools/${f}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/${f})
+  list(APPEND _vmsim_tools_out ${CMAKE_BINARY_DIR}/share/vmsim/tools/${f})
+endforeach()
+add_custom_target(vmsim_tools ALL DEPENDS ${_vmsim_tools_out})
+add_dependencies(vmsim vmsim_tools)
+list(TRANSFORM _vmsim_tools PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/tools/)
+install(PROGRAMS ${_vmsim_tools} DESTINATION share/vmsim/tools)
+# The shipped scenarios (and the recordings they replay) as examples.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION share/vmsim/scenarios)
 
 # Scenario kinds from other libraries, for every front end (the vmsim command, the Python module).
 # A library calls, in its CMakeLists.txt,

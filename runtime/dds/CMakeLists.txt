@@ -39,3 +39,4 @@ vmsim_add_extension(NAME dds TARGET vmsim_dds_cli)
 # The same tools standalone (a subscriber / commander on another PC, and the test processes).
 add_executable(vmsim-dds cli/vmsim_dds_main.cpp)
 target_link_libraries(vmsim-dds PRIVATE vmsim_dds_cli vmsim_warnings)
+install(TARGETS vmsim-dds RUNTIME DESTINATION bin)

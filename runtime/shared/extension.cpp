@@ -1,5 +1,6 @@
-// Shared control's part of the `vmsim` command: `vmsim sweep` and `vmsim validation` (the scenario
-// kinds are in runtime/shared/kinds.cpp).
+// Shared control's and studies' part of the `vmsim` command: `vmsim study`, `vmsim sweep` (a
+// study's grid form) and `vmsim validation` (the scenario kinds are in runtime/shared/kinds.cpp).
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -15,9 +16,13 @@
 
 namespace {
 
-// `vmsim sweep` and `vmsim validation` hand over to runtime/tools/shared_control.py (metrics and
-// plots live there, in one place), with this vmsim binary.
-int exec_tool(const std::string& command, std::vector<std::string> args) {
+// The Python tools live in <prefix>/share/vmsim/tools next to <prefix>/bin/vmsim, in the build tree
+// as in an installation (runtime/shared/CMakeLists.txt copies them there): found relative to this
+// binary, so an installed or copied tree works without the sources.
+constexpr const char* kToolsDir = "/../share/vmsim/tools/";
+constexpr const char* kPython = "/usr/bin/python3";
+
+int exec_tool(const std::string& command, const std::string& tool_name, std::vector<std::string> args) {
   char self[PATH_MAX];
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
   if (n <= 0) {
@@ -25,15 +30,26 @@ int exec_tool(const std::string& command, std::vector<std::string> args) {
     return 1;
   }
   self[n] = '\0';
-  const std::string tool = VMSIM_SHARED_CONTROL_TOOL;
-  std::vector<std::string> all = {"/usr/bin/python3", tool, command, "--vmsim", self};
+  std::string dir(self);
+  dir.erase(dir.rfind('/'));
+  const std::string tool = dir + kToolsDir + tool_name;
+  struct stat st {};
+  if (stat(tool.c_str(), &st) != 0) {
+    std::fprintf(stderr,
+                 "vmsim %s: its tool %s is missing (%s): vmsim's share/vmsim/tools must sit next to its "
+                 "bin/ (cmake --install puts them there)\n",
+                 command.c_str(), tool.c_str(), std::strerror(errno));
+    return 1;
+  }
+  std::vector<std::string> all = {kPython, tool};
   all.insert(all.end(), args.begin(), args.end());
+  all.insert(all.end(), {"--vmsim", self});
   std::vector<char*> argv;
   for (auto& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
   execv(argv[0], argv.data());
-  std::fprintf(stderr, "vmsim %s: cannot run %s with /usr/bin/python3: %s (ci/setup installs it)\n",
-               command.c_str(), tool.c_str(), std::strerror(errno));
+  std::fprintf(stderr, "vmsim %s: cannot run %s with %s: %s (ci/setup installs it)\n", command.c_str(),
+               tool.c_str(), kPython, std::strerror(errno));
   return 1;
 }
 
@@ -48,9 +64,18 @@ struct ToolArgs {
 
 void vmsim_extension_shared(vmsim::Extension& ext) {
   auto a = std::make_shared<ToolArgs>();
+  // `vmsim study`: every option belongs to the tool (its --help lists them), so they pass through.
+  auto* study = ext.app.add_subcommand(
+      "study",
+      "run a scenario many times (grid, random or Latin-hypercube samples, seeds) on this machine's "
+      "cores or a Dask cluster, with a results table (vmsim study --help, docs/studies.md)");
+  study->set_help_flag();
+  study->allow_extras();
+  study->prefix_command();
+  ext.add_command(study, [study] { return exec_tool("study", "study.py", study->remaining()); });
+
   auto* sweep = ext.app.add_subcommand(
-      "sweep",
-      "run a scenario over a grid of parameters in parallel, with a metrics summary (shared control)");
+      "sweep", "run a scenario over a grid of parameters in parallel (vmsim study's grid form)");
   sweep->add_option("scenario", a->scenario, "scenario file")->required();
   sweep
       ->add_option("--grid", a->grid,
@@ -62,7 +87,7 @@ void vmsim_extension_shared(vmsim::Extension& ext) {
     std::vector<std::string> args = {a->scenario, "--out", a->out.empty() ? "out/sweep" : a->out};
     for (const auto& g : a->grid) args.insert(args.end(), {"--grid", g});
     if (a->jobs > 0) args.insert(args.end(), {"-j", std::to_string(a->jobs)});
-    return exec_tool("sweep", args);
+    return exec_tool("sweep", "study.py", args);
   });
   auto* val = ext.app.add_subcommand(
       "validation",
@@ -71,8 +96,8 @@ void vmsim_extension_shared(vmsim::Extension& ext) {
   val->add_option("--out", a->out, "output folder (default out/validation)");
   val->add_option("--seed", a->seed, "seed of both runs");
   ext.add_command(val, [a] {
-    std::vector<std::string> args = {a->scenario, "--out", a->out.empty() ? "out/validation" : a->out};
+    std::vector<std::string> args = {"run", a->scenario, "--out", a->out.empty() ? "out/validation" : a->out};
     if (!a->seed.empty()) args.insert(args.end(), {"--seed", a->seed});
-    return exec_tool("run", args);
+    return exec_tool("validation", "shared_control.py", args);
   });
 }

@@ -1,15 +1,11 @@
 #!/usr/bin/python3
-"""Shared control (issue 5): runs the validation scenario for both automations, computes the
-metrics table and draws the paper's figures; sweeps human parameters in parallel.
+"""Shared control: runs the validation scenario for both automations, computes the metrics table
+and draws the paper's figures (`vmsim validation`); the metrics of `vmsim study` runs.
 
 Usage:
   shared_control.py run SCENARIO --vmsim BIN --out DIR [--seed N]
       both automations (non-cooperative, cooperative) into DIR/<mode>/, then DIR/metrics.md,
       DIR/metrics.json and the figures DIR/fig_*.png and .svg
-  shared_control.py sweep SCENARIO --vmsim BIN --out DIR --grid KEY=V1,V2 [--grid ...] [-j N]
-      every combination of the grid (KEY a dotted path into the scenario, e.g.
-      operator.sources.human.delay_s or automation.mode), N runs at a time (default: all cores),
-      summary in DIR/sweep.md and DIR/sweep.csv
   shared_control.py metrics LOG.csv SCENARIO
       the metrics of one run
 
@@ -24,9 +20,7 @@ Uses Debian's python3-matplotlib, python3-numpy and python3-yaml (ci/setup insta
 import argparse
 import copy
 import csv
-import itertools
 import json
-import math
 import os
 import subprocess
 import sys
@@ -72,6 +66,11 @@ def weights(scn):
         aw["q_ee"] = 0.0
     hw.setdefault("r_ha", 0.0)
     return hw, aw, human
+
+
+# The signals metrics() reads (a study reads only these columns of a run's log).
+METRIC_SIGNALS = ("t", "road.active", "road.s_m", "err.ee_lateral_m", "err.vehicle_lateral_m", "operator.axis0",
+                  "joint_slew_rad", "automation.steer_rate_radps", "err.heading_rad", "err.steer_rad")
 
 
 def metrics(log, scn):
@@ -259,42 +258,6 @@ def cmd_run(a):
     print(f"figures and logs in {a.out}/")
 
 
-def cmd_sweep(a):
-    scn = load_scenario(a.scenario)
-    keys, values = [], []
-    for g in a.grid:
-        if "=" not in g:
-            raise SystemExit(f"--grid {g}: expected KEY=V1,V2,...")
-        k, vs = g.split("=", 1)
-        keys.append(k)
-        values.append([yaml.safe_load(x) for x in vs.split(",")])
-    combos = list(itertools.product(*values))
-
-    def one(i_combo):
-        i, combo = i_combo
-        v, log_path = run_variant(a.vmsim, scn, os.path.join(a.out, f"run{i:03d}"), dict(zip(keys, combo)))
-        return combo, metrics(read_log(log_path), v)["total"]
-
-    jobs = a.jobs or os.cpu_count() or 1
-    with ThreadPoolExecutor(max_workers=jobs) as ex:
-        results = list(ex.map(one, enumerate(combos)))
-    short = [k.split(".")[-1] for k in keys]
-    lines = ["| " + " | ".join(short) + " | " + " | ".join(c[1] for c in COLUMNS) + " |",
-             "|" + "---|" * (len(keys) + len(COLUMNS))]
-    with open(os.path.join(a.out, "sweep.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(keys + [c[0] for c in COLUMNS])
-        for combo, m in results:
-            w.writerow(list(combo) + [m[c[0]] for c in COLUMNS])
-            lines.append("| " + " | ".join(str(x) for x in combo) + " | " +
-                         " | ".join(f"{m[c[0]]:.4g}" for c in COLUMNS) + " |")
-    text = f"# Sweep of {a.scenario}, {len(combos)} runs, {jobs} at a time ({NOTE}); metrics over 0-115 m\n\n"
-    text += "\n".join(lines) + "\n"
-    with open(os.path.join(a.out, "sweep.md"), "w") as f:
-        f.write(text)
-    print(text)
-
-
 def cmd_metrics(a):
     m = metrics(read_log(a.log), load_scenario(a.scenario))
     print(table([(os.path.basename(a.log), seg, m[seg]) for seg, _, _ in SEGMENTS]))
@@ -308,17 +271,11 @@ def main():
     r.add_argument("--vmsim", required=True)
     r.add_argument("--out", required=True)
     r.add_argument("--seed", type=int)
-    s = sub.add_parser("sweep")
-    s.add_argument("scenario")
-    s.add_argument("--vmsim", required=True)
-    s.add_argument("--out", required=True)
-    s.add_argument("--grid", action="append", required=True)
-    s.add_argument("-j", "--jobs", type=int, default=0)
     m = sub.add_parser("metrics")
     m.add_argument("log")
     m.add_argument("scenario")
     a = p.parse_args()
-    {"run": cmd_run, "sweep": cmd_sweep, "metrics": cmd_metrics}[a.cmd](a)
+    {"run": cmd_run, "metrics": cmd_metrics}[a.cmd](a)
 
 
 if __name__ == "__main__":

@@ -36,3 +36,4 @@ endif()
 add_executable(vmsim-viewer main.cpp scene.cpp plots.cpp feed.cpp)
 target_link_libraries(vmsim-viewer PRIVATE vmsim_viewer_core vmsim_dds SDL2::SDL2 PkgConfig::VMSIM_IMGUI
                                            OpenGL::OpenGL CLI11::CLI11 ${CMAKE_DL_LIBS} vmsim_warnings)
+install(TARGETS vmsim-viewer RUNTIME DESTINATION bin)
