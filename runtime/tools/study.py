@@ -579,9 +579,9 @@ def validate_inputs(vmsim, scenario_path, set_lists):
 
 def t_quantile(n):
     """Two-sided 95 % quantile of Student's t with n - 1 degrees of freedom."""
-    from scipy.stats import t
+    from scipy.special import stdtrit  # scipy.special alone: a fifth of scipy.stats' import time
 
-    return float(t.ppf(0.975, n - 1))
+    return float(stdtrit(n - 1, 0.975))
 
 
 def aggregate(points, results):
@@ -650,7 +650,8 @@ def write_results(out, scenario_path, keys, points, results, total, plots):
         lines += ["", "## Failed runs", ""]
         for r in failed:
             diag = r.get("diagnosis", "").strip().splitlines()
-            lines.append(f"- {r['hash']} (point {r['point_index']}, seed {r['seed']}): "
+            seed = "the scenario's" if r["seed"] is None else r["seed"]
+            lines.append(f"- {r['hash']} (point {r['point_index']}, seed {seed}): "
                          f"{diag[-1] if diag else 'failed'}")
     text = "\n".join(lines) + "\n"
     with open(os.path.join(out, "study.md.part"), "w") as f:
@@ -883,7 +884,7 @@ class Study:
                     f.write(data)
         p = os.path.join(d, res["hash"] + ".json")
         with open(p + ".part", "w") as f:
-            json.dump(res, f, indent=1)
+            f.write(json.dumps(res, indent=1))
         os.replace(p + ".part", p)
 
 
@@ -950,7 +951,12 @@ def run_jobs(st, todo, results):
 
     for name in ("distributed", "tornado", "asyncio"):
         logging.getLogger(name).setLevel(logging.CRITICAL)
+    import dask
     import distributed
+
+    # The workers' statistical profiler samples every thread's stack every 10 ms: a tenth of a core
+    # that the runs would otherwise get (remote workers: DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False).
+    dask.config.set({"distributed.worker.profile.enabled": False})
 
     # The worker-side functions travel by value: the workers need none of vmsim's Python files.
     if __name__ != "__main__":

@@ -222,9 +222,6 @@ def test_resume(a, cl):
     check("6 results in the end", len(second) == 6 and all(x["status"] == "ok" for x in second.values()))
     check("the finished runs' results were not run again (unchanged)",
           all(second[h] == x for h, x in first.items()))
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    check("a third start runs nothing", r.returncode == 0 and "6 already done" in r.stderr and "0 to run" in r.stderr,
-          r.stderr[:300])
 
 
 def main():

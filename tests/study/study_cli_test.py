@@ -2,7 +2,8 @@
 """`vmsim study` and `vmsim sweep` on the local cluster as a user runs them: bad input exits 2
 before anything runs and without a Python traceback; the designs (grid, random, Latin hypercube,
 seeds, a study file); a scenario without shared control with a metric of its own; a failed run
-recorded with its diagnosis; the results table, the long table and the plots.
+recorded with its diagnosis; the results table, the long table and the plots; `vmsim sweep`'s
+handover.
 
 Usage: study_cli_test.py --vmsim BIN --source SRC --work DIR
 """
@@ -136,11 +137,17 @@ def main():
     with open(os.path.join(a.work, "short", "study.md")) as f:
         check("study.md lists the failed runs", "## Failed runs" in f.read())
 
-    # vmsim sweep: the grid form
-    r = subprocess.run([a.vmsim, "sweep", demo, "--grid", "duration_s=1,1.5", "--out", os.path.join(a.work, "sweep"),
-                        "-j", "2"], capture_output=True, text=True, cwd=a.work)
-    check("vmsim sweep runs the grid", r.returncode == 0 and os.path.isfile(os.path.join(a.work, "sweep", "study.csv")),
-          r.stderr[-500:])
+    # a run that exits 1 (a state turns non-finite) is recorded with vmsim's diagnosis; the other is done
+    vdemo = os.path.join(a.source, "scenarios", "vehicle_demo.yaml")
+    r = study(vdemo, "--grid", "model.params.tire_vertical_stiffness_npm=800000,1e15", "--set", "duration_s=0.5",
+              "--out", os.path.join(a.work, "blowup"), "-q", "--no-plots")
+    runs = [json.load(open(os.path.join(a.work, "blowup", "runs", f)))
+            for f in os.listdir(os.path.join(a.work, "blowup", "runs")) if f.endswith(".json")]
+    check("a run that fails: the study exits 1", r.returncode == 1, r.stderr[-500:])
+    check("the failed run is recorded with exit code 1 and vmsim's diagnosis, the other run is done",
+          sorted((x["status"], x.get("exit_code")) for x in runs) == [("failed", 1), ("ok", 0)]
+          and any("FAILED" in x.get("diagnosis", "") and "nan" in x.get("diagnosis", "") for x in runs),
+          [(x["status"], x.get("diagnosis", "")[-200:]) for x in runs])
 
     failed = [n for n, ok in checks if not ok]
     print(f"{len(checks) - len(failed)} of {len(checks)} checks pass")
