@@ -571,7 +571,8 @@ def validate_inputs(vmsim, scenario_path, set_lists):
             cmd += ["--set", s]
         r = subprocess.run(cmd, capture_output=True, text=True)
         if r.returncode != 0:
-            msg = (r.stderr.strip() or r.stdout.strip()).replace("vmsim validate: ", "")
+            # the study's assignments are vmsim's --set: name them as the user wrote them
+            msg = (r.stderr.strip() or r.stdout.strip()).replace("vmsim validate: ", "").replace("--set ", "")
             raise UserError(msg)
 
 
