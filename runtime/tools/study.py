@@ -23,6 +23,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import uuid
 
 import yaml
 
@@ -943,6 +944,10 @@ def main(argv):
     return EXIT_FAILED if failed or interrupted or cluster_error or len(res) < total else EXIT_OK
 
 
+def _identity(x):
+    return x
+
+
 def run_jobs(st, todo, results):
     """Runs `todo` on the cluster, saving each result as it comes; (interrupted, cluster error)."""
     import logging
@@ -995,8 +1000,11 @@ def run_jobs(st, todo, results):
             return False, ("no worker to run on" if not probes else
                            f"no worker runs {st.version} (every worker was refused)")
         print(f"vmsim study: {len(good)} worker(s) on {a.scheduler or 'this machine'}", file=sys.stderr)
-        bundle = client.scatter(st.bundle, broadcast=True, hash=True)
-        futures = [client.submit(run_one, bundle, job, key=f"vmsim-run-{job['hash']}", pure=False,
+        # The bundle as a task's result, not scattered data: a task can be computed again when the
+        # worker holding its result dies, scattered data would be lost with its dependents.
+        bundle = client.submit(_identity, st.bundle, key=f"vmsim-bundle-{uuid.uuid4().hex}", pure=False)
+        futures = [client.submit(run_one, bundle, job, key=f"vmsim-run-{job['hash']}-{uuid.uuid4().hex[:8]}",
+                                 pure=False,
                                  workers=good if a.scheduler else None) for job in todo]
         by_key = {f.key: job for f, job in zip(futures, todo)}
         bar = tqdm(total=len(todo), unit="run", disable=a.quiet, file=sys.stderr, dynamic_ncols=True,
