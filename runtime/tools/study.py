@@ -848,15 +848,25 @@ class Study:
             vary(k, hi)
         if self.seeds and len(self.seeds) > 1:
             vary("seed", max(self.seeds))
-        validate_inputs(self.a.vmsim, self.scenario, lists)
-        if self.metrics:
-            logged = logged_signals(self.a.vmsim, self.scenario, first)
-            if logged is not None:
-                for name, m in self.metrics:
-                    missing = sorted(s for s in m.signals if s not in logged and s != "t")
-                    if missing:
-                        raise UserError(f"metric {name}: {', '.join(missing)} not logged by "
-                                        f"{self.scenario} (log it in outputs.logs, e.g. with --set)")
+        # checked as the workers will run it: the bundle's files laid out in a folder of their own
+        with tempfile.TemporaryDirectory(prefix="vmsim-study-check-") as d:
+            for rel, data in self.bundle["files"].items():
+                p = os.path.join(d, rel)
+                os.makedirs(os.path.dirname(p), exist_ok=True)
+                with open(p, "wb") as f:
+                    f.write(data)
+            here = os.path.join(d, self.bundle["scenario"])
+            try:
+                validate_inputs(self.a.vmsim, here, lists)
+            except UserError as e:
+                raise UserError(str(e).replace(here, self.scenario).replace(d + "/", "")) from None
+            logged = logged_signals(self.a.vmsim, here, first) if self.metrics else None
+        if logged is not None:
+            for name, m in self.metrics:
+                missing = sorted(s for s in m.signals if s not in logged and s != "t")
+                if missing:
+                    raise UserError(f"metric {name}: {', '.join(missing)} not logged by "
+                                    f"{self.scenario} (log it in outputs.logs, e.g. with --set)")
 
     def results_dir(self):
         return os.path.join(self.out, "runs")

@@ -95,6 +95,18 @@ def main():
               "--out", os.path.join(a.work, "rnd"))
     check("grid x random: 15 runs", r.returncode == 0 and len(r.stdout.splitlines()) == 15, r.stderr[-300:])
 
+    # files the scenario reads travel with it: one outside its folder gets a place of its own
+    rec = os.path.join(a.source, "scenarios", "recordings", "vehicle_pedals_operator.csv")
+    with open(os.path.join(a.source, "scenarios", "vehicle_replay.yaml")) as f:
+        text = f.read().replace("file: recordings/vehicle_pedals_operator.csv", f"file: {rec}")
+    os.makedirs(os.path.join(a.work, "elsewhere"))
+    with open(os.path.join(a.work, "elsewhere", "replay.yaml"), "w") as f:
+        f.write(text)
+    r = study(os.path.join(a.work, "elsewhere", "replay.yaml"), "--dry-run", "--out", os.path.join(a.work, "rep"))
+    check("a recording outside the scenario's folder is shipped under files/ and pointed at",
+          r.returncode == 0 and "--set operator.sources.recording.file=files/0/vehicle_pedals_operator.csv" in r.stdout,
+          r.stdout + r.stderr[-300:])
+
     # a scenario without shared control, on the local cluster, with a study file
     sf = os.path.join(a.work, "demo_study.yaml")
     with open(sf, "w") as f:
