@@ -1059,8 +1059,13 @@ class _quiet_signals:
         signal.signal(signal.SIGINT, self.old)
 
 
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
 if __name__ == "__main__":
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM stops a study as Ctrl-C does, results kept
     try:
         sys.exit(main(sys.argv[1:]))
     except UserError as e:
