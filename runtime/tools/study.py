@@ -422,10 +422,14 @@ def run_one(bundle, job):
         w = get_worker()
         base, worker = w.local_directory, w.address
     except (ImportError, ValueError):
-        base, worker = None, "local"
+        w, base, worker = None, None, "local"
     vm = _vmsim_on_worker(bundle["vmsim"])
-    r = subprocess.run([vm, "--version"], capture_output=True, text=True)
-    version = r.stdout.strip()
+    cache = getattr(w, "vmsim_versions", {}) if w is not None else {}
+    if vm not in cache:  # once per worker and binary
+        cache[vm] = subprocess.run([vm, "--version"], capture_output=True, text=True).stdout.strip()
+        if w is not None:
+            w.vmsim_versions = cache
+    version = cache[vm]
     if version != bundle["version"]:
         raise RuntimeError(f"worker {worker} runs {vm}, {version or 'no version'}, not the client's "
                            f"{bundle['version']}")
