@@ -50,3 +50,4 @@ if(VMSIM_PYTHON)
     COMMENT "Rewriting docs/ros2/vmsim from the IDL, the parameter files and the DDS configuration"
     USES_TERMINAL)
 endif()
+install(TARGETS vmsim-dds RUNTIME DESTINATION bin)
