@@ -1,11 +1,15 @@
 #!/usr/bin/python3
-"""Shared control (issue 5): runs the validation scenario for both automations, computes the
-metrics table and draws the paper's figures; sweeps human parameters in parallel.
+"""Shared control: runs the validation scenario for both automations, computes the metrics table
+and draws the paper's figures; sweeps human parameters in parallel.
 
 Usage:
-  shared_control.py run SCENARIO --vmsim BIN --out DIR [--seed N]
+  shared_control.py run SCENARIO --vmsim BIN --out DIR [--seed N] [--publication]
       both automations (non-cooperative, cooperative) into DIR/<mode>/, then DIR/metrics.md,
-      DIR/metrics.json and the figures DIR/fig_*.png and .svg
+      DIR/metrics.json and the figures DIR/fig_*.png and .svg; with --publication the figures
+      for a paper instead: no title (each figure's caption, with the note that the scenario is
+      reconstructed [R], in DIR/fig_*.caption.txt), PNG at 300 dpi and PDF
+  shared_control.py figures DIR [--publication]
+      the figures again from the logs of an earlier run into DIR
   shared_control.py sweep SCENARIO --vmsim BIN --out DIR --grid KEY=V1,V2 [--grid ...] [-j N]
       every combination of the grid (KEY a dotted path into the scenario, e.g.
       operator.sources.human.delay_s or automation.mode), N runs at a time (default: all cores),
@@ -153,8 +157,10 @@ def load_scenario(path):
         return yaml.safe_load(f)
 
 
-def figures(logs, out):
-    """The paper's figures from {mode: log} into out/fig_*.png and .svg."""
+def figures(logs, out, publication=False, keep=False):
+    """The paper's figures from {mode: log} into out/fig_*.png and .svg (publication: no title, the
+    caption in fig_*.caption.txt, PNG at 300 dpi and PDF). Legends sit right of their panel, so
+    they cover neither data nor labels. keep: returns [(name, figure)] instead of closing them."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -170,24 +176,42 @@ def figures(logs, out):
         ax[0].text(t_settle / 2, 0.97, "settle\n(excluded)", transform=ax[0].get_xaxis_transform(),
                    ha="center", va="top", fontsize=7)
 
+    kept = []
+
     def save(fig, ax, name, title, time_axis=True):
-        for a in ax:
+        same = all(a.get_legend_handles_labels()[1] == ax[0].get_legend_handles_labels()[1] for a in ax)
+        for i, a in enumerate(ax):
             a.grid(True, alpha=0.3)
-            a.legend(fontsize=8, loc="upper left" if len(ax) > 2 else "best")
+            if i == 0 or not same:  # panels with the same traces share the first one's legend
+                a.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
         if time_axis:
             ax[-1].set_xlabel("time t [s]")
             settle(ax)
-        fig.suptitle(f"{title}\n({NOTE})", fontsize=10)
+        if publication:
+            with open(os.path.join(out, f"{name}.caption.txt"), "w") as f:
+                f.write(f"{title} ({NOTE}).\n")
+        else:
+            fig.suptitle(f"{title}\n({NOTE})", fontsize=10)
         fig.tight_layout()
-        for ext in ("png", "svg"):
-            fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=120)
-        plt.close(fig)
+        for ext, dpi in ((("png", 300), ("pdf", 300)) if publication else (("png", 120), ("svg", 120))):
+            fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=dpi, bbox_inches="tight")
+        if keep:
+            kept.append((name, fig))
+        else:
+            plt.close(fig)
+
+    # a reference (desired) trace: a wide light band under the actual one, visible where they agree
+    band = {"lw": 4.0, "alpha": 0.45, "zorder": 2, "solid_capstyle": "butt"}
+    over = {"lw": 1.1, "zorder": 3}
 
     fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for lg, label, ls in ((co, "cooperative", "-"), (nc, "non-cooperative", "--")):
         ax[0].plot(lg["t"], lg["chassis_roll_rad"], ls, label=label)
         ax[1].plot(lg["t"], lg["chassis_pitch_rad"] * 1e3, ls, label=label)
-    ax[0].axhline(0.087, color="grey", lw=0.8, ls=":", label="0.087 rad")
+    ax[0].axhline(0.087, color="grey", lw=0.8, ls=":")
+    ax[0].annotate("0.087 rad (5°): beyond it a linear vehicle model no longer holds", xy=(1.0, 0.087),
+                   xycoords=("axes fraction", "data"), xytext=(-3, 2), textcoords="offset points",
+                   ha="right", va="bottom", fontsize=7, color="dimgrey")
     ax[0].set_ylabel("roll [rad]\n(+ right side down)")
     # Zoom on the driving phase: the settle transient (~20 mrad) would hide the stretch's step of
     # about 0.1 mrad at 45-50 s; 1-99 % of the active samples, so short transients are clipped.
@@ -199,8 +223,8 @@ def figures(logs, out):
 
     fig, ax = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
     for i, j in enumerate(["slew", "boom", "arm", "tool"]):
-        ax[i].plot(co["t"], co[f"rate_ref_{j}_radps"], label="desired (IK, after ramp)")
-        ax[i].plot(co["t"], co[f"joint_{j}_rate_radps"], label="actual", alpha=0.8)
+        ax[i].plot(co["t"], co[f"rate_ref_{j}_radps"], color="C0", label="desired (IK, after ramp)", **band)
+        ax[i].plot(co["t"], co[f"joint_{j}_rate_radps"], color="C1", label="actual", **over)
         ax[i].set_ylabel(f"joint {i + 1} ({j})\n[rad/s]")
     save(fig, ax, "fig_joint_velocities", "Desired and actual joint velocities (cooperative run)")
 
@@ -217,19 +241,20 @@ def figures(logs, out):
     co = {k: v[co["road.active"] > 0.5] for k, v in co.items()}
     nc = {k: v[nc["road.active"] > 0.5] for k, v in nc.items()}
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
-    ax[0].plot(co["road.s_m"], co["ref.vehicle_lateral_m"], "k:", label="vehicle reference")
-    ax[0].plot(co["road.s_m"], co["road.vehicle_lateral_m"], label="cooperative")
-    ax[0].plot(nc["road.s_m"], nc["road.vehicle_lateral_m"], "--", label="non-cooperative")
+    ax[0].plot(co["road.s_m"], co["ref.vehicle_lateral_m"], color="grey", label="vehicle reference", **band)
+    ax[0].plot(co["road.s_m"], co["road.vehicle_lateral_m"], label="cooperative", **over)
+    ax[0].plot(nc["road.s_m"], nc["road.vehicle_lateral_m"], "--", label="non-cooperative", **over)
     ax[0].set_ylabel("vehicle (rear axle) lateral\nposition in the road frame [m]")
-    ax[1].plot(co["road.ee_s_m"], co["ref.ee_lateral_m"], "k:", label="end-effector reference")
-    ax[1].plot(co["road.ee_s_m"], co["road.ee_lateral_m"], label="cooperative")
-    ax[1].plot(nc["road.ee_s_m"], nc["road.ee_lateral_m"], "--", label="non-cooperative")
+    ax[1].plot(co["road.ee_s_m"], co["ref.ee_lateral_m"], color="grey", label="end-effector reference", **band)
+    ax[1].plot(co["road.ee_s_m"], co["road.ee_lateral_m"], label="cooperative", **over)
+    ax[1].plot(nc["road.ee_s_m"], nc["road.ee_lateral_m"], "--", label="non-cooperative", **over)
     ax[1].set_ylabel("end-effector lateral\nposition in the road frame [m]")
     ax[1].set_xlabel("arc length along the road x [m]")
     for a in ax:
         a.set_xlim(0, 120)
     save(fig, ax, "fig_trajectories", "Cooperative and non-cooperative trajectories with their references",
          time_axis=False)
+    return kept
 
 
 def cmd_run(a):
@@ -254,7 +279,7 @@ def cmd_run(a):
     text = f"# Validation scenario metrics ({NOTE})\n\nscenario: {a.scenario}\n\n" + table(rows)
     with open(os.path.join(a.out, "metrics.md"), "w") as f:
         f.write(text)
-    figures(logs, a.out)
+    figures(logs, a.out, publication=a.publication)
     print(text)
     print(f"figures and logs in {a.out}/")
 
@@ -295,6 +320,17 @@ def cmd_sweep(a):
     print(text)
 
 
+def cmd_figures(a):
+    logs = {}
+    for mode in MODES:
+        path = os.path.join(a.dir, mode, "log.csv")
+        if not os.path.exists(path):
+            raise SystemExit(f"figures: no {path}: give the folder of a `run` (its --out)")
+        logs[mode] = read_log(path)
+    figures(logs, a.dir, publication=a.publication)
+    print(f"figures in {a.dir}/")
+
+
 def cmd_metrics(a):
     m = metrics(read_log(a.log), load_scenario(a.scenario))
     print(table([(os.path.basename(a.log), seg, m[seg]) for seg, _, _ in SEGMENTS]))
@@ -308,6 +344,11 @@ def main():
     r.add_argument("--vmsim", required=True)
     r.add_argument("--out", required=True)
     r.add_argument("--seed", type=int)
+    r.add_argument("--publication", action="store_true",
+                   help="figures for a paper: no title (the caption in fig_*.caption.txt), PNG at 300 dpi and PDF")
+    fg = sub.add_parser("figures")
+    fg.add_argument("dir")
+    fg.add_argument("--publication", action="store_true")
     s = sub.add_parser("sweep")
     s.add_argument("scenario")
     s.add_argument("--vmsim", required=True)
@@ -318,7 +359,7 @@ def main():
     m.add_argument("log")
     m.add_argument("scenario")
     a = p.parse_args()
-    {"run": cmd_run, "sweep": cmd_sweep, "metrics": cmd_metrics}[a.cmd](a)
+    {"run": cmd_run, "sweep": cmd_sweep, "figures": cmd_figures, "metrics": cmd_metrics}[a.cmd](a)
 
 
 if __name__ == "__main__":
