@@ -1,4 +1,4 @@
-# The coupled plant (issue 3: the truck with its 4-joint hydraulic arm) with the arm controller
+# The coupled plant (the truck with its 4-joint hydraulic arm) with the arm controller
 # (discrete IK + valve control, 1 kHz), the truck parked on its brakes and the operator's joystick
 # scripted: reach out, raise, slew left and back. Joystick axes follow hal/operator.h (0 reach,
 # 1 height, 2 slew, 3 tool); the gains that turn them into tool-tip speeds are [A] assumptions.

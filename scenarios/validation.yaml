@@ -1,6 +1,6 @@
 # The paper's validation scenario (FDIBA 2022, "Validierung"), RECONSTRUCTED [R]: the published
-# figures are not available, so amplitudes, curve and speed follow ../shared/design/shared-control.md
-# §4 and every weight is an assumed value [R] (§1.4), not the paper's. The truck drives at 1 m/s
+# figures are not available, so amplitudes, curve and speed are reconstructed and every weight is
+# an assumed value [R] (docs/shared-control.md), not the paper's. The truck drives at 1 m/s
 # along a straight road, then a gentle left curve (R = 100 m, s = 60-110 m); the vehicle's own
 # reference has a small correction at s = 20 m; the end effector (mower head on the arm, to the
 # right) follows the verge, which jumps 1 m outwards at s = 45 m (a hidden obstacle, reacted to

@@ -1,6 +1,6 @@
 # Open-loop driving on the pedals: a scripted slalom on the steering wheel with a little seeded
-# noise (a stand-in for a human hand until the simulated human of issue 5), throttle and brake
-# pedals mapped to wheel torques by the drive controller. Records the operator channels so the
+# noise (a stand-in for a human hand), throttle and brake pedals mapped to wheel torques by the
+# drive controller. Records the operator channels so the
 # drive can be replayed (scenarios/vehicle_replay.yaml replays such a recording).
 scenario: vehicle_pedals
 description: pedal driving with a scripted, slightly noisy slalom; records the operator inputs

@@ -98,6 +98,14 @@ if(VMSIM_PYTHON)
     COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_schema_docs.py --vmsim $<TARGET_FILE:vmsim>
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs.schema_docs_checker PROPERTIES LABELS docs TIMEOUT 120)
+  # Relative links resolve, the README's scenario table is complete and its model sizes current, no
+  # history wording (tests/docs/check_docs.py; about 0.3 s), and that checker's own test.
+  add_test(NAME docs.links_tables_wording
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py --vmsim $<TARGET_FILE:vmsim>
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.links_tables_wording PROPERTIES LABELS docs TIMEOUT 60)
+  add_test(NAME docs.check_docs_checker COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_docs.py)
+  set_tests_properties(docs.check_docs_checker PROPERTIES LABELS "docs;script" TIMEOUT 60)
   add_custom_target(update_schema_docs
     COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/schema_docs.py update --vmsim $<TARGET_FILE:vmsim>
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

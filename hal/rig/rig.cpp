@@ -65,7 +65,18 @@ void Rig::observe(const double* values) noexcept {
 
 bool Rig::open() {
   bool all = true;
-  for (auto& s : sources_) all = s->open() && all;
+  open_fault_.clear();
+  for (auto& s : sources_) {
+    if (s->open()) continue;
+    all = false;
+    // "wheel: no matching input device; arm: ..." (kept for status().last_fault until a poll)
+    if (!open_fault_.empty()) open_fault_ += "; ";
+    open_fault_ += std::string(s->name()) + ": " + s->status().last_fault;
+  }
+  if (!all) {
+    status_.fault = true;
+    status_.last_fault = open_fault_.c_str();
+  }
   return all;
 }
 

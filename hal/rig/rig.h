@@ -75,7 +75,8 @@ class Rig final : public OperatorSource {
   explicit Rig(std::vector<std::unique_ptr<OperatorSource>> sources,
                std::optional<SteeringFeel> steering_feel = std::nullopt);
   std::string_view name() const noexcept override { return "rig"; }
-  /// Opens every source; true when all opened (the others keep trying on their own).
+  /// Opens every source; true when all opened (the others keep trying on their own). When one
+  /// does not, status().last_fault names each that did not and why, until the first poll.
   bool open() override;
   const SourceStatus& poll(double now_s, OperatorInputs& out) noexcept override;
   /// Forwards fb to every source; with a steering feel, steering_torque becomes fb.steering_torque
@@ -105,6 +106,7 @@ class Rig final : public OperatorSource {
   std::optional<SteeringFeel> feel_;
   WheelRateEstimator wheel_rate_;
   double wheel_angle_rad_ = 0.0, wheel_rate_radps_ = 0.0;  // as last polled (0 when not valid)
+  std::string open_fault_;  // what open() found, for status().last_fault (set only in open())
 };
 
 /// All sources of a config as one Rig.

@@ -134,8 +134,14 @@ def explain(baseline_csv, new_lines):
     return "\n".join(out)
 
 
-# Scenarios whose operator sources cannot be rewound, and what the refusal must name.
-NOT_RESTORABLE = {"vehicle_dds": "operator source 'station' (dds) cannot be rewound"}
+# Scenarios whose operator sources cannot be rewound, and what the refusal must name: a DDS peer,
+# a rig's devices. (Their logs have baselines all the same: without a peer or a device the inputs
+# are neutral, and the runs deterministic; the qemu test bed runs the rig scenarios with devices.)
+NOT_RESTORABLE = {
+    "vehicle_dds": "operator source 'station' (dds) cannot be rewound",
+    "rig_truck": "operator source 'rig' (rig) cannot be rewound",
+    "rig_arm": "operator source 'rig' (rig) cannot be rewound",
+}
 
 
 def read_lines(path):

@@ -302,7 +302,7 @@ class MockSource final : public OperatorSource {
  public:
   MockSource(std::string name, ChannelSet set) : name_(std::move(name)), set_(set) {}
   std::string_view name() const noexcept override { return name_; }
-  bool open() override { return true; }
+  bool open() override { return opens; }
   const SourceStatus& poll(double, OperatorInputs& out) noexcept override {
     out = next;
     return st;
@@ -319,11 +319,34 @@ class MockSource final : public OperatorSource {
   OperatorInputs next;
   SourceStatus st;
   OperatorFeedback last_fb;
+  bool opens = true;
 
  private:
   std::string name_;
   ChannelSet set_;
 };
+
+TEST(Rig, OpenNamesEverySourceThatDidNotOpenAndWhy) {
+  ChannelSet ws, js, ts;
+  ws.add(Channel::steering_wheel_angle);
+  js.add(Channel::axis0);
+  ts.add(Channel::axis1);
+  std::vector<std::unique_ptr<OperatorSource>> v;
+  v.push_back(std::make_unique<MockSource>("wheel", ws));
+  v.push_back(std::make_unique<MockSource>("joy", js));
+  v.push_back(std::make_unique<MockSource>("tool", ts));
+  auto* wheel = static_cast<MockSource*>(v[0].get());
+  auto* tool = static_cast<MockSource*>(v[2].get());
+  wheel->opens = tool->opens = false;
+  wheel->st.last_fault = "no matching input device";
+  tool->st.last_fault = "interface can0 not found";
+  Rig rig(std::move(v));
+  EXPECT_FALSE(rig.open());
+  EXPECT_TRUE(rig.status().fault);
+  EXPECT_STREQ(rig.status().last_fault, "wheel: no matching input device; tool: interface can0 not found");
+  wheel->opens = tool->opens = true;
+  EXPECT_TRUE(rig.open());
+}
 
 TEST(Rig, TakesEachChannelFromItsSourceAndNeutralFromAnInvalidOne) {
   ChannelSet ws, js;

@@ -1,19 +1,24 @@
 // The real HAL code against real kernel devices: vcan (driven by can-utils) and uinput (a joystick
-// and a force-feedback wheel). Runs inside the qemu guest that run_qemu_tests.sh boots; on a host
-// without vcan0 and /dev/uinput every test fails, loudly.
+// and a force-feedback wheel), and `vmsim run` of the shipped rig scenarios with uinput devices as
+// their rig files ask. Runs inside the qemu guest that run_qemu_tests.sh boots; on a host without
+// vcan0 and /dev/uinput every test fails, loudly.
 #include <gtest/gtest.h>
 #include <linux/can.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "hal/can/can_source.h"
 #include "hal/cli/devices_command.h"
@@ -517,6 +522,112 @@ TEST(VmDevices, TheStandaloneBinaryMonitorsARig) {
   std::stringstream bad;
   bad << std::ifstream("/tmp/bad.txt").rdbuf();
   EXPECT_NE(bad.str().find("/tmp/bad.yaml:2:"), std::string::npos) << bad.str();
+}
+
+// ------------------------------------------------------ the shipped rig scenarios, run by vmsim
+
+/// The columns of a vmsim CSV log (header "name [unit]"), by name.
+std::map<std::string, std::vector<double>> read_log(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> cols;
+  if (!std::getline(f, line)) return cols;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell.substr(0, cell.find(" [")));
+  while (std::getline(f, line)) {
+    std::stringstream row(line);
+    std::size_t i = 0;
+    for (std::string cell; std::getline(row, cell, ',') && i < names.size(); ++i)
+      cols[names[i]].push_back(std::strtod(cell.c_str(), nullptr));
+  }
+  return cols;
+}
+
+std::string read_text(const std::string& path) {
+  std::stringstream ss;
+  ss << std::ifstream(path).rdbuf();
+  return ss.str();
+}
+
+/// Waits until the device's node exists (devtmpfs creates it just after UI_DEV_CREATE returns), so
+/// that the run finds the device when it opens its sources.
+void wait_for_node(const test::UinputDevice& dev) {
+  for (int i = 0; i < 200 && (dev.event_path().empty() || ::access(dev.event_path().c_str(), R_OK) != 0); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(::access(dev.event_path().c_str(), R_OK), 0) << dev.event_path();
+}
+
+/// `vmsim run` of a shipped scenario (copied to /scenarios by run_qemu_tests.sh) for 1 s in SIL.
+void run_scenario(const std::string& name, const std::string& out) {
+  ASSERT_EQ(::access("/bin/vmsim", X_OK), 0) << "no vmsim in the guest: give run_qemu_tests.sh --vmsim";
+  const double t0 = now_s();
+  const int rc = sh("vmsim run /scenarios/" + name + ".yaml --mode sil --duration 1 -q --out " + out + " 2>" + out +
+                    ".err");
+  std::printf("[ info ] vmsim run %s: 1 s simulated in %.2f s wall (rc %d)\n", name.c_str(), now_s() - t0, rc);
+  ASSERT_EQ(rc, 0) << read_text(out + ".err");
+  const std::string summary = read_text(out + "/summary.json");
+  EXPECT_NE(summary.find("\"connected\": true,\n      \"fault\": false,"), std::string::npos)
+      << "the rig's device is connected and healthy in the run's summary:\n"
+      << summary;
+}
+
+TEST(VmRun, RigTruckTheWheelAndPedalsDriveTheTruckAndTheWheelFeelsTheCentring) {
+  // What scenarios/rig/g29_wheel.yaml asks for: the G29's name and ids, force feedback. The wheel
+  // stands a quarter of the way to its left lock (ABS_X reads its minimum at the left), the
+  // throttle is floored and the brake released (both pedals read their maximum at rest).
+  test::UinputDevice wheel("Logitech G29 Driving Force Racing Wheel",
+                           {{ABS_X, 0, 65535, 0, 16384}, {ABS_Z, 0, 255, 0, 0}, {ABS_RZ, 0, 255, 0, 255}}, {},
+                           true, 0x046d, 0xc24f);
+  wait_for_node(wheel);
+  run_scenario("rig_truck", "/tmp/rig_truck");
+  auto log = read_log("/tmp/rig_truck/log.csv");
+  ASSERT_GE(log["t"].size(), 90u);
+  const std::size_t end = log["t"].size() - 1;
+  const double angle = (16384 - 32767.5) / 32767.5 * -7.854;  // inverted: positive to the left
+  EXPECT_NEAR(log["operator.steering_wheel_angle_rad"][1], angle, 1e-6);
+  EXPECT_NEAR(log["operator.steering_wheel_angle_rad"][end], angle, 1e-6);
+  EXPECT_DOUBLE_EQ(log["operator.throttle"][end], 1.0);
+  EXPECT_DOUBLE_EQ(log["operator.brake"][end], 0.0);
+  EXPECT_DOUBLE_EQ(log["operator.valid"][end], 1.0);
+  EXPECT_GT(log["chassis_vx_B_mps"][end], 0.1) << "the throttle drives the truck";
+  EXPECT_GT(log["road_wheel_angle_fl_rad"][end], 0.01) << "the wheel steers it left";
+  std::printf("[ info ] rig_truck after 1 s: %.3f m/s, road wheel %.4f rad\n", log["chassis_vx_B_mps"][end],
+              log["road_wheel_angle_fl_rad"][end]);
+  const auto ups = wheel.uploads();
+  ASSERT_FALSE(ups.empty()) << "the run's steering feel reaches the wheel";
+  EXPECT_LT(ups.back().effect.u.constant.level, 0) << "the centring spring pulls the wheel back to the right";
+  EXPECT_EQ(ups.back().effect.direction, 0x4000);
+}
+
+TEST(VmRun, RigArmTheJoystickWorksTheArm) {
+  // scenarios/rig/gamepad.yaml takes /dev/input/vmsim-joystick (the udev link of docs/hal.md): made
+  // here by hand. The left stick is pushed fully forward: reach out at full speed.
+  test::UinputDevice pad("vmsim test gamepad",
+                         {{ABS_X, -32768, 32767, 0, 0},
+                          {ABS_Y, -32768, 32767, 0, -32768},
+                          {ABS_RX, -32768, 32767, 0, 0},
+                          {ABS_RY, -32768, 32767, 0, 0}},
+                         {});
+  wait_for_node(pad);
+  ::unlink("/dev/input/vmsim-joystick");
+  ASSERT_EQ(::symlink(pad.event_path().c_str(), "/dev/input/vmsim-joystick"), 0) << std::strerror(errno);
+  run_scenario("rig_arm", "/tmp/rig_arm");
+  ::unlink("/dev/input/vmsim-joystick");
+  auto log = read_log("/tmp/rig_arm/log.csv");
+  ASSERT_GE(log["t"].size(), 90u);
+  const std::size_t end = log["t"].size() - 1;
+  for (std::size_t i = 1; i <= end; i += end / 4) {
+    EXPECT_DOUBLE_EQ(log["operator.axis0"][i], 1.0) << "row " << i;
+    EXPECT_DOUBLE_EQ(log["operator.axis1"][i], 0.0) << "row " << i << ": in the dead zone";
+    EXPECT_DOUBLE_EQ(log["operator.axis2"][i], 0.0) << "row " << i;
+    EXPECT_DOUBLE_EQ(log["operator.axis3"][i], 0.0) << "row " << i;
+    EXPECT_DOUBLE_EQ(log["operator.valid"][i], 1.0) << "row " << i;
+  }
+  const double reach = log["tool_reach_m"][end] - log["tool_reach_m"][0];
+  std::printf("[ info ] rig_arm after 1 s of full stick: reach +%.3f m (command 0.3 m/s)\n", reach);
+  EXPECT_GT(reach, 0.1) << "the arm reaches out";
+  EXPECT_LT(reach, 0.3 + 0.05) << "at most the commanded speed";
 }
 
 }  // namespace

@@ -2,10 +2,13 @@
 # The HAL's qemu test bed (runtime-hal-dds.md §4.6): boots Debian 12's generic kernel in qemu
 # (software emulation, no KVM needed) with a busybox initramfs, loads can, can-raw, can-dev, vcan,
 # evdev and uinput, creates vcan0 (CAN FD MTU), and runs hal_vm_tests there against can-utils and
-# uinput devices. Exits 0 only when the guest reports that every test passed; a missing tool, a
-# failed download, a boot failure or a timeout fails loudly, naming the cause.
+# uinput devices, and `vmsim run` of the shipped rig scenarios (--vmsim, --scenarios: the binary
+# and scenarios/ go into the guest as /bin/vmsim and /scenarios). Exits 0 only when the guest
+# reports that every test passed; a missing tool, a failed download, a boot failure or a timeout
+# fails loudly, naming the cause.
 #
-#   run_qemu_tests.sh --tests BIN --devices BIN --work DIR [--filter GTEST_FILTER] [--timeout S]
+#   run_qemu_tests.sh --tests BIN --devices BIN --work DIR [--vmsim BIN --scenarios DIR]
+#                     [--filter GTEST_FILTER] [--timeout S]
 #
 # The kernel package (about 70 MB) is downloaded with apt-get once and kept in
 #   ${VMSIM_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/vmsim}/qemu-kernel
@@ -17,11 +20,13 @@ die() {
   exit 1
 }
 
-tests="" devices="" work="" filter="" qemu_timeout=100
+tests="" devices="" vmsim="" scenarios="" work="" filter="" qemu_timeout=100
 while [ $# -gt 0 ]; do
   case "$1" in
     --tests) tests="$2"; shift 2 ;;
     --devices) devices="$2"; shift 2 ;;
+    --vmsim) vmsim="$2"; shift 2 ;;
+    --scenarios) scenarios="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
     --filter) filter="$2"; shift 2 ;;
     --timeout) qemu_timeout="$2"; shift 2 ;;
@@ -31,10 +36,12 @@ done
 [ -x "$tests" ] || die "--tests: '$tests' is not an executable (build hal_vm_tests)"
 [ -x "$devices" ] || die "--devices: '$devices' is not an executable (build vmsim-devices)"
 [ -n "$work" ] || die "--work DIR is required"
+[ -z "$vmsim" ] || [ -x "$vmsim" ] || die "--vmsim: '$vmsim' is not an executable (build vmsim)"
+[ -z "$vmsim" ] || [ -d "$scenarios" ] || die "--vmsim needs --scenarios DIR (the repository's scenarios/)"
 start=$(date +%s)
 
 # --- tools (ci/setup installs them from ci/packages/hal.txt) ----------------------------------
-for tool in qemu-system-x86_64 cpio gzip dpkg-deb tar flock cansend canplayer candump ldd; do
+for tool in qemu-system-x86_64 cpio gzip dpkg-deb tar flock cansend canplayer candump ldd objcopy; do
   command -v "$tool" >/dev/null || die "'$tool' not found: run ci/setup (ci/packages/hal.txt)"
 done
 busybox=/bin/busybox
@@ -118,6 +125,11 @@ copy_with_libs() {
 }
 copy_with_libs "$tests" hal_vm_tests
 copy_with_libs "$devices" vmsim-devices
+if [ -n "$vmsim" ]; then
+  copy_with_libs "$vmsim" vmsim
+  objcopy --strip-debug "$root/bin/vmsim"  # a third of the size: less to pack and to unpack in the guest
+  cp -r "$scenarios" "$root/scenarios"
+fi
 for t in cansend canplayer candump; do copy_with_libs "$(command -v $t)" $t; done
 for m in $modules; do cp "$kdir/$(basename "$m").ko" "$root/lib/modules/"; done
 # The sanitizers' options go into the guest; a ThreadSanitizer suppressions file goes with them.
@@ -159,10 +171,11 @@ chmod +x "$root/init"
 # Software emulation by default: it needs nothing from the host. KVM only on request
 # (VMSIM_QEMU_ACCEL=kvm): on nested-virtualisation hosts a present /dev/kvm can hang the guest
 # before its first console line (seen on this project's CI machines).
-accel=(-accel tcg)
+# -cpu max: the generated models use AVX2 and FMA (x86-64-v3), which TCG emulates since qemu 7.2.
+accel=(-accel tcg -cpu max)
 if [ "${VMSIM_QEMU_ACCEL:-tcg}" = kvm ]; then
   [ -w /dev/kvm ] || die "VMSIM_QEMU_ACCEL=kvm but /dev/kvm is not writable"
-  accel=(-accel kvm)
+  accel=(-accel kvm -cpu host)
 fi
 log="$work/console.log"
 echo "hal qemu: booting $kpkg ($(du -h "$work/initrd.gz" | cut -f1) initramfs, ${accel[*]})" >&2
