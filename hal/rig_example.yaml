@@ -12,7 +12,7 @@ sources:
     grab: true                    # exclusive: the desktop stops seeing the wheel
     force_feedback: {gain: 0.8, invert: false, update_hz: 500}
     axes:
-      - {code: ABS_X, to: steering_wheel_angle, full_scale_rad: 7.854}   # 900 deg lock to lock
+      - {code: ABS_X, to: steering_wheel_angle, full_scale_rad: 7.854, invert: true}   # 900 deg lock to lock; min at the left [A]
       - {code: ABS_Z, to: throttle, invert: true}                        # pedals read max at rest [A]
       - {code: ABS_RZ, to: brake, invert: true, dead_zone: 0.02}
     buttons:

@@ -14,6 +14,8 @@ sources:
     grab: true                    # exclusive: the desktop stops seeing the wheel
     force_feedback: {gain: 0.8, update_hz: 500}
     axes:
-      - {code: ABS_X, to: steering_wheel_angle, full_scale_rad: 7.854}   # 900 degrees lock to lock
+      # 900 degrees lock to lock; evdev wheels read their minimum at the left lock, and the angle is
+      # positive to the left [A] (check: `vmsim devices monitor --rig` reads + when turned left)
+      - {code: ABS_X, to: steering_wheel_angle, full_scale_rad: 7.854, invert: true}
       - {code: ABS_Z, to: throttle, invert: true, dead_zone: 0.02}      # the pedals read their maximum at rest [A]
       - {code: ABS_RZ, to: brake, invert: true, dead_zone: 0.02}

@@ -485,6 +485,17 @@ TEST(RigConfig, TheShippedExampleIsValid) {
   EXPECT_NO_THROW(make_rig(cfg));
 }
 
+TEST(RigConfig, TheRigFilesOfTheShippedScenariosAreValid) {
+  const RigConfig wheel = load_rig_config(VMSIM_SOURCE_DIR "/scenarios/rig/g29_wheel.yaml");
+  auto rig = make_rig(wheel);
+  EXPECT_TRUE(rig->channels().has(Channel::steering_wheel_angle));
+  EXPECT_TRUE(rig->channels().has(Channel::throttle));
+  EXPECT_TRUE(rig->channels().has(Channel::brake));
+  const RigConfig pad = load_rig_config(VMSIM_SOURCE_DIR "/scenarios/rig/gamepad.yaml");
+  rig = make_rig(pad);
+  for (Channel c : {Channel::axis0, Channel::axis1, Channel::axis2, Channel::axis3}) EXPECT_TRUE(rig->channels().has(c));
+}
+
 TEST(Rig, BuildsFromAConfig) {
   const RigConfig cfg = parse_rig_config(kRig, "rig.yaml");
   auto rig = make_rig(cfg);
