@@ -8,7 +8,7 @@
 - no user-facing text (those documents, the scenario and rig files) speaks of issues by number or
   names files outside the repository;
 - with --vmsim, the sizes in the README's model table (states, inputs, outputs, parameters) are
-  those `vmsim models` prints.
+  those `vmsim models` prints, and no `--help` of vmsim or its subcommands has such wording.
 
   check_docs.py [--root DIR] [--vmsim BIN]   exit 0 when all hold; else 1, naming file, line and fault
 """
@@ -181,6 +181,23 @@ def check_models(root, vmsim):
     return bad
 
 
+def check_help(vmsim):
+    top = subprocess.run([vmsim, "--help"], capture_output=True, text=True).stdout
+    subs = re.findall(r"^  ([a-z][\w-]*)  ", top.split("Subcommands:", 1)[-1], re.MULTILINE)
+    if not subs:
+        return [f"{vmsim} --help lists no subcommands"]
+    bad = []
+    for cmd in [[]] + [[c] for c in subs]:
+        text = subprocess.run([vmsim, *cmd, "--help"], capture_output=True, text=True).stdout
+        for line in text.splitlines():
+            if line.startswith("Usage:"):  # names the binary where it lies
+                continue
+            m = HISTORY.search(line) or OUTSIDE.search(line)
+            if m:
+                bad.append(f"vmsim {' '.join(cmd + ['--help'])}: '{m.group(0)}' in: {line.strip()}")
+    return bad
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--root", default=os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
@@ -188,7 +205,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     bad = check_links(a.root) + check_scenario_table(a.root) + check_history(a.root)
     if a.vmsim:
-        bad += check_models(a.root, a.vmsim)
+        bad += check_models(a.root, a.vmsim) + check_help(a.vmsim)
     for b in bad:
         print(f"FAIL: {b}")
     if not bad:
