@@ -127,9 +127,12 @@ copy_with_libs "$tests" hal_vm_tests
 copy_with_libs "$devices" vmsim-devices
 if [ -n "$vmsim" ]; then
   copy_with_libs "$vmsim" vmsim
-  objcopy --strip-debug "$root/bin/vmsim"  # a third of the size: less to pack and to unpack in the guest
   cp -r "$scenarios" "$root/scenarios"
 fi
+# Without their debug information the binaries are a fraction of the size, less to pack and for the
+# emulated guest to unpack. A sanitizer's report in the guest still names the functions; its
+# addresses resolve to lines with addr2line on the binaries in the build folder.
+for b in hal_vm_tests vmsim-devices ${vmsim:+vmsim}; do objcopy --strip-debug "$root/bin/$b"; done
 for t in cansend canplayer candump; do copy_with_libs "$(command -v $t)" $t; done
 for m in $modules; do cp "$kdir/$(basename "$m").ko" "$root/lib/modules/"; done
 # The sanitizers' options go into the guest; a ThreadSanitizer suppressions file goes with them.
