@@ -73,10 +73,8 @@ bool Rig::open() {
     if (!open_fault_.empty()) open_fault_ += "; ";
     open_fault_ += std::string(s->name()) + ": " + s->status().last_fault;
   }
-  if (!all) {
-    status_.fault = true;
-    status_.last_fault = open_fault_.c_str();
-  }
+  status_.fault = !all;
+  status_.last_fault = open_fault_.c_str();
   return all;
 }
 

@@ -346,6 +346,8 @@ TEST(Rig, OpenNamesEverySourceThatDidNotOpenAndWhy) {
   EXPECT_STREQ(rig.status().last_fault, "wheel: no matching input device; tool: interface can0 not found");
   wheel->opens = tool->opens = true;
   EXPECT_TRUE(rig.open());
+  EXPECT_FALSE(rig.status().fault);
+  EXPECT_STREQ(rig.status().last_fault, "");
 }
 
 TEST(Rig, TakesEachChannelFromItsSourceAndNeutralFromAnInvalidOne) {
