@@ -71,9 +71,10 @@ void vmsim_extension_shared(vmsim::Extension& ext) {
   val->add_option("scenario", a->scenario, "scenario file (scenarios/validation.yaml)")->required();
   val->add_option("--out", a->out, "output folder (default out/validation)");
   val->add_option("--seed", a->seed, "seed of both runs");
-  val->add_flag("--publication", a->publication,
-                "figures for a paper: no title (each caption, with the [R] note, in fig_*.caption.txt), PNG at "
-                "300 dpi and PDF");
+  val->add_flag(
+      "--publication", a->publication,
+      "figures for a paper: no title (each caption, with the [R] note, in fig_*.caption.txt), PNG at "
+      "300 dpi and PDF");
   ext.add_command(val, [a] {
     std::vector<std::string> args = {a->scenario, "--out", a->out.empty() ? "out/validation" : a->out};
     if (!a->seed.empty()) args.insert(args.end(), {"--seed", a->seed});

@@ -495,7 +495,8 @@ TEST(RigConfig, TheRigFilesOfTheShippedScenariosAreValid) {
   EXPECT_TRUE(rig->channels().has(Channel::brake));
   const RigConfig pad = load_rig_config(VMSIM_SOURCE_DIR "/scenarios/rig/gamepad.yaml");
   rig = make_rig(pad);
-  for (Channel c : {Channel::axis0, Channel::axis1, Channel::axis2, Channel::axis3}) EXPECT_TRUE(rig->channels().has(c));
+  for (Channel c : {Channel::axis0, Channel::axis1, Channel::axis2, Channel::axis3})
+    EXPECT_TRUE(rig->channels().has(c));
 }
 
 TEST(Rig, BuildsFromAConfig) {

@@ -562,9 +562,10 @@ void wait_for_node(const test::UinputDevice& dev) {
 void run_scenario(const std::string& name, const std::string& out) {
   ASSERT_EQ(::access("/bin/vmsim", X_OK), 0) << "no vmsim in the guest: give run_qemu_tests.sh --vmsim";
   const double t0 = now_s();
-  const int rc = sh("vmsim run /scenarios/" + name + ".yaml --mode sil --duration 1 -q --out " + out + " 2>" + out +
-                    ".err");
-  std::printf("[ info ] vmsim run %s: 1 s simulated in %.2f s wall (rc %d)\n", name.c_str(), now_s() - t0, rc);
+  const int rc = sh("vmsim run /scenarios/" + name + ".yaml --mode sil --duration 1 -q --out " + out + " 2>" +
+                    out + ".err");
+  std::printf("[ info ] vmsim run %s: 1 s simulated in %.2f s wall (rc %d)\n", name.c_str(), now_s() - t0,
+              rc);
   ASSERT_EQ(rc, 0) << read_text(out + ".err");
   const std::string summary = read_text(out + "/summary.json");
   EXPECT_NE(summary.find("\"connected\": true,\n      \"fault\": false,"), std::string::npos)
