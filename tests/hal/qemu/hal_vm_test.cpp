@@ -558,13 +558,14 @@ void wait_for_node(const test::UinputDevice& dev) {
   ASSERT_EQ(::access(dev.event_path().c_str(), R_OK), 0) << dev.event_path();
 }
 
-/// `vmsim run` of a shipped scenario (copied to /scenarios by run_qemu_tests.sh) for 1 s in SIL.
+/// `vmsim run` of a shipped scenario (copied to /scenarios by run_qemu_tests.sh) for 0.5 s in SIL
+/// (emulated, it takes about 4 times as long: 0.4 s to start, the rest simulating).
 void run_scenario(const std::string& name, const std::string& out) {
   ASSERT_EQ(::access("/bin/vmsim", X_OK), 0) << "no vmsim in the guest: give run_qemu_tests.sh --vmsim";
   const double t0 = now_s();
-  const int rc = sh("vmsim run /scenarios/" + name + ".yaml --mode sil --duration 1 -q --out " + out + " 2>" +
-                    out + ".err");
-  std::printf("[ info ] vmsim run %s: 1 s simulated in %.2f s wall (rc %d)\n", name.c_str(), now_s() - t0,
+  const int rc = sh("vmsim run /scenarios/" + name + ".yaml --mode sil --duration 0.5 -q --out " + out +
+                    " 2>" + out + ".err");
+  std::printf("[ info ] vmsim run %s: 0.5 s simulated in %.2f s wall (rc %d)\n", name.c_str(), now_s() - t0,
               rc);
   ASSERT_EQ(rc, 0) << read_text(out + ".err");
   const std::string summary = read_text(out + "/summary.json");
@@ -583,7 +584,7 @@ TEST(VmRun, RigTruckTheWheelAndPedalsDriveTheTruckAndTheWheelFeelsTheCentring) {
   wait_for_node(wheel);
   run_scenario("rig_truck", "/tmp/rig_truck");
   auto log = read_log("/tmp/rig_truck/log.csv");
-  ASSERT_GE(log["t"].size(), 90u);
+  ASSERT_GE(log["t"].size(), 45u);
   const std::size_t end = log["t"].size() - 1;
   const double angle = (16384 - 32767.5) / 32767.5 * -7.854;  // inverted: positive to the left
   EXPECT_NEAR(log["operator.steering_wheel_angle_rad"][1], angle, 1e-6);
@@ -593,7 +594,7 @@ TEST(VmRun, RigTruckTheWheelAndPedalsDriveTheTruckAndTheWheelFeelsTheCentring) {
   EXPECT_DOUBLE_EQ(log["operator.valid"][end], 1.0);
   EXPECT_GT(log["chassis_vx_B_mps"][end], 0.1) << "the throttle drives the truck";
   EXPECT_GT(log["road_wheel_angle_fl_rad"][end], 0.01) << "the wheel steers it left";
-  std::printf("[ info ] rig_truck after 1 s: %.3f m/s, road wheel %.4f rad\n", log["chassis_vx_B_mps"][end],
+  std::printf("[ info ] rig_truck after 0.5 s: %.3f m/s, road wheel %.4f rad\n", log["chassis_vx_B_mps"][end],
               log["road_wheel_angle_fl_rad"][end]);
   const auto ups = wheel.uploads();
   ASSERT_FALSE(ups.empty()) << "the run's steering feel reaches the wheel";
@@ -616,7 +617,7 @@ TEST(VmRun, RigArmTheJoystickWorksTheArm) {
   run_scenario("rig_arm", "/tmp/rig_arm");
   ::unlink("/dev/input/vmsim-joystick");
   auto log = read_log("/tmp/rig_arm/log.csv");
-  ASSERT_GE(log["t"].size(), 90u);
+  ASSERT_GE(log["t"].size(), 45u);
   const std::size_t end = log["t"].size() - 1;
   for (std::size_t i = 1; i <= end; i += end / 4) {
     EXPECT_DOUBLE_EQ(log["operator.axis0"][i], 1.0) << "row " << i;
@@ -626,9 +627,9 @@ TEST(VmRun, RigArmTheJoystickWorksTheArm) {
     EXPECT_DOUBLE_EQ(log["operator.valid"][i], 1.0) << "row " << i;
   }
   const double reach = log["tool_reach_m"][end] - log["tool_reach_m"][0];
-  std::printf("[ info ] rig_arm after 1 s of full stick: reach +%.3f m (command 0.3 m/s)\n", reach);
-  EXPECT_GT(reach, 0.1) << "the arm reaches out";
-  EXPECT_LT(reach, 0.3 + 0.05) << "at most the commanded speed";
+  std::printf("[ info ] rig_arm after 0.5 s of full stick: reach +%.3f m (command 0.3 m/s)\n", reach);
+  EXPECT_GT(reach, 0.05) << "the arm reaches out";
+  EXPECT_LT(reach, 0.5 * 0.3 + 0.05) << "at most the commanded speed";
 }
 
 }  // namespace
