@@ -60,6 +60,7 @@ struct ToolArgs {
   std::vector<std::string> grid;
   int jobs = 0;
   std::uint64_t seed = 0;
+  bool publication = false;
 };
 
 }  // namespace
@@ -99,9 +100,14 @@ void vmsim_extension_shared(vmsim::Extension& ext) {
   // An integer, checked here as for `vmsim run --seed`: a bad value is refused before the tool runs.
   auto* seed = val->add_option("--seed", a->seed, "seed of both runs, instead of the scenario's")
                    ->check(vmsim::cli::seed_check());
+  val->add_flag(
+      "--publication", a->publication,
+      "figures for a paper: no title (each caption, with the [R] note, in fig_*.caption.txt), PNG at "
+      "300 dpi and PDF");
   ext.add_command(val, [a, seed] {
     std::vector<std::string> args = {"run", a->scenario, "--out", a->out.empty() ? "out/validation" : a->out};
     if (*seed) args.insert(args.end(), {"--seed", std::to_string(a->seed)});
+    if (a->publication) args.emplace_back("--publication");
     return exec_tool("validation", "shared_control.py", args);
   });
 }
