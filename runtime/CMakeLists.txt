@@ -25,6 +25,7 @@ add_library(vmsim_runtime STATIC
   integrate/integrator.cpp
   model/model_instance.cpp
   model/model_task.cpp
+  model/equilibrium.cpp
   model/arm_kinematics.cpp
   sched/clock.cpp
   sched/histogram.cpp

@@ -1,6 +1,7 @@
 # The paper's validation scenario (FDIBA 2022, "Validierung"), RECONSTRUCTED [R]: the published
 # figures are not available, so amplitudes, curve and speed follow ../shared/design/shared-control.md
-# §4 and every weight is an assumed value [R] (§1.4), not the paper's. The truck drives at 1 m/s
+# §4 and every weight is an assumed value [R] (§1.4), not the paper's. The truck starts at rest,
+# already rolled onto the arm's side (the plant's static equilibrium), and drives at 1 m/s
 # along a straight road, then a gentle left curve (R = 100 m, s = 60-110 m); the vehicle's own
 # reference has a small correction at s = 20 m; the end effector (mower head on the arm, to the
 # right) follows the verge, which jumps 1 m outwards at s = 45 m (a hidden obstacle, reacted to
@@ -9,7 +10,7 @@
 # `automation.mode` is cooperative here; ci/quickstart also runs it non-cooperative.
 scenario: validation
 description: reconstructed validation scenario [R] - simulated human on the arm, automation steering
-duration_s: 125
+duration_s: 120                          # 1 m/s from the start: past s = 115 m
 seed: 1
 
 rates:
@@ -68,7 +69,6 @@ automation:
 
 tasks:
   - kind: road
-    settle_s: 5                        # the plant settles (rolls onto the arm's side) first
     preview_m: 1                       # [A] the operator acts on the verge 1 m ahead of the head
     shape: {curve_start_m: 60, clothoid_m: 10, arc_m: 30, radius_m: 100}
     vehicle_reference:

@@ -12,6 +12,7 @@
 #include "runtime/core/channel_function.h"
 #include "runtime/core/names.h"
 #include "runtime/log/log_task.h"
+#include "runtime/model/equilibrium.h"
 #include "runtime/model/model_instance.h"
 #include "runtime/model/model_task.h"
 
@@ -47,7 +48,14 @@ Schema model_schema() {
       .doc("parameters instead of their defaults; derived values are recomputed");
   s.key("initial_state")
       .entries("state name -> number")
-      .doc("states after their initialisation from the parameters");
+      .doc("states after their initialisation from the parameters; the equilibrium keeps them as given");
+  s.key("initial")
+      .choice({"equilibrium", "as_given"})
+      .def("equilibrium")
+      .doc(
+          "models with a chassis (vehicle, plant): equilibrium starts them at rest, solving chassis height, "
+          "roll and pitch, axles and chamber pressures for the given joint angles with the valves closed; "
+          "as_given starts from the parameters' initial values and initial_state. Other models: as_given");
   s.key("inputs")
       .entries(kInputSourceForms)
       .doc(
@@ -128,17 +136,44 @@ void read_params(const ConfigNode& m, ModelInstance& mi) {
   }
 }
 
-void read_initial_state(const ConfigNode& m, ModelInstance& mi) {
+// The states the scenario gives (their indices).
+std::vector<int> read_initial_state(const ConfigNode& m, ModelInstance& mi) {
+  std::vector<int> given;
   const auto x0 = m.get("initial_state");
-  if (!x0) return;
+  if (!x0) return given;
   const auto& info = mi.info();
   for (const auto& [k, v] : x0->entries()) {
     const int i = index_of(
         v, k, [&](const std::string& n) { return mi.state_index(n); },
         [&](const std::string& n) { return mi.require_state(n); });
     mi.states()[static_cast<size_t>(i)] = v.as_number(-1e300, 1e300, info.states[i].unit);
+    given.push_back(i);
   }
   mi.compute_outputs();
+  return given;
+}
+
+// `initial: equilibrium` (the default for models with a chassis): the static equilibrium at load,
+// with the inputs as held or defaulted (valves closed).
+void put_at_rest(const ConfigNode& m, const BuildContext& ctx, ModelTask& task,
+                 const std::vector<int>& given) {
+  ModelInstance& mi = task.model();
+  const auto node = m.get("initial");
+  const bool supported = equilibrium_supported(mi.info());
+  if (m.choice("initial") != "equilibrium" || (!supported && !node)) return;
+  if (!supported) {
+    node->fail("model '" + std::string(mi.name()) +
+               "' has no chassis to put at rest (initial: equilibrium is for the vehicle and the plant); use "
+               "initial: as_given");
+  }
+  const EquilibriumResult r = solve_equilibrium(mi, given);
+  if (!r.converged) {
+    (node ? *node : m.at("name"))
+        .fail("scenario '" + ctx.scenario + "', model '" + std::string(mi.name()) + "': " + r.text +
+              ". Check the initial pose (initial_*_rad) and the loads, or start from the given state with "
+              "initial: as_given");
+  }
+  task.set_initial(r);
 }
 
 void read_inputs(const ConfigNode& m, ModelTask& task) {
@@ -174,8 +209,9 @@ BuiltTask make_model(const ConfigNode& m, const BuildContext& ctx) {
   ModelInstance& mi = task->model();
   read_params(m, mi);
   mi.reset();
-  read_initial_state(m, mi);
+  const std::vector<int> given = read_initial_state(m, mi);
   read_inputs(m, *task);
+  put_at_rest(m, ctx, *task, given);
   return {std::move(task), spec};
 }
 

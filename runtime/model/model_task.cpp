@@ -209,14 +209,25 @@ bool ModelTask::set_value(std::string_view name, double value) {
 
 std::string ModelTask::describe() const {
   std::ostringstream os;
-  os << "model " << name() << ": " << solver_name() << ", " << substeps() << " substep(s) per period\n"
-     << wiring();
+  os << "model " << name() << ": " << solver_name() << ", " << substeps() << " substep(s) per period\n";
+  if (initial_.converged) os << "  initial state: " << initial_.text << "\n";
+  os << wiring();
   return os.str();
 }
 
 void ModelTask::summarize(nlohmann::json& summary) const {
-  summary["models"].push_back(
-      {{"name", std::string(name())}, {"solver", solver_name()}, {"substeps", substeps()}});
+  nlohmann::json m = {{"name", std::string(name())}, {"solver", solver_name()}, {"substeps", substeps()}};
+  m["initial"] = initial_.converged ? "equilibrium" : "as_given";
+  if (initial_.converged) {
+    m["equilibrium"] = {{"iterations", initial_.iterations},
+                        {"evaluations", initial_.evaluations},
+                        {"residual", initial_.residual},
+                        {"initial_residual", initial_.initial_residual},
+                        {"rest_residual", initial_.rest_residual},
+                        {"pressure_rate_Paps", initial_.pressure_rate_Paps},
+                        {"solve_s", initial_.seconds}};
+  }
+  summary["models"].push_back(std::move(m));
 }
 
 }  // namespace vmsim

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "runtime/integrate/integrator.h"
+#include "runtime/model/equilibrium.h"
 #include "runtime/model/model_instance.h"
 #include "runtime/sched/task.h"
 
@@ -71,6 +72,10 @@ class ModelTask final : public Task {
   int substeps() const noexcept { return substeps_; }
   /// Where each input comes from, "input <- signal" or "input = value" lines (for validate).
   std::string wiring() const;
+  /// Records the static-equilibrium solve that made the initial state (for describe() and the summary).
+  void set_initial(const EquilibriumResult& result) { initial_ = result; }
+  /// The solve that made the initial state; not converged (and empty text) when it is as given.
+  const EquilibriumResult& initial() const noexcept { return initial_; }
 
  private:
   ModelInstance model_;
@@ -95,6 +100,7 @@ class ModelTask final : public Task {
   int bad_state_ = -1;
   double bad_t0_ = 0.0, bad_t1_ = 0.0;
   std::vector<double> bad_inputs_;
+  EquilibriumResult initial_;
 };
 
 }  // namespace vmsim

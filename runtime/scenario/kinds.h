@@ -66,6 +66,7 @@ class Registry;
 struct BuildContext {
   const Registry* registry = nullptr;  ///< for blocks that build blocks (sources inside a rig ...)
   std::uint64_t seed = 0;              ///< the run's seed (scenario `seed`, or `vmsim run --seed`)
+  std::string scenario;                ///< the scenario's name (`scenario`), for messages
   std::string scenario_dir;            ///< folder of the scenario file, for relative paths
   std::string out_dir;                 ///< the run's output folder (logs)
   double base_rate_hz = 2000.0;        ///< [Hz]

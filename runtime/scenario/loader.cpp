@@ -144,6 +144,7 @@ void ScenarioLoader::settings(const ConfigNode& root) {
   }
   ctx_.registry = &reg_;
   ctx_.seed = s.seed;
+  ctx_.scenario = s.name;
   ctx_.scenario_dir = fs::path(s.file).parent_path().string();
   ctx_.out_dir = s.out_dir;
   ctx_.base_rate_hz = s.base_rate_hz;

@@ -185,7 +185,7 @@ Schema road_schema() {
   s.key("settle_s")
       .number("s", Range::between(0, 1e6))
       .def(d.settle_s)
-      .doc("road.active is 0 before: the plant settles, nobody acts");
+      .doc("road.active is 0 before: a pause before anyone acts (the machine starts at rest without one)");
   s.key("preview_m")
       .number("m", Range::between(0, 1000))
       .def(d.preview_m)
@@ -211,7 +211,7 @@ Schema automation_schema(bool cooperative) {
   s.key("accel_mps2")
       .number("m/s^2", Range::between(0.01, 10))
       .def(d.accel_mps2)
-      .doc("speed ramp after the settle phase");
+      .doc("speed ramp once road.active is 1");
   s.key("steering_ratio")
       .number("1", Range::between(1, 100))
       .def(d.steering_ratio)

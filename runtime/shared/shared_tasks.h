@@ -17,7 +17,7 @@ namespace vmsim::shared {
 ///
 /// Reads wheel_centre_{rl,rr}_{x,y}_W_m (the vehicle's reference point is the rear axle's centre,
 /// which does not swing with the chassis' roll), chassis_yaw_rad, tool_tip_x_W_m, tool_tip_y_W_m,
-/// road_wheel_angle_fl_rad, road_wheel_angle_fr_rad. Writes road.active (1 once the settle phase
+/// road_wheel_angle_fl_rad, road_wheel_angle_fr_rad. Writes road.active (1 once the pause settle_s
 /// is over), road.s_m, road.kappa_1pm, road.dkappa_1pm2, road.vehicle_lateral_m,
 /// road.ee_s_m, road.ee_lateral_m, road.ee_ahead_m, ref.vehicle_lateral_m, ref.ee_lateral_m,
 /// ref.ee_lateral_preview_m, err.vehicle_lateral_m, err.heading_rad, err.steer_rad,
@@ -30,7 +30,7 @@ class RoadTask final : public Task {
     RoadShape shape;
     LateralProfile vehicle_ref;       ///< r_v(s), road frame, + left
     LateralProfile ee_ref;            ///< r_E(s), road frame, + left
-    double settle_s = 5.0;            ///< [s] road.active is 0 before (plant settles, nobody acts)
+    double settle_s = 0.0;            ///< [s] road.active is 0 before (nobody acts yet)
     double preview_m = 4.0;           ///< [m] d_reveal: what the human sees ahead of the end effector
     double wheelbase_m = 4.5;         ///< [m] for delta~ = delta - l kappa
     std::vector<Obstacle> obstacles;  ///< shown by the viewer; no effect on the run
@@ -86,7 +86,7 @@ class AutomationTask final : public Task {
     control::HumanWeights human;  ///< the nominal human it plays against
     control::AutomationWeights weights;
     double speed_mps = 1.0;           ///< [m/s] speed once active
-    double accel_mps2 = 0.3;          ///< [m/s^2] speed ramp after the settle phase
+    double accel_mps2 = 0.3;          ///< [m/s^2] speed ramp once road.active
     double steering_ratio = 20.0;     ///< steering-wheel angle per road-wheel angle
     double max_road_wheel_rad = 0.5;  ///< [rad]
   };

@@ -162,21 +162,12 @@ def figures(logs, out):
 
     co, nc = logs["cooperative"], logs["non-cooperative"]
 
-    t_settle = float(co["t"][np.argmax(co["road.active"] > 0.5)])
-
-    def settle(ax):
-        for a in ax:
-            a.axvspan(0, t_settle, color="grey", alpha=0.15, lw=0)
-        ax[0].text(t_settle / 2, 0.97, "settle\n(excluded)", transform=ax[0].get_xaxis_transform(),
-                   ha="center", va="top", fontsize=7)
-
     def save(fig, ax, name, title, time_axis=True):
         for a in ax:
             a.grid(True, alpha=0.3)
             a.legend(fontsize=8, loc="upper left" if len(ax) > 2 else "best")
         if time_axis:
             ax[-1].set_xlabel("time t [s]")
-            settle(ax)
         fig.suptitle(f"{title}\n({NOTE})", fontsize=10)
         fig.tight_layout()
         for ext in ("png", "svg"):
@@ -189,8 +180,8 @@ def figures(logs, out):
         ax[1].plot(lg["t"], lg["chassis_pitch_rad"] * 1e3, ls, label=label)
     ax[0].axhline(0.087, color="grey", lw=0.8, ls=":", label="0.087 rad")
     ax[0].set_ylabel("roll [rad]\n(+ right side down)")
-    # Zoom on the driving phase: the settle transient (~20 mrad) would hide the stretch's step of
-    # about 0.1 mrad at 45-50 s; 1-99 % of the active samples, so short transients are clipped.
+    # Zoom on the pitch's small changes (the stretch's step of about 0.1 mrad at 45-50 s): 1-99 % of
+    # the active samples, so short transients are clipped.
     act = np.concatenate([lg["chassis_pitch_rad"][lg["road.active"] > 0.5] for lg in (co, nc)]) * 1e3
     lo, hi = np.percentile(act, [1, 99])
     ax[1].set_ylim(lo - 0.3 * (hi - lo), hi + 0.3 * (hi - lo))
@@ -213,7 +204,7 @@ def figures(logs, out):
     ax[1].set_ylabel("pressure [bar]")
     save(fig, ax, "fig_actuator3", "Flow and pressure of actuator 3 (arm cylinder), cooperative run")
 
-    # over x only once road.active: the settle phase stands still at s = 0
+    # over x only once road.active (a pause settle_s, if any, stands still at s = 0)
     co = {k: v[co["road.active"] > 0.5] for k, v in co.items()}
     nc = {k: v[nc["road.active"] > 0.5] for k, v in nc.items()}
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)

@@ -15,3 +15,12 @@ else()
     "FAIL: /usr/bin/python3 with python3-numpy, -yaml and -matplotlib is needed; run ci/setup")
   set_tests_properties(integration.validation_claims_python_missing PROPERTIES WILL_FAIL ON)
 endif()
+
+# Every shipped scenario with the plant starts at rest: 5 s with nobody acting, roll and pitch
+# within 1 mrad (and the same run from the state as given rings beyond it). A few seconds.
+if(VMSIM_PYTHON)
+  add_test(NAME integration.plant_scenarios_start_at_rest
+    COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/at_rest_test.py --vmsim $<TARGET_FILE:vmsim>
+            --scenarios ${PROJECT_SOURCE_DIR}/scenarios --work ${CMAKE_CURRENT_BINARY_DIR}/at_rest)
+  set_tests_properties(integration.plant_scenarios_start_at_rest PROPERTIES LABELS integration TIMEOUT 300)
+endif()

@@ -268,7 +268,7 @@ TEST(ValidationScenario, RealTimePathAllocatesNothing) {
     for (int i = 0; i < sched.size(); ++i) sched.task(i).start();
     MonotonicClock clock;
     Loop loop(sched, clock);
-    // through the settle phase into driving with the human and the automation active
+    // from the start at rest into driving with the human and the automation active
     const auto ticks = static_cast<std::uint64_t>(12.0 * sched.base_rate_hz());
     long n = 0;
     {

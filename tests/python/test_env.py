@@ -22,7 +22,7 @@ def test_spaces(env):
 def test_reset_and_step_contract(env):
     obs, info = env.reset(seed=3)
     assert isinstance(obs, np.ndarray) and obs.shape == env.observation_space.shape
-    assert isinstance(info, dict) and info["time_s"] > 5.0  # after the settle phase
+    assert isinstance(info, dict) and info["time_s"] > 0.0  # after the first automation period
     steps, total = 0, 0.0
     while True:
         obs, reward, terminated, truncated, info = env.step([0.0, 1.0])

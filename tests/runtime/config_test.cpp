@@ -118,10 +118,13 @@ TEST(ScenarioSchema, ParametersOutsideTheirRangeAreRefused) {
       "scenario: t\nduration_s: 1\nmodel: [{name: plant}, {name: arm_controller, params: {flow_margin: "
       "1.5}}]\n",
       "model[1].params.flow_margin: flow_margin = 1.5 is outside its range (0, 1]");
-  // values inside their ranges, the ends that belong to them included
-  EXPECT_EQ(error_of("scenario: t\nduration_s: 1\nmodel:\n  name: plant\n  params: {boom_mass_kg: 450, "
-                     "pump_pressure_setpoint_Pa: 0, valve_overlap: 0, gravity_mps2: 0}\n"),
-            "");
+  // values inside their ranges, the ends that belong to them included (as given: without gravity
+  // the truck has no rest on its tires to solve for)
+  EXPECT_EQ(
+      error_of(
+          "scenario: t\nduration_s: 1\nmodel:\n  name: plant\n  initial: as_given\n  params: {boom_mass_kg: "
+          "450, pump_pressure_setpoint_Pa: 0, valve_overlap: 0, gravity_mps2: 0}\n"),
+      "");
 }
 
 TEST(ScenarioSchema, SolverChoices) {

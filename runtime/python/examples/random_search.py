@@ -38,7 +38,7 @@ def main(argv=None):
     p.add_argument("--episode-s", type=float, default=20.0)
     p.add_argument("--seed", type=int, default=1)
     a = p.parse_args(argv)
-    # the vehicle reference's step at s = 20 m falls into the first 20 s after the settle phase
+    # the vehicle reference's step at s = 20 m falls into the first 20 s
     env = SharedControlEnv(a.scenario, episode_s=a.episode_s)
     rng = np.random.default_rng(a.seed)
     best = np.array([0.01, 0.05])  # a weak start

@@ -67,8 +67,8 @@ class SharedControlEnv:
       with ``u_a`` the road-wheel angle's rate, weights of ``design`` ("non_cooperative" or
       "cooperative");
     - terminated when the vehicle leaves the road (``|e1| > max_lateral_m``) or the run fails;
-      truncated at ``episode_s`` after the automation's start (the road's settle phase is skipped
-      in reset()).
+      truncated at ``episode_s`` after the automation's start (a pause ``settle_s`` of the road task,
+      if the scenario has one, is skipped in reset()).
     """
 
     def __init__(self, scenario, set=None, episode_s=20.0, design="non_cooperative", max_lateral_m=3.0,
@@ -102,8 +102,8 @@ class SharedControlEnv:
                          s["road.kappa_1pm"], s["chassis_vx_B_mps"], self._action[0]])
 
     def reset(self, seed=None, options=None):
-        """Starts an episode (a new run of the scenario, seeded by ``seed`` when given) at the end of
-        the road's settle phase. Returns ``(observation, info)``."""
+        """Starts an episode (a new run of the scenario, seeded by ``seed`` when given) once the road
+        task is active. Returns ``(observation, info)``."""
         overrides = dict(self.overrides)
         overrides["automation"] = {"mode": "none"}
         overrides.setdefault("duration_s", 1e6)
