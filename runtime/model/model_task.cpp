@@ -225,6 +225,7 @@ void ModelTask::summarize(nlohmann::json& summary) const {
                         {"initial_residual", initial_.initial_residual},
                         {"rest_residual", initial_.rest_residual},
                         {"pressure_rate_Paps", initial_.pressure_rate_Paps},
+                        {"max_eigenvalue_1ps2", initial_.max_eigenvalue_1ps2},
                         {"solve_s", initial_.seconds}};
   }
   summary["models"].push_back(std::move(m));
