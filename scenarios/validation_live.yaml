@@ -7,7 +7,7 @@
 #      vmsim-viewer --loopback --domain 44
 scenario: validation_live
 description: the validation scenario [R] published on DDS for the viewer (loopback, domain 44)
-duration_s: 125
+duration_s: 120
 seed: 1
 
 rates:
@@ -66,7 +66,6 @@ automation:
 
 tasks:
   - kind: road
-    settle_s: 5                        # the plant settles (rolls onto the arm's side) first
     preview_m: 1                       # [A] the operator acts on the verge 1 m ahead of the head
     shape: {curve_start_m: 60, clothoid_m: 10, arc_m: 30, radius_m: 100}
     vehicle_reference:

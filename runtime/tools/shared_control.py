@@ -167,14 +167,6 @@ def figures(logs, out, publication=False, keep=False):
 
     co, nc = logs["cooperative"], logs["non-cooperative"]
 
-    t_settle = float(co["t"][np.argmax(co["road.active"] > 0.5)])
-
-    def settle(ax):
-        for a in ax:
-            a.axvspan(0, t_settle, color="grey", alpha=0.15, lw=0)
-        ax[0].text(t_settle / 2, 0.97, "settle\n(excluded)", transform=ax[0].get_xaxis_transform(),
-                   ha="center", va="top", fontsize=7)
-
     kept = []
 
     def save(fig, ax, name, title, time_axis=True):
@@ -185,7 +177,6 @@ def figures(logs, out, publication=False, keep=False):
                 a.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
         if time_axis:
             ax[-1].set_xlabel("time t [s]")
-            settle(ax)
         if publication:
             with open(os.path.join(out, f"{name}.caption.txt"), "w") as f:
                 f.write(f"{title} ({NOTE}).\n")
@@ -212,8 +203,8 @@ def figures(logs, out, publication=False, keep=False):
                    xycoords=("axes fraction", "data"), xytext=(-3, 2), textcoords="offset points",
                    ha="right", va="bottom", fontsize=7, color="dimgrey")
     ax[0].set_ylabel("roll [rad]\n(+ right side down)")
-    # Zoom on the driving phase: the settle transient (~20 mrad) would hide the stretch's step of
-    # about 0.1 mrad at 45-50 s; 1-99 % of the active samples, so short transients are clipped.
+    # Zoom on the pitch's small changes (the stretch's step of about 0.1 mrad at 45-50 s): 1-99 % of
+    # the active samples, so short transients are clipped.
     act = np.concatenate([lg["chassis_pitch_rad"][lg["road.active"] > 0.5] for lg in (co, nc)]) * 1e3
     lo, hi = np.percentile(act, [1, 99])
     ax[1].set_ylim(lo - 0.3 * (hi - lo), hi + 0.3 * (hi - lo))
@@ -236,7 +227,7 @@ def figures(logs, out, publication=False, keep=False):
     ax[1].set_ylabel("pressure [bar]")
     save(fig, ax, "fig_actuator3", "Flow and pressure of actuator 3 (arm cylinder), cooperative run")
 
-    # over x only once road.active: the settle phase stands still at s = 0
+    # over x only once road.active (a pause settle_s, if any, stands still at s = 0)
     co = {k: v[co["road.active"] > 0.5] for k, v in co.items()}
     nc = {k: v[nc["road.active"] > 0.5] for k, v in nc.items()}
     fig, ax = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
