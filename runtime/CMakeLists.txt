@@ -36,6 +36,7 @@ add_library(vmsim_runtime STATIC
   blocks/builtin.cpp
   log/csv_log.cpp
   log/log_task.cpp
+  log/log_writer.cpp
   scenario/kinds.cpp
   scenario/loader.cpp
   scenario/report.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hal/mapping.h"
+#include "runtime/core/config_node.h"
 
 namespace vmsim::hal::replay {
 
@@ -54,6 +55,7 @@ bool OperatorLog::has(int column) const noexcept {
 }
 
 OperatorLog load_operator_log(const std::string& path, const std::string& column_prefix) {
+  check_input_file(path, kMaxReplayBytes, "recorded operator-input log");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the operator-input log");
   OperatorLog log;
@@ -136,8 +138,20 @@ OperatorLog load_operator_log(const std::string& path, const std::string& column
   return log;
 }
 
-ReplaySource::ReplaySource(ReplayConfig config)
-    : config_(std::move(config)), log_(load_operator_log(config_.path, config_.column_prefix)) {
+namespace {
+
+OperatorLog load_located(const ReplayConfig& c) {
+  try {
+    return load_operator_log(c.path, c.column_prefix);
+  } catch (const std::runtime_error& e) {
+    if (c.where.empty()) throw;
+    throw std::runtime_error(c.where + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+ReplaySource::ReplaySource(ReplayConfig config) : config_(std::move(config)), log_(load_located(config_)) {
   for (int c : log_.columns) {
     if (c >= 1 && c <= 12) channels_.add(static_cast<Channel>(c - 1));
     if (c == kColButtons) channels_.buttons = 0xFFFFFFFFu;

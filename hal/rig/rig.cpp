@@ -65,7 +65,16 @@ void Rig::observe(const double* values) noexcept {
 
 bool Rig::open() {
   bool all = true;
-  for (auto& s : sources_) all = s->open() && all;
+  status_ = SourceStatus{};
+  for (auto& s : sources_) {
+    if (s->open()) continue;
+    // The first source that did not open says why (a rig's own status is empty before a poll).
+    if (all) {
+      status_.fault = true;
+      status_.last_fault = s->status().last_fault;
+    }
+    all = false;
+  }
   return all;
 }
 

@@ -497,6 +497,7 @@ SourceConfig read_replay(const ConfigNode& s, const std::string& base_dir) {
   const std::string file = nonempty(s, "file");
   const std::filesystem::path p(file);
   c.path = p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).string();
+  c.where = s.at("file").where();  // the log loads later (make_rig); its errors name this key
   c.loop = s.boolean("loop");
   c.interpolate = s.boolean("interpolate");
   if (s.get("start_at_s")) c.start_at_s = s.number("start_at_s");

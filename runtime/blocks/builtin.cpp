@@ -415,6 +415,15 @@ BuiltTask make_csv_log(const ConfigNode& node, const BuildContext& ctx) {
   const std::string file = node.string("file");
   if (file.empty() || file.find('/') != std::string::npos)
     node.at("file").fail("a file name inside the output folder, without '/'");
+  if (file == "." || file == "..") node.at("file").fail("'" + file + "' is a folder, not a file name");
+  if (file == "summary.json" || file == "checkpoint.vmsimckp")
+    node.at("file").fail("'" + file + "' is a file the run writes itself; give the log another name");
+  if (file.size() > 5 && file.ends_with(".part"))
+    node.at("file").fail(
+        "a name ending in .part is how an unfinished log is kept; give the log another name");
+  const auto out_path = std::filesystem::path(ctx.out_dir) / file;
+  if (std::error_code ec; std::filesystem::is_directory(out_path, ec))
+    node.at("file").fail("'" + out_path.string() + "' is a folder; a log needs a file of that name");
   std::vector<std::string> pats;
   const ConfigNode sig = node.at("signals");
   if (sig.is_scalar()) {
@@ -430,9 +439,7 @@ BuiltTask make_csv_log(const ConfigNode& node, const BuildContext& ctx) {
   }
   const auto writing = ctx.mode == RunMode::kSil ? LogTask::Writing::kDirect : LogTask::Writing::kThreaded;
   const std::string name = ctx.index == 0 ? "log" : "log" + std::to_string(ctx.index + 1);
-  return {
-      std::make_unique<LogTask>(name, (std::filesystem::path(ctx.out_dir) / file).string(), pats, writing),
-      spec};
+  return {std::make_unique<LogTask>(name, out_path.string(), pats, writing), spec};
 }
 
 }  // namespace

@@ -39,8 +39,10 @@ void OperatorTask::connect(const SignalBus& bus) {
 void OperatorTask::start() {
   for (auto& s : sources_) {
     if (!s.source->open()) {
-      std::fprintf(stderr, "vmsim: operator source '%s' (%s) did not open: %s; it keeps retrying\n",
-                   s.name.c_str(), std::string(s.source->name()).c_str(), s.source->status().last_fault);
+      std::fprintf(
+          stderr, "vmsim: operator source '%s' (%s) did not open: %s; it keeps retrying\n", s.name.c_str(),
+          std::string(s.source->name()).c_str(),
+          *s.source->status().last_fault != '\0' ? s.source->status().last_fault : "no reason reported");
     }
   }
 }

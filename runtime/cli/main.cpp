@@ -72,6 +72,8 @@ int list_models(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A run honours SIGINT/SIGTERM from its first instant (also while the scenario loads).
+  if (argc > 1 && std::string(argv[1]) == "run") vmsim::cli::install_signal_handlers();
   CLI::App app{"vmsim: real-time simulator of large vehicle manipulators"};
   app.footer(kExitCodes);
   app.require_subcommand(0, 1);

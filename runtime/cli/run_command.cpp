@@ -44,6 +44,9 @@ void install_signal_handlers() {
   sigemptyset(&su.sa_mask);
   su.sa_flags = SA_RESTART;
   sigaction(SIGUSR1, &su, nullptr);
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG and the log reports it, instead of
+  // the process being killed.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 const std::atomic<bool>* stop_flag() { return &g_stop; }
 std::atomic<bool>* dump_flag() { return &g_dump; }
@@ -91,6 +94,7 @@ std::string prepare_checkpoints(Simulation& sim, const RunArgs& args, RunControl
 }  // namespace
 
 int run_scenario(const RunArgs& args) {
+  install_signal_handlers();  // first: a signal while the scenario loads stops the run too
   std::unique_ptr<Simulation> sim;
   try {
     sim = Simulation::load(args.scenario, default_registry(), args.overrides);
@@ -103,7 +107,6 @@ int run_scenario(const RunArgs& args) {
     std::fprintf(stderr, "vmsim run: %s\n", err.c_str());
     return kExitUsage;
   }
-  install_signal_handlers();
   MonotonicClock clock;
   ctl.stop = stop_flag();
   ctl.dump = dump_flag();

@@ -3,6 +3,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -150,16 +152,50 @@ ConfigNode ConfigNode::parse_string(const std::string& text, const std::string& 
   return n;
 }
 
-ConfigNode ConfigNode::parse_file(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream f(path);
+void check_input_file(const std::string& path, std::uintmax_t max_bytes, const std::string& what) {
+  namespace fs = std::filesystem;
+  ConfigError::Place p;
+  p.file = path;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st))
+    throw ConfigError(std::move(p), "cannot open the file (" + what +
+                                        "): " + (ec ? ec.message() : std::string("no such file")));
+  if (fs::is_directory(st)) throw ConfigError(std::move(p), "is a folder, not a " + what + " file");
+  if (!fs::is_regular_file(st))
+    throw ConfigError(std::move(p),
+                      "is not a regular file (a device, a pipe or a socket); a " + what + " must be a file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw ConfigError(std::move(p), "is " + std::to_string(size) + " bytes; a " + what +
+                                        " file has at most " + std::to_string(max_bytes) + " bytes");
+  }
+}
+
+std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, const std::string& what) {
+  check_input_file(path, max_bytes, what);
+  std::ifstream f(path, std::ios::binary);
   if (!f) {
     ConfigError::Place p;
     p.file = path;
-    throw ConfigError(std::move(p), "cannot open the file");
+    throw ConfigError(std::move(p), "cannot open the file (" + what + "): " + std::strerror(errno));
   }
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_string(ss.str(), path, overrides);
+  std::string text;
+  char buf[1 << 16];
+  while (f.read(buf, sizeof buf) || f.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(f.gcount()));
+    if (text.size() > max_bytes) {
+      ConfigError::Place p;
+      p.file = path;
+      throw ConfigError(std::move(p), "grew past " + std::to_string(max_bytes) + " bytes while being read");
+    }
+  }
+  return text;
+}
+
+ConfigNode ConfigNode::parse_file(const std::string& path, const std::vector<std::string>& overrides,
+                                  const std::string& what) {
+  return parse_string(read_input_file(path, kMaxConfigBytes, what), path, overrides);
 }
 
 ConfigError::ConfigError(Place place, std::string message)

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -58,6 +59,18 @@ class ConfigError : public std::runtime_error {
   std::string message_;
 };
 
+/// The largest configuration file (a scenario, a rig file) read whole: 16 MiB.
+inline constexpr std::uintmax_t kMaxConfigBytes = std::uintmax_t{16} << 20;
+/// The largest recorded log a replay reads: 1 GiB.
+inline constexpr std::uintmax_t kMaxReplayBytes = std::uintmax_t{1} << 30;
+
+/// Checks that `path` names a regular file of at most `max_bytes` before anything reads it (not a
+/// folder, a device such as /dev/zero, or a pipe). Throws ConfigError naming the file and what it
+/// is instead; `what` says what the file was to be ("scenario", "rig file", ...).
+void check_input_file(const std::string& path, std::uintmax_t max_bytes, const std::string& what);
+/// check_input_file(), then the whole file as text (at most `max_bytes` even if it grows).
+std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, const std::string& what);
+
 /// One node of a YAML document with its file and key path. Reading a key marks it known; done()
 /// then rejects every key of the map that nobody asked for, so a misspelt key never passes
 /// silently. Scalars are checked for type and range (the unit is named in the message).
@@ -73,7 +86,10 @@ class ConfigNode {
   /// list indices (`model[0].params.boom_mass_kg`, `operator.sources.human.delay_s`), VALUE YAML
   /// (a number, a word, `[a, b]`, `{k: v}`). Missing maps on the way are created; list items must
   /// exist. An error in a value names the assignment instead of a line of the file.
-  static ConfigNode parse_file(const std::string& path, const std::vector<std::string>& overrides = {});
+  /// The file must be a regular file of at most kMaxConfigBytes (check_input_file(); `what` names
+  /// it in the messages: "scenario", "viewer config" ...).
+  static ConfigNode parse_file(const std::string& path, const std::vector<std::string>& overrides = {},
+                               const std::string& what = "configuration");
   /// Parses text, reported as coming from `name`.
   static ConfigNode parse_string(const std::string& text, const std::string& name,
                                  const std::vector<std::string>& overrides = {});

@@ -1,5 +1,7 @@
 #include "runtime/dds/commands.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 #include "hal/operator.h"
@@ -170,6 +172,14 @@ bool Freshness::update(std::uint64_t count, double now_s) noexcept {
 }
 
 // ---- ExternalAutomation
+
+void ExternalAutomation::summarize(nlohmann::json& summary) const {
+  summary["automation_commands"] = {{"topic", reader_.config().topic},
+                                    {"accepted", reader_.received()},
+                                    {"rejected", reader_.rejected()},
+                                    {"stale_transitions", fresh_.stale_transitions()},
+                                    {"fresh_at_end", fresh_.fresh()}};
+}
 
 ExternalAutomation::ExternalAutomation(CommandConfig config, Fallback fallback)
     : reader_(CommandKind::kAutomation, config), fallback_(fallback), fresh_(config.deadline_s) {}

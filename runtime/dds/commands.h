@@ -153,6 +153,9 @@ class ExternalAutomation final : public Task {
   std::string save_refusal() const override {
     return "the external automation's commands come from a DDS peer, which cannot be rewound";
   }
+  /// "automation_commands": the topic, commands accepted and rejected (non-finite or out of
+  /// range), stale transitions, and whether the stream was fresh at the end.
+  void summarize(nlohmann::json& summary) const override;
 
   CommandReader& reader() noexcept { return reader_; }
   const Freshness& freshness() const noexcept { return fresh_; }

@@ -26,6 +26,15 @@ std::vector<std::string> strings(const ConfigNode& c, std::string_view key,
   return out;
 }
 
+// The section's domain options; every section of a scenario that names a domain must configure
+// it alike (the process has one participant per domain).
+DomainOptions domain_of(const ConfigNode& c, const BuildContext& ctx) {
+  DomainOptions o = DomainOptions::from_config(c, ctx.scenario_dir);
+  const auto d = c.get("domain");
+  ctx.claim("DDS domain " + std::to_string(o.domain_id), domain_xml(o) + "\n" + o.config_file, d ? *d : c);
+  return o;
+}
+
 Schema command_schema(const char* topic, const char* what) {
   const CommandConfig d;
   Schema s;
@@ -44,7 +53,7 @@ Schema command_schema(const char* topic, const char* what) {
 
 CommandConfig command_config(const ConfigNode& c, const BuildContext& ctx) {
   CommandConfig cc;
-  cc.domain = DomainOptions::from_config(c, ctx.scenario_dir);
+  cc.domain = domain_of(c, ctx);
   cc.topic = c.string("topic");
   cc.deadline_s = c.number("deadline_s");
   cc.limits.max_steering_wheel_angle_rad = c.number("max_steering_wheel_angle_rad");
@@ -84,7 +93,7 @@ Schema publish_schema() {
 
 BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
   PublishConfig pc;
-  pc.domain = DomainOptions::from_config(c, ctx.scenario_dir);
+  pc.domain = domain_of(c, ctx);
   const TaskSpec spec = ctx.rate();
   pc.rate_hz = ctx.base_rate_hz / spec.divisor;
   if (pc.rate_hz > kMaxPublishRateHz) {

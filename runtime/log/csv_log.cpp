@@ -1,59 +1,129 @@
 #include "runtime/log/csv_log.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 namespace vmsim {
+namespace {
+
+constexpr size_t kBufferBytes = 1 << 16;
+constexpr size_t kNumberChars = 32;  // ",-1.2345678901234567e-308" and a margin
+
+std::string folder_of(const std::string& path) {
+  const auto dir = std::filesystem::path(path).parent_path();
+  return dir.empty() ? std::string(".") : dir.string();
+}
+
+}  // namespace
 
 CsvLog::~CsvLog() {
-  if (f_ != nullptr) {
-    std::fflush(f_);
-    std::fclose(f_);
+  if (fd_ >= 0) {
+    flush();
+    ::close(fd_);
   }
 }
 
 void CsvLog::open(const std::string& path, std::span<const Column> columns) {
-  if (f_ != nullptr) throw std::logic_error("CsvLog::open: " + path_ + " is still open");
+  if (fd_ >= 0) throw std::logic_error("CsvLog::open: " + path_ + " is still open");
   path_ = path;
   const std::string part = path + ".part";
-  f_ = std::fopen(part.c_str(), "w");
-  if (f_ == nullptr) throw std::runtime_error("cannot create " + part + ": " + std::strerror(errno));
-  buffer_.resize(1 << 16);
-  std::setvbuf(f_, buffer_.data(), _IOFBF, buffer_.size());
+  fd_ = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw std::runtime_error("cannot create " + part + " (folder " + folder_of(path) +
+                             "): " + std::strerror(errno));
   columns_ = columns.size();
-  for (size_t i = 0; i < columns.size(); ++i) {
-    std::fprintf(f_, "%s%s [%s]", i ? "," : "", columns[i].name.c_str(), columns[i].unit.c_str());
-  }
-  std::fputc('\n', f_);
   rows_ = 0;
-  error_ = false;
+  rows_on_disk_ = 0;
+  rows_buffered_ = 0;
+  errno_ = 0;
+  std::string header;
+  for (size_t i = 0; i < columns.size(); ++i)
+    header += (i ? "," : "") + columns[i].name + " [" + columns[i].unit + "]";
+  header += '\n';
+  row_text_.assign(columns_ * kNumberChars + 2, '\0');
+  buffer_.assign(std::max(kBufferBytes, std::max(header.size(), row_text_.size())), '\0');
+  used_ = 0;
+  header_waiting_ = true;
+  append(header.data(), header.size());
+}
+
+void CsvLog::note_error(int err) noexcept {
+  if (errno_ == 0) errno_ = err != 0 ? err : EIO;
+}
+
+bool CsvLog::write_out() noexcept {
+  size_t done = 0;
+  while (done < used_) {
+    const ssize_t n = ::write(fd_, buffer_.data() + done, used_ - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      note_error(n < 0 ? errno : EIO);
+      // The rows that did reach the file: the whole lines before the break.
+      long lines = static_cast<long>(std::count(buffer_.data(), buffer_.data() + done, '\n'));
+      if (header_waiting_ && lines > 0) --lines;
+      rows_on_disk_ += std::min(lines, rows_buffered_);
+      used_ = 0;
+      return false;
+    }
+    done += static_cast<size_t>(n);
+  }
+  rows_on_disk_ += rows_buffered_;
+  rows_buffered_ = 0;
+  header_waiting_ = false;
+  used_ = 0;
+  return true;
+}
+
+void CsvLog::append(const char* text, size_t n) noexcept {
+  if (used_ + n > buffer_.size() && !write_out()) return;
+  std::memcpy(buffer_.data() + used_, text, n);
+  used_ += n;
 }
 
 void CsvLog::write_row(std::span<const double> values) noexcept {
-  if (f_ == nullptr) return;
+  if (fd_ < 0 || errno_ != 0) return;
+  char* p = row_text_.data();
+  char* const end = p + row_text_.size();
   for (size_t i = 0; i < columns_; ++i) {
     const double v = i < values.size() ? values[i] : 0.0;
-    if (std::fprintf(f_, i ? ",%.17g" : "%.17g", v) < 0) error_ = true;
+    const int n = std::snprintf(p, static_cast<size_t>(end - p), i ? ",%.17g" : "%.17g", v);
+    if (n > 0) p += std::min(static_cast<size_t>(n), static_cast<size_t>(end - p - 1));
   }
-  if (std::fputc('\n', f_) == EOF) error_ = true;
+  *p++ = '\n';
+  append(row_text_.data(), static_cast<size_t>(p - row_text_.data()));
+  if (errno_ != 0) return;
   ++rows_;
+  ++rows_buffered_;
 }
 
 void CsvLog::flush() noexcept {
-  if (f_ != nullptr) std::fflush(f_);
+  if (fd_ < 0 || errno_ != 0 || used_ == 0) return;
+  write_out();
+}
+
+std::string CsvLog::error() const {
+  if (errno_ == 0) return {};
+  return "write error on " + path_ + ".part (folder " + folder_of(path_) + "): " + std::strerror(errno_) +
+         "; the incomplete log is kept under that name";
 }
 
 void CsvLog::close() {
-  if (f_ == nullptr) return;
-  const bool ok = std::fflush(f_) == 0 && !error_ && std::ferror(f_) == 0;
-  std::fclose(f_);
-  f_ = nullptr;
+  if (fd_ < 0) return;
+  flush();
+  if (::close(fd_) != 0) note_error(errno);
+  fd_ = -1;
+  if (errno_ != 0) throw std::runtime_error(error());
   const std::string part = path_ + ".part";
-  if (!ok)
-    throw std::runtime_error("write error on " + part + "; the incomplete log is kept under that name");
   if (std::rename(part.c_str(), path_.c_str()) != 0) {
-    throw std::runtime_error("cannot rename " + part + " to " + path_ + ": " + std::strerror(errno));
+    throw std::runtime_error("cannot rename " + part + " to " + path_ + " (folder " + folder_of(path_) +
+                             "): " + std::strerror(errno) + "; the log is kept under the first name");
   }
 }
 

@@ -1,6 +1,5 @@
 #include "runtime/log/log_task.h"
 
-#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -43,55 +42,79 @@ void LogTask::connect(const SignalBus& bus) {
 }
 
 void LogTask::start() {
-  const auto dir = std::filesystem::path(path_).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir);
+  namespace fs = std::filesystem;
+  const auto dir = fs::path(path_).parent_path();
+  if (!dir.empty()) fs::create_directories(dir);
+  std::error_code ec;
+  if (fs::is_directory(path_, ec))
+    throw std::runtime_error("log " + path_ + ": a folder of that name is in the way");
   // A log of an earlier run must not stand beside this run's .part as if it were its result.
-  std::filesystem::remove(path_);
+  fs::remove(path_);
   log_.open(path_, columns_);
+  write_failed_ = false;
+  on_disk_ = 0;
   if (writing_ == Writing::kThreaded) {
-    ring_ = std::make_unique<SpscRing>(ring_rows_, columns_.size());
-    stop_writer_ = false;
-    writer_ = std::thread([this] { writer_main(); });
+    try {
+      ring_ = std::make_unique<SpscRing>(ring_rows_, columns_.size());
+      LogWriter::shared().add(this);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("log " + path_ + ": cannot start its writer (a ring of " +
+                               std::to_string(ring_rows_) + " rows x " + std::to_string(columns_.size()) +
+                               " columns): " + e.what());
+    }
+    registered_ = true;
   }
 }
 
-void LogTask::writer_main() {
-  for (;;) {
-    const bool stopping = stop_writer_.load(std::memory_order_acquire);
-    bool any = false;
-    for (auto r = ring_->front(); !r.empty(); r = ring_->front()) {
-      log_.write_row(r);
-      ring_->pop();
-      written_.fetch_add(1, std::memory_order_relaxed);
-      any = true;
-    }
-    if (stopping && ring_->size() == 0) break;
-    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+long LogTask::drain() noexcept {
+  long n = 0;
+  for (auto r = ring_->front(); !r.empty(); r = ring_->front()) {
+    log_.write_row(r);
+    ring_->pop();
+    ++n;
   }
-  log_.flush();
+  if (log_.failed()) write_failed_.store(true, std::memory_order_release);
+  on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
+  return n;
 }
 
 void LogTask::step(TaskIo& io) noexcept {
+  if (write_failed_.load(std::memory_order_acquire)) {
+    io.fail();
+    return;
+  }
   row_[0] = io.t_s();
   for (size_t i = 0; i < ids_.size(); ++i) row_[i + 1] = io.read(ids_[i]);
   if (writing_ == Writing::kDirect) {
     log_.write_row(row_);
-    written_.fetch_add(1, std::memory_order_relaxed);
+    if (log_.failed()) {
+      write_failed_.store(true, std::memory_order_release);
+      io.fail();
+    }
   } else if (!ring_->push(row_)) {
     dropped_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 
+std::string LogTask::failure() const {
+  const std::string e = log_.error();
+  return e.empty() ? "log " + path_ + " failed" : e;
+}
+
 void LogTask::flush() noexcept {
-  if (writing_ == Writing::kDirect && log_.is_open()) log_.flush();
+  if (writing_ == Writing::kDirect && log_.is_open()) {
+    log_.flush();
+    on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
+  }
 }
 
 void LogTask::finish() noexcept {
-  if (writer_.joinable()) {
-    stop_writer_.store(true, std::memory_order_release);
-    writer_.join();
+  if (registered_) {
+    LogWriter::shared().remove(this);  // writes the rows left in the ring
+    registered_ = false;
   }
   if (log_.is_open()) log_.flush();
+  on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
 }
 
 std::string LogTask::close_outputs(bool complete) {
@@ -105,8 +128,10 @@ std::string LogTask::close_outputs(bool complete) {
   try {
     log_.close();
   } catch (const std::exception& e) {
+    on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
     return e.what();
   }
+  on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
   complete_ = true;
   return {};
 }

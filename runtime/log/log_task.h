@@ -3,11 +3,11 @@
 #include <atomic>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "runtime/core/spsc_ring.h"
 #include "runtime/log/csv_log.h"
+#include "runtime/log/log_writer.h"
 #include "runtime/sched/task.h"
 
 namespace vmsim {
@@ -18,9 +18,14 @@ namespace vmsim {
 /// flushed `.part`.
 ///
 /// Two ways to write: `kDirect` writes rows from the loop (SIL: lossless, deterministic);
-/// `kThreaded` pushes them into a preallocated ring that a writer thread drains, so the real-time
-/// loop never waits for the disk (a full ring drops the row and counts it).
-class LogTask final : public Task {
+/// `kThreaded` pushes them into a preallocated ring that the process's one writer thread drains
+/// (LogWriter), so the real-time loop never waits for the disk (a full ring drops the row and
+/// counts it).
+///
+/// A write error (a full disk, a file-size limit) fails the run at the next tick of the log (in
+/// threaded writing: at the next tick after the writer met it); failure() names the file, its
+/// folder and the cause, and rows() counts only the rows that reached the file.
+class LogTask final : public Task, private Drained {
  public:
   enum class Writing { kDirect, kThreaded };
 
@@ -35,6 +40,8 @@ class LogTask final : public Task {
   void start() override;
   void step(TaskIo& io) noexcept override;
   void finish() noexcept override;
+  /// The write error that failed the run.
+  std::string failure() const override;
   bool observer() const noexcept override { return true; }
   /// Nothing to save: which ticks log a row follows from the tick count; a resumed run writes a
   /// new file with the rows from the checkpoint's time on.
@@ -54,12 +61,14 @@ class LogTask final : public Task {
   /// The file being written: `.part` until a completed run renamed it.
   std::string current_path() const { return complete_ ? path_ : path_ + ".part"; }
   const std::string& path() const noexcept { return path_; }
-  long rows() const noexcept { return written_.load(); }
+  /// Rows in the file: all rows written once the log closed; after a write error, those of the
+  /// last successful flush.
+  long rows() const noexcept { return on_disk_.load(); }
   std::uint64_t dropped() const noexcept { return dropped_.load(); }
   int columns() const noexcept { return static_cast<int>(ids_.size()) + 1; }
 
  private:
-  void writer_main();
+  long drain() noexcept override;
 
   std::string name_, path_;
   std::vector<std::string> patterns_;
@@ -70,9 +79,9 @@ class LogTask final : public Task {
   std::vector<double> row_;
   CsvLog log_;
   std::unique_ptr<SpscRing> ring_;
-  std::thread writer_;
-  std::atomic<bool> stop_writer_{false};
-  std::atomic<long> written_{0};
+  bool registered_ = false;  // with the LogWriter
+  std::atomic<bool> write_failed_{false};
+  std::atomic<long> on_disk_{0};
   std::atomic<std::uint64_t> dropped_{0};
   bool closed_ = false;
   bool complete_ = false;  // renamed to its final path

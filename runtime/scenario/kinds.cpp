@@ -164,6 +164,13 @@ TaskSpec RateTable::resolve(const std::optional<ConfigNode>& rate, std::string_v
 
 TaskSpec BuildContext::rate() const { return rate(rate_class); }
 
+void BuildContext::claim(const std::string& key, const std::string& value, const ConfigNode& where) const {
+  const auto [it, first] = claims->emplace(key, std::make_pair(value, where.where()));
+  if (!first && it->second.first != value)
+    where.fail(key + " is already used with another configuration at " + it->second.second +
+               "; one run has one configuration per " + key.substr(0, key.rfind(' ')));
+}
+
 TaskSpec BuildContext::rate(std::string_view default_class) const {
   if (rates == nullptr) throw std::logic_error("BuildContext without a rate table");
   std::optional<ConfigNode> r;

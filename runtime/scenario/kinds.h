@@ -85,6 +85,14 @@ struct BuildContext {
   const TaskSpec& class_rate(std::string_view rate_class) const;
   /// A path of the scenario made absolute against the scenario's folder.
   std::string path(const std::string& relative) const;
+
+  /// Something one process holds once (a DDS domain's configuration ...): the first section to
+  /// claim `key` sets `value`; a later claim with another value fails at `where`, naming the
+  /// first. Shared by every section of one scenario.
+  void claim(const std::string& key, const std::string& value, const ConfigNode& where) const;
+  std::shared_ptr<std::map<std::string, std::pair<std::string, std::string>>> claims =
+      std::make_shared<std::map<std::string, std::pair<std::string, std::string>>>();  ///< key -> value,
+                                                                                       ///< where
 };
 
 /// A task a factory built, with its rate-table row.

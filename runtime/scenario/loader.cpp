@@ -37,13 +37,16 @@ const Schema& realtime_schema() {
 }
 
 const Schema& outputs_schema() {
+  static_assert(kMaxLogs == 64, "the schema's text below names the limit");
   static const Schema s = [] {
     Schema k("where a run writes");
     k.key("folder").string().doc(
         "output folder, relative to the working directory (default out/<scenario>); logs and summary.json go "
         "there");
     k.key("summary").boolean().def(true).doc("write summary.json at the end");
-    k.key("logs").custom("a list of logs (`vmsim schema csv`)").doc("the logs, each an observer task");
+    k.key("logs")
+        .custom("a list of logs (`vmsim schema csv`)")
+        .doc("the logs, each an observer task; at most 64, each with its own file");
     return k;
   }();
   return s;
@@ -188,8 +191,21 @@ void ScenarioLoader::blocks(const ConfigNode& root) {
   if (auto out = root.get("outputs")) {
     if (auto logs = out->get("logs")) {
       int index = 0;
+      std::vector<std::pair<std::string, std::string>> files;  // file, the key path that names it
       for (const auto& node : logs->items()) {
         if (!node.is_map()) node.fail("expected a map (`vmsim schema csv`)");
+        if (index == kMaxLogs) {
+          node.fail("more than " + std::to_string(kMaxLogs) +
+                    " logs; a run writes at most that many (log more signals per file)");
+        }
+        if (auto file = node.get("file"); file && file->is_scalar()) {
+          const std::string f = file->as_string();
+          for (const auto& [other, path] : files) {
+            if (other == f)
+              file->fail("'" + f + "' is already the file of " + path + "; every log needs its own");
+          }
+          files.emplace_back(f, file->path());
+        }
         const auto kind = node.get("kind");
         const std::string name = kind ? kind->as_string() : "csv";
         build_kind(reg_.require(kind ? *kind : node, category::kLog, name), node, index++);

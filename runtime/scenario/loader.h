@@ -22,6 +22,9 @@ const Schema& scenario_schema();
 const Schema& realtime_schema();
 const Schema& outputs_schema();
 
+/// The most logs (outputs.logs) one run writes: each has its file, buffer and (in real time) ring.
+inline constexpr int kMaxLogs = 64;
+
 /// Builds a Simulation from a scenario document: reads the scenario's own keys and hands every
 /// section to the registry's kind for it (models, operator, references, controllers, automation,
 /// tasks, logs), then connects the rate table. Internal to Simulation::load.

@@ -1,6 +1,8 @@
 #include "runtime/scenario/report.h"
 
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
 
 #include <chrono>
 #include <filesystem>
@@ -142,13 +144,17 @@ nlohmann::json summary_json(const Simulation& sim, const RunReport& rep, const L
 
 void write_atomically(const std::string& path, const std::string& text) {
   const std::string part = path + ".part";
+  const auto dir = fs::path(path).parent_path();
+  const std::string folder = " (folder " + (dir.empty() ? std::string(".") : dir.string()) + ")";
   {
     std::ofstream f(part);
-    if (!f) throw std::runtime_error("cannot create " + part);
+    if (!f) throw std::runtime_error("cannot create " + part + folder + ": " + std::strerror(errno));
     f << text;
-    if (!f.flush()) throw std::runtime_error("write error on " + part);
+    if (!f.flush()) throw std::runtime_error("write error on " + part + folder + ": " + std::strerror(errno));
   }
-  fs::rename(part, path);
+  std::error_code ec;
+  fs::rename(part, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + part + " to " + path + folder + ": " + ec.message());
 }
 
 RunMonitor::RunMonitor(Loop& loop, const Scheduler& sched, bool realtime, double duration_s,

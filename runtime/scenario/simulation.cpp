@@ -31,6 +31,21 @@ std::string hex(std::uint64_t h) {
   return b;
 }
 
+// Creates the output folder and removes the summary of an earlier run (there is none while a
+// run goes); a failure names the folder and the cause.
+void prepare_out_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("output folder " + dir + ": cannot create it: " + ec.message());
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error("output folder " + dir + ": is not a folder");
+  fs::remove(fs::path(dir) / "summary.json", ec);
+  if (ec) {
+    throw std::runtime_error("output folder " + dir +
+                             ": cannot remove the summary.json of an earlier run: " + ec.message());
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> ScenarioOverrides::assignments() const {
@@ -51,7 +66,7 @@ std::vector<std::string> ScenarioOverrides::assignments() const {
 std::unique_ptr<Simulation> Simulation::load(const std::string& path, const Registry& registry,
                                              const ScenarioOverrides& overrides,
                                              std::span<const ExternalTask> tasks) {
-  return load(ConfigNode::parse_file(path, overrides.assignments()), registry, tasks);
+  return load(ConfigNode::parse_file(path, overrides.assignments(), "scenario"), registry, tasks);
 }
 
 std::unique_ptr<Simulation> Simulation::load(const ConfigNode& root, const Registry& registry,
@@ -246,8 +261,7 @@ RunOutcome merged(const RunOutcome& first, RunOutcome then) {
 
 RunReport Simulation::run(Clock& clock, const RunControl& ctl) {
   if (ended_) throw std::logic_error("Simulation::run() after finish()");
-  std::filesystem::create_directories(settings_.out_dir);
-  std::filesystem::remove(std::filesystem::path(settings_.out_dir) / "summary.json");  // none while running
+  prepare_out_dir(settings_.out_dir);
   start();
   const std::uint64_t left = total_ticks() > sched_->ticks() ? total_ticks() - sched_->ticks() : 0;
   Loop loop(*sched_, clock, ctl.stop);
@@ -325,14 +339,19 @@ RunReport Simulation::report(const RunOutcome& o, const Loop& loop, std::vector<
                  format_stats(*sched_, settings_.mode == RunMode::kRealtime, loop.stats(), stats).c_str());
   }
   if (!settings_.write_summary) return rep;
-  rep.summary_path = (std::filesystem::path(settings_.out_dir) / "summary.json").string();
+  const std::string path = (std::filesystem::path(settings_.out_dir) / "summary.json").string();
   try {
     std::filesystem::create_directories(settings_.out_dir);
-    write_atomically(rep.summary_path, summary.dump(2) + "\n");
+    // Names that are not UTF-8 (a folder or log name from the command line) are written with
+    // U+FFFD in place of the bytes JSON cannot hold.
+    write_atomically(path, summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    rep.summary_path = path;  // only a summary that was written is reported
   } catch (const std::exception& e) {
     rep.status = "failed";
-    rep.failure += std::string(rep.failure.empty() ? "" : "; ") + e.what();
+    rep.failure +=
+        std::string(rep.failure.empty() ? "" : "; ") + "summary " + path + " not written: " + e.what();
     rep.exit_code = 1;
+    if (out != nullptr) std::fprintf(out, "  FAILED: summary %s not written: %s\n", path.c_str(), e.what());
   }
   return rep;
 }

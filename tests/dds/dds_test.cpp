@@ -2,6 +2,7 @@
 // command checks and staleness on virtual time, and the real-time path (no allocation, no blocking,
 // the loop's statistics unchanged with DDS on), the late joiner's description and ROS 2 names.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -322,6 +323,23 @@ TEST(Commands, StaleCommandLeadsToTheFallback) {
     rig.run_s(0.02);
     EXPECT_EQ(rig.read("automation.speed_mps"), 2.5);
   }
+}
+
+TEST(Commands, TheSummaryCountsTheAutomationsAcceptedAndRejectedCommands) {
+  AutomationRig rig(Fallback::kStop);
+  auto ok = automation(0.2, 1.0);
+  auto bad = automation(0, 31);  // beyond the speed limit
+  rig.task->reader().inject(&ok);
+  for (int k = 0; k < 3; ++k) rig.task->reader().inject(&bad);
+  rig.run_s(0.05);
+  nlohmann::json j;
+  rig.task->summarize(j);
+  ASSERT_TRUE(j.contains("automation_commands")) << j.dump();
+  const auto& c = j["automation_commands"];
+  EXPECT_EQ(c["accepted"], 1);
+  EXPECT_EQ(c["rejected"], 3);
+  EXPECT_EQ(c["topic"], std::string(topic(Topic::kAutomationCmd).name));
+  EXPECT_EQ(c["fresh_at_end"], true);
 }
 
 TEST(Commands, OperatorSourceGoesNeutralWhenStale) {

@@ -472,5 +472,35 @@ TEST(Rig, BuildsFromAConfig) {
   EXPECT_FALSE(rig->channels().has(Channel::clutch));
 }
 
+TEST(RigConfig, DuplicateKeysAndEmptyFilesAreRefusedWithTheirPlace) {
+  EXPECT_EQ(error_of("sources:\n  - name: a\n    type: can\n    interface: can0\n    interface: can1\n"),
+            "rig.yaml:5:5: sources[0].interface: duplicate key 'interface'");
+  EXPECT_EQ(error_of(""), "rig.yaml:1:1: (top level): expected a map of keys, got nothing");
+}
+
+TEST(Rig, AReplayLogThatDoesNotLoadIsNamedAtTheRigFilesKey) {
+  const RigConfig cfg =
+      parse_rig_config("sources:\n  - {name: r, type: replay, file: /nonexistent/x.csv}\n", "rig.yaml");
+  try {
+    make_rig(cfg);
+    FAIL() << "the log does not exist";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind("rig.yaml:2:35: sources[0].file: /nonexistent/x.csv: cannot open", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(Rig, ASourceThatDoesNotOpenSaysWhy) {
+  const RigConfig cfg = parse_rig_config(
+      "sources:\n  - {name: w, type: evdev, device: {path: /nonexistent/event9}, axes: [{code: ABS_X, to: "
+      "axis0}]}\n",
+      "rig.yaml");
+  auto rig = make_rig(cfg);
+  EXPECT_FALSE(rig->open());
+  EXPECT_TRUE(rig->status().fault);
+  EXPECT_STRNE(rig->status().last_fault, "") << "the rig passes on its source's reason";
+}
+
 }  // namespace
 }  // namespace vmsim::hal

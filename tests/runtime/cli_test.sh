@@ -155,6 +155,124 @@ check "and says why" contains "$work/other.txt" "made by scenario 'vehicle_demo'
 $vmsim run $demo --duration 4 --out "$work/ck2" -q --checkpoint-at 9 >"$work/ck_late.txt" 2>&1
 check "a checkpoint time outside the run exits 2" test $? -eq 2
 
+# Log outputs: each log its own file inside the output folder, none a file the run writes itself;
+# refused by validate (exit 2) with file, line, column and key.
+logs_case() {  # logs_case NAME 'LOGS (a YAML list)'
+  printf 'scenario: %s\nduration_s: 0.2\nmodel: {name: vehicle}\noutputs:\n  folder: %s\n  logs: %s\n' \
+    "$1" "$work/$1_out" "$2" >"$work/$1.yaml"
+  $vmsim validate "$work/$1.yaml" >"$work/$1.txt" 2>&1
+}
+logs_case dup_logs '[{file: a.csv, signals: chassis_vx_B_mps}, {file: a.csv, signals: chassis_vy_B_mps}]'
+check "two logs with one file: validate exits 2" test $? -eq 2
+check "and names the second log's file key" contains "$work/dup_logs.txt" \
+  "$work/dup_logs.yaml:6:59: outputs.logs[1].file: 'a.csv' is already the file of outputs.logs[0].file"
+logs_case summary_log '[{file: summary.json, signals: chassis_vx_B_mps}]'
+check "a log named summary.json: validate exits 2" test $? -eq 2
+check "and says the run writes that file" contains "$work/summary_log.txt" \
+  "outputs.logs[0].file: 'summary.json' is a file the run writes itself"
+for name in . ..; do
+  logs_case dot_log "[{file: '$name', signals: chassis_vx_B_mps}]"
+  check "a log named '$name': validate exits 2" test $? -eq 2
+  check "a log named '$name' is refused as a folder" contains "$work/dot_log.txt" \
+    "outputs.logs[0].file: '$name' is a folder, not a file name"
+done
+mkdir -p "$work/dir_log_out/sub.csv/x"
+logs_case dir_log '[{file: sub.csv, signals: chassis_vx_B_mps}]'
+check "a log whose name is a folder in the output folder: validate exits 2" test $? -eq 2
+check "and says so" contains "$work/dir_log.txt" "sub.csv' is a folder; a log needs a file of that name"
+many=$(for i in $(seq 0 64); do printf '{file: l%d.csv, signals: chassis_vx_B_mps}, ' "$i"; done)
+logs_case many_logs "[${many%, }]"
+check "more than 64 logs: validate exits 2" test $? -eq 2
+check "and names the 65th log and the limit" contains "$work/many_logs.txt" "outputs.logs[64]: more than 64 logs"
+
+# 64 logs in real time: one writer thread, a prompt stop by SIGTERM, every log complete
+many=$(for i in $(seq 0 63); do printf '{file: l%d.csv, signals: chassis_vx_B_mps}, ' "$i"; done)
+printf 'scenario: rt_logs\nduration_s: 30\nmode: realtime\nmodel: {name: vehicle}\noutputs:\n  logs: [%s]\n' \
+  "${many%, }" >"$work/rt_logs.yaml"
+$vmsim run "$work/rt_logs.yaml" -q --out "$work/rt_logs" >"$work/rt_logs.txt" 2>&1 &
+pid=$!
+sleep 0.8
+threads=$(awk '/^Threads:/ {print $2}' /proc/$pid/status 2>/dev/null || echo gone)
+kill -TERM $pid
+wait $pid
+check "a real-time run with 64 logs stops on SIGTERM with exit 0" test $? -eq 0
+check "it runs its 64 logs with a handful of threads, not one each (had $threads)" test "${threads:-99}" -lt 12
+check "every one of its logs is complete" test "$(ls "$work/rt_logs"/l*.csv | wc -l)" -eq 64 \
+  -a -z "$(ls "$work/rt_logs" | grep '\.part$')"
+
+# Input files: regular files of bounded size; a folder is named as such
+$vmsim validate /dev/zero >"$work/zero.txt" 2>&1
+check "validate /dev/zero exits 2 at once" test $? -eq 2
+check "and says it is not a regular file" contains "$work/zero.txt" "/dev/zero: is not a regular file"
+$vmsim validate "$work" >"$work/dir_scen.txt" 2>&1
+check "validate of a folder exits 2" test $? -eq 2
+check "and says it is a folder" contains "$work/dir_scen.txt" "$work: is a folder, not a scenario file"
+head -c $((17 << 20)) /dev/zero | tr '\0' '#' >"$work/huge.yaml"
+$vmsim validate "$work/huge.yaml" >"$work/huge.txt" 2>&1
+check "a scenario above 16 MiB exits 2" test $? -eq 2
+check "and gives its size and the limit" contains "$work/huge.txt" "bytes; a scenario file has at most 16777216 bytes"
+rm -f "$work/huge.yaml"
+$vmsim devices check /dev/zero >"$work/dev_zero.txt" 2>&1
+check "devices check /dev/zero exits 2" test $? -eq 2
+check "and says it is not a regular file" contains "$work/dev_zero.txt" "/dev/zero: is not a regular file"
+printf 'scenario: rz\nduration_s: 1\nmodel: {name: vehicle}\noperator:\n  sources:\n    rec: {kind: replay, file: /dev/zero}\n' \
+  >"$work/replay_zero.yaml"
+$vmsim validate "$work/replay_zero.yaml" >"$work/replay_zero.txt" 2>&1
+check "a replay of /dev/zero exits 2 at once" test $? -eq 2
+check "naming the scenario's key and the file" contains "$work/replay_zero.txt" "/dev/zero: is not a regular file"
+
+# Write errors: the run ends at once (exit 1), the summary counts what reached the file, the
+# message names the folder and the cause. The log's .part is the full device here.
+printf 'scenario: full\nduration_s: 600\nbase_rate_hz: 200\nrates: {plant: 200, log: 200}\nmodel: {name: vehicle}\noutputs: {logs: [{file: log.csv, signals: "*"}]}\n' \
+  >"$work/full.yaml"
+mkdir -p "$work/full" && ln -sf /dev/full "$work/full/log.csv.part"
+$vmsim run "$work/full.yaml" --out "$work/full" >"$work/full.txt" 2>&1
+check "a log on a full device: the run exits 1" test $? -eq 1
+check "it stops at the error, not at the end" python3 -c "import json,sys; s=json.load(open('$work/full/summary.json')); sys.exit(0 if s['sim_time_s'] < 60 else 1)"
+check "the summary counts no row written" python3 -c "import json,sys; l=json.load(open('$work/full/summary.json'))['logs'][0]; sys.exit(0 if l['rows'] == 0 and not l['complete'] else 1)"
+check "the message names the file, the folder and the cause" contains "$work/full.txt" \
+  "write error on $work/full/log.csv.part (folder $work/full): No space left on device"
+rm -rf "$work/full"
+# A file-size limit (ulimit -f, in KiB): part of the log reaches the file; the summary counts its rows.
+(ulimit -f 40 && exec $vmsim run "$work/full.yaml" --out "$work/fsize" -q >"$work/fsize.txt" 2>&1)
+check "past a file-size limit the run exits 1" test $? -eq 1
+check "and says why" contains "$work/fsize.txt" "File too large"
+rows_file=$(($(wc -l <"$work/fsize/log.csv.part") - 1))
+check "the summary's rows are the whole rows in the file ($rows_file)" python3 -c \
+  "import json,sys; sys.exit(0 if json.load(open('$work/fsize/summary.json'))['logs'][0]['rows'] == $rows_file else 1)"
+
+# SIGTERM while the scenario loads (a slow load: a long recorded log to replay): a stop, exit 0.
+# The run is long, so a signal that comes after the load stops it the same way.
+{
+  echo 't [s],operator.steering_wheel_angle_rad [rad],operator.valid [1]'
+  seq 0 299999 | awk '{printf "%.2f,0,1\n", $1 * 0.01}'
+} >"$work/long_rec.csv"
+printf 'scenario: early\nduration_s: 600\nmodel: {name: vehicle}\noperator:\n  sources:\n    rec: {kind: replay, file: long_rec.csv}\n' \
+  >"$work/early.yaml"
+$vmsim run "$work/early.yaml" --out "$work/early" >"$work/early.txt" 2>&1 &
+pid=$!
+sleep 0.1
+kill -TERM $pid
+wait $pid
+check "SIGTERM during the scenario's load exits 0, as documented" test $? -eq 0
+check "and the run is reported stopped" contains "$work/early.txt" "status: stopped"
+rm -f "$work/long_rec.csv"
+
+# Names that are not UTF-8: the summary is written (bytes replaced), and only then reported
+out8=$(printf '%s/caf\xe9' "$work")
+$vmsim run scenarios/vehicle_demo.yaml --duration 0.2 -q --out "$out8" >"$work/utf8.txt" 2>&1
+check "an output folder that is not UTF-8 runs (exit 0)" test $? -eq 0
+check "its summary is written" test -s "$out8/summary.json"
+check "and reported" contains "$work/utf8.txt" "summary: "
+
+# A DDS domain configured twice, differently: refused by validate at the second
+printf 'scenario: dom\nduration_s: 1\nmodel: {name: vehicle}\nautomation: {mode: external, domain: 43}\ntasks:\n  - {kind: dds, domain: 43, loopback: true}\n' \
+  >"$work/dom.yaml"
+$vmsim validate "$work/dom.yaml" >"$work/dom.txt" 2>&1
+check "one DDS domain with two configurations: validate exits 2" test $? -eq 2
+check "naming both places" contains "$work/dom.txt" \
+  "$work/dom.yaml:6:25: tasks[0].domain: DDS domain 43 is already used with another configuration at $work/dom.yaml:4:38: automation.domain"
+
 # In a sanitizer build a report fails the process (its exit code fails a check above); show it.
 for f in "$work"/*.txt; do
   if grep -qE "^SUMMARY: [A-Za-z]+Sanitizer:" "$f"; then

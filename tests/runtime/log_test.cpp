@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
 #include "runtime/core/spsc_ring.h"
 #include "runtime/sched/scheduler.h"
 #include "support.h"
@@ -65,6 +70,69 @@ TEST(LogTask, ThreadedWriterKeepsEveryRowWhenItKeepsUpAndCountsDropsOtherwise) {
     } else {
       EXPECT_GT(l->dropped(), 0u) << "a 4-row ring cannot keep up with 20000 rows pushed back to back";
     }
+  }
+}
+
+TEST(LogTask, ManyThreadedLogsShareOneWriterThread) {
+  const auto dir = test::temp_dir("logtask_many");
+  Scheduler s;
+  s.add(std::make_unique<Counter>(), TaskSpec{});
+  std::vector<LogTask*> logs;
+  for (int i = 0; i < 20; ++i) {
+    auto log = std::make_unique<LogTask>(
+        "log" + std::to_string(i), (dir / ("l" + std::to_string(i) + ".csv")).string(),
+        std::vector<std::string>{"count"}, LogTask::Writing::kThreaded, 100000);
+    logs.push_back(log.get());
+    s.add(std::move(log), TaskSpec{});
+  }
+  s.connect();
+  for (auto* l : logs) l->start();
+  EXPECT_EQ(LogWriter::shared().threads(), 1) << "one writer thread for every log";
+  MonotonicClock clock;
+  for (int k = 0; k < 1000; ++k) s.tick(clock);
+  s.finish();
+  EXPECT_EQ(LogWriter::shared().threads(), 0) << "the writer stops with the last log";
+  for (auto* l : logs) {
+    EXPECT_EQ(l->close_outputs(true), "");
+    EXPECT_EQ(l->rows(), 1000);
+    EXPECT_EQ(l->dropped(), 0u);
+  }
+  nlohmann::json j;
+  logs[0]->summarize(j);
+  EXPECT_EQ(j["logs"][0]["complete"], true);
+  EXPECT_EQ(j["logs"][0]["rows"], 1000);
+}
+
+// A log on a full device fails the run at its next tick, and counts no row as written.
+TEST(LogTask, AWriteErrorFailsTheRunAndTheSummaryCountsWhatReachedTheFile) {
+  for (auto writing : {LogTask::Writing::kDirect, LogTask::Writing::kThreaded}) {
+    const auto dir = test::temp_dir("logtask_full");
+    const auto path = (dir / "f.csv").string();
+    std::filesystem::create_symlink("/dev/full", path + ".part");
+    Scheduler s;
+    s.add(std::make_unique<Counter>(), TaskSpec{});
+    auto log = std::make_unique<LogTask>("log", path, std::vector<std::string>{"count"}, writing, 100000);
+    LogTask* l = log.get();
+    s.add(std::move(log), TaskSpec{});
+    s.connect();
+    l->start();
+    MonotonicClock clock;
+    bool failed = false;
+    int k = 0;
+    for (; k < 2000000 && !failed; ++k) {
+      failed = s.tick(clock) != Scheduler::TickResult::kOk;
+      if (writing == LogTask::Writing::kThreaded && k % 1000 == 0)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_TRUE(failed) << "the run must stop at the write error";
+    s.finish();
+    EXPECT_NE(l->failure().find("No space left on device"), std::string::npos) << l->failure();
+    EXPECT_NE(l->close_outputs(true), "");
+    EXPECT_EQ(l->rows(), 0);
+    nlohmann::json j;
+    l->summarize(j);
+    EXPECT_EQ(j["logs"][0]["complete"], false);
+    EXPECT_EQ(j["logs"][0]["file"], path + ".part");
   }
 }
 

@@ -71,5 +71,61 @@ TEST(CsvLog, OpenFailureNamesThePath) {
   }
 }
 
+TEST(CsvLog, AWriteErrorIsKeptAndNoRowCountsAsWrittenThatDidNotReachTheFile) {
+  const auto dir = temp_dir();
+  const auto path = (dir / "full.csv").string();
+  fs::remove(path + ".part");
+  fs::create_symlink("/dev/full", path + ".part");  // every write: ENOSPC
+  CsvLog log;
+  const CsvLog::Column cols[] = {{"t", "s"}, {"x", "m"}};
+  log.open(path, cols);
+  const double r[] = {1.0, 2.0};
+  for (int i = 0; i < 10000 && !log.failed(); ++i) log.write_row(r);
+  EXPECT_TRUE(log.failed()) << "a full buffer must have met the full device";
+  EXPECT_EQ(log.rows_on_disk(), 0);
+  EXPECT_NE(log.error().find("No space left on device"), std::string::npos) << log.error();
+  EXPECT_NE(log.error().find("(folder " + dir.string() + ")"), std::string::npos) << log.error();
+  EXPECT_THROW(log.close(), std::runtime_error);
+  EXPECT_FALSE(fs::exists(path)) << "a log that failed is never renamed to its final name";
+  fs::remove_all(dir);
+}
+
+TEST(CsvLog, RowsOnDiskCountsTheWholeRowsOfEachFlush) {
+  const auto dir = temp_dir();
+  const auto path = (dir / "c.csv").string();
+  CsvLog log;
+  const CsvLog::Column cols[] = {{"t", "s"}};
+  log.open(path, cols);
+  const double r[] = {1.0};
+  log.write_row(r);
+  log.write_row(r);
+  EXPECT_EQ(log.rows(), 2);
+  EXPECT_EQ(log.rows_on_disk(), 0) << "still in the buffer";
+  log.flush();
+  EXPECT_EQ(log.rows_on_disk(), 2);
+  log.write_row(r);
+  log.close();
+  EXPECT_EQ(log.rows_on_disk(), 3);
+  EXPECT_EQ(slurp(path), "t [s]\n1\n1\n1\n");
+  fs::remove_all(dir);
+}
+
+TEST(CsvLog, AFailedRenameLeavesThePartFileAndSaysSo) {
+  const auto dir = temp_dir();
+  const auto path = (dir / "d.csv").string();
+  CsvLog log;
+  const CsvLog::Column cols[] = {{"t", "s"}};
+  log.open(path, cols);
+  fs::create_directories(fs::path(path) / "in_the_way");  // a non-empty folder of the final name
+  try {
+    log.close();
+    FAIL() << "the rename cannot succeed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot rename " + path + ".part"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::exists(path + ".part"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace vmsim
