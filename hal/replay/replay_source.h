@@ -61,7 +61,7 @@ struct ReplayConfig {
   std::string column_prefix = "";
   /// Where the configuration names the file ("rig.yaml:4:25: sources[1].file"): the constructor's
   /// errors start with it. Empty: the errors name the log alone.
-  std::string where;
+  std::string where = "";
 };
 
 /// Plays a log back by time: the first poll's now_s maps to start_at_s, later polls advance with

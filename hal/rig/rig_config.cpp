@@ -654,12 +654,9 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& orig
 }
 
 RigConfig load_rig_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the rig config");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_input_file(path, kMaxConfigBytes, "rig file");
   const auto dir = std::filesystem::path(path).parent_path();
-  return parse_rig_config(ss.str(), path, dir.empty() ? "." : dir.string());
+  return parse_rig_config(text, path, dir.empty() ? "." : dir.string());
 }
 
 }  // namespace vmsim::hal

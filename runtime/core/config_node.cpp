@@ -158,17 +158,16 @@ void check_input_file(const std::string& path, std::uintmax_t max_bytes, const s
   p.file = path;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st))
-    throw ConfigError(std::move(p), "cannot open the file (" + what +
-                                        "): " + (ec ? ec.message() : std::string("no such file")));
-  if (fs::is_directory(st)) throw ConfigError(std::move(p), "is a folder, not a " + what + " file");
+  if (!fs::exists(st)) throw ConfigError(std::move(p), "cannot open the file");
+  if (ec) throw ConfigError(std::move(p), "cannot open the file: " + ec.message());
+  if (fs::is_directory(st)) throw ConfigError(std::move(p), "is a folder, not a " + what);
   if (!fs::is_regular_file(st))
     throw ConfigError(std::move(p),
-                      "is not a regular file (a device, a pipe or a socket); a " + what + " must be a file");
+                      "is not a regular file (a device, a pipe or a socket); a " + what + " must be one");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > max_bytes) {
-    throw ConfigError(std::move(p), "is " + std::to_string(size) + " bytes; a " + what +
-                                        " file has at most " + std::to_string(max_bytes) + " bytes");
+    throw ConfigError(std::move(p), "is " + std::to_string(size) + " bytes; a " + what + " has at most " +
+                                        std::to_string(max_bytes) + " bytes");
   }
 }
 
@@ -178,7 +177,7 @@ std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, c
   if (!f) {
     ConfigError::Place p;
     p.file = path;
-    throw ConfigError(std::move(p), "cannot open the file (" + what + "): " + std::strerror(errno));
+    throw ConfigError(std::move(p), "cannot open the file: " + std::string(std::strerror(errno)));
   }
   std::string text;
   char buf[1 << 16];

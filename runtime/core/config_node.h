@@ -66,7 +66,7 @@ inline constexpr std::uintmax_t kMaxReplayBytes = std::uintmax_t{1} << 30;
 
 /// Checks that `path` names a regular file of at most `max_bytes` before anything reads it (not a
 /// folder, a device such as /dev/zero, or a pipe). Throws ConfigError naming the file and what it
-/// is instead; `what` says what the file was to be ("scenario", "rig file", ...).
+/// is instead; `what` says what the file was to be ("scenario file", "rig file", ...).
 void check_input_file(const std::string& path, std::uintmax_t max_bytes, const std::string& what);
 /// check_input_file(), then the whole file as text (at most `max_bytes` even if it grows).
 std::string read_input_file(const std::string& path, std::uintmax_t max_bytes, const std::string& what);
@@ -87,9 +87,9 @@ class ConfigNode {
   /// (a number, a word, `[a, b]`, `{k: v}`). Missing maps on the way are created; list items must
   /// exist. An error in a value names the assignment instead of a line of the file.
   /// The file must be a regular file of at most kMaxConfigBytes (check_input_file(); `what` names
-  /// it in the messages: "scenario", "viewer config" ...).
+  /// it in the messages: "scenario file", "rig file" ...).
   static ConfigNode parse_file(const std::string& path, const std::vector<std::string>& overrides = {},
-                               const std::string& what = "configuration");
+                               const std::string& what = "configuration file");
   /// Parses text, reported as coming from `name`.
   static ConfigNode parse_string(const std::string& text, const std::string& name,
                                  const std::vector<std::string>& overrides = {});

@@ -66,7 +66,7 @@ std::vector<std::string> ScenarioOverrides::assignments() const {
 std::unique_ptr<Simulation> Simulation::load(const std::string& path, const Registry& registry,
                                              const ScenarioOverrides& overrides,
                                              std::span<const ExternalTask> tasks) {
-  return load(ConfigNode::parse_file(path, overrides.assignments(), "scenario"), registry, tasks);
+  return load(ConfigNode::parse_file(path, overrides.assignments(), "scenario file"), registry, tasks);
 }
 
 std::unique_ptr<Simulation> Simulation::load(const ConfigNode& root, const Registry& registry,

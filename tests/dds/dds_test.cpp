@@ -338,7 +338,7 @@ TEST(Commands, TheSummaryCountsTheAutomationsAcceptedAndRejectedCommands) {
   const auto& c = j["automation_commands"];
   EXPECT_EQ(c["accepted"], 1);
   EXPECT_EQ(c["rejected"], 3);
-  EXPECT_EQ(c["topic"], std::string(topic(Topic::kAutomationCmd).name));
+  EXPECT_EQ(c["topic"], rig.task->reader().config().topic);
   EXPECT_EQ(c["fresh_at_end"], true);
 }
 

@@ -80,7 +80,7 @@ TEST(CsvLog, AWriteErrorIsKeptAndNoRowCountsAsWrittenThatDidNotReachTheFile) {
   const CsvLog::Column cols[] = {{"t", "s"}, {"x", "m"}};
   log.open(path, cols);
   const double r[] = {1.0, 2.0};
-  for (int i = 0; i < 10000 && !log.failed(); ++i) log.write_row(r);
+  for (int i = 0; i < 100000 && !log.failed(); ++i) log.write_row(r);  // 4 bytes a row: past 64 KiB
   EXPECT_TRUE(log.failed()) << "a full buffer must have met the full device";
   EXPECT_EQ(log.rows_on_disk(), 0);
   EXPECT_NE(log.error().find("No space left on device"), std::string::npos) << log.error();
