@@ -497,6 +497,7 @@ SourceConfig read_replay(const ConfigNode& s, const std::string& base_dir) {
   const std::string file = nonempty(s, "file");
   const std::filesystem::path p(file);
   c.path = p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).string();
+  c.where = s.at("file").where();  // the log loads later (make_rig); its errors name this key
   c.loop = s.boolean("loop");
   c.interpolate = s.boolean("interpolate");
   if (s.get("start_at_s")) c.start_at_s = s.number("start_at_s");
@@ -653,12 +654,9 @@ RigConfig parse_rig_config(const std::string& yaml_text, const std::string& orig
 }
 
 RigConfig load_rig_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the rig config");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_input_file(path, kMaxConfigBytes, "rig file");
   const auto dir = std::filesystem::path(path).parent_path();
-  return parse_rig_config(ss.str(), path, dir.empty() ? "." : dir.string());
+  return parse_rig_config(text, path, dir.empty() ? "." : dir.string());
 }
 
 }  // namespace vmsim::hal
