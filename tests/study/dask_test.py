@@ -29,6 +29,17 @@ import numpy as np
 checks = []
 
 
+
+def without_solve_time(models):
+    """The summary's models without the equilibrium solve's duration (wall-clock time)."""
+    out = []
+    for m in models:
+        m = dict(m)
+        if "equilibrium" in m:
+            m["equilibrium"] = {k: v for k, v in m["equilibrium"].items() if k != "solve_s"}
+        out.append(m)
+    return out
+
 def check(name, ok, detail=""):
     checks.append((name, bool(ok)))
     print(("ok    " + name) if ok else (f"FAIL  {name}" + (f": {detail}" if detail != "" else "")), flush=True)
@@ -154,6 +165,8 @@ def test_identical(a, cl):
         logs = [{k: v for k, v in lg.items() if k != "file"} for lg in s_ref["logs"]]
         if logs != [{k: v for k, v in lg.items() if k != "file"} for lg in x["summary"]["logs"]]:
             diff.append("logs")
+        if "models" in diff and without_solve_time(s_ref["models"]) == without_solve_time(x["summary"]["models"]):
+            diff.remove("models")  # the equilibrium solve's duration is wall-clock time
         check(f"run {i}: summary identical but for wall-clock figures and file paths", not diff, diff)
         with open(os.path.join(ref, "log.csv")) as f:
             header = [h.split(" [")[0] for h in f.readline().strip().split(",")]

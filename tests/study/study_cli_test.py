@@ -80,15 +80,15 @@ def main():
           r.returncode == 2 and not os.path.exists(os.path.join(a.work, "bad_out")), r.stderr[-300:])
 
     # designs, listed without running
-    r = study(demo, "--lhs", "model[0].params.boom_mass_kg=1000:3000", "--lhs", "duration_s=1:2", "--samples", "8",
+    r = study(demo, "--lhs", "model[0].params.boom_mass_kg=400:1200", "--lhs", "duration_s=1:2", "--samples", "8",
               "--seeds", "3,5", "--dry-run", "--out", os.path.join(a.work, "lhs"))
     lines = r.stdout.splitlines()
     check("LHS x 2 seeds: 16 runs listed", r.returncode == 0 and len(lines) == 16, r.stderr[-300:])
     masses = sorted({float(ln.split("boom_mass_kg=")[1].split()[0]) for ln in lines if "boom_mass_kg=" in ln})
-    strata = sorted(int((m - 1000) / 250) for m in masses)
+    strata = sorted(int((m - 400) / 100) for m in masses)
     check("LHS: one sample in each of the 8 strata of the range", strata == list(range(8)), masses)
     check("the seeds are set per run", sum("--set seed=5" in ln for ln in lines) == 8)
-    r2 = study(demo, "--lhs", "model[0].params.boom_mass_kg=1000:3000", "--lhs", "duration_s=1:2", "--samples", "8",
+    r2 = study(demo, "--lhs", "model[0].params.boom_mass_kg=400:1200", "--lhs", "duration_s=1:2", "--samples", "8",
                "--seeds", "3,5", "--dry-run", "--out", os.path.join(a.work, "lhs"))
     check("the same design seed gives the same samples and hashes", r2.stdout == r.stdout)
     r = study(demo, "--random", "duration_s=1:2", "--grid", "seed=1,2,3", "--samples", "5", "--dry-run",
@@ -151,7 +151,9 @@ def main():
 
     # a run that exits 1 (a state turns non-finite) is recorded with vmsim's diagnosis; the other is done
     vdemo = os.path.join(a.source, "scenarios", "vehicle_demo.yaml")
+    # (as_given: a start at rest would refuse the absurd stiffness at load, before the run)
     r = study(vdemo, "--grid", "model.params.tire_vertical_stiffness_npm=800000,1e15", "--set", "duration_s=0.5",
+              "--set", "model.initial=as_given",
               "--out", os.path.join(a.work, "blowup"), "-q", "--no-plots")
     runs = [json.load(open(os.path.join(a.work, "blowup", "runs", f)))
             for f in os.listdir(os.path.join(a.work, "blowup", "runs")) if f.endswith(".json")]
