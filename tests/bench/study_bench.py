@@ -19,6 +19,8 @@ import sys
 import tempfile
 import time
 
+import yaml
+
 
 def measure(cmd_list):
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -50,7 +52,9 @@ def main():
             ok = sum(json.load(open(f))["status"] == "ok" for f in glob.glob(f"{out}/runs/*.json"))
             if ok != n:
                 sys.exit(f"study_bench: -j {j}: {ok} of {n} runs ok")
-    print(f"{n} runs of scenarios/validation.yaml (125 s simulated each, metrics of each):\n")
+    with open(scenario, encoding="utf-8") as f:
+        duration_s = yaml.safe_load(f)["duration_s"]
+    print(f"{n} runs of scenarios/validation.yaml ({duration_s:g} s simulated each, metrics of each):\n")
     print("| | wall [s] | runs/min | CPU [s] | CPU per run [s] |")
     print("|---|---|---|---|---|")
     for name, (wall, cpu) in rows:
