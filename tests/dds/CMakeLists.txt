@@ -39,14 +39,15 @@ endforeach()
 # The ROS 2 package docs/ros2/vmsim: current with the IDL, the parameter files and domain_xml()
 # (runtime/dds/ros2_files.py check), and what a ROS 2 user meets (ros2_test.py): ROS_DOMAIN_ID as
 # the tools' default domain, echo saying what it waits for, the shipped loopback Cyclone
-# configuration in a real participant meeting a `--loopback` one. Domains 78-79.
+# configuration in a real participant meeting a `--loopback` one. Domains 60-61: clear of the
+# process tests' 70-144 (which move with the process id) and of the viewer's 150-229.
 if(VMSIM_DDS_PYTHON)
   add_test(NAME dds.ros2.files_current
            COMMAND ${VMSIM_DDS_PYTHON} ${PROJECT_SOURCE_DIR}/runtime/dds/ros2_files.py check --tool $<TARGET_FILE:vmsim-dds>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME dds.ros2.domain_and_config
            COMMAND ${VMSIM_DDS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ros2_test.py --tool $<TARGET_FILE:vmsim-dds>
-                   --source ${PROJECT_SOURCE_DIR} --domain 78)
+                   --source ${PROJECT_SOURCE_DIR} --domain 60)
   add_test(NAME dds.ros2.generator_rejects COMMAND ${VMSIM_DDS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_ros2_files.py)
   set_tests_properties(dds.ros2.files_current dds.ros2.generator_rejects PROPERTIES LABELS dds TIMEOUT 60)
   set_tests_properties(dds.ros2.domain_and_config PROPERTIES LABELS "dds;threads" TIMEOUT 120)
