@@ -557,12 +557,12 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
   const auto dir = temp_dir("late");
   ScenarioOverrides ov;
   ov.out_dir = (dir / "out").string();
-  auto sim = Simulation::load(plant_scenario(dir, 76, true), registry(), ov);
+  auto sim = Simulation::load(plant_scenario(dir, 62, true), registry(), ov);
   Scheduler& s = sim->scheduler();
   for (int i = 0; i < s.size(); ++i) s.task(i).start();
   // the late joiner: a reader created after the description was written (transient-local)
   DomainOptions d;
-  d.domain_id = 76;
+  d.domain_id = 62;  // 60-69 below the process tests' 70-144, which move with the process id
   d.loopback = true;
   auto pp = Participant::get(d);
   const dds_entity_t rd = make_reader(*pp, topic(Topic::kDescription));
@@ -643,7 +643,7 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
 // then the elements): what rmw_cyclonedds and every ROS 2 node expect of a sensor_msgs/JointState.
 TEST(Wire, JointStateIsPlainCdrInRosFieldOrder) {
   DomainOptions d;
-  d.domain_id = 77;
+  d.domain_id = 63;
   d.loopback = true;
   auto pp = Participant::get(d);
   const dds_entity_t rd = make_reader(*pp, topic(Topic::kJointStates));
