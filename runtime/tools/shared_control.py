@@ -152,8 +152,8 @@ def run_variant(vmsim, scn, out_dir, overrides):
 
 
 def load_scenario(path):
-    with open(path) as f:
-        return yaml.safe_load(f)
+    with open(path) as f:  # libyaml's loader where there is one: a study reads a scenario per run
+        return yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def figures(logs, out, publication=False, keep=False):

@@ -415,7 +415,7 @@ def run_metrics(out_dir, scenario_path, user_metrics, shared):
 def run_one(bundle, job):
     """One run on a worker: the scenario and its files written into a fresh folder of the worker's
     own, `vmsim run` there, its metrics (and on request its logs) returned."""
-    t0 = time.time()
+    t0 = time.monotonic()
     try:
         from distributed import get_worker
 
@@ -446,7 +446,9 @@ def run_one(bundle, job):
         cmd = [vm, "run", bundle["scenario"], "-q", "--out", "out"]
         for s in job["sets"]:
             cmd += ["--set", s]
+        t_run = time.monotonic()
         p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
+        res["vmsim_s"] = time.monotonic() - t_run  # the run itself, for the engine's overhead
         res["exit_code"] = p.returncode
         out_dir = os.path.join(d, "out")
         if p.returncode != 0:
@@ -454,8 +456,10 @@ def run_one(bundle, job):
             res["diagnosis"] = p.stderr.strip()[-2000:] or f"vmsim run exited {p.returncode}"
         else:
             try:
+                t_metrics = time.monotonic()
                 res["summary"], res["metrics"] = run_metrics(out_dir, scenario, bundle["metrics"],
                                                              bundle["shared"])
+                res["metrics_s"] = time.monotonic() - t_metrics
                 res["status"] = "ok"
             except (ValueError, OSError) as e:
                 res["status"] = "failed"
@@ -469,7 +473,7 @@ def run_one(bundle, job):
                         res["files"][name] = f.read()
     finally:
         shutil.rmtree(d, ignore_errors=True)
-    res["wall_s"] = time.time() - t0
+    res["wall_s"] = time.monotonic() - t0
     return res
 
 

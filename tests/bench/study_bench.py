@@ -2,11 +2,20 @@
 """The study engine's throughput and overhead (docs/studies.md, README): N runs of the validation
 scenario (seeds 1..N) with plain `vmsim run` one after the other, then as `vmsim study` on a local
 cluster of one and of two workers (with the shared-control metrics of every run and the results
-table). Prints wall clock, runs per minute, CPU time (user + system of every process, less
-sensitive than the wall clock to other load on a shared machine), the study's overhead per run
-against plain `vmsim run` and the scaling from one to two workers.
+table). The three are interleaved over R rounds and each figure is the median over the rounds, so
+that a slow spell of a shared machine does not land on one of them only.
 
-Usage: tests/bench/study_bench.py [--vmsim build/release/runtime/vmsim] [-n 8]
+Prints wall clock, runs per minute, CPU time (user + system of every process), the scaling from one
+to two workers, and where a study's time goes beyond `vmsim run`:
+- per run, from each run's own record in OUT/runs/*.json (so a slow spell of the machine slows
+  both sides alike): the engine's work on the worker (the scenario's files written, the run's
+  folder made and removed, the results returned: `wall_s` less `vmsim_s` and `metrics_s`) and the
+  metrics computed from the run's logs (`metrics_s`), each against the run's `vmsim run` time;
+- once per study: start-up (Python, Dask's local cluster, the scenario checked), scheduling and
+  the results table: the study's wall clock less the sum of its runs' `wall_s`;
+- the whole study's wall clock and CPU time against N plain runs.
+
+Usage: tests/bench/study_bench.py [--vmsim build/release/runtime/vmsim] [-n 16] [--rounds 3]
 """
 
 import argparse
@@ -14,6 +23,7 @@ import glob
 import json
 import os
 import resource
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -33,35 +43,56 @@ def measure(cmd_list):
 
 
 def main():
-    p = argparse.ArgumentParser()
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--vmsim", default="build/release/runtime/vmsim")
-    p.add_argument("-n", type=int, default=8)
+    p.add_argument("-n", type=int, default=16, help="runs per measurement (default 16)")
+    p.add_argument("--rounds", type=int, default=3, help="interleaved rounds, medians reported (default 3)")
     a = p.parse_args()
     vmsim = os.path.abspath(a.vmsim)
     scenario = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "scenarios", "validation.yaml"))
     n = a.n
+    names = ["plain `vmsim run`, one after the other"] + [f"`vmsim study --seeds {n} -j {j}`" for j in (1, 2)]
+    samples = {name: [] for name in names}
+    engine_s, metrics_s, vmsim_s, fixed_s = [], [], [], []
     with tempfile.TemporaryDirectory(prefix="vmsim-study-bench-") as tmp:
-        rows = [("plain `vmsim run`, one after the other",
-                 measure([[vmsim, "run", scenario, "--set", f"seed={i}", "-q", "--out", f"{tmp}/plain/{i}"]
-                          for i in range(1, n + 1)]))]
-        for j in (1, 2):
-            out = f"{tmp}/j{j}"
-            rows.append((f"`vmsim study --seeds {n} -j {j}`",
-                         measure([[vmsim, "study", scenario, "--seeds", str(n), "-j", str(j), "-q", "--no-plots",
-                                   "--out", out]])))
-            ok = sum(json.load(open(f))["status"] == "ok" for f in glob.glob(f"{out}/runs/*.json"))
-            if ok != n:
-                sys.exit(f"study_bench: -j {j}: {ok} of {n} runs ok")
+        for k in range(a.rounds):
+            print(f"round {k + 1} of {a.rounds}", file=sys.stderr)
+            samples[names[0]].append(measure([[vmsim, "run", scenario, "--set", f"seed={i}", "-q", "--out",
+                                               f"{tmp}/plain/{k}/{i}"] for i in range(1, n + 1)]))
+            for j in (1, 2):
+                out = f"{tmp}/j{j}/{k}"
+                wall_cpu = measure([[vmsim, "study", scenario, "--seeds", str(n), "-j", str(j), "-q",
+                                     "--no-plots", "--out", out]])
+                samples[names[j]].append(wall_cpu)
+                runs = [json.load(open(f)) for f in glob.glob(f"{out}/runs/*.json")]
+                ok = [r for r in runs if r["status"] == "ok"]
+                if len(ok) != n:
+                    sys.exit(f"study_bench: -j {j}: {len(ok)} of {n} runs ok")
+                if j == 1:
+                    engine_s += [r["wall_s"] - r["vmsim_s"] - r["metrics_s"] for r in ok]
+                    metrics_s += [r["metrics_s"] for r in ok]
+                    vmsim_s += [r["vmsim_s"] for r in ok]
+                    fixed_s.append(wall_cpu[0] - sum(r["wall_s"] for r in ok))
     with open(scenario, encoding="utf-8") as f:
         duration_s = yaml.safe_load(f)["duration_s"]
-    print(f"{n} runs of scenarios/validation.yaml ({duration_s:g} s simulated each, metrics of each):\n")
+    med = {name: (statistics.median(w for w, _ in v), statistics.median(c for _, c in v))
+           for name, v in samples.items()}
+    print(f"{n} runs of scenarios/validation.yaml ({duration_s:g} s simulated each, metrics of each), "
+          f"medians of {a.rounds} interleaved rounds:\n")
     print("| | wall [s] | runs/min | CPU [s] | CPU per run [s] |")
     print("|---|---|---|---|---|")
-    for name, (wall, cpu) in rows:
+    for name, (wall, cpu) in med.items():
         print(f"| {name} | {wall:.1f} | {60 * n / wall:.1f} | {cpu:.1f} | {cpu / n:.2f} |")
-    (pw, pc), (w1, c1), (w2, _) = (r[1] for r in rows)
-    print(f"\noverhead per run of a study with 1 worker against plain vmsim run: wall {100 * (w1 - pw) / pw:+.1f} %, "
-          f"CPU {100 * (c1 - pc) / pc:+.1f} % (start-up, cluster, metrics and results included)")
+    (pw, pc), (w1, c1), (w2, _) = med.values()
+    e, m, v = (statistics.median(x) for x in (engine_s, metrics_s, vmsim_s))
+    print(f"\nper run, on {v:.2f} s of `vmsim run` (medians): the engine's work {1000 * e:.0f} ms ({100 * e / v:+.1f} %), "
+          f"the metrics from the logs {1000 * m:.0f} ms ({100 * m / v:+.1f} %)")
+    fixed = statistics.median(fixed_s)
+    print(f"once per study with 1 worker (start-up, scheduling, results): {fixed:.1f} s "
+          f"({1000 * fixed / n:.0f} ms per run at {n} runs)")
+    print(f"whole study of {n} runs with 1 worker against {n} plain runs: wall {100 * (w1 - pw) / pw:+.1f} %, "
+          f"CPU {100 * (c1 - pc) / pc:+.1f} %")
     print(f"scaling from 1 to 2 workers: {w1 / w2:.2f}x; load average at the end {os.getloadavg()[0]:.1f} "
           f"on {os.cpu_count()} cores")
 
