@@ -50,6 +50,9 @@ add_library(vmsim_test_alloc OBJECT support/alloc_counter.cpp)
 target_include_directories(vmsim_test_alloc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_test_alloc PRIVATE vmsim_warnings)
 
+# The DDS domain ids of the tests (VMSIM_TEST_DOMAIN_*), one table.
+include(support/dds_domains.cmake)
+
 # Test folders of the other areas, each with its own CMakeLists.txt.
 foreach(area runtime hal dds control plant integration ert viewer python study tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

@@ -466,9 +466,11 @@ TEST(RealTimePath, CountingWorks) {
 TEST(RealTimePath, LoopStatisticsUnchangedAndNoAllocationWithDdsOn) {
   const auto dir = temp_dir("loop");
   // external automation (commands in) and a DDS operator source too, so the whole RT side is there
-  const std::string extra = "automation: {mode: external, domain: 74, loopback: true}\n";
-  const std::string with = plant_scenario(dir, 74, true, extra);
-  const std::string without = plant_scenario(dir, 74, false, extra);
+  const std::string extra =
+      "automation: {mode: external, domain: " + std::to_string(VMSIM_TEST_DOMAIN_AUTOMATION) +
+      ", loopback: true}\n";
+  const std::string with = plant_scenario(dir, VMSIM_TEST_DOMAIN_AUTOMATION, true, extra);
+  const std::string without = plant_scenario(dir, VMSIM_TEST_DOMAIN_AUTOMATION, false, extra);
   const LoopResult a = run_loop(without, dir / "a", 1.0);
   const LoopResult b = run_loop(with, dir / "b", 1.0);
   EXPECT_EQ(b.allocations, 0) << "DDS on: the loop thread allocated";
@@ -520,7 +522,7 @@ TEST(RealTimePath, StepNeverWaitsForAStalledPublisher) {
   Scheduler s(2000.0);
   s.add(std::make_unique<Writer>(), TaskSpec{});
   PublishConfig pc;
-  pc.domain.domain_id = 75;
+  pc.domain.domain_id = VMSIM_TEST_DOMAIN_PUBLISHER;
   pc.domain.loopback = true;
   pc.topics = {"joint_states", "status"};
   pc.ring_rows = 8;
@@ -557,12 +559,12 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
   const auto dir = temp_dir("late");
   ScenarioOverrides ov;
   ov.out_dir = (dir / "out").string();
-  auto sim = Simulation::load(plant_scenario(dir, 62, true), registry(), ov);
+  auto sim = Simulation::load(plant_scenario(dir, VMSIM_TEST_DOMAIN_LATE_JOINER, true), registry(), ov);
   Scheduler& s = sim->scheduler();
   for (int i = 0; i < s.size(); ++i) s.task(i).start();
   // the late joiner: a reader created after the description was written (transient-local)
   DomainOptions d;
-  d.domain_id = 62;  // 60-69 below the process tests' 70-144, which move with the process id
+  d.domain_id = VMSIM_TEST_DOMAIN_LATE_JOINER;
   d.loopback = true;
   auto pp = Participant::get(d);
   const dds_entity_t rd = make_reader(*pp, topic(Topic::kDescription));
@@ -643,7 +645,7 @@ TEST(Discovery, DescriptionReachesALateJoinerAndNamesFollowRos2) {
 // then the elements): what rmw_cyclonedds and every ROS 2 node expect of a sensor_msgs/JointState.
 TEST(Wire, JointStateIsPlainCdrInRosFieldOrder) {
   DomainOptions d;
-  d.domain_id = 63;
+  d.domain_id = VMSIM_TEST_DOMAIN_WIRE;
   d.loopback = true;
   auto pp = Participant::get(d);
   const dds_entity_t rd = make_reader(*pp, topic(Topic::kJointStates));

@@ -48,12 +48,11 @@ def end_children():
             p.wait()
 
 
-def run_domain(base):
-    """The DDS domain of this run: `base` (70, 71, 72 for the three tests) moved by a multiple of 6
-    chosen from the process id, so that a run of these tests in another build or checkout on the same
-    machine is unlikely to share it. Stays within 70..144: clear of dds_tests' 74 and 75 (never
-    70 + 6k + 4 or 5) and of the viewer test's 150 and up; the three tests' domains stay distinct."""
-    return base + 6 * (os.getpid() % 13)
+def run_domain(first, step, count):
+    """The DDS domain of this run: one of first, first + step, ... (count of them) chosen from the
+    process id, so that a run of these tests in another build or checkout on the same machine is
+    unlikely to share it (the ranges: tests/support/dds_domains.cmake)."""
+    return first + step * (os.getpid() % count)
 
 
 def fail(msg):
@@ -295,7 +294,9 @@ def main():
     ap.add_argument("test", choices=["stream", "commands", "crash"])
     ap.add_argument("--vmsim", required=True)
     ap.add_argument("--tool", required=True)
-    ap.add_argument("--domain", type=int, required=True)
+    ap.add_argument("--domain", type=int, required=True, help="the first of this test's domains")
+    ap.add_argument("--domain-step", type=int, default=1)
+    ap.add_argument("--domain-count", type=int, default=1)
     ap.add_argument("--source", required=True)
     ap.add_argument("--work", required=True)
     ap.add_argument("--time-scale", type=float, default=1.0, help="wall-clock stretch of the whole test (>= 1)")
@@ -304,7 +305,7 @@ def main():
         ap.error("--time-scale must be at least 1")
     global TIME_SCALE
     TIME_SCALE = a.time_scale
-    a.domain = run_domain(a.domain)
+    a.domain = run_domain(a.domain, a.domain_step, a.domain_count)
     print("DDS domain %d" % a.domain, flush=True)
     env = Env(a)
     {"stream": test_stream, "commands": test_commands, "crash": test_crash}[a.test](env)

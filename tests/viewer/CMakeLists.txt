@@ -10,7 +10,8 @@ if(VMSIM_VIEWER_MISSING)
 else()
   add_test(NAME viewer.screenshot
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh $<TARGET_FILE:vmsim-viewer>
-                   $<TARGET_FILE:vmsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/screenshot /usr/bin/python3)
+                   $<TARGET_FILE:vmsim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/screenshot /usr/bin/python3
+                   ${VMSIM_TEST_DOMAIN_VIEWER} ${VMSIM_TEST_DOMAIN_VIEWER_COUNT})
   set_tests_properties(viewer.screenshot PROPERTIES LABELS "viewer;threads" TIMEOUT 600 RUN_SERIAL ON)
   vmsim_threads_targets(vmsim-viewer vmsim)
 endif()

@@ -5,9 +5,9 @@
 #   2. a simulator, stopped and started again (a restart): after 4 s of the new run's data the
 #      machine and the road task's obstacle are drawn, the plots have lines and the status says
 #      RECEIVING.
-# Usage: screenshot_test.sh VIEWER VMSIM SOURCE_DIR WORK_DIR PYTHON
+# Usage: screenshot_test.sh VIEWER VMSIM SOURCE_DIR WORK_DIR PYTHON DOMAIN_FIRST DOMAIN_COUNT
 set -euo pipefail
-viewer=$1 vmsim=$2 src=$3 work=$4 py=$5
+viewer=$1 vmsim=$2 src=$3 work=$4 py=$5 domain_first=$6 domain_count=$7
 fail() { echo "FAIL: $*" >&2; exit 1; }
 command -v xvfb-run >/dev/null || fail "xvfb-run not found (package xvfb; run ci/setup)"
 "$py" -c "import numpy, PIL" 2>/dev/null || fail "$py lacks numpy or PIL (python3-numpy, python3-pil; run ci/setup)"
@@ -15,8 +15,9 @@ rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 
-# A domain of its own per run, so parallel test runs on one machine do not see each other.
-domain=$((150 + $$ % 80))
+# One of the test's domains (tests/support/dds_domains.cmake) from the process id, so that this
+# test run from another build on the same machine rarely meets it.
+domain=$((domain_first + $$ % domain_count))
 sed "s/@DOMAIN@/$domain/" "$src/tests/viewer/viewer_scenario.yaml" > scenario.yaml
 export LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
 # In the sanitizer build the viewer's leak check is off: SDL's D-Bus connection and Mesa's software
