@@ -29,6 +29,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, fail  # noqa: E402
+
 
 TIME_SCALE = 1.0  # --time-scale
 CHILDREN = []  # every process started, ended at exit (a failed check leaves none behind)
@@ -53,17 +56,6 @@ def run_domain(first, step, count):
     process id, so that a run of these tests in another build or checkout on the same machine is
     unlikely to share it (the ranges: tests/support/dds_domains.cmake)."""
     return first + step * (os.getpid() % count)
-
-
-def fail(msg):
-    print("FAIL: " + msg, flush=True)
-    sys.exit(1)
-
-
-def check(cond, msg):
-    if not cond:
-        fail(msg)
-    print("ok: " + msg, flush=True)
 
 
 class Env:

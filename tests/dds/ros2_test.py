@@ -15,16 +15,8 @@ import os
 import subprocess
 import sys
 
-
-def fail(msg):
-    print("FAIL: " + msg, flush=True)
-    sys.exit(1)
-
-
-def check(cond, msg):
-    if not cond:
-        fail(msg)
-    print("ok: " + msg, flush=True)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, fail  # noqa: E402
 
 
 def run(cmd, env_extra, timeout=30):
