@@ -159,6 +159,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ert/CMakeLists.txt)
   add_subdirectory(ert)
 endif()
 
+# FMI: models as FMUs, FMUs as scenario tasks (docs/fmi.md).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fmi/CMakeLists.txt)
+  add_subdirectory(fmi)
+endif()
+
 # Control design (LQR, LQ games) for the simulated human and the automation.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/control/CMakeLists.txt)
   add_subdirectory(control)
