@@ -9,7 +9,8 @@
 /// Names: "did you mean" suggestions and stable name hashes.
 namespace vmsim {
 
-/// Levenshtein distance between two names (insertions, deletions, substitutions).
+/// Edit distance between two names: insertions, deletions, substitutions and swaps of two
+/// neighbouring characters (optimal string alignment).
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 /// Up to `n` of `candidates`, the closest to `name` by edit distance first, joined by ", ": the

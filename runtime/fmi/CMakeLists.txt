@@ -71,7 +71,7 @@ foreach(lib IN LISTS _vmsim_model_libs)
   endforeach()
   add_custom_target(vmsim_fmu_binaries_${m} DEPENDS ${_bins})
 endforeach()
-set(VMSIM_FMU_MODELS ${VMSIM_FMU_MODELS} PARENT_SCOPE)
+set_property(GLOBAL PROPERTY VMSIM_FMU_MODELS ${VMSIM_FMU_MODELS})  # for tests/fmi
 
 # ---- the library: `vmsim fmu export`, the model description, and the `fmu` task kind -------------
 add_library(vmsim_fmi STATIC model_description.cpp export.cpp extension.cpp)

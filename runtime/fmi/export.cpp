@@ -37,26 +37,30 @@ std::string documentation(const gen::ModelInfo& m, int version) {
   o << "<p>Model sources: " << html(m.sources) << "; " << html(m.generator) << ". States are the variables "
     << "<code>state.NAME</code>; their start values follow the parameters unless set before initialisation. "
     << "Co-Simulation integrates with the structural parameters <code>solver</code> (default rk4) and "
-    << "<code>solver_step_s</code> (default 0.5 ms): a communication step is cut into equal sub-steps of at most "
+    << "<code>solver_step_s</code> (default 0.5 ms): a communication step is cut into equal sub-steps of at "
+       "most "
     << "that step.</p>\n";
   auto table = [&](const char* title, const gen::SignalInfo* s, int n) {
-    o << "<h2>" << title << " (" << n << ")</h2>\n<table border=\"1\"><tr><th>name</th><th>unit</th><th>description</th></tr>\n";
+    o << "<h2>" << title << " (" << n
+      << ")</h2>\n<table border=\"1\"><tr><th>name</th><th>unit</th><th>description</th></tr>\n";
     for (int i = 0; i < n; ++i)
-      o << "<tr><td>" << s[i].name << "</td><td>" << html(s[i].unit) << "</td><td>" << html(s[i].description) << "</td></tr>\n";
+      o << "<tr><td>" << s[i].name << "</td><td>" << html(s[i].unit) << "</td><td>" << html(s[i].description)
+        << "</td></tr>\n";
     o << "</table>\n";
   };
   table("Inputs", m.inputs, m.num_inputs);
   table("Outputs", m.outputs, m.num_outputs);
   table("States", m.states, m.num_states);
-  o << "<h2>Parameters (" << m.num_params << ")</h2>\n<table border=\"1\"><tr><th>name</th><th>unit</th><th>default</th>"
+  o << "<h2>Parameters (" << m.num_params
+    << ")</h2>\n<table border=\"1\"><tr><th>name</th><th>unit</th><th>default</th>"
     << "<th>range</th><th>description</th><th>source</th></tr>\n";
   for (int i = 0; i < m.num_params; ++i) {
     const auto& p = m.params[i];
     char range[96];
     std::snprintf(range, sizeof range, "%c%g, %g%c", p.min_exclusive ? '(' : '[', p.min_value, p.max_value,
                   p.max_exclusive ? ')' : ']');
-    o << "<tr><td>" << p.name << "</td><td>" << html(p.unit) << "</td><td>" << p.default_value << "</td><td>" << range
-      << "</td><td>" << html(p.description) << "</td><td>" << html(p.source) << "</td></tr>\n";
+    o << "<tr><td>" << p.name << "</td><td>" << html(p.unit) << "</td><td>" << p.default_value << "</td><td>"
+      << range << "</td><td>" << html(p.description) << "</td><td>" << html(p.source) << "</td></tr>\n";
   }
   o << "</table>\n</body></html>\n";
   return o.str();
@@ -70,14 +74,17 @@ std::string sources_cmake(const gen::ModelInfo& m, int version, const std::strin
     << "cmake_minimum_required(VERSION 3.16)\nproject(" << m.name << "_fmu LANGUAGES CXX)\n"
     << "set(CMAKE_CXX_STANDARD 20)\nfind_package(Eigen3 REQUIRED NO_MODULE)\n"
     << "add_library(" << m.name << " SHARED\n"
-    << "  runtime/fmi/fmu/fmi" << version << "_api.cpp runtime/fmi/fmu/fmu_core.cpp runtime/integrate/integrator.cpp\n"
+    << "  runtime/fmi/fmu/fmi" << version
+    << "_api.cpp runtime/fmi/fmu/fmu_core.cpp runtime/integrate/integrator.cpp\n"
     << "  generated/" << m.name << "/" << m.name << ".cpp fmu_model.cpp)\n"
     << "set_target_properties(" << m.name << " PROPERTIES PREFIX \"\" CXX_VISIBILITY_PRESET hidden)\n"
-    << "target_include_directories(" << m.name << " PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/generated)\n"
+    << "target_include_directories(" << m.name
+    << " PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/generated)\n"
     << "target_compile_options(" << m.name << " PRIVATE -O2 -fno-math-errno)\n";
   if (!define.empty()) o << "target_compile_definitions(" << m.name << " PRIVATE " << define << ")\n";
   o << "target_link_libraries(" << m.name << " PRIVATE Eigen3::Eigen)\n"
-    << "target_link_options(" << m.name << " PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)\n";
+    << "target_link_options(" << m.name
+    << " PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)\n";
   return o.str();
 }
 
@@ -144,9 +151,11 @@ void export_fmu(const gen::ModelInfo& m, const ExportOptions& o) {
     define = variant == "cs" ? "VMSIM_FMI2_NO_ME" : variant == "me" ? "VMSIM_FMI2_NO_CS" : "";
   }
   const fs::path bin_dir = o.binary_dir.empty() ? fs::path(VMSIM_FMU_BINARY_DIR) : fs::path(o.binary_dir);
-  const fs::path binary = bin_dir / ("fmi" + std::to_string(v) + "-" + variant) / (std::string(m.name) + ".so");
+  const fs::path binary =
+      bin_dir / ("fmi" + std::to_string(v) + "-" + variant) / (std::string(m.name) + ".so");
   if (!fs::exists(binary))
-    throw std::runtime_error("no FMU binary " + binary.string() + ": build it first (cmake --build <build dir> --target vmsim_fmu_binaries_" +
+    throw std::runtime_error("no FMU binary " + binary.string() +
+                             ": build it first (cmake --build <build dir> --target vmsim_fmu_binaries_" +
                              std::string(m.name) + ")");
   const fs::path src = o.source_dir.empty() ? fs::path(VMSIM_SOURCE_DIR) : fs::path(o.source_dir);
 
@@ -164,7 +173,8 @@ void export_fmu(const gen::ModelInfo& m, const ExportOptions& o) {
   {
     Zip z(part);
     z.add("modelDescription.xml", xml);
-    z.add(std::string("binaries/") + (v == 2 ? "linux64/" : "x86_64-linux/") + m.name + ".so", read_file(binary));
+    z.add(std::string("binaries/") + (v == 2 ? "linux64/" : "x86_64-linux/") + m.name + ".so",
+          read_file(binary));
     for (const auto& f : fmu_source_files(m, v)) z.add("sources/" + f, read_file(src / f));
     std::string binding = read_file(src / "runtime/fmi/fmu/fmu_model.cpp.in");
     for (std::string::size_type k; (k = binding.find("@VMSIM_FMU_MODEL@")) != std::string::npos;)

@@ -56,7 +56,9 @@ void vmsim_extension_fmi(vmsim::Extension& ext) {
       ->check(CLI::IsMember({"cs", "me", "both"}))
       ->default_val("both");
   ex->add_option("-o,--output", args->o.output, "the FMU file to write (default MODEL.fmu)");
-  ex->add_option("--binaries", args->o.binary_dir, "folder of the built FMU binaries (default: this build's)");
-  ex->add_option("--sources", args->o.source_dir, "the vmsim source tree for sources/ (default: this build's)");
+  ex->add_option("--binaries", args->o.binary_dir,
+                 "folder of the built FMU binaries (default: this build's)");
+  ex->add_option("--sources", args->o.source_dir,
+                 "the vmsim source tree for sources/ (default: this build's)");
   ext.add_command(ex, [args] { return run_export(*args); });
 }

@@ -25,12 +25,14 @@ inline constexpr std::uint32_t kVrRange = 100000;
 /// The Co-Simulation solvers, as the values of the enumeration type "Solver" (1-based).
 inline constexpr const char* kSolverNames[] = {"euler", "heun", "rk3", "rk4", "dopri5", "rosenbrock"};
 inline constexpr int kNumSolvers = 6;
-inline constexpr int kDefaultSolver = 4;          ///< rk4
+inline constexpr int kDefaultSolver = 4;            ///< rk4
 inline constexpr double kDefaultSolverStep = 5e-4;  ///< [s] the runtime's base period
 
 /// A state is "state.<name>" (states and outputs may share names), its derivative "der(state.<name>)".
 inline std::string state_variable_name(const char* name) { return std::string("state.") + name; }
-inline std::string derivative_variable_name(const char* name) { return "der(state." + std::string(name) + ")"; }
+inline std::string derivative_variable_name(const char* name) {
+  return "der(state." + std::string(name) + ")";
+}
 
 namespace detail {
 inline std::uint64_t fnv(std::uint64_t h, const char* s) noexcept {

@@ -57,34 +57,62 @@ bool mul(BaseUnit& u, const std::string& tok, int sign) {
   power *= sign;
   BaseUnit b;
   if (name == "1") return true;
-  if (name == "kg") b.kg = 1;
-  else if (name == "g") b.kg = 1, b.factor = 1e-3;
-  else if (name == "m") b.m = 1;
-  else if (name == "mm") b.m = 1, b.factor = 1e-3;
-  else if (name == "km") b.m = 1, b.factor = 1e3;
-  else if (name == "s") b.s = 1;
-  else if (name == "ms") b.s = 1, b.factor = 1e-3;
-  else if (name == "us") b.s = 1, b.factor = 1e-6;
-  else if (name == "min") b.s = 1, b.factor = 60.0;
-  else if (name == "h") b.s = 1, b.factor = 3600.0;
-  else if (name == "A") b.A = 1;
-  else if (name == "K") b.K = 1;
-  else if (name == "mol") b.mol = 1;
-  else if (name == "cd") b.cd = 1;
-  else if (name == "rad") b.rad = 1;
-  else if (name == "deg") b.rad = 1, b.factor = M_PI / 180.0;
-  else if (name == "N") b.kg = 1, b.m = 1, b.s = -2;
-  else if (name == "kN") b.kg = 1, b.m = 1, b.s = -2, b.factor = 1e3;
-  else if (name == "Pa") b.kg = 1, b.m = -1, b.s = -2;
-  else if (name == "bar") b.kg = 1, b.m = -1, b.s = -2, b.factor = 1e5;
-  else if (name == "J") b.kg = 1, b.m = 2, b.s = -2;
-  else if (name == "W") b.kg = 1, b.m = 2, b.s = -3;
-  else if (name == "kW") b.kg = 1, b.m = 2, b.s = -3, b.factor = 1e3;
-  else if (name == "V") b.kg = 1, b.m = 2, b.s = -3, b.A = -1;
-  else if (name == "Hz") b.s = -1;
-  else if (name == "L") b.m = 3, b.factor = 1e-3;
-  else if (name == "rpm") b.rad = 1, b.s = -1, b.factor = 2.0 * M_PI / 60.0;
-  else return false;
+  if (name == "kg")
+    b.kg = 1;
+  else if (name == "g")
+    b.kg = 1, b.factor = 1e-3;
+  else if (name == "m")
+    b.m = 1;
+  else if (name == "mm")
+    b.m = 1, b.factor = 1e-3;
+  else if (name == "km")
+    b.m = 1, b.factor = 1e3;
+  else if (name == "s")
+    b.s = 1;
+  else if (name == "ms")
+    b.s = 1, b.factor = 1e-3;
+  else if (name == "us")
+    b.s = 1, b.factor = 1e-6;
+  else if (name == "min")
+    b.s = 1, b.factor = 60.0;
+  else if (name == "h")
+    b.s = 1, b.factor = 3600.0;
+  else if (name == "A")
+    b.A = 1;
+  else if (name == "K")
+    b.K = 1;
+  else if (name == "mol")
+    b.mol = 1;
+  else if (name == "cd")
+    b.cd = 1;
+  else if (name == "rad")
+    b.rad = 1;
+  else if (name == "deg")
+    b.rad = 1, b.factor = M_PI / 180.0;
+  else if (name == "N")
+    b.kg = 1, b.m = 1, b.s = -2;
+  else if (name == "kN")
+    b.kg = 1, b.m = 1, b.s = -2, b.factor = 1e3;
+  else if (name == "Pa")
+    b.kg = 1, b.m = -1, b.s = -2;
+  else if (name == "bar")
+    b.kg = 1, b.m = -1, b.s = -2, b.factor = 1e5;
+  else if (name == "J")
+    b.kg = 1, b.m = 2, b.s = -2;
+  else if (name == "W")
+    b.kg = 1, b.m = 2, b.s = -3;
+  else if (name == "kW")
+    b.kg = 1, b.m = 2, b.s = -3, b.factor = 1e3;
+  else if (name == "V")
+    b.kg = 1, b.m = 2, b.s = -3, b.A = -1;
+  else if (name == "Hz")
+    b.s = -1;
+  else if (name == "L")
+    b.m = 3, b.factor = 1e-3;
+  else if (name == "rpm")
+    b.rad = 1, b.s = -1, b.factor = 2.0 * M_PI / 60.0;
+  else
+    return false;
   u.kg += power * b.kg, u.m += power * b.m, u.s += power * b.s, u.A += power * b.A, u.K += power * b.K;
   u.mol += power * b.mol, u.cd += power * b.cd, u.rad += power * b.rad;
   u.factor *= std::pow(b.factor, power);
@@ -169,7 +197,8 @@ std::vector<Var> variables(const gen::ModelInfo& m, const Interfaces& ifs) {
       d.variability = "continuous";
       d.unit = derivative_unit(m.states[i].unit);
       d.description = std::string("time derivative of ") + m.states[i].description;
-      d.derivative_of = static_cast<std::uint32_t>(first_state + static_cast<size_t>(i));  // position, fixed later
+      d.derivative_of =
+          static_cast<std::uint32_t>(first_state + static_cast<size_t>(i));  // position, fixed later
       d.role = Var::kDerivative;
       v.push_back(d);
     }
@@ -207,9 +236,9 @@ std::vector<Var> variables(const gen::ModelInfo& m, const Interfaces& ifs) {
     s.unit = pi.unit;
     // FMI's min and max include their ends: an excluded end becomes the next double inside the range
     if (std::isfinite(pi.min_value))
-      s.min = pi.min_exclusive ? std::nextafter(pi.min_value, kInfinity) : pi.min_value;
+      s.min = pi.min_exclusive ? std::nextafter(pi.min_value, gen::kInfinity) : pi.min_value;
     if (std::isfinite(pi.max_value))
-      s.max = pi.max_exclusive ? std::nextafter(pi.max_value, -kInfinity) : pi.max_value;
+      s.max = pi.max_exclusive ? std::nextafter(pi.max_value, -gen::kInfinity) : pi.max_value;
     s.description = std::string(pi.description) + " (source: " + pi.source + ")";
     v.push_back(s);
   }
@@ -234,13 +263,21 @@ std::vector<Var> variables(const gen::ModelInfo& m, const Interfaces& ifs) {
     h.min = 1e-9;
     h.max = 1.0;
     h.description =
-        "Co-Simulation: the integrator's largest step; a communication step is cut into equal sub-steps of at most this";
+        "Co-Simulation: the integrator's largest step; a communication step is cut into equal sub-steps of "
+        "at most this";
     v.push_back(h);
   }
+  // A unit of no single SI form (a lane group's "N or N m") goes into the description instead
+  for (Var& x2 : v)
+    if (!x2.unit.empty() && !parse_unit(x2.unit)) {
+      x2.description += " [" + x2.unit + "]";
+      x2.unit.clear();
+    }
   std::set<std::string> names;
   for (const Var& x2 : v)
     if (!names.insert(x2.name).second)
-      throw std::invalid_argument("model " + std::string(m.name) + ": two FMU variables are named '" + x2.name + "'");
+      throw std::invalid_argument("model " + std::string(m.name) + ": two FMU variables are named '" +
+                                  x2.name + "'");
   return v;
 }
 
@@ -252,7 +289,8 @@ std::string unit_definitions(const std::vector<Var>& vars) {
   o << "  <UnitDefinitions>\n";
   for (const std::string& u : units) {
     const auto b = parse_unit(u);
-    if (!b) throw std::invalid_argument("unit '" + u + "': not a unit the FMU export can express in SI base units");
+    if (!b)
+      throw std::invalid_argument("unit '" + u + "': not a unit the FMU export can express in SI base units");
     o << "    <Unit name=\"" << esc(u) << "\"><BaseUnit";
     auto e = [&](const char* n, int x) {
       if (x) o << ' ' << n << "=\"" << x << '"';
@@ -266,11 +304,12 @@ std::string unit_definitions(const std::vector<Var>& vars) {
   return o.str();
 }
 
-void header(std::ostringstream& o, const gen::ModelInfo& m, const DescriptionOptions& d, const std::string& token) {
+void header(std::ostringstream& o, const gen::ModelInfo& m, const DescriptionOptions& d,
+            const std::string& token) {
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  o << "<fmiModelDescription fmiVersion=\"" << (d.fmi_version == 2 ? "2.0" : "3.0") << "\" modelName=\"" << m.name
-    << "\" " << (d.fmi_version == 2 ? "guid" : "instantiationToken") << "=\"" << token << "\" description=\""
-    << esc(m.description) << "\" generationTool=\"" << esc(d.generation_tool)
+  o << "<fmiModelDescription fmiVersion=\"" << (d.fmi_version == 2 ? "2.0" : "3.0") << "\" modelName=\""
+    << m.name << "\" " << (d.fmi_version == 2 ? "guid" : "instantiationToken") << "=\"" << token
+    << "\" description=\"" << esc(m.description) << "\" generationTool=\"" << esc(d.generation_tool)
     << "\" variableNamingConvention=\"structured\"";
   if (d.fmi_version == 2) o << " numberOfEventIndicators=\"0\"";
   o << ">\n";
@@ -310,7 +349,8 @@ std::string model_description(const gen::ModelInfo& m, const DescriptionOptions&
       if (d.source_files.empty()) return std::string();
       std::string s = "      <SourceFiles>\n";
       for (const auto& f : d.source_files)
-        if (f.size() > 4 && f.compare(f.size() - 4, 4, ".cpp") == 0) s += "        <File name=\"" + esc(f) + "\"/>\n";
+        if (f.size() > 4 && f.compare(f.size() - 4, 4, ".cpp") == 0)
+          s += "        <File name=\"" + esc(f) + "\"/>\n";
       return s + "      </SourceFiles>\n";
     };
     if (me)
@@ -328,12 +368,12 @@ std::string model_description(const gen::ModelInfo& m, const DescriptionOptions&
   } else {
     if (me)
       o << "  <ModelExchange modelIdentifier=\"" << m.name
-        << "\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"" << dd
-        << "\" needsCompletedIntegratorStep=\"false\"/>\n";
+        << "\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\""
+        << dd << "\" needsCompletedIntegratorStep=\"false\"/>\n";
     if (d.interfaces.co_simulation)
       o << "  <CoSimulation modelIdentifier=\"" << m.name
-        << "\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\"" << dd
-        << "\" canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"false\"/>\n";
+        << "\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\""
+        << dd << "\" canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"false\"/>\n";
   }
   o << unit_definitions(vars);
   const bool solver = d.interfaces.co_simulation && cont;
@@ -341,8 +381,11 @@ std::string model_description(const gen::ModelInfo& m, const DescriptionOptions&
     o << "  <TypeDefinitions>\n";
     o << (d.fmi_version == 2 ? "    <SimpleType name=\"Solver\">\n      <Enumeration>\n"
                              : "    <EnumerationType name=\"Solver\">\n");
-    static const char* docs[] = {"explicit Euler, order 1",      "Heun, order 2",   "Bogacki-Shampine, order 3",
-                                 "classical Runge-Kutta, order 4", "Dormand-Prince, order 5, fixed step",
+    static const char* docs[] = {"explicit Euler, order 1",
+                                 "Heun, order 2",
+                                 "Bogacki-Shampine, order 3",
+                                 "classical Runge-Kutta, order 4",
+                                 "Dormand-Prince, order 5, fixed step",
                                  "linearly implicit Rosenbrock ROS2, order 2, L-stable"};
     for (int i = 0; i < kNumSolvers; ++i)
       o << (d.fmi_version == 2 ? "        " : "      ") << "<Item name=\"" << kSolverNames[i] << "\" value=\""
@@ -369,16 +412,19 @@ std::string model_description(const gen::ModelInfo& m, const DescriptionOptions&
       if (!v.unit.empty()) s << " unit=\"" << esc(v.unit) << '"';
       if (v.min) s << " min=\"" << num(*v.min) << '"';
       if (v.max) s << " max=\"" << num(*v.max) << '"';
-      if (v.start) s << " start=\"" << (v.type == "Enumeration" ? std::to_string(static_cast<int>(*v.start)) : num(*v.start)) << '"';
+      if (v.start)
+        s << " start=\""
+          << (v.type == "Enumeration" ? std::to_string(static_cast<int>(*v.start)) : num(*v.start)) << '"';
       if (v.derivative_of)
-        s << " derivative=\""
-          << (d.fmi_version == 2 ? *v.derivative_of + 1 : vars[*v.derivative_of].vr) << '"';
+        s << " derivative=\"" << (d.fmi_version == 2 ? *v.derivative_of + 1 : vars[*v.derivative_of].vr)
+          << '"';
     };
     std::ostringstream a;
     attrs(a);
     if (d.fmi_version == 2) {
-      o << "    <ScalarVariable name=\"" << esc(v.name) << "\" valueReference=\"" << v.vr << "\" description=\""
-        << esc(v.description) << "\" causality=\"" << causality << "\" variability=\"" << v.variability << '"';
+      o << "    <ScalarVariable name=\"" << esc(v.name) << "\" valueReference=\"" << v.vr
+        << "\" description=\"" << esc(v.description) << "\" causality=\"" << causality << "\" variability=\""
+        << v.variability << '"';
       if (!v.initial.empty()) o << " initial=\"" << v.initial << '"';
       if (v.causality == "parameter" || v.causality == "structural") o << " initial=\"exact\"";
       o << "><" << v.type << a.str() << "/></ScalarVariable>\n";
@@ -400,7 +446,8 @@ std::string model_description(const gen::ModelInfo& m, const DescriptionOptions&
   for (size_t i = 0; i < vars.size(); ++i) {
     if (vars[i].role == Var::kOutput) outs.push_back(i);
     if (vars[i].role == Var::kDerivative && me) ders.push_back(i);
-    if (vars[i].role == Var::kOutput || (me && (vars[i].role == Var::kDerivative || vars[i].role == Var::kState)))
+    if (vars[i].role == Var::kOutput ||
+        (me && (vars[i].role == Var::kDerivative || vars[i].role == Var::kState)))
       init.push_back(i);
   }
   if (d.fmi_version == 2) {

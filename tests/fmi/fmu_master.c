@@ -88,8 +88,10 @@ static void read_description(const char* dir, int version) {
       xmlChar* id = xmlGetProp(n, (const xmlChar*)"modelIdentifier");
       snprintf(g_id, sizeof g_id, "%s", (char*)id);
       xmlFree(id);
-      if (n->name[0] == 'M') g_has_me = 1;
-      else g_has_cs = 1;
+      if (n->name[0] == 'M')
+        g_has_me = 1;
+      else
+        g_has_cs = 1;
     }
     if (!strcmp((const char*)n->name, "ModelVariables")) {
       for (xmlNodePtr v = n->children; v; v = v->next) {
@@ -223,17 +225,19 @@ static Fmu instantiate(int version, int cs, const char* token) {
   Fmu f = {version, NULL};
   static Callbacks2 cb = {logger2, NULL, NULL, NULL, NULL};
   if (version == 2) {
-    Comp (*inst)(const char*, int, const char*, const char*, const Callbacks2*, int, int) =
-        (Comp(*)(const char*, int, const char*, const char*, const Callbacks2*, int, int))sym("fmi2Instantiate");
+    Comp (*inst)(const char*, int, const char*, const char*, const Callbacks2*, int, int) = (Comp(*)(
+        const char*, int, const char*, const char*, const Callbacks2*, int, int))sym("fmi2Instantiate");
     f.c = inst("master", cs ? 1 : 0, token, "file:///nonexistent", &cb, 0, 0);
   } else if (cs) {
-    Comp (*inst)(const char*, const char*, const char*, bool, bool, bool, bool, const uint32_t*, size_t, void*,
-                 void (*)(void*, int, const char*, const char*), void*) =
-        (Comp(*)(const char*, const char*, const char*, bool, bool, bool, bool, const uint32_t*, size_t, void*,
-                 void (*)(void*, int, const char*, const char*), void*))sym("fmi3InstantiateCoSimulation");
+    Comp (*inst)(const char*, const char*, const char*, bool, bool, bool, bool, const uint32_t*, size_t,
+                 void*, void (*)(void*, int, const char*, const char*), void*) =
+        (Comp(*)(const char*, const char*, const char*, bool, bool, bool, bool, const uint32_t*, size_t,
+                 void*, void (*)(void*, int, const char*, const char*),
+                 void*))sym("fmi3InstantiateCoSimulation");
     f.c = inst("master", token, "/nonexistent/", false, false, false, false, NULL, 0, NULL, logger3, NULL);
   } else {
-    Comp (*inst)(const char*, const char*, const char*, bool, bool, void*, void (*)(void*, int, const char*, const char*)) =
+    Comp (*inst)(const char*, const char*, const char*, bool, bool, void*,
+                 void (*)(void*, int, const char*, const char*)) =
         (Comp(*)(const char*, const char*, const char*, bool, bool, void*,
                  void (*)(void*, int, const char*, const char*)))sym("fmi3InstantiateModelExchange");
     f.c = inst("master", token, "/nonexistent/", false, false, NULL, logger3);
@@ -255,7 +259,8 @@ static int init(Fmu* f) {
     if (F2(EnterInitializationMode, Comp)(f->c)) return 1;
     return F2(ExitInitializationMode, Comp)(f->c);
   }
-  if (F3(EnterInitializationMode, Comp, bool, double, double, bool, double)(f->c, false, 0.0, 0.0, false, 0.0))
+  if (F3(EnterInitializationMode, Comp, bool, double, double, bool, double)(f->c, false, 0.0, 0.0, false,
+                                                                            0.0))
     return 1;
   return F3(ExitInitializationMode, Comp)(f->c);
 }
@@ -263,8 +268,8 @@ static int do_step(Fmu* f, double t, double h) {
   if (f->version == 2) return F2(DoStep, Comp, double, double, int)(f->c, t, h, 1);
   bool ev, term, early;
   double last;
-  return F3(DoStep, Comp, double, double, bool, bool*, bool*, bool*, double*)(f->c, t, h, true, &ev, &term, &early,
-                                                                             &last);
+  return F3(DoStep, Comp, double, double, bool, bool*, bool*, bool*, double*)(f->c, t, h, true, &ev, &term,
+                                                                              &early, &last);
 }
 static void free_instance(Fmu* f) {
   if (f->version == 2)
@@ -352,7 +357,8 @@ static void state_checks(int version, double h) {
   for (int k = 200; k < 400; ++k) do_step(&f, k * h, h);
   get_reals(&f, g_out_vr, (size_t)g_nout, b);
   check(memcmp(a, b, sizeof(double) * (size_t)g_nout) == 0,
-        "get/set FMU state: 200 steps redone from the saved state give the same %d outputs bit for bit", g_nout);
+        "get/set FMU state: 200 steps redone from the saved state give the same %d outputs bit for bit",
+        g_nout);
   size_t n = 0;
   serialized_size(&f, s, &n);
   unsigned char* buf = __libc_malloc(n);
@@ -371,8 +377,8 @@ static void state_checks(int version, double h) {
   buf[0] ^= 0xff;
   void* bad = NULL;
   g_logged_errors = 0;
-  check(deserialize(&g, buf, n, &bad) != 0 && g_logged_errors > 0, "a damaged serialized state is refused: %s",
-        g_last_log);
+  check(deserialize(&g, buf, n, &bad) != 0 && g_logged_errors > 0,
+        "a damaged serialized state is refused: %s", g_last_log);
   free_state(&f, &s);
   free_state(&g, &s2);
   __libc_free(buf);
@@ -399,10 +405,10 @@ static void run_me(int version, double h, int nsteps, const double* ref_out) {
   check(init(&f) == 0, "initialisation (Model Exchange)");
   size_t n = (size_t)g_nstates;
   int (*set_time)(Comp, double) = (int (*)(Comp, double))sym(version == 2 ? "fmi2SetTime" : "fmi3SetTime");
-  int (*set_x)(Comp, const double*, size_t) =
-      (int (*)(Comp, const double*, size_t))sym(version == 2 ? "fmi2SetContinuousStates" : "fmi3SetContinuousStates");
-  int (*get_x)(Comp, double*, size_t) =
-      (int (*)(Comp, double*, size_t))sym(version == 2 ? "fmi2GetContinuousStates" : "fmi3GetContinuousStates");
+  int (*set_x)(Comp, const double*, size_t) = (int (*)(Comp, const double*, size_t))sym(
+      version == 2 ? "fmi2SetContinuousStates" : "fmi3SetContinuousStates");
+  int (*get_x)(Comp, double*, size_t) = (int (*)(Comp, double*, size_t))sym(
+      version == 2 ? "fmi2GetContinuousStates" : "fmi3GetContinuousStates");
   int (*get_dx)(Comp, double*, size_t) = (int (*)(Comp, double*, size_t))sym(
       version == 2 ? "fmi2GetDerivatives" : "fmi3GetContinuousStateDerivatives");
   if (version == 2) {
@@ -449,8 +455,10 @@ static void run_me(int version, double h, int nsteps, const double* ref_out) {
     for (size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   }
   check(allocs == 0, "no allocation in %d x 4 GetDerivatives calls (%ld counted)", nsteps, allocs);
-  check(worst < 1e-8, "Model Exchange with the master's own RK4 matches the native RK4 run: worst relative "
-        "difference %.3g over %d steps and %d outputs (< 1e-8)", worst, nsteps, g_nout);
+  check(worst < 1e-8,
+        "Model Exchange with the master's own RK4 matches the native RK4 run: worst relative "
+        "difference %.3g over %d steps and %d outputs (< 1e-8)",
+        worst, nsteps, g_nout);
   free_instance(&f);
 }
 
@@ -481,14 +489,16 @@ static void run_me_discrete(int version, double h, int nsteps, const double* ref
       F2(EnterContinuousTimeMode, Comp)(f.c);
     } else {
       bool a, b, c, d, e;
-      F3(UpdateDiscreteStates, Comp, bool*, bool*, bool*, bool*, bool*, double*)(f.c, &a, &b, &c, &d, &e, &next);
+      F3(UpdateDiscreteStates, Comp, bool*, bool*, bool*, bool*, bool*, double*)
+      (f.c, &a, &b, &c, &d, &e, &next);
       F3(EnterContinuousTimeMode, Comp)(f.c);
     }
     if (k == 0) check(fabs(next - h) < 1e-12, "the next time event is the next sample hit (%g s)", next);
     get_reals(&f, g_out_vr, (size_t)g_nout, y);
     if (memcmp(y, ref_out + (size_t)k * (size_t)g_nout, sizeof(double) * (size_t)g_nout) != 0) ++differ;
   }
-  check(differ == 0, "Model Exchange with time events reproduces the native outputs bit for bit (%d of %d rows differ)",
+  check(differ == 0,
+        "Model Exchange with time events reproduces the native outputs bit for bit (%d of %d rows differ)",
         differ, nsteps);
   free_instance(&f);
 }
@@ -509,8 +519,8 @@ int main(int argc, char** argv) {
     fprintf(stderr, "dlopen %s: %s\n", lib, dlerror());
     return 1;
   }
-  printf("%s: FMI %d, %d variables, %d states, %s%s\n", g_id, version, g_nvars, g_nstates, g_has_cs ? "CS " : "",
-         g_has_me ? "ME" : "");
+  printf("%s: FMI %d, %d variables, %d states, %s%s\n", g_id, version, g_nvars, g_nstates,
+         g_has_cs ? "CS " : "", g_has_me ? "ME" : "");
   const char* got = ((const char* (*)(void))sym(version == 2 ? "fmi2GetVersion" : "fmi3GetVersion"))();
   check(!strcmp(got, version == 2 ? "2.0" : "3.0"), "GetVersion says %s", got);
   for (int i = 4; i < argc; ++i) {
@@ -529,7 +539,8 @@ int main(int argc, char** argv) {
   /* a wrong token is refused */
   g_logged_errors = 0;
   Fmu bad = instantiate(version, g_has_cs, "{not-the-token}");
-  check(bad.c == NULL && g_logged_errors == 1, "a wrong GUID/instantiation token is refused through the logger");
+  check(bad.c == NULL && g_logged_errors == 1,
+        "a wrong GUID/instantiation token is refused through the logger");
   /* every value reference of the description answers */
   {
     Fmu f = instantiate(version, g_has_cs, g_token);
@@ -537,11 +548,13 @@ int main(int argc, char** argv) {
     for (int i = 0; i < g_nvars; ++i) {
       if (!g_vars[i].is_real) continue;
       double v;
-      if (get_reals(&f, &g_vars[i].vr, 1, &v) != 0) ++bad_vr;
-      else if (g_vars[i].has_start && strcmp(g_vars[i].causality, "local") && v != g_vars[i].start) ++bad_vr;
+      if (get_reals(&f, &g_vars[i].vr, 1, &v) != 0)
+        ++bad_vr;
+      else if (g_vars[i].has_start && strcmp(g_vars[i].causality, "local") && v != g_vars[i].start)
+        ++bad_vr;
     }
-    check(bad_vr == 0, "every Float64 variable answers GetReal, with its start value where it has one (%d wrong)",
-          bad_vr);
+    check(bad_vr == 0,
+          "every Float64 variable answers GetReal, with its start value where it has one (%d wrong)", bad_vr);
     free_instance(&f);
   }
   const double h = g_rows[(size_t)g_ncols] - g_rows[0];
@@ -549,7 +562,8 @@ int main(int argc, char** argv) {
   double* ref = __libc_malloc((size_t)nsteps * (size_t)g_nout * sizeof(double));
   for (int k = 0; k < nsteps; ++k)
     for (int o = 0; o < g_nout; ++o)
-      ref[(size_t)k * (size_t)g_nout + (size_t)o] = g_rows[(size_t)k * (size_t)g_ncols + (size_t)g_out_col[o]];
+      ref[(size_t)k * (size_t)g_nout + (size_t)o] =
+          g_rows[(size_t)k * (size_t)g_ncols + (size_t)g_out_col[o]];
   if (g_has_cs) {
     double* out = __libc_malloc((size_t)nsteps * (size_t)g_nout * sizeof(double));
     long allocs = 0;
@@ -561,8 +575,10 @@ int main(int argc, char** argv) {
       const double d = fabs(out[k] - ref[k]);
       if (d > worst) worst = d;
     }
-    check(differ == 0, "Co-Simulation reproduces the native run bit for bit: %d outputs x %d steps of %g s, "
-          "%d values differ (largest difference %.3g)", g_nout, nsteps, h, differ, worst);
+    check(differ == 0,
+          "Co-Simulation reproduces the native run bit for bit: %d outputs x %d steps of %g s, "
+          "%d values differ (largest difference %.3g)",
+          g_nout, nsteps, h, differ, worst);
     check(allocs == 0, "no allocation in %d DoStep calls (%ld counted)", nsteps, allocs);
     state_checks(version, h);
     __libc_free(out);

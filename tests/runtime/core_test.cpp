@@ -284,3 +284,12 @@ TEST(Registry, EveryKindHasASchemaWithDescribedKeys) {
 
 }  // namespace
 }  // namespace vmsim
+
+TEST(Names, EditDistanceCountsASwapOfNeighboursAsOne) {
+  EXPECT_EQ(vmsim::edit_distance("rnu", "run"), 1u);  // not 2, as Levenshtein counts it
+  EXPECT_EQ(vmsim::edit_distance("rnu", "fmu"), 2u);
+  EXPECT_EQ(vmsim::edit_distance("", "abc"), 3u);
+  EXPECT_EQ(vmsim::edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(vmsim::edit_distance("ca", "abc"), 3u);  // optimal string alignment: no edit of a swapped pair
+  EXPECT_EQ(vmsim::did_you_mean("rnu", {"fmu", "run", "validate"}), " (did you mean 'run'?)");
+}

@@ -50,20 +50,21 @@ typedef void (*fmi3LogMessageCallback)(fmi3InstanceEnvironment, fmi3Status statu
 typedef void (*fmi3IntermediateUpdateCallback)(fmi3InstanceEnvironment, fmi3Float64 intermediateUpdateTime,
                                                fmi3Boolean intermediateVariableSetRequested,
                                                fmi3Boolean intermediateVariableGetAllowed,
-                                               fmi3Boolean intermediateStepFinished, fmi3Boolean canReturnEarly,
-                                               fmi3Boolean* earlyReturnRequested, fmi3Float64* earlyReturnTime);
+                                               fmi3Boolean intermediateStepFinished,
+                                               fmi3Boolean canReturnEarly, fmi3Boolean* earlyReturnRequested,
+                                               fmi3Float64* earlyReturnTime);
 typedef void (*fmi3ClockUpdateCallback)(fmi3InstanceEnvironment);
 typedef void (*fmi3LockPreemptionCallback)(void);
 typedef void (*fmi3UnlockPreemptionCallback)(void);
 
-#define VMSIM_FMI3_GETSET(X, T)                                                                              \
-  X(fmi3Status, fmi3Get##T, (fmi3Instance, const fmi3ValueReference[], size_t, fmi3##T[], size_t))          \
+#define VMSIM_FMI3_GETSET(X, T)                                                                    \
+  X(fmi3Status, fmi3Get##T, (fmi3Instance, const fmi3ValueReference[], size_t, fmi3##T[], size_t)) \
   X(fmi3Status, fmi3Set##T, (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3##T[], size_t))
 
 /* Every function of the FMI 3.0 API: an FMU exports all of them, whatever interfaces it supports. */
 #define VMSIM_FMI3_FUNCTIONS(X)                                                                              \
   X(const char*, fmi3GetVersion, (void))                                                                     \
-  X(fmi3Status, fmi3SetDebugLogging, (fmi3Instance, fmi3Boolean, size_t, const fmi3String[]))              \
+  X(fmi3Status, fmi3SetDebugLogging, (fmi3Instance, fmi3Boolean, size_t, const fmi3String[]))                \
   X(fmi3Instance, fmi3InstantiateModelExchange,                                                              \
     (fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3InstanceEnvironment,                  \
      fmi3LogMessageCallback))                                                                                \
@@ -95,11 +96,11 @@ typedef void (*fmi3UnlockPreemptionCallback)(void);
   VMSIM_FMI3_GETSET(X, Boolean)                                                                              \
   VMSIM_FMI3_GETSET(X, String)                                                                               \
   X(fmi3Status, fmi3GetBinary,                                                                               \
-    (fmi3Instance, const fmi3ValueReference[], size_t, size_t[], fmi3Binary[], size_t))                     \
+    (fmi3Instance, const fmi3ValueReference[], size_t, size_t[], fmi3Binary[], size_t))                      \
   X(fmi3Status, fmi3SetBinary,                                                                               \
-    (fmi3Instance, const fmi3ValueReference[], size_t, const size_t[], const fmi3Binary[], size_t))         \
-  X(fmi3Status, fmi3GetClock, (fmi3Instance, const fmi3ValueReference[], size_t, fmi3Clock[]))              \
-  X(fmi3Status, fmi3SetClock, (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Clock[]))        \
+    (fmi3Instance, const fmi3ValueReference[], size_t, const size_t[], const fmi3Binary[], size_t))          \
+  X(fmi3Status, fmi3GetClock, (fmi3Instance, const fmi3ValueReference[], size_t, fmi3Clock[]))               \
+  X(fmi3Status, fmi3SetClock, (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Clock[]))         \
   X(fmi3Status, fmi3GetNumberOfVariableDependencies, (fmi3Instance, fmi3ValueReference, size_t*))            \
   X(fmi3Status, fmi3GetVariableDependencies,                                                                 \
     (fmi3Instance, fmi3ValueReference, size_t[], fmi3ValueReference[], size_t[], fmi3DependencyKind[],       \
@@ -119,22 +120,23 @@ typedef void (*fmi3UnlockPreemptionCallback)(void);
   X(fmi3Status, fmi3EnterConfigurationMode, (fmi3Instance))                                                  \
   X(fmi3Status, fmi3ExitConfigurationMode, (fmi3Instance))                                                   \
   X(fmi3Status, fmi3GetIntervalDecimal,                                                                      \
-    (fmi3Instance, const fmi3ValueReference[], size_t, fmi3Float64[], fmi3IntervalQualifier[]))             \
+    (fmi3Instance, const fmi3ValueReference[], size_t, fmi3Float64[], fmi3IntervalQualifier[]))              \
   X(fmi3Status, fmi3GetIntervalFraction,                                                                     \
     (fmi3Instance, const fmi3ValueReference[], size_t, fmi3UInt64[], fmi3UInt64[], fmi3IntervalQualifier[])) \
   X(fmi3Status, fmi3GetShiftDecimal, (fmi3Instance, const fmi3ValueReference[], size_t, fmi3Float64[]))      \
   X(fmi3Status, fmi3GetShiftFraction,                                                                        \
-    (fmi3Instance, const fmi3ValueReference[], size_t, fmi3UInt64[], fmi3UInt64[]))                         \
+    (fmi3Instance, const fmi3ValueReference[], size_t, fmi3UInt64[], fmi3UInt64[]))                          \
   X(fmi3Status, fmi3SetIntervalDecimal,                                                                      \
-    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Float64[]))                                \
+    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Float64[]))                                 \
   X(fmi3Status, fmi3SetIntervalFraction,                                                                     \
-    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3UInt64[], const fmi3UInt64[]))             \
-  X(fmi3Status, fmi3SetShiftDecimal, (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Float64[])) \
+    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3UInt64[], const fmi3UInt64[]))              \
+  X(fmi3Status, fmi3SetShiftDecimal,                                                                         \
+    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Float64[]))                                 \
   X(fmi3Status, fmi3SetShiftFraction,                                                                        \
-    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3UInt64[], const fmi3UInt64[]))             \
+    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3UInt64[], const fmi3UInt64[]))              \
   X(fmi3Status, fmi3EvaluateDiscreteStates, (fmi3Instance))                                                  \
   X(fmi3Status, fmi3UpdateDiscreteStates,                                                                    \
-    (fmi3Instance, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*, fmi3Float64*))     \
+    (fmi3Instance, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*, fmi3Float64*))      \
   X(fmi3Status, fmi3EnterContinuousTimeMode, (fmi3Instance))                                                 \
   X(fmi3Status, fmi3CompletedIntegratorStep, (fmi3Instance, fmi3Boolean, fmi3Boolean*, fmi3Boolean*))        \
   X(fmi3Status, fmi3SetTime, (fmi3Instance, fmi3Float64))                                                    \
@@ -147,7 +149,7 @@ typedef void (*fmi3UnlockPreemptionCallback)(void);
   X(fmi3Status, fmi3GetNumberOfContinuousStates, (fmi3Instance, size_t*))                                    \
   X(fmi3Status, fmi3EnterStepMode, (fmi3Instance))                                                           \
   X(fmi3Status, fmi3GetOutputDerivatives,                                                                    \
-    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Int32[], fmi3Float64[], size_t))           \
+    (fmi3Instance, const fmi3ValueReference[], size_t, const fmi3Int32[], fmi3Float64[], size_t))            \
   X(fmi3Status, fmi3DoStep,                                                                                  \
     (fmi3Instance, fmi3Float64, fmi3Float64, fmi3Boolean, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*,          \
      fmi3Float64*))                                                                                          \

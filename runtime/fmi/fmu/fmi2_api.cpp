@@ -28,7 +28,9 @@ struct Instance {
   }
   static void log(void* self, Status s, const char* category, const char* message) {
     auto* in = static_cast<Instance*>(self);
-    if (in->cb.logger) in->cb.logger(in->cb.componentEnvironment, in->name, static_cast<fmi2Status>(s), category, "%s", message);
+    if (in->cb.logger)
+      in->cb.logger(in->cb.componentEnvironment, in->name, static_cast<fmi2Status>(s), category, "%s",
+                    message);
   }
 };
 
@@ -65,7 +67,8 @@ VMSIM_FMI_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, f
   if (!functions || !name) return nullptr;
   const auto& m = vmsim::fmi::fmu_model();
   auto fail = [&](const char* msg) -> fmi2Component {
-    if (functions->logger) functions->logger(functions->componentEnvironment, name, fmi2Error, "logStatusError", "%s", msg);
+    if (functions->logger)
+      functions->logger(functions->componentEnvironment, name, fmi2Error, "logStatusError", "%s", msg);
     return nullptr;
   };
   const std::string token = vmsim::fmi::instantiation_token(m, 2);
@@ -83,8 +86,8 @@ VMSIM_FMI_EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, f
 
 VMSIM_FMI_EXPORT void fmi2FreeInstance(fmi2Component c) { delete inst(c); }
 
-VMSIM_FMI_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean, fmi2Real, fmi2Real start, fmi2Boolean,
-                                                fmi2Real) {
+VMSIM_FMI_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean, fmi2Real, fmi2Real start,
+                                                fmi2Boolean, fmi2Real) {
   return guarded(c, [&](Instance& i) {
     if (i.core.mode() != vmsim::fmi::Mode::kInstantiated)
       return st(i.core.error("fmi2SetupExperiment: only before initialisation"));
@@ -109,13 +112,16 @@ VMSIM_FMI_EXPORT fmi2Status fmi2Reset(fmi2Component c) {
   });
 }
 
-VMSIM_FMI_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) {
+VMSIM_FMI_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                                        fmi2Real v[]) {
   return guarded(c, [&](Instance& i) { return st(i.core.get_float64(vr, n, v)); });
 }
-VMSIM_FMI_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2Real v[]) {
+VMSIM_FMI_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                                        const fmi2Real v[]) {
   return guarded(c, [&](Instance& i) { return st(i.core.set_float64(vr, n, v)); });
 }
-VMSIM_FMI_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Integer v[]) {
+VMSIM_FMI_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                                           fmi2Integer v[]) {
   return guarded(c, [&](Instance& i) {
     for (size_t k = 0; k < n; ++k) {
       std::int64_t x = 0;
@@ -135,17 +141,20 @@ VMSIM_FMI_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueRefer
     return fmi2OK;
   });
 }
-VMSIM_FMI_EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Boolean[]) {
+VMSIM_FMI_EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                                           fmi2Boolean[]) {
   return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi2GetBoolean", vr, n)); });
 }
 VMSIM_FMI_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t n,
                                            const fmi2Boolean[]) {
   return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi2SetBoolean", vr, n)); });
 }
-VMSIM_FMI_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2String[]) {
+VMSIM_FMI_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                                          fmi2String[]) {
   return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi2GetString", vr, n)); });
 }
-VMSIM_FMI_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n, const fmi2String[]) {
+VMSIM_FMI_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t n,
+                                          const fmi2String[]) {
   return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi2SetString", vr, n)); });
 }
 
@@ -160,7 +169,8 @@ VMSIM_FMI_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* s) {
   });
 }
 VMSIM_FMI_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) {
-  return guarded(c, [&](Instance& i) { return st(i.core.set_state(static_cast<const FmuCore::Snapshot*>(s))); });
+  return guarded(c,
+                 [&](Instance& i) { return st(i.core.set_state(static_cast<const FmuCore::Snapshot*>(s))); });
 }
 VMSIM_FMI_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* s) {
   return guarded(c, [&](Instance&) {
@@ -177,9 +187,11 @@ VMSIM_FMI_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUs
     return fmi2OK;
   });
 }
-VMSIM_FMI_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte out[], size_t size) {
+VMSIM_FMI_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte out[],
+                                                  size_t size) {
   return guarded(c, [&](Instance& i) {
-    return st(i.core.serialize(static_cast<const FmuCore::Snapshot*>(s), reinterpret_cast<std::uint8_t*>(out), size));
+    return st(i.core.serialize(static_cast<const FmuCore::Snapshot*>(s), reinterpret_cast<std::uint8_t*>(out),
+                               size));
   });
 }
 VMSIM_FMI_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte in[], size_t size,
@@ -194,8 +206,9 @@ VMSIM_FMI_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2B
 }
 
 VMSIM_FMI_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference unknowns[],
-                                                         size_t nu, const fmi2ValueReference knowns[], size_t nk,
-                                                         const fmi2Real dv_known[], fmi2Real dv_unknown[]) {
+                                                         size_t nu, const fmi2ValueReference knowns[],
+                                                         size_t nk, const fmi2Real dv_known[],
+                                                         fmi2Real dv_unknown[]) {
   return guarded(c, [&](Instance& i) {
     return st(i.core.directional_derivative(unknowns, nu, knowns, nk, dv_known, dv_unknown));
   });
@@ -224,8 +237,8 @@ VMSIM_FMI_EXPORT fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo
 VMSIM_FMI_EXPORT fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
   return guarded(c, [&](Instance& i) { return st(i.core.enter_continuous_mode()); });
 }
-VMSIM_FMI_EXPORT fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean, fmi2Boolean* enter_event,
-                                                        fmi2Boolean* terminate) {
+VMSIM_FMI_EXPORT fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean,
+                                                        fmi2Boolean* enter_event, fmi2Boolean* terminate) {
   return guarded(c, [&](Instance&) {
     *enter_event = fmi2False;
     *terminate = fmi2False;
@@ -262,8 +275,8 @@ VMSIM_FMI_EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const f
     return n == 0 ? fmi2OK : st(i.core.error("fmi2SetRealInputDerivatives: canInterpolateInputs is false"));
   });
 }
-VMSIM_FMI_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t n,
-                                                         const fmi2Integer[], fmi2Real[]) {
+VMSIM_FMI_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[],
+                                                         size_t n, const fmi2Integer[], fmi2Real[]) {
   return guarded(c, [&](Instance& i) {
     return n == 0 ? fmi2OK : st(i.core.error("fmi2GetRealOutputDerivatives: maxOutputDerivativeOrder is 0"));
   });
@@ -272,14 +285,17 @@ VMSIM_FMI_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, 
   return guarded(c, [&](Instance& i) { return st(i.core.do_step(t, h)); });
 }
 VMSIM_FMI_EXPORT fmi2Status fmi2CancelStep(fmi2Component c) {
-  return guarded(c, [&](Instance& i) { return st(i.core.error("fmi2CancelStep: steps never run asynchronously")); });
+  return guarded(
+      c, [&](Instance& i) { return st(i.core.error("fmi2CancelStep: steps never run asynchronously")); });
 }
 VMSIM_FMI_EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind, fmi2Status*) {
-  return guarded(c, [&](Instance& i) { return st(i.core.error("fmi2GetStatus: steps never run asynchronously")); });
+  return guarded(
+      c, [&](Instance& i) { return st(i.core.error("fmi2GetStatus: steps never run asynchronously")); });
 }
 VMSIM_FMI_EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind k, fmi2Real* v) {
   return guarded(c, [&](Instance& i) {
-    if (k != fmi2LastSuccessfulTime) return st(i.core.error("fmi2GetRealStatus: only fmi2LastSuccessfulTime"));
+    if (k != fmi2LastSuccessfulTime)
+      return st(i.core.error("fmi2GetRealStatus: only fmi2LastSuccessfulTime"));
     *v = i.core.time();
     return fmi2OK;
   });

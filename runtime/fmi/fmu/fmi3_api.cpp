@@ -24,7 +24,9 @@ struct Instance {
       : env(e), logger(l), core(vmsim::fmi::fmu_model(), iface, n, &Instance::log, this, logging) {}
   static void log(void* self, Status s, const char* category, const char* message) {
     auto* in = static_cast<Instance*>(self);
-    if (in->logger) in->logger(in->env, static_cast<fmi3Status>(s == Status::kFatal ? Status::kFatal : s), category, message);
+    if (in->logger)
+      in->logger(in->env, static_cast<fmi3Status>(s == Status::kFatal ? Status::kFatal : s), category,
+                 message);
   }
 };
 
@@ -42,8 +44,8 @@ fmi3Status guarded(fmi3Instance c, F&& f) noexcept {
   }
 }
 
-fmi3Instance instantiate(fmi3String name, fmi3String token, fmi3InstanceEnvironment env, fmi3LogMessageCallback log,
-                         vmsim::fmi::Interface iface, bool logging) noexcept {
+fmi3Instance instantiate(fmi3String name, fmi3String token, fmi3InstanceEnvironment env,
+                         fmi3LogMessageCallback log, vmsim::fmi::Interface iface, bool logging) noexcept {
   const char* n = name ? name : "";
   auto fail = [&](const char* msg) -> fmi3Instance {
     if (log) log(env, fmi3Error, "logStatusError", msg);
@@ -69,40 +71,41 @@ VMSIM_FMI_EXPORT fmi3Status fmi3SetDebugLogging(fmi3Instance c, fmi3Boolean on, 
   });
 }
 
-VMSIM_FMI_EXPORT fmi3Instance fmi3InstantiateModelExchange(fmi3String name, fmi3String token, fmi3String, fmi3Boolean,
-                                                           fmi3Boolean logging, fmi3InstanceEnvironment env,
+VMSIM_FMI_EXPORT fmi3Instance fmi3InstantiateModelExchange(fmi3String name, fmi3String token, fmi3String,
+                                                           fmi3Boolean, fmi3Boolean logging,
+                                                           fmi3InstanceEnvironment env,
                                                            fmi3LogMessageCallback log) {
   return instantiate(name, token, env, log, vmsim::fmi::Interface::kModelExchange, logging);
 }
 
-VMSIM_FMI_EXPORT fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3String, fmi3Boolean,
-                                                          fmi3Boolean logging, fmi3Boolean event_mode_used,
-                                                          fmi3Boolean early_return, const fmi3ValueReference[],
-                                                          size_t n_intermediate, fmi3InstanceEnvironment env,
-                                                          fmi3LogMessageCallback log, fmi3IntermediateUpdateCallback) {
+VMSIM_FMI_EXPORT fmi3Instance fmi3InstantiateCoSimulation(
+    fmi3String name, fmi3String token, fmi3String, fmi3Boolean, fmi3Boolean logging,
+    fmi3Boolean event_mode_used, fmi3Boolean early_return, const fmi3ValueReference[], size_t n_intermediate,
+    fmi3InstanceEnvironment env, fmi3LogMessageCallback log, fmi3IntermediateUpdateCallback) {
   if (event_mode_used || early_return || n_intermediate) {
     if (log)
       log(env, fmi3Error, "logStatusError",
-          "fmi3InstantiateCoSimulation: event mode, early return and intermediate variables are not supported "
+          "fmi3InstantiateCoSimulation: event mode, early return and intermediate variables are not "
+          "supported "
           "(hasEventMode, canReturnEarlyAfterIntermediateUpdate are false)");
     return nullptr;
   }
   return instantiate(name, token, env, log, vmsim::fmi::Interface::kCoSimulation, logging);
 }
 
-VMSIM_FMI_EXPORT fmi3Instance fmi3InstantiateScheduledExecution(fmi3String, fmi3String, fmi3String, fmi3Boolean,
-                                                                fmi3Boolean, fmi3InstanceEnvironment env,
-                                                                fmi3LogMessageCallback log, fmi3ClockUpdateCallback,
-                                                                fmi3LockPreemptionCallback,
-                                                                fmi3UnlockPreemptionCallback) {
-  if (log) log(env, fmi3Error, "logStatusError", "fmi3InstantiateScheduledExecution: not supported by this FMU");
+VMSIM_FMI_EXPORT fmi3Instance fmi3InstantiateScheduledExecution(
+    fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3InstanceEnvironment env,
+    fmi3LogMessageCallback log, fmi3ClockUpdateCallback, fmi3LockPreemptionCallback,
+    fmi3UnlockPreemptionCallback) {
+  if (log)
+    log(env, fmi3Error, "logStatusError", "fmi3InstantiateScheduledExecution: not supported by this FMU");
   return nullptr;
 }
 
 VMSIM_FMI_EXPORT void fmi3FreeInstance(fmi3Instance c) { delete inst(c); }
 
-VMSIM_FMI_EXPORT fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean, fmi3Float64, fmi3Float64 start,
-                                                        fmi3Boolean, fmi3Float64) {
+VMSIM_FMI_EXPORT fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean, fmi3Float64,
+                                                        fmi3Float64 start, fmi3Boolean, fmi3Float64) {
   return guarded(c, [&](Instance& i) { return st(i.core.enter_initialization(start)); });
 }
 VMSIM_FMI_EXPORT fmi3Status fmi3ExitInitializationMode(fmi3Instance c) {
@@ -118,8 +121,8 @@ VMSIM_FMI_EXPORT fmi3Status fmi3Reset(fmi3Instance c) {
   return guarded(c, [&](Instance& i) { return st(i.core.reset()); });
 }
 
-VMSIM_FMI_EXPORT fmi3Status fmi3GetFloat64(fmi3Instance c, const fmi3ValueReference vr[], size_t n, fmi3Float64 v[],
-                                           size_t nv) {
+VMSIM_FMI_EXPORT fmi3Status fmi3GetFloat64(fmi3Instance c, const fmi3ValueReference vr[], size_t n,
+                                           fmi3Float64 v[], size_t nv) {
   return guarded(c, [&](Instance& i) {
     if (nv != n) return st(i.core.error("fmi3GetFloat64: %zu values for %zu scalar variables", nv, n));
     return st(i.core.get_float64(vr, n, v));
@@ -132,29 +135,29 @@ VMSIM_FMI_EXPORT fmi3Status fmi3SetFloat64(fmi3Instance c, const fmi3ValueRefere
     return st(i.core.set_float64(vr, n, v));
   });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3GetInt64(fmi3Instance c, const fmi3ValueReference vr[], size_t n, fmi3Int64 v[],
-                                         size_t nv) {
+VMSIM_FMI_EXPORT fmi3Status fmi3GetInt64(fmi3Instance c, const fmi3ValueReference vr[], size_t n,
+                                         fmi3Int64 v[], size_t nv) {
   return guarded(c, [&](Instance& i) {
     if (nv != n) return st(i.core.error("fmi3GetInt64: %zu values for %zu variables", nv, n));
     return st(i.core.get_int(vr, n, v));
   });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3SetInt64(fmi3Instance c, const fmi3ValueReference vr[], size_t n, const fmi3Int64 v[],
-                                         size_t nv) {
+VMSIM_FMI_EXPORT fmi3Status fmi3SetInt64(fmi3Instance c, const fmi3ValueReference vr[], size_t n,
+                                         const fmi3Int64 v[], size_t nv) {
   return guarded(c, [&](Instance& i) {
     if (nv != n) return st(i.core.error("fmi3SetInt64: %zu values for %zu variables", nv, n));
     return st(i.core.set_int(vr, n, v));
   });
 }
 
-#define VMSIM_NO_TYPE(T)                                                                                         \
-  VMSIM_FMI_EXPORT fmi3Status fmi3Get##T(fmi3Instance c, const fmi3ValueReference vr[], size_t n, fmi3##T[],      \
-                                         size_t) {                                                               \
-    return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi3Get" #T, vr, n)); });        \
-  }                                                                                                              \
-  VMSIM_FMI_EXPORT fmi3Status fmi3Set##T(fmi3Instance c, const fmi3ValueReference vr[], size_t n, const fmi3##T[], \
-                                         size_t) {                                                               \
-    return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi3Set" #T, vr, n)); });        \
+#define VMSIM_NO_TYPE(T)                                                                                     \
+  VMSIM_FMI_EXPORT fmi3Status fmi3Get##T(fmi3Instance c, const fmi3ValueReference vr[], size_t n, fmi3##T[], \
+                                         size_t) {                                                           \
+    return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi3Get" #T, vr, n)); });    \
+  }                                                                                                          \
+  VMSIM_FMI_EXPORT fmi3Status fmi3Set##T(fmi3Instance c, const fmi3ValueReference vr[], size_t n,            \
+                                         const fmi3##T[], size_t) {                                          \
+    return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi3Set" #T, vr, n)); });    \
   }
 VMSIM_NO_TYPE(Float32)
 VMSIM_NO_TYPE(Int8)
@@ -172,14 +175,16 @@ VMSIM_FMI_EXPORT fmi3Status fmi3GetBinary(fmi3Instance c, const fmi3ValueReferen
                                           fmi3Binary[], size_t) {
   return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi3GetBinary", vr, n)); });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3SetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t n, const size_t[],
-                                          const fmi3Binary[], size_t) {
+VMSIM_FMI_EXPORT fmi3Status fmi3SetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t n,
+                                          const size_t[], const fmi3Binary[], size_t) {
   return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi3SetBinary", vr, n)); });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3GetClock(fmi3Instance c, const fmi3ValueReference vr[], size_t n, fmi3Clock[]) {
+VMSIM_FMI_EXPORT fmi3Status fmi3GetClock(fmi3Instance c, const fmi3ValueReference vr[], size_t n,
+                                         fmi3Clock[]) {
   return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi3GetClock", vr, n)); });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3SetClock(fmi3Instance c, const fmi3ValueReference vr[], size_t n, const fmi3Clock[]) {
+VMSIM_FMI_EXPORT fmi3Status fmi3SetClock(fmi3Instance c, const fmi3ValueReference vr[], size_t n,
+                                         const fmi3Clock[]) {
   return guarded(c, [&](Instance& i) { return st(i.core.no_variables_of_type("fmi3SetClock", vr, n)); });
 }
 
@@ -189,7 +194,8 @@ VMSIM_FMI_EXPORT fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance c, 
   });
 }
 VMSIM_FMI_EXPORT fmi3Status fmi3GetVariableDependencies(fmi3Instance c, fmi3ValueReference, size_t[],
-                                                        fmi3ValueReference[], size_t[], fmi3DependencyKind[], size_t) {
+                                                        fmi3ValueReference[], size_t[], fmi3DependencyKind[],
+                                                        size_t) {
   return guarded(c, [&](Instance& i) {
     return st(i.core.error("fmi3GetVariableDependencies: providesPerElementDependencies is false"));
   });
@@ -204,7 +210,8 @@ VMSIM_FMI_EXPORT fmi3Status fmi3GetFMUState(fmi3Instance c, fmi3FMUState* s) {
   });
 }
 VMSIM_FMI_EXPORT fmi3Status fmi3SetFMUState(fmi3Instance c, fmi3FMUState s) {
-  return guarded(c, [&](Instance& i) { return st(i.core.set_state(static_cast<const FmuCore::Snapshot*>(s))); });
+  return guarded(c,
+                 [&](Instance& i) { return st(i.core.set_state(static_cast<const FmuCore::Snapshot*>(s))); });
 }
 VMSIM_FMI_EXPORT fmi3Status fmi3FreeFMUState(fmi3Instance c, fmi3FMUState* s) {
   return guarded(c, [&](Instance&) {
@@ -221,12 +228,14 @@ VMSIM_FMI_EXPORT fmi3Status fmi3SerializedFMUStateSize(fmi3Instance c, fmi3FMUSt
     return fmi3OK;
   });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3SerializeFMUState(fmi3Instance c, fmi3FMUState s, fmi3Byte out[], size_t size) {
+VMSIM_FMI_EXPORT fmi3Status fmi3SerializeFMUState(fmi3Instance c, fmi3FMUState s, fmi3Byte out[],
+                                                  size_t size) {
   return guarded(c, [&](Instance& i) {
     return st(i.core.serialize(static_cast<const FmuCore::Snapshot*>(s), out, size));
   });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance c, const fmi3Byte in[], size_t size, fmi3FMUState* s) {
+VMSIM_FMI_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance c, const fmi3Byte in[], size_t size,
+                                                    fmi3FMUState* s) {
   return guarded(c, [&](Instance& i) {
     FmuCore::Snapshot* snap = i.core.deserialize(in, size);
     if (!snap) return fmi3Error;
@@ -236,21 +245,22 @@ VMSIM_FMI_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance c, const fmi3By
   });
 }
 
-VMSIM_FMI_EXPORT fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const fmi3ValueReference unknowns[], size_t nu,
-                                                         const fmi3ValueReference knowns[], size_t nk,
-                                                         const fmi3Float64 seed[], size_t ns,
+VMSIM_FMI_EXPORT fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const fmi3ValueReference unknowns[],
+                                                         size_t nu, const fmi3ValueReference knowns[],
+                                                         size_t nk, const fmi3Float64 seed[], size_t ns,
                                                          fmi3Float64 sensitivity[], size_t nsens) {
   return guarded(c, [&](Instance& i) {
     if (ns != nk || nsens != nu)
-      return st(i.core.error("fmi3GetDirectionalDerivative: %zu seeds for %zu knowns, %zu sensitivities for %zu "
-                             "unknowns",
-                             ns, nk, nsens, nu));
+      return st(
+          i.core.error("fmi3GetDirectionalDerivative: %zu seeds for %zu knowns, %zu sensitivities for %zu "
+                       "unknowns",
+                       ns, nk, nsens, nu));
     return st(i.core.directional_derivative(unknowns, nu, knowns, nk, seed, sensitivity));
   });
 }
 VMSIM_FMI_EXPORT fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference[], size_t,
-                                                     const fmi3ValueReference[], size_t, const fmi3Float64[], size_t,
-                                                     fmi3Float64[], size_t) {
+                                                     const fmi3ValueReference[], size_t, const fmi3Float64[],
+                                                     size_t, fmi3Float64[], size_t) {
   return guarded(c, [&](Instance& i) {
     return st(i.core.error("fmi3GetAdjointDerivative: providesAdjointDerivatives is false"));
   });
@@ -263,8 +273,8 @@ VMSIM_FMI_EXPORT fmi3Status fmi3ExitConfigurationMode(fmi3Instance c) {
   return guarded(c, [&](Instance& i) { return st(i.core.exit_configuration()); });
 }
 
-#define VMSIM_NO_CLOCKS(name, ...)                                                                 \
-  VMSIM_FMI_EXPORT fmi3Status name(fmi3Instance c, const fmi3ValueReference[], size_t, __VA_ARGS__) { \
+#define VMSIM_NO_CLOCKS(name, ...)                                                                     \
+  VMSIM_FMI_EXPORT fmi3Status name(fmi3Instance c, const fmi3ValueReference[], size_t, __VA_ARGS__) {  \
     return guarded(c, [&](Instance& i) { return st(i.core.error(#name ": the FMU has no clocks")); }); \
   }
 VMSIM_NO_CLOCKS(fmi3GetIntervalDecimal, fmi3Float64[], fmi3IntervalQualifier[])
@@ -280,9 +290,10 @@ VMSIM_NO_CLOCKS(fmi3SetShiftFraction, const fmi3UInt64[], const fmi3UInt64[])
 VMSIM_FMI_EXPORT fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance c) {
   return guarded(c, [&](Instance&) { return fmi3OK; });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance c, fmi3Boolean* need_update, fmi3Boolean* terminate,
-                                                     fmi3Boolean* nominals_changed, fmi3Boolean* values_changed,
-                                                     fmi3Boolean* next_defined, fmi3Float64* next_time) {
+VMSIM_FMI_EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance c, fmi3Boolean* need_update,
+                                                     fmi3Boolean* terminate, fmi3Boolean* nominals_changed,
+                                                     fmi3Boolean* values_changed, fmi3Boolean* next_defined,
+                                                     fmi3Float64* next_time) {
   return guarded(c, [&](Instance& i) {
     bool defined = false;
     double next = 0.0;
@@ -349,8 +360,8 @@ VMSIM_FMI_EXPORT fmi3Status fmi3GetOutputDerivatives(fmi3Instance c, const fmi3V
   });
 }
 VMSIM_FMI_EXPORT fmi3Status fmi3DoStep(fmi3Instance c, fmi3Float64 t, fmi3Float64 h, fmi3Boolean,
-                                       fmi3Boolean* event_needed, fmi3Boolean* terminate, fmi3Boolean* early_return,
-                                       fmi3Float64* last_successful) {
+                                       fmi3Boolean* event_needed, fmi3Boolean* terminate,
+                                       fmi3Boolean* early_return, fmi3Float64* last_successful) {
   return guarded(c, [&](Instance& i) {
     const Status s = i.core.do_step(t, h);
     if (event_needed) *event_needed = false;

@@ -43,9 +43,9 @@ struct FmuCore::Snapshot {
   Data data;
 };
 
-FmuCore::FmuCore(const gen::ModelInfo& m, Interface iface, const char* instance_name, LogFn log, void* log_self,
-                 bool logging_on)
-    : m_(&m), iface_(iface), log_(log), log_self_(log_self), logging_on_(logging_on) {
+FmuCore::FmuCore(const gen::ModelInfo& m, Interface iface, const char* instance_name, LogFn log_fn,
+                 void* log_self, bool logging_on)
+    : m_(&m), iface_(iface), log_(log_fn), log_self_(log_self), logging_on_(logging_on) {
   std::snprintf(name_, sizeof name_, "%s", instance_name ? instance_name : "");
   const auto n = static_cast<std::size_t>(m.num_states);
   d_.x.assign(n, 0.0);
@@ -141,7 +141,8 @@ Status FmuCore::exit_configuration() noexcept {
 
 Status FmuCore::enter_initialization(double start_time_s) noexcept {
   if (Status s = check_mode("EnterInitializationMode", {Mode::kInstantiated}); s != Status::kOk) return s;
-  if (!std::isfinite(start_time_s)) return error("EnterInitializationMode: start time %g is not finite", start_time_s);
+  if (!std::isfinite(start_time_s))
+    return error("EnterInitializationMode: start time %g is not finite", start_time_s);
   d_.t = start_time_s;
   d_.mode = Mode::kInitialization;
   d_.params_dirty = true;
@@ -162,7 +163,8 @@ Status FmuCore::exit_initialization() noexcept {
       integrator_ = std::make_unique<Integrator>(*parse_method(kSolverNames[solver_ - 1]), m_->num_states);
     } catch (...) {
       d_.mode = Mode::kFailed;
-      return error("ExitInitializationMode: out of memory creating the %s integrator", kSolverNames[solver_ - 1]);
+      return error("ExitInitializationMode: out of memory creating the %s integrator",
+                   kSolverNames[solver_ - 1]);
     }
   }
   d_.mode = iface_ == Interface::kCoSimulation ? Mode::kStep : Mode::kEvent;
@@ -171,7 +173,8 @@ Status FmuCore::exit_initialization() noexcept {
 }
 
 Status FmuCore::enter_event_mode() noexcept {
-  if (Status s = check_mode("EnterEventMode", {Mode::kContinuous, Mode::kEvent, Mode::kStep}); s != Status::kOk)
+  if (Status s = check_mode("EnterEventMode", {Mode::kContinuous, Mode::kEvent, Mode::kStep});
+      s != Status::kOk)
     return s;
   d_.mode = Mode::kEvent;
   return Status::kOk;
@@ -190,7 +193,8 @@ Status FmuCore::enter_step_mode() noexcept {
 }
 
 Status FmuCore::terminate() noexcept {
-  if (Status s = check_mode("Terminate", {Mode::kStep, Mode::kEvent, Mode::kContinuous}); s != Status::kOk) return s;
+  if (Status s = check_mode("Terminate", {Mode::kStep, Mode::kEvent, Mode::kContinuous}); s != Status::kOk)
+    return s;
   d_.mode = Mode::kTerminated;
   return Status::kOk;
 }
@@ -279,19 +283,23 @@ Status FmuCore::set_one(std::uint32_t vr, double v) noexcept {
       return Status::kOk;
     case kVrInput:
       if (i >= static_cast<std::uint32_t>(m_->num_inputs)) break;
-      if (d_.mode == Mode::kTerminated) return error("SetReal: input %s: the instance is terminated", m_->inputs[i].name);
+      if (d_.mode == Mode::kTerminated)
+        return error("SetReal: input %s: the instance is terminated", m_->inputs[i].name);
       d_.u[i] = v;
       outputs_valid_ = false;
       return Status::kOk;
     case kVrParam: {
       if (i >= static_cast<std::uint32_t>(m_->num_params)) break;
       const gen::ParamInfo& pi = m_->params[i];
-      if (d_.mode == Mode::kTerminated) return error("SetReal: parameter %s: the instance is terminated", pi.name);
+      if (d_.mode == Mode::kTerminated)
+        return error("SetReal: parameter %s: the instance is terminated", pi.name);
       if (d_.mode == Mode::kContinuous)
-        return error("SetReal: parameter %s is tunable in event mode only, not in continuous-time mode", pi.name);
+        return error("SetReal: parameter %s is tunable in event mode only, not in continuous-time mode",
+                     pi.name);
       if (!pi.admits(v))
-        return error("SetReal: parameter %s = %.17g %s is outside its range %c%.17g, %.17g%c %s", pi.name, v, pi.unit,
-                     pi.min_exclusive ? '(' : '[', pi.min_value, pi.max_value, pi.max_exclusive ? ')' : ']', pi.unit);
+        return error("SetReal: parameter %s = %.17g %s is outside its range %c%.17g, %.17g%c %s", pi.name, v,
+                     pi.unit, pi.min_exclusive ? '(' : '[', pi.min_value, pi.max_value,
+                     pi.max_exclusive ? ')' : ']', pi.unit);
       d_.p[i] = v;
       d_.params_dirty = true;
       outputs_valid_ = false;
@@ -307,7 +315,8 @@ Status FmuCore::set_one(std::uint32_t vr, double v) noexcept {
         return Status::kOk;
       }
       if (vr == kVrTime) return error("SetReal: time is not settable (use SetTime or DoStep)");
-      if (kind == kVrOutput || kind == kVrDerivative) return error("SetReal: value reference %u is not settable", vr);
+      if (kind == kVrOutput || kind == kVrDerivative)
+        return error("SetReal: value reference %u is not settable", vr);
       break;
   }
   return error("SetFloat64/SetReal: no Float64 variable has value reference %u (model %s)", vr, m_->name);
@@ -337,8 +346,9 @@ Status FmuCore::set_int(const std::uint32_t* vr, std::size_t n, const std::int64
       return error("SetInteger: solver is structural: set it before initialisation (now in %s mode)",
                    mode_name(d_.mode));
     if (v[k] < 1 || v[k] > kNumSolvers)
-      return error("SetInteger: solver = %lld is not one of 1..%d (euler, heun, rk3, rk4, dopri5, rosenbrock)",
-                   static_cast<long long>(v[k]), kNumSolvers);
+      return error(
+          "SetInteger: solver = %lld is not one of 1..%d (euler, heun, rk3, rk4, dopri5, rosenbrock)",
+          static_cast<long long>(v[k]), kNumSolvers);
     solver_ = static_cast<int>(v[k]);
   }
   return Status::kOk;
@@ -363,15 +373,16 @@ Status FmuCore::do_step(double t_s, double h_s) noexcept {
     // as many equal sub-steps as needed for steps of at most the structural step
     double q = h_s / solver_step_s_;
     auto k = static_cast<long long>(std::llround(q));
-    if (k < 1 || std::abs(q - static_cast<double>(k)) > 1e-9 * q) k = static_cast<long long>(std::ceil(q - 1e-9));
+    if (k < 1 || std::abs(q - static_cast<double>(k)) > 1e-9 * q)
+      k = static_cast<long long>(std::ceil(q - 1e-9));
     if (k < 1) k = 1;
     const double h = h_s / static_cast<double>(k);
     for (long long j = 0; j < k; ++j) integrator_->step(*this, t_s + static_cast<double>(j) * h, h, x);
     for (int i = 0; i < m_->num_states; ++i) {
       if (!std::isfinite(x[i])) {
         d_.mode = Mode::kFailed;
-        return error("DoStep: state %s [%s] turned %g in the step from t = %.9g s by %g s (%s)", m_->states[i].name,
-                     m_->states[i].unit, x[i], t_s, h_s, kSolverNames[solver_ - 1]);
+        return error("DoStep: state %s [%s] turned %g in the step from t = %.9g s by %g s (%s)",
+                     m_->states[i].name, m_->states[i].unit, x[i], t_s, h_s, kSolverNames[solver_ - 1]);
       }
     }
   } else {
@@ -419,7 +430,8 @@ Status FmuCore::get_continuous_states(double* x, std::size_t n) noexcept {
 
 Status FmuCore::get_derivatives(double* dx, std::size_t n) noexcept {
   if (n != num_continuous_states())
-    return error("GetDerivatives: %zu derivatives asked for, the model has %zu states", n, num_continuous_states());
+    return error("GetDerivatives: %zu derivatives asked for, the model has %zu states", n,
+                 num_continuous_states());
   if (n == 0) return Status::kOk;
   refresh();
   m_->derivatives(d_.t, d_.x.data(), d_.u.data(), d_.p.data(), dx);
@@ -428,7 +440,8 @@ Status FmuCore::get_derivatives(double* dx, std::size_t n) noexcept {
 
 Status FmuCore::get_nominals(double* v, std::size_t n) noexcept {
   if (n != num_continuous_states())
-    return error("GetNominalsOfContinuousStates: %zu asked for, the model has %zu states", n, num_continuous_states());
+    return error("GetNominalsOfContinuousStates: %zu asked for, the model has %zu states", n,
+                 num_continuous_states());
   for (std::size_t i = 0; i < n; ++i) v[i] = 1.0;
   return Status::kOk;
 }
@@ -439,7 +452,8 @@ Status FmuCore::get_event_indicators(double*, std::size_t n) noexcept {
 }
 
 Status FmuCore::update_discrete_states(bool* next_time_defined, double* next_time_s) noexcept {
-  if (Status s = check_mode("NewDiscreteStates/UpdateDiscreteStates", {Mode::kEvent}); s != Status::kOk) return s;
+  if (Status s = check_mode("NewDiscreteStates/UpdateDiscreteStates", {Mode::kEvent}); s != Status::kOk)
+    return s;
   refresh();
   *next_time_defined = false;
   *next_time_s = 0.0;

@@ -15,7 +15,16 @@ namespace vmsim::fmi {
 
 enum class Status { kOk, kWarning, kDiscard, kError, kFatal };
 enum class Interface { kModelExchange, kCoSimulation };
-enum class Mode { kInstantiated, kConfiguration, kInitialization, kStep, kEvent, kContinuous, kTerminated, kFailed };
+enum class Mode {
+  kInstantiated,
+  kConfiguration,
+  kInitialization,
+  kStep,
+  kEvent,
+  kContinuous,
+  kTerminated,
+  kFailed
+};
 
 /// The importer's logger: status, category ("logStatusError", "logStatusWarning", "logAll"), message.
 using LogFn = void (*)(void* self, Status status, const char* category, const char* message);
@@ -25,7 +34,7 @@ const gen::ModelInfo& fmu_model() noexcept;
 
 class FmuCore final : public OdeRhs {
  public:
-  FmuCore(const gen::ModelInfo& m, Interface iface, const char* instance_name, LogFn log, void* log_self,
+  FmuCore(const gen::ModelInfo& m, Interface iface, const char* instance_name, LogFn log_fn, void* log_self,
           bool logging_on);
   FmuCore(const FmuCore&) = delete;
   FmuCore& operator=(const FmuCore&) = delete;
@@ -34,7 +43,7 @@ class FmuCore final : public OdeRhs {
   Interface interface_type() const noexcept { return iface_; }
   Mode mode() const noexcept { return mode_; }
   bool continuous() const noexcept { return m_->kind == gen::ModelKind::kContinuous; }
-  double time() const noexcept { return t_; }
+  double time() const noexcept { return d_.t; }
   void set_logging(bool on) noexcept { logging_on_ = on; }
 
   // ---- life cycle
@@ -113,7 +122,8 @@ class FmuCore final : public OdeRhs {
   };
   Status check_mode(const char* function, std::initializer_list<Mode> allowed) noexcept;
   bool before_initialized() const noexcept {
-    return d_.mode == Mode::kInstantiated || d_.mode == Mode::kConfiguration || d_.mode == Mode::kInitialization;
+    return d_.mode == Mode::kInstantiated || d_.mode == Mode::kConfiguration ||
+           d_.mode == Mode::kInitialization;
   }
   void refresh() noexcept;  // derived parameters, and the initial states while not yet initialised
   void compute_outputs() noexcept;

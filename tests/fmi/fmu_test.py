@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+"""One exported FMU checked from outside vmsim (tests/fmi/CMakeLists.txt):
+1. `vmsim fmu export MODEL --fmi V` writes the FMU, with the zip layout of the standard;
+2. its modelDescription.xml validates against the standard's XSD (xmllint, tests/fmi/schema/);
+3. its binary exports exactly the functions of the standard's C interface (44 for FMI 2.0 with
+   both interfaces, 75 for FMI 3.0) and nothing else;
+4. where tests/fmi/native_MODEL.yaml exists: the test importer fmu_master steps the FMU against
+   that native vmsim run's log (Co-Simulation bit for bit, state get/set and serialisation, no
+   allocation in DoStep, Model Exchange within 1e-8).
+"""
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+
+import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, fail  # noqa: E402
+
+# The functions an FMU exports, as the standard names them (FMI 2.0 sections 2.1, 3.2, 4.2; FMI 3.0
+# section 2.3): 44 for FMI 2.0 with both interfaces, 75 for FMI 3.0.
+FMI2 = ("GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment "
+        "EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean GetString "
+        "SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize "
+        "SerializeFMUstate DeSerializeFMUstate GetDirectionalDerivative "
+        # Model Exchange
+        "EnterEventMode NewDiscreteStates EnterContinuousTimeMode CompletedIntegratorStep SetTime "
+        "SetContinuousStates GetDerivatives GetEventIndicators GetContinuousStates GetNominalsOfContinuousStates "
+        # Co-Simulation
+        "SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus "
+        "GetIntegerStatus GetBooleanStatus GetStringStatus").split()
+_T3 = "Float32 Float64 Int8 UInt8 Int16 UInt16 Int32 UInt32 Int64 UInt64 Boolean String Binary Clock".split()
+FMI3 = ("GetVersion SetDebugLogging InstantiateModelExchange InstantiateCoSimulation "
+        "InstantiateScheduledExecution FreeInstance EnterInitializationMode ExitInitializationMode EnterEventMode "
+        "Terminate Reset GetNumberOfVariableDependencies GetVariableDependencies GetFMUState SetFMUState "
+        "FreeFMUState SerializedFMUStateSize SerializeFMUState DeserializeFMUState GetDirectionalDerivative "
+        "GetAdjointDerivative EnterConfigurationMode ExitConfigurationMode GetIntervalDecimal "
+        "GetIntervalFraction GetShiftDecimal GetShiftFraction SetIntervalDecimal SetIntervalFraction "
+        "SetShiftDecimal SetShiftFraction EvaluateDiscreteStates UpdateDiscreteStates "
+        # Model Exchange
+        "EnterContinuousTimeMode CompletedIntegratorStep SetTime SetContinuousStates "
+        "GetContinuousStateDerivatives GetEventIndicators GetContinuousStates GetNominalsOfContinuousStates "
+        "GetNumberOfEventIndicators GetNumberOfContinuousStates "
+        # Co-Simulation and Scheduled Execution
+        "EnterStepMode GetOutputDerivatives DoStep ActivateModelPartition").split() + \
+    [f"{w}{t}" for w in ("Get", "Set") for t in _T3]
+REQUIRED = {2: {"fmi2" + f for f in FMI2}, 3: {"fmi3" + f for f in FMI3}}
+REQUIRED_COUNT = {2: 44, 3: 75}
+
+
+def run(cmd, **kw):
+    p = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if p.returncode != 0:
+        fail(f"{' '.join(cmd)} exited {p.returncode}:\n{p.stdout}{p.stderr}")
+    return p
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--vmsim", required=True)
+    ap.add_argument("--master", required=True)
+    ap.add_argument("--model", required=True)
+    ap.add_argument("--fmi", type=int, choices=(2, 3), required=True)
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--work", required=True)
+    a = ap.parse_args()
+    v, m = a.fmi, a.model
+    shutil.rmtree(a.work, ignore_errors=True)
+    os.makedirs(a.work)
+    fmu = os.path.join(a.work, f"{m}.fmu")
+
+    run([a.vmsim, "fmu", "export", m, "--fmi", str(v), "-o", fmu])
+    check(os.path.isfile(fmu) and not os.path.exists(fmu + ".part"), f"vmsim fmu export wrote {fmu}")
+    with zipfile.ZipFile(fmu) as z:
+        names = set(z.namelist())
+        z.extractall(os.path.join(a.work, "fmu"))
+    d = os.path.join(a.work, "fmu")
+    platform = "linux64" if v == 2 else "x86_64-linux"
+    binary = f"binaries/{platform}/{m}.so"
+    for want in ("modelDescription.xml", binary, "documentation/index.html", "sources/CMakeLists.txt",
+                 f"sources/generated/{m}/{m}.cpp"):
+        check(want in names, f"the FMU holds {want}")
+    if v == 3:
+        check("sources/buildDescription.xml" in names, "the FMU holds sources/buildDescription.xml")
+
+    xsd = os.path.join(a.source, "tests", "fmi", "schema", f"{v}.0", f"fmi{v}ModelDescription.xsd")
+    p = subprocess.run(["xmllint", "--noout", "--schema", xsd, os.path.join(d, "modelDescription.xml")],
+                       capture_output=True, text=True)
+    check(p.returncode == 0, f"modelDescription.xml validates against the FMI {v}.0 XSD: {p.stderr.strip()}")
+    if v == 3:
+        p = subprocess.run(["xmllint", "--noout", "--schema",
+                            os.path.join(a.source, "tests", "fmi", "schema", "3.0", "fmi3BuildDescription.xsd"),
+                            os.path.join(d, "sources", "buildDescription.xml")], capture_output=True, text=True)
+        check(p.returncode == 0, f"buildDescription.xml validates against the FMI 3.0 XSD: {p.stderr.strip()}")
+
+    nm = run(["nm", "-D", "--defined-only", os.path.join(d, binary)]).stdout
+    exported = {line.split()[-1] for line in nm.splitlines() if line.split() and line.split()[-2] in "TtWiV"}
+    exported = {s for s in exported if s != "_init" and s != "_fini"}
+    required = REQUIRED[v]
+    check(len(required) == REQUIRED_COUNT[v], f"the standard's list: {len(required)} functions")
+    check(exported == required, f"the binary exports exactly the {len(required)} functions of FMI {v}.0"
+          + (f": missing {sorted(required - exported)}, extra {sorted(exported - required)}"
+             if exported != required else ""))
+
+    native = os.path.join(a.source, "tests", "fmi", f"native_{m}.yaml")
+    if not os.path.isfile(native):
+        print(f"ok: no native reference run for {m} (tests/fmi/native_{m}.yaml): the importer's run is not made",
+              flush=True)
+        return
+    out = os.path.join(a.work, "native")
+    run([a.vmsim, "run", native, "-q", "--out", out])
+    with open(native, encoding="utf-8") as f:
+        inputs = yaml.safe_load(f)["model"][0].get("inputs", {})
+    p = subprocess.run([a.master, d, str(v), os.path.join(out, "log.csv")]
+                       + [f"{k}={val}" for k, val in inputs.items()], capture_output=True, text=True)
+    print(p.stdout + p.stderr, flush=True)
+    check(p.returncode == 0, f"the test importer fmu_master passes on {m}, FMI {v}.0 (exit {p.returncode})")
+
+
+if __name__ == "__main__":
+    main()
