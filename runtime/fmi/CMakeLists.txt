@@ -9,6 +9,7 @@ pkg_check_modules(VMSIM_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 # visibility attributes export the fmi2*/fmi3* functions only. libstdc++ and libgcc are linked
 # statically so that the FMU loads into tools that bring their own (MATLAB, Python).
 set(VMSIM_FMU_BINARY_DIR ${CMAKE_BINARY_DIR}/fmu/binaries)
+set_property(GLOBAL PROPERTY VMSIM_FMU_BINARY_DIR ${VMSIM_FMU_BINARY_DIR})  # for tests/fmi
 add_library(vmsim_fmu_common OBJECT fmu/fmu_core.cpp ${PROJECT_SOURCE_DIR}/runtime/integrate/integrator.cpp)
 # the integrator exactly as the runtime compiles it (runtime/CMakeLists.txt), for identical results
 set_source_files_properties(${PROJECT_SOURCE_DIR}/runtime/integrate/integrator.cpp PROPERTIES

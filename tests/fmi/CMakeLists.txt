@@ -24,3 +24,12 @@ foreach(m IN LISTS models)
   endforeach()
   add_dependencies(fmu_master vmsim_fmu_binaries_${m})
 endforeach()
+
+# The exported plant's doStep against the native RK4 step (a benchmark, not a test).
+if(VMSIM_BUILD_BENCHMARKS)
+  add_executable(fmu_bench fmu_bench.cpp)
+  target_link_libraries(fmu_bench PRIVATE vmsim_runtime benchmark::benchmark vmsim_warnings ${CMAKE_DL_LIBS})
+  get_property(fmu_binaries GLOBAL PROPERTY VMSIM_FMU_BINARY_DIR)
+  target_compile_definitions(fmu_bench PRIVATE VMSIM_FMU_BINARY_DIR="${fmu_binaries}")
+  add_dependencies(fmu_bench vmsim_fmu_binaries_plant)
+endif()
