@@ -8,7 +8,9 @@ pkg_check_modules(VMSIM_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 # Everything inside an FMU is position-independent and hidden; the version script and the
 # visibility attributes export the fmi2*/fmi3* functions only. libstdc++ and libgcc are linked
 # statically so that the FMU loads into tools that bring their own (MATLAB, Python).
-set(VMSIM_FMU_BINARY_DIR ${CMAKE_BINARY_DIR}/fmu/binaries)
+# In share/vmsim/fmu/binaries of the build tree as of an installation: `vmsim fmu export` finds
+# them relative to itself (runtime/cli/install_paths.h).
+set(VMSIM_FMU_BINARY_DIR ${CMAKE_BINARY_DIR}/share/vmsim/fmu/binaries)
 set_property(GLOBAL PROPERTY VMSIM_FMU_BINARY_DIR ${VMSIM_FMU_BINARY_DIR})  # for tests/fmi
 add_library(vmsim_fmu_common OBJECT fmu/fmu_core.cpp ${PROJECT_SOURCE_DIR}/runtime/integrate/integrator.cpp)
 # the integrator exactly as the runtime compiles it (runtime/CMakeLists.txt), for identical results
@@ -68,16 +70,30 @@ foreach(lib IN LISTS _vmsim_model_libs)
       target_link_libraries(${t} PRIVATE ${VMSIM_LIBMVEC})
     endif()
     target_link_libraries(${t} PRIVATE m)
+    install(TARGETS ${t} LIBRARY DESTINATION share/vmsim/fmu/binaries/fmi${ver}-${ifs})
     list(APPEND _bins ${t})
   endforeach()
   add_custom_target(vmsim_fmu_binaries_${m} DEPENDS ${_bins})
 endforeach()
 set_property(GLOBAL PROPERTY VMSIM_FMU_MODELS ${VMSIM_FMU_MODELS})  # for tests/fmi
 
+# What an FMU's sources/ holds (runtime/fmi/export.cpp, fmu_source_files), installed for the export
+# of an installed vmsim; the build tree's export reads them from the source tree.
+set(_fmu_sources share/vmsim/fmu/sources)
+install(DIRECTORY abi fmu DESTINATION ${_fmu_sources}/runtime/fmi)
+install(FILES layout.h DESTINATION ${_fmu_sources}/runtime/fmi)
+install(FILES ${PROJECT_SOURCE_DIR}/runtime/integrate/integrator.h ${PROJECT_SOURCE_DIR}/runtime/integrate/integrator.cpp
+        DESTINATION ${_fmu_sources}/runtime/integrate)
+install(FILES ${PROJECT_SOURCE_DIR}/generated/vmsim_model.h ${PROJECT_SOURCE_DIR}/generated/vmsim_lanes.h
+        DESTINATION ${_fmu_sources}/generated)
+foreach(m IN LISTS VMSIM_FMU_MODELS)
+  install(FILES ${PROJECT_SOURCE_DIR}/generated/${m}/${m}.h ${PROJECT_SOURCE_DIR}/generated/${m}/${m}.cpp
+          DESTINATION ${_fmu_sources}/generated/${m})
+endforeach()
+
 # ---- the library: `vmsim fmu export`, the model description, and the `fmu` task kind -------------
 add_library(vmsim_fmi STATIC model_description.cpp export.cpp extension.cpp)
-target_compile_definitions(vmsim_fmi PRIVATE VMSIM_FMU_BINARY_DIR="${VMSIM_FMU_BINARY_DIR}"
-                                             VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(vmsim_fmi PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vmsim_fmi PUBLIC vmsim_runtime PRIVATE PkgConfig::VMSIM_LIBZIP CLI11::CLI11 vmsim_warnings)
 vmsim_add_extension(NAME fmi TARGET vmsim_fmi)
 
@@ -87,5 +103,5 @@ foreach(m IN LISTS VMSIM_FMU_MODELS)
     COMMAND vmsim fmu export ${m} --fmi 2 -o ${CMAKE_BINARY_DIR}/fmu/${m}_fmi2.fmu
     COMMAND vmsim fmu export ${m} --fmi 3 -o ${CMAKE_BINARY_DIR}/fmu/${m}_fmi3.fmu
     DEPENDS vmsim vmsim_fmu_binaries_${m}
-    COMMENT "FMUs of model ${m}: build/fmu/${m}_fmi2.fmu and ${m}_fmi3.fmu")
+    COMMENT "FMUs of model ${m}: fmu/${m}_fmi2.fmu and ${m}_fmi3.fmu in the build folder")
 endforeach()

@@ -150,14 +150,17 @@ void export_fmu(const gen::ModelInfo& m, const ExportOptions& o) {
                                                                         : "me";
     define = variant == "cs" ? "VMSIM_FMI2_NO_ME" : variant == "me" ? "VMSIM_FMI2_NO_CS" : "";
   }
-  const fs::path bin_dir = o.binary_dir.empty() ? fs::path(VMSIM_FMU_BINARY_DIR) : fs::path(o.binary_dir);
+  if (o.binary_dir.empty() || o.source_dir.empty())
+    throw std::invalid_argument(
+        "FMU export: the folders of the FMU binaries and of their sources are needed");
+  const fs::path bin_dir = o.binary_dir;
   const fs::path binary =
       bin_dir / ("fmi" + std::to_string(v) + "-" + variant) / (std::string(m.name) + ".so");
   if (!fs::exists(binary))
     throw std::runtime_error("no FMU binary " + binary.string() +
                              ": build it first (cmake --build <build dir> --target vmsim_fmu_binaries_" +
                              std::string(m.name) + ")");
-  const fs::path src = o.source_dir.empty() ? fs::path(VMSIM_SOURCE_DIR) : fs::path(o.source_dir);
+  const fs::path src = o.source_dir;
 
   DescriptionOptions d;
   d.fmi_version = v;

@@ -12,8 +12,8 @@ struct ExportOptions {
   int fmi_version = 2;
   Interfaces interfaces;
   std::string output;      ///< the .fmu file
-  std::string binary_dir;  ///< where the build put the FMU binaries (default: this build's)
-  std::string source_dir;  ///< the vmsim source tree, for sources/ (default: this build's)
+  std::string binary_dir;  ///< the FMU binaries: share/vmsim/fmu/binaries (runtime/cli/install_paths.h)
+  std::string source_dir;  ///< the tree sources/ is copied from: share/vmsim/fmu/sources, or the source tree
 };
 
 /// Writes the FMU (as FILE.part, renamed when complete). Throws std::runtime_error naming what is

@@ -1,9 +1,11 @@
 // The FMI library's part of the `vmsim` command: `vmsim fmu export`.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "runtime/cli/extension.h"
+#include "runtime/cli/install_paths.h"
 #include "runtime/fmi/export.h"
 #include "runtime/model/model_instance.h"
 
@@ -25,6 +27,11 @@ int run_export(const ExportArgs& a) {
     return 2;
   }
   vmsim::fmi::ExportOptions o = a.o;
+  // An installation has share/vmsim/fmu/sources; the build tree exports from its source tree.
+  const std::string share = vmsim::cli::share_dir() + "/fmu";
+  if (o.binary_dir.empty()) o.binary_dir = share + "/binaries";
+  if (o.source_dir.empty())
+    o.source_dir = std::filesystem::is_directory(share + "/sources") ? share + "/sources" : VMSIM_SOURCE_DIR;
   o.fmi_version = a.fmi;
   o.interfaces.co_simulation = a.interface_set != "me";
   o.interfaces.model_exchange = a.interface_set != "cs";
@@ -57,8 +64,10 @@ void vmsim_extension_fmi(vmsim::Extension& ext) {
       ->default_val("both");
   ex->add_option("-o,--output", args->o.output, "the FMU file to write (default MODEL.fmu)");
   ex->add_option("--binaries", args->o.binary_dir,
-                 "folder of the built FMU binaries (default: this build's)");
-  ex->add_option("--sources", args->o.source_dir,
-                 "the vmsim source tree for sources/ (default: this build's)");
+                 "folder of the built FMU binaries (default: share/vmsim/fmu/binaries next to this vmsim)");
+  ex->add_option(
+      "--sources", args->o.source_dir,
+      "the tree the FMU's sources/ come from (default: share/vmsim/fmu/sources next to this vmsim, "
+      "else the source tree it was built from)");
   ext.add_command(ex, [args] { return run_export(*args); });
 }

@@ -15,26 +15,21 @@
 
 #include "runtime/cli/checks.h"
 #include "runtime/cli/extension.h"
+#include "runtime/cli/install_paths.h"
 
 namespace {
 
-// The Python tools live in <prefix>/share/vmsim/tools next to <prefix>/bin/vmsim, in the build tree
-// as in an installation (runtime/shared/CMakeLists.txt copies them there): found relative to this
-// binary, so an installed or copied tree works without the sources.
-constexpr const char* kToolsDir = "/../share/vmsim/tools/";
+// The Python tools live in share/vmsim/tools (runtime/cli/install_paths.h; runtime/CMakeLists.txt
+// copies them there in the build tree).
 constexpr const char* kPython = "/usr/bin/python3";
 
 int exec_tool(const std::string& command, const std::string& tool_name, std::vector<std::string> args) {
-  char self[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) {
+  std::string self = vmsim::cli::self_path();
+  if (self.empty()) {
     std::fprintf(stderr, "vmsim %s: cannot find this binary: %s\n", command.c_str(), std::strerror(errno));
     return 1;
   }
-  self[n] = '\0';
-  std::string dir(self);
-  dir.erase(dir.rfind('/'));
-  const std::string tool = dir + kToolsDir + tool_name;
+  const std::string tool = vmsim::cli::share_dir() + "/tools/" + tool_name;
   struct stat st {};
   if (stat(tool.c_str(), &st) != 0) {
     std::fprintf(stderr,

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# `cmake --install` into a temporary prefix, then the installed vmsim runs `vmsim validation` and a
-# study with the source and build trees out of reach: a private mount namespace lays an empty
+# `cmake --install` into a temporary prefix, then the installed vmsim runs `vmsim validation`, a
+# study and an FMU export with the source and build trees out of reach: a private mount namespace lays an empty
 # tmpfs over the source tree (the build tree inside it included), so any path into it fails.
 #   install_test.sh BUILD_DIR SOURCE_DIR
 set -uo pipefail
@@ -38,6 +38,14 @@ vmsim study "$prefix/share/vmsim/scenarios/vehicle_replay.yaml" --grid duration_
   --metric "vx_final=final(chassis_vx_B_mps)" >"$tmp/study.log" 2>&1 \
   || { cat "$tmp/study.log"; echo "FAIL: vmsim study from the installed tree"; fail=1; }
 grep -q vx_final "$tmp/study/study.csv" 2>/dev/null || { echo "FAIL: no study.csv"; fail=1; }
+if [ -x "$prefix/share/vmsim/fmu/binaries/fmi3-all/plant.so" ]; then  # builds without sanitizers
+  vmsim fmu export plant --fmi 3 -o "$tmp/plant.fmu" >"$tmp/fmu.log" 2>&1 \
+    || { cat "$tmp/fmu.log"; echo "FAIL: vmsim fmu export from the installed tree"; fail=1; }
+  python3 -c "import sys, zipfile; n = zipfile.ZipFile(sys.argv[1]).namelist(); \
+sys.exit(0 if {'binaries/x86_64-linux/plant.so', 'sources/generated/plant/plant.cpp', \
+'sources/runtime/fmi/fmu/fmu_core.cpp'} <= set(n) else 1)" "$tmp/plant.fmu" \
+    || { echo "FAIL: the installed vmsim's FMU lacks its binary or sources"; fail=1; }
+fi
 pydir=$(ls -d "$prefix"/lib/python3*/dist-packages 2>/dev/null | head -1)
 if [ -n "$pydir" ] && [ -d "$pydir/vmsim" ]; then
   PYTHONPATH=$pydir python3 -c "import vmsim" || { echo "FAIL: the installed Python module does not import"; fail=1; }
@@ -46,5 +54,5 @@ exit $fail
 INSIDE
 unshare -m bash "$tmp/inside.sh" "$src" "$prefix" "$tmp"
 rc=$?
-[ $rc -eq 0 ] && echo "the installed vmsim runs validation and a study without the source tree"
+[ $rc -eq 0 ] && echo "the installed vmsim runs validation, a study and an FMU export without the source tree"
 exit $rc
