@@ -354,7 +354,9 @@ Schema references_schema() {
 
 BuiltTask make_references(const ConfigNode& r, const BuildContext& ctx) {
   std::vector<ReferenceTask::Reference> refs;
-  for (const auto& [name, node] : r.entries()) {
+  const auto entries = r.entries();
+  refs.reserve(entries.size());
+  for (const auto& [name, node] : entries) {
     if (name == "rate") continue;
     for (char c : name) {
       if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||

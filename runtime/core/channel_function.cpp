@@ -5,6 +5,19 @@
 
 namespace vmsim {
 
+ChannelFunction::ChannelFunction(const ChannelFunction& o)
+    : t_(o.t_),
+      v_(o.v_),
+      interp_(o.interp_),
+      cursor_(o.cursor_),
+      noise_(o.noise_),
+      gen_(o.gen_ ? std::make_unique<Noise>(*o.gen_) : nullptr) {}
+
+ChannelFunction& ChannelFunction::operator=(const ChannelFunction& o) {
+  if (this != &o) *this = ChannelFunction(o);
+  return *this;
+}
+
 ChannelFunction ChannelFunction::constant(double v) noexcept {
   ChannelFunction f;
   f.t_ = {0.0};
@@ -27,8 +40,9 @@ ChannelFunction ChannelFunction::script(std::vector<double> t_s, std::vector<dou
 }
 
 void ChannelFunction::set_noise(double std_dev, std::uint64_t seed) {
+  if (!gen_) gen_ = std::make_unique<Noise>();
+  gen_->rng.seed(seed);
   noise_ = std_dev;
-  rng_.seed(seed);
 }
 
 double ChannelFunction::value(double t) noexcept {
@@ -49,15 +63,15 @@ double ChannelFunction::value(double t) noexcept {
       out = v_[i] + a * (v_[i + 1] - v_[i]);
     }
   }
-  if (noise_ > 0.0) out += noise_ * normal_(rng_);
+  if (noise_ > 0.0) out += noise_ * gen_->normal(gen_->rng);
   return out;
 }
 
 void ChannelFunction::save(StateWriter& w) const {
   w.u64(cursor_);
   if (noise_ > 0.0) {
-    w.random(rng_);
-    w.random(normal_);
+    w.random(gen_->rng);
+    w.random(gen_->normal);
   }
 }
 
@@ -66,8 +80,8 @@ void ChannelFunction::restore(StateReader& r) {
   if (c >= t_.size()) throw CheckpointError("checkpoint: a channel's script has fewer knots than saved");
   cursor_ = static_cast<size_t>(c);
   if (noise_ > 0.0) {
-    r.random(rng_);
-    r.random(normal_);
+    r.random(gen_->rng);
+    r.random(gen_->normal);
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <string>
 #include <string_view>
@@ -18,6 +19,13 @@ namespace vmsim {
 class ChannelFunction {
  public:
   enum class Interpolation { kLinear, kHold };
+
+  ChannelFunction() = default;
+  ChannelFunction(const ChannelFunction& other);
+  ChannelFunction& operator=(const ChannelFunction& other);
+  ChannelFunction(ChannelFunction&&) noexcept = default;
+  ChannelFunction& operator=(ChannelFunction&&) noexcept = default;
+  ~ChannelFunction() = default;
 
   static ChannelFunction constant(double v) noexcept;
   /// Knots (t_s ascending, strictly) with their values.
@@ -37,8 +45,13 @@ class ChannelFunction {
   Interpolation interp_ = Interpolation::kHold;
   size_t cursor_ = 0;  // last knot index used: time mostly moves forward
   double noise_ = 0.0;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  // The generator (2.5 KB of state) only for a channel with noise: a scenario may hold very many
+  // noiseless channels (references). Non-null whenever noise_ > 0.
+  struct Noise {
+    std::mt19937_64 rng;
+    std::normal_distribution<double> normal{0.0, 1.0};
+  };
+  std::unique_ptr<Noise> gen_;
 };
 
 /// The keys of a channel function's map form: `constant` or `script` (with `interpolate`), and

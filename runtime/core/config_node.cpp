@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "runtime/core/names.h"
+#include "runtime/core/work_count.h"
 
 namespace vmsim {
 namespace {
@@ -282,9 +283,15 @@ ConfigNode ConfigNode::child(const YAML::Node& value, std::string path, YAML::Ma
 bool ConfigNode::has(std::string_view key) const {
   require_map();
   known_->insert(std::string(key));
+  std::uint64_t steps = 0;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    if (it->first.Scalar() == key) return true;
+    ++steps;
+    if (it->first.Scalar() == key) {
+      count_lookup_steps(steps);
+      return true;
+    }
   }
+  count_lookup_steps(steps);
   return false;
 }
 
@@ -293,9 +300,15 @@ std::optional<ConfigNode> ConfigNode::get(std::string_view key) const {
   known_->insert(std::string(key));
   const std::string p = path_.empty() ? std::string(key) : path_ + "." + std::string(key);
   const Field* f = schema_ != nullptr ? schema_->find(key) : nullptr;
+  std::uint64_t steps = 0;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    if (it->first.Scalar() == key) return child(it->second, p, it->first.Mark(), f);
+    ++steps;
+    if (it->first.Scalar() == key) {
+      count_lookup_steps(steps);
+      return child(it->second, p, it->first.Mark(), f);
+    }
   }
+  count_lookup_steps(steps);
   return std::nullopt;
 }
 

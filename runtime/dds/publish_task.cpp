@@ -15,6 +15,7 @@
 #include "generated/all_models.h"
 #include "generated/plant/plant_signals.h"
 #include "hal/operator.h"
+#include "runtime/core/work_count.h"
 #include "runtime/dds/commands.h"
 #include "runtime/dds/operator_msg.h"
 #include "runtime/dds/topic_types.h"
@@ -180,9 +181,14 @@ void PublishTask::connect(const SignalBus& bus) {
   operator_ = add_topic(key(Topic::kOperatorInputs), names, {});
   auto globbed = [&](const std::vector<std::string>& globs, std::vector<std::string>& out) {
     out.clear();
+    std::vector<char> taken(static_cast<size_t>(bus.size()), 0);  // per signal: already in `out`
     for (const auto& g : globs) {
-      for (SignalId id : bus.match(g)) {
-        if (std::find(out.begin(), out.end(), bus.name(id)) == out.end()) out.push_back(bus.name(id));
+      const std::vector<SignalId> m = bus.match(g);
+      count_lookup_steps(m.size());
+      for (SignalId id : m) {
+        if (taken[static_cast<size_t>(id)] != 0) continue;
+        taken[static_cast<size_t>(id)] = 1;
+        out.push_back(bus.name(id));
       }
     }
     return out;

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "runtime/core/work_count.h"
+
 namespace vmsim {
 
 LogTask::LogTask(std::string name, std::string path, std::vector<std::string> patterns, Writing writing,
@@ -21,6 +23,7 @@ LogTask::~LogTask() {
 
 void LogTask::connect(const SignalBus& bus) {
   ids_.clear();
+  std::vector<char> taken(static_cast<size_t>(bus.size()), 0);  // per signal: already a column
   for (const auto& p : patterns_) {
     std::vector<SignalId> m;
     if (p == "*") {
@@ -29,10 +32,11 @@ void LogTask::connect(const SignalBus& bus) {
       m = bus.match(p);
     }
     if (m.empty()) bus.require(p, "log '" + path_ + "'");  // throws with the closest names
+    count_lookup_steps(m.size());
     for (SignalId id : m) {
-      bool dup = false;
-      for (SignalId o : ids_) dup = dup || o == id;
-      if (!dup) ids_.push_back(id);
+      if (taken[static_cast<size_t>(id)] != 0) continue;
+      taken[static_cast<size_t>(id)] = 1;
+      ids_.push_back(id);
     }
   }
   columns_.clear();

@@ -6,26 +6,30 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "runtime/core/work_count.h"
+
 namespace vmsim {
 
 SignalId SignalBus::add(std::string name, std::string unit, std::string writer, double initial) {
-  if (const SignalId old = find(name); old >= 0) {
+  const auto id = static_cast<SignalId>(names_.size());
+  const auto [it, added] = index_.try_emplace(name, id);
+  if (!added) {
     throw std::invalid_argument("signal '" + name + "' of task '" + writer +
-                                "' is already written by task '" + writers_[static_cast<size_t>(old)] + "'");
+                                "' is already written by task '" + writers_[static_cast<size_t>(it->second)] +
+                                "'");
   }
   names_.push_back(std::move(name));
   units_.push_back(std::move(unit));
   writers_.push_back(std::move(writer));
   current_.push_back(initial);
   next_.push_back(initial);
-  return static_cast<SignalId>(names_.size() - 1);
+  return id;
 }
 
 SignalId SignalBus::find(std::string_view name) const noexcept {
-  for (size_t i = 0; i < names_.size(); ++i) {
-    if (names_[i] == name) return static_cast<SignalId>(i);
-  }
-  return -1;
+  count_lookup_steps(1);
+  const auto it = index_.find(name);
+  return it == index_.end() ? -1 : it->second;
 }
 
 SignalId SignalBus::require(std::string_view name, std::string_view who) const {
@@ -44,6 +48,7 @@ std::vector<SignalId> SignalBus::match(std::string_view pattern) const {
   std::vector<SignalId> out;
   if (pattern.find_first_of("*?[") != std::string_view::npos) {
     const std::string p(pattern);
+    count_lookup_steps(names_.size());
     for (size_t i = 0; i < names_.size(); ++i) {
       if (fnmatch(p.c_str(), names_[i].c_str(), 0) == 0) out.push_back(static_cast<SignalId>(i));
     }

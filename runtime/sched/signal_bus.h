@@ -2,6 +2,7 @@
 
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "runtime/core/names.h"
@@ -52,7 +53,13 @@ class SignalBus {
   void restore(StateReader& r);
 
  private:
+  // Hashes names for lookups by std::string_view without a copy.
+  struct NameHash {
+    using is_transparent = void;
+    size_t operator()(std::string_view s) const noexcept { return std::hash<std::string_view>{}(s); }
+  };
   std::vector<std::string> names_, units_, writers_;
+  std::unordered_map<std::string, SignalId, NameHash, std::equal_to<>> index_;  // name -> id
   std::vector<double> current_, next_;
 };
 

@@ -160,6 +160,27 @@ TEST(StateIo, RoundTripsBitForBitAndRefusesWhatDoesNotFit) {
   EXPECT_THROW(cut.f64(), CheckpointError);
 }
 
+TEST(ChannelFunction, ACopyCarriesOnTheSameNoiseAndANoiselessChannelHasNoGenerator) {
+  ChannelFunction a =
+      ChannelFunction::script({0.0, 1.0}, {0.0, 2.0}, ChannelFunction::Interpolation::kLinear);
+  a.set_noise(0.1, 42);
+  (void)a.value(0.1);  // the copy starts mid-sequence (the normal distribution keeps a second draw)
+  ChannelFunction b = a;
+  ChannelFunction c;
+  c = a;
+  for (double t : {0.2, 0.3, 0.4}) {
+    const double va = a.value(t);
+    EXPECT_EQ(va, b.value(t)) << t;
+    EXPECT_EQ(va, c.value(t)) << t;
+  }
+  EXPECT_NE(a.value(0.5), 1.0) << "the noise is there";
+  ChannelFunction quiet = ChannelFunction::constant(3.0);
+  ChannelFunction q2 = quiet;
+  EXPECT_EQ(q2.value(7.0), 3.0);
+  EXPECT_LT(sizeof(ChannelFunction), sizeof(std::mt19937_64))
+      << "a noiseless channel must not carry the generator's state (scenarios with many references)";
+}
+
 TEST(Rates, OneRuleForDivisors) {
   EXPECT_EQ(rate_divisor(100, 2000), 20);
   EXPECT_EQ(rate_divisor(2000, 2000), 1);
