@@ -132,11 +132,26 @@ Integrator::Integrator(Method method, int size) : method_(method), n_(size) {
 
 Integrator::~Integrator() = default;
 
+namespace {
+struct NoVisit {
+  void operator()(const StageView&) const noexcept {}
+};
+}  // namespace
+
 void Integrator::step(OdeRhs& f, double t, double h, double* x) noexcept {
   if (method_ == Method::kRosenbrock) {
-    step_rosenbrock(f, t, h, x);
+    step_rosenbrock(f, t, h, x, NoVisit{});
   } else {
-    step_explicit(f, t, h, x);
+    step_explicit(f, t, h, x, NoVisit{});
+  }
+}
+
+void Integrator::trace(OdeRhs& f, double t, double h, double* x,
+                       const std::function<void(const StageView&)>& visit) {
+  if (method_ == Method::kRosenbrock) {
+    step_rosenbrock(f, t, h, x, visit);
+  } else {
+    step_explicit(f, t, h, x, visit);
   }
 }
 
@@ -163,7 +178,8 @@ void weighted_sum(const double* w, int stages, const double* k, int n, double* a
 
 }  // namespace
 
-void Integrator::step_explicit(OdeRhs& f, double t, double h, double* x) noexcept {
+template <typename Visit>
+void Integrator::step_explicit(OdeRhs& f, double t, double h, double* x, Visit&& visit) {
   const Tableau& tb = tableau(method_);
   const int n = n_;
   double* k = k_.data();
@@ -176,17 +192,21 @@ void Integrator::step_explicit(OdeRhs& f, double t, double h, double* x) noexcep
       for (int i = 0; i < n; ++i) xs[i] = x[i] + h * acc[i];
       xin = xs;
     }
-    f.derivatives(t + tb.c[static_cast<size_t>(s)] * h, xin, k + s * n);
+    const double ts = t + tb.c[static_cast<size_t>(s)] * h;
+    f.derivatives(ts, xin, k + s * n);
+    visit(StageView{StageView::Kind::kStage, s, tb.stages, ts, xin, k + s * n});
   }
   weighted_sum(tb.b.data(), tb.stages, k, n, acc);
   for (int i = 0; i < n; ++i) x[i] += h * acc[i];
 }
 
-void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x) noexcept {
+template <typename Visit>
+void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x, Visit&& visit) {
   Implicit& m = *imp_;
   const int n = n_;
   double* xp = m.xp.data();
   f.derivatives(t, x, m.f0.data());
+  visit(StageView{StageView::Kind::kStage, 0, 2, t, x, m.f0.data()});
   // finite-difference Jacobian, one column per state
   for (int j = 0; j < n; ++j) {
     const double xj = x[j];
@@ -194,6 +214,7 @@ void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x) noexc
     for (int i = 0; i < n; ++i) xp[i] = x[i];
     xp[j] = xj + eps;
     f.derivatives(t, xp, tmp_.data());
+    visit(StageView{StageView::Kind::kJacobianColumn, j, 2, t, xp, tmp_.data()});
     for (int i = 0; i < n; ++i) m.jac(i, j) = (tmp_[static_cast<size_t>(i)] - m.f0[i]) / eps;
   }
   m.w.noalias() = -kRosGamma * h * m.jac;
@@ -202,6 +223,7 @@ void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x) noexc
   m.k1.noalias() = m.lu.solve(m.f0);
   for (int i = 0; i < n; ++i) xp[i] = x[i] + h * m.k1[i];
   f.derivatives(t + h, xp, m.rhs.data());
+  visit(StageView{StageView::Kind::kStage, 1, 2, t + h, xp, m.rhs.data()});
   m.rhs.noalias() -= 2.0 * m.k1;
   m.k2.noalias() = m.lu.solve(m.rhs);
   for (int i = 0; i < n; ++i) x[i] += h * (1.5 * m.k1[i] + 0.5 * m.k2[i]);

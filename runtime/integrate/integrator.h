@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -36,6 +37,20 @@ int method_order(Method m) noexcept;
 /// Derivative evaluations per step (for a system of size n; Rosenbrock adds n for its Jacobian).
 int method_evaluations(Method m, int n) noexcept;
 
+/// One derivative evaluation inside a step, as Integrator::trace() reports it.
+struct StageView {
+  enum class Kind {
+    kStage,          ///< an explicit method's stage `index` (0-based) of `count`; Rosenbrock's two stages
+    kJacobianColumn  ///< Rosenbrock: the finite-difference column of state `index`
+  };
+  Kind kind = Kind::kStage;
+  int index = 0;
+  int count = 0;               ///< stages of the method (explicit: the tableau's; Rosenbrock: 2)
+  double t = 0.0;              ///< [s] where the derivatives were evaluated
+  const double* x = nullptr;   ///< the state they were evaluated at (size() values)
+  const double* dx = nullptr;  ///< the derivatives there
+};
+
 /// A fixed-step integrator for systems of one size. All workspace is allocated by the constructor;
 /// step() allocates nothing and never blocks.
 class Integrator {
@@ -48,12 +63,19 @@ class Integrator {
   /// Advances x (size() values) from t to t + h in place.
   void step(OdeRhs& f, double t, double h, double* x) noexcept;
 
+  /// step() in the same arithmetic, reporting every derivative evaluation in order to `visit`:
+  /// for diagnosing a step whose result is not finite (not real-time: it may allocate).
+  void trace(OdeRhs& f, double t, double h, double* x, const std::function<void(const StageView&)>& visit);
+
   Method method() const noexcept { return method_; }
   int size() const noexcept { return n_; }
 
  private:
-  void step_explicit(OdeRhs& f, double t, double h, double* x) noexcept;
-  void step_rosenbrock(OdeRhs& f, double t, double h, double* x) noexcept;
+  // The steps with a visitor called after each derivative evaluation (a no-op for step()).
+  template <typename Visit>
+  void step_explicit(OdeRhs& f, double t, double h, double* x, Visit&& visit);
+  template <typename Visit>
+  void step_rosenbrock(OdeRhs& f, double t, double h, double* x, Visit&& visit);
 
   Method method_;
   int n_;

@@ -3,7 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +18,8 @@ ModelTask::ModelTask(const gen::ModelInfo& info, const SolverChoice& solver, dou
       discrete_(info.kind == gen::ModelKind::kDiscrete) {
   Method m = solver.method;
   bad_inputs_.resize(static_cast<size_t>(info.num_inputs));
+  x_start_.resize(static_cast<size_t>(info.num_states));
+  bad_x0_.resize(static_cast<size_t>(info.num_states));
   if (info.kind == gen::ModelKind::kDiscrete) {
     if (std::abs(period_s - info.baked_step_s) > 1e-9 * info.baked_step_s) {
       std::ostringstream os;
@@ -120,6 +124,7 @@ void ModelTask::step(TaskIo& io) noexcept {
   const double dt = io.period_s();
   model_.set_time(t0);
   double* x = model_.states().data();
+  std::copy(x, x + x_start_.size(), x_start_.begin());  // for failure()'s replay of this step
   if (baked_) {
     model_.baked_steps(substeps_);  // the outputs at t0 come from the first step's first stage
   } else if (integrator_) {
@@ -136,26 +141,246 @@ void ModelTask::step(TaskIo& io) noexcept {
   for (size_t i = 0; i < out_ids_.size(); ++i) io.write(out_ids_[i], y[i]);
   model_.set_time(t0 + dt);
   if (const int bad = model_.first_nonfinite_state(); bad >= 0) {
-    bad_state_ = bad;
-    bad_t0_ = t0;
-    bad_t1_ = t0 + dt;
-    for (size_t i = 0; i < u.size(); ++i) bad_inputs_[i] = u[i];
+    if (bad_state_ < 0) {  // the first failure is the one to explain
+      bad_state_ = bad;
+      bad_t0_ = t0;
+      bad_t1_ = t0 + dt;
+      bad_dt_ = dt;
+      for (size_t i = 0; i < u.size(); ++i) bad_inputs_[i] = u[i];
+      std::copy(x_start_.begin(), x_start_.end(), bad_x0_.begin());
+    }
     io.fail();
   }
 }
 
 std::string ModelTask::failure() const {
   if (bad_state_ < 0) return {};
+  return diagnose();
+}
+
+namespace {
+
+bool finite(const double* v, size_t n) noexcept {
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+std::vector<int> nonfinite(const double* v, size_t n) {
+  std::vector<int> out;
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+// "a [u], b [u] and 3 more" of the states `idx`.
+std::string state_list(const gen::ModelInfo& info, const std::vector<int>& idx, size_t most = 4) {
+  std::ostringstream os;
+  for (size_t k = 0; k < idx.size() && k < most; ++k) {
+    os << (k == 0                ? ""
+           : k + 1 == idx.size() ? " and "
+                                 : ", ")
+       << info.states[idx[k]].name << " [" << info.states[idx[k]].unit << "]";
+  }
+  if (idx.size() > most) os << " and " << idx.size() - most << " more";
+  return os.str();
+}
+
+// "name value [unit]/s" of the `most` finite entries of v largest in magnitude (`per` "/s" for
+// derivatives, "" for states); "none" when no entry is finite.
+std::string largest(const gen::ModelInfo& info, const std::vector<double>& v, const char* per,
+                    size_t most = 5) {
+  std::vector<int> order;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (std::isfinite(v[i])) order.push_back(static_cast<int>(i));
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::abs(v[static_cast<size_t>(a)]) > std::abs(v[static_cast<size_t>(b)]);
+  });
+  if (order.empty()) return "none";
+  std::ostringstream os;
+  os.precision(6);
+  for (size_t k = 0; k < order.size() && k < most; ++k) {
+    const int i = order[k];
+    os << (k ? ", " : "") << info.states[i].name << " " << v[static_cast<size_t>(i)] << " ["
+       << info.states[i].unit << "]" << per;
+  }
+  return os.str();
+}
+
+// "stage 2 of 4" and the like.
+std::string stage_name(const StageView& s, const gen::ModelInfo& info) {
+  if (s.kind == StageView::Kind::kJacobianColumn)
+    return std::string("the Jacobian column of ") + info.states[s.index].name;
+  return "stage " + std::to_string(s.index + 1) + " of " + std::to_string(s.count);
+}
+
+}  // namespace
+
+std::string ModelTask::diagnose() const {
   const auto& info = model_.info();
+  const size_t n = static_cast<size_t>(info.num_states);
   std::ostringstream os;
   os.precision(9);
-  os << "model '" << info.name << "': state " << info.states[bad_state_].name << " ["
-     << info.states[bad_state_].unit << "] turned " << model_.states()[static_cast<size_t>(bad_state_)]
-     << " at t = " << bad_t1_ << " s (step from " << bad_t0_ << " s, " << solver_name() << ", " << substeps_
-     << " substep(s)); inputs of that step:";
-  for (int i = 0; i < info.num_inputs; ++i) {
-    os << (i ? ", " : " ") << info.inputs[i].name << "=" << bad_inputs_[static_cast<size_t>(i)];
+  os << "model '" << info.name << "': ";
+  auto inputs = [&] {
+    os << "; inputs of that step:";
+    for (int i = 0; i < info.num_inputs; ++i)
+      os << (i ? ", " : " ") << info.inputs[i].name << "=" << bad_inputs_[static_cast<size_t>(i)];
+  };
+  auto step_text = [&] {
+    std::ostringstream t;
+    t.precision(9);
+    t << "step from " << bad_t0_ << " s to " << bad_t1_ << " s, " << solver_name() << ", " << substeps_
+      << " substep(s)";
+    return t.str();
+  };
+  // The end of the failed step as the loop saw it: what the first-by-index report used to say.
+  auto at_the_end = [&] {
+    const auto x = model_.states();
+    const std::vector<int> bad = nonfinite(x.data(), n);
+    os << "; at the end of the step " << bad.size() << " of " << n
+       << " states were non-finite (the first by index: " << info.states[bad_state_].name << " = "
+       << x[static_cast<size_t>(bad_state_)] << ")";
+  };
+
+  // Already non-finite when the step began (a value set from outside the model).
+  if (const std::vector<int> bad0 = nonfinite(bad_x0_.data(), n); !bad0.empty()) {
+    os << "state " << state_list(info, bad0) << " was already " << bad_x0_[static_cast<size_t>(bad0[0])]
+       << " at the start of the step (" << step_text() << "): set from outside the model";
+    inputs();
+    at_the_end();
+    return os.str();
   }
+
+  // Replay with the same parameters and inputs: the model's data are copied, not shared.
+  ModelInstance m(info);
+  std::copy(model_.params().begin(), model_.params().end(), m.params().begin());
+  m.params_changed();
+  std::copy(bad_inputs_.begin(), bad_inputs_.end(), m.inputs().begin());
+  const double* u = m.inputs().data();
+  const double* p = m.param_slots().data();
+  std::vector<double> x = bad_x0_;
+
+  if (discrete_) {
+    std::vector<double> next(n);
+    info.update(bad_t0_, x.data(), u, p, next.data());
+    const std::vector<int> bad = nonfinite(next.data(), n);
+    std::vector<double> delta(n);
+    for (size_t i = 0; i < n; ++i) delta[i] = next[i] - x[i];
+    if (bad.empty()) {
+      os << "state " << info.states[bad_state_].name
+         << " turned non-finite, but a replay of the update stays finite (" << step_text() << ")";
+    } else {
+      os << "state " << state_list(info, bad) << " went non-finite first: turned "
+         << next[static_cast<size_t>(bad[0])] << " in the update at t = " << bad_t0_
+         << " s from finite states (" << step_text()
+         << "); largest changes of the update: " << largest(info, delta, "");
+    }
+    inputs();
+    at_the_end();
+    return os.str();
+  }
+
+  // The substep that first leaves the finite numbers.
+  const double h = baked_ ? info.baked_step_s : bad_dt_ / substeps_;
+  Integrator integ(method_, info.num_states);
+  int sub = -1;
+  std::vector<double> xk;
+  for (int k = 0; k < substeps_ && sub < 0; ++k) {
+    xk = x;
+    const double tk = bad_t0_ + k * h;
+    if (baked_) {
+      info.step_raw(tk, x.data(), u, p, nullptr);
+    } else {
+      integ.step(m, tk, h, x.data());
+    }
+    if (!finite(x.data(), n)) sub = k;
+  }
+  if (sub < 0) {
+    os << "state " << info.states[bad_state_].name
+       << " turned non-finite, but a replay of the step stays finite (" << step_text() << ")";
+    inputs();
+    at_the_end();
+    return os.str();
+  }
+
+  // That substep stage by stage: the first derivative evaluation with a non-finite state or
+  // derivative. Baked steps are traced with the runtime's implementation of the same method.
+  struct Moment {
+    bool found = false;
+    bool derivative = false;  // a derivative went non-finite at finite states (else a state did)
+    std::string stage;
+    double t = 0.0;
+    std::vector<int> bad;
+    std::vector<double> x, dx, prev_dx;
+    std::string prev_stage;
+  } first;
+  std::vector<double> last_dx;
+  std::string last_stage;
+  std::vector<double> y = xk;
+  integ.trace(m, bad_t0_ + sub * h, h, y.data(), [&](const StageView& s) {
+    if (first.found) return;
+    if (!finite(s.x, n)) {
+      first = {true,
+               false,
+               stage_name(s, info),
+               s.t,
+               nonfinite(s.x, n),
+               std::vector<double>(s.x, s.x + n),
+               std::vector<double>(s.dx, s.dx + n),
+               last_dx,
+               last_stage};
+    } else if (!finite(s.dx, n)) {
+      first = {true,
+               true,
+               stage_name(s, info),
+               s.t,
+               nonfinite(s.dx, n),
+               std::vector<double>(s.x, s.x + n),
+               std::vector<double>(s.dx, s.dx + n),
+               last_dx,
+               last_stage};
+    }
+    last_dx.assign(s.dx, s.dx + n);
+    last_stage = stage_name(s, info);
+  });
+  const std::string where =
+      (substeps_ > 1 ? " of substep " + std::to_string(sub + 1) + " of " + std::to_string(substeps_)
+                     : std::string());
+  if (first.found && first.derivative) {
+    const int i = first.bad[0];
+    os << "state " << state_list(info, first.bad) << " went non-finite first: its derivative turned "
+       << first.dx[static_cast<size_t>(i)] << " [" << info.states[i].unit << "]/s in " << first.stage << where
+       << " at t = " << first.t << " s, where every state was finite (" << step_text() << "); "
+       << info.states[i].name << " was " << first.x[static_cast<size_t>(i)] << " " << info.states[i].unit
+       << " there; largest finite |dx/dt| there: " << largest(info, first.dx, "/s")
+       << "; largest |x| there: " << largest(info, first.x, "");
+  } else if (first.found) {
+    const int i = first.bad[0];
+    os << "state " << state_list(info, first.bad) << " went non-finite first: turned "
+       << first.x[static_cast<size_t>(i)] << " " << info.states[i].unit << " as the input of " << first.stage
+       << where << " at t = " << first.t << " s, from finite derivatives (" << step_text() << ")";
+    if (!first.prev_dx.empty())
+      os << "; largest |dx/dt| of " << first.prev_stage << ": " << largest(info, first.prev_dx, "/s");
+  } else if (!finite(y.data(), n)) {
+    const std::vector<int> bad = nonfinite(y.data(), n);
+    os << "state " << state_list(info, bad) << " went non-finite first: turned "
+       << y[static_cast<size_t>(bad[0])] << " " << info.states[bad[0]].unit
+       << " when the stages were summed at the end of the step" << where << ", from finite derivatives ("
+       << step_text() << "); largest |dx/dt| of " << last_stage << ": " << largest(info, last_dx, "/s");
+  } else {
+    // Only a baked step can get here: its own arithmetic left the finite numbers, the runtime's did not.
+    const std::vector<int> bad = nonfinite(x.data(), n);
+    os << "state " << state_list(info, bad) << " turned non-finite in baked substep " << sub + 1 << " of "
+       << substeps_ << " (" << step_text() << "); a stage-by-stage replay with the runtime's "
+       << method_name(method_) << " stays finite, largest |dx/dt| of its " << last_stage << ": "
+       << largest(info, last_dx, "/s");
+  }
+  inputs();
+  at_the_end();
   return os.str();
 }
 

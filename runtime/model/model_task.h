@@ -31,8 +31,12 @@ struct SolverChoice {
 /// name that another task writes (another model's output: the arm controller's `valve_cmd_boom`
 /// feeds the plant's), else holds its value (the generated default or a value set before).
 ///
-/// Non-finite guard: when a state turns NaN or Inf the task fails the run; failure() names the
-/// state, the time and the inputs of that step.
+/// Non-finite guard: when a state turns NaN or Inf the task fails the run. failure() replays that
+/// step from its saved start (same parameters and inputs) substep by substep and stage by stage,
+/// and names the state that went non-finite first in time (its derivative in an integrator stage,
+/// or its value when finite derivatives overflowed it), with the stage, the inputs of the step and
+/// the largest derivatives there. The loop only copies the states at the start of each step and
+/// checks the result for finiteness; the replay runs when the report is asked for.
 class ModelTask final : public Task {
  public:
   /// `period_s` is the task's period (to check a baked step or a discrete sample time against).
@@ -96,10 +100,13 @@ class ModelTask final : public Task {
   std::vector<double> in_gain_, in_offset_;
   std::vector<double> x_next_;     // discrete update
   std::vector<SignalId> out_ids_;  // per model output
-  // failure diagnosis, captured in step() without formatting
+  // failure diagnosis, captured in step() without formatting; failure() replays the step
+  std::string diagnose() const;
+  std::vector<double> x_start_;  // the states at the start of the current step
   int bad_state_ = -1;
-  double bad_t0_ = 0.0, bad_t1_ = 0.0;
+  double bad_t0_ = 0.0, bad_t1_ = 0.0, bad_dt_ = 0.0;
   std::vector<double> bad_inputs_;
+  std::vector<double> bad_x0_;  // the states at the start of the failed step
   EquilibriumResult initial_;
 };
 

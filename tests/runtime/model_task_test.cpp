@@ -173,9 +173,61 @@ TEST(ModelTask, NonFiniteGuardDiagnosesStateTimeAndInputs) {
   m->model().set_state("wz_B_radps", std::numeric_limits<double>::quiet_NaN());
   EXPECT_EQ(s.tick(clock), Scheduler::TickResult::kFailed);
   const std::string f = m->failure();
-  EXPECT_NE(f.find("model 'vehicle': state "), std::string::npos) << f;
-  EXPECT_NE(f.find("nan at t = 0.001 s (step from 0.0005 s, rk4, 1 substep(s))"), std::string::npos) << f;
+  EXPECT_NE(f.find("model 'vehicle': state wz_B_radps [rad/s] was already nan at the start of the step (step "
+                   "from 0.0005 s to 0.001 s, rk4, 1 substep(s)): set from outside the model"),
+            std::string::npos)
+      << f;
   EXPECT_NE(f.find("brake_torque_fl_Nm=1234.5"), std::string::npos) << f;
+}
+
+// A power-steering lag with a time constant of 1e-310 s: its equation alone divides by it, so the
+// road-wheel angle's derivative is the first value to leave the finite numbers (in the first
+// stage); every state is NaN by the end of the step, x_W_m first by index. The diagnosis must name
+// the road-wheel angle, the stage and the derivatives there, for every kind of step.
+std::string steering_blowup(const SolverChoice& solver, double period_s) {
+  Scheduler s(1.0 / period_s);
+  auto t = std::make_unique<ModelTask>(veh::info(), solver, period_s);
+  ModelTask* m = t.get();
+  m->model().set_param("steering_time_constant_s", 1e-310);
+  m->model().set_input("steering_wheel_angle_rad", 1.0);
+  s.add(std::move(t), TaskSpec{});
+  s.connect();
+  MonotonicClock clock;
+  EXPECT_EQ(s.tick(clock), Scheduler::TickResult::kFailed);
+  EXPECT_FALSE(std::isfinite(m->model().state("x_W_m"))) << "the first state by index is non-finite too";
+  return m->failure();
+}
+
+TEST(ModelTask, NonFiniteGuardNamesTheStateThatWentNonFiniteFirstInTime) {
+  const std::string road =
+      "model 'vehicle': state road_wheel_angle_rad [rad] went non-finite first: its derivative "
+      "turned inf [rad]/s in stage 1 of ";
+  SolverChoice rk4;
+  std::string f = steering_blowup(rk4, 0.001);
+  EXPECT_EQ(f.find("state x_W_m"), std::string::npos) << f;
+  EXPECT_NE(
+      f.find(road +
+             "4 at t = 0 s, where every state was finite (step from 0 s to 0.001 s, rk4, 1 substep(s))"),
+      std::string::npos)
+      << f;
+  EXPECT_NE(f.find("largest finite |dx/dt| there: rear_axle_heave_rate_mps "), std::string::npos) << f;
+  EXPECT_NE(f.find("inputs of that step: steering_wheel_angle_rad=1,"), std::string::npos) << f;
+  EXPECT_NE(f.find("at the end of the step 37 of 37 states were non-finite (the first by index: x_W_m = "),
+            std::string::npos)
+      << f;
+
+  SolverChoice baked;
+  baked.baked = true;
+  f = steering_blowup(baked, 0.001);
+  EXPECT_NE(f.find(road + "4 of substep 1 of 2 at t = 0 s"), std::string::npos) << f;
+
+  SolverChoice dopri{false, Method::kDopri5, 3};
+  f = steering_blowup(dopri, 0.003);
+  EXPECT_NE(f.find(road + "6 of substep 1 of 3 at t = 0 s"), std::string::npos) << f;
+
+  SolverChoice ros{false, Method::kRosenbrock, 1};
+  f = steering_blowup(ros, 0.001);
+  EXPECT_NE(f.find(road + "2 at t = 0 s"), std::string::npos) << f;
 }
 
 TEST(ModelTask, NonFiniteGuardDiagnosesTheBakedStepToo) {
@@ -191,8 +243,11 @@ TEST(ModelTask, NonFiniteGuardDiagnosesTheBakedStepToo) {
   m->model().set_state("vx_B_mps", std::numeric_limits<double>::infinity());
   EXPECT_EQ(s.tick(clock), Scheduler::TickResult::kFailed);
   const std::string f = m->failure();
-  EXPECT_NE(f.find("model 'vehicle': state "), std::string::npos) << f;
-  EXPECT_NE(f.find("at t = 0.002 s (step from 0.001 s, baked ode4, 2 substep(s))"), std::string::npos) << f;
+  EXPECT_NE(
+      f.find("model 'vehicle': state vx_B_mps [m/s] was already inf at the start of the step (step from "
+             "0.001 s to 0.002 s, baked ode4, 2 substep(s))"),
+      std::string::npos)
+      << f;
 }
 
 TEST(ModelTask, DiscreteModelsUpdateOncePerSampleLikeTheirGeneratedStep) {

@@ -133,7 +133,9 @@ outputs: {logs: [{file: log.csv, signals: [chassis_z_W_m], decimation: 1}]}
   EXPECT_EQ(r.status, "failed");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.failure.find("model 'vehicle': state "), std::string::npos) << r.failure;
-  EXPECT_NE(r.failure.find("euler, 1 substep(s)); inputs of that step:"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find(" went non-finite first: "), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("euler, 1 substep(s)); "), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("; inputs of that step:"), std::string::npos) << r.failure;
   EXPECT_NE(r.failure.find("brake_torque_fl_Nm=4000"), std::string::npos) << r.failure;
   EXPECT_FALSE(fs::exists(dir / "out" / "log.csv")) << "a failed run's log must not look complete";
   const std::string part = test::slurp(dir / "out" / "log.csv.part");

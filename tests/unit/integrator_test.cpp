@@ -138,6 +138,44 @@ TEST_P(IntegratorSuite, EvaluationsPerStep) {
   EXPECT_EQ(f.evaluations, method_evaluations(m, 3));
 }
 
+// trace() is step() with every derivative evaluation reported: the same result bit for bit, and
+// each evaluation seen once, in order, with the state and derivatives it used.
+TEST_P(IntegratorSuite, TraceIsTheSameStepWithEachEvaluationReported) {
+  const Method m = GetParam();
+  FnRhs f(2, [](double t, const double* x, double* dx) {
+    dx[0] = x[1] + 0.1 * t;
+    dx[1] = -std::sin(x[0]);
+  });
+  Integrator in(m, 2);
+  std::vector<double> a{0.7, -0.2}, b = a;
+  in.step(f, 0.3, 0.05, a.data());
+  const long plain = f.evaluations;
+  std::vector<StageView> seen;
+  std::vector<double> dx_ok;
+  in.trace(f, 0.3, 0.05, b.data(), [&](const StageView& s) {
+    seen.push_back(s);
+    double d[2];
+    FnRhs g(2, [](double t, const double* x, double* dx) {
+      dx[0] = x[1] + 0.1 * t;
+      dx[1] = -std::sin(x[0]);
+    });
+    g.derivatives(s.t, s.x, d);
+    dx_ok.push_back(d[0] == s.dx[0] && d[1] == s.dx[1] ? 1.0 : 0.0);
+  });
+  EXPECT_EQ(a, b) << "trace() must advance the state exactly as step()";
+  EXPECT_EQ(static_cast<long>(seen.size()), plain);
+  EXPECT_EQ(f.evaluations, 2 * plain);
+  for (double ok : dx_ok) EXPECT_EQ(ok, 1.0) << "each view holds the derivatives at its own state and time";
+  EXPECT_EQ(seen.front().kind, StageView::Kind::kStage);
+  EXPECT_EQ(seen.front().index, 0);
+  EXPECT_EQ(seen.front().t, 0.3);
+  EXPECT_EQ(seen.back().kind, StageView::Kind::kStage);
+  EXPECT_EQ(seen.back().index, seen.back().count - 1);
+  if (m == Method::kRosenbrock) {
+    EXPECT_EQ(seen[1].kind, StageView::Kind::kJacobianColumn);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(AllMethods, IntegratorSuite, ::testing::ValuesIn(kAll),
                          [](const auto& p) { return std::string(method_name(p.param)); });
 
