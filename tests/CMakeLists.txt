@@ -51,7 +51,7 @@ target_include_directories(vmsim_test_alloc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_test_alloc PRIVATE vmsim_warnings)
 
 # Test folders of the other areas, each with its own CMakeLists.txt.
-foreach(area runtime hal dds control plant integration ert viewer python study tools)
+foreach(area runtime hal dds control plant integration ert viewer python study tools soak)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

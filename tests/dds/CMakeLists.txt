@@ -4,6 +4,10 @@
 # Each test has its own DDS domain id so parallel ctest runs do not cross-talk; the process tests
 # move theirs by a multiple of 6 per run (process_test.py, run_domain) so that a run in another build
 # or checkout on the same machine rarely meets them.
+# The domains of all tests: 42-44 the shipped DDS scenarios (plant_dds, vehicle_dds, validation_live:
+# smoke and golden runs), 60-61 dds.ros2.domain_and_config, 62-63 dds_tests' late-joiner and wire
+# tests, 65 the soak test (tests/soak), 68 the tsan canary (tests/tsan), 70-144 the process tests
+# (70, 71, 72 + 6k), 74-75 dds_tests in-process, 150-229 the viewer's screenshot test.
 vmsim_add_gtest(dds_tests SOURCES dds_test.cpp LIBS vmsim_dds_cli vmsim_test_alloc LABELS "dds;threads")
 target_compile_definitions(dds_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -11,7 +11,8 @@ int g_unsynchronised = 0;  // written by two threads with nothing ordering them:
 
 int main() {
   vmsim::dds::DomainOptions options;
-  options.domain_id = 68;  // a domain of its own (tests/dds uses 60-63 and 70-144, the viewer's test 150-229)
+  options.domain_id = 68;  // a domain of its own (tests/dds uses 60-63 and 70-144, the soak test 65, the
+                           // viewer's test 150-229)
   options.loopback = true;
   const auto participant = vmsim::dds::Participant::get(options);
   std::thread other([] { ++g_unsynchronised; });
