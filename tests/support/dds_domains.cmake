@@ -9,6 +9,7 @@ set(VMSIM_TEST_DDS_DOMAINS
   ros2            60  1  2   # dds.ros2.domain_and_config: FIRST, and FIRST + 1 through ROS_DOMAIN_ID
   late_joiner     62  1  1   # dds_tests: a reader that joins a running simulation
   wire            63  1  1   # dds_tests: the samples on the wire
+  soak            65  1  1   # soak.validation_1h
   tsan_canary     68  1  1   # tsan.canary
   process_stream  70  6  13  # dds.process.stream
   process_commands 71 6  13  # dds.process.commands
