@@ -323,22 +323,13 @@ std::string ModelTask::diagnose() const {
   std::vector<double> y = xk;
   integ.trace(m, bad_t0_ + sub * h, h, y.data(), [&](const StageView& s) {
     if (first.found) return;
-    if (!finite(s.x, n)) {
+    const bool x_bad = !finite(s.x, n);
+    if (x_bad || !finite(s.dx, n)) {  // the stage's states, else its derivatives, left the finite numbers
       first = {true,
-               false,
+               !x_bad,
                stage_name(s, info),
                s.t,
-               nonfinite(s.x, n),
-               std::vector<double>(s.x, s.x + n),
-               std::vector<double>(s.dx, s.dx + n),
-               last_dx,
-               last_stage};
-    } else if (!finite(s.dx, n)) {
-      first = {true,
-               true,
-               stage_name(s, info),
-               s.t,
-               nonfinite(s.dx, n),
+               nonfinite(x_bad ? s.x : s.dx, n),
                std::vector<double>(s.x, s.x + n),
                std::vector<double>(s.dx, s.dx + n),
                last_dx,
