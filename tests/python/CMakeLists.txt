@@ -13,7 +13,7 @@ if(TARGET vmsim_python)
 else()
   # Reported as not run (skipped), never as passed.
   if(VMSIM_SANITIZE)
-    set(_why "a sanitizer build (VMSIM_SANITIZE=${VMSIM_SANITIZE}) has no Python module: the python3 of Debian does not load the sanitizer runtime first; the release and clang presets run these tests")
+    set(_why "a sanitizer build (VMSIM_SANITIZE=${VMSIM_SANITIZE}) has no Python module: the python3 of Debian does not load the sanitizer runtime first; the release preset runs these tests")
   else()
     set(_why "the Python module was not built (VMSIM_BUILD_PYTHON=OFF, or python3-dev / python3-pybind11 missing: run ci/setup)")
   endif()

@@ -12,7 +12,13 @@
 
 // A sanitizer's runtime owns malloc (ASan's and TSan's interceptors): replacing it there would hand
 // their free() memory they never allocated.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+// GCC names them with macros, clang 14 with __has_feature.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define VMSIM_TEST_SANITIZED 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || defined(VMSIM_TEST_SANITIZED)
 #define VMSIM_TEST_COUNT_MALLOC 0
 #else
 #define VMSIM_TEST_COUNT_MALLOC 1

@@ -4,7 +4,7 @@
 if(VMSIM_PYTHON)
   add_test(NAME tools.plot_log COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_log.py)
   add_test(NAME tools.validation_figures COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_validation_figures.py)
-  # `script`: no compiled code runs, so the sanitizer and clang builds leave them out
+  # `script`: no compiled code runs, so the sanitizer builds leave them out
   set_tests_properties(tools.plot_log tools.validation_figures PROPERTIES LABELS "tools;script" TIMEOUT 120)
 else()
   add_test(NAME tools.python_missing COMMAND ${CMAKE_COMMAND} -E echo
