@@ -12,6 +12,14 @@ option(VMSIM_WERROR "Treat warnings on project code as errors" ON)
 set(VMSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(VMSIM_BUILD_TESTS "Build the tests" ON)
 option(VMSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# libFuzzer harnesses of the input parsers (tests/fuzz, docs/fuzzing.md): clang only. The parsing
+# libraries get coverage instrumentation (-fsanitize=fuzzer-no-link); the generated models, the
+# viewer and the tests themselves do not.
+option(VMSIM_FUZZ "Build the libFuzzer harnesses (clang) and instrument the parsing libraries" OFF)
+if(VMSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "VMSIM_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "-DCMAKE_C_COMPILER=clang, or use the asan preset")
+endif()
 # The Python module links the static libraries into a shared object: they are position independent.
 # Sanitizer builds leave it out (Debian's python3 does not load an ASan or TSan runtime first).
 if(VMSIM_SANITIZE)
@@ -26,7 +34,7 @@ endif()
 
 # --- flags for project code ----------------------------------------------------------------------
 add_library(vmsim_warnings INTERFACE)
-# GCC and clang (the `clang` preset) share most warnings; -Wduplicated-cond and -Wlogical-op are
+# GCC and clang (the `asan` preset) share most warnings; -Wduplicated-cond and -Wlogical-op are
 # GCC's alone (clang has no such options and would fail on them under -Werror).
 target_compile_options(vmsim_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
@@ -99,6 +107,18 @@ endif()
 # The Python module, after every library whose kinds it registers.
 if(VMSIM_BUILD_PYTHON)
   add_subdirectory(runtime/python)
+endif()
+
+# Coverage instrumentation for the fuzzers: the libraries whose code parses or checks input. Not
+# the generated models (straight-line numerics that no input steers, and the costliest code the
+# other tests run), nor the viewer, the command-line front ends or the tests.
+if(VMSIM_FUZZ)
+  foreach(lib vmsim_core vmsim_runtime vmsim_kinds vmsim_hal_replay vmsim_hal_human vmsim_hal vmsim_hal_kinds
+              vmsim_hal_cli vmsim_ert vmsim_dds vmsim_shared vmsim_control)
+    if(TARGET ${lib})
+      target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+    endif()
+  endforeach()
 endif()
 
 if(VMSIM_BUILD_TESTS)

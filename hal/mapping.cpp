@@ -17,6 +17,9 @@ double normalise(const AxisMapping& m, double raw) noexcept {
   if (!std::isfinite(raw)) return 0.0;
   double x = 0.0;
   if (m.unipolar) {
+    // A device that reports no range (absinfo minimum == maximum) gives no reading: neutral, also
+    // for an inverted pedal.
+    if (!(m.max > m.min)) return 0.0;
     x = std::clamp((raw - m.min) / (m.max - m.min), 0.0, 1.0);
     if (m.invert) x = 1.0 - x;
     x = x <= m.dead_zone ? 0.0 : (x - m.dead_zone) / (1.0 - m.dead_zone);

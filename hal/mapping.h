@@ -36,7 +36,8 @@ struct ButtonMapping {
 };
 
 /// Calibration, inversion and dead zone: raw -> [-1, 1] (bipolar) or [0, 1] (unipolar), clamped.
-/// A non-finite raw value gives 0 (neutral).
+/// A non-finite raw value, or a calibration without a range (max <= min, or min, center and max
+/// not in order for the side of center the value lies on), gives 0 (neutral).
 double normalise(const AxisMapping& m, double raw) noexcept;
 
 /// Stateful part of a mapping: the low-pass filter.

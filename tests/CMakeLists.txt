@@ -57,6 +57,11 @@ foreach(area runtime hal dds control plant integration ert viewer python study t
   endif()
 endforeach()
 
+# The libFuzzer harnesses of the input parsers (clang builds with VMSIM_FUZZ: the asan preset).
+if(VMSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 # ThreadSanitizer builds (the tsan preset): the check that the suppressions leave our code checked.
 if(VMSIM_SANITIZE MATCHES "thread")
   add_subdirectory(tsan)

@@ -172,13 +172,7 @@ EvdevSource::Device* EvdevSource::find_and_open(const char** why) {
     d->path = path;
     for (const auto& a : config_.mapping.axes) {
       const input_absinfo* ai = libevdev_get_abs_info(dev, static_cast<unsigned>(a.source));
-      const double lo = ai->minimum, hi = ai->maximum;
-      const double half = (hi - lo) / 2.0;
-      d->calibration.push_back(
-          {std::isnan(a.map.min) ? lo : a.map.min, std::isnan(a.map.center) ? lo + half : a.map.center,
-           std::isnan(a.map.max) ? hi : a.map.max,
-           std::isnan(a.map.dead_zone) ? (half > 0.0 ? std::min(ai->flat / half, 0.5) : 0.0)
-                                       : a.map.dead_zone});
+      d->calibration.push_back(axis_calibration(a.map, *ai));
     }
     if (config_.ff.enabled) {
       if (!libevdev_has_event_code(dev, EV_FF, FF_CONSTANT)) {

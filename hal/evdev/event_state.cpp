@@ -1,9 +1,19 @@
 #include "hal/evdev/event_state.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace vmsim::hal::evdev {
+
+std::array<double, 4> axis_calibration(const AxisMapping& a, const input_absinfo& ai) noexcept {
+  const double lo = ai.minimum, hi = ai.maximum;
+  const double half = (hi - lo) / 2.0;
+  return {std::isnan(a.min) ? lo : a.min, std::isnan(a.center) ? lo + half : a.center,
+          std::isnan(a.max) ? hi : a.max,
+          std::isnan(a.dead_zone) ? (half > 0.0 ? std::clamp(ai.flat / half, 0.0, 0.5) : 0.0) : a.dead_zone};
+}
 
 EventState::EventState(const std::vector<int>& abs_codes, const std::vector<int>& key_codes)
     : abs_index_(ABS_CNT, -1), key_index_(KEY_CNT, -1), abs_(abs_codes.size()), keys_(key_codes.size()) {

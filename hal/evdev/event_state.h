@@ -2,12 +2,20 @@
 
 #include <linux/input.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
+
+#include "hal/mapping.h"
 
 /// The pure half of the evdev backend: a state machine over struct input_event, with no file
 /// descriptors, so that it is unit-tested anywhere (the fd glue in evdev_source.cpp feeds it).
 namespace vmsim::hal::evdev {
+
+/// The calibration of one mapped axis when its device is taken up: min, center, max and dead zone,
+/// each from the rig config where it gives one (not NaN), else from the device's absinfo (range;
+/// centre halfway; dead zone from its `flat`, within [0, 0.5]: a device may report any flat).
+std::array<double, 4> axis_calibration(const AxisMapping& configured, const input_absinfo& device) noexcept;
 
 /// Tracks the absolute axes and keys a mapping uses, in whole SYN_REPORT frames:
 /// - events between two SYN_REPORTs are pending and take effect together at the SYN_REPORT;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "hal/mapping.h"
@@ -36,6 +37,12 @@ std::vector<std::string> split(const std::string& line) {
   return cells;
 }
 
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 [[noreturn]] void fail(const std::string& path, int line, const std::string& what) {
   throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
 }
@@ -58,6 +65,10 @@ OperatorLog load_operator_log(const std::string& path, const std::string& column
   check_input_file(path, kMaxReplayBytes, "recorded operator-input log");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the operator-input log");
+  return parse_operator_log(in, path, column_prefix);
+}
+
+OperatorLog parse_operator_log(std::istream& in, const std::string& path, const std::string& column_prefix) {
   OperatorLog log;
   log.path = path;
   std::string line;
@@ -103,6 +114,9 @@ OperatorLog load_operator_log(const std::string& path, const std::string& column
          "no operator-input columns (" + column_prefix + "steering_wheel_angle_rad, " + column_prefix +
              "axis0, ...)");
 
+  // The time column's cell in each row (the columns come in any order).
+  const auto t_cell = static_cast<std::size_t>(std::find(log.columns.begin(), log.columns.end(), kColT) -
+                                               log.columns.begin());
   while (std::getline(in, line)) {
     ++lineno;
     if (trim(line).empty()) continue;
@@ -124,11 +138,18 @@ OperatorLog load_operator_log(const std::string& path, const std::string& column
         fail(path, lineno, "column \"buttons\": \"" + cells[i] + "\" is not a 32-bit unsigned integer");
       if (col == kColValid && v != 0.0 && v != 1.0)
         fail(path, lineno, "column \"valid\": \"" + cells[i] + "\" is neither 0 nor 1");
+      if (col >= 1 && col <= kNumChannels) {
+        const auto& ch = kOperatorChannels[static_cast<std::size_t>(col - 1)];
+        if (v < ch.lo || v > ch.hi)
+          fail(path, lineno,
+               "column \"" + name + "\": \"" + cells[i] + "\" is outside the channel's range [" + num(ch.lo) +
+                   ", " + num(ch.hi) + "] " + ch.unit);
+      }
       row[static_cast<std::size_t>(col)] = v;
     }
     if (!log.t_s.empty() && !(row[kColT] > log.t_s.back()))
       fail(path, lineno,
-           "column \"t\": " + cells[0] + " does not increase (previous row " +
+           "column \"t\": " + cells[t_cell] + " does not increase (previous row " +
                std::to_string(log.t_s.back()) + ")");
     log.t_s.push_back(row[kColT]);
     log.values.insert(log.values.end(), row.begin(), row.end());
@@ -151,7 +172,10 @@ OperatorLog load_located(const ReplayConfig& c) {
 
 }  // namespace
 
-ReplaySource::ReplaySource(ReplayConfig config) : config_(std::move(config)), log_(load_located(config_)) {
+ReplaySource::ReplaySource(ReplayConfig config) : ReplaySource(config, load_located(config)) {}
+
+ReplaySource::ReplaySource(ReplayConfig config, OperatorLog log)
+    : config_(std::move(config)), log_(std::move(log)) {
   for (int c : log_.columns) {
     if (c >= 1 && c <= 12) channels_.add(static_cast<Channel>(c - 1));
     if (c == kColButtons) channels_.buttons = 0xFFFFFFFFu;

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <iosfwd>
 #include <span>
 #include <string>
 #include <string_view>
@@ -44,9 +45,12 @@ struct OperatorLog {
 
 /// Reads and checks a log. Throws std::runtime_error "PATH:LINE: ..." naming the column and the
 /// value at fault: unknown column or unit, missing t, a row with too few or too many cells, a
-/// non-numeric or non-finite cell, time not strictly increasing, buttons not a 32-bit integer,
-/// valid not 0 or 1, no rows.
+/// non-numeric or non-finite cell, an analog value outside its channel's range (kOperatorChannels),
+/// time not strictly increasing, buttons not a 32-bit integer, valid not 0 or 1, no rows.
 OperatorLog load_operator_log(const std::string& path, const std::string& column_prefix = "");
+/// The same from a stream (the log's text); `path` names it in the messages.
+OperatorLog parse_operator_log(std::istream& in, const std::string& path,
+                               const std::string& column_prefix = "");
 
 struct ReplayConfig {
   std::string name = "replay";
@@ -70,6 +74,8 @@ struct ReplayConfig {
 class ReplaySource final : public OperatorSource {
  public:
   explicit ReplaySource(ReplayConfig config);
+  /// Plays `log`, already loaded (config.path is not read again; save() and restore() still name it).
+  ReplaySource(ReplayConfig config, OperatorLog log);
   std::string_view name() const noexcept override { return config_.name; }
   bool open() override;
   const SourceStatus& poll(double now_s, OperatorInputs& out) noexcept override;

@@ -277,8 +277,19 @@ const Schema& ert_model_schema() {
   return schema;
 }
 
-Config load_config(const std::string& path) {
-  const ConfigNode parsed = ConfigNode::parse_file(path);
+namespace {
+Config read_config(const ConfigNode& parsed, const std::string& path);
+}  // namespace
+
+Config load_config(const std::string& path) { return read_config(ConfigNode::parse_file(path), path); }
+
+Config parse_config(const std::string& yaml_text, const std::string& path) {
+  return read_config(ConfigNode::parse_string(yaml_text, path), path);
+}
+
+namespace {
+
+Config read_config(const ConfigNode& parsed, const std::string& path) {
   if (!parsed.is_map())
     parsed.fail("an ERT model config is a map (name, library, base_step_s, entry_points ...)");
   const ConfigNode root = parsed.bind(ert_model_schema());
@@ -368,5 +379,7 @@ Config load_config(const std::string& path) {
   }
   return c;
 }
+
+}  // namespace
 
 }  // namespace vmsim::ert

@@ -123,5 +123,8 @@ const Schema& ert_model_schema();
 /// without a folder would send dlopen() to the system's library path). Throws ConfigError
 /// ("FILE:LINE:COLUMN: KEY: message") for anything wrong.
 Config load_config(const std::string& path);
+/// The same from YAML text: `path` names the file in messages and is the folder `library` is
+/// relative to; nothing is read from disk.
+Config parse_config(const std::string& yaml_text, const std::string& path);
 
 }  // namespace vmsim::ert

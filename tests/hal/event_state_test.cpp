@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <limits>
 #include <vector>
 
 namespace vmsim::hal::evdev {
@@ -99,6 +101,24 @@ TEST(EventState, ResetIsTheUnpluggedState) {
 TEST(EventState, RejectsCodesOutOfRange) {
   EXPECT_THROW(EventState({ABS_MAX + 1}, {}), std::invalid_argument);
   EXPECT_THROW(EventState({}, {-1}), std::invalid_argument);
+}
+
+TEST(EventState, CalibrationFromTheDeviceKeepsTheDeadZoneInRange) {
+  AxisMapping unset;
+  unset.min = unset.center = unset.max = unset.dead_zone = std::numeric_limits<double>::quiet_NaN();
+  input_absinfo ai{};
+  ai.minimum = 0;
+  ai.maximum = 1000;
+  ai.flat = 50;
+  EXPECT_EQ(axis_calibration(unset, ai), (std::array<double, 4>{0, 500, 1000, 0.1}));
+  ai.flat = -3;  // tests/fuzz/corpus/evdev/regress-negative-flat
+  EXPECT_EQ(axis_calibration(unset, ai)[3], 0.0);
+  ai.flat = 900;
+  EXPECT_EQ(axis_calibration(unset, ai)[3], 0.5);
+  AxisMapping given = unset;
+  given.dead_zone = 0.02;
+  given.min = -7;
+  EXPECT_EQ(axis_calibration(given, ai), (std::array<double, 4>{-7, 500, 1000, 0.02}));
 }
 
 }  // namespace

@@ -49,6 +49,17 @@ TEST(Mapping, UnipolarPedalReadingMaxAtRest) {
   EXPECT_NEAR(normalise(m, 127.5), (0.5 - 0.02) / 0.98, 1e-12);
 }
 
+TEST(Mapping, PedalWithoutARangeIsNeutral) {
+  // A device reporting absinfo minimum == maximum (tests/fuzz/corpus/evdev/regress-pedal-without-range).
+  AxisMapping m;
+  m.unipolar = true;
+  m.min = m.max = 0;
+  EXPECT_EQ(normalise(m, 0), 0.0);
+  EXPECT_EQ(normalise(m, 9), 0.0);
+  m.invert = true;
+  EXPECT_EQ(normalise(m, 0), 0.0) << "an inverted pedal too";
+}
+
 TEST(Mapping, NonFiniteRawValueIsNeutral) {
   const AxisMapping m = bipolar(-1, 0, 1);
   EXPECT_EQ(normalise(m, std::numeric_limits<double>::quiet_NaN()), 0.0);

@@ -144,6 +144,15 @@ TEST_F(Replay, BadFilesNameLineColumnAndValue) {
   EXPECT_NE(error_of("t [s],axis0 [1]\n0\n").find(":2: 1 cells, the header has 2"), std::string::npos);
   EXPECT_NE(error_of("t [s],buttons [1]\n0,1.5\n").find("not a 32-bit unsigned integer"), std::string::npos);
   EXPECT_NE(error_of("t [s],valid [1]\n0,2\n").find("neither 0 nor 1"), std::string::npos);
+  EXPECT_NE(error_of("t [s],clutch [1]\n0,5.2\n")
+                .find(":2: column \"clutch\": \"5.2\" is outside the channel's range [0, 1] 1"),
+            std::string::npos)
+      << error_of("t [s],clutch [1]\n0,5.2\n");
+  EXPECT_NE(error_of("t [s],steering_wheel_angle_rad [rad]\n0,-13\n").find("outside the channel's range"),
+            std::string::npos);
+  // The time column's own cell is named, wherever the column stands.
+  EXPECT_NE(error_of("axis0 [1],t [s]\n0.5,1\n0.5,1\n").find(":3: column \"t\": 1 does not increase"),
+            std::string::npos);
   EXPECT_NE(error_of("t [s]\n").find("no data rows"), std::string::npos);
   EXPECT_THROW(ReplaySource({.name = "r", .path = "/nonexistent/x.csv"}), std::runtime_error);
 }
