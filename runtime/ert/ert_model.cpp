@@ -12,9 +12,35 @@
 #include <mutex>
 #include <stdexcept>
 
+// AddressSanitizer: GCC names it with a macro, clang 14 with __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define VMSIM_ERT_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VMSIM_ERT_ASAN 1
+#endif
+#endif
+#ifdef VMSIM_ERT_ASAN
+#include <sanitizer/asan_interface.h>
+#endif
+
 namespace vmsim::ert {
 
 namespace {
+
+// The size of the object a symbol of `symbol_size` bytes at p holds. clang's AddressSanitizer
+// counts the redzone it puts after each global of an instrumented library in the symbol's size:
+// there the object is the part before its first poisoned byte.
+std::size_t object_size(const void* p, std::size_t symbol_size) noexcept {
+#ifdef VMSIM_ERT_ASAN
+  auto* b = static_cast<char*>(const_cast<void*>(p));
+  if (const void* first = __asan_region_is_poisoned(b, symbol_size))
+    return static_cast<std::size_t>(static_cast<const char*>(first) - b);
+#else
+  (void)p;
+#endif
+  return symbol_size;
+}
 
 // Libraries opened by models in this process: handle -> (model, keeps its data in globals).
 struct Open {
@@ -225,10 +251,11 @@ unsigned char* ErtModel::locate(const StructLayout& s, std::vector<double>& owne
   void* entry = nullptr;
   const bool found = dladdr1(p, &info, &entry, RTLD_DL_SYMENT) != 0;
   const auto* sym = static_cast<const ElfW(Sym)*>(entry);
-  if (found && sym != nullptr && sym->st_size != 0 && sym->st_size != s.size) {
-    throw std::runtime_error(config_.file + ": " + what + ": '" + s.symbol + "' is " +
-                             std::to_string(sym->st_size) + " bytes in " + config_.library +
-                             " but the fields listed make " + std::to_string(s.size) +
+  const std::size_t size = found && sym != nullptr ? object_size(p, sym->st_size) : 0;
+  if (size != 0 && size != s.size) {
+    throw std::runtime_error(config_.file + ": " + what + ": '" + s.symbol + "' is " + std::to_string(size) +
+                             " bytes in " + config_.library + " but the fields listed make " +
+                             std::to_string(s.size) +
                              " bytes: a field is missing, extra or of the wrong type");
   }
   return static_cast<unsigned char*>(p);
