@@ -96,17 +96,6 @@ struct Bus {
   }
 };
 
-struct Reader {
-  const std::uint8_t* p;
-  std::size_t n;
-  bool empty() const { return n == 0; }
-  std::uint8_t byte() {
-    if (n == 0) return 0;
-    --n;
-    return *p++;
-  }
-};
-
 void decode_directly(const std::uint8_t* d, std::size_t len, std::uint8_t shape) {
   can::JoystickMessage m;
   for (const bool ejm : {false, true}) {
@@ -131,7 +120,7 @@ void decode_directly(const std::uint8_t* d, std::size_t len, std::uint8_t shape)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::vector<can::CanSourceConfig> kConfigs = configs();
-  Reader in{data, size};
+  vmsim::fuzz::Bytes in{data, size};
   const auto& config = kConfigs[in.byte() % kConfigs.size()];
   Bus bus;
   can::CanSource src(config, bus.opener());

@@ -24,35 +24,6 @@ namespace {
 using namespace vmsim::dds;
 namespace hal = vmsim::hal;
 
-struct Reader {
-  const std::uint8_t* p;
-  std::size_t n;
-  bool empty() const { return n == 0; }
-  std::uint8_t byte() {
-    if (n == 0) return 0;
-    --n;
-    return *p++;
-  }
-  std::uint32_t u32() {
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= std::uint32_t{byte()} << (8 * i);
-    return v;
-  }
-  double number() {
-    const std::uint8_t sel = byte();
-    if (sel % 4 == 0) {
-      std::uint64_t bits = 0;
-      for (int i = 0; i < 8; ++i) bits |= std::uint64_t{byte()} << (8 * i);
-      double v;
-      std::memcpy(&v, &bits, sizeof v);
-      return v;
-    }
-    const int lo = byte();
-    const auto raw = static_cast<std::int16_t>(lo | byte() << 8);
-    return raw / 1000.0;
-  }
-};
-
 bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
 char kNoFrame[] = "";
@@ -60,7 +31,7 @@ char kNoFrame[] = "";
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  Reader r{data, size};
+  vmsim::fuzz::Bytes r{data, size};
   const std::uint8_t head = r.byte();
   const CommandKind kind = (head & 1) ? CommandKind::kOperator : CommandKind::kAutomation;
   CommandConfig config;

@@ -58,22 +58,6 @@ std::vector<SourceMapping> mappings() {
   return v;
 }
 
-struct Reader {
-  const std::uint8_t* p;
-  std::size_t n;
-  bool empty() const { return n == 0; }
-  std::uint8_t byte() {
-    if (n == 0) return 0;
-    --n;
-    return *p++;
-  }
-  std::int32_t i32() {
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= std::uint32_t{byte()} << (8 * i);
-    return static_cast<std::int32_t>(v);
-  }
-};
-
 /// The documented contract, written out plainly.
 struct Model {
   std::vector<int> abs_codes, key_codes;
@@ -132,7 +116,7 @@ struct Model {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::vector<SourceMapping> kMappings = mappings();
-  Reader in{data, size};
+  vmsim::fuzz::Bytes in{data, size};
   const SourceMapping& mapping = kMappings[in.byte() % kMappings.size()];
   Model ref;
   for (const auto& a : mapping.axes) ref.abs_codes.push_back(a.source);

@@ -4,14 +4,48 @@
 // input, and how a harness reports a finding of its own (a broken property, not a crash).
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <string_view>
 
 #include "hal/operator.h"
 
 namespace vmsim::fuzz {
+
+/// The fuzzer's bytes read as values, little-endian; zeros once they run out.
+struct Bytes {
+  const std::uint8_t* p;
+  std::size_t n;
+  bool empty() const { return n == 0; }
+  std::uint8_t byte() {
+    if (n == 0) return 0;
+    --n;
+    return *p++;
+  }
+  std::uint32_t u32() {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= std::uint32_t{byte()} << (8 * i);
+    return v;
+  }
+  std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
+  /// A quarter of the time any double (NaN and infinities included), else a value in +-32.768.
+  double number() {
+    const std::uint8_t sel = byte();
+    if (sel % 4 == 0) {
+      std::uint64_t bits = 0;
+      for (int i = 0; i < 8; ++i) bits |= std::uint64_t{byte()} << (8 * i);
+      double v;
+      std::memcpy(&v, &bits, sizeof v);
+      return v;
+    }
+    const int lo = byte();
+    const auto raw = static_cast<std::int16_t>(lo | byte() << 8);
+    return raw / 1000.0;
+  }
+};
 
 /// A finding: prints what broke and aborts, so libFuzzer saves the input as a crash.
 [[noreturn]] inline void finding(const char* harness, std::string_view what) {
