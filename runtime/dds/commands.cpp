@@ -71,9 +71,9 @@ bool accept_command(CommandKind kind, const void* sample, const CommandLimits& l
   }
   const auto& m = *static_cast<const Message<Topic::kOperatorCmd>*>(sample);
   const hal::OperatorInputs in = from_msg(m);
-  // The steering wheel inside the configured limit, every other analog channel inside the channel
-  // table's range.
-  for (int i = 1; i < hal::kNumChannels; ++i) {
+  // Every analog channel inside the channel table's range, the steering wheel also inside the
+  // configured limit.
+  for (int i = 0; i < hal::kNumChannels; ++i) {
     const auto& c = hal::kOperatorChannels[static_cast<size_t>(i)];
     const double v = hal::operator_channel(in, i);
     if (!finite_in(v, c.lo, c.hi)) return false;

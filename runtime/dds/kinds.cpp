@@ -47,7 +47,9 @@ Schema command_schema(const char* topic, const char* what) {
   s.key("max_steering_wheel_angle_rad")
       .number("rad", Range::between(0, 100))
       .def(d.limits.max_steering_wheel_angle_rad)
-      .doc("commands beyond it are rejected and counted");
+      .doc(
+          "commands beyond it are rejected and counted (an operator command also beyond the steering "
+          "channel's range)");
   return s;
 }
 

@@ -265,6 +265,13 @@ TEST(Commands, NonFiniteAndOutOfRangeAreRejectedAndCounted) {
   op.axes[2] = 0;
   op.brake = std::nan("");
   EXPECT_FALSE(accept_command(CommandKind::kOperator, &op, lim, v));
+  op.brake = 0;
+  op.steering_wheel_angle_rad = 13.0;  // inside the 15 rad limit, outside the channel's two turns
+  EXPECT_FALSE(accept_command(CommandKind::kOperator, &op, lim, v));
+  op.steering_wheel_angle_rad = 12.0;
+  EXPECT_TRUE(accept_command(CommandKind::kOperator, &op, lim, v));
+  lim.max_steering_wheel_angle_rad = 10.0;  // a tighter limit is kept
+  EXPECT_FALSE(accept_command(CommandKind::kOperator, &op, lim, v));
 
   CommandConfig cc;
   CommandReader r(CommandKind::kAutomation, cc);
