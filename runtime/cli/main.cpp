@@ -120,6 +120,20 @@ int main(int argc, char** argv) {
                   "KEY=VALUE: any scenario key by its dotted path, list items by index, e.g. "
                   "model[0].params.boom_mass_kg=2000 or operator.sources.human.delay_s=0.3 (repeatable; "
                   "checked like the file)");
+  run->add_option_function<std::string>(
+         "--record",
+         [&ra](const std::string& file) {
+           // a log of kind mcap, appended to outputs.logs: the file goes into the output folder
+           ra.overrides.set.push_back("outputs.logs[+]={kind: mcap, file: '" + file + "', signals: '*'}");
+         },
+         "also record the run as MCAP (every DDS topic and all bus signals; Foxglove, PlotJuggler and ros2 "
+         "bag read it) to FILE in the output folder (docs/recording.md)")
+      ->type_name("FILE")
+      ->check([](const std::string& f) -> std::string {
+        if (f.empty() || f.find('/') != std::string::npos || f.find('\'') != std::string::npos)
+          return "--record: a file name for the output folder (--out), without '/' or quotes: '" + f + "'";
+        return {};
+      });
   run->add_option("--checkpoint-at", ra.checkpoint_at_s,
                   "SIL: save the whole run state when simulated time reaches T [s], and go on")
       ->check(CLI::Range(0.0, 1e7));

@@ -30,6 +30,8 @@ struct PathStep {
   throw ConfigError(std::move(p), std::move(why));
 }
 
+constexpr long kAppend = -2;  // PathStep index of "[+]"
+
 std::vector<PathStep> parse_key_path(const std::string& key, const std::string& file,
                                      const std::string& origin) {
   std::vector<PathStep> steps;
@@ -40,6 +42,11 @@ std::vector<PathStep> parse_key_path(const std::string& key, const std::string& 
       const size_t close = key.find(']', i);
       if (close == std::string::npos) bad("'[' without ']' in the key");
       const std::string n = key.substr(i + 1, close - i - 1);
+      if (n == "+") {  // appends an item: the last step only
+        if (close + 1 != key.size()) bad("'[+]' appends to a list: it ends the key");
+        steps.push_back({"", kAppend});
+        break;
+      }
       char* end = nullptr;
       const long v = std::strtol(n.c_str(), &end, 10);
       if (n.empty() || *end != '\0' || v < 0) bad("a list index is a number >= 0, not '" + n + "'");
@@ -81,6 +88,16 @@ YAML::Node apply_override(YAML::Node root, const std::string& assignment, const 
   for (size_t s = 0; s < steps.size(); ++s) {
     const PathStep& st = steps[s];
     const bool last = s + 1 == steps.size();
+    if (st.index == kAppend) {
+      if (cur.IsNull() || !cur.IsDefined() || (cur.IsMap() && cur.size() == 0)) {
+        cur = YAML::Node(YAML::NodeType::Sequence);  // a list created by the assignment
+      }
+      if (!cur.IsSequence()) {
+        override_error(file, origin, (path.empty() ? "the top level" : path) + " is not a list to append to");
+      }
+      cur.push_back(value);
+      return cur[cur.size() - 1];
+    }
     if (st.index >= 0) {
       if (!cur.IsSequence()) {
         override_error(file, origin,

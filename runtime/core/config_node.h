@@ -85,9 +85,10 @@ class ConfigNode {
   /// "KEY=VALUE" assignments applied before anything reads the document: KEY a dotted path with
   /// list indices (`model[0].params.boom_mass_kg`, `operator.sources.human.delay_s`), VALUE YAML
   /// (a number, a word, `[a, b]`, `{k: v}`). Missing maps on the way are created; list items must
-  /// exist. An error in a value names the assignment instead of a line of the file.
-  /// The file must be a regular file of at most kMaxConfigBytes (check_input_file(); `what` names
-  /// it in the messages: "scenario file", "rig file" ...).
+  /// exist, except that a key ending in `[+]` appends an item (`outputs.logs[+]={file: run.mcap}`),
+  /// creating the list if there is none. An error in a value names the assignment instead of a line of the
+  /// file. The file must be a regular file of at most kMaxConfigBytes (check_input_file(); `what` names it in
+  /// the messages: "scenario file", "rig file" ...).
   static ConfigNode parse_file(const std::string& path, const std::vector<std::string>& overrides = {},
                                const std::string& what = "configuration file");
   /// Parses text, reported as coming from `name`.

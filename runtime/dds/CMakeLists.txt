@@ -21,6 +21,9 @@ add_library(vmsim_dds STATIC
   topics.cpp
   domain.cpp
   samples.cpp
+  topic_samples.cpp
+  cdr.cpp
+  record_task.cpp
   publish_task.cpp
   commands.cpp
   tools.cpp)

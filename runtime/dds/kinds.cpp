@@ -9,12 +9,21 @@
 #include "runtime/dds/commands.h"
 #include "runtime/dds/domain.h"
 #include "runtime/dds/publish_task.h"
+#include "runtime/dds/record_task.h"
 #include "runtime/dds/topic_types.h"
 #include "runtime/scenario/kinds.h"
 
 namespace vmsim::dds {
 
 namespace {
+
+// TEMPORARY until the log kinds share one file-name check (runtime/blocks).
+std::filesystem::path log_output_path(const ConfigNode& node, const BuildContext& ctx) {
+  const std::string file = node.string("file");
+  if (file.empty() || file.find('/') != std::string::npos)
+    node.at("file").fail("a file name inside the output folder, without '/'");
+  return std::filesystem::path(ctx.out_dir) / file;
+}
 
 std::vector<std::string> strings(const ConfigNode& c, std::string_view key,
                                  std::vector<std::string> fallback) {
@@ -62,20 +71,16 @@ CommandConfig command_config(const ConfigNode& c, const BuildContext& ctx) {
   return cc;
 }
 
-// The fastest the publisher is built for: it formats every sample on its thread.
-constexpr double kMaxPublishRateHz = 500.0;
-
-Schema publish_schema() {
-  const PublishConfig d;
-  Schema s("publishes the machine on DDS with ROS 2's topic and type names (docs/dds.md); an observer");
-  s.include(DomainOptions::schema());
+/// The keys both the `dds` task and the `mcap` log read into a SampleConfig.
+void sample_keys(Schema& s, const char* what) {
+  const SampleConfig d;
   std::string keys;
   for (const auto& t : kTopics) {
     if (periodic_out(t)) keys += (keys.empty() ? "" : ", ") + std::string(t.key);
   }
   s.key("topics")
       .custom("a list of topic keys: " + keys)
-      .doc("what to publish (default: every topic whose signals the bus has)");
+      .doc(std::string("what to ") + what + " (default: every topic whose signals the bus has)");
   s.key("signals").custom("a signal name or glob, or a list of them").doc("the signals of rt/vmsim/signals");
   s.key("references")
       .custom("a signal name or glob, or a list of them")
@@ -85,6 +90,24 @@ Schema publish_schema() {
       .choice({"plant", "vehicle"})
       .def(d.model)
       .doc("the generated model whose geometry the description and tf use");
+}
+
+void read_sample_keys(const ConfigNode& c, SampleConfig& sc) {
+  sc.topics = strings(c, "topics", {});
+  sc.signals = strings(c, "signals", {});
+  sc.references = strings(c, "references", sc.references);
+  sc.model = c.choice("model");
+  sc.scenario = std::filesystem::path(c.file()).stem().string();
+}
+
+// The fastest the publisher is built for: it formats every sample on its thread.
+constexpr double kMaxPublishRateHz = 500.0;
+
+Schema publish_schema() {
+  const PublishConfig d;
+  Schema s("publishes the machine on DDS with ROS 2's topic and type names (docs/dds.md); an observer");
+  s.include(DomainOptions::schema());
+  sample_keys(s, "publish");
   s.key("ring_rows")
       .integer(Range::between(4, 1 << 20))
       .def(static_cast<long long>(d.ring_rows))
@@ -103,14 +126,53 @@ BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
     os << pc.rate_hz << " Hz is above the publisher's " << kMaxPublishRateHz << " Hz";
     c.at("rate").fail(os.str());
   }
-  pc.topics = strings(c, "topics", {});
-  pc.signals = strings(c, "signals", {});
-  pc.references = strings(c, "references", pc.references);
-  pc.model = c.choice("model");
+  read_sample_keys(c, pc);
   pc.ring_rows = static_cast<size_t>(c.integer("ring_rows"));
-  pc.scenario = std::filesystem::path(c.file()).stem().string();
   try {
     return {std::make_unique<PublishTask>(std::move(pc)), spec};
+  } catch (const std::invalid_argument& e) {
+    c.fail(e.what());
+  }
+}
+
+Schema record_schema() {
+  const RecordConfig d;
+  Schema s(
+      "an MCAP recording of the run as ROS 2 tools read it: the DDS topics' samples (ros2msg schemas, cdr "
+      "messages, exactly the bytes DDS sends) on their ROS names, log time = simulated time; zstd or lz4 "
+      "chunks, written to FILE.part, renamed at the end (docs/recording.md)");
+  s.key("file").string().required().doc("a file name inside the output folder, without '/' (FILE.mcap)");
+  sample_keys(s, "record");
+  s.key("compression").choice({"zstd", "lz4", "none"}).def("zstd").doc("how chunks are compressed");
+  s.key("chunk_interval_s")
+      .number("s", Range::between(0.01, 60))
+      .def(d.chunk_interval_s)
+      .doc("wall time at most between two chunks written to the file: what a crash can lose");
+  s.key("ring_rows")
+      .integer(Range::between(4, 1 << 20))
+      .def(static_cast<long long>(d.ring_rows))
+      .doc(
+          "rows the writer thread may lag behind the loop; in real time a full ring drops the row and counts "
+          "it, in SIL the loop waits");
+  return s;
+}
+
+BuiltTask make_record(const ConfigNode& c, const BuildContext& ctx) {
+  RecordConfig rc;
+  read_sample_keys(c, rc);
+  rc.path = log_output_path(c, ctx).string();
+  const std::string comp = c.choice("compression");
+  rc.compression = comp == "lz4"    ? McapWriter::Compression::kLz4
+                   : comp == "none" ? McapWriter::Compression::kNone
+                                    : McapWriter::Compression::kZstd;
+  rc.chunk_interval_s = c.number("chunk_interval_s");
+  rc.ring_rows = static_cast<size_t>(c.integer("ring_rows"));
+  rc.lossless = ctx.mode == RunMode::kSil;
+  const TaskSpec spec = ctx.rate();
+  rc.rate_hz = ctx.base_rate_hz / spec.divisor;
+  const std::string name = ctx.index == 0 ? "log" : "log" + std::to_string(ctx.index + 1);
+  try {
+    return {std::make_unique<RecordTask>(name, std::move(rc)), spec};
   } catch (const std::invalid_argument& e) {
     c.fail(e.what());
   }
@@ -161,6 +223,8 @@ void add_dds_kinds(Registry& registry) {
   op.include(command_schema(op_topic.c_str(), "operator inputs"));
   add_source_kind(registry, "dds", "operator inputs from " + op_topic + " over DDS", std::move(op),
                   make_operator_source);
+  add_task_kind(registry, category::kLog, "mcap", "an MCAP recording of the DDS topics (ROS 2 tools read it)",
+                "log", record_schema(), make_record);
 }
 
 }  // namespace vmsim::dds

@@ -5,14 +5,23 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <memory>
 #include <thread>
 #include <utility>
 
+#include <dds/ddsi/ddsi_cdrstream.h>
+
+#include <cstring>
+#include <map>
+
+#include "runtime/dds/ros2msg_schemas.h"
 #include "runtime/dds/samples.h"
 #include "runtime/dds/topic_types.h"
+#include "runtime/log/mcap_reader.h"
 
 namespace vmsim::dds {
 
@@ -537,6 +546,180 @@ int bench(const BenchOptions& o, std::FILE* out) {
     return 2;
   }
   return 0;
+}
+
+namespace {
+
+/// A recorded channel as playback sees it: its topic of kTopics and writer, or why it is skipped.
+struct PlayChannel {
+  const TopicInfo* topic = nullptr;
+  dds_entity_t writer = 0;
+  std::string skipped;  // non-empty: why this channel is not played
+  long played = 0, rejected = 0;
+};
+
+std::int64_t monotonic_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+/// Decodes one recorded CDR message (encapsulation header, body) into a sample of the topic's
+/// type, checked against the type first (a malformed message is rejected, never read). The
+/// sample is written and freed by the caller.
+void* decode(const TopicInfo& t, std::span<const std::byte> data, std::vector<char>& body) {
+  if (data.size() < 4) return nullptr;
+  const auto b0 = std::to_integer<unsigned>(data[0]), b1 = std::to_integer<unsigned>(data[1]);
+  if (b0 != 0 || (b1 != 0 && b1 != 1)) return nullptr;  // CDR_BE (00 00) or CDR_LE (00 01): plain CDR
+  const bool little = b1 == 1;
+  constexpr bool host_little = std::endian::native == std::endian::little;
+  body.assign(reinterpret_cast<const char*>(data.data()) + 4,
+              reinterpret_cast<const char*>(data.data()) + data.size());
+  const dds_topic_descriptor_t* desc = descriptor(t.type);
+  std::uint32_t off = 0;
+  if (dds_stream_normalize_data(body.data(), &off, static_cast<std::uint32_t>(body.size()),
+                                little != host_little, 1, desc->m_ops) == nullptr) {
+    return nullptr;
+  }
+  void* sample = dds_alloc(desc->m_size);
+  dds_istream_t is;
+  dds_istream_init(&is, static_cast<std::uint32_t>(body.size()), body.data(), 1);
+  dds_stream_read(&is, static_cast<char*>(sample), desc->m_ops);
+  dds_istream_fini(&is);
+  return sample;
+}
+
+}  // namespace
+
+int play(const PlayOptions& o, std::FILE* out) {
+  std::unique_ptr<McapReader> reader;
+  try {
+    reader = std::make_unique<McapReader>(o.file);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vmsim play: %s\n", e.what());
+    return 1;
+  }
+  g_interrupted.store(false);
+  auto old = std::signal(SIGINT, on_sigint);
+  std::map<std::uint16_t, PlayChannel> channels;
+  long messages = 0, passes = 0;
+  McapReader::End end;
+  try {
+    auto pp = Participant::get(o.domain);
+    auto channel = [&](std::uint16_t id) -> PlayChannel& {
+      auto [it, fresh] = channels.try_emplace(id);
+      PlayChannel& c = it->second;
+      if (!fresh) return c;
+      const auto ch = reader->channels().find(id);
+      if (ch == reader->channels().end()) {
+        c.skipped = "a message before its channel record";
+        return c;
+      }
+      c.topic = find_topic(ch->second.topic);
+      const auto schema = reader->schemas().find(ch->second.schema_id);
+      if (c.topic == nullptr || c.topic->direction != Direction::kOut) {
+        c.skipped = "not a topic vmsim publishes";
+      } else if (ch->second.message_encoding != "cdr") {
+        c.skipped = "message encoding '" + ch->second.message_encoding + "', not cdr";
+      } else if (schema == reader->schemas().end() || schema->second.name != ros_type_name(c.topic->type)) {
+        c.skipped = "schema " +
+                    (schema == reader->schemas().end() ? std::string("missing") : schema->second.name) +
+                    ", not " + ros_type_name(c.topic->type);
+      } else {
+        c.writer = make_writer(*pp, *c.topic);
+      }
+      if (!c.skipped.empty())
+        std::fprintf(stderr, "vmsim play: channel %s skipped: %s\n", ch->second.topic.c_str(),
+                     c.skipped.c_str());
+      return c;
+    };
+    std::fprintf(stderr, "vmsim play: %s on DDS domain %u (%s) at %g x recorded speed%s; Ctrl-C stops.\n",
+                 o.file.c_str(), o.domain.domain_id, transport_text(o.domain).c_str(), o.speed,
+                 o.loop ? ", looping" : "");
+    // The channels at the head of the file (all of them in vmsim's recordings): writers first, so
+    // that readers can match them before the first message.
+    reader->read([](const McapReader::Message&) { return false; });
+    for (const auto& [id, ch] : reader->channels()) channel(id);
+    reader->rewind();
+    if (o.wait_for_reader_s > 0) {
+      const auto until =
+          std::chrono::steady_clock::now() + std::chrono::duration<double>(o.wait_for_reader_s);
+      bool matched = false;
+      while (!matched && !g_interrupted.load() && std::chrono::steady_clock::now() < until) {
+        for (const auto& [id, c] : channels) {
+          dds_publication_matched_status_t st{};
+          if (c.writer > 0 && dds_get_publication_matched_status(c.writer, &st) == 0 && st.current_count > 0)
+            matched = true;
+        }
+        if (!matched) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      if (!matched) {
+        std::signal(SIGINT, old);
+        std::fprintf(stderr, "vmsim play: no reader of the recorded topics within %g s\n",
+                     o.wait_for_reader_s);
+        return 2;
+      }
+      // discovery is not symmetric: give the reader's side time to match the writers too
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    std::vector<char> body;
+    do {
+      if (passes > 0) reader->rewind();
+      bool first = true;
+      std::uint64_t t0_ns = 0;
+      std::int64_t wall0_ns = 0;
+      end = reader->read([&](const McapReader::Message& m) {
+        if (g_interrupted.load()) return false;
+        PlayChannel& c = channel(m.channel_id);
+        if (c.writer <= 0) return true;
+        if (first) {
+          first = false;
+          t0_ns = m.log_time_ns;
+          wall0_ns = monotonic_ns();
+        }
+        // at the recorded pace: the message's log time (simulated time) divided by the speed
+        const double ahead_ns = static_cast<double>(m.log_time_ns - std::min(m.log_time_ns, t0_ns)) / o.speed;
+        const std::int64_t due = wall0_ns + static_cast<std::int64_t>(ahead_ns);
+        timespec ts{static_cast<time_t>(due / 1000000000LL), static_cast<long>(due % 1000000000LL)};
+        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR &&
+               !g_interrupted.load()) {
+        }
+        void* sample = decode(*c.topic, m.data, body);
+        if (sample == nullptr) {
+          ++c.rejected;
+          return true;
+        }
+        if (dds_write(c.writer, sample) >= 0) ++c.played;
+        dds_sample_free(sample, descriptor(c.topic->type), DDS_FREE_ALL);
+        ++messages;
+        return true;
+      });
+      ++passes;
+    } while (o.loop && !g_interrupted.load() &&
+             (end.complete || end.why.find("without a footer") != std::string::npos));
+  } catch (const std::exception& e) {
+    std::signal(SIGINT, old);
+    std::fprintf(stderr, "vmsim play: %s\n", e.what());
+    return 2;
+  }
+  std::signal(SIGINT, old);
+  // the summary: what was played per topic, and how the file ended
+  std::fprintf(out, "{\"file\": \"%s\", \"passes\": %ld, \"messages\": %ld, \"complete\": %s, \"topics\": {",
+               o.file.c_str(), passes, messages, end.complete ? "true" : "false");
+  bool comma = false;
+  for (const auto& [id, c] : channels) {
+    const auto ch = reader->channels().find(id);
+    const std::string name = ch == reader->channels().end() ? std::to_string(id) : ch->second.topic;
+    std::fprintf(out, "%s\"%s\": {\"played\": %ld, \"rejected\": %ld%s%s%s}", comma ? ", " : "", name.c_str(),
+                 c.played, c.rejected, c.skipped.empty() ? "" : ", \"skipped\": \"", c.skipped.c_str(),
+                 c.skipped.empty() ? "" : "\"");
+    comma = true;
+  }
+  std::fprintf(out, "}}\n");
+  if (!end.complete && end.why != "stopped")
+    std::fprintf(stderr, "vmsim play: %s: %s (everything before it was played)\n", o.file.c_str(),
+                 end.why.c_str());
+  return messages > 0 ? 0 : 1;
 }
 
 }  // namespace vmsim::dds

@@ -54,4 +54,19 @@ struct BenchOptions {
 /// ddsperf's ping/pong measures it; ping prints p50/p99/max of the round trip and of its half.
 int bench(const BenchOptions& options, std::FILE* out);
 
+struct PlayOptions {
+  DomainOptions domain;
+  std::string file;                ///< an MCAP recording (`mcap` log, `vmsim run --record`), also a `.part`
+  double speed = 1.0;              ///< recorded (simulated) seconds per wall second
+  bool loop = false;               ///< start again at the end
+  double wait_for_reader_s = 0.0;  ///< [s] first wait (at most this long) until a reader matches a topic
+};
+/// Re-publishes a recording's vmsim topics on DDS at the recorded pace (log time = simulated
+/// time; /clock included when recorded), so the viewer and ROS 2 tools show a past run as live.
+/// Channels of other topics, encodings or schemas are skipped (named on stderr); a malformed
+/// message is rejected and counted; a cut file plays up to its last complete chunk. Prints a JSON
+/// summary on `out`. Returns 0 when it played messages, 1 when none (or the file is unreadable),
+/// 2 on a DDS error.
+int play(const PlayOptions& options, std::FILE* out);
+
 }  // namespace vmsim::dds

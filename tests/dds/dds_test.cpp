@@ -21,6 +21,7 @@
 #include "generated/all_models.h"
 #include "generated/plant/plant_signals.h"
 #include "runtime/blocks/builtin.h"
+#include "runtime/dds/cdr.h"
 #include "runtime/dds/commands.h"
 #include "runtime/dds/kinds.h"
 #include "runtime/dds/operator_msg.h"
@@ -712,6 +713,12 @@ TEST(Wire, JointStateIsPlainCdrInRosFieldOrder) {
   // Cyclone pads the body to a multiple of 4 and notes the padding in the options bytes
   ASSERT_GE(got.size(), want.size());
   EXPECT_EQ(std::vector<unsigned char>(got.begin(), got.begin() + static_cast<long>(want.size())), want);
+  // the recorder's serialiser gives exactly the bytes the reader received, padding and options too
+  CdrSerializer cdr;
+  const auto mine = cdr.serialize(TopicType::kJointState, &m);
+  EXPECT_EQ(std::vector<unsigned char>(reinterpret_cast<const unsigned char*>(mine.data()),
+                                       reinterpret_cast<const unsigned char*>(mine.data()) + mine.size()),
+            got);
   dds_delete(wr);
   dds_delete(rd);
 }

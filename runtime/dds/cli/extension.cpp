@@ -1,4 +1,4 @@
-// DDS's part of the `vmsim` command: the `echo`, `dds-topics`, `dds-send`, `dds-bench` and
+// DDS's part of the `vmsim` command: the `echo`, `play`, `dds-topics`, `dds-send`, `dds-bench` and
 // `dds-config` subcommands (the scenario kinds are in runtime/dds/kinds.cpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -112,6 +112,25 @@ void add_dds_commands(CLI::App& app, const std::string& prefix,
         ->check(CLI::Range(0.1, 100000.0))
         ->capture_default_str();
     bind(sub, [o, cfg, sub] { return finish_domain(sub, o->domain, *cfg).empty() ? 2 : bench(*o, stdout); });
+  }
+  {
+    auto o = std::make_shared<PlayOptions>();
+    auto cfg = std::make_shared<std::string>();
+    CLI::App* sub = app.add_subcommand(
+        "play",
+        "re-publish an MCAP recording on DDS at its recorded pace, with /clock: the viewer and ROS 2 tools "
+        "show the past run as if it were live (docs/recording.md)");
+    sub->add_option("file", o->file, "the recording (FILE.mcap, also a .part)")->required();
+    sub->add_option("--speed", o->speed, "recorded seconds per wall second")
+        ->check(CLI::Range(1e-3, 1e4))
+        ->capture_default_str();
+    sub->add_flag("--loop", o->loop, "start again at the end (until Ctrl-C)");
+    sub->add_option(
+           "--wait-for-reader", o->wait_for_reader_s,
+           "[s] first wait up to this long until a reader of a recorded topic matches (exit 2 if none)")
+        ->check(CLI::Range(0.0, 3600.0));
+    domain_options(sub, o->domain, *cfg);
+    bind(sub, [o, cfg, sub] { return finish_domain(sub, o->domain, *cfg).empty() ? 2 : play(*o, stdout); });
   }
   {
     auto o = std::make_shared<DomainOptions>();
