@@ -52,3 +52,17 @@ if(VMSIM_DDS_PYTHON)
   set_tests_properties(dds.ros2.domain_and_config PROPERTIES LABELS "dds;threads" TIMEOUT 120)
 endif()
 vmsim_threads_targets(vmsim vmsim-dds)
+
+# MCAP recordings read by Foxglove's reader (tests/log/mcap_check.mjs, npm packages from the
+# fixture mcap_reader_js of tests/log), cut by SIGKILL and at random bytes, and played back to a
+# separate subscriber process.
+if(VMSIM_DDS_PYTHON AND TARGET mcap_write_sample)
+  foreach(case read crash play)
+    add_test(NAME dds.record.${case}
+             COMMAND ${VMSIM_DDS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/record_test.py ${case} --vmsim $<TARGET_FILE:vmsim>
+                     --checker ${PROJECT_SOURCE_DIR}/tests/log/mcap_check.mjs --source ${PROJECT_SOURCE_DIR}
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/record --domain ${VMSIM_TEST_DOMAIN_PLAYBACK})
+    set_tests_properties(dds.record.${case} PROPERTIES LABELS "dds;log" TIMEOUT 300
+                         FIXTURES_REQUIRED mcap_reader_js ENVIRONMENT VMSIM_MCAP_JS=${CMAKE_BINARY_DIR}/tests/log/js/node_modules)
+  endforeach()
+endif()

@@ -16,6 +16,7 @@ set(VMSIM_TEST_DDS_DOMAINS
   process_crash   72  6  13  # dds.process.crash
   automation      74  1  1   # dds_tests: an external automation on plant_dds.yaml
   publisher       75  1  1   # dds_tests: the publisher's configuration
+  playback        64  1  1   # dds.record.play: vmsim play to vmsim echo
   viewer          150 1  80  # viewer.screenshot
 )
 
