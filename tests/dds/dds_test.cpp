@@ -26,6 +26,7 @@
 #include "runtime/dds/kinds.h"
 #include "runtime/dds/operator_msg.h"
 #include "runtime/dds/publish_task.h"
+#include "runtime/dds/record_task.h"
 #include "runtime/dds/samples.h"
 #include "runtime/dds/topic_types.h"
 #include "runtime/model/model_instance.h"
@@ -560,6 +561,61 @@ TEST(RealTimePath, StepNeverWaitsForAStalledPublisher) {
   EXPECT_EQ(pub->written(), 2u * 12u) << "8 + 4 rows, two topics each";
   EXPECT_EQ(pub->dropped(), 992u);
   EXPECT_EQ(pub->write_errors(), 0u);
+  s.finish();
+}
+
+// The recorder in real time: step() copies a row into its ring and returns, whatever the writer
+// thread does (no allocation, no waiting); a full ring drops rows and counts them.
+TEST(RealTimePath, RecorderStepNeitherAllocatesNorWaits) {
+  const auto dir = temp_dir("record_rt");
+  Scheduler s(2000.0);
+  s.add(std::make_unique<Writer>(), TaskSpec{});
+  RecordConfig rc;
+  rc.path = (dir / "rt.mcap").string();
+  rc.topics = {"joint_states", "clock"};
+  rc.ring_rows = 8;
+  rc.lossless = false;  // real time
+  auto t = std::make_unique<RecordTask>("log", rc);
+  RecordTask* rec = t.get();
+  s.add(std::move(t), TaskSpec{});
+  s.connect();
+  EXPECT_EQ(rec->channels(), (std::vector<std::string>{"/joint_states", "/clock", "/vmsim/description"}));
+  rec->start();
+  VirtualClock clock;
+  {
+    test::Counting c;
+    for (int i = 0; i < 5000; ++i) ASSERT_EQ(s.tick(clock), Scheduler::TickResult::kOk);
+    EXPECT_EQ(c.allocations(), 0);
+  }
+  // at 2 kHz of virtual time the ticks come faster than the writer thread takes them: some rows are
+  // dropped and counted, none is lost silently
+  EXPECT_EQ(rec->close_outputs(true), "");
+  EXPECT_EQ(rec->rows() + rec->dropped(), 5000u);
+  EXPECT_GT(rec->rows(), 0u);
+  EXPECT_TRUE(fs::exists(dir / "rt.mcap"));
+  EXPECT_FALSE(fs::exists(dir / "rt.mcap.part"));
+  s.finish();
+}
+
+// In SIL the loop waits for room instead: every row reaches the file.
+TEST(Recorder, SilLosesNoRow) {
+  const auto dir = temp_dir("record_sil");
+  Scheduler s(2000.0);
+  s.add(std::make_unique<Writer>(), TaskSpec{});
+  RecordConfig rc;
+  rc.path = (dir / "sil.mcap").string();
+  rc.topics = {"joint_states"};
+  rc.ring_rows = 4;
+  auto t = std::make_unique<RecordTask>("log", rc);
+  RecordTask* rec = t.get();
+  s.add(std::move(t), TaskSpec{});
+  s.connect();
+  rec->start();
+  VirtualClock clock;
+  for (int i = 0; i < 3000; ++i) ASSERT_EQ(s.tick(clock), Scheduler::TickResult::kOk);
+  EXPECT_EQ(rec->close_outputs(true), "");
+  EXPECT_EQ(rec->rows(), 3000u);
+  EXPECT_EQ(rec->dropped(), 0u);
   s.finish();
 }
 
