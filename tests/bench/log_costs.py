@@ -4,7 +4,7 @@ recording (`--record`: every DDS topic and all bus signals) and a MATLAB log of 
 when the `mat` kind exists, all in the same runs, so a noisy machine slows them alike. Prints the
 median over the runs of each log task's mean and p99 execution time per row (summary.json `tasks`).
 
-    tests/bench/log_bench.py [--vmsim build/release/runtime/vmsim] [--runs 5] [--duration 60]
+    tests/bench/log_costs.py [--vmsim build/release/runtime/vmsim] [--runs 5] [--duration 60]
 """
 
 import argparse
@@ -35,7 +35,7 @@ def main():
                 cmd += ["--set", "outputs.logs[+]={file: log.mat, signals: '*', decimation: 20}"]
             r = subprocess.run(cmd, capture_output=True, text=True)
             if r.returncode != 0:
-                sys.exit(f"log_bench: {' '.join(cmd)} failed:\n{r.stderr}")
+                sys.exit(f"log_costs: {' '.join(cmd)} failed:\n{r.stderr}")
             summary = json.load(open(os.path.join(work, "summary.json")))
             files = {f"log{'' if k == 0 else k + 1}": os.path.basename(lg["file"])
                      for k, lg in enumerate(summary["logs"])}
