@@ -695,8 +695,7 @@ int play(const PlayOptions& o, std::FILE* out) {
         return true;
       });
       ++passes;
-    } while (o.loop && !g_interrupted.load() &&
-             (end.complete || end.why.find("without a footer") != std::string::npos));
+    } while (o.loop && !g_interrupted.load() && end.why != "stopped" && messages > 0);
   } catch (const std::exception& e) {
     std::signal(SIGINT, old);
     std::fprintf(stderr, "vmsim play: %s\n", e.what());
