@@ -16,14 +16,17 @@ set_target_properties(vmsim_python PROPERTIES OUTPUT_NAME _vmsim LIBRARY_OUTPUT_
 target_include_directories(vmsim_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_python PRIVATE vmsim_runtime vmsim_kinds vmsim_shared vmsim_warnings)
 
-# The package's Python files next to the native part.
-set(_py_files __init__.py env.py)
+# The package's Python files next to the native part; mcap_log.py is the MCAP signals reader
+# plot_log.py uses too (one file, in runtime/tools).
+set(_py_files ${CMAKE_CURRENT_SOURCE_DIR}/vmsim/__init__.py ${CMAKE_CURRENT_SOURCE_DIR}/vmsim/env.py
+              ${PROJECT_SOURCE_DIR}/runtime/tools/mcap_log.py)
 set(_py_out "")
 foreach(f IN LISTS _py_files)
-  add_custom_command(OUTPUT ${VMSIM_PYTHON_DIR}/vmsim/${f}
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/vmsim/${f} ${VMSIM_PYTHON_DIR}/vmsim/${f}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vmsim/${f})
-  list(APPEND _py_out ${VMSIM_PYTHON_DIR}/vmsim/${f})
+  get_filename_component(_name ${f} NAME)
+  add_custom_command(OUTPUT ${VMSIM_PYTHON_DIR}/vmsim/${_name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${VMSIM_PYTHON_DIR}/vmsim/${_name}
+    DEPENDS ${f})
+  list(APPEND _py_out ${VMSIM_PYTHON_DIR}/vmsim/${_name})
 endforeach()
 add_custom_target(vmsim_python_files ALL DEPENDS ${_py_out})
 add_dependencies(vmsim_python vmsim_python_files)
@@ -31,5 +34,4 @@ add_dependencies(vmsim_python vmsim_python_files)
 set(VMSIM_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "where cmake --install puts the vmsim package, under the prefix (Debian's Python looks there)")
 install(TARGETS vmsim_python LIBRARY DESTINATION ${VMSIM_PYTHON_INSTALL_DIR}/vmsim)
-list(TRANSFORM _py_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/vmsim/)
 install(FILES ${_py_files} DESTINATION ${VMSIM_PYTHON_INSTALL_DIR}/vmsim)
