@@ -3,6 +3,11 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# MCAP recordings (runtime/log/mcap_writer.cpp): chunk compression and the format's CRC-32.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(VMSIM_ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(VMSIM_LZ4 REQUIRED IMPORTED_TARGET liblz4)
+find_package(ZLIB REQUIRED)
 
 # The bottom layer every other library may use, hal/ included: the strict configuration reader
 # with schemas, the registry of blocks, channel functions, the SPSC ring, name suggestions, the
@@ -38,6 +43,7 @@ add_library(vmsim_runtime STATIC
   log/csv_log.cpp
   log/log_task.cpp
   log/log_writer.cpp
+  log/mcap_writer.cpp
   scenario/kinds.cpp
   scenario/loader.cpp
   scenario/report.cpp
@@ -66,7 +72,7 @@ set_source_files_properties(integrate/integrator.cpp PROPERTIES COMPILE_OPTIONS
 target_link_libraries(vmsim_runtime
   PUBLIC vmsim_core vmsim_generated vmsim_hal_interface vmsim_hal_replay Eigen3::Eigen yaml-cpp Threads::Threads
          nlohmann_json::nlohmann_json
-  PRIVATE vmsim_warnings)
+  PRIVATE vmsim_warnings PkgConfig::VMSIM_ZSTD PkgConfig::VMSIM_LZ4 ZLIB::ZLIB)
 
 add_executable(vmsim cli/main.cpp cli/run_command.cpp cli/bench_command.cpp cli/schema_command.cpp cli/usage.cpp)
 target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 nlohmann_json::nlohmann_json vmsim_warnings)
