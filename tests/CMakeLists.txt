@@ -54,7 +54,7 @@ target_link_libraries(vmsim_test_alloc PRIVATE vmsim_warnings)
 include(support/dds_domains.cmake)
 
 # Test folders of the other areas, each with its own CMakeLists.txt.
-foreach(area runtime hal dds control plant integration ert viewer python study tools fmi soak)
+foreach(area runtime log hal dds control plant integration ert viewer python study tools fmi soak)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
