@@ -8,6 +8,7 @@
 #include <zlib.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -108,6 +109,12 @@ std::string_view compression_name(McapWriter::Compression c) {
       break;
   }
   return "";
+}
+
+// Room for `extra` more elements, doubling the capacity when it runs out.
+template <class T>
+void grow(std::vector<T>& v, std::size_t extra) {
+  if (v.capacity() < v.size() + extra) v.reserve(std::max(2 * v.capacity(), v.size() + extra));
 }
 
 LZ4F_preferences_t lz4_preferences(std::size_t content_bytes) {
@@ -381,10 +388,17 @@ void McapWriter::close_chunk() noexcept {
 
   // Its message indexes, one per channel with messages in it.
   const auto first_index = static_cast<std::uint32_t>(index_offsets_.size() / 2);
+  try {  // the summary's lists: reserved at open for kReservedChunks chunks, amortised growth after
+    grow(index_offsets_, 2 * chunk_channels_.size());
+    grow(chunks_, 1);
+  } catch (...) {
+    note_error(ENOMEM);
+    return;
+  }
   p = out_.data() + chunk_length;
   for (const std::uint16_t ch : chunk_channels_) {
     const std::vector<std::uint64_t>& entries = channels_[ch].index;
-    index_offsets_.push_back(ch);  // amortised growth after kReservedChunks chunks
+    index_offsets_.push_back(ch);
     index_offsets_.push_back(offset_ + static_cast<std::uint64_t>(p - out_.data()));
     p = put(p, static_cast<std::uint8_t>(kMessageIndex));
     p = put(p, static_cast<std::uint64_t>(2 + 4 + 8 * entries.size()));

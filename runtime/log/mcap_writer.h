@@ -52,7 +52,8 @@ class McapWriter {
   std::uint16_t add_channel(std::uint16_t schema_id, std::string_view topic,
                             std::string_view message_encoding, const Metadata& metadata = {});
   /// One message into the open chunk; sequence numbers count per channel from 0.
-  /// Times in ns (vmsim: log time = publish time = simulated time).
+  /// Times in ns (vmsim: log time = publish time = simulated time). An unknown channel id, or a
+  /// call before open() or after close() or a failure, writes nothing.
   void write(std::uint16_t channel_id, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
              std::span<const std::byte> data) noexcept;
   /// Writes the open chunk (if it holds any message) with its message indexes. For the recorder's

@@ -8,7 +8,7 @@
 // 2. The writer killed (SIGKILL) after 4 chunks: the `.part` file reads with the streaming reader,
 //    exactly the chunks and messages the writer had on disk.
 // 3. A finished file cut at a random byte inside its last chunk: every message of the chunks before
-//    it reads, none of the cut one.
+//    it reads, none of the cut one, and the schema and channel added while recording are known.
 // 4. A flipped byte in a chunk of an uncompressed file: the check fails, naming the CRC.
 import { spawnSync } from "node:child_process";
 import { mkdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
@@ -62,21 +62,25 @@ for (const compression of ["zstd", "lz4", "none"]) {
   expect(json.ok && json.crcs_verified, `${what}: not verified: ${json.errors}`);
   expect(json.header.profile === "ros2" && json.header.library.startsWith("vmsim "), `${what}: header ${JSON.stringify(json.header)}`);
   expect(JSON.stringify(json.schemas.map((s) => [s.id, s.name, s.encoding])) ===
-         JSON.stringify([[1, "vmsim_msgs/msg/A", "ros2msg"], [2, "vmsim_msgs/msg/B", "ros2msg"], [3, "vmsim_msgs/msg/C", "ros2msg"]]),
+         JSON.stringify([[1, "vmsim_msgs/msg/A", "ros2msg"], [2, "vmsim_msgs/msg/B", "ros2msg"], [3, "vmsim_msgs/msg/C", "ros2msg"],
+                         [4, "vmsim_msgs/msg/Late", "ros2msg"]]),
          `${what}: schemas ${JSON.stringify(json.schemas)}`);
-  expect(json.channels.length === 5 && json.channels.every((c, k) =>
-    c.id === k && c.topic === `/ch${k}` && c.schema_id === 1 + (k % 3) && c.message_encoding === "cdr" && c.metadata.index === String(k)),
+  expect(json.channels.length === 6 && json.channels.slice(0, 5).every((c, k) =>
+    c.id === k && c.topic === `/ch${k}` && c.schema_id === 1 + (k % 3) && c.message_encoding === "cdr" && c.metadata.index === String(k)) &&
+    json.channels[5].id === 5 && json.channels[5].topic === "/late" && json.channels[5].schema_id === 4,
     `${what}: channels ${JSON.stringify(json.channels)}`);
-  expect(json.messages === N && json.indexed_messages === N, `${what}: ${json.messages} / ${json.indexed_messages} messages, want ${N}`);
+  expect(json.messages === N + 3 && json.indexed_messages === N + 3, `${what}: ${json.messages} / ${json.indexed_messages} messages, want ${N + 3}`);
+  const late = json.per_channel.find((p) => p.channel_id === 5);
+  expect(late && late.count === 3 && late.first_log_time === timeOf(N / 2), `${what}: /late ${JSON.stringify(late)}`);
   expect(JSON.stringify(countsOf(json)) === JSON.stringify(expectedCounts(N)), `${what}: per channel ${countsOf(json)}`);
   const ch4 = json.per_channel.find((p) => p.channel_id === 4);
   expect(ch4.first_log_time === timeOf(4) && ch4.last_log_time === timeOf(N - 1), `${what}: /ch4 times ${ch4.first_log_time}..${ch4.last_log_time}`);
   expect(json.chunks >= 14 && json.chunk_indexes === json.chunks && json.statistics.chunk_count === json.chunks,
          `${what}: ${json.chunks} chunks, ${json.chunk_indexes} chunk indexes`);
-  expect(json.statistics_agree && json.statistics.message_count === N && json.statistics.channel_count === 5 && json.statistics.schema_count === 3,
+  expect(json.statistics_agree && json.statistics.message_count === N + 3 && json.statistics.channel_count === 6 && json.statistics.schema_count === 4,
          `${what}: statistics ${JSON.stringify(json.statistics)}`);
   expect(json.data_section_crc === "verified" && json.summary_crc === "verified", `${what}: CRCs ${json.data_section_crc} ${json.summary_crc}`);
-  expect(json.message_index_entries_checked === N, `${what}: ${json.message_index_entries_checked} message index entries checked`);
+  expect(json.message_index_entries_checked === N + 3, `${what}: ${json.message_index_entries_checked} message index entries checked`);
   // The payloads as written: channel id and sequence (uint32 little-endian), then (i + k) & 0xff.
   const dump = json.dump.messages;
   expect(dump.length === 3, `${what}: dumped ${dump.length} messages`);
@@ -112,12 +116,13 @@ for (const compression of ["zstd", "lz4"]) {
   const part = path.join(work, `cut_${compression}.mcap.part`);
   writeFileSync(part, readFileSync(file).subarray(0, cut));
   const complete = json.chunk_list.length - 1;
-  const messages = N - last.messages;
+  const messages = N + 3 - last.messages;  // the 3 on /late are in the middle
   const t = checkJson([part, "--truncated"]).json;
   const what = `${compression} file cut at byte ${cut} (last chunk ${last.offset}..${last.offset + last.length})`;
   expect(t.ok && !t.complete && t.chunks === complete && t.messages === messages && t.bytes_after_last_record === cut - last.offset,
          `${what}: read ${t.chunks} chunks, ${t.messages} messages, want ${complete}, ${messages}; ${t.errors}`);
-  expect(JSON.stringify(countsOf(t)) === JSON.stringify(expectedCounts(messages)), `${what}: per channel ${countsOf(t)}`);
+  expect(JSON.stringify(countsOf(t)) === JSON.stringify(expectedCounts(messages - 3)), `${what}: per channel ${countsOf(t)}`);
+  expect(t.channels.length === 6 && t.schemas.length === 4, `${what}: the channel and schema added while recording are missing`);
 }
 
 // 4. A corrupted chunk fails the check.

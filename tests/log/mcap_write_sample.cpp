@@ -5,7 +5,9 @@
 // COMPRESSION is zstd, lz4 or none. Three schemas, five channels (/ch0 ... /ch4, channel c on schema
 // 1 + c % 3, with metadata {"index": "c"}). Message i goes on channel i % 5 at log time
 // 1e9 + i * 1e6 ns (publish time 1 ns later); its payload is the channel id and its sequence
-// (uint32 little-endian each), then 8 + i % 37 bytes of (i + k) & 0xff. --close-every closes the chunk
+// (uint32 little-endian each), then 8 + i % 37 bytes of (i + k) & 0xff. Before message MESSAGES / 2
+// it adds schema 4 and channel 5 (/late) and writes 3 messages of one byte (0, 1, 2) there, at that
+// message's log time (publish time 0). --close-every closes the chunk
 // after every N messages; --kill-after-chunks ends the process with SIGKILL once K chunks are on
 // disk, after printing "on disk: CHUNKS chunks, MESSAGES messages" (a crash of the recorder).
 #include <csignal>
@@ -65,6 +67,14 @@ int main(int argc, char** argv) {
     std::vector<std::byte> payload;
     std::uint32_t sequence[5] = {};
     for (long i = 0; i < messages; ++i) {
+      if (i == messages / 2) {  // a schema and a channel added while recording, then 3 messages
+        const auto late =
+            w.add_channel(w.add_schema("vmsim_msgs/msg/Late", "ros2msg", "uint8 k"), "/late", "cdr");
+        for (std::uint8_t k = 0; k < 3; ++k) {
+          const std::byte b[1] = {std::byte{k}};
+          w.write(late, 1000000000ull + static_cast<std::uint64_t>(i) * 1000000ull, 0, b);
+        }
+      }
       const auto ch = static_cast<std::uint32_t>(i % 5);
       payload.assign(8 + 8 + static_cast<std::size_t>(i % 37), std::byte{0});
       std::memcpy(payload.data(), &ch, 4);  // little-endian host (x86-64)
