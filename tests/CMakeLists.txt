@@ -172,4 +172,7 @@ if(VMSIM_BUILD_BENCHMARKS)
   add_executable(step_bench bench/step_bench.cpp)
   target_include_directories(step_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(step_bench PRIVATE vmsim_runtime vmsim_kinds vmsim_warnings)
+  # McapWriter::write() per message and the file bytes per message (docs/recording.md).
+  add_executable(mcap_bench bench/mcap_bench.cpp)
+  target_link_libraries(mcap_bench PRIVATE vmsim_runtime benchmark::benchmark vmsim_warnings)
 endif()

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +22,12 @@
 #include "tests/support/alloc_counter.h"
 
 namespace vmsim {
+
+// Test names and failure messages show the compression by name.
+void PrintTo(McapWriter::Compression c, std::ostream* os) {
+  *os << (c == McapWriter::Compression::kZstd ? "zstd" : c == McapWriter::Compression::kLz4 ? "lz4" : "none");
+}
+
 namespace {
 
 namespace fs = std::filesystem;
