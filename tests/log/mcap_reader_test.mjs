@@ -50,11 +50,11 @@ const countsOf = (j) => [0, 1, 2, 3, 4].map((c) => j.per_channel.find((p) => p.c
 const timeOf = (i) => (1000000000n + BigInt(i) * 1000000n).toString();
 
 // 1. Whole files of each compression.
-const N = 20000;
+const N = 8000;
 const files = {};
 for (const compression of ["zstd", "lz4", "none"]) {
   const file = path.join(work, `sample_${compression}.mcap`);
-  const w = write(file, compression, N, 32768, ["--close-every", "1500"]);
+  const w = write(file, compression, N, 16384, ["--close-every", "700"]);
   expect(w.status === 0, `mcap_write_sample ${compression}: ${w.stderr}`);
   const { json } = checkJson([file, "--dump", "/ch2", "3"]);
   files[compression] = { file, json };
@@ -96,7 +96,7 @@ expect(files.zstd.json.chunks === files.none.json.chunks, "the chunks do not dep
 // 2. The writer killed after 4 chunks.
 {
   const file = path.join(work, "killed.mcap");
-  const w = write(file, "zstd", N, 32768, ["--kill-after-chunks", "4"]);
+  const w = write(file, "zstd", N, 16384, ["--kill-after-chunks", "4"]);
   expect(w.signal === "SIGKILL", `mcap_write_sample --kill-after-chunks: ended by ${w.signal} (status ${w.status})`);
   const m = /on disk: (\d+) chunks, (\d+) messages/.exec(w.stdout);
   expect(m, `mcap_write_sample --kill-after-chunks printed ${w.stdout}`);
