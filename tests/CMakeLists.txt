@@ -54,7 +54,7 @@ target_link_libraries(vmsim_test_alloc PRIVATE vmsim_warnings)
 include(support/dds_domains.cmake)
 
 # Test folders of the other areas, each with its own CMakeLists.txt.
-foreach(area runtime hal dds control plant integration ert viewer python study tools fmi soak)
+foreach(area runtime log hal dds control plant integration ert viewer python study tools fmi soak)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
@@ -172,4 +172,7 @@ if(VMSIM_BUILD_BENCHMARKS)
   add_executable(step_bench bench/step_bench.cpp)
   target_include_directories(step_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(step_bench PRIVATE vmsim_runtime vmsim_kinds vmsim_warnings)
+  # McapWriter::write() per message and the file bytes per message (docs/recording.md).
+  add_executable(mcap_bench bench/mcap_bench.cpp)
+  target_link_libraries(mcap_bench PRIVATE vmsim_runtime benchmark::benchmark vmsim_warnings)
 endif()
