@@ -3,6 +3,9 @@ find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# MAT v5 files (the `mat` log kind): Debian's libmatio-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(VMSIM_MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 
 # The bottom layer every other library may use, hal/ included: the strict configuration reader
 # with schemas, the registry of blocks, channel functions, the SPSC ring, name suggestions, the
@@ -35,7 +38,9 @@ add_library(vmsim_runtime STATIC
   blocks/operator_task.cpp
   blocks/drive_controller.cpp
   blocks/builtin.cpp
+  blocks/log_file.cpp
   log/csv_log.cpp
+  log/mat_log.cpp
   log/log_task.cpp
   log/log_writer.cpp
   scenario/kinds.cpp
@@ -66,7 +71,7 @@ set_source_files_properties(integrate/integrator.cpp PROPERTIES COMPILE_OPTIONS
 target_link_libraries(vmsim_runtime
   PUBLIC vmsim_core vmsim_generated vmsim_hal_interface vmsim_hal_replay Eigen3::Eigen yaml-cpp Threads::Threads
          nlohmann_json::nlohmann_json
-  PRIVATE vmsim_warnings)
+  PRIVATE PkgConfig::VMSIM_MATIO vmsim_warnings)
 
 add_executable(vmsim cli/main.cpp cli/run_command.cpp cli/bench_command.cpp cli/schema_command.cpp cli/usage.cpp)
 target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 nlohmann_json::nlohmann_json vmsim_warnings)

@@ -37,6 +37,8 @@ vmsim_add_gtest(unit_tests SOURCES
   unit/model_instance_test.cpp
   unit/arm_kinematics_test.cpp
   unit/csv_log_test.cpp
+  unit/mat_log_test.cpp
+  LIBS PkgConfig::VMSIM_MATIO
   LABELS unit)
 
 vmsim_add_gtest(physics_vehicle_tests SOURCES
@@ -172,4 +174,7 @@ if(VMSIM_BUILD_BENCHMARKS)
   add_executable(step_bench bench/step_bench.cpp)
   target_include_directories(step_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(step_bench PRIVATE vmsim_runtime vmsim_kinds vmsim_warnings)
+  # A CSV row with and without the flush interval's clock read (docs/runtime.md, Benchmarks).
+  add_executable(log_bench bench/log_bench.cpp)
+  target_link_libraries(log_bench PRIVATE vmsim_runtime benchmark::benchmark vmsim_warnings)
 endif()

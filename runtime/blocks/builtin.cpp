@@ -1,17 +1,21 @@
 // The built-in blocks of a scenario, each registered with its schema: the generated models, the
-// operator input and its replay source, the references, the drive controller, the CSV log and
-// the automation mode `none`.
+// operator input and its replay source, the references, the drive controller, the CSV and MAT logs
+// and the automation mode `none`.
 #include "runtime/blocks/builtin.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "hal/replay/replay_source.h"
 #include "runtime/blocks/drive_controller.h"
+#include "runtime/blocks/log_file.h"
 #include "runtime/blocks/operator_task.h"
 #include "runtime/core/channel_function.h"
 #include "runtime/core/names.h"
 #include "runtime/log/log_task.h"
+#include "runtime/log/mat_log.h"
 #include "runtime/model/equilibrium.h"
 #include "runtime/model/model_instance.h"
 #include "runtime/model/model_task.h"
@@ -436,48 +440,89 @@ BuiltTask make_drive(const ConfigNode& d, const BuildContext& ctx) {
 
 // --- logs -------------------------------------------------------------------------------------
 
-Schema csv_schema() {
-  Schema s(
-      "a CSV log of bus signals: the header names each column with its unit; written to FILE.part, renamed "
-      "at the end");
-  s.key("file").string().required().doc("a file name inside the output folder, without '/'");
+// The keys every log kind of this file has: file, signals, decimation.
+void add_log_keys(Schema& s) {
+  s.key("file").string().required().doc(kLogFileDoc);
   s.key("signals")
       .custom("a signal name or shell glob, or a list of them (\"*\" logs everything)")
       .required()
       .doc("the columns after t [s], in the bus's order for each pattern");
   s.key("decimation").integer(Range::between(1, 100000000)).doc("base ticks per row (instead of rate)");
+}
+
+Schema csv_schema() {
+  Schema s(
+      "a CSV log of bus signals: the header names each column with its unit; written to FILE.part, renamed "
+      "at the end");
+  add_log_keys(s);
+  s.key("flush_interval_s")
+      .number("s", Range::between(0, 3600))
+      .def(0.5)
+      .doc(
+          "wall time between writes to the file at the most (0: after every row); a crash loses at most the "
+          "rows of this interval (real time: and those waiting in the writer's ring)");
   return s;
 }
 
-BuiltTask make_csv_log(const ConfigNode& node, const BuildContext& ctx) {
-  const std::string file = node.string("file");
-  if (file.empty() || file.find('/') != std::string::npos)
-    node.at("file").fail("a file name inside the output folder, without '/'");
-  if (file == "." || file == "..") node.at("file").fail("'" + file + "' is a folder, not a file name");
-  if (file == "summary.json" || file == "checkpoint.vmsimckp")
-    node.at("file").fail("'" + file + "' is a file the run writes itself; give the log another name");
-  if (file.size() > 5 && file.ends_with(".part"))
-    node.at("file").fail(
-        "a name ending in .part is how an unfinished log is kept; give the log another name");
-  const auto out_path = std::filesystem::path(ctx.out_dir) / file;
-  if (std::error_code ec; std::filesystem::is_directory(out_path, ec))
-    node.at("file").fail("'" + out_path.string() + "' is a folder; a log needs a file of that name");
-  std::vector<std::string> pats;
+// What every log section gives: its file, signal patterns, rate, the task's name and how it writes.
+struct LogSection {
+  std::filesystem::path path;
+  std::vector<std::string> patterns;
+  TaskSpec spec;
+  std::string name;
+  LogTask::Writing writing;
+};
+
+LogSection read_log_section(const ConfigNode& node, const BuildContext& ctx) {
+  LogSection l;
+  l.path = log_output_path(node, ctx);
   const ConfigNode sig = node.at("signals");
   if (sig.is_scalar()) {
-    pats.push_back(sig.as_string());
+    l.patterns.push_back(sig.as_string());
   } else {
-    for (const auto& s : sig.items()) pats.push_back(s.as_string());
+    for (const auto& s : sig.items()) l.patterns.push_back(s.as_string());
   }
-  if (pats.empty()) sig.fail("list at least one signal (or \"*\" for all)");
-  TaskSpec spec = ctx.rate();
+  if (l.patterns.empty()) sig.fail("list at least one signal (or \"*\" for all)");
+  l.spec = ctx.rate();
   if (auto dec = node.get("decimation")) {
     if (node.has("rate") && node.get("rate")) dec->fail("give decimation or rate, not both");
-    spec.divisor = static_cast<int>(node.integer("decimation"));
+    l.spec.divisor = static_cast<int>(node.integer("decimation"));
   }
-  const auto writing = ctx.mode == RunMode::kSil ? LogTask::Writing::kDirect : LogTask::Writing::kThreaded;
-  const std::string name = ctx.index == 0 ? "log" : "log" + std::to_string(ctx.index + 1);
-  return {std::make_unique<LogTask>(name, out_path.string(), pats, writing), spec};
+  l.writing = ctx.mode == RunMode::kSil ? LogTask::Writing::kDirect : LogTask::Writing::kThreaded;
+  l.name = ctx.index == 0 ? "log" : "log" + std::to_string(ctx.index + 1);
+  return l;
+}
+
+BuiltTask make_csv_log(const ConfigNode& node, const BuildContext& ctx) {
+  LogSection l = read_log_section(node, ctx);
+  LogTask::Options o;
+  o.flush_interval_s = node.number("flush_interval_s");
+  return {std::make_unique<LogTask>(l.name, l.path.string(), std::move(l.patterns), l.writing, std::move(o)),
+          l.spec};
+}
+
+Schema mat_schema() {
+  Schema s(
+      "a MATLAB log (MAT v5) of bus signals: a struct named after the file's stem with field time [s] and "
+      "one "
+      "column vector per signal (names made MATLAB identifiers), NAME_units (the unit of each field) and "
+      "NAME_signals (a cell array {field, signal, unit}); kept in memory, written to FILE.part at the end "
+      "and "
+      "renamed");
+  add_log_keys(s);
+  return s;
+}
+
+BuiltTask make_mat_log(const ConfigNode& node, const BuildContext& ctx) {
+  LogSection l = read_log_section(node, ctx);
+  // The rows of the whole run, allocated at the start: the loop allocates nothing. (Ticks 0 up to
+  // the duration, one row every `divisor` ticks, and a margin.)
+  const double ticks = std::ceil(ctx.duration_s * ctx.base_rate_hz);
+  const auto rows = static_cast<long>(ticks / std::max(1, l.spec.divisor)) + 2;
+  LogTask::Options o;
+  o.file = std::make_unique<MatLog>(rows, l.writing == LogTask::Writing::kThreaded);
+  return {std::make_unique<LogTask>(l.name, l.path.string(), std::move(l.patterns), l.writing, std::move(o)),
+          l.spec};
 }
 
 }  // namespace
@@ -498,6 +543,8 @@ void register_builtin_blocks(Registry& registry) {
                 [](const ConfigNode&, const BuildContext&) { return BuiltTask{}; });
   add_task_kind(registry, category::kLog, "csv", "a CSV log of bus signals", "log", csv_schema(),
                 make_csv_log);
+  add_task_kind(registry, category::kLog, "mat", "a MATLAB (MAT v5) log of bus signals", "log", mat_schema(),
+                make_mat_log);
   add_source_kind(registry, "replay", "replays a recorded operator-input CSV log", replay_schema(),
                   make_replay);
 }

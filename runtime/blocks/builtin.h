@@ -7,7 +7,7 @@ namespace vmsim {
 
 /// Declares the scenario categories and registers the built-in blocks: the generated models
 /// (`model`), operator input (`operator`, the `replay` source kind), references, the `drive`
-/// controller, the `csv` log and the automation mode `none`.
+/// controller, the `csv` and `mat` logs and the automation mode `none`.
 void register_builtin_blocks(Registry& registry);
 
 /// The process-wide registry with the built-in blocks; the vmsim command and the Python module add

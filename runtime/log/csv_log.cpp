@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 #include <stdexcept>
 
 namespace vmsim {
@@ -16,12 +17,22 @@ namespace {
 constexpr size_t kBufferBytes = 1 << 16;
 constexpr size_t kNumberChars = 32;  // ",-1.2345678901234567e-308" and a margin
 
+}  // namespace
+
 std::string folder_of(const std::string& path) {
   const auto dir = std::filesystem::path(path).parent_path();
   return dir.empty() ? std::string(".") : dir.string();
 }
 
-}  // namespace
+void RowFile::note_error(int err) noexcept {
+  if (errno_ == 0) errno_ = err != 0 ? err : EIO;
+}
+
+std::string RowFile::error() const {
+  if (errno_ == 0) return {};
+  return "write error on " + path_ + ".part (folder " + folder_of(path_) + "): " + std::strerror(errno_) +
+         "; the incomplete log is kept under that name";
+}
 
 CsvLog::~CsvLog() {
   if (fd_ >= 0) {
@@ -42,6 +53,8 @@ void CsvLog::open(const std::string& path, std::span<const Column> columns) {
   rows_ = 0;
   rows_on_disk_ = 0;
   rows_buffered_ = 0;
+  file_bytes_ = 0;
+  timing_ = false;
   errno_ = 0;
   std::string header;
   for (size_t i = 0; i < columns.size(); ++i)
@@ -52,10 +65,7 @@ void CsvLog::open(const std::string& path, std::span<const Column> columns) {
   used_ = 0;
   header_waiting_ = true;
   append(header.data(), header.size());
-}
-
-void CsvLog::note_error(int err) noexcept {
-  if (errno_ == 0) errno_ = err != 0 ? err : EIO;
+  write_out();  // a reader (and a crash) sees the header at once
 }
 
 bool CsvLog::write_out() noexcept {
@@ -65,8 +75,16 @@ bool CsvLog::write_out() noexcept {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       note_error(n < 0 ? errno : EIO);
-      // The rows that did reach the file: the whole lines before the break.
-      long lines = static_cast<long>(std::count(buffer_.data(), buffer_.data() + done, '\n'));
+      // The rows that did reach the file: the whole lines before the break. A cut-off line after
+      // them is cut from the file, so that its last line is a whole row.
+      const char* const begin = buffer_.data();
+      const char* const last_newline =
+          std::find(std::make_reverse_iterator(begin + done), std::make_reverse_iterator(begin), '\n').base();
+      const auto whole = static_cast<size_t>(last_newline - begin);
+      if (whole < done &&
+          ::ftruncate(fd_, static_cast<off_t>(file_bytes_ + static_cast<long long>(whole))) == 0)
+        file_bytes_ += static_cast<long long>(whole);
+      long lines = static_cast<long>(std::count(begin, begin + whole, '\n'));
       if (header_waiting_ && lines > 0) --lines;
       rows_on_disk_ += std::min(lines, rows_buffered_);
       used_ = 0;
@@ -74,6 +92,7 @@ bool CsvLog::write_out() noexcept {
     }
     done += static_cast<size_t>(n);
   }
+  file_bytes_ += static_cast<long long>(used_);
   rows_on_disk_ += rows_buffered_;
   rows_buffered_ = 0;
   header_waiting_ = false;
@@ -108,10 +127,17 @@ void CsvLog::flush() noexcept {
   write_out();
 }
 
-std::string CsvLog::error() const {
-  if (errno_ == 0) return {};
-  return "write error on " + path_ + ".part (folder " + folder_of(path_) + "): " + std::strerror(errno_) +
-         "; the incomplete log is kept under that name";
+bool CsvLog::flush_if_due(std::int64_t now_ns) noexcept {
+  if (!timing_) {
+    timing_ = true;
+    next_flush_ns_ = now_ns + flush_interval_ns_;
+    if (flush_interval_ns_ > 0) return false;
+  }
+  if (now_ns < next_flush_ns_) return false;
+  next_flush_ns_ = now_ns + flush_interval_ns_;
+  if (fd_ < 0 || errno_ != 0 || used_ == 0) return false;
+  write_out();
+  return true;
 }
 
 void CsvLog::close() {

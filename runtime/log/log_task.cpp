@@ -5,20 +5,33 @@
 #include <stdexcept>
 
 #include "runtime/core/work_count.h"
+#include "runtime/log/csv_log.h"
 
 namespace vmsim {
 
 LogTask::LogTask(std::string name, std::string path, std::vector<std::string> patterns, Writing writing,
                  size_t ring_rows)
+    : LogTask(std::move(name), std::move(path), std::move(patterns), writing, [&] {
+        Options o;
+        o.ring_rows = ring_rows;
+        return o;
+      }()) {}
+
+LogTask::LogTask(std::string name, std::string path, std::vector<std::string> patterns, Writing writing,
+                 Options options)
     : name_(std::move(name)),
       path_(std::move(path)),
       patterns_(std::move(patterns)),
       writing_(writing),
-      ring_rows_(ring_rows) {}
+      ring_rows_(options.ring_rows),
+      log_(options.file ? std::move(options.file) : std::make_unique<CsvLog>()),
+      flush_clock_(options.flush_clock != nullptr ? options.flush_clock : &coarse_clock_) {
+  log_->set_flush_interval_ns(static_cast<std::int64_t>(options.flush_interval_s * 1e9));
+}
 
 LogTask::~LogTask() {
   finish();
-  if (!closed_ && log_.is_open()) log_.flush();  // keeps .part: an unfinished run
+  if (!closed_ && log_->is_open()) log_->keep_incomplete();  // keeps .part: an unfinished run
 }
 
 void LogTask::connect(const SignalBus& bus) {
@@ -54,7 +67,8 @@ void LogTask::start() {
     throw std::runtime_error("log " + path_ + ": a folder of that name is in the way");
   // A log of an earlier run must not stand beside this run's .part as if it were its result.
   fs::remove(path_);
-  log_.open(path_, columns_);
+  log_->open(path_, columns_);
+  log_->flush_if_due(flush_clock_->now_ns());  // the flush interval starts now
   write_failed_ = false;
   on_disk_ = 0;
   if (writing_ == Writing::kThreaded) {
@@ -73,12 +87,13 @@ void LogTask::start() {
 long LogTask::drain() noexcept {
   long n = 0;
   for (auto r = ring_->front(); !r.empty(); r = ring_->front()) {
-    log_.write_row(r);
+    log_->write_row(r);
     ring_->pop();
     ++n;
   }
-  if (log_.failed()) write_failed_.store(true, std::memory_order_release);
-  on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
+  log_->flush_if_due(flush_clock_->now_ns());
+  if (log_->failed()) write_failed_.store(true, std::memory_order_release);
+  on_disk_.store(log_->rows_on_disk(), std::memory_order_relaxed);
   return n;
 }
 
@@ -90,8 +105,10 @@ void LogTask::step(TaskIo& io) noexcept {
   row_[0] = io.t_s();
   for (size_t i = 0; i < ids_.size(); ++i) row_[i + 1] = io.read(ids_[i]);
   if (writing_ == Writing::kDirect) {
-    log_.write_row(row_);
-    if (log_.failed()) {
+    log_->write_row(row_);
+    if (log_->flush_if_due(flush_clock_->now_ns()))
+      on_disk_.store(log_->rows_on_disk(), std::memory_order_relaxed);
+    if (log_->failed()) {
       write_failed_.store(true, std::memory_order_release);
       io.fail();
     }
@@ -101,14 +118,14 @@ void LogTask::step(TaskIo& io) noexcept {
 }
 
 std::string LogTask::failure() const {
-  const std::string e = log_.error();
+  const std::string e = log_->error();
   return e.empty() ? "log " + path_ + " failed" : e;
 }
 
 void LogTask::flush() noexcept {
-  if (writing_ == Writing::kDirect && log_.is_open()) {
-    log_.flush();
-    on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
+  if (writing_ == Writing::kDirect && log_->is_open()) {
+    log_->flush();
+    on_disk_.store(log_->rows_on_disk(), std::memory_order_relaxed);
   }
 }
 
@@ -117,25 +134,26 @@ void LogTask::finish() noexcept {
     LogWriter::shared().remove(this);  // writes the rows left in the ring
     registered_ = false;
   }
-  if (log_.is_open()) log_.flush();
-  on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
+  if (log_->is_open()) log_->flush();
+  on_disk_.store(log_->rows_on_disk(), std::memory_order_relaxed);
 }
 
 std::string LogTask::close_outputs(bool complete) {
   finish();
   closed_ = true;
-  if (!log_.is_open()) return {};
+  if (!log_->is_open()) return {};
   if (!complete) {
-    log_.flush();
+    log_->keep_incomplete();
+    on_disk_.store(log_->rows_on_disk(), std::memory_order_relaxed);
     return {};
   }
   try {
-    log_.close();
+    log_->close();
   } catch (const std::exception& e) {
-    on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
+    on_disk_.store(log_->rows_on_disk(), std::memory_order_relaxed);
     return e.what();
   }
-  on_disk_.store(log_.rows_on_disk(), std::memory_order_relaxed);
+  on_disk_.store(log_->rows_on_disk(), std::memory_order_relaxed);
   complete_ = true;
   return {};
 }

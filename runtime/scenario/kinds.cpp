@@ -248,7 +248,8 @@ Schema with_common_keys(const char* category, const std::string& name, const std
   } else if (cat == category::kAutomation) {
     s.key("mode").string().required().doc("the automation mode: " + name);
   } else if (cat == category::kLog) {
-    s.key("kind").string().def(name).doc("the log kind");
+    s.key("kind").string().def(name).doc(
+        "the log kind; without it, the file's extension chooses: .mat mat, .mcap mcap, any other csv");
   }
   s.include(own);
   if (!rate_class.empty() && own.find("rate") == nullptr) {

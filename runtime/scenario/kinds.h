@@ -70,6 +70,7 @@ struct BuildContext {
   std::string scenario_dir;            ///< folder of the scenario file, for relative paths
   std::string out_dir;                 ///< the run's output folder (logs)
   double base_rate_hz = 2000.0;        ///< [Hz]
+  double duration_s = 0.0;             ///< [s] the run's simulated time (with overrides)
   RunMode mode = RunMode::kSil;
   const RateTable* rates = nullptr;
   /// The section being built (its `rate:` key), and the rate class of its kind.

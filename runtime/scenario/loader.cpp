@@ -45,7 +45,7 @@ const Schema& outputs_schema() {
         "there");
     k.key("summary").boolean().def(true).doc("write summary.json at the end");
     k.key("logs")
-        .custom("a list of logs (`vmsim schema csv`)")
+        .custom("a list of logs (`vmsim schema csv`, `vmsim schema mat`)")
         .doc("the logs, each an observer task; at most 64, each with its own file");
     return k;
   }();
@@ -95,6 +95,20 @@ const Schema& scenario_schema() {
   }();
   return s;
 }
+
+namespace {
+
+// A log without `kind`: by its file's extension (.mat: mat, .mcap: mcap), else csv.
+std::string default_log_kind(const ConfigNode& log) {
+  const auto file = log.get("file");
+  if (!file || !file->is_scalar()) return "csv";
+  const std::string ext = fs::path(file->as_string()).extension().string();
+  if (ext == ".mat") return "mat";
+  if (ext == ".mcap") return "mcap";
+  return "csv";
+}
+
+}  // namespace
 
 ScenarioLoader::ScenarioLoader(Simulation& sim, const Registry& registry) : sim_(sim), reg_(registry) {}
 
@@ -151,6 +165,7 @@ void ScenarioLoader::settings(const ConfigNode& root) {
   ctx_.scenario_dir = fs::path(s.file).parent_path().string();
   ctx_.out_dir = s.out_dir;
   ctx_.base_rate_hz = s.base_rate_hz;
+  ctx_.duration_s = s.duration_s;
   ctx_.mode = s.mode;
   rates_ = std::make_unique<RateTable>(s.base_rate_hz);
   if (auto r = root.get("rates")) rates_->configure(*r);
@@ -208,7 +223,14 @@ void ScenarioLoader::blocks(const ConfigNode& root) {
           files.emplace_back(f, file->path());
         }
         const auto kind = node.get("kind");
-        const std::string name = kind ? kind->as_string() : "csv";
+        const std::string name = kind ? kind->as_string() : default_log_kind(node);
+        if (!kind && reg_.find(category::kLog, name) == nullptr) {
+          node.at("file").fail(
+              "a file named *" + fs::path(node.at("file").as_string()).extension().string() +
+              " is a log of kind '" + name +
+              "', which this build does not have; give another name, or a kind (`vmsim schema "
+              "log`)");
+        }
         build_kind(reg_.require(kind ? *kind : node, category::kLog, name), node, index++);
       }
     }

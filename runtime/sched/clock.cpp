@@ -19,4 +19,14 @@ void MonotonicClock::sleep_until_ns(std::int64_t t_ns) noexcept {
   clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
 }
 
+std::int64_t CoarseMonotonicClock::now_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC_COARSE, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+void CoarseMonotonicClock::sleep_until_ns(std::int64_t t_ns) noexcept {
+  MonotonicClock().sleep_until_ns(t_ns);
+}
+
 }  // namespace vmsim

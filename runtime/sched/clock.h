@@ -23,6 +23,15 @@ class MonotonicClock final : public Clock {
   void sleep_until_ns(std::int64_t t_ns) noexcept override;
 };
 
+/// CLOCK_MONOTONIC_COARSE: read from the vDSO in a few nanoseconds, at the resolution of the
+/// kernel's tick (1 to 10 ms); for timers that need no precision (a log's flush interval). Sleeps
+/// as MonotonicClock.
+class CoarseMonotonicClock final : public Clock {
+ public:
+  std::int64_t now_ns() noexcept override;
+  void sleep_until_ns(std::int64_t t_ns) noexcept override;
+};
+
 /// Virtual time for tests: it moves only when the loop sleeps (to the deadline plus an injected
 /// wake-up latency) or when a test's task calls advance() to model its execution time.
 class VirtualClock final : public Clock {

@@ -41,3 +41,19 @@ foreach(f IN LISTS vmsim_scenarios)
   set_tests_properties(runtime.scenario_smoke.${n} PROPERTIES LABELS "runtime;scenario;threads" TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "status: completed")
 endforeach()
+
+# Logs end to end (label `log`): a real-time run killed by SIGKILL leaves whole CSV rows (about
+# 1.5 s), and a MAT log equals the CSV log of the same signals bit for bit (scipy; about 1 s).
+if(VMSIM_PYTHON)
+  add_test(NAME log.crash_keeps_whole_rows
+           COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/log_crash_test.py $<TARGET_FILE:vmsim>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/log_crash)
+  add_test(NAME log.mat_matches_csv
+           COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/log_mat_test.py $<TARGET_FILE:vmsim>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/log_mat)
+  set_tests_properties(log.crash_keeps_whole_rows log.mat_matches_csv PROPERTIES LABELS "log;threads" TIMEOUT 120)
+else()
+  add_test(NAME log.python_missing COMMAND ${CMAKE_COMMAND} -E echo
+    "FAIL: /usr/bin/python3 with python3-scipy is needed for the log tests; run ci/setup")
+  set_tests_properties(log.python_missing PROPERTIES LABELS log WILL_FAIL ON)
+endif()

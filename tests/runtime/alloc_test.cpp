@@ -1,6 +1,7 @@
 // The real-time path allocates nothing: the allocation counter (tests/support/alloc_counter.h)
 // counts on the loop thread only, while whole scenarios run: every solver, scripted and noisy
-// channels, replay, the drive controller, and the threaded logger in real-time mode.
+// channels, replay, the drive controller, CSV and MAT logs written from the loop (SIL), and the
+// threaded logger in real-time mode.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -69,7 +70,8 @@ std::string every_feature_scenario(const fs::path& dir, const std::string& solve
                               "    brake: {source: rec}\n"
                               "references: {speed_mps: {script: [[0, 0], [1, 2]], unit: m/s}}\n"
                               "controller: {drive: {mode: speed}}\n"
-                              "outputs: {logs: [{file: log.csv, signals: \"*\", decimation: 4}]}\n");
+                              "outputs: {logs: [{file: log.csv, signals: \"*\", decimation: 4},\n"
+                              "                 {file: log.mat, signals: \"*\", decimation: 4}]}\n");
 }
 
 // A task that allocates in step(): the negative control, so a zero below means something.

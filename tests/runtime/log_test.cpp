@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -134,6 +136,92 @@ TEST(LogTask, AWriteErrorFailsTheRunAndTheSummaryCountsWhatReachedTheFile) {
     EXPECT_EQ(j["logs"][0]["complete"], false);
     EXPECT_EQ(j["logs"][0]["file"], path + ".part");
   }
+}
+
+long lines_in(const std::filesystem::path& p) {
+  const std::string text = test::slurp(p);
+  return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Direct writing (SIL): the loop flushes once the flush interval has passed on the log's clock
+// (here virtual time, advanced 1 ms per tick).
+TEST(LogTask, DirectWritingFlushesOncePerFlushIntervalOfItsClock) {
+  const auto dir = test::temp_dir("logtask_flush");
+  const auto path = dir / "d.csv";
+  VirtualClock vclock;
+  Scheduler s;
+  s.add(std::make_unique<Counter>(), TaskSpec{});
+  LogTask::Options o;
+  o.flush_interval_s = 0.25;
+  o.flush_clock = &vclock;
+  auto log = std::make_unique<LogTask>("log", path.string(), std::vector<std::string>{"count"},
+                                       LogTask::Writing::kDirect, std::move(o));
+  LogTask* l = log.get();
+  s.add(std::move(log), TaskSpec{});
+  s.connect();
+  l->start();
+  const auto part = path.string() + ".part";
+  EXPECT_EQ(lines_in(part), 1) << "the header at the start";
+  MonotonicClock clock;  // the scheduler's own (its timing statistics); the log reads vclock
+  for (int k = 0; k < 249; ++k) {
+    vclock.advance(1'000'000);
+    s.tick(clock);
+  }
+  EXPECT_EQ(lines_in(part), 1) << "249 ms of its clock: nothing flushed yet";
+  vclock.advance(1'000'000);
+  s.tick(clock);
+  EXPECT_EQ(lines_in(part), 1 + 250) << "at 250 ms: every row so far";
+  for (int k = 0; k < 500; ++k) {
+    vclock.advance(1'000'000);
+    s.tick(clock);
+  }
+  EXPECT_EQ(lines_in(part), 1 + 750) << "two more intervals";
+  s.finish();
+  EXPECT_EQ(l->close_outputs(true), "");
+  EXPECT_EQ(lines_in(path), 1 + 750);
+}
+
+// A clock the test moves while the writer thread reads it.
+class SharedVirtualClock final : public Clock {
+ public:
+  std::int64_t now_ns() noexcept override { return now_.load(); }
+  void sleep_until_ns(std::int64_t) noexcept override {}
+  void advance(std::int64_t dt_ns) noexcept { now_ += dt_ns; }
+
+ private:
+  std::atomic<std::int64_t> now_{1'000'000'000};
+};
+
+// Threaded writing (real time): the writer thread flushes once the interval has passed on the
+// log's clock, though the loop pushes no more rows.
+TEST(LogTask, ThreadedWritingFlushesFromTheWriterThreadOncePerFlushInterval) {
+  const auto dir = test::temp_dir("logtask_flush_threaded");
+  const auto path = dir / "t.csv";
+  SharedVirtualClock vclock;
+  Scheduler s;
+  s.add(std::make_unique<Counter>(), TaskSpec{});
+  LogTask::Options o;
+  o.flush_interval_s = 0.5;
+  o.flush_clock = &vclock;
+  auto log = std::make_unique<LogTask>("log", path.string(), std::vector<std::string>{"count"},
+                                       LogTask::Writing::kThreaded, std::move(o));
+  LogTask* l = log.get();
+  s.add(std::move(log), TaskSpec{});
+  s.connect();
+  l->start();
+  MonotonicClock clock;
+  for (int k = 0; k < 100; ++k) s.tick(clock);
+  const auto part = path.string() + ".part";
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the writer drains the ring meanwhile
+  EXPECT_EQ(lines_in(part), 1) << "the interval has not passed on the log's clock: header only";
+  vclock.advance(500'000'000);
+  // The writer wakes every 2 ms; the bound only keeps a broken build from hanging.
+  for (int i = 0; i < 5000 && lines_in(part) < 101; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  EXPECT_EQ(lines_in(part), 101) << "the writer thread flushed every row";
+  s.finish();
+  EXPECT_EQ(l->close_outputs(true), "");
+  EXPECT_EQ(lines_in(path), 101);
 }
 
 }  // namespace

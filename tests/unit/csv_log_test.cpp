@@ -2,8 +2,11 @@
 #include "runtime/log/csv_log.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -124,6 +127,84 @@ TEST(CsvLog, AFailedRenameLeavesThePartFileAndSaysSo) {
     EXPECT_NE(std::string(e.what()).find("cannot rename " + path + ".part"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(fs::exists(path + ".part"));
+  fs::remove_all(dir);
+}
+
+long lines_in(const std::string& text) {
+  return static_cast<long>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// The flush interval on virtual time: the header at open(), then the rows once the interval has
+// passed since the last flush, and not before.
+TEST(CsvLog, FlushIfDueWritesTheRowsOncePerIntervalOfTheClockItIsGiven) {
+  const auto dir = temp_dir();
+  const auto path = (dir / "timed.csv").string();
+  CsvLog log;
+  log.set_flush_interval_ns(500'000'000);
+  const CsvLog::Column cols[] = {{"t", "s"}, {"x", "m"}};
+  log.open(path, cols);
+  EXPECT_EQ(slurp(path + ".part"), "t [s],x [m]\n") << "the header reaches the file at open()";
+  const std::int64_t t0 = 7'000'000'000;
+  EXPECT_FALSE(log.flush_if_due(t0)) << "the first call starts the interval";
+  const double r[] = {1.0, 2.0};
+  for (int i = 0; i < 10; ++i) {
+    log.write_row(r);
+    EXPECT_FALSE(log.flush_if_due(t0 + i * 49'000'000)) << "row " << i << ": inside the interval";
+  }
+  EXPECT_EQ(lines_in(slurp(path + ".part")), 1) << "no row before the interval has passed";
+  EXPECT_TRUE(log.flush_if_due(t0 + 500'000'000));
+  EXPECT_EQ(log.rows_on_disk(), 10);
+  EXPECT_EQ(lines_in(slurp(path + ".part")), 11);
+  log.write_row(r);
+  EXPECT_FALSE(log.flush_if_due(t0 + 999'999'999)) << "the next interval starts at the last flush";
+  EXPECT_TRUE(log.flush_if_due(t0 + 1'000'000'000));
+  EXPECT_EQ(log.rows_on_disk(), 11);
+  EXPECT_FALSE(log.flush_if_due(t0 + 2'000'000'000)) << "nothing buffered: nothing to write";
+  log.close();
+
+  CsvLog every;
+  every.set_flush_interval_ns(0);
+  every.open((dir / "every.csv").string(), cols);
+  for (int i = 1; i <= 3; ++i) {
+    every.write_row(r);
+    EXPECT_TRUE(every.flush_if_due(t0)) << "interval 0: after every row, the clock standing still";
+    EXPECT_EQ(every.rows_on_disk(), i);
+  }
+  every.close();
+  fs::remove_all(dir);
+}
+
+// A file-size limit cuts a write() short in the middle of a row: the file is cut back to its last
+// whole row, and rows_on_disk() counts exactly the rows in it.
+TEST(CsvLog, AShortWriteThenAnErrorLeavesWholeRowsOnly) {
+  const auto dir = temp_dir();
+  const auto path = (dir / "limited.csv").string();
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  rlimit low = old;
+  low.rlim_cur = 10007;  // not on a row boundary
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &low), 0);
+  CsvLog log;
+  const CsvLog::Column cols[] = {{"t", "s"}, {"x", "m"}};
+  log.open(path, cols);
+  const double r[] = {0.125, 123456.5};  // "0.125,123456.5\n": 15 bytes
+  for (int i = 0; i < 100000 && !log.failed(); ++i) log.write_row(r);
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &old), 0);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_TRUE(log.failed());
+  EXPECT_NE(log.error().find("File too large"), std::string::npos) << log.error();
+  const std::string text = slurp(path + ".part");
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << "a cut-off last row was left in the file";
+  EXPECT_LE(text.size(), 10007u);
+  EXPECT_GT(text.size(), 10007u - 15u) << "the whole rows before the limit stay";
+  EXPECT_EQ(log.rows_on_disk(), lines_in(text) - 1);
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) ASSERT_EQ(line, "0.125,123456.5");
+  EXPECT_THROW(log.close(), std::runtime_error);
   fs::remove_all(dir);
 }
 
