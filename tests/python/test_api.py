@@ -149,6 +149,27 @@ def test_log_so_far_and_read_log(scenario, out):
         assert np.array_equal(final[name][:n], log[name])  # %.17g: exact values
 
 
+def test_read_log_reads_a_mat_log_as_its_csv_and_a_cut_off_part_line_is_no_row(scenario, out):
+    logs = [{"file": "a.csv", "signals": ["operator.*", "chassis_*"]},
+            {"file": "a.mat", "signals": ["operator.*", "chassis_*"]}]
+    sim = vmsim.Simulation(scenario("vehicle_demo.yaml"), set={"duration_s": 0.5, "outputs.folder": out,
+                                                                "outputs.logs": logs})
+    sim.step(100)
+    with pytest.raises(ValueError) as info:
+        sim.log(1)
+    assert "a MAT log is written when the run ends" in str(info.value)
+    report = sim.run()
+    csv_log, mat_log = vmsim.read_log(report["logs"][0]), vmsim.read_log(report["logs"][1])
+    assert list(mat_log) == list(csv_log) and mat_log.units == csv_log.units
+    assert "operator.steering_wheel_angle_rad" in mat_log
+    for name in csv_log:
+        assert np.array_equal(mat_log[name], csv_log[name], equal_nan=True), name
+    part = os.path.join(out, "cut.csv.part")
+    with open(report["logs"][0]) as src, open(part, "w") as dst:
+        dst.write(src.read() + "1.5,0.2")  # a row cut off by a crash inside a write
+    assert len(vmsim.read_log(part)["t"]) == len(csv_log["t"])
+
+
 def test_read_log_rejects_a_file_that_is_not_a_log(tmp_path):
     p = tmp_path / "x.csv"
     p.write_text("a,b\n1,2\n")

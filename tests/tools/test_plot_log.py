@@ -110,6 +110,46 @@ class PlotLog(unittest.TestCase):
         rc, text = run(self.log, "--list", "p_*")
         self.assertEqual((rc, text), (0, "p_A_arm_Pa [Pa]\np_B_arm_Pa [Pa]\n"))
 
+    def write_mat(self, name):
+        """LOG as a MAT log in the layout the `mat` kind writes (struct, NAME_units, NAME_signals)."""
+        import numpy as np
+        import scipy.io
+
+        data, units = plot_log.read(self.log)[:2]
+        fields = {"t": "time", "chassis_roll_rad": "chassis_roll_rad"}
+        table = np.empty((len(self.names), 3), dtype=object)
+        struct, unit_struct = {}, {}
+        for i, n in enumerate(self.names):
+            f = fields.get(n, n.replace(".", "_"))
+            struct[f] = np.array(data[n]).reshape(-1, 1)
+            unit_struct[f] = units[n]
+            table[i] = [f, n, units[n]]
+        path = self.path(name)
+        scipy.io.savemat(path, {"r": struct, "r_units": unit_struct, "r_signals": table})
+        return path
+
+    def test_a_mat_log_reads_as_its_csv_with_the_same_globs_and_suggestions(self):
+        mat = self.write_mat("r.mat")
+        self.assertEqual(plot_log.read(mat), plot_log.read(self.log))
+        rc, text = run(mat, "--list", "p_*")
+        self.assertEqual((rc, text), (0, "p_A_arm_Pa [Pa]\np_B_arm_Pa [Pa]\n"))
+        rc, text = run(mat, "-s", "chasis_roll_rad", "-o", self.path("x.png"))
+        self.assertEqual(rc, 2)
+        self.assertIn("has no signal 'chasis_roll_rad' (did you mean chassis_roll_rad?)", text)
+        rc, text = run(mat, "-s", "joint_slew", "-o", self.path("x.png"))
+        self.assertIn("did you mean joint_slew_rad, joint_slew_rate_radps?", text)
+        with open(self.path("not.mat"), "w") as f:
+            f.write("t [s]\n0\n")
+        rc, text = run(self.path("not.mat"), "--list")
+        self.assertEqual(rc, 2)
+        self.assertIn("not.mat as a MAT file", text)
+
+    def test_a_cut_off_last_line_of_a_part_file_is_no_row(self):
+        part = self.path("log.csv.part")
+        with open(part, "w") as f:
+            f.write(LOG + "1,2000")
+        self.assertEqual(plot_log.read(part), plot_log.read(self.log))
+
     def test_any_python3_through_env_and_a_clear_message_without_matplotlib(self):
         with open(TOOL) as f:
             self.assertEqual(f.readline(), "#!/usr/bin/env python3\n")
