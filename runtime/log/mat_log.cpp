@@ -88,6 +88,13 @@ void MatLog::open(const std::string& path, std::span<const Column> columns) {
   fields_.insert(fields_.begin(), time);
   variable_ = mat_field_names(std::vector<std::string>{std::filesystem::path(path).stem().string()})[0];
   if (variable_.size() > kMaxName - 8) variable_.resize(kMaxName - 8);  // room for _signals
+  const double bytes = static_cast<double>(reserve_rows_) * static_cast<double>(columns_.size()) * 8.0;
+  if (bytes > kMaxBytes) {
+    throw std::runtime_error(
+        "log " + path + ": " + std::to_string(reserve_rows_) + " rows of " + std::to_string(columns_.size()) +
+        " columns are more than a MAT v5 variable holds (2 GiB); log fewer signals, at a "
+        "lower rate, or as CSV");
+  }
   data_.clear();
   data_.reserve(static_cast<size_t>(reserve_rows_) * columns_.size());
   const std::string part = path + ".part";

@@ -135,6 +135,19 @@ TEST(MatLog, PastItsReservedRowsARowIsRefusedAndTheRowsBeforeAreKeptAsPart) {
   fs::remove_all(dir);
 }
 
+TEST(MatLog, ARunLongerThanAMatFileHoldsIsRefusedAtOpen) {
+  MatLog log(300'000'000, false);  // 2 columns: 4.8 GB
+  const MatLog::Column cols[] = {{"t", "s"}, {"x", "m"}};
+  try {
+    log.open((temp_dir() / "huge.mat").string(), cols);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than a MAT v5 variable holds (2 GiB)"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(log.is_open());
+}
+
 TEST(MatLog, OpenFailureNamesThePath) {
   MatLog log(1, false);
   const MatLog::Column cols[] = {{"t", "s"}};
