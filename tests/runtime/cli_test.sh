@@ -259,6 +259,16 @@ mkdir -p "$work/dir_log_out/sub.csv/x"
 logs_case dir_log '[{file: sub.csv, signals: chassis_vx_B_mps}]'
 check "a log whose name is a folder in the output folder: validate exits 2" test $? -eq 2
 check "and says so" contains "$work/dir_log.txt" "sub.csv' is a folder; a log needs a file of that name"
+# Without kind, a log's kind follows its file's extension (.mat, .mcap, else csv).
+logs_case mcap_log '[{file: run.mcap, signals: chassis_vx_B_mps}]'
+rc=$?
+if $vmsim schema log | grep -q '^  mcap '; then
+  check "a .mcap log without kind is an mcap log in a build that has the kind" test $rc -eq 0
+else
+  check "a .mcap log without kind in a build without the mcap kind: validate exits 2" test $rc -eq 2
+  check "and says the extension chose a kind this build does not have" contains "$work/mcap_log.txt" \
+    "outputs.logs[0].file: a file named *.mcap is a log of kind 'mcap', which this build does not have"
+fi
 many=$(for i in $(seq 0 64); do printf '{file: l%d.csv, signals: chassis_vx_B_mps}, ' "$i"; done)
 logs_case many_logs "[${many%, }]"
 check "more than 64 logs: validate exits 2" test $? -eq 2
