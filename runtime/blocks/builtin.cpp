@@ -440,16 +440,6 @@ BuiltTask make_drive(const ConfigNode& d, const BuildContext& ctx) {
 
 // --- logs -------------------------------------------------------------------------------------
 
-// The keys every log kind of this file has: file, signals, decimation.
-void add_log_keys(Schema& s) {
-  s.key("file").string().required().doc(kLogFileDoc);
-  s.key("signals")
-      .custom("a signal name or shell glob, or a list of them (\"*\" logs everything)")
-      .required()
-      .doc("the columns after t [s], in the bus's order for each pattern");
-  s.key("decimation").integer(Range::between(1, 100000000)).doc("base ticks per row (instead of rate)");
-}
-
 Schema csv_schema() {
   Schema s(
       "a CSV log of bus signals: the header names each column with its unit; written to FILE.part, renamed "
@@ -464,51 +454,21 @@ Schema csv_schema() {
   return s;
 }
 
-// What every log section gives: its file, signal patterns, rate, the task's name and how it writes.
-struct LogSection {
-  std::filesystem::path path;
-  std::vector<std::string> patterns;
-  TaskSpec spec;
-  std::string name;
-  LogTask::Writing writing;
-};
-
-LogSection read_log_section(const ConfigNode& node, const BuildContext& ctx) {
-  LogSection l;
-  l.path = log_output_path(node, ctx);
-  const ConfigNode sig = node.at("signals");
-  if (sig.is_scalar()) {
-    l.patterns.push_back(sig.as_string());
-  } else {
-    for (const auto& s : sig.items()) l.patterns.push_back(s.as_string());
-  }
-  if (l.patterns.empty()) sig.fail("list at least one signal (or \"*\" for all)");
-  l.spec = ctx.rate();
-  if (auto dec = node.get("decimation")) {
-    if (node.has("rate") && node.get("rate")) dec->fail("give decimation or rate, not both");
-    l.spec.divisor = static_cast<int>(node.integer("decimation"));
-  }
-  l.writing = ctx.mode == RunMode::kSil ? LogTask::Writing::kDirect : LogTask::Writing::kThreaded;
-  l.name = ctx.index == 0 ? "log" : "log" + std::to_string(ctx.index + 1);
-  return l;
-}
-
 BuiltTask make_csv_log(const ConfigNode& node, const BuildContext& ctx) {
   LogSection l = read_log_section(node, ctx);
+  const auto writing = l.threaded ? LogTask::Writing::kThreaded : LogTask::Writing::kDirect;
   LogTask::Options o;
   o.flush_interval_s = node.number("flush_interval_s");
-  return {std::make_unique<LogTask>(l.name, l.path.string(), std::move(l.patterns), l.writing, std::move(o)),
+  return {std::make_unique<LogTask>(l.name, l.path.string(), std::move(l.patterns), writing, std::move(o)),
           l.spec};
 }
 
 Schema mat_schema() {
   Schema s(
-      "a MATLAB log (MAT v5) of bus signals: a struct named after the file's stem with field time [s] and "
-      "one "
-      "column vector per signal (names made MATLAB identifiers), NAME_units (the unit of each field) and "
-      "NAME_signals (a cell array {field, signal, unit}); kept in memory, written to FILE.part at the end "
-      "and "
-      "renamed");
+      "a MATLAB log (MAT v5) of bus signals: a struct named after the file's stem with field time [s] "
+      "and one column vector per signal (names made MATLAB identifiers), NAME_units (the unit of each "
+      "field) and NAME_signals (a cell array {field, signal, unit}); kept in memory, written to FILE.part "
+      "at the end and renamed");
   add_log_keys(s);
   return s;
 }
@@ -520,8 +480,9 @@ BuiltTask make_mat_log(const ConfigNode& node, const BuildContext& ctx) {
   const double ticks = std::ceil(ctx.duration_s * ctx.base_rate_hz);
   const auto rows = static_cast<long>(ticks / std::max(1, l.spec.divisor)) + 2;
   LogTask::Options o;
-  o.file = std::make_unique<MatLog>(rows, l.writing == LogTask::Writing::kThreaded);
-  return {std::make_unique<LogTask>(l.name, l.path.string(), std::move(l.patterns), l.writing, std::move(o)),
+  o.file = std::make_unique<MatLog>(rows, l.threaded);
+  const auto writing = l.threaded ? LogTask::Writing::kThreaded : LogTask::Writing::kDirect;
+  return {std::make_unique<LogTask>(l.name, l.path.string(), std::move(l.patterns), writing, std::move(o)),
           l.spec};
 }
 

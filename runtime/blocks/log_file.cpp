@@ -20,4 +20,33 @@ std::filesystem::path log_output_path(const ConfigNode& node, const BuildContext
   return out_path;
 }
 
+void add_log_keys(Schema& s) {
+  s.key("file").string().required().doc(kLogFileDoc);
+  s.key("signals")
+      .custom("a signal name or shell glob, or a list of them (\"*\" logs everything)")
+      .required()
+      .doc("the columns after t [s], in the bus's order for each pattern");
+  s.key("decimation").integer(Range::between(1, 100000000)).doc("base ticks per row (instead of rate)");
+}
+
+LogSection read_log_section(const ConfigNode& node, const BuildContext& ctx) {
+  LogSection l;
+  l.path = log_output_path(node, ctx);
+  const ConfigNode sig = node.at("signals");
+  if (sig.is_scalar()) {
+    l.patterns.push_back(sig.as_string());
+  } else {
+    for (const auto& s : sig.items()) l.patterns.push_back(s.as_string());
+  }
+  if (l.patterns.empty()) sig.fail("list at least one signal (or \"*\" for all)");
+  l.spec = ctx.rate();
+  if (auto dec = node.get("decimation")) {
+    if (node.has("rate") && node.get("rate")) dec->fail("give decimation or rate, not both");
+    l.spec.divisor = static_cast<int>(node.integer("decimation"));
+  }
+  l.threaded = ctx.mode != RunMode::kSil;
+  l.name = ctx.index == 0 ? "log" : "log" + std::to_string(ctx.index + 1);
+  return l;
+}
+
 }  // namespace vmsim
