@@ -8,6 +8,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(VMSIM_ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(VMSIM_LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_package(ZLIB REQUIRED)
+# MAT v5 files (the `mat` log kind): Debian's libmatio-dev.
+pkg_check_modules(VMSIM_MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 
 # The bottom layer every other library may use, hal/ included: the strict configuration reader
 # with schemas, the registry of blocks, channel functions, the SPSC ring, name suggestions, the
@@ -40,7 +42,9 @@ add_library(vmsim_runtime STATIC
   blocks/operator_task.cpp
   blocks/drive_controller.cpp
   blocks/builtin.cpp
+  blocks/log_file.cpp
   log/csv_log.cpp
+  log/mat_log.cpp
   log/log_task.cpp
   log/log_writer.cpp
   log/mcap_writer.cpp
@@ -73,7 +77,7 @@ set_source_files_properties(integrate/integrator.cpp PROPERTIES COMPILE_OPTIONS
 target_link_libraries(vmsim_runtime
   PUBLIC vmsim_core vmsim_generated vmsim_hal_interface vmsim_hal_replay Eigen3::Eigen yaml-cpp Threads::Threads
          nlohmann_json::nlohmann_json
-  PRIVATE vmsim_warnings PkgConfig::VMSIM_ZSTD PkgConfig::VMSIM_LZ4 ZLIB::ZLIB)
+  PRIVATE vmsim_warnings PkgConfig::VMSIM_ZSTD PkgConfig::VMSIM_LZ4 ZLIB::ZLIB PkgConfig::VMSIM_MATIO)
 
 add_executable(vmsim cli/main.cpp cli/run_command.cpp cli/bench_command.cpp cli/schema_command.cpp cli/usage.cpp)
 target_link_libraries(vmsim PRIVATE vmsim_runtime CLI11::CLI11 nlohmann_json::nlohmann_json vmsim_warnings)

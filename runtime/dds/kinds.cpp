@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "runtime/blocks/log_file.h"
 #include "runtime/dds/commands.h"
 #include "runtime/dds/domain.h"
 #include "runtime/dds/publish_task.h"
@@ -16,14 +17,6 @@
 namespace vmsim::dds {
 
 namespace {
-
-// TEMPORARY until the log kinds share one file-name check (runtime/blocks).
-std::filesystem::path log_output_path(const ConfigNode& node, const BuildContext& ctx) {
-  const std::string file = node.string("file");
-  if (file.empty() || file.find('/') != std::string::npos)
-    node.at("file").fail("a file name inside the output folder, without '/'");
-  return std::filesystem::path(ctx.out_dir) / file;
-}
 
 std::vector<std::string> strings(const ConfigNode& c, std::string_view key,
                                  std::vector<std::string> fallback) {
@@ -141,7 +134,7 @@ Schema record_schema() {
       "an MCAP recording of the run as ROS 2 tools read it: the DDS topics' samples (ros2msg schemas, cdr "
       "messages, exactly the bytes DDS sends) on their ROS names, log time = simulated time; zstd or lz4 "
       "chunks, written to FILE.part, renamed at the end (docs/recording.md)");
-  s.key("file").string().required().doc("a file name inside the output folder, without '/' (FILE.mcap)");
+  s.key("file").string().required().doc(std::string(kLogFileDoc) + " (FILE.mcap)");
   sample_keys(s, "record");
   s.key("compression").choice({"zstd", "lz4", "none"}).def("zstd").doc("how chunks are compressed");
   s.key("chunk_interval_s")
@@ -154,6 +147,7 @@ Schema record_schema() {
       .doc(
           "rows the writer thread may lag behind the loop; in real time a full ring drops the row and counts "
           "it, in SIL the loop waits");
+  add_decimation_key(s);
   return s;
 }
 
@@ -168,11 +162,10 @@ BuiltTask make_record(const ConfigNode& c, const BuildContext& ctx) {
   rc.chunk_interval_s = c.number("chunk_interval_s");
   rc.ring_rows = static_cast<size_t>(c.integer("ring_rows"));
   rc.lossless = ctx.mode == RunMode::kSil;
-  const TaskSpec spec = ctx.rate();
+  const TaskSpec spec = log_rate(c, ctx);
   rc.rate_hz = ctx.base_rate_hz / spec.divisor;
-  const std::string name = ctx.index == 0 ? "log" : "log" + std::to_string(ctx.index + 1);
   try {
-    return {std::make_unique<RecordTask>(name, std::move(rc)), spec};
+    return {std::make_unique<RecordTask>(log_task_name(ctx), std::move(rc)), spec};
   } catch (const std::invalid_argument& e) {
     c.fail(e.what());
   }
