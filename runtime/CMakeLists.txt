@@ -87,7 +87,7 @@ install(TARGETS vmsim RUNTIME DESTINATION bin)
 # The Python tools `vmsim study`, `sweep` and `validation` run (and plot_log.py). vmsim finds them in
 # ../share/vmsim/tools relative to itself: build/<preset>/share/vmsim/tools in the build tree (vmsim
 # is build/<preset>/runtime/vmsim), <prefix>/share/vmsim/tools once installed.
-set(_vmsim_tools study.py shared_control.py plot_log.py mcap_log.py)
+set(_vmsim_tools study.py shared_control.py plot_log.py log_formats.py)
 set(_vmsim_tools_out "")
 foreach(f IN LISTS _vmsim_tools)
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/vmsim/tools/${f}

@@ -16,10 +16,10 @@ set_target_properties(vmsim_python PROPERTIES OUTPUT_NAME _vmsim LIBRARY_OUTPUT_
 target_include_directories(vmsim_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_python PRIVATE vmsim_runtime vmsim_kinds vmsim_shared vmsim_warnings)
 
-# The package's Python files next to the native part; mcap_log.py is the MCAP signals reader
+# The package's Python files next to the native part; log_formats.py is the MAT and MCAP reader
 # plot_log.py uses too (one file, in runtime/tools).
 set(_py_files ${CMAKE_CURRENT_SOURCE_DIR}/vmsim/__init__.py ${CMAKE_CURRENT_SOURCE_DIR}/vmsim/env.py
-              ${PROJECT_SOURCE_DIR}/runtime/tools/mcap_log.py)
+              ${PROJECT_SOURCE_DIR}/runtime/tools/log_formats.py)
 set(_py_out "")
 foreach(f IN LISTS _py_files)
   get_filename_component(_name ${f} NAME)

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
-"""Plot signals of a vmsim log against time or another signal: a CSV log (header "name [unit],...")
-or a MAT log (`kind: mat`; read with scipy).
+"""Plot signals of a vmsim log against time or another signal: a CSV log (header "name [unit],..."),
+a MAT log (`kind: mat`; read with scipy) or the /vmsim/signals channel of an MCAP recording
+(`kind: mcap`, `vmsim run --record`).
 
 Usage:
   plot_log.py LOG.csv -s 'chassis_roll_rad,chassis_pitch_rad' [-s 'p_*_Pa' ...] [-x t] -o out.png
               [--unit bar] [--unit deg] [--title T] [--note N]
   plot_log.py LOG.csv --list ['joint_*']
   plot_log.py LOG.mat ...   (the same options; signals by their bus names, as in the CSV)
+  plot_log.py run.mcap ...  (the same, for the signals the recording has on /vmsim/signals)
 
 Each -s makes one panel; its comma-separated names share it, and each name may be a glob
 (`joint_*_rad`, `p_?_arm_Pa`, `operator.axis[0-3]`). An unknown name is refused with the closest
@@ -23,6 +25,9 @@ import fnmatch
 import math
 import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import log_formats  # noqa: E402  (beside this script: in runtime/tools and where it is installed)
 
 PROG = "plot_log.py"
 
@@ -47,45 +52,13 @@ class Error(Exception):
     """A bad argument or log: the message says which and why."""
 
 
-def read_mat(path):
-    """A MAT log as read() gives a CSV log: the bus names from its table NAME_signals ({field,
-    signal, unit} per column), the values from the struct NAME."""
-    try:
-        import scipy.io
-    except ImportError as e:
-        raise Error(f"{path}: reading a MAT log needs scipy for {sys.executable} ({e}): on Debian "
-                    f"`apt install python3-scipy`")
-    try:
-        m = scipy.io.loadmat(path, squeeze_me=True, struct_as_record=False)
-    except FileNotFoundError as e:
-        raise Error(f"cannot read {path}: {e.strerror}")
-    except Exception as e:  # scipy's readers raise many kinds on a file that is no MAT file
-        raise Error(f"cannot read {path} as a MAT file: {e or type(e).__name__}")
-    tables = [k for k in m if k.endswith("_signals") and k[:-len("_signals")] in m]
-    if len(tables) != 1:
-        raise Error(f"{path}: not a vmsim MAT log (no struct NAME with its table NAME_signals)")
-    data, table = m[tables[0][:-len("_signals")]], m[tables[0]]
-
-    def text(x):
-        return x if isinstance(x, str) else "".join(str(c) for c in getattr(x, "ravel", lambda: [x])())
-
-    rows = table.reshape(-1, 3) if hasattr(table, "reshape") else table
-    names, units, cols = [], {}, {}
-    for field, name, unit in rows:
-        field, name = text(field), text(name)
-        names.append(name)
-        units[name] = text(unit)
-        values = getattr(data, field, None)
-        if values is None:
-            raise Error(f"{path}: the table names a field '{field}' the struct does not have")
-        cols[name] = [float(v) for v in (values.ravel() if hasattr(values, "ravel") else [values])]
-    return cols, units, names
-
-
 def read(path):
     """The log as ({name: [values]}, {name: unit}, [names in the log's order])."""
-    if path.endswith((".mat", ".mat.part")):
-        return read_mat(path)
+    if path.endswith((".mat", ".mat.part", ".mcap", ".mcap.part")):
+        try:
+            return (log_formats.read_mat if ".mat" in path else log_formats.read_mcap)(path)
+        except log_formats.LogError as e:
+            raise Error(str(e))
     try:
         with open(path, newline="") as f:
             text = f.read()

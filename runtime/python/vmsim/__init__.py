@@ -28,45 +28,27 @@ class Log(dict):
         self.path = path
 
 
-def _read_mat_log(path):
-    """A MAT log (``kind: mat``): the struct NAME's fields under the bus names of its table
-    NAME_signals ({field, signal, unit} per column). Needs scipy."""
+def _read_columns(reader, path):
+    """A MAT log or MCAP recording through the reader runtime/tools/log_formats.py has for both."""
+    from . import log_formats
+
     try:
-        import scipy.io
-    except ImportError as e:
-        raise ImportError(f"{path}: reading a MAT log needs scipy (Debian: python3-scipy): {e}") from e
-    during_run = ValueError(f"{path}: a MAT log is written when the run ends; read it after finish(), or log "
-                            f"CSV to read the rows while the run goes on")
-    if str(path).endswith(".part") and _os.path.getsize(path) == 0:
-        raise during_run
-    m = scipy.io.loadmat(path, squeeze_me=False, struct_as_record=True)
-    tables = [k for k in m if k.endswith("_signals") and k[:-len("_signals")] in m]
-    if not tables and str(path).endswith(".part"):
-        raise during_run
-    if len(tables) != 1:
-        raise ValueError(f"{path}: not a vmsim MAT log (no struct NAME with its table NAME_signals)")
-    data, table = m[tables[0][:-len("_signals")]], m[tables[0]]
-
-    def text(x):
-        return "".join(_np.asarray(x).ravel().tolist())
-
-    columns, units = {}, {}
-    for field, name, unit in table:  # N x 3, one row per column
-        field, name = text(field), text(name)
-        if field not in data.dtype.names:
-            raise ValueError(f"{path}: the table names a field '{field}' the struct does not have")
-        columns[name] = _np.asarray(data[field][0, 0], dtype=_np.float64).ravel().copy()
-        units[name] = text(unit)
-    return Log(columns, units, path)
+        cols, units, names = reader(log_formats)(path)
+    except log_formats.LogError as e:
+        raise ValueError(str(e)) from None
+    return Log({n: _np.asarray(cols[n], dtype=_np.float64) for n in names}, units, path)
 
 
 def read_log(path):
     """Reads a vmsim log into a :class:`Log`: ``t`` then one float64 array per signal, the values
     exactly as the run had them. A CSV log (a finished ``.csv``, or a run's ``.csv.part``, whose
-    last line without its newline, cut off by a crash, is left out), or a MAT log (``.mat``, read
-    with scipy; it is written at the end of the run)."""
+    last line without its newline, cut off by a crash, is left out), a MAT log (``.mat``, read
+    with scipy; it is written at the end of the run) or the ``/vmsim/signals`` channel of an MCAP
+    recording (``.mcap``, also a ``.part``)."""
     if str(path).endswith((".mat", ".mat.part")):
-        return _read_mat_log(path)
+        return _read_columns(lambda f: f.read_mat, path)
+    if str(path).endswith((".mcap", ".mcap.part")):
+        return _read_columns(lambda f: f.read_mcap, path)
     with open(path, "r", encoding="utf-8") as f:
         text = f.read()
     if str(path).endswith(".part") and not text.endswith("\n"):
