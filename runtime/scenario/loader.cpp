@@ -45,7 +45,7 @@ const Schema& outputs_schema() {
         "there");
     k.key("summary").boolean().def(true).doc("write summary.json at the end");
     k.key("logs")
-        .custom("a list of logs (`vmsim schema csv`, `vmsim schema mat`)")
+        .custom("a list of logs (`vmsim schema csv`, `vmsim schema mat`, `vmsim schema mcap`)")
         .doc("the logs, each an observer task; at most 64, each with its own file");
     return k;
   }();

@@ -177,6 +177,22 @@ def test_read(a):
                 fail(f"t = {r['t']}: {j}: recorded {have}, logged {want}")
     check(True, "every /joint_states message decodes to the logged positions, rates and torques, bit for bit")
 
+    # the Python reader of plot_log.py and vmsim.read_log: /vmsim/signals as columns
+    sys.path.insert(0, os.path.join(a.source, "runtime", "tools"))
+    import log_formats
+
+    cols, units_of, _ = log_formats.read_mcap(path)
+    check(len(cols["t"]) == len(rows) and all(abs(t - r["t"]) < 1e-9 for t, r in zip(cols["t"], rows))
+          and units_of["joint_boom_rad"] == "rad",
+          "log_formats.read_mcap: the recording's times (to the ns of its log time), units from the metadata")
+    for name in ("joint_boom_rad", "joint_tool_rate_radps", "arm_joint_torque_Nm"):
+        if cols[name] != [r[name] for r in rows]:
+            fail(f"log_formats.read_mcap: {name} differs from the CSV log")
+    check(True, "and its signals equal the CSV log's, bit for bit")
+    r = run([sys.executable, os.path.join(a.source, "runtime", "tools", "plot_log.py"), path, "--list", "joint_*_rad"])
+    check("joint_boom_rad [rad]" in r.stdout.splitlines(),
+          "plot_log.py --list reads the recording")
+
 
 def test_crash(a):
     work = os.path.join(a.work, "crash")
