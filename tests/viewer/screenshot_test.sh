@@ -4,7 +4,9 @@
 #   1. no simulator: the NO DATA banner, empty plots, exit code 3 (--headless-fail-if-no-data);
 #   2. a simulator, stopped and started again (a restart): after 4 s of the new run's data the
 #      machine and the road task's obstacle are drawn, the plots have lines and the status says
-#      RECEIVING.
+#      RECEIVING;
+#   3. a recording of the simulation (vmsim run --record) played back by `vmsim play`: the same
+#      screenshot checks, the viewer unchanged.
 # Usage: screenshot_test.sh VIEWER VMSIM SOURCE_DIR WORK_DIR PYTHON DOMAIN_FIRST DOMAIN_COUNT
 set -euo pipefail
 viewer=$1 vmsim=$2 src=$3 work=$4 py=$5 domain_first=$6 domain_count=$7
@@ -73,3 +75,23 @@ grep -q "simulator restart seen" viewer.log || fail "the viewer did not see the 
 grep -q "wrote viewer.png" viewer.log || fail "no screenshot written"
 "$py" "$src/tests/viewer/check_screenshot.py" viewer.png live --obstacle
 echo "screenshot: $work/viewer.png"
+
+echo "== 3. a recording of the simulation, played back"
+"$vmsim" run scenario.yaml --duration 10 --quiet --out rec --record run.mcap > rec.log 2>&1 ||
+  fail "recording run failed: $(cat rec.log)"
+run_viewer --screenshot play.png --after 4 --headless-fail-if-no-data 60 > play.log 2>&1 &
+viewer_pid=$!
+"$vmsim" play rec/run.mcap --loopback --domain "$domain" --loop > play_run.log 2>&1 &
+play_pid=$!
+pids=("$play_pid")
+set +e
+wait "$viewer_pid"
+rc=$?
+set -e
+cat play.log
+kill -INT "$play_pid"
+wait "$play_pid" || fail "vmsim play failed: $(cat play_run.log)"
+pids=()
+[ "$rc" -eq 0 ] || fail "viewer on the playback exited $rc"
+"$py" "$src/tests/viewer/check_screenshot.py" play.png live --obstacle
+echo "screenshot of the playback: $work/play.png"
