@@ -44,6 +44,7 @@ add_library(vmsim_runtime STATIC
   blocks/builtin.cpp
   blocks/log_file.cpp
   log/csv_log.cpp
+  log/part_file.cpp
   log/mat_log.cpp
   log/log_task.cpp
   log/log_writer.cpp

@@ -19,19 +19,13 @@ constexpr size_t kNumberChars = 32;  // ",-1.2345678901234567e-308" and a margin
 
 }  // namespace
 
-std::string folder_of(const std::string& path) {
-  const auto dir = std::filesystem::path(path).parent_path();
-  return dir.empty() ? std::string(".") : dir.string();
-}
-
 void RowFile::note_error(int err) noexcept {
   if (errno_ == 0) errno_ = err != 0 ? err : EIO;
 }
 
 std::string RowFile::error() const {
   if (errno_ == 0) return {};
-  return "write error on " + path_ + ".part (folder " + folder_of(path_) + "): " + std::strerror(errno_) +
-         "; the incomplete log is kept under that name";
+  return part_write_error(path_, std::strerror(errno_), "log");
 }
 
 CsvLog::~CsvLog() {
@@ -46,9 +40,7 @@ void CsvLog::open(const std::string& path, std::span<const Column> columns) {
   path_ = path;
   const std::string part = path + ".part";
   fd_ = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    throw std::runtime_error("cannot create " + part + " (folder " + folder_of(path) +
-                             "): " + std::strerror(errno));
+  if (fd_ < 0) throw std::runtime_error(part_create_error(path, std::strerror(errno)));
   columns_ = columns.size();
   rows_ = 0;
   rows_on_disk_ = 0;
@@ -146,11 +138,7 @@ void CsvLog::close() {
   if (::close(fd_) != 0) note_error(errno);
   fd_ = -1;
   if (errno_ != 0) throw std::runtime_error(error());
-  const std::string part = path_ + ".part";
-  if (std::rename(part.c_str(), path_.c_str()) != 0) {
-    throw std::runtime_error("cannot rename " + part + " to " + path_ + " (folder " + folder_of(path_) +
-                             "): " + std::strerror(errno) + "; the log is kept under the first name");
-  }
+  rename_part(path_, "log");
 }
 
 }  // namespace vmsim

@@ -102,8 +102,7 @@ void MatLog::open(const std::string& path, std::span<const Column> columns) {
   mat_ = Mat_CreateVer(part.c_str(), nullptr, MAT_FT_MAT5);
   if (mat_ == nullptr) {
     const int e = errno;
-    throw std::runtime_error("cannot create " + part + " (folder " + folder_of(path) +
-                             "): " + (e != 0 ? std::strerror(e) : "libmatio refused it"));
+    throw std::runtime_error(part_create_error(path, e != 0 ? std::strerror(e) : "libmatio refused it"));
   }
 }
 
@@ -182,18 +181,12 @@ void MatLog::close() {
     rows_on_disk_ = 0;
     throw std::runtime_error(error());
   }
-  const std::string part = path_ + ".part";
-  if (std::rename(part.c_str(), path_.c_str()) != 0) {
-    throw std::runtime_error("cannot rename " + part + " to " + path_ + " (folder " + folder_of(path_) +
-                             "): " + std::strerror(errno) + "; the log is kept under the first name");
-  }
+  rename_part(path_, "log");
 }
 
 std::string MatLog::error() const {
   if (errno_ == 0) return {};
-  return "write error on " + path_ + ".part (folder " + folder_of(path_) +
-         "): " + (detail_.empty() ? std::string(std::strerror(errno_)) : detail_) +
-         "; the incomplete log is kept under that name";
+  return part_write_error(path_, detail_.empty() ? std::string(std::strerror(errno_)) : detail_, "log");
 }
 
 }  // namespace vmsim

@@ -1,5 +1,7 @@
 #include "runtime/log/mcap_reader.h"
 
+#include "runtime/log/mcap_format.h"
+
 #include <lz4frame.h>
 #include <zlib.h>
 #include <zstd.h>
@@ -13,16 +15,7 @@ namespace vmsim {
 
 namespace {
 
-constexpr unsigned char kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
-enum Op : std::uint8_t {
-  kHeader = 0x01,
-  kFooter = 0x02,
-  kSchema = 0x03,
-  kChannel = 0x04,
-  kMessage = 0x05,
-  kChunk = 0x06,
-  kDataEnd = 0x0F,
-};
+using namespace mcap;  // the format's opcodes and magic
 
 /// Little-endian fields of one record; a read past its end sets `bad`.
 struct Fields {

@@ -1,5 +1,8 @@
 #include "runtime/log/mcap_writer.h"
 
+#include "runtime/log/mcap_format.h"
+#include "runtime/log/part_file.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -19,31 +22,11 @@
 namespace vmsim {
 namespace {
 
-// The record opcodes of MCAP format version 0.
-enum Op : std::uint8_t {
-  kHeader = 0x01,
-  kFooter = 0x02,
-  kSchema = 0x03,
-  kChannel = 0x04,
-  kMessage = 0x05,
-  kChunk = 0x06,
-  kMessageIndex = 0x07,
-  kChunkIndex = 0x08,
-  kStatistics = 0x0b,
-  kSummaryOffset = 0x0e,
-  kDataEnd = 0x0f,
-};
-constexpr unsigned char kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
-constexpr std::size_t kRecordPrefix = 1 + 8;          // opcode, content length
+using namespace mcap;                                 // the format's opcodes and magic
 constexpr std::size_t kMessageFixed = 2 + 4 + 8 + 8;  // channel, sequence, log and publish time
 constexpr std::size_t kMessageRecordMin = kRecordPrefix + kMessageFixed;
 constexpr std::size_t kIndexRecordFixed = kRecordPrefix + 2 + 4;  // a message index without entries
 constexpr std::size_t kReservedChunks = 4096;                     // chunk indexes before any growth
-
-std::string folder_of(const std::string& path) {
-  const auto dir = std::filesystem::path(path).parent_path();
-  return dir.empty() ? std::string(".") : dir.string();
-}
 
 // Little-endian stores into memory that is known to be large enough (the chunk path).
 template <class T>
@@ -186,9 +169,7 @@ void McapWriter::open(const std::string& path, Options options) {
 
   const std::string part = path + ".part";
   fd_ = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    throw std::runtime_error("cannot create " + part + " (folder " + folder_of(path) +
-                             "): " + std::strerror(errno));
+  if (fd_ < 0) throw std::runtime_error(part_create_error(path, std::strerror(errno)));
 
   std::vector<std::byte> head;
   Builder b(head);
@@ -510,11 +491,7 @@ void McapWriter::close() {
   if (::close(fd_) != 0) note_error(errno);
   fd_ = -1;
   if (errno_ != 0) throw std::runtime_error(error());
-  const std::string part = path_ + ".part";
-  if (std::rename(part.c_str(), path_.c_str()) != 0) {
-    throw std::runtime_error("cannot rename " + part + " to " + path_ + " (folder " + folder_of(path_) +
-                             "): " + std::strerror(errno) + "; the recording is kept under the first name");
-  }
+  rename_part(path_, "recording");
 }
 
 bool McapWriter::is_open() const noexcept { return fd_ >= 0; }
@@ -526,8 +503,7 @@ bool McapWriter::failed() const noexcept { return errno_ != 0; }
 
 std::string McapWriter::error() const {
   if (errno_ == 0) return {};
-  return "write error on " + path_ + ".part (folder " + folder_of(path_) + "): " + std::strerror(errno_) +
-         "; the incomplete recording is kept under that name";
+  return part_write_error(path_, std::strerror(errno_), "recording");
 }
 
 }  // namespace vmsim

@@ -4,6 +4,8 @@
 #include <span>
 #include <string>
 
+#include "runtime/log/part_file.h"
+
 namespace vmsim {
 
 /// Where a log's rows go: a file of one format (CSV, MAT ...) written to `<path>.part` and renamed
@@ -62,8 +64,5 @@ class RowFile {
   int errno_ = 0;  // the first write error's errno, 0 while none
   std::int64_t flush_interval_ns_ = 500'000'000;
 };
-
-/// The folder of a path ("." for a bare file name), for messages.
-std::string folder_of(const std::string& path);
 
 }  // namespace vmsim
