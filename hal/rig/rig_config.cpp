@@ -116,8 +116,10 @@ void add_axis_mapping_keys(Schema& s, Calibration cal) {
   } else {
     dz.def(0.0).doc(dz_doc);
   }
+  // at most the steering channel's range: a larger full lock would read beyond what the channel holds
   s.key("full_scale_rad")
-      .number("rad", Range::between(0.01, 50.0))
+      .number("rad",
+              Range::between(0.01, kOperatorChannels[static_cast<size_t>(Channel::steering_wheel_angle)].hi))
       .def(kFullScaleRad)
       .doc(
           "steering wheel only: the angle at full lock, half the lock-to-lock rotation (default: 900 degrees "

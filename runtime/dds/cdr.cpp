@@ -2,7 +2,9 @@
 
 #include <dds/ddsi/ddsi_cdrstream.h>
 
+#include <bit>
 #include <cstring>
+#include <limits>
 
 #include "runtime/dds/topic_types.h"
 
@@ -40,6 +42,28 @@ std::span<const std::byte> CdrSerializer::serialize(TopicType type, const void* 
   std::memcpy(out_.data() + sizeof kHeader, os.x.m_buffer, n);
   std::memset(out_.data() + sizeof kHeader + n, 0, pad);
   return {out_.data(), out_.size()};
+}
+
+void* decode_sample(TopicType type, std::span<const std::byte> data, std::vector<char>& body) {
+  if (data.size() < 4 || data.size() > std::numeric_limits<std::uint32_t>::max()) return nullptr;
+  const auto b0 = std::to_integer<unsigned>(data[0]), b1 = std::to_integer<unsigned>(data[1]);
+  if (b0 != 0 || b1 > 1) return nullptr;  // CDR_BE (00 00) or CDR_LE (00 01): plain CDR
+  const bool little = b1 == 1;
+  constexpr bool host_little = std::endian::native == std::endian::little;
+  body.assign(reinterpret_cast<const char*>(data.data()) + 4,
+              reinterpret_cast<const char*>(data.data()) + data.size());
+  const dds_topic_descriptor_t* desc = descriptor(type);
+  std::uint32_t off = 0;
+  if (dds_stream_normalize_data(body.data(), &off, static_cast<std::uint32_t>(body.size()),
+                                little != host_little, kXcdr1, desc->m_ops) == nullptr) {
+    return nullptr;
+  }
+  void* sample = dds_alloc(desc->m_size);
+  dds_istream_t is;
+  dds_istream_init(&is, static_cast<std::uint32_t>(body.size()), body.data(), kXcdr1);
+  dds_stream_read(&is, static_cast<char*>(sample), desc->m_ops);
+  dds_istream_fini(&is);
+  return sample;
 }
 
 }  // namespace vmsim::dds

@@ -28,4 +28,10 @@ class CdrSerializer {
   std::vector<std::byte> out_;
 };
 
+/// Decodes a serialised sample of `type` (plain CDR, either byte order, with its encapsulation
+/// header) into a new C struct, checked against the type first by Cyclone's normaliser: bytes that
+/// do not decode as the type give nullptr and are never read into a struct. Free the sample with
+/// dds_sample_free(sample, descriptor(type), DDS_FREE_ALL). `scratch` is reused between calls.
+void* decode_sample(TopicType type, std::span<const std::byte> data, std::vector<char>& scratch);
+
 }  // namespace vmsim::dds

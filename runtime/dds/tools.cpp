@@ -13,11 +13,10 @@
 #include <thread>
 #include <utility>
 
-#include <dds/ddsi/ddsi_cdrstream.h>
-
 #include <cstring>
 #include <map>
 
+#include "runtime/dds/cdr.h"
 #include "runtime/dds/ros2msg_schemas.h"
 #include "runtime/dds/samples.h"
 #include "runtime/dds/topic_types.h"
@@ -564,31 +563,6 @@ std::int64_t monotonic_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
-/// Decodes one recorded CDR message (encapsulation header, body) into a sample of the topic's
-/// type, checked against the type first (a malformed message is rejected, never read). The
-/// sample is written and freed by the caller.
-void* decode(const TopicInfo& t, std::span<const std::byte> data, std::vector<char>& body) {
-  if (data.size() < 4) return nullptr;
-  const auto b0 = std::to_integer<unsigned>(data[0]), b1 = std::to_integer<unsigned>(data[1]);
-  if (b0 != 0 || (b1 != 0 && b1 != 1)) return nullptr;  // CDR_BE (00 00) or CDR_LE (00 01): plain CDR
-  const bool little = b1 == 1;
-  constexpr bool host_little = std::endian::native == std::endian::little;
-  body.assign(reinterpret_cast<const char*>(data.data()) + 4,
-              reinterpret_cast<const char*>(data.data()) + data.size());
-  const dds_topic_descriptor_t* desc = descriptor(t.type);
-  std::uint32_t off = 0;
-  if (dds_stream_normalize_data(body.data(), &off, static_cast<std::uint32_t>(body.size()),
-                                little != host_little, 1, desc->m_ops) == nullptr) {
-    return nullptr;
-  }
-  void* sample = dds_alloc(desc->m_size);
-  dds_istream_t is;
-  dds_istream_init(&is, static_cast<std::uint32_t>(body.size()), body.data(), 1);
-  dds_stream_read(&is, static_cast<char*>(sample), desc->m_ops);
-  dds_istream_fini(&is);
-  return sample;
-}
-
 }  // namespace
 
 int play(const PlayOptions& o, std::FILE* out) {
@@ -684,7 +658,7 @@ int play(const PlayOptions& o, std::FILE* out) {
         while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR &&
                !g_interrupted.load()) {
         }
-        void* sample = decode(*c.topic, m.data, body);
+        void* sample = decode_sample(c.topic->type, m.data, body);
         if (sample == nullptr) {
           ++c.rejected;
           return true;

@@ -17,6 +17,8 @@ namespace {
 
 using namespace mcap;  // the format's opcodes and magic
 
+constexpr std::uint64_t kMaxChunkBytes = 256ull << 20;  // uncompressed; vmsim writes 1 MiB chunks
+
 /// Little-endian fields of one record; a read past its end sets `bad`.
 struct Fields {
   std::span<const std::byte> b;
@@ -81,6 +83,9 @@ McapReader::McapReader(const std::string& path) : path_(path) {
   profile_ = h.str();
   library_ = h.str();
   first_record_ = std::ftell(f_);
+  std::fseek(f_, 0, SEEK_END);
+  file_bytes_ = static_cast<std::uint64_t>(std::ftell(f_));
+  std::fseek(f_, first_record_, SEEK_SET);
 }
 
 McapReader::~McapReader() {
@@ -145,8 +150,13 @@ bool McapReader::records(std::span<const std::byte> bytes, std::uint64_t base, b
       const auto crc = c.num<std::uint32_t>();
       const std::string compression = c.str();
       const auto packed = c.bytes(c.num<std::uint64_t>());
-      if (c.bad || size > (1ull << 32)) {
+      if (c.bad) {
         end.why = "a malformed chunk at " + hex_offset(at);
+        return false;
+      }
+      if (size > kMaxChunkBytes) {
+        end.why = "a chunk at " + hex_offset(at) + " of " + std::to_string(size) +
+                  " bytes uncompressed (this reader takes up to 256 MiB)";
         return false;
       }
       std::span<const std::byte> plain = packed;
@@ -213,9 +223,9 @@ McapReader::End McapReader::read(const std::function<bool(const Message&)>& on_m
     }
     std::uint64_t len = 0;
     for (int i = 0; i < 8; ++i) len |= static_cast<std::uint64_t>(head[1 + i]) << (8 * i);
-    if (len > (1ull << 32)) {
-      end.why =
-          "a record of " + std::to_string(len) + " bytes at " + hex_offset(static_cast<std::uint64_t>(at));
+    if (len > file_bytes_ - static_cast<std::uint64_t>(at) - 9) {  // never allocate beyond the file
+      end.why = "a record cut at " + hex_offset(static_cast<std::uint64_t>(at)) + " (it claims " +
+                std::to_string(len) + " bytes)";
       return end;
     }
     record_.resize(9 + static_cast<std::size_t>(len));

@@ -15,7 +15,8 @@ namespace vmsim {
 /// channels as they come, then every message of every chunk (zstd, lz4 or uncompressed, each
 /// chunk's CRC-32 checked) and of the data section, in file order. A cut file (the `.part` of a
 /// run that crashed) reads up to its last complete record; what stopped the reading is reported,
-/// never thrown for a cut. Not real-time.
+/// never thrown for a cut. Memory stays bounded by the file's size and 256 MiB per chunk
+/// uncompressed, whatever the records claim. Not real-time.
 class McapReader {
  public:
   struct Schema {
@@ -70,6 +71,7 @@ class McapReader {
   std::string path_;
   std::FILE* f_ = nullptr;
   long first_record_ = 0;
+  std::uint64_t file_bytes_ = 0;
   std::string profile_, library_;
   std::map<std::uint16_t, Schema> schemas_;
   std::map<std::uint16_t, Channel> channels_;

@@ -163,6 +163,12 @@ TEST(RigConfig, NestedKeysAreCheckedWithSuggestions) {
                      "full_scale_rad: 2}]}\n")
                 .find("sources[0].axes[0].full_scale_rad: only for the steering_wheel_angle_rad channel"),
             std::string::npos);
+  // a full lock beyond the steering channel's range (two turns each way) would read values it cannot hold
+  const std::string lock = error_of(
+      "sources:\n  - {name: a, type: can, interface: c, axes: [{field: x, to: steering_wheel_angle, "
+      "full_scale_rad: 13}]}\n");
+  EXPECT_NE(lock.find("sources[0].axes[0].full_scale_rad"), std::string::npos) << lock;
+  EXPECT_NE(lock.find("12.56"), std::string::npos) << lock;
 }
 
 TEST(RigConfig, ChannelNamesAreTheOperatorChannels) {
