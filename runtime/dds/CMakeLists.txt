@@ -24,6 +24,7 @@ add_library(vmsim_dds STATIC
   topic_samples.cpp
   cdr.cpp
   record_task.cpp
+  poll_window.cpp
   publish_task.cpp
   commands.cpp
   tools.cpp)

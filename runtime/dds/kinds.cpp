@@ -2,6 +2,7 @@
 // operator-source kind, for every front end (the vmsim command, the Python module).
 #include "runtime/dds/kinds.h"
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -105,6 +106,14 @@ Schema publish_schema() {
       .integer(Range::between(4, 1 << 20))
       .def(static_cast<long long>(d.ring_rows))
       .doc("rows the publisher thread may lag behind the loop; a full ring drops the row and counts it");
+  s.key("poll_us")
+      .number("us", Range::between(0, 5000))
+      .def(200)
+      .doc(
+          "real time with the loop under SCHED_FIFO (--fifo): from this long before a row is due the "
+          "publisher thread polls for it instead of sleeping, so the row leaves at once rather than after "
+          "the thread's wake-up (CPU time: up to three times this per row); 0: it sleeps until woken, as "
+          "it always does in SIL and beside a SCHED_OTHER loop, whose wake-ups a polling thread delays");
   add_rate_key(s, kPublishRateClass, "how often the machine is published (at most 500 Hz)");
   return s;
 }
@@ -121,6 +130,8 @@ BuiltTask make_publish_task(const ConfigNode& c, const BuildContext& ctx) {
   }
   read_sample_keys(c, pc);
   pc.ring_rows = static_cast<size_t>(c.integer("ring_rows"));
+  // In SIL rows come as fast as the loop runs: latency means nothing and polling would take a core.
+  pc.poll_lead_ns = ctx.mode == RunMode::kSil ? 0 : std::llround(1e3 * c.number("poll_us"));
   try {
     return {std::make_unique<PublishTask>(std::move(pc)), spec};
   } catch (const std::invalid_argument& e) {

@@ -1,5 +1,7 @@
 #include "runtime/dds/publish_task.h"
 
+#include <pthread.h>
+#include <sched.h>
 #include <time.h>
 
 #include <algorithm>
@@ -7,6 +9,9 @@
 #include <span>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
+#include "runtime/dds/poll_window.h"
 #include "runtime/dds/topic_types.h"
 
 namespace vmsim::dds {
@@ -68,6 +73,10 @@ void PublishTask::start() {
 }
 
 void PublishTask::step(TaskIo& io) noexcept {
+  if (!loop_thread_known_.load(std::memory_order_relaxed)) {
+    loop_thread_ = pthread_self();
+    loop_thread_known_.store(true, std::memory_order_release);
+  }
   samples_.capture(io, row_);
   if (ring_->push(row_)) {
     queued_.fetch_add(1, std::memory_order_relaxed);
@@ -77,18 +86,83 @@ void PublishTask::step(TaskIo& io) noexcept {
   }
 }
 
+namespace {
+
+std::int64_t monotonic_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// The longest the thread sleeps before it looks at stop_ again.
+constexpr std::int64_t kStopCheckNs = 100000000;
+
+}  // namespace
+
+void PublishTask::wait_until(std::int64_t mono_ns) noexcept {
+  const timespec until{static_cast<time_t>(mono_ns / 1000000000), static_cast<long>(mono_ns % 1000000000)};
+  while (sem_clockwait(&wake_, CLOCK_MONOTONIC, &until) != 0 && errno == EINTR) {
+  }
+}
+
+bool PublishTask::loop_preempts() const noexcept {
+  if (!loop_thread_known_.load(std::memory_order_acquire)) return false;
+  int policy = SCHED_OTHER;
+  sched_param sp{};
+  if (pthread_getschedparam(loop_thread_, &policy, &sp) != 0) return false;
+  return policy == SCHED_FIFO || policy == SCHED_RR;
+}
+
 void PublishTask::run() noexcept {
+  // Polling only beside a loop that preempts this thread at once (SCHED_FIFO): beside a
+  // SCHED_OTHER loop a polling thread delays the loop's own wake-ups.
+  PollWindow window(0);
+  bool policy_checked = false;
+  const std::int64_t mono0 = samples_.mono0_ns();
   while (true) {
-    timespec until{};
-    clock_gettime(CLOCK_REALTIME, &until);
-    until.tv_nsec += 100000000;  // 100 ms: notice stop_ without a wake-up
-    if (until.tv_nsec >= 1000000000) {
-      until.tv_sec += 1;
-      until.tv_nsec -= 1000000000;
+    if (paused_.load() && !stop_.load()) {
+      wait_until(monotonic_ns() + kStopCheckNs);
+      continue;
     }
-    while (sem_timedwait(&wake_, &until) != 0 && errno == EINTR) {
+    bool polled = false;
+    if (ring_->front().empty() && !stop_.load()) {
+      const std::int64_t now = monotonic_ns();
+      const PollWindow::Window w = window.next();
+      if (!w.empty() && now < mono0 + w.begin_ns) {
+        // Asleep until the window opens; a row that comes early wakes the thread.
+        wait_until(std::min(mono0 + w.begin_ns, now + kStopCheckNs));
+        continue;
+      }
+      if (!w.empty() && now < mono0 + w.end_ns) {
+        while (ring_->front().empty() && !stop_.load(std::memory_order_relaxed) &&
+               monotonic_ns() < mono0 + w.end_ns) {
+          cpu_relax();
+        }
+        polled = !ring_->front().empty();
+      }
+      if (ring_->front().empty()) wait_until(now + kStopCheckNs);
     }
+    // Every wake-up posted so far is for a row drained below (or drained already).
+    while (sem_trywait(&wake_) == 0) {
+    }
+    if (!policy_checked && loop_thread_known_.load(std::memory_order_acquire)) {
+      policy_checked = true;
+      polling_ = config_.poll_lead_ns > 0 && loop_preempts();
+      if (polling_) window = PollWindow(config_.poll_lead_ns);
+    }
+    bool first = true;
     for (auto row = ring_->front(); !row.empty() && !paused_.load(); row = ring_->front()) {
+      const auto captured_ns = static_cast<std::int64_t>(row[3]);
+      handover_.record(monotonic_ns() - mono0 - captured_ns);
+      if (first) ++(polled ? rows_polled_ : rows_woken_);
+      first = false;
+      window.arrived(row[1], captured_ns);
       publish(row);
       ring_->pop();
     }
@@ -118,6 +192,22 @@ void PublishTask::finish() noexcept {
     writers_.reset();
   }
   pp_.reset();
+}
+
+void PublishTask::summarize(nlohmann::json& summary) const {
+  auto us = [](std::int64_t ns) { return 1e-3 * static_cast<double>(ns); };
+  summary["dds"] = {{"rows", queued()},
+                    {"dropped_rows", dropped()},
+                    {"samples_written", written()},
+                    {"write_errors", write_errors()},
+                    {"poll_us", us(config_.poll_lead_ns)},
+                    {"polling", polling_},
+                    {"batches_polled", rows_polled_},
+                    {"batches_woken", rows_woken_},
+                    {"handover_us",
+                     {{"p50", us(handover_.quantile_ns(0.5))},
+                      {"p99", us(handover_.quantile_ns(0.99))},
+                      {"max", us(handover_.max_ns())}}}};
 }
 
 }  // namespace vmsim::dds

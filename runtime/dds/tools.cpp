@@ -513,6 +513,15 @@ int bench(const BenchOptions& o, std::FILE* out) {
       return 0;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let discovery settle
+    // ddsperf's statistic too: each second's percentiles, and their median over the seconds.
+    const auto per_window = std::max<long>(1, std::lround(o.rate_hz));
+    std::vector<double> window_us, p50_per_s, p99_per_s;
+    auto close_window = [&] {
+      if (window_us.empty()) return;
+      p50_per_s.push_back(percentile(window_us, 0.5));
+      p99_per_s.push_back(percentile(window_us, 0.99));
+      window_us.clear();
+    };
     auto next = std::chrono::steady_clock::now();
     const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(1.0 / o.rate_hz));
@@ -526,20 +535,26 @@ int bench(const BenchOptions& o, std::FILE* out) {
         while (dds_take(rd, samples, info, 1, 1) > 0) {
           if (info[0].valid_data && info[0].source_timestamp == sent) {
             rtt_us.push_back(1e-3 * static_cast<double>(realtime_ns() - sent));
+            window_us.push_back(rtt_us.back());
             got = true;
           }
           dds_return_loan(rd, samples, 1);
         }
       }
+      if ((i + 1) % per_window == 0) close_window();
       next += period;
       std::this_thread::sleep_until(next);
     }
-    std::fprintf(out,
-                 "{\"samples\":%zu,\"lost\":%ld,\"rtt_p50_us\":%.1f,\"rtt_p99_us\":%.1f,\"rtt_max_us\":%.1f,"
-                 "\"one_way_p50_us\":%.1f,\"one_way_p99_us\":%.1f}\n",
-                 rtt_us.size(), o.samples - static_cast<long>(rtt_us.size()), percentile(rtt_us, 0.5),
-                 percentile(rtt_us, 0.99), percentile(rtt_us, 1.0), 0.5 * percentile(rtt_us, 0.5),
-                 0.5 * percentile(rtt_us, 0.99));
+    close_window();
+    std::fprintf(
+        out,
+        "{\"samples\":%zu,\"lost\":%ld,\"rtt_p50_us\":%.1f,\"rtt_p99_us\":%.1f,\"rtt_max_us\":%.1f,"
+        "\"one_way_p50_us\":%.1f,\"one_way_p99_us\":%.1f,\"rtt_p50_1s_us\":%.1f,\"rtt_p99_1s_us\":%.1f,"
+        "\"seconds\":%zu}\n",
+        rtt_us.size(), o.samples - static_cast<long>(rtt_us.size()), percentile(rtt_us, 0.5),
+        percentile(rtt_us, 0.99), percentile(rtt_us, 1.0), 0.5 * percentile(rtt_us, 0.5),
+        0.5 * percentile(rtt_us, 0.99), percentile(p50_per_s, 0.5), percentile(p99_per_s, 0.5),
+        p50_per_s.size());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vmsim bench: %s\n", e.what());
     return 2;

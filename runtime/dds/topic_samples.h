@@ -81,6 +81,8 @@ class TopicSamples {
   const std::vector<std::string>& reference_units() const noexcept { return reference_units_; }
   /// CLOCK_REALTIME at start_clocks() [ns] (source time stamps are this plus the row's column 2).
   std::int64_t realtime0_ns() const noexcept { return realtime0_ns_; }
+  /// CLOCK_MONOTONIC at start_clocks() [ns] (the row's column 3 counts from it).
+  std::int64_t mono0_ns() const noexcept { return mono0_ns_; }
   const SampleConfig& config() const noexcept { return config_; }
 
  private:

@@ -13,6 +13,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -25,6 +26,7 @@
 #include "runtime/dds/commands.h"
 #include "runtime/dds/kinds.h"
 #include "runtime/dds/operator_msg.h"
+#include "runtime/dds/poll_window.h"
 #include "runtime/dds/publish_task.h"
 #include "runtime/dds/record_task.h"
 #include "runtime/dds/samples.h"
@@ -562,6 +564,137 @@ TEST(RealTimePath, StepNeverWaitsForAStalledPublisher) {
   EXPECT_EQ(pub->dropped(), 992u);
   EXPECT_EQ(pub->write_errors(), 0u);
   s.finish();
+}
+
+// The publisher's polling window, in virtual time: rows of a 100 Hz publish class on a 2 kHz
+// base rate (20 ticks), each late by up to `jitter` after its tick's schedule.
+namespace {
+constexpr std::int64_t kLead = 200000;      // [ns]
+constexpr std::int64_t kPeriod = 10000000;  // [ns] one row
+constexpr std::int64_t kStart = 123456789;  // [ns] the schedule's origin
+}  // namespace
+
+TEST(PollWindow, OpensBeforeTheNextRowAndClosesAfterIt) {
+  PollWindow w(kLead);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::int64_t> jitter(0, 60000);  // 0..60 µs late
+  int inside = 0, rows = 0;
+  for (int k = 0; k < 500; ++k) {
+    const std::int64_t t = kStart + k * kPeriod + jitter(rng);
+    if (k >= 3) {
+      const auto win = w.next();
+      ASSERT_FALSE(win.empty()) << "row " << k;
+      ++rows;
+      if (win.begin_ns <= t && t < win.end_ns) ++inside;
+      // opens at most the lead and the jitter (and a little: the period is an estimate carried
+      // forward over up to eight rows) before the row's schedule, closes as soon after it
+      EXPECT_GE(win.begin_ns, kStart + k * kPeriod - kLead - 100000) << "row " << k;
+      EXPECT_LE(win.end_ns, kStart + k * kPeriod + 2 * kLead + 100000) << "row " << k;
+    }
+    w.arrived(20.0 * k, t);
+  }
+  EXPECT_EQ(inside, rows) << "every row came inside its window";
+  EXPECT_NEAR(static_cast<double>(w.period_ns()), static_cast<double>(kPeriod), 60000.0);
+}
+
+TEST(PollWindow, ALateRowDoesNotMoveTheNextWindowLate) {
+  PollWindow w(kLead);
+  for (int k = 0; k < 8; ++k) w.arrived(20.0 * k, kStart + k * kPeriod);
+  w.arrived(20.0 * 8, kStart + 8 * kPeriod + 3000000);  // 3 ms late (the loop overran)
+  const auto win = w.next();
+  const std::int64_t due = kStart + 9 * kPeriod;
+  EXPECT_LE(win.begin_ns, due);
+  EXPECT_GT(win.end_ns, due) << "the on-time rows carry the schedule forward";
+}
+
+TEST(PollWindow, DroppedRowsKeepTheGrid) {
+  PollWindow w(kLead);
+  for (int k : {0, 1, 2, 5, 6, 9}) w.arrived(20.0 * k, kStart + k * kPeriod);  // 3, 4, 7, 8 dropped
+  const auto win = w.next();
+  const std::int64_t due = kStart + 10 * kPeriod;  // the next tick step is still 20
+  EXPECT_TRUE(win.begin_ns <= due && due < win.end_ns) << win.begin_ns - due << " .. " << win.end_ns - due;
+  EXPECT_EQ(w.period_ns(), kPeriod);
+}
+
+TEST(PollWindow, NoWindowWhenOffTooFewRowsTooFastOrRestarted) {
+  PollWindow off(0);
+  for (int k = 0; k < 8; ++k) off.arrived(20.0 * k, kStart + k * kPeriod);
+  EXPECT_TRUE(off.next().empty()) << "lead 0: never poll";
+  PollWindow w(kLead);
+  EXPECT_TRUE(w.next().empty());
+  w.arrived(0, kStart);
+  w.arrived(20, kStart + kPeriod);
+  EXPECT_TRUE(w.next().empty()) << "two rows are no period";
+  w.arrived(40, kStart + 2 * kPeriod);
+  EXPECT_FALSE(w.next().empty());
+  w.arrived(0, kStart + 3 * kPeriod);  // the tick went back: a restarted loop
+  EXPECT_TRUE(w.next().empty());
+  PollWindow fast(kLead);  // rows 0.5 ms apart (SIL pace, or 2 kHz): the thread is busy anyway
+  for (int k = 0; k < 8; ++k) fast.arrived(k, kStart + k * 500000);
+  EXPECT_TRUE(fast.next().empty());
+}
+
+namespace {
+// Runs `rows` ticks of a dry-run publisher (100 Hz rows on a 2 kHz base rate, 2 ms of wall time
+// between rows) from a thread with the given scheduling policy, and returns its summary.
+nlohmann::json publish_from_thread(int policy, int rows, bool& policy_set) {
+  Scheduler s(2000.0);
+  s.add(std::make_unique<Writer>(), TaskSpec{});
+  PublishConfig pc;
+  pc.topics = {"joint_states"};
+  pc.poll_lead_ns = 200000;
+  auto t = std::make_unique<PublishTask>(pc);
+  PublishTask* pub = t.get();
+  TaskSpec spec;
+  spec.divisor = 20;
+  s.add(std::move(t), spec);
+  s.connect();
+  pub->set_dry_run(true);
+  pub->start();
+  VirtualClock clock;
+  policy_set = true;
+  std::thread loop([&] {
+    if (policy != SCHED_OTHER) {
+      sched_param sp{};
+      sp.sched_priority = 10;
+      policy_set = pthread_setschedparam(pthread_self(), policy, &sp) == 0;
+      if (!policy_set) return;
+    }
+    auto next = std::chrono::steady_clock::now();
+    for (int i = 0; i < rows * 20; ++i) {
+      s.tick(clock);
+      if (i % 20 == 19) {
+        next += std::chrono::milliseconds(2);
+        std::this_thread::sleep_until(next);
+      }
+    }
+  });
+  loop.join();
+  for (int i = 0; i < 500 && pub->written() < static_cast<std::uint64_t>(rows); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  s.finish();
+  nlohmann::json j;
+  pub->summarize(j);
+  return j["dds"];
+}
+}  // namespace
+
+// Polling beside a SCHED_FIFO loop only; either way every row is published. How many rows are
+// found polling depends on the machine's timing, so it is printed, not asserted.
+TEST(Publisher, PollsBesideAFifoLoopOnlyAndPublishesEveryRow) {
+  bool set = false;
+  const nlohmann::json other = publish_from_thread(SCHED_OTHER, 200, set);
+  EXPECT_FALSE(other["polling"].get<bool>()) << other.dump();
+  EXPECT_EQ(other["rows"], 200);
+  EXPECT_EQ(other["samples_written"], 200);
+  EXPECT_EQ(other["batches_polled"], 0);
+  const nlohmann::json fifo = publish_from_thread(SCHED_FIFO, 200, set);
+  if (!set) GTEST_SKIP() << "NOT RUN: SCHED_FIFO is not permitted here (needs root or CAP_SYS_NICE)";
+  std::printf("beside SCHED_FIFO: %s\n", fifo.dump().c_str());
+  EXPECT_TRUE(fifo["polling"].get<bool>()) << fifo.dump();
+  EXPECT_EQ(fifo["rows"], 200);
+  EXPECT_EQ(fifo["samples_written"], 200);
+  EXPECT_EQ(fifo["dropped_rows"], 0);
 }
 
 // The recorder in real time: step() copies a row into its ring and returns, whatever the writer

@@ -177,6 +177,13 @@ def test_stream(env):
     d = env.lines("description")
     check(len(d) == 1 and [j["name"] for j in d[0]["joints"]] == ["slew", "boom", "arm", "tool"],
           "a late joiner got the transient-local description")
+    pub = json.load(open(os.path.join(env.work, "out", "summary.json")))["dds"]
+    print("publisher: %s" % pub)
+    check(pub["rows"] == 1000 and pub["dropped_rows"] == 0 and pub["write_errors"] == 0,
+          "the publisher took all 1000 rows, dropped none, and every write succeeded")
+    check(pub["samples_written"] >= 4 * pub["rows"], "several topics written per row")
+    h = pub["handover_us"]
+    check(0 < h["p50"] <= h["p99"] <= h["max"] + 10, "the hand-over latency is measured (%s)" % h)
 
 
 def test_commands(env):
