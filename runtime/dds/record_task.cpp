@@ -11,6 +11,7 @@
 
 #include "runtime/dds/ros2msg_schemas.h"
 #include "runtime/dds/topic_types.h"
+#include "runtime/log/part_file.h"
 
 namespace vmsim::dds {
 
@@ -79,7 +80,6 @@ void RecordTask::start() {
   std::array<int, kNumTopicTypes> schema_of_type{};
   schema_of_type.fill(-1);
   channel_of_.fill(-1);
-  channel_messages_.clear();
   for (const TopicInfo& t : kTopics) {
     if (!samples_.enabled(t.id) && t.id != Topic::kDescription) continue;
     int& sid = schema_of_type[static_cast<std::size_t>(t.type)];
@@ -99,14 +99,12 @@ void RecordTask::start() {
     }
     channel_of_[static_cast<std::size_t>(t.id)] =
         writer_.add_channel(static_cast<std::uint16_t>(sid), ros_name(t), "cdr", meta);
-    channel_messages_.push_back(0);
   }
   sink_ = [this](Topic t, const void* sample) {
     const int ch = channel_of_[static_cast<std::size_t>(t)];
     if (ch < 0) return;
     writer_.write(static_cast<std::uint16_t>(ch), log_time_ns_, log_time_ns_,
                   cdr_.serialize(topic(t).type, sample));
-    ++channel_messages_[static_cast<std::size_t>(ch)];
   };
   log_time_ns_ = 0;
   samples_.describe(sink_);  // once, at t = 0 (on DDS: transient-local)
@@ -188,9 +186,11 @@ std::string RecordTask::describe() const {
 
 void RecordTask::summarize(nlohmann::json& summary) const {
   nlohmann::json messages = nlohmann::json::object();
-  for (std::size_t i = 0; i < channel_topics_.size() && i < channel_messages_.size(); ++i)
-    messages[channel_topics_[i]] = channel_messages_[i];
-  summary["logs"].push_back({{"file", complete_ ? config_.path : config_.path + ".part"},
+  for (const TopicInfo& t : kTopics) {
+    const int ch = channel_of_[static_cast<std::size_t>(t.id)];
+    if (ch >= 0) messages[ros_name(t)] = writer_.channel_messages(static_cast<std::uint16_t>(ch));
+  }
+  summary["logs"].push_back({{"file", complete_ ? config_.path : part_path(config_.path)},
                              {"format", "mcap"},
                              {"rows", rows()},
                              {"dropped_rows", dropped()},

@@ -75,7 +75,6 @@ class RecordTask final : public Task, private Drained {
   TopicSamples::Sink sink_;
   std::array<int, kNumTopics> channel_of_{};  // topic -> MCAP channel id (-1: not recorded)
   std::vector<std::string> channel_topics_;
-  std::vector<std::uint64_t> channel_messages_;
   std::uint64_t log_time_ns_ = 0;  // of the row being written
   std::int64_t last_chunk_ns_ = 0;
   bool registered_ = false, closed_ = false, complete_ = false;

@@ -38,7 +38,7 @@ CsvLog::~CsvLog() {
 void CsvLog::open(const std::string& path, std::span<const Column> columns) {
   if (fd_ >= 0) throw std::logic_error("CsvLog::open: " + path_ + " is still open");
   path_ = path;
-  const std::string part = path + ".part";
+  const std::string part = part_path(path);
   fd_ = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(part_create_error(path, std::strerror(errno)));
   columns_ = columns.size();

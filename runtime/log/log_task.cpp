@@ -6,6 +6,7 @@
 
 #include "runtime/core/work_count.h"
 #include "runtime/log/csv_log.h"
+#include "runtime/log/part_file.h"
 
 namespace vmsim {
 
@@ -168,7 +169,7 @@ std::string LogTask::describe() const {
 }
 
 void LogTask::summarize(nlohmann::json& summary) const {
-  summary["logs"].push_back({{"file", complete_ ? path_ : path_ + ".part"},
+  summary["logs"].push_back({{"file", complete_ ? path_ : part_path(path_)},
                              {"rows", rows()},
                              {"dropped_rows", dropped()},
                              {"complete", complete_}});

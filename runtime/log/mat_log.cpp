@@ -97,7 +97,7 @@ void MatLog::open(const std::string& path, std::span<const Column> columns) {
   }
   data_.clear();
   data_.reserve(static_cast<size_t>(reserve_rows_) * columns_.size());
-  const std::string part = path + ".part";
+  const std::string part = part_path(path);
   errno = 0;
   mat_ = Mat_CreateVer(part.c_str(), nullptr, MAT_FT_MAT5);
   if (mat_ == nullptr) {

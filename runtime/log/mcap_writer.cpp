@@ -167,7 +167,7 @@ void McapWriter::open(const std::string& path, Options options) {
   start_ns_ = end_ns_ = 0;
   errno_ = 0;
 
-  const std::string part = path + ".part";
+  const std::string part = part_path(path);
   fd_ = ::open(part.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(part_create_error(path, std::strerror(errno)));
 
@@ -497,6 +497,9 @@ void McapWriter::close() {
 bool McapWriter::is_open() const noexcept { return fd_ >= 0; }
 const std::string& McapWriter::path() const noexcept { return path_; }
 std::uint64_t McapWriter::messages() const noexcept { return messages_; }
+std::uint64_t McapWriter::channel_messages(std::uint16_t channel) const noexcept {
+  return channel < channels_.size() ? channels_[channel].count : 0;
+}
 std::uint64_t McapWriter::messages_on_disk() const noexcept { return messages_on_disk_; }
 std::uint64_t McapWriter::chunks_on_disk() const noexcept { return chunks_.size(); }
 bool McapWriter::failed() const noexcept { return errno_ != 0; }

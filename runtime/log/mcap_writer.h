@@ -67,6 +67,8 @@ class McapWriter {
   const std::string& path() const noexcept;
   /// Messages handed to write(), and those in chunks already in the file.
   std::uint64_t messages() const noexcept;
+  /// Messages handed to write() on one channel (0 for an unknown id).
+  std::uint64_t channel_messages(std::uint16_t channel) const noexcept;
   std::uint64_t messages_on_disk() const noexcept;
   std::uint64_t chunks_on_disk() const noexcept;
   bool failed() const noexcept;

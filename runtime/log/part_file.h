@@ -7,6 +7,8 @@
 /// its errors, once.
 namespace vmsim {
 
+/// `<path>.part`: the name of the log while it is written.
+std::string part_path(const std::string& path);
 /// The folder of a path ("." for a bare file name), for messages.
 std::string folder_of(const std::string& path);
 /// "cannot create PATH.part (folder DIR): CAUSE".
