@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace vmsim::dds {
 
@@ -36,7 +37,12 @@ PollWindow::Rate PollWindow::rate() const noexcept {
     per_tick[static_cast<std::size_t>(n++)] =
         static_cast<double>(t_ns_[b] - t_ns_[a]) / (tick_[b] - tick_[a]);
   }
-  std::sort(per_tick.begin(), per_tick.begin() + n);
+  // at most four values: an insertion sort (std::sort trips GCC 12's -Warray-bounds here)
+  for (int i = 1; i < n; ++i) {
+    for (int j = i;
+         j > 0 && per_tick[static_cast<std::size_t>(j)] < per_tick[static_cast<std::size_t>(j - 1)]; --j)
+      std::swap(per_tick[static_cast<std::size_t>(j)], per_tick[static_cast<std::size_t>(j - 1)]);
+  }
   const auto mid = static_cast<std::size_t>(n / 2);
   r.ns_per_tick = (n % 2 == 1) ? per_tick[mid] : 0.5 * (per_tick[mid - 1] + per_tick[mid]);
   return r;

@@ -261,8 +261,17 @@ Status FmuCore::get_one(std::uint32_t vr, double* v) noexcept {
 
 Status FmuCore::get_float64(const std::uint32_t* vr, std::size_t n, double* v) noexcept {
   if (d_.mode == Mode::kFailed) return error("get: the instance has failed");
-  for (std::size_t k = 0; k < n; ++k)
+  const auto ny = static_cast<std::uint32_t>(m_->num_outputs);
+  for (std::size_t k = 0; k < n;) {
+    // A run of outputs (what a master asks for after each step): computed once, copied.
+    if (vr[k] - kVrOutput < ny) {
+      const double* y = d_.latched ? d_.y_latched.data() : (compute_outputs(), y_.data());
+      for (; k < n && vr[k] - kVrOutput < ny; ++k) v[k] = y[vr[k] - kVrOutput];
+      continue;
+    }
     if (Status s = get_one(vr[k], v + k); s != Status::kOk) return s;
+    ++k;
+  }
   return Status::kOk;
 }
 
