@@ -85,9 +85,11 @@ class PublishTask final : public Task {
   std::atomic<bool> stop_{false}, paused_{false};
   std::thread thread_;
   bool dry_run_ = false;
-  std::int64_t source_ts_ns_ = 0;                   // of the row being published
-  Histogram handover_;                              // written by the publisher thread only, as the two below
-  std::uint64_t rows_polled_ = 0, rows_woken_ = 0;  // batches of rows found polling, or woken
+  std::int64_t source_ts_ns_ = 0;  // of the row being published
+  // Written by the publisher thread only, read after finish(): the hand-over latency, the batches
+  // of rows it found polling or after being woken, and whether it polled.
+  Histogram handover_;
+  std::uint64_t rows_polled_ = 0, rows_woken_ = 0;
   bool polling_ = false;
   pthread_t loop_thread_{};  // set by the first step(), published by loop_thread_known_
   std::atomic<bool> loop_thread_known_{false};
