@@ -69,7 +69,13 @@ target_link_libraries(vmsim_generated_flags INTERFACE vmsim_warnings)
 # its effect with FLAGS_A="" tests/bench/ab_derivatives.sh HEAD (codegen_in/README.md). The two
 # options are GCC's (clang's machine scheduler runs before register allocation anyway, and clang
 # rejects them as unsupported optimisation flags).
-target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=fast
+# -ffp-contract=off: no multiply is fused into an add unless the code says so. Contraction fuses a
+# product only where all its uses are adds, which differs between a model's scalar form (where
+# values cross into and out of lane groups) and its batched form (where they do not): with it off,
+# both perform the same operations and each batched instance equals its scalar run bit for bit,
+# and GCC and Clang builds compute the same numbers. It costs the plant's derivatives about a tenth
+# (docs/benchmarks.md).
+target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=off
                                                        "$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns;-fsched-pressure>"
                                                        ${_vmsim_march})
 # glibc's vector math library computes the models' sines and cosines four at a time on AVX2

@@ -95,6 +95,13 @@ struct ModelInfo {
   /// stage's derivatives, then advances x in place to t + baked_step_s with u held; non-finite
   /// states stay in x for the caller to diagnose (nullptr for discrete models).
   StepFn step_raw;
+  /// Continuous models: the batched forms of derivatives, outputs_fn, outputs_dx and step_raw, four
+  /// instances at once with instance-minor arrays (a4[4 * i + k]: element i of instance k), each
+  /// instance's results equal to the scalar forms' (nullptr for discrete models).
+  DerivativesFn derivatives_batch4;
+  OutputsFn outputs_batch4;
+  OutputsDxFn outputs_dx_batch4;
+  StepFn step_batch4;
 };
 
 namespace detail {

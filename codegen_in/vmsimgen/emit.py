@@ -577,6 +577,58 @@ def _sparse_ldlt_solve(k, entries, rhs):
     return lines
 
 
+
+def _rk_body(solver, real, suffix, load="{}"):
+    """The body of step{suffix}(t, x, u, p, y): the fixed-step Runge-Kutta method `solver` on
+    derivatives{suffix}, the stages held as `real` values, each array element read as `load`."""
+    A, bt, c = TABLEAUS[solver]
+    st = len(bt)
+    lines = ["  const double h = kBakedStep_s;", f"  {real} k[{st}][kNumStates];"]
+    if st > 1:
+        lines.append(f"  {real} xs[kNumStates];")
+    for i in range(st):
+        if i == 0:
+            lines += [f"  derivatives{suffix}(t, x, u, p, k[0]);",
+                      "  // outputs at t from the first stage's derivatives (no second evaluation)",
+                      f"  if (y != nullptr) outputs_dx{suffix}(t, x, u, p, k[0], y);"]
+            continue
+        terms = " + ".join(f"{cxx(sp.sympify(a))} * {load.format(f'k[{j}][i]')}" for j, a in enumerate(A[i - 1]) if a != 0)
+        lines.append(f"  for (int i = 0; i < kNumStates; ++i) xs[i] = {load.format('x[i]')} + h * ({terms});")
+        lines.append(f"  derivatives{suffix}(t + {cxx(sp.sympify(c[i]))} * h, xs, u, p, k[{i}]);")
+    terms = " + ".join(f"{cxx(sp.sympify(bb))} * {load.format(f'k[{j}][i]')}" for j, bb in enumerate(bt) if bb != 0)
+    lines.append(f"  for (int i = 0; i < kNumStates; ++i) x[i] = {load.format('x[i]')} + h * ({terms});")
+    return lines
+
+
+# The batched forms are the scalar functions' code with every per-call double a detail::v4d (one
+# lane per instance) and every lane group's detail::v4d a detail::v4x4 (vmsim_lanes.h): the same
+# operations in the same order, lane by lane, so each instance's results equal the scalar ones.
+_BATCH_SUBS = [
+    (re.compile(r"^(\s*)(alignas\(32\) )?(const )?double "), r"\1\2\3Real "),
+    (re.compile(r"\bconst detail::v4d "), "const Lanes "),
+    (re.compile(r"\bdetail::v4d\{\}"), "Lanes{}"),
+    (re.compile(r"\bstd::(sqrt|max|min|asinh|atan|sin|cos|exp)\("), r"detail::\1("),
+]
+
+
+def _to_batch(lines):
+    """The batched form of scalar function-body lines (see _BATCH_SUBS); refuses a line it cannot map."""
+    out = []
+    for line in lines:
+        for pat, rep in _BATCH_SUBS:
+            line = pat.sub(rep, line)
+        # a constant (a number, M_PI ...) defined or written: the same in every instance
+        line = re.sub(r"^(\s*(?:const Real \w+|\w+\[\d+\]) = )((?:[-+0-9.e()/* ]|\bM_[A-Z0-9_]+\b)+)(;.*)$",
+                      r"\1detail::bc(\2)\3", line)
+        if "trig_arg[" in line:  # the padding lanes of the angles' array
+            line = re.sub(r"(?<=[{ ])0\.0(?=[,}])", "Real{}", line)
+        code = line.split("//", 1)[0]
+        if re.search(r"\bdouble\b|detail::v4d\b|\bstd::", code):
+            raise ValueError(f"no batched form for the generated line: {line.strip()}")
+        out.append(line)
+    return out
+
+
 def _loads(model, arrays):
     loads = {}
     for arr, sigs in arrays:
@@ -793,7 +845,18 @@ def emit_model(model):
               f"/// One base step of kBakedStep_s with the baked-in {model.solver}: y (unless nullptr) the outputs at",
               "/// (t, x) from the first stage's derivatives, then x advanced in place to t + kBakedStep_s with u",
               "/// held. Non-finite states are left in x for the caller to diagnose.",
-              "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;"]
+              "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;",
+              "",
+              "/// Batched forms: four independent instances at once, one per vector lane (AVX2; without it",
+              "/// the compiler's scalar code for the same lanes). Each array holds four doubles per element,",
+              "/// instance-minor: x4[4 * i + k] is state i of instance k, likewise u4, p4 (kNumParamSlots",
+              "/// elements, update_derived_raw() run per instance), dx4 and y4. Each instance's results equal",
+              "/// those of the scalar forms above bit for bit: the same operations in the same order.",
+              "void derivatives_batch4(double t, const double* x4, const double* u4, const double* p4, double* dx4) noexcept;",
+              "void outputs_batch4(double t, const double* x4, const double* u4, const double* p4, double* y4) noexcept;",
+              "void outputs_dx_batch4(double t, const double* x4, const double* u4, const double* p4, const double* dx4,",
+              "                       double* y4) noexcept;",
+              "void step_batch4(double t, double* x4, const double* u4, const double* p4, double* y4) noexcept;"]
     h += [""]
     h += rb_decl + ([""] if rb_decl else [])
     h += ["/// Names, units and descriptions of every signal and parameter, and the entry points.",
@@ -818,23 +881,9 @@ def emit_model(model):
                       "  update(m);", "  if (m.error_status != nullptr) return;",
                       "  ++m.tick;", "  m.t_s = static_cast<double>(m.tick) * kBakedStep_s;", "}"]
     else:
-        A, bt, c = TABLEAUS[model.solver]
-        st = len(bt)
-        step_lines = ["void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept {",
-                      "  const double h = kBakedStep_s;", f"  double k[{st}][kNumStates];"]
-        if st > 1:
-            step_lines.append("  double xs[kNumStates];")
-        for i in range(st):
-            if i == 0:
-                step_lines += ["  derivatives_raw(t, x, u, p, k[0]);",
-                               "  // outputs at t from the first stage's derivatives (no second evaluation)",
-                               "  if (y != nullptr) outputs_dx_raw(t, x, u, p, k[0], y);"]
-                continue
-            terms = " + ".join(f"{cxx(sp.sympify(a))} * k[{j}][i]" for j, a in enumerate(A[i - 1]) if a != 0)
-            step_lines.append(f"  for (int i = 0; i < kNumStates; ++i) xs[i] = x[i] + h * ({terms});")
-            step_lines.append(f"  derivatives_raw(t + {cxx(sp.sympify(c[i]))} * h, xs, u, p, k[{i}]);")
-        terms = " + ".join(f"{cxx(sp.sympify(bb))} * k[{j}][i]" for j, bb in enumerate(bt) if bb != 0)
-        step_lines += [f"  for (int i = 0; i < kNumStates; ++i) x[i] = x[i] + h * ({terms});", "}", "",
+        step_lines = ["void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept {"]
+        step_lines += _rk_body(model.solver, "double", "_raw")
+        step_lines += ["}", "",
                        "void step(Model& m) noexcept {", "  if (m.error_status != nullptr) return;",
                        "  double x[kNumStates];",
                        "  const double* x0 = reinterpret_cast<const double*>(&m.X);",
@@ -907,8 +956,17 @@ def emit_model(model):
             "      kNumParamSlots,", "      &update_derived_raw,",
             "      nullptr," if discrete else "      &outputs_dx_raw,",
             "      nullptr," if discrete else "      &step_raw,",
+            "      nullptr," if discrete else "      &derivatives_batch4,",
+            "      nullptr," if discrete else "      &outputs_batch4,",
+            "      nullptr," if discrete else "      &outputs_dx_batch4,",
+            "      nullptr," if discrete else "      &step_batch4,",
             "  };", "  return kInfo;", "}",
             "", f"}}  // namespace {ns}", ""]
+
+    files = {}
+    if not discrete:
+        files[f"{model.name}/{model.name}_batch4.cpp"] = "\n".join(
+            _batch_source(model, ns, body + der_lines, obody + out_lines, both_lines, bool(dots)))
 
     md = [f"<!-- {GENERATOR}; sources: {', '.join(model.source_files)}. GENERATED FILE: do NOT modify by hand. -->", "",
           f"# Model `{model.name}`", "", model.description, ""]
@@ -926,8 +984,47 @@ def emit_model(model):
     md += [f"| {i} | `{s.name}` | {_num(s.default)} | {s.range.text()} | {s.unit} | {s.description} | {s.source} |"
            for i, s in enumerate(model.params)] + [""]
     d = model.name
-    return {f"{d}/{d}.h": "\n".join(h), f"{d}/{d}.cpp": "\n".join(cpp), f"{d}/SIGNALS.md": "\n".join(md),
-            f"{d}/{d}_signals.h": emit_signals(model)}
+    files.update({f"{d}/{d}.h": "\n".join(h), f"{d}/{d}.cpp": "\n".join(cpp), f"{d}/SIGNALS.md": "\n".join(md),
+                  f"{d}/{d}_signals.h": emit_signals(model)})
+    return files
+
+
+def _batch_source(model, ns, der_body, out_body, both_body, has_dots):
+    """<model>_batch4.cpp: the batched forms of derivatives, outputs and the baked step (plant.h)."""
+    sig = "(double t, const Mem* x, const Mem* u, const Mem* p"
+    cpp = [banner(model), f'#include "{model.name}/{model.name}.h"', "", "#include <algorithm>", "#include <cmath>", "",
+           '#include "vmsim_lanes.h"', "", f"namespace {ns} {{", "", "namespace {", "",
+           "// Every per-instance value holds the four instances (lane k: instance k); a lane group's value",
+           "// holds group lane g of the four instances in .v[g]. Arrays are read and written four doubles",
+           "// at a time, at the alignment of double (detail::v4du).",
+           "using Real = detail::v4d;", "using Lanes = detail::v4x4;", "using Mem = detail::v4du;", "",
+           f"void derivatives_b{sig}, Mem* dx) noexcept {{",
+           "  (void)t;", "  (void)u;", "  (void)p;"] + _to_batch(der_body) + ["}", "",
+           f"void outputs_dx_b{sig}, const Mem* dx, Mem* y) noexcept {{",
+           "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;", "  (void)dx;"] + _to_batch(out_body) + ["}", ""]
+    cpp += [f"void outputs_b{sig}, Mem* y) noexcept {{"]
+    if has_dots:
+        cpp += ["  (void)t;", "  (void)u;", "  (void)p;"] + _to_batch(both_body)
+    else:
+        cpp += ["  outputs_dx_b(t, x, u, p, nullptr, y);"]
+    cpp += ["}", "", "void step_b(double t, Mem* x, const Mem* u, const Mem* p, Mem* y) noexcept {"]
+    cpp += _rk_body(model.solver, "Mem", "_b", "Real({})") + ["}", "", "}  // namespace", ""]
+    cpp += ["void derivatives_batch4(double t, const double* x4, const double* u4, const double* p4, double* dx4) noexcept {",
+            "  derivatives_b(t, detail::lanes_of(x4), detail::lanes_of(u4), detail::lanes_of(p4), detail::lanes_of(dx4));",
+            "}", "",
+            "void outputs_batch4(double t, const double* x4, const double* u4, const double* p4, double* y4) noexcept {",
+            "  outputs_b(t, detail::lanes_of(x4), detail::lanes_of(u4), detail::lanes_of(p4), detail::lanes_of(y4));",
+            "}", "",
+            "void outputs_dx_batch4(double t, const double* x4, const double* u4, const double* p4, const double* dx4,",
+            "                       double* y4) noexcept {",
+            "  outputs_dx_b(t, detail::lanes_of(x4), detail::lanes_of(u4), detail::lanes_of(p4), detail::lanes_of(dx4),",
+            "               detail::lanes_of(y4));",
+            "}", "",
+            "void step_batch4(double t, double* x4, const double* u4, const double* p4, double* y4) noexcept {",
+            "  step_b(t, detail::lanes_of(x4), detail::lanes_of(u4), detail::lanes_of(p4),",
+            "         y4 != nullptr ? detail::lanes_of(y4) : nullptr);",
+            "}", "", f"}}  // namespace {ns}", ""]
+    return cpp
 
 
 _CXX_KEYWORDS = frozenset("""alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t
@@ -1105,6 +1202,13 @@ struct ModelInfo {
   /// stage's derivatives, then advances x in place to t + baked_step_s with u held; non-finite
   /// states stay in x for the caller to diagnose (nullptr for discrete models).
   StepFn step_raw;
+  /// Continuous models: the batched forms of derivatives, outputs_fn, outputs_dx and step_raw, four
+  /// instances at once with instance-minor arrays (a4[4 * i + k]: element i of instance k), each
+  /// instance's results equal to the scalar forms' (nullptr for discrete models).
+  DerivativesFn derivatives_batch4;
+  OutputsFn outputs_batch4;
+  OutputsDxFn outputs_dx_batch4;
+  StepFn step_batch4;
 };
 
 namespace detail {
@@ -1179,9 +1283,103 @@ inline v4d v4_exp(v4d x) noexcept {
   return v4d{std::exp(x[0]), std::exp(x[1]), std::exp(x[2]), std::exp(x[3])};
 #endif
 }
-
-}  // namespace vmsim::gen::detail
 '''
+
+
+def _batch_lanes_header():
+    """The batched forms' types and functions (vmsim_lanes.h): one detail::v4d per instance value,
+    one detail::v4x4 per lane-group value; each function does, lane by lane, what its scalar
+    counterpart does (std::max's a < b ? b : a, std::sqrt, the same libmvec calls)."""
+    out = ['''
+// --- the batched forms (<model>_batch4.cpp): four instances, one per lane ------------------------
+
+/// Four doubles of a caller's instance-minor array (8-byte aligned): read as a v4d, written from one.
+struct v4du {
+  double d[4];
+  operator v4d() const noexcept {
+    v4d r;
+    __builtin_memcpy(&r, d, sizeof r);
+    return r;
+  }
+  v4du& operator=(v4d v) noexcept {
+    __builtin_memcpy(d, &v, sizeof v);
+    return *this;
+  }
+};
+static_assert(sizeof(v4du) == 4 * sizeof(double));
+
+/// An instance-minor array of doubles as groups of four.
+inline const v4du* lanes_of(const double* a) noexcept { return reinterpret_cast<const v4du*>(a); }
+inline v4du* lanes_of(double* a) noexcept { return reinterpret_cast<v4du*>(a); }
+
+/// A double in all four lanes.
+inline v4d bc(double x) noexcept { return v4d{x, x, x, x}; }
+inline v4d bc(v4d x) noexcept { return x; }
+
+/// A lane group's value for four instances: v[g] holds group lane g of instances 0..3.
+struct v4x4 {
+  v4d v[4];
+  v4x4() = default;
+  /// The group lanes a..d, each a double (the same for every instance) or a v4d.
+  template <class A, class B, class C, class D>
+  v4x4(A a, B b, C c, D d) noexcept : v{bc(a), bc(b), bc(c), bc(d)} {}
+  /// The group lanes of results computed lane by lane.
+  static v4x4 of(v4d a, v4d b, v4d c, v4d d) noexcept {
+    v4x4 r;
+    r.v[0] = a;
+    r.v[1] = b;
+    r.v[2] = c;
+    r.v[3] = d;
+    return r;
+  }
+  /// Group lane g of the four instances.
+  v4d operator[](int g) const noexcept { return v[g]; }
+};
+
+inline v4x4 operator-(const v4x4& a) noexcept { return v4x4::of(-a.v[0], -a.v[1], -a.v[2], -a.v[3]); }''']
+    for op in "+-*/":
+        for a, b, ea, eb in (("const v4x4& a", "const v4x4& b", "a.v[{i}]", "b.v[{i}]"),
+                             ("const v4x4& a", "v4d b", "a.v[{i}]", "b"), ("v4d a", "const v4x4& b", "a", "b.v[{i}]"),
+                             ("const v4x4& a", "double b", "a.v[{i}]", "b"), ("double a", "const v4x4& b", "a", "b.v[{i}]")):
+            terms = ", ".join(f"{ea.format(i=i)} {op} {eb.format(i=i)}" for i in range(4))
+            out.append(f"inline v4x4 operator{op}({a}, {b}) noexcept {{ return v4x4::of({terms}); }}")
+    out.append('''
+inline v4x4 v4_sqrt(const v4x4& x) noexcept {
+  return v4x4::of(v4_sqrt(x.v[0]), v4_sqrt(x.v[1]), v4_sqrt(x.v[2]), v4_sqrt(x.v[3]));
+}
+inline v4x4 v4_exp(const v4x4& x) noexcept {
+  return v4x4::of(v4_exp(x.v[0]), v4_exp(x.v[1]), v4_exp(x.v[2]), v4_exp(x.v[3]));
+}
+
+/// std::max and std::min lane by lane (a < b ? b : a and b < a ? b : a), a double in every lane.
+inline v4d max(v4d a, v4d b) noexcept { return a < b ? b : a; }
+inline v4d max(double a, v4d b) noexcept { return max(bc(a), b); }
+inline v4d max(v4d a, double b) noexcept { return max(a, bc(b)); }
+inline v4d min(v4d a, v4d b) noexcept { return b < a ? b : a; }
+inline v4d min(double a, v4d b) noexcept { return min(bc(a), b); }
+inline v4d min(v4d a, double b) noexcept { return min(a, bc(b)); }
+/// Correctly rounded, as std::sqrt.
+inline v4d sqrt(v4d x) noexcept { return v4_sqrt(x); }''')
+    for fn in ("asinh", "atan", "sin", "cos", "exp"):
+        out.append(f"/// std::{fn} on each lane (the scalar forms call std::{fn}).")
+        out.append(f"inline v4d {fn}(v4d x) noexcept {{ return v4d{{std::{fn}(x[0]), std::{fn}(x[1]), std::{fn}(x[2]), std::{fn}(x[3])}}; }}")
+    out.append('''
+/// s[i] = sin(x[i]), c[i] = cos(x[i]) for N values of four instances each: what sin_cos<N> on
+/// doubles (vmsim_model.h) computes for each instance, libmvec's four lanes or std::sin and std::cos.
+template <int N>
+inline void sin_cos(const v4d* x, v4d* s, v4d* c) noexcept {
+  for (int i = 0; i < N; ++i) {
+#if defined(VMSIM_LIBMVEC) && defined(__AVX2__)
+    s[i] = _ZGVdN4v_sin(x[i]);
+    c[i] = _ZGVdN4v_cos(x[i]);
+#else
+    s[i] = v4d{std::sin(x[i][0]), std::sin(x[i][1]), std::sin(x[i][2]), std::sin(x[i][3])};
+    c[i] = v4d{std::cos(x[i][0]), std::cos(x[i][1]), std::cos(x[i][2]), std::cos(x[i][3])};
+#endif
+  }
+}
+''')
+    return "\n".join(out)
 
 
 def _range_summary(m):
@@ -1196,14 +1394,18 @@ def _range_summary(m):
 
 
 def emit_common(models):
-    files = {"vmsim_model.h": banner(None) + COMMON_HEADER, "vmsim_lanes.h": banner(None) + LANES_HEADER}
+    files = {"vmsim_model.h": banner(None) + COMMON_HEADER, "vmsim_lanes.h": banner(None) + LANES_HEADER + _batch_lanes_header() +
+             "\n}  // namespace vmsim::gen::detail\n"}
     cm = [banner(None, "#").rstrip(), "",
-          "# The generated models, one static library each plus an aggregate target.",
+          "# The generated models, one static library each plus an aggregate target; position independent,",
+          "# for the shared objects that link them (the Python module, the FMUs).",
           "add_library(vmsim_generated INTERFACE)",
           "target_include_directories(vmsim_generated INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})"]
     for m in models:
-        cm += [f"add_library(vmsim_model_{m.name} STATIC {m.name}/{m.name}.cpp)",
+        srcs = f"{m.name}/{m.name}.cpp" + ("" if m.kind == "discrete" else f" {m.name}/{m.name}_batch4.cpp")
+        cm += [f"add_library(vmsim_model_{m.name} STATIC {srcs})",
                f"target_include_directories(vmsim_model_{m.name} PUBLIC ${{CMAKE_CURRENT_SOURCE_DIR}})",
+               f"set_target_properties(vmsim_model_{m.name} PROPERTIES POSITION_INDEPENDENT_CODE ON)",
                f"target_link_libraries(vmsim_model_{m.name} PRIVATE vmsim_generated_flags)",
                f"target_link_libraries(vmsim_generated INTERFACE vmsim_model_{m.name})"]
     files["CMakeLists.txt"] = "\n".join(cm) + "\n"

@@ -845,6 +845,10 @@ const ModelInfo& info() noexcept {
       &update_derived_raw,
       nullptr,
       nullptr,
+      nullptr,
+      nullptr,
+      nullptr,
+      nullptr,
   };
   return kInfo;
 }

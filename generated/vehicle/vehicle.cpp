@@ -2787,6 +2787,10 @@ const ModelInfo& info() noexcept {
       &update_derived_raw,
       &outputs_dx_raw,
       &step_raw,
+      &derivatives_batch4,
+      &outputs_batch4,
+      &outputs_dx_batch4,
+      &step_batch4,
   };
   return kInfo;
 }

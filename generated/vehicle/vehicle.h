@@ -281,6 +281,17 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
 /// held. Non-finite states are left in x for the caller to diagnose.
 void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;
 
+/// Batched forms: four independent instances at once, one per vector lane (AVX2; without it
+/// the compiler's scalar code for the same lanes). Each array holds four doubles per element,
+/// instance-minor: x4[4 * i + k] is state i of instance k, likewise u4, p4 (kNumParamSlots
+/// elements, update_derived_raw() run per instance), dx4 and y4. Each instance's results equal
+/// those of the scalar forms above bit for bit: the same operations in the same order.
+void derivatives_batch4(double t, const double* x4, const double* u4, const double* p4, double* dx4) noexcept;
+void outputs_batch4(double t, const double* x4, const double* u4, const double* p4, double* y4) noexcept;
+void outputs_dx_batch4(double t, const double* x4, const double* u4, const double* p4, const double* dx4,
+                       double* y4) noexcept;
+void step_batch4(double t, double* x4, const double* u4, const double* p4, double* y4) noexcept;
+
 /// Names, units and descriptions of every signal and parameter, and the entry points.
 const ModelInfo& info() noexcept;
 

@@ -47,8 +47,9 @@ foreach(lib IN LISTS _vmsim_model_libs)
   list(APPEND VMSIM_FMU_MODELS ${m})
   set(VMSIM_FMU_MODEL ${m})
   configure_file(fmu/fmu_model.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/fmu_model_${m}.cpp @ONLY)
-  add_library(vmsim_fmu_model_${m} OBJECT ${PROJECT_SOURCE_DIR}/generated/${m}/${m}.cpp
-                                          ${CMAKE_CURRENT_BINARY_DIR}/fmu_model_${m}.cpp)
+  # The model's own objects (position independent: generated/CMakeLists.txt), built once for the
+  # runtime and every FMU; the FMUs' version script keeps their symbols inside.
+  add_library(vmsim_fmu_model_${m} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/fmu_model_${m}.cpp)
   set_target_properties(vmsim_fmu_model_${m} PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                                                         VISIBILITY_INLINES_HIDDEN ON)
   target_include_directories(vmsim_fmu_model_${m} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/generated)
@@ -60,7 +61,7 @@ foreach(lib IN LISTS _vmsim_model_libs)
     list(GET parts 1 ifs)
     set(t vmsim_fmu_${m}_fmi${ver}_${ifs})
     add_library(${t} SHARED $<TARGET_OBJECTS:vmsim_fmu_api${ver}_${ifs}> $<TARGET_OBJECTS:vmsim_fmu_common>
-                            $<TARGET_OBJECTS:vmsim_fmu_model_${m}>)
+                            $<TARGET_OBJECTS:vmsim_fmu_model_${m}> $<TARGET_OBJECTS:${lib}>)
     set_target_properties(${t} PROPERTIES PREFIX "" OUTPUT_NAME ${m} LINKER_LANGUAGE CXX
                           LIBRARY_OUTPUT_DIRECTORY ${VMSIM_FMU_BINARY_DIR}/fmi${ver}-${ifs})
     target_link_options(${t} PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map

@@ -2,7 +2,8 @@
 // evaluations, the runtime integrator), the baked step() (outputs + RK4) and one outputs() call;
 // and one tick of the model as a scheduler task (ModelTask) with `solver: baked` (the generated
 // step_raw, its first stage shared with the outputs) against the runtime's RK4 (outputs, then
-// four stages): the cost of a plant tick in a scenario.
+// four stages): the cost of a plant tick in a scenario. And four plant instances stepped by the
+// batched forms (one call, one instance per vector lane) against four scalar calls.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -145,6 +146,72 @@ void task_bench(benchmark::State& state, const vmsim::gen::ModelInfo& info, cons
       benchmark::Counter(0.0005 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Four plant instances (different speeds and valve openings) in the batched forms' layout, and
+// the same four as scalar arrays: one baked RK4 step each (no outputs), four scalar calls against
+// one batched call. Compare with --benchmark_enable_random_interleaving=true (one process, the
+// repetitions of both cases interleaved; tests/bench/batch4.sh).
+struct FourPlants {
+  std::vector<double> x4, u4, p4;
+  double x[4][pl::kNumStates], u[4][pl::kNumInputs], p[4][pl::kNumParamSlots];
+  FourPlants() : x4(4 * pl::kNumStates), u4(4 * pl::kNumInputs), p4(4 * pl::kNumParamSlots) {
+    for (int k = 0; k < 4; ++k) {
+      pl::Model m = rolling<pl::Model>(2.0 + 3.0 * k);
+      m.U.valve_cmd_boom = m.X.valve_boom = 0.1 * k;
+      m.U.valve_cmd_slew = m.X.valve_slew = -0.2 + 0.1 * k;
+      const auto* xm = reinterpret_cast<const double*>(&m.X);
+      const auto* um = reinterpret_cast<const double*>(&m.U);
+      const auto* pm = reinterpret_cast<const double*>(&m.P);
+      for (int i = 0; i < pl::kNumStates; ++i) x4[static_cast<std::size_t>(4 * i + k)] = x[k][i] = xm[i];
+      for (int i = 0; i < pl::kNumInputs; ++i) u4[static_cast<std::size_t>(4 * i + k)] = u[k][i] = um[i];
+      for (int i = 0; i < pl::kNumParamSlots; ++i) p4[static_cast<std::size_t>(4 * i + k)] = p[k][i] = pm[i];
+    }
+  }
+};
+
+void BM_PlantRk4StepScalar4(benchmark::State& state) {
+  FourPlants f;
+  double t = 0.0;
+  for (auto _ : state) {
+    for (int k = 0; k < 4; ++k) pl::step_raw(t, f.x[k], f.u[k], f.p[k], nullptr);
+    t += pl::kBakedStep_s;
+    benchmark::DoNotOptimize(f.x);
+  }
+  state.counters["instance_steps_per_s"] =
+      benchmark::Counter(4.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_PlantRk4StepBatch4(benchmark::State& state) {
+  FourPlants f;
+  double t = 0.0;
+  for (auto _ : state) {
+    pl::step_batch4(t, f.x4.data(), f.u4.data(), f.p4.data(), nullptr);
+    t += pl::kBakedStep_s;
+    benchmark::DoNotOptimize(f.x4.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["instance_steps_per_s"] =
+      benchmark::Counter(4.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_PlantDerivativesScalar4(benchmark::State& state) {
+  FourPlants f;
+  double dx[4][pl::kNumStates];
+  for (auto _ : state) {
+    for (int k = 0; k < 4; ++k) pl::derivatives_raw(0.0, f.x[k], f.u[k], f.p[k], dx[k]);
+    benchmark::DoNotOptimize(dx);
+  }
+}
+
+void BM_PlantDerivativesBatch4(benchmark::State& state) {
+  FourPlants f;
+  std::vector<double> dx4(4 * pl::kNumStates);
+  for (auto _ : state) {
+    pl::derivatives_batch4(0.0, f.x4.data(), f.u4.data(), f.p4.data(), dx4.data());
+    benchmark::DoNotOptimize(dx4.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 void BM_VehicleDerivatives(benchmark::State& s) {
   derivatives_bench<veh::Model, veh::States>(s, vehicle_state());
 }
@@ -177,6 +244,10 @@ VMSIM_BENCH(BM_VehicleTaskBaked);
 VMSIM_BENCH(BM_VehicleTaskRk4);
 VMSIM_BENCH(BM_PlantTaskBaked);
 VMSIM_BENCH(BM_PlantTaskRk4);
+VMSIM_BENCH(BM_PlantRk4StepScalar4);
+VMSIM_BENCH(BM_PlantRk4StepBatch4);
+VMSIM_BENCH(BM_PlantDerivativesScalar4);
+VMSIM_BENCH(BM_PlantDerivativesBatch4);
 
 }  // namespace
 

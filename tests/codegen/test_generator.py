@@ -279,8 +279,9 @@ def compile_and_run(files, main, flags=()):
         with open(os.path.join(d, "main.cpp"), "w") as f:
             f.write(main)
         exe = os.path.join(d, "t_main")
+        sources = [os.path.join(d, rel) for rel in sorted(files) if rel.endswith(".cpp")]
         cmd = ["g++", "-std=c++20", "-O2", "-Wall", "-Wextra", "-Werror", *flags, "-I", d,
-               os.path.join(d, "main.cpp"), os.path.join(d, "t", "t.cpp"), "-o", exe]
+               os.path.join(d, "main.cpp"), *sources, "-o", exe]
         subprocess.run(cmd, check=True)
         return subprocess.run([exe], check=True, capture_output=True, text=True).stdout.split()
 
@@ -331,6 +332,44 @@ int main() {
   const double* y = reinterpret_cast<const double*>(&m.Y);
   for (int i = 0; i < vmsim::gen::t::kNumStates; ++i) std::printf("%.17g\n", d[i]);
   for (int i = 0; i < vmsim::gen::t::kNumOutputs; ++i) std::printf("%.17g\n", y[i]);
+}
+"""
+
+
+BATCH_MAIN = r"""
+#include <bit>
+#include <cstdint>
+#include <cstdio>
+#include "t/t.h"
+namespace t = vmsim::gen::t;
+// Four instances, each with its own states and parameters, stepped three times by step_batch4 and
+// by step_raw one at a time; prints the mismatched bits of states, outputs and derivatives.
+int main() {
+  double x4[4 * t::kNumStates], p4[4 * t::kNumParamSlots], y4[4 * t::kNumOutputs], dx4[4 * t::kNumStates];
+  double u4[4 * (t::kNumInputs > 0 ? t::kNumInputs : 1)] = {};
+  double x[4][t::kNumStates], p[4][t::kNumParamSlots], y[4][t::kNumOutputs], dx[4][t::kNumStates];
+  for (int k = 0; k < 4; ++k) {
+    t::Model m;
+    m.P.stiffness_npm *= 1.0 + 0.1 * k;
+    t::initialize(m);
+    const double* pm = reinterpret_cast<const double*>(&m.P);
+    const double* xm = reinterpret_cast<const double*>(&m.X);
+    for (int i = 0; i < t::kNumParamSlots; ++i) p[k][i] = p4[4 * i + k] = pm[i];
+    for (int i = 0; i < t::kNumStates; ++i) x[k][i] = x4[4 * i + k] = xm[i] * (1.0 + 0.25 * k) - 0.3 * k;
+  }
+  int bad = 0;
+  auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+  for (int s = 0; s < 3; ++s) {
+    t::step_batch4(0.01 * s, x4, u4, p4, y4);
+    t::derivatives_batch4(0.01 * s, x4, u4, p4, dx4);
+    for (int k = 0; k < 4; ++k) {
+      t::step_raw(0.01 * s, x[k], u4, p[k], y[k]);
+      t::derivatives_raw(0.01 * s, x[k], u4, p[k], dx[k]);
+      for (int i = 0; i < t::kNumStates; ++i) bad += !same(x4[4 * i + k], x[k][i]) + !same(dx4[4 * i + k], dx[k][i]);
+      for (int i = 0; i < t::kNumOutputs; ++i) bad += !same(y4[4 * i + k], y[k][i]);
+    }
+  }
+  std::printf("%d %.17g\n", bad, x[3][0]);
 }
 """
 
@@ -409,6 +448,20 @@ class LaneGroups(unittest.TestCase):
                 for a, b in zip(vec, ref):
                     self.assertAlmostEqual(a, b, delta=1e-13 * max(1.0, abs(b)))
                 self.assertTrue(any(abs(v) > 1 for v in vec))  # the oscillators moved
+
+    def test_batched_forms_equal_the_scalar_ones_bit_for_bit(self):
+        # without AVX (the compiler's scalar code for the four lanes) and with AVX2, FMA contraction off
+        for flags in ([], ["-march=x86-64-v3", "-ffp-contract=off"]):
+            for vector in (True, False):
+                with self.subTest(flags=flags, lane_group=vector):
+                    m = oscillators(vector)
+                    files = emit.emit_model(m)
+                    files.update(emit.emit_common([m]))
+                    self.assertIn("t/t_batch4.cpp", files)
+                    self.assertIn("Lanes" if vector else "Real", files["t/t_batch4.cpp"])
+                    bad, x = compile_and_run(files, BATCH_MAIN, flags)
+                    self.assertEqual(int(bad), 0)
+                    self.assertNotEqual(float(x), 0.0)
 
     def test_bad_groups_are_refused(self):
         m = Model("t", "test", [write(GOOD)], ["x"])

@@ -1,0 +1,145 @@
+// The generated models' batched forms (four instances, one per vector lane) against their scalar
+// forms: for 200 random states, inputs and parameter sets per model, every derivative, output and
+// baked step of each instance equals the scalar result bit for bit.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "all_models.h"
+
+namespace {
+
+using vmsim::gen::ModelInfo;
+
+/// A perturbation of the right size for a signal of this unit around `x0`.
+double spread(std::string_view unit, double x0) {
+  if (unit == "rad") return 0.05;
+  if (unit == "rad/s") return 0.5;
+  if (unit == "m") return 0.005;
+  if (unit == "m/s") return 1.0;
+  if (unit == "Pa") return 0.1 * std::abs(x0) + 1e5;
+  return 0.1 * std::abs(x0) + 0.01;
+}
+
+/// Four instances of model `info` near its initial state, each with its own parameters, inputs and
+/// state, in the batched forms' instance-minor layout.
+struct Batch {
+  int n, nu, np, ny;
+  std::vector<double> x4, u4, p4;
+  Batch(const ModelInfo& info, std::mt19937_64& rng)
+      : n(info.num_states), nu(info.num_inputs), np(info.num_param_slots), ny(info.num_outputs) {
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    x4.resize(4 * static_cast<std::size_t>(n));
+    u4.resize(4 * static_cast<std::size_t>(nu));
+    p4.resize(4 * static_cast<std::size_t>(np));
+    std::vector<double> p(static_cast<std::size_t>(np)), x(static_cast<std::size_t>(n));
+    for (int k = 0; k < 4; ++k) {
+      for (int i = 0; i < info.num_params; ++i) {
+        const double d = info.params[i].default_value;
+        const double v = d * (1.0 + 0.02 * uni(rng));
+        p[static_cast<std::size_t>(i)] = info.params[i].admits(v) ? v : d;
+      }
+      info.update_derived(p.data());
+      info.initial_states(p.data(), x.data());
+      for (int i = 0; i < np; ++i) p4[static_cast<std::size_t>(4 * i + k)] = p[static_cast<std::size_t>(i)];
+      for (int i = 0; i < n; ++i) {
+        const double x0 = x[static_cast<std::size_t>(i)];
+        x4[static_cast<std::size_t>(4 * i + k)] = x0 + spread(info.states[i].unit, x0) * uni(rng);
+      }
+      for (int i = 0; i < nu; ++i) {
+        const double u0 = info.default_inputs[i];
+        u4[static_cast<std::size_t>(4 * i + k)] = u0 + spread(info.inputs[i].unit, u0) * uni(rng);
+      }
+    }
+  }
+  /// Instance k's elements of an instance-minor array.
+  static std::vector<double> lane(const std::vector<double>& a4, int k) {
+    std::vector<double> a(a4.size() / 4);
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = a4[4 * i + static_cast<std::size_t>(k)];
+    return a;
+  }
+};
+
+/// Mismatches between instance k of `batched` and `scalar`, bit for bit; the first few described.
+int compare(const char* what, const std::vector<double>& batched, int k, const std::vector<double>& scalar,
+            const vmsim::gen::SignalInfo* names, std::string& report) {
+  int bad = 0;
+  for (std::size_t i = 0; i < scalar.size(); ++i) {
+    const double b = batched[4 * i + static_cast<std::size_t>(k)];
+    if (std::bit_cast<std::uint64_t>(b) != std::bit_cast<std::uint64_t>(scalar[i])) {
+      if (++bad <= 3) {
+        char line[256];
+        std::snprintf(line, sizeof line, "%s %s (instance %d): batched %.17g, scalar %.17g\n", what,
+                      names[i].name, k, b, scalar[i]);
+        report += line;
+      }
+    }
+  }
+  return bad;
+}
+
+int finite_count(const std::vector<double>& a) {
+  int c = 0;
+  for (double v : a) c += std::isfinite(v) ? 1 : 0;
+  return c;
+}
+
+void check_model(const ModelInfo& info) {
+  ASSERT_NE(info.derivatives_batch4, nullptr) << info.name;
+  std::mt19937_64 rng(20261221);
+  const double t = 0.37;
+  int mismatches = 0;
+  std::string report;
+  long finite = 0, values = 0;
+  for (int batch = 0; batch < 50; ++batch) {  // 50 batches of four: 200 states
+    Batch b(info, rng);
+    std::vector<double> dx4(b.x4.size()), y4(4 * static_cast<std::size_t>(b.ny)), ydx4(y4.size());
+    std::vector<double> xs4 = b.x4, ys4(y4.size());
+    info.derivatives_batch4(t, b.x4.data(), b.u4.data(), b.p4.data(), dx4.data());
+    info.outputs_batch4(t, b.x4.data(), b.u4.data(), b.p4.data(), y4.data());
+    info.outputs_dx_batch4(t, b.x4.data(), b.u4.data(), b.p4.data(), dx4.data(), ydx4.data());
+    info.step_batch4(t, xs4.data(), b.u4.data(), b.p4.data(), ys4.data());
+    for (int k = 0; k < 4; ++k) {
+      const std::vector<double> x = Batch::lane(b.x4, k), u = Batch::lane(b.u4, k), p = Batch::lane(b.p4, k);
+      std::vector<double> dx(x.size()), y(static_cast<std::size_t>(b.ny)), ydx(y.size()), xs = x,
+                                                                                          ys(y.size());
+      info.derivatives(t, x.data(), u.data(), p.data(), dx.data());
+      info.outputs_fn(t, x.data(), u.data(), p.data(), y.data());
+      info.outputs_dx(t, x.data(), u.data(), p.data(), dx.data(), ydx.data());
+      info.step_raw(t, xs.data(), u.data(), p.data(), ys.data());
+      mismatches += compare("derivative of", dx4, k, dx, info.states, report);
+      mismatches += compare("output", y4, k, y, info.outputs, report);
+      mismatches += compare("output (from dx)", ydx4, k, ydx, info.outputs, report);
+      mismatches += compare("stepped state", xs4, k, xs, info.states, report);
+      mismatches += compare("output of the step", ys4, k, ys, info.outputs, report);
+      finite += finite_count(dx) + finite_count(y) + finite_count(xs);
+      values += static_cast<long>(dx.size() + y.size() + xs.size());
+    }
+  }
+  EXPECT_EQ(mismatches, 0) << info.name << ":\n" << report;
+  // The states are near the model's operating point: its results are numbers, not NaN everywhere.
+  EXPECT_EQ(finite, values) << info.name << ": non-finite scalar results at the random states";
+}
+
+TEST(Batch4, ContinuousModelsEqualTheirScalarFormsBitForBit) {
+  int continuous = 0;
+  for (int i = 0; i < vmsim::gen::kNumModels; ++i) {
+    const ModelInfo& info = vmsim::gen::model_info(i);
+    if (info.kind != vmsim::gen::ModelKind::kContinuous) {
+      EXPECT_EQ(info.step_batch4, nullptr) << info.name;
+      continue;
+    }
+    ++continuous;
+    SCOPED_TRACE(info.name);
+    check_model(info);
+  }
+  EXPECT_GE(continuous, 2);  // the vehicle and the coupled plant
+}
+
+}  // namespace
