@@ -48,8 +48,8 @@ if(VMSIM_SANITIZE)
 endif()
 
 # Generated model code: the same warnings, always optimised (straight-line numerics are slow at -O0).
-# With AVX2 and FMA (x86-64-v3, any x86 PC since 2013) the straight-line code needs a third fewer
-# instructions; "auto" uses them when the building machine has them, "none" keeps the baseline.
+# With AVX2 (x86-64-v3, any x86 PC since 2013) the lane groups and the angles' sines and cosines
+# run four lanes at a time; "auto" uses them when the building machine has them, "none" keeps the baseline.
 set(VMSIM_GENERATED_ARCH "auto" CACHE STRING "Target for generated model code: auto, none, or a -march value")
 if(VMSIM_GENERATED_ARCH STREQUAL "auto")
   include(CheckCXXSourceRuns)
@@ -73,8 +73,8 @@ target_link_libraries(vmsim_generated_flags INTERFACE vmsim_warnings)
 # product only where all its uses are adds, which differs between a model's scalar form (where
 # values cross into and out of lane groups) and its batched form (where they do not): with it off,
 # both perform the same operations and each batched instance equals its scalar run bit for bit,
-# and GCC and Clang builds compute the same numbers. It costs the plant's derivatives about a tenth
-# (docs/benchmarks.md).
+# and GCC 12 and Clang 14 build models that compute the same numbers (2000 plant steps). It costs the plant's derivatives 1.11-1.13x
+# (docs/benchmarks.md, "Batched forms").
 target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=off
                                                        "$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns;-fsched-pressure>"
                                                        ${_vmsim_march})

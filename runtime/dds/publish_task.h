@@ -60,8 +60,6 @@ class PublishTask final : public Task {
   std::uint64_t dropped() const noexcept { return dropped_.load(std::memory_order_relaxed); }
   std::uint64_t written() const noexcept { return written_.load(std::memory_order_relaxed); }
   std::uint64_t write_errors() const noexcept { return write_errors_.load(std::memory_order_relaxed); }
-  /// [ns] from a row's capture in step() to the publisher thread taking it (after finish()).
-  const Histogram& handover() const noexcept { return handover_; }
   /// Test hook: start() without DDS (rows are consumed and counted but not written).
   void set_dry_run(bool dry) noexcept { dry_run_ = dry; }
   /// Test hook: the publisher thread stops draining the ring (a stalled network / thread).

@@ -1,6 +1,7 @@
 // The generated models' batched forms (four instances, one per vector lane) against their scalar
 // forms: for 200 random states, inputs and parameter sets per model, every derivative, output and
-// baked step of each instance equals the scalar result bit for bit.
+// baked step of each instance equals the scalar result bit for bit; a broken instance leaves the
+// others untouched.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -125,6 +126,38 @@ void check_model(const ModelInfo& info) {
   EXPECT_EQ(mismatches, 0) << info.name << ":\n" << report;
   // The states are near the model's operating point: its results are numbers, not NaN everywhere.
   EXPECT_EQ(finite, values) << info.name << ": non-finite scalar results at the random states";
+}
+
+// A lane whose states are not finite (a run that blew up) leaves the other three untouched: the
+// batched code has no operation across lanes.
+void check_lane_independence(const ModelInfo& info) {
+  std::mt19937_64 rng(7);
+  Batch b(info, rng);
+  for (int i = 0; i < b.n; i += 3) b.x4[static_cast<std::size_t>(4 * i + 2)] = (i % 2) != 0 ? NAN : INFINITY;
+  std::vector<double> xs4 = b.x4, ys4(4 * static_cast<std::size_t>(b.ny)), dx4(b.x4.size());
+  info.step_batch4(0.0, xs4.data(), b.u4.data(), b.p4.data(), ys4.data());
+  info.derivatives_batch4(0.0, b.x4.data(), b.u4.data(), b.p4.data(), dx4.data());
+  std::string report;
+  int mismatches = 0;
+  for (int k : {0, 1, 3}) {
+    const std::vector<double> x = Batch::lane(b.x4, k), u = Batch::lane(b.u4, k), p = Batch::lane(b.p4, k);
+    std::vector<double> xs = x, ys(static_cast<std::size_t>(b.ny)), dx(x.size());
+    info.step_raw(0.0, xs.data(), u.data(), p.data(), ys.data());
+    info.derivatives(0.0, x.data(), u.data(), p.data(), dx.data());
+    mismatches += compare("stepped state", xs4, k, xs, info.states, report);
+    mismatches += compare("output of the step", ys4, k, ys, info.outputs, report);
+    mismatches += compare("derivative of", dx4, k, dx, info.states, report);
+    EXPECT_EQ(finite_count(xs), b.n) << info.name << ", instance " << k;
+  }
+  EXPECT_EQ(mismatches, 0) << info.name << ":\n" << report;
+  EXPECT_LT(finite_count(Batch::lane(xs4, 2)), b.n) << info.name << ": the broken instance stays broken";
+}
+
+TEST(Batch4, ANonFiniteInstanceLeavesTheOthersIntact) {
+  for (int i = 0; i < vmsim::gen::kNumModels; ++i) {
+    const ModelInfo& info = vmsim::gen::model_info(i);
+    if (info.kind == vmsim::gen::ModelKind::kContinuous) check_lane_independence(info);
+  }
 }
 
 TEST(Batch4, ContinuousModelsEqualTheirScalarFormsBitForBit) {
