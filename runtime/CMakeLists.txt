@@ -32,6 +32,7 @@ add_library(vmsim_runtime STATIC
   integrate/integrator.cpp
   model/model_instance.cpp
   model/model_task.cpp
+  model/batch_group.cpp
   model/equilibrium.cpp
   model/arm_kinematics.cpp
   sched/clock.cpp
@@ -72,9 +73,11 @@ set_property(SOURCE scenario/report.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              VMSIM_GIT_DESCRIBE="${VMSIM_GIT_DESCRIBE}")
 # The Runge-Kutta stage sums are loops over the state vector: vectorise them even with an epilogue
 # (GCC's -O2 only vectorises loops it can prove need none; clang's -O2 vectorises them already and
-# has no such option).
+# has no such option). No contraction: every element, in the vector body or the epilogue, of one
+# model or of four lanes (BatchGroup), goes through the same operations whatever -march a build
+# adds.
 set_source_files_properties(integrate/integrator.cpp PROPERTIES COMPILE_OPTIONS
-                            "$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
+                            "-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")
 target_link_libraries(vmsim_runtime
   PUBLIC vmsim_core vmsim_generated vmsim_hal_interface vmsim_hal_replay Eigen3::Eigen yaml-cpp Threads::Threads
          nlohmann_json::nlohmann_json

@@ -40,6 +40,7 @@ class ModelInstance final : public OdeRhs {
   void params_changed() noexcept;
   /// Outputs as of the last compute_outputs().
   std::span<const double> outputs() const noexcept { return y_; }
+  std::span<double> outputs() noexcept { return y_; }
 
   double time() const noexcept { return t_; }
   void set_time(double t_s) noexcept { t_ = t_s; }

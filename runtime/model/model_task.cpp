@@ -1,5 +1,6 @@
 #include "runtime/model/model_task.h"
 #include "runtime/core/rates.h"
+#include "runtime/model/batch_group.h"
 
 #include <nlohmann/json.hpp>
 
@@ -87,6 +88,7 @@ void ModelTask::declare(SignalBus& bus) {
 }
 
 void ModelTask::connect(const SignalBus& bus) {
+  bus_ = &bus;
   const auto& info = model_.info();
   const std::string who = "model '" + std::string(info.name) + "'";
   const size_t n = static_cast<size_t>(info.num_inputs);
@@ -116,15 +118,29 @@ void ModelTask::connect(const SignalBus& bus) {
 }
 
 void ModelTask::step(TaskIo& io) noexcept {
-  auto u = model_.inputs();
-  for (size_t i = 0; i < in_ids_.size(); ++i) {
-    if (in_ids_[i] >= 0) u[i] = in_gain_[i] * io.read(in_ids_[i]) + in_offset_[i];
-  }
   const double t0 = io.t_s();
   const double dt = io.period_s();
+  if (group_ != nullptr) {
+    group_->advance(lane_, t0, dt);  // begin_step() and the batched advance of every lane
+  } else {
+    begin_step(t0);
+    advance_alone(t0, dt);
+  }
+  end_step(io, t0, dt);
+}
+
+void ModelTask::begin_step(double t0) noexcept {
+  auto u = model_.inputs();
+  for (size_t i = 0; i < in_ids_.size(); ++i) {
+    if (in_ids_[i] >= 0) u[i] = in_gain_[i] * bus_->read(in_ids_[i]) + in_offset_[i];
+  }
   model_.set_time(t0);
-  double* x = model_.states().data();
+  const double* x = model_.states().data();
   std::copy(x, x + x_start_.size(), x_start_.begin());  // for failure()'s replay of this step
+}
+
+void ModelTask::advance_alone(double t0, double dt) noexcept {
+  double* x = model_.states().data();
   if (baked_) {
     model_.baked_steps(substeps_);  // the outputs at t0 come from the first step's first stage
   } else if (integrator_) {
@@ -134,9 +150,13 @@ void ModelTask::step(TaskIo& io) noexcept {
   } else {
     model_.compute_outputs();
     const auto& info = model_.info();
-    info.update(t0, x, u.data(), model_.param_slots().data(), x_next_.data());
+    info.update(t0, x, model_.inputs().data(), model_.param_slots().data(), x_next_.data());
     for (size_t i = 0; i < x_next_.size(); ++i) x[i] = x_next_[i];
   }
+}
+
+void ModelTask::end_step(TaskIo& io, double t0, double dt) noexcept {
+  const auto u = model_.inputs();
   const auto y = model_.outputs();  // at t0
   for (size_t i = 0; i < out_ids_.size(); ++i) io.write(out_ids_[i], y[i]);
   model_.set_time(t0 + dt);

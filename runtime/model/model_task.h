@@ -37,6 +37,8 @@ struct SolverChoice {
 /// or its value when finite derivatives overflowed it), with the stage, the inputs of the step and
 /// the largest derivatives there. The loop only copies the states at the start of each step and
 /// checks the result for finiteness; the replay runs when the report is asked for.
+class BatchGroup;
+
 class ModelTask final : public Task {
  public:
   /// `period_s` is the task's period (to check a baked step or a discrete sample time against).
@@ -82,7 +84,16 @@ class ModelTask final : public Task {
   const EquilibriumResult& initial() const noexcept { return initial_; }
 
  private:
+  friend class BatchGroup;
+  // step() in three parts, the middle one alone or shared with the lanes of a BatchGroup
+  void begin_step(double t0_s) noexcept;  // inputs from the bus, time, the states at the start
+  void advance_alone(double t0_s, double dt_s) noexcept;
+  void end_step(TaskIo& io, double t0_s, double dt_s) noexcept;  // outputs, time, the finiteness check
+
   ModelInstance model_;
+  const SignalBus* bus_ = nullptr;  // the bus of connect(), read by begin_step()
+  BatchGroup* group_ = nullptr;     // advances this task with other lanes; null: alone
+  int lane_ = -1;
   std::unique_ptr<Integrator> integrator_;  // the runtime's solver; none when baked or discrete
   int substeps_;
   bool baked_;

@@ -7,6 +7,7 @@ vmsim_add_gtest(runtime_tests SOURCES
   loop_test.cpp
   config_test.cpp
   model_task_test.cpp
+  batch_group_test.cpp
   simulation_test.cpp
   log_test.cpp
   core_test.cpp
