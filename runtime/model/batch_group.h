@@ -21,7 +21,8 @@ class ModelTask;
 /// active lane's inputs from that lane's bus (the values latched at the end of the previous tick,
 /// which no task of this tick has changed yet), advances all of them in one batched call and hands
 /// each lane its states and outputs; the other lanes' tasks then only take theirs. A lane whose run
-/// ended or failed is deactivated: its task's data is no longer touched.
+/// ended or failed is deactivated: its task's data is no longer touched. The group must not
+/// outlive its tasks.
 class BatchGroup {
  public:
   /// Joins `lanes` (1 to 4 tasks, connected, none in a group yet). Throws std::invalid_argument

@@ -19,6 +19,8 @@ struct SolverChoice {
   int substeps = 1;  ///< inner steps per task period (>= 1)
 };
 
+class BatchGroup;
+
 /// A generated model as a scheduler task. Each run, in Embedded Coder's order: read its inputs
 /// from the bus, compute and write its outputs at t, then advance the states to t + period
 /// (continuous models: integrate; discrete models: their update, once per sample time). With the
@@ -37,8 +39,6 @@ struct SolverChoice {
 /// or its value when finite derivatives overflowed it), with the stage, the inputs of the step and
 /// the largest derivatives there. The loop only copies the states at the start of each step and
 /// checks the result for finiteness; the replay runs when the report is asked for.
-class BatchGroup;
-
 class ModelTask final : public Task {
  public:
   /// `period_s` is the task's period (to check a baked step or a discrete sample time against).
