@@ -56,6 +56,8 @@ def render(models, verbose=True):
         files.update(emit.emit_model(m))
         if verbose:
             print(f"generate: {m.name}: emitted in {time.monotonic() - t0:.1f} s", file=sys.stderr)
+            if m.batch_why:
+                print(f"generate: {m.name}: no batched forms: {m.batch_why}", file=sys.stderr)
     files.update(emit.emit_common(models))
     return files
 

@@ -623,8 +623,9 @@ def _to_batch(lines):
         if "trig_arg[" in line:  # the padding lanes of the angles' array
             line = re.sub(r"(?<=[{ ])0\.0(?=[,}])", "Real{}", line)
         code = line.split("//", 1)[0]
-        if re.search(r"\bdouble\b|detail::v4d\b|\bstd::", code):
-            raise ValueError(f"no batched form for the generated line: {line.strip()}")
+        if re.search(r"\bdouble\b|detail::v4d\b|\bstd::|\?", code):
+            text = " ".join(line.split())
+            raise ValueError(f"no batched form for the generated line: {text[:160]}{' ...' if len(text) > 160 else ''}")
         out.append(line)
     return out
 
@@ -739,6 +740,16 @@ def emit_model(model):
         both_lines = (["  // the derivatives, then the outputs that read them, in one block of shared subexpressions",
                        "  double dx[kNumStates];"] + b1 + state_writes(bo1) + b2 + output_writes(bo2))
 
+    # ---- the batched forms (continuous models whose every line has one)
+    batch_cpp, batch_why = None, ""
+    if not discrete:
+        try:
+            batch_cpp = _batch_source(model, ns, body + der_lines, obody + out_lines, both_lines, bool(dots))
+        except ValueError as e:
+            batch_why = " ".join(str(e).split())
+    model.batch_forms = batch_cpp is not None
+    model.batch_why = batch_why
+
     # ---- initial states
     par_loads = _loads(model, [("p", model.params)])
     init_exprs = [model.initial[s.symbol] for s in model.states]
@@ -845,8 +856,11 @@ def emit_model(model):
               f"/// One base step of kBakedStep_s with the baked-in {model.solver}: y (unless nullptr) the outputs at",
               "/// (t, x) from the first stage's derivatives, then x advanced in place to t + kBakedStep_s with u",
               "/// held. Non-finite states are left in x for the caller to diagnose.",
-              "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;",
-              "",
+              "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;"]
+    if batch_cpp is None and not discrete:
+        h += ["", f"/// No batched forms (ModelInfo::step_batch4 ... are null): {batch_why}"]
+    elif not discrete:
+        h += ["",
               "/// Batched forms: four independent instances at once, one per vector lane (AVX2; without it",
               "/// the compiler's scalar code for the same lanes). Each array holds four doubles per element,",
               "/// instance-minor: x4[4 * i + k] is state i of instance k, likewise u4, p4 (kNumParamSlots",
@@ -956,17 +970,16 @@ def emit_model(model):
             "      kNumParamSlots,", "      &update_derived_raw,",
             "      nullptr," if discrete else "      &outputs_dx_raw,",
             "      nullptr," if discrete else "      &step_raw,",
-            "      nullptr," if discrete else "      &derivatives_batch4,",
-            "      nullptr," if discrete else "      &outputs_batch4,",
-            "      nullptr," if discrete else "      &outputs_dx_batch4,",
-            "      nullptr," if discrete else "      &step_batch4,",
+            "      &derivatives_batch4," if batch_cpp is not None else "      nullptr,",
+            "      &outputs_batch4," if batch_cpp is not None else "      nullptr,",
+            "      &outputs_dx_batch4," if batch_cpp is not None else "      nullptr,",
+            "      &step_batch4," if batch_cpp is not None else "      nullptr,",
             "  };", "  return kInfo;", "}",
             "", f"}}  // namespace {ns}", ""]
 
     files = {}
-    if not discrete:
-        files[f"{model.name}/{model.name}_batch4.cpp"] = "\n".join(
-            _batch_source(model, ns, body + der_lines, obody + out_lines, both_lines, bool(dots)))
+    if batch_cpp is not None:
+        files[f"{model.name}/{model.name}_batch4.cpp"] = "\n".join(batch_cpp)
 
     md = [f"<!-- {GENERATOR}; sources: {', '.join(model.source_files)}. GENERATED FILE: do NOT modify by hand. -->", "",
           f"# Model `{model.name}`", "", model.description, ""]
@@ -1402,7 +1415,7 @@ def emit_common(models):
           "add_library(vmsim_generated INTERFACE)",
           "target_include_directories(vmsim_generated INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})"]
     for m in models:
-        srcs = f"{m.name}/{m.name}.cpp" + ("" if m.kind == "discrete" else f" {m.name}/{m.name}_batch4.cpp")
+        srcs = f"{m.name}/{m.name}.cpp" + (f" {m.name}/{m.name}_batch4.cpp" if getattr(m, "batch_forms", False) else "")
         cm += [f"add_library(vmsim_model_{m.name} STATIC {srcs})",
                f"target_include_directories(vmsim_model_{m.name} PUBLIC ${{CMAKE_CURRENT_SOURCE_DIR}})",
                f"set_target_properties(vmsim_model_{m.name} PROPERTIES POSITION_INDEPENDENT_CODE ON)",

@@ -463,6 +463,23 @@ class LaneGroups(unittest.TestCase):
                     self.assertEqual(int(bad), 0)
                     self.assertNotEqual(float(x), 0.0)
 
+    def test_a_model_the_batched_forms_cannot_express_has_none(self):
+        # a conditional in the per-call code: the scalar forms as ever, no batched forms, the reason
+        m = Model("t", "test", [write(GOOD)], ["x"])
+        x = m.state("x_m", "m", "position", initial=1)
+        v = m.state("v_mps", "m/s", "velocity")
+        m.der(x, v)
+        m.der(v, sp.Piecewise((-m.p("stiffness_npm") * x, x > 0), (-x, True)) / m.p("mass_kg"))
+        m.output("a_mps2", "m/s^2", "acceleration", m.dot(v))
+        files = emit.emit_model(m)
+        files.update(emit.emit_common([m]))
+        self.assertNotIn("t/t_batch4.cpp", files)
+        self.assertIn("No batched forms", files["t/t.h"])
+        self.assertNotIn("t_batch4.cpp", files["CMakeLists.txt"])
+        self.assertEqual(files["t/t.cpp"].count("      nullptr,"), 5)  # update, and the four batched forms
+        out = compile_and_run(files, MAIN)
+        self.assertEqual(len(out), 3)  # two derivatives, one output
+
     def test_bad_groups_are_refused(self):
         m = Model("t", "test", [write(GOOD)], ["x"])
         with self.assertRaisesRegex(ModelError, "2 to 4 lanes"):
