@@ -85,13 +85,19 @@ void BatchGroup::deactivate(int lane) noexcept {
 void BatchGroup::advance(int lane, double t0, double dt) noexcept {
   const unsigned bit = 1u << lane;
   ModelTask& task = *task_[static_cast<size_t>(lane)];
-  if ((active_ & bit) == 0) {  // deactivated, yet stepped: alone, as without a group
+  // deactivated yet stepped, or stepped at another time or period than the tick's batch (lanes out
+  // of lockstep): alone, as without a group (the batch wrote none of this lane's states)
+  const bool batched_now = (pending_ & bit) != 0;
+  if ((active_ & bit) == 0 || (batched_now && (t0 != t0_ || dt != dt_))) {
+    pending_ &= ~bit;
     task.begin_step(t0);
     task.advance_alone(t0, dt);
     return;
   }
-  if ((pending_ & bit) == 0) {  // the first lane of this tick: advance every active lane
+  if (!batched_now) {  // the first lane of this tick: advance every active lane
     compute(t0, dt);
+    t0_ = t0;
+    dt_ = dt;
     pending_ = active_;
   }
   pending_ &= ~bit;

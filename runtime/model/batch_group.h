@@ -16,8 +16,9 @@ class ModelTask;
 /// run alone, bit for bit: the batched forms and the runtime's explicit integrators do, lane by
 /// lane, what the scalar forms do.
 ///
-/// The lanes' schedulers tick in lockstep, one after the other within a tick (lane 0's tick n,
-/// lane 1's tick n, ..., then tick n + 1). The first lane whose task steps in a tick gathers every
+/// The lanes' schedulers tick in lockstep at the same rates, one after the other within a tick
+/// (lane 0's tick n, lane 1's tick n, ..., then tick n + 1); a lane stepped at another time steps
+/// alone. The first lane whose task steps in a tick gathers every
 /// active lane's inputs from that lane's bus (the values latched at the end of the previous tick,
 /// which no task of this tick has changed yet), advances all of them in one batched call and hands
 /// each lane its states and outputs; the other lanes' tasks then only take theirs. A lane whose run
@@ -50,8 +51,9 @@ class BatchGroup {
 
   int n_ = 0;
   std::array<ModelTask*, 4> task_{};
-  unsigned active_ = 0;   // bit k: lane k is advanced
-  unsigned pending_ = 0;  // bit k: lane k has not taken this tick's result yet
+  unsigned active_ = 0;         // bit k: lane k is advanced
+  unsigned pending_ = 0;        // bit k: lane k has not taken this tick's result yet
+  double t0_ = 0.0, dt_ = 0.0;  // [s] time and period of that result
   int states_ = 0, inputs_ = 0, outputs_ = 0, params_ = 0;
   std::vector<double> x4_, u4_, p4_, y4_;  // instance-minor: a4[4 * i + k] is lane k's element i
   std::unique_ptr<Rhs> rhs_;

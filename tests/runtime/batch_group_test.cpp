@@ -137,6 +137,28 @@ TEST(BatchGroup, AFailingLaneFailsAloneAndTheOthersGoOn) {
   EXPECT_EQ(compare_runs(gen::vehicle::info(), rk4, failed_at + 200, 1e6), 0);
 }
 
+TEST(BatchGroup, LanesOutOfLockstepStillEqualTheirRunsAlone) {
+  const SolverChoice rk4{false, Method::kRk4, 1};
+  std::vector<Lane> alone, batched;
+  for (int k = 0; k < 2; ++k) {
+    alone.push_back(make_lane(gen::vehicle::info(), rk4, k, 1.0 + 0.01 * k));
+    batched.push_back(make_lane(gen::vehicle::info(), rk4, k, 1.0 + 0.01 * k));
+  }
+  BatchGroup group({batched[0].model, batched[1].model});
+  VirtualClock clock;
+  // lane 1 runs three ticks ahead, then lane 0 catches up, then both in lockstep
+  const int order[] = {1, 1, 1, 0, 0, 0, 0, 1, 0, 1, 0, 1};
+  for (int k : order) {
+    ASSERT_EQ(alone[static_cast<size_t>(k)].sched->tick(clock), Scheduler::TickResult::kOk);
+    ASSERT_EQ(batched[static_cast<size_t>(k)].sched->tick(clock), Scheduler::TickResult::kOk);
+  }
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_TRUE(bits_equal(alone[static_cast<size_t>(k)].model->model().states(),
+                           batched[static_cast<size_t>(k)].model->model().states()))
+        << "lane " << k;
+  }
+}
+
 TEST(BatchGroup, RefusesTasksThatCannotShareABatch) {
   Lane a = make_lane(gen::vehicle::info(), SolverChoice{false, Method::kRk4, 1}, 0, 1.0);
   Lane b = make_lane(gen::vehicle::info(), SolverChoice{false, Method::kRk4, 2}, 1, 1.0);
