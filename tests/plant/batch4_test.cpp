@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <string_view>
@@ -133,7 +134,10 @@ void check_model(const ModelInfo& info) {
 void check_lane_independence(const ModelInfo& info) {
   std::mt19937_64 rng(7);
   Batch b(info, rng);
-  for (int i = 0; i < b.n; i += 3) b.x4[static_cast<std::size_t>(4 * i + 2)] = (i % 2) != 0 ? NAN : INFINITY;
+  for (int i = 0; i < b.n; i += 3) {
+    b.x4[static_cast<std::size_t>(4 * i + 2)] =
+        (i % 2) != 0 ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity();
+  }
   std::vector<double> xs4 = b.x4, ys4(4 * static_cast<std::size_t>(b.ny)), dx4(b.x4.size());
   info.step_batch4(0.0, xs4.data(), b.u4.data(), b.p4.data(), ys4.data());
   info.derivatives_batch4(0.0, b.x4.data(), b.u4.data(), b.p4.data(), dx4.data());
