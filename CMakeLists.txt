@@ -75,6 +75,13 @@ target_link_libraries(vmsim_generated_flags INTERFACE vmsim_warnings)
 # both perform the same operations and each batched instance equals its scalar run bit for bit,
 # and GCC 12 and Clang 14 build models that compute the same numbers (2000 plant steps). It costs the plant's derivatives 1.11-1.13x
 # (docs/benchmarks.md, "Batched forms").
+# Under ASan and UBSan the generated models stay uninstrumented: straight-line arithmetic on arrays
+# whose indices the generator fixes (the release tests check every function's results), whose
+# instrumentation made clang take 74 s instead of 4.5 s for the batched plant alone and slowed every
+# simulating test.
+if(VMSIM_SANITIZE MATCHES "address|undefined")
+  target_compile_options(vmsim_generated_flags INTERFACE -fno-sanitize=all)
+endif()
 target_compile_options(vmsim_generated_flags INTERFACE -O2 -fno-math-errno -ffp-contract=off
                                                        "$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns;-fsched-pressure>"
                                                        ${_vmsim_march})

@@ -225,8 +225,13 @@ const SourceStatus& ReplaySource::poll(double now_s, OperatorInputs& out) noexce
     out.valid = false;
   } else {
     for (int c = 0; c < kNumChannels; ++c) {
-      if (channels_.has(static_cast<Channel>(c)))
-        channel_ref(out, static_cast<Channel>(c)) = a[c + 1] + w * (b[c + 1] - a[c + 1]);
+      if (channels_.has(static_cast<Channel>(c))) {
+        // both rows are in the channel's range (checked at load); the time tolerance can put w a
+        // rounding outside [0, 1], and the interpolation a rounding outside the range
+        const auto& ch = kOperatorChannels[static_cast<std::size_t>(c)];
+        channel_ref(out, static_cast<Channel>(c)) =
+            std::clamp(a[c + 1] + w * (b[c + 1] - a[c + 1]), ch.lo, ch.hi);
+      }
     }
     if (channels_.buttons) out.buttons = static_cast<std::uint32_t>(a[kColButtons]);
     out.valid = true;
