@@ -53,6 +53,7 @@ add_library(vmsim_runtime STATIC
   log/mcap_reader.cpp
   scenario/kinds.cpp
   scenario/loader.cpp
+  scenario/lockstep.cpp
   scenario/report.cpp
   scenario/simulation.cpp)
 target_include_directories(vmsim_runtime PUBLIC ${PROJECT_SOURCE_DIR})

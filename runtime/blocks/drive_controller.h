@@ -43,6 +43,7 @@ class DriveController final : public Task {
   void connect(const SignalBus& bus) override;
   void step(TaskIo& io) noexcept override;
   bool save(StateWriter& w) const override;
+  bool lockstep_safe() const override { return true; }
   void restore(StateReader& r) override;
 
  private:

@@ -137,6 +137,13 @@ std::string OperatorTask::save_refusal() const {
   return Task::save_refusal();
 }
 
+bool OperatorTask::lockstep_safe() const {
+  StateWriter w;
+  for (const auto& s : sources_)
+    if (!s.source->save(w)) return false;
+  return true;
+}
+
 bool OperatorTask::set_value(std::string_view name, double value) {
   constexpr std::string_view prefix = "operator.";
   if (name.substr(0, prefix.size()) != prefix) return false;

@@ -49,6 +49,9 @@ class OperatorTask final : public Task {
   void restore(StateReader& r) override;
   /// Names the first source that cannot save its state.
   std::string save_refusal() const override;
+  /// When every source can save its state: a simulated human or a replay, none of them a device or
+  /// a network reader.
+  bool lockstep_safe() const override;
   /// `operator.<channel>`: the channel holds that value from now on, whatever its source was.
   bool set_value(std::string_view name, double value) override;
   /// An entry of "operator_sources" per source: its health and counters.
@@ -81,6 +84,7 @@ class ReferenceTask final : public Task {
   void connect(const SignalBus&) override {}
   void step(TaskIo& io) noexcept override;
   bool save(StateWriter& w) const override;
+  bool lockstep_safe() const override { return true; }
   void restore(StateReader& r) override;
   /// `ref.<name>`: the reference holds that value from now on.
   bool set_value(std::string_view name, double value) override;

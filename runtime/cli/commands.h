@@ -28,6 +28,8 @@ struct RunArgs {
   std::string resume;                     ///< --resume
   /// The real-time options given (--speed, --fifo ...): refused unless the run is in real time.
   std::vector<std::string> realtime_options;
+  /// --batch-set "LANE:KEY=VALUE": run lanes 0 .. the largest LANE in lockstep (LockstepRun).
+  std::vector<std::string> batch_set;
 };
 int run_scenario(const RunArgs& args);
 int validate_scenarios(const std::vector<std::string>& files, const std::vector<std::string>& set,

@@ -134,6 +134,15 @@ int main(int argc, char** argv) {
           return "--record: a file name for the output folder (--out), without '/' or quotes: '" + f + "'";
         return {};
       });
+  run->add_option(
+         "--batch-set", ra.batch_set,
+         "LANE:KEY=VALUE: run up to four variants of the scenario at once in lockstep, lanes 0 to the "
+         "largest LANE given, each with the --set options plus its own (repeatable; LANE: alone adds none), "
+         "its "
+         "output in OUT/lane<LANE>; the models they share advance together, four per vector instruction, "
+         "with "
+         "the results each lane gives alone (docs/studies.md)")
+      ->type_name("LANE:KEY=VALUE");
   run->add_option("--checkpoint-at", ra.checkpoint_at_s,
                   "SIL: save the whole run state when simulated time reaches T [s], and go on")
       ->check(CLI::Range(0.0, 1e7));

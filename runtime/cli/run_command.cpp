@@ -1,6 +1,7 @@
 // `vmsim run` and `vmsim validate`.
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -12,6 +13,7 @@
 #include "runtime/blocks/builtin.h"
 #include "runtime/cli/commands.h"
 #include "runtime/core/config_node.h"
+#include "runtime/scenario/lockstep.h"
 #include "runtime/sched/clock.h"
 
 namespace vmsim::cli {
@@ -93,8 +95,141 @@ std::string prepare_checkpoints(Simulation& sim, const RunArgs& args, RunControl
 
 }  // namespace
 
+namespace {
+
+// --batch-set's lanes: lane k's own KEY=VALUE assignments; an error message, or empty.
+std::string parse_batch_sets(const std::vector<std::string>& given,
+                             std::vector<std::vector<std::string>>& lanes) {
+  for (const auto& g : given) {
+    const auto colon = g.find(':');
+    const std::string lane = g.substr(0, colon);
+    // "K:" alone: lane K with the common options only
+    const bool none = colon != std::string::npos && colon + 1 == g.size();
+    if (colon == std::string::npos || lane.size() != 1 || lane[0] < '0' || lane[0] > '3' ||
+        (!none && g.find('=', colon) == std::string::npos)) {
+      return "--batch-set '" + g +
+             "': expected LANE:KEY=VALUE (or LANE: alone) with LANE 0 to 3, e.g. 2:seed=7";
+    }
+    const auto k = static_cast<size_t>(lane[0] - '0');
+    if (lanes.size() <= k) lanes.resize(k + 1);
+    if (!none) lanes[k].push_back(g.substr(colon + 1));
+  }
+  return {};
+}
+
+bool sets_folder(const std::vector<std::string>& sets) {
+  for (const auto& s : sets)
+    if (s.rfind("outputs.folder=", 0) == 0) return true;
+  return false;
+}
+
+// `vmsim run S --batch-set ...`: the lanes in lockstep, each with its own output folder.
+int run_lockstep(const RunArgs& args) {
+  const char* refused = !args.resume.empty()             ? "--resume"
+                        : args.checkpoint_at_s           ? "--checkpoint-at"
+                        : args.progress                  ? "--progress"
+                        : !args.realtime_options.empty() ? args.realtime_options[0].c_str()
+                                                         : nullptr;
+  if (refused != nullptr) {
+    std::fprintf(
+        stderr,
+        "vmsim run: %s cannot be combined with --batch-set (lockstep runs are SIL runs from the start)\n",
+        refused);
+    return kExitUsage;
+  }
+  std::vector<std::vector<std::string>> sets;
+  if (const std::string err = parse_batch_sets(args.batch_set, sets); !err.empty()) {
+    std::fprintf(stderr, "vmsim run: %s\n", err.c_str());
+    return kExitUsage;
+  }
+  std::string base_out;
+  try {  // the options every lane shares: checked once, and the folder the lanes' folders go in
+    base_out = Simulation::load(args.scenario, default_registry(), args.overrides)->out_dir();
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "vmsim run: %s\n", e.what());
+    return kExitUsage;
+  }
+  int rc = kExitOk;
+  std::vector<std::unique_ptr<Simulation>> sims(sets.size());
+  std::vector<Simulation*> lanes(sets.size(), nullptr);  // null: the lane did not load
+  for (size_t k = 0; k < sets.size(); ++k) {
+    ScenarioOverrides ov = args.overrides;
+    ov.set.insert(ov.set.end(), sets[k].begin(), sets[k].end());
+    if (!sets_folder(sets[k])) ov.set.push_back("outputs.folder=" + base_out + "/lane" + std::to_string(k));
+    try {
+      sims[k] = Simulation::load(args.scenario, default_registry(), ov);
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "vmsim run: lane %zu: %s\n", k, e.what());
+      rc = kExitUsage;
+      continue;
+    }
+    for (size_t j = 0; j < k; ++j) {
+      if (lanes[j] != nullptr && std::filesystem::path(lanes[j]->out_dir()).lexically_normal() ==
+                                     std::filesystem::path(sims[k]->out_dir()).lexically_normal()) {
+        std::fprintf(stderr, "vmsim run: lanes %zu and %zu write to the same folder %s\n", j, k,
+                     sims[k]->out_dir().c_str());
+        return kExitUsage;
+      }
+    }
+    lanes[k] = sims[k].get();
+  }
+  if (std::count(lanes.begin(), lanes.end(), nullptr) == static_cast<std::ptrdiff_t>(lanes.size())) return rc;
+  std::unique_ptr<LockstepRun> batch;
+  try {
+    batch = std::make_unique<LockstepRun>(lanes);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "vmsim run: %s\n", e.what());
+    return kExitUsage;
+  }
+  if (!args.quiet) {
+    std::fprintf(
+        stderr, "vmsim run %s: %zu lanes in lockstep in SIL (virtual time), output in %s/lane<k>\n",
+        std::string((*std::find_if(lanes.begin(), lanes.end(), [](auto* l) { return l != nullptr; }))->name())
+            .c_str(),
+        sets.size(), base_out.c_str());
+    for (const auto& line : batch->describe()) std::fprintf(stderr, "  %s\n", line.c_str());
+  }
+  RunControl ctl;
+  ctl.stop = stop_flag();
+  FILE* null_out = nullptr;
+  if (args.quiet) {
+    null_out = std::fopen("/dev/null", "w");
+    ctl.report = null_out != nullptr ? null_out : stderr;
+  }
+  std::vector<LockstepRun::Lane> results;
+  try {
+    results = batch->run(ctl);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vmsim run: %s\n", e.what());
+    if (null_out != nullptr) std::fclose(null_out);
+    return kExitFailure;
+  }
+  if (null_out != nullptr) std::fclose(null_out);
+  for (size_t k = 0; k < results.size(); ++k) {
+    if (lanes[k] == nullptr) continue;
+    const LockstepRun::Lane& r = results[k];
+    if (!r.error.empty()) {
+      std::fprintf(stderr, "vmsim run: lane %zu: %s\n", k, r.error.c_str());
+      std::printf("lane %zu: status: failed\n", k);
+      rc = std::max(rc, kExitFailure);
+      continue;
+    }
+    if (args.quiet && !r.report.failure.empty())
+      std::fprintf(stderr, "vmsim run: lane %zu: FAILED: %s\n", k, r.report.failure.c_str());
+    for (const auto& l : r.report.logs) std::printf("lane %zu: log: %s\n", k, l.c_str());
+    if (!r.report.summary_path.empty())
+      std::printf("lane %zu: summary: %s\n", k, r.report.summary_path.c_str());
+    std::printf("lane %zu: status: %s\n", k, r.report.status.c_str());
+    rc = std::max(rc, r.report.exit_code);
+  }
+  return rc;
+}
+
+}  // namespace
+
 int run_scenario(const RunArgs& args) {
   install_signal_handlers();  // first: a signal while the scenario loads stops the run too
+  if (!args.batch_set.empty()) return run_lockstep(args);
   std::unique_ptr<Simulation> sim;
   try {
     sim = Simulation::load(args.scenario, default_registry(), args.overrides);

@@ -51,6 +51,8 @@ class RecordTask final : public Task, private Drained {
     (void)w;
     return true;
   }
+  /// Its file is its own; it serialises the samples itself, with no DDS participant.
+  bool lockstep_safe() const override { return true; }
   /// "  PATH: N topics".
   std::string describe() const override;
   /// An entry of "logs": the file, rows, dropped rows, complete, format "mcap" and messages per topic.

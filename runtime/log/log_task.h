@@ -62,6 +62,8 @@ class LogTask final : public Task, private Drained {
   /// Nothing to save: which ticks log a row follows from the tick count; a resumed run writes a
   /// new file with the rows from the checkpoint's time on.
   bool save(StateWriter& w) const override;
+  /// Its file is its own (a threaded log shares the process's writer thread, as a run's logs do).
+  bool lockstep_safe() const override { return true; }
   /// "  PATH: N columns".
   std::string describe() const override;
   /// An entry of "logs": the file as it ended, rows, dropped rows, complete.

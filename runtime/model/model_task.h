@@ -53,6 +53,8 @@ class ModelTask final : public Task {
   std::string failure() const override;
   /// States, inputs and time (the runtime's integrators keep nothing between steps).
   bool save(StateWriter& w) const override;
+  /// Its model instance is its own (a BatchGroup may advance it with other lanes).
+  bool lockstep_safe() const override { return true; }
   void restore(StateReader& r) override;
   /// "<model>.<input>" of a held input.
   bool set_value(std::string_view name, double value) override;
@@ -63,6 +65,7 @@ class ModelTask final : public Task {
 
   /// The model's data: set parameters, states and held inputs here before connect().
   ModelInstance& model() noexcept { return model_; }
+  const ModelInstance& model() const noexcept { return model_; }
   /// Feeds model input `input` from gain * `signal` + offset (the signal is checked at connect()).
   void connect_input(const std::string& input, const std::string& signal, double gain = 1.0,
                      double offset = 0.0);

@@ -134,16 +134,30 @@ RunOutcome Simulation::run_until(double t_s) {
   return step(target > sched_->ticks() ? target - sched_->ticks() : 0);
 }
 
-RunReport Simulation::finish() {
+RunReport Simulation::finish(std::FILE* out, bool signalled) {
   start();
   if (ended_) throw std::logic_error("Simulation::finish() called twice");
   sched_->finish();
   RunOutcome o = last_;
   if (o.reason == StopReason::kCompleted && sched_->ticks() < total_ticks())
-    o.reason = StopReason::kEndedEarly;
-  RunReport rep = report(o, *loop_, false, {}, nullptr);  // stepped: virtual time
+    o.reason = signalled ? StopReason::kSignal : StopReason::kEndedEarly;
+  RunReport rep = report(o, *loop_, false, {}, out);  // stepped: virtual time
   ended_ = true;
   return rep;
+}
+
+void Simulation::prepare_outputs() const { prepare_out_dir(settings_.out_dir); }
+
+std::string Simulation::lockstep_refusal() const {
+  if (settings_.mode != RunMode::kSil) return "it runs in real time (lockstep runs are SIL only)";
+  for (int i = 0; i < sched_->size(); ++i) {
+    const Task& t = sched_->task(i);
+    if (!t.lockstep_safe()) {
+      return "task '" + std::string(t.name()) +
+             "' may share a device, a network participant or globals with another instance";
+    }
+  }
+  return {};
 }
 
 std::vector<SignalInfo> Simulation::signals() const {

@@ -126,8 +126,16 @@ class Simulation {
   std::uint64_t ticks() const noexcept { return sched_->ticks(); }
   /// The scenario's end: its duration reached, or a task failed or asked to stop.
   bool done() const noexcept;
-  /// Closes the outputs and writes the summary after stepping (run() does it itself).
-  RunReport finish();
+  /// Closes the outputs and writes the summary after stepping (run() does it itself). `report`:
+  /// where the statistics go (none when null). `signalled`: a run that ended before its duration
+  /// was stopped by a signal (SIGINT/SIGTERM), not by the program stepping it.
+  RunReport finish(std::FILE* report = nullptr, bool signalled = false);
+  /// Creates the output folder and removes an earlier run's summary, as run() does first; for a
+  /// program that steps the simulation itself. Throws std::runtime_error naming the folder.
+  void prepare_outputs() const;
+  /// Why this simulation cannot run in lockstep with others in one process (LockstepRun): not
+  /// SIL, or a task that is not lockstep-safe ("task 'dds' (...)"); empty when it can.
+  std::string lockstep_refusal() const;
 
   // --- signals -----------------------------------------------------------------------------
   std::vector<SignalInfo> signals() const;

@@ -85,6 +85,12 @@ class Task {
   /// Why save() returns false, for the refusal's message.
   virtual std::string save_refusal() const { return "its state cannot be saved"; }
 
+  /// True when several instances of the task, each in its own scenario instance, can run side by
+  /// side in one process in lockstep (runtime/scenario/lockstep.h): everything step() uses is the
+  /// instance's own, with no device, network participant, writer thread or global shared with
+  /// another instance. Non-RT.
+  virtual bool lockstep_safe() const { return false; }
+
   /// Sets a value the task holds, from outside the loop between ticks (an operator channel, a
   /// reference, a held model input); true when the task owns `name`. Non-RT.
   virtual bool set_value(std::string_view name, double value) {

@@ -42,6 +42,7 @@ class RoadTask final : public Task {
   void step(TaskIo& io) noexcept override;
   /// The projection's search hints.
   bool save(StateWriter& w) const override;
+  bool lockstep_safe() const override { return true; }
   void restore(StateReader& r) override;
 
  private:
@@ -102,6 +103,7 @@ class AutomationTask final : public Task {
   void step(TaskIo& io) noexcept override;
   /// The commanded road-wheel angle and the speed ramp.
   bool save(StateWriter& w) const override;
+  bool lockstep_safe() const override { return true; }
   void restore(StateReader& r) override;
 
   const control::ArmGameGains& gains() const noexcept { return gains_; }

@@ -17,6 +17,7 @@ import itertools
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -412,9 +413,52 @@ def run_metrics(out_dir, scenario_path, user_metrics, shared):
     return summary, m
 
 
-def run_one(bundle, job):
-    """One run on a worker: the scenario and its files written into a fresh folder of the worker's
-    own, `vmsim run` there, its metrics (and on request its logs) returned."""
+def _lane_result(res, out_dir, scenario, bundle, exit_code, diagnosis):
+    """Fills `res` for a run that exited `exit_code` and wrote into `out_dir`."""
+    res["exit_code"] = exit_code
+    if exit_code != 0:
+        res["status"] = "failed"
+        res["diagnosis"] = diagnosis.strip()[-2000:] or f"vmsim run exited {exit_code}"
+    else:
+        try:
+            t_metrics = time.monotonic()
+            res["summary"], res["metrics"] = run_metrics(out_dir, scenario, bundle["metrics"], bundle["shared"])
+            res["metrics_s"] = time.monotonic() - t_metrics
+            res["status"] = "ok"
+        except (ValueError, OSError) as e:
+            res["status"] = "failed"
+            res["diagnosis"] = str(e)
+    if bundle["keep_logs"] and os.path.isdir(out_dir):
+        res["files"] = {}
+        for name in sorted(os.listdir(out_dir)):
+            fp = os.path.join(out_dir, name)
+            if os.path.isfile(fp):
+                with open(fp, "rb") as f:
+                    res["files"][name] = f.read()
+
+
+def _lanes_of(p, n):
+    """Per lane of a `vmsim run --batch-set` process: (exit code, diagnosis). A lane without a
+    status line did not load (exit 2); its diagnosis is what vmsim said of it, as a run alone says it."""
+    status = {}
+    for line in p.stdout.splitlines():
+        m = re.match(r"lane (\d): status: (\w+)$", line)
+        if m:
+            status[int(m.group(1))] = m.group(2)
+    out = []
+    for k in range(n):
+        said = [line.replace(f"vmsim run: lane {k}: ", "vmsim run: ", 1) for line in p.stderr.splitlines()
+                if line.startswith(f"vmsim run: lane {k}: ")]
+        code = {None: 2, "failed": 1}.get(status.get(k), 0)
+        out.append((code, "\n".join(said)))
+    return out
+
+
+def run_batch(bundle, jobs):
+    """Up to four runs on a worker, in one `vmsim run --batch-set` (lockstep, the batched models;
+    one job: a plain `vmsim run`): the scenario and its files written into a fresh folder of the
+    worker's own, each run's metrics (and on request its logs) returned, a result per job. A
+    scenario that cannot run in lockstep (a DDS task, real time) runs its jobs one by one."""
     t0 = time.monotonic()
     try:
         from distributed import get_worker
@@ -434,8 +478,8 @@ def run_one(bundle, job):
         raise RuntimeError(f"worker {worker} runs {vm}, {version or 'no version'}, not the client's "
                            f"{bundle['version']}")
     d = tempfile.mkdtemp(prefix="vmsim-run-", dir=base)
-    res = {"hash": job["hash"], "point": job["point"], "seed": job["seed"], "sets": job["sets"],
-           "worker": worker, "vmsim_version": version}
+    results = [{"hash": job["hash"], "point": job["point"], "seed": job["seed"], "sets": job["sets"],
+                "worker": worker, "vmsim_version": version} for job in jobs]
     try:
         for rel, data in bundle["files"].items():
             p = os.path.join(d, rel)
@@ -443,38 +487,40 @@ def run_one(bundle, job):
             with open(p, "wb") as f:
                 f.write(data)
         scenario = os.path.join(d, bundle["scenario"])
-        cmd = [vm, "run", bundle["scenario"], "-q", "--out", "out"]
-        for s in job["sets"]:
-            cmd += ["--set", s]
-        t_run = time.monotonic()
-        p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
-        res["vmsim_s"] = time.monotonic() - t_run  # the run itself, for the engine's overhead
-        res["exit_code"] = p.returncode
-        out_dir = os.path.join(d, "out")
-        if p.returncode != 0:
-            res["status"] = "failed"
-            res["diagnosis"] = p.stderr.strip()[-2000:] or f"vmsim run exited {p.returncode}"
-        else:
-            try:
-                t_metrics = time.monotonic()
-                res["summary"], res["metrics"] = run_metrics(out_dir, scenario, bundle["metrics"],
-                                                             bundle["shared"])
-                res["metrics_s"] = time.monotonic() - t_metrics
-                res["status"] = "ok"
-            except (ValueError, OSError) as e:
-                res["status"] = "failed"
-                res["diagnosis"] = str(e)
-        if bundle["keep_logs"] and os.path.isdir(out_dir):
-            res["files"] = {}
-            for name in sorted(os.listdir(out_dir)):
-                fp = os.path.join(out_dir, name)
-                if os.path.isfile(fp):
-                    with open(fp, "rb") as f:
-                        res["files"][name] = f.read()
+        lanes = None
+        if len(jobs) > 1:
+            cmd = [vm, "run", bundle["scenario"], "-q", "--out", "out"]
+            for k, job in enumerate(jobs):
+                cmd += ["--batch-set", f"{k}:"]  # the lane, also when the job sets nothing
+                for s in job["sets"]:
+                    cmd += ["--batch-set", f"{k}:{s}"]
+            t_run = time.monotonic()
+            p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
+            vmsim_s = time.monotonic() - t_run
+            lanes = _lanes_of(p, len(jobs))
+            if p.returncode == 2 and "cannot run in lockstep" in p.stderr:
+                lanes = None  # the scenario's tasks cannot share a process: one by one
+            else:
+                for k, (res, (code, diagnosis)) in enumerate(zip(results, lanes)):
+                    res["vmsim_s"] = vmsim_s / len(jobs)  # a lane's share of the batch
+                    res["batch"] = {"lanes": len(jobs), "lane": k}
+                    _lane_result(res, os.path.join(d, "out", f"lane{k}"), scenario, bundle, code, diagnosis)
+        if lanes is None:
+            for i, (res, job) in enumerate(zip(results, jobs)):
+                out = "out" if len(jobs) == 1 else f"out{i}"
+                cmd = [vm, "run", bundle["scenario"], "-q", "--out", out]
+                for s in job["sets"]:
+                    cmd += ["--set", s]
+                t_run = time.monotonic()
+                p = subprocess.run(cmd, cwd=d, capture_output=True, text=True)
+                res["vmsim_s"] = time.monotonic() - t_run  # the run itself, for the engine's overhead
+                _lane_result(res, os.path.join(d, out), scenario, bundle, p.returncode, p.stderr)
     finally:
         shutil.rmtree(d, ignore_errors=True)
-    res["wall_s"] = time.monotonic() - t0
-    return res
+    wall_s = (time.monotonic() - t0) / len(jobs)
+    for res in results:
+        res["wall_s"] = wall_s
+    return results
 
 
 # --- the design ------------------------------------------------------------------------------------
@@ -743,6 +789,10 @@ def parse_args(argv):
                    "local cluster on this machine's cores)")
     p.add_argument("-j", "--workers", type=int, metavar="N", help="local cluster: runs at a time "
                    "(default: all cores)")
+    p.add_argument("--batch", type=int, choices=range(1, 5), metavar="N",
+                   help="runs per `vmsim run`, 1 to 4: up to four runs in lockstep in one process, the "
+                        "models they share advanced four at a time, with the results each run gives alone "
+                        "(default 4 where the CPU has AVX2, else 1)")
     p.add_argument("--keep-logs", action="store_true", default=None,
                    help="bring each run's logs and summary.json back into OUT/runs/<hash>/")
     p.add_argument("--no-plots", action="store_true", help="no plot_<metric>.png")
@@ -818,6 +868,7 @@ class Study:
             raise UserError(f"metrics: a name is given twice ({', '.join(names)})")
         self.out = a.out or f.get("out") or os.path.join("out", "study")
         self.keep_logs = bool(a.keep_logs if a.keep_logs is not None else f.get("keep_logs", False))
+        self.batch = a.batch if a.batch is not None else default_batch()
 
         r = subprocess.run([a.vmsim, "--version"], capture_output=True, text=True)
         self.version = r.stdout.strip()
@@ -934,11 +985,14 @@ def main(argv):
     total = len(st.jobs)
     print(f"vmsim study {os.path.basename(st.scenario)}: {len(st.points)} design point(s) x "
           f"{len(st.seeds or [None])} seed(s) = {total} runs; {len(done)} already done in {st.results_dir()}/, "
-          f"{len(todo)} to run", file=sys.stderr)
+          f"{len(todo)} to run" + (f", up to {st.batch} per vmsim run (--batch)" if st.batch > 1 else ""),
+          file=sys.stderr)
     if a.dry_run:
+        group = {j["hash"]: g for g, b in enumerate(batches(todo, st.batch)) for j in b}
         for j in st.jobs:
             state = "done" if j["hash"] in done else "to run"
-            print(f"{j['hash']}  {state:6}  " + " ".join(f"--set {s}" for s in j["sets"]))
+            where = f"  batch {group[j['hash']]}" if j["hash"] in group and st.batch > 1 else ""
+            print(f"{j['hash']}  {state:6}{where}  " + " ".join(f"--set {s}" for s in j["sets"]))
         return EXIT_OK
     results = {j["hash"]: dict(done[j["hash"]], point_index=j["point_index"]) for j in st.jobs
                if j["hash"] in done}
@@ -960,6 +1014,20 @@ def main(argv):
         print(f"vmsim study: interrupted; {total - len(res)} runs left: the same command resumes",
               file=sys.stderr)
     return EXIT_FAILED if failed or interrupted or cluster_error or len(res) < total else EXIT_OK
+
+
+def batches(jobs, n):
+    """The jobs in groups of up to n, in order: one `vmsim run` each (lockstep lanes when n > 1)."""
+    return [jobs[i:i + n] for i in range(0, len(jobs), n)]
+
+
+def default_batch():
+    """4 where the CPU has AVX2 (the batched models' four lanes in one vector), else 1."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            return 4 if re.search(r"^flags\s*:.*\bavx2\b", f.read(), re.M) else 1
+    except OSError:
+        return 1
 
 
 def _identity(x):
@@ -1021,24 +1089,27 @@ def run_jobs(st, todo, results):
         # The bundle as a task's result, not scattered data: a task can be computed again when the
         # worker holding its result dies, scattered data would be lost with its dependents.
         bundle = client.submit(_identity, st.bundle, key=f"vmsim-bundle-{uuid.uuid4().hex}", pure=False)
-        futures = [client.submit(run_one, bundle, job, key=f"vmsim-run-{job['hash']}-{uuid.uuid4().hex[:8]}",
-                                 pure=False,
-                                 workers=good if a.scheduler else None) for job in todo]
-        by_key = {f.key: job for f, job in zip(futures, todo)}
+        groups = batches(todo, st.batch)
+        futures = [client.submit(run_batch, bundle, group,
+                                 key=f"vmsim-run-{group[0]['hash']}-{uuid.uuid4().hex[:8]}", pure=False,
+                                 workers=good if a.scheduler else None) for group in groups]
+        by_key = {f.key: group for f, group in zip(futures, groups)}
         bar = tqdm(total=len(todo), unit="run", disable=a.quiet, file=sys.stderr, dynamic_ncols=True,
                    smoothing=0.1)
         for fut in distributed.as_completed(futures):
-            job = by_key[fut.key]
+            group = by_key[fut.key]
             try:
-                res = fut.result()
-                st.save(res)
+                got = fut.result()
+                for res in got:
+                    st.save(res)
             except Exception as e:  # noqa: BLE001 - the worker, not the run, failed: not saved, run again
                 error = f"a run could not run on the cluster ({type(e).__name__}: {e}); the same command retries it"
-                res = {"hash": job["hash"], "point": job["point"], "seed": job["seed"], "sets": job["sets"],
-                       "status": "failed", "diagnosis": f"{type(e).__name__}: {e}"}
-            results[job["hash"]] = dict(res, point_index=job["point_index"])
-            bar.update(1)
-            if res["status"] != "ok":
+                got = [{"hash": job["hash"], "point": job["point"], "seed": job["seed"], "sets": job["sets"],
+                        "status": "failed", "diagnosis": f"{type(e).__name__}: {e}"} for job in group]
+            for job, res in zip(group, got):
+                results[job["hash"]] = dict(res, point_index=job["point_index"])
+            bar.update(len(group))
+            if any(res["status"] != "ok" for res in got):
                 bar.set_postfix(failed=sum(1 for r in results.values() if r["status"] != "ok"))
     except KeyboardInterrupt:
         interrupted = True

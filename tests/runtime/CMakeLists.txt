@@ -43,6 +43,14 @@ foreach(f IN LISTS vmsim_scenarios)
                        PASS_REGULAR_EXPRESSION "status: completed")
 endforeach()
 
+# Lockstep runs (`vmsim run --batch-set`): the lanes' logs and summaries equal the runs alone.
+if(VMSIM_PYTHON)
+  add_test(NAME runtime.lockstep
+           COMMAND ${VMSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lockstep_test.py --vmsim $<TARGET_FILE:vmsim>
+                   --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/lockstep)
+  set_tests_properties(runtime.lockstep PROPERTIES LABELS "runtime;lockstep" TIMEOUT 300)
+endif()
+
 # Logs end to end (label `log`): a real-time run killed by SIGKILL leaves whole CSV rows (about
 # 1.5 s), and a MAT log equals the CSV log of the same signals bit for bit (scipy; about 1 s).
 if(VMSIM_PYTHON)

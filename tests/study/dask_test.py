@@ -26,19 +26,11 @@ import time
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import summaries  # noqa: E402
+
 checks = []
 
-
-
-def without_solve_time(models):
-    """The summary's models without the equilibrium solve's duration (wall-clock time)."""
-    out = []
-    for m in models:
-        m = dict(m)
-        if "equilibrium" in m:
-            m["equilibrium"] = {k: v for k, v in m["equilibrium"].items() if k != "solve_s"}
-        out.append(m)
-    return out
 
 def check(name, ok, detail=""):
     checks.append((name, bool(ok)))
@@ -160,13 +152,7 @@ def test_identical(a, cl):
         check(f"run {i} ({' '.join(x['sets'])}): log.csv identical to vmsim run's", same)
         with open(os.path.join(ref, "summary.json")) as f:
             s_ref = json.load(f)
-        varying = {"wall_time_s", "real_time_factor", "tasks", "loop", "file", "logs"}
-        diff = [k for k in s_ref if k not in varying and s_ref[k] != x["summary"].get(k)]
-        logs = [{k: v for k, v in lg.items() if k != "file"} for lg in s_ref["logs"]]
-        if logs != [{k: v for k, v in lg.items() if k != "file"} for lg in x["summary"]["logs"]]:
-            diff.append("logs")
-        if "models" in diff and without_solve_time(s_ref["models"]) == without_solve_time(x["summary"]["models"]):
-            diff.remove("models")  # the equilibrium solve's duration is wall-clock time
+        diff = summaries.differences(s_ref, x["summary"])
         check(f"run {i}: summary identical but for wall-clock figures and file paths", not diff, diff)
         with open(os.path.join(ref, "log.csv")) as f:
             header = [h.split(" [")[0] for h in f.readline().strip().split(",")]
