@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -104,8 +105,10 @@ void CsvLog::write_row(std::span<const double> values) noexcept {
   char* const end = p + row_text_.size();
   for (size_t i = 0; i < columns_; ++i) {
     const double v = i < values.size() ? values[i] : 0.0;
-    const int n = std::snprintf(p, static_cast<size_t>(end - p), i ? ",%.17g" : "%.17g", v);
-    if (n > 0) p += std::min(static_cast<size_t>(n), static_cast<size_t>(end - p - 1));
+    if (i > 0 && p < end - 1) *p++ = ',';
+    // the text of printf's "%.17g" (the standard defines it so), about four times as fast as glibc's
+    const auto r = std::to_chars(p, end - 1, v, std::chars_format::general, 17);
+    if (r.ec == std::errc()) p = r.ptr;
   }
   *p++ = '\n';
   append(row_text_.data(), static_cast<size_t>(p - row_text_.data()));

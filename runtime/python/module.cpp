@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "runtime/core/config_node.h"
 #include "runtime/log/log_task.h"
 #include "runtime/model/model_instance.h"
+#include "runtime/scenario/lockstep.h"
 #include "runtime/scenario/simulation.h"
 #include "runtime/shared/shared_tasks.h"
 
@@ -204,6 +206,17 @@ class PySimulation {
       py::gil_scoped_release nogil;
       r = sim_->finish();
     }
+    return take_report(r);
+  }
+  /// The simulation as a lane of run_lockstep(): loaded, never stepped (from then on it is).
+  Simulation& lockstep_lane() {
+    check_running();
+    if (started_)
+      throw std::runtime_error("run_lockstep: a simulation already stepped cannot join a lockstep run");
+    return *sim_;
+  }
+  void mark_started() { started_ = true; }
+  py::dict take_report(const RunReport& r) {
     py::dict d;
     d["status"] = r.status;
     d["failure"] = r.failure;
@@ -450,6 +463,38 @@ PYBIND11_MODULE(_vmsim, m) {
       .def("describe", &PySimulation::describe)
       .def("rate_hz", &PySimulation::rate_hz, py::arg("task"));
 
+  m.def(
+      "run_lockstep",
+      [](const std::vector<PySimulation*>& sims) {
+        std::vector<Simulation*> lanes;
+        for (PySimulation* s : sims) {
+          if (s == nullptr) throw std::invalid_argument("run_lockstep: a lane is None");
+          Simulation* l = &s->lockstep_lane();
+          if (std::find(lanes.begin(), lanes.end(), l) != lanes.end())
+            throw std::invalid_argument("run_lockstep: a simulation given twice");
+          lanes.push_back(l);
+        }
+        LockstepRun run(lanes);
+        for (PySimulation* s : sims) s->mark_started();
+        std::vector<LockstepRun::Lane> got;
+        {
+          py::gil_scoped_release nogil;
+          RunControl quiet;
+          quiet.report = nullptr;  // as sim.run(): the report is returned, not printed
+          got = run.run(quiet);
+        }
+        py::list out;
+        for (size_t k = 0; k < got.size(); ++k) {
+          RunReport r = got[k].report;
+          if (!got[k].error.empty()) {
+            r.status = "failed";
+            r.failure = got[k].error;
+          }
+          out.append(sims[k]->take_report(r));
+        }
+        return out;
+      },
+      py::arg("simulations"));
   m.def("models", [] {
     std::vector<std::string> names;
     for (const gen::ModelInfo* i : builtin_models()) names.emplace_back(i->name);

@@ -118,50 +118,70 @@ std::vector<std::string> LockstepRun::describe() const {
 
 int LockstepRun::batched_tasks() const noexcept { return static_cast<int>(groups_.size()); }
 
-std::vector<LockstepRun::Lane> LockstepRun::run(const RunControl& ctl) {
-  const size_t n = lanes_.size();
-  std::vector<Lane> out(n);
-  std::vector<char> going(n, 0);
-  auto stop_lane = [&](size_t k) {
-    going[k] = 0;
-    for (Group& g : groups_) {
-      for (size_t i = 0; i < g.lanes.size(); ++i)
-        if (g.lanes[i] == static_cast<int>(k)) g.batch->deactivate(static_cast<int>(i));
+void LockstepRun::stop_lane(size_t k) noexcept {
+  going_[k] = 0;
+  for (Group& g : groups_) {
+    for (size_t i = 0; i < g.lanes.size(); ++i)
+      if (g.lanes[i] == static_cast<int>(k)) g.batch->deactivate(static_cast<int>(i));
+  }
+}
+
+void LockstepRun::start() {
+  if (started_) return;
+  started_ = true;
+  out_.assign(lanes_.size(), Lane{});
+  going_.assign(lanes_.size(), 0);
+  for (size_t k = 0; k < lanes_.size(); ++k) {
+    if (lanes_[k] == nullptr) {
+      stop_lane(k);
+      continue;
     }
-  };
-  for (size_t k = 0; k < n; ++k) {
-    if (lanes_[k] == nullptr) continue;
     try {
       lanes_[k]->prepare_outputs();
       lanes_[k]->start();
-      going[k] = 1;
+      going_[k] = 1;
     } catch (const std::exception& e) {
-      out[k].error = e.what();
+      out_[k].error = e.what();
       stop_lane(k);
     }
   }
-  bool signalled = false;
-  for (bool any = true; any;) {
-    any = false;
-    for (size_t k = 0; k < n; ++k) {
-      if (going[k] == 0) continue;
-      Simulation& sim = *lanes_[k];
-      sim.step(1);
-      if (sim.done()) {
-        stop_lane(k);
-      } else {
-        any = true;
-      }
+}
+
+bool LockstepRun::step() noexcept {
+  bool any = false;
+  for (size_t k = 0; k < lanes_.size(); ++k) {
+    if (going_[k] == 0) continue;
+    Simulation& sim = *lanes_[k];
+    sim.step(1);
+    if (sim.done()) {
+      stop_lane(k);
+    } else {
+      any = true;
     }
-    if (any && ctl.stop != nullptr && ctl.stop->load()) signalled = true;
-    if (signalled) break;
   }
-  for (size_t k = 0; k < n; ++k) {
-    if (lanes_[k] == nullptr || !out[k].error.empty()) continue;
-    if (ctl.report != nullptr) std::fprintf(ctl.report, "lane %zu:\n", k);
-    out[k].report = lanes_[k]->finish(ctl.report, signalled);
+  return any;
+}
+
+std::vector<LockstepRun::Lane> LockstepRun::finish(std::FILE* report, bool signalled) {
+  start();
+  for (size_t k = 0; k < lanes_.size(); ++k) {
+    if (lanes_[k] == nullptr || !out_[k].error.empty()) continue;
+    if (report != nullptr) std::fprintf(report, "lane %zu:\n", k);
+    out_[k].report = lanes_[k]->finish(report, signalled);
   }
-  return out;
+  return std::move(out_);
+}
+
+std::vector<LockstepRun::Lane> LockstepRun::run(const RunControl& ctl) {
+  start();
+  bool signalled = false;
+  while (step()) {
+    if (ctl.stop != nullptr && ctl.stop->load()) {
+      signalled = true;
+      break;
+    }
+  }
+  return finish(ctl.report, signalled);
 }
 
 }  // namespace vmsim

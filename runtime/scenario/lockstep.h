@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,7 +47,17 @@ class LockstepRun {
   /// signal (control.stop) stops every lane after the tick. Checkpoints are not taken.
   std::vector<Lane> run(const RunControl& control = {});
 
+  // run() in parts, for a program that steps the lanes itself:
+  /// Prepares each lane's outputs and starts it (once); a lane that cannot start gets its error.
+  void start();
+  /// One base tick of every lane still running (a lane that ends or fails stops there); false
+  /// when none is left. Allocates nothing and never blocks.
+  bool step() noexcept;
+  /// Finishes every lane that started (see run()); `signalled`: stopped by SIGINT/SIGTERM.
+  std::vector<Lane> finish(std::FILE* report, bool signalled);
+
  private:
+  void stop_lane(size_t lane) noexcept;
   struct Group {
     std::string task;
     std::vector<int> lanes;  // the lanes it batches, in lane order; its lane i is lanes[i]
@@ -55,6 +66,9 @@ class LockstepRun {
   std::vector<Simulation*> lanes_;
   std::vector<Group> groups_;
   std::vector<std::string> alone_;  // describe()'s lines for the tasks that step alone
+  std::vector<Lane> out_;
+  std::vector<char> going_;  // per lane: started and not ended
+  bool started_ = false;
 };
 
 }  // namespace vmsim

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """The study engine's throughput and overhead (docs/studies.md, README): N runs of the validation
 scenario (seeds 1..N) with plain `vmsim run` one after the other, then as `vmsim study` on a local
-cluster of one and of two workers (with the shared-control metrics of every run and the results
-table). The three are interleaved over R rounds and each figure is the median over the rounds, so
+cluster of one and of two workers one run per `vmsim run` (`--batch 1`), and of two workers four
+runs per `vmsim run` in lockstep (`--batch 4`), each with the shared-control metrics of every run
+and the results table. The four are interleaved over R rounds and each figure is the median over the rounds, so
 that a slow spell of a shared machine does not land on one of them only.
 
 Prints wall clock, runs per minute, CPU time (user + system of every process), the scaling from one
@@ -52,7 +53,9 @@ def main():
     vmsim = os.path.abspath(a.vmsim)
     scenario = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "scenarios", "validation.yaml"))
     n = a.n
-    names = ["plain `vmsim run`, one after the other"] + [f"`vmsim study --seeds {n} -j {j}`" for j in (1, 2)]
+    sides = [(1, 1), (2, 1), (2, 4)]  # (workers, --batch)
+    names = ["plain `vmsim run`, one after the other"] + [f"`vmsim study --seeds {n} -j {j} --batch {b}`"
+                                                          for j, b in sides]
     samples = {name: [] for name in names}
     engine_s, metrics_s, vmsim_s, fixed_s = [], [], [], []
     with tempfile.TemporaryDirectory(prefix="vmsim-study-bench-") as tmp:
@@ -60,16 +63,16 @@ def main():
             print(f"round {k + 1} of {a.rounds}", file=sys.stderr)
             samples[names[0]].append(measure([[vmsim, "run", scenario, "--set", f"seed={i}", "-q", "--out",
                                                f"{tmp}/plain/{k}/{i}"] for i in range(1, n + 1)]))
-            for j in (1, 2):
-                out = f"{tmp}/j{j}/{k}"
-                wall_cpu = measure([[vmsim, "study", scenario, "--seeds", str(n), "-j", str(j), "-q",
-                                     "--no-plots", "--out", out]])
-                samples[names[j]].append(wall_cpu)
+            for side, (j, b) in enumerate(sides, start=1):
+                out = f"{tmp}/j{j}b{b}/{k}"
+                wall_cpu = measure([[vmsim, "study", scenario, "--seeds", str(n), "-j", str(j), "--batch", str(b),
+                                     "-q", "--no-plots", "--out", out]])
+                samples[names[side]].append(wall_cpu)
                 runs = [json.load(open(f)) for f in glob.glob(f"{out}/runs/*.json")]
                 ok = [r for r in runs if r["status"] == "ok"]
                 if len(ok) != n:
-                    sys.exit(f"study_bench: -j {j}: {len(ok)} of {n} runs ok")
-                if j == 1:
+                    sys.exit(f"study_bench: -j {j} --batch {b}: {len(ok)} of {n} runs ok")
+                if side == 1:
                     engine_s += [r["wall_s"] - r["vmsim_s"] - r["metrics_s"] for r in ok]
                     metrics_s += [r["metrics_s"] for r in ok]
                     vmsim_s += [r["vmsim_s"] for r in ok]
@@ -84,7 +87,7 @@ def main():
     print("|---|---|---|---|---|")
     for name, (wall, cpu) in med.items():
         print(f"| {name} | {wall:.1f} | {60 * n / wall:.1f} | {cpu:.1f} | {cpu / n:.2f} |")
-    (pw, pc), (w1, c1), (w2, _) = med.values()
+    (pw, pc), (w1, c1), (w2, c2), (w4, c4) = med.values()
     e, m, v = (statistics.median(x) for x in (engine_s, metrics_s, vmsim_s))
     print(f"\nper run, on {v:.2f} s of `vmsim run` (medians): the engine's work {1000 * e:.0f} ms ({100 * e / v:+.1f} %), "
           f"the metrics from the logs {1000 * m:.0f} ms ({100 * m / v:+.1f} %)")
@@ -95,6 +98,7 @@ def main():
           f"CPU {100 * (c1 - pc) / pc:+.1f} %")
     print(f"scaling from 1 to 2 workers: {w1 / w2:.2f}x; load average at the end {os.getloadavg()[0]:.1f} "
           f"on {os.cpu_count()} cores")
+    print(f"2 workers, --batch 4 against --batch 1: {w2 / w4:.2f}x the runs per minute, {c2 / c4:.2f}x per CPU second")
 
 
 if __name__ == "__main__":

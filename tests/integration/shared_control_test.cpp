@@ -12,6 +12,7 @@
 #include "runtime/blocks/builtin.h"
 #include "runtime/control/arm_game.h"
 #include "runtime/scenario/kinds.h"
+#include "runtime/scenario/lockstep.h"
 #include "runtime/scenario/simulation.h"
 #include "runtime/shared/register.h"
 #include "runtime/shared/road.h"
@@ -279,6 +280,37 @@ TEST(ValidationScenario, RealTimePathAllocatesNothing) {
     }
     sched.finish();
     EXPECT_EQ(n, 0) << mode;
+  }
+}
+
+// Lockstep lanes (vmsim run --batch-set): the batched plant (baked, and rk4 through the runtime's
+// integrator over four lanes), the simulated human, the automation and the logs of each lane.
+TEST(ValidationScenario, LockstepLanesAllocateNothing) {
+  const std::string validation = std::string(VMSIM_SOURCE_DIR) + "/scenarios/validation.yaml";
+  for (const std::string solver : {"baked", "rk4"}) {
+    std::vector<std::unique_ptr<Simulation>> sims;
+    std::vector<Simulation*> lanes;
+    for (int k = 0; k < 3; ++k) {
+      ScenarioOverrides ov;
+      ov.duration_s = 0.5;
+      ov.seed = static_cast<std::uint64_t>(k + 1);
+      ov.out_dir =
+          (std::filesystem::temp_directory_path() / ("vmsim_alloc_lockstep_" + solver + std::to_string(k)))
+              .string();
+      ov.set = {"model[0].solver=" + solver};
+      sims.push_back(Simulation::load(validation, registry(), ov));
+      lanes.push_back(sims.back().get());
+    }
+    LockstepRun run(lanes);
+    ASSERT_EQ(run.batched_tasks(), 1) << solver;
+    run.start();
+    int rounds = 1;
+    test::Counting counting;
+    while (run.step()) ++rounds;
+    counting.stop();
+    EXPECT_EQ(counting.allocations(), 0) << solver;
+    EXPECT_EQ(rounds, 1000) << solver;  // 0.5 s at 2 kHz
+    for (const auto& lane : run.finish(nullptr, false)) EXPECT_EQ(lane.report.status, "completed") << solver;
   }
 }
 

@@ -189,3 +189,32 @@ def test_models_and_model_info():
     with pytest.raises(KeyError) as e:
         vmsim.model_info("tractor")
     assert "plant" in str(e.value)
+
+
+def test_run_lockstep_gives_each_lane_its_run_alone(scenario, tmp_path):
+    sets = [{"seed": 1}, {"seed": 2, "model[0].params.tool_mass_kg": 520}, {"model[0].solver": "heun"}]
+    alone = []
+    for k, s in enumerate(sets):
+        sim = vmsim.Simulation(scenario("plant_demo.yaml"),
+                               set=dict(s, duration_s=2, **{"outputs.folder": str(tmp_path / f"alone{k}")}))
+        alone.append(sim.run())
+    lanes = [vmsim.Simulation(scenario("plant_demo.yaml"),
+                              set=dict(s, duration_s=2, **{"outputs.folder": str(tmp_path / f"lane{k}")}))
+             for k, s in enumerate(sets)]
+    reports = vmsim.run_lockstep(lanes)
+    assert [r["status"] for r in reports] == ["completed"] * 3
+    for a, b in zip(alone, reports):
+        assert [open(p, "rb").read() for p in a["logs"]] == [open(p, "rb").read() for p in b["logs"]]
+    assert all(s.done for s in lanes)
+    assert lanes[0].finish() == reports[0]  # finished: the report stays
+    with pytest.raises(RuntimeError):
+        vmsim.run_lockstep(lanes)  # already run
+
+
+def test_run_lockstep_refuses_a_python_task_and_leaves_the_simulations_as_they_were(scenario, out):
+    sims = [vmsim.Simulation(scenario("plant_demo.yaml"), set={"duration_s": 0.1, "outputs.folder": out + str(k)})
+            for k in range(2)]
+    sims[1].add_task(lambda t, r: {}, name="mine")
+    with pytest.raises(ValueError, match="lane 1 .*task 'mine'"):
+        vmsim.run_lockstep(sims)
+    assert sims[0].step() == "running"

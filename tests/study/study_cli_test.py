@@ -163,6 +163,44 @@ def main():
           and any("FAILED" in x.get("diagnosis", "") and "nan" in x.get("diagnosis", "") for x in runs),
           [(x["status"], x.get("diagnosis", "")[-200:]) for x in runs])
 
+    # --batch: runs in lockstep give the values of the same runs one by one
+    def runs_csv(out):
+        with open(os.path.join(out, "runs.csv")) as f:
+            rows = list(csv.DictReader(f))
+        wall = {"wall_time_s", "real_time_factor"}  # wall-clock figures
+        return sorted((r["hash"], r["status"], r["metric"], r["value"]) for r in rows if r["metric"] not in wall)
+
+    grid = ["--grid", "model[0].params.tool_mass_kg=450,500,550", "--seeds", "2", "--set", "duration_s=2", "-q",
+            "--metric", "roll_max=max(abs(chassis_roll_rad))", "--metric", "pitch_final=final(chassis_pitch_rad)",
+            "--no-plots"]
+    r1 = study(demo, *grid, "--batch", "1", "--out", os.path.join(a.work, "batch1"))
+    r4 = study(demo, *grid, "--batch", "4", "--out", os.path.join(a.work, "batch4"))
+    check("--batch 4 and --batch 1: both exit 0", r1.returncode == 0 and r4.returncode == 0,
+          r1.stderr[-300:] + r4.stderr[-300:])
+    check("--batch 4 says it batches", "up to 4 per vmsim run" in r4.stderr, r4.stderr[:300])
+    b1, b4 = runs_csv(os.path.join(a.work, "batch1")), runs_csv(os.path.join(a.work, "batch4"))
+    check("--batch 4: runs.csv holds the values of --batch 1, bit for bit (wall-clock figures aside)",
+          len(b1) == 18 and b1 == b4, (len(b1), len(b4)))
+    recs = [json.load(open(os.path.join(a.work, "batch4", "runs", f)))
+            for f in os.listdir(os.path.join(a.work, "batch4", "runs")) if f.endswith(".json")]
+    check("--batch 4: the 6 runs went in batches of 4 and 2, each run recording its lane",
+          sorted((x["batch"]["lanes"], x["batch"]["lane"]) for x in recs)
+          == [(2, 0), (2, 1), (4, 0), (4, 1), (4, 2), (4, 3)], [x.get("batch") for x in recs])
+    r = study(vdemo, "--grid", "model.params.tire_vertical_stiffness_npm=800000,1e15", "--set", "duration_s=0.5",
+              "--set", "model.initial=as_given", "--batch", "2",
+              "--out", os.path.join(a.work, "blowup2"), "-q", "--no-plots")
+    runs = [json.load(open(os.path.join(a.work, "blowup2", "runs", f)))
+            for f in os.listdir(os.path.join(a.work, "blowup2", "runs")) if f.endswith(".json")]
+    check("--batch 2, one lane blows up: that run failed with its own diagnosis, the other in its batch is done",
+          r.returncode == 1 and sorted((x["status"], x.get("exit_code")) for x in runs) == [("failed", 1), ("ok", 0)]
+          and any("FAILED" in x.get("diagnosis", "") and "nan" in x.get("diagnosis", "") for x in runs)
+          and all(x.get("batch", {}).get("lanes") == 2 for x in runs),
+          [(x["status"], x.get("diagnosis", "")[-200:]) for x in runs])
+    r = study(os.path.join(a.source, "scenarios", "plant_dds.yaml"), "--grid", "seed=1,2", "--set", "duration_s=0.2",
+              "--set", "mode=sil", "--batch", "2", "--out", os.path.join(a.work, "dds"), "-q", "--no-plots")
+    check("--batch 2 with a scenario that cannot run in lockstep (a DDS task): its runs run one by one",
+          r.returncode == 0 and "2 of 2 runs done, 0 failed" in r.stderr, r.stderr[-500:])
+
     failed = [n for n, ok in checks if not ok]
     print(f"{len(checks) - len(failed)} of {len(checks)} checks pass")
     return 1 if failed else 0

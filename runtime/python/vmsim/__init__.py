@@ -15,7 +15,7 @@ from . import _vmsim
 from ._vmsim import ScenarioError, arm_game_gains, build_id, model_info, models
 
 __all__ = ["Simulation", "ScenarioError", "Log", "read_log", "models", "model_info", "arm_game_gains",
-           "build_id"]
+           "build_id", "run_lockstep"]
 
 
 class Log(dict):
@@ -104,3 +104,14 @@ class Simulation(_vmsim.Simulation):
         if self.ticks > 0:
             self.finish()
         return False
+
+
+def run_lockstep(simulations):
+    """Runs up to four loaded, never stepped SIL simulations to their ends together in this thread,
+    tick by tick: a model they share (same model, solver and rate) is advanced for all of them by
+    its batched forms, four instances per vector instruction. Each simulation's logs and summary
+    are those it gives run alone (``sim.run()``), bit for bit but for wall-clock figures. Returns
+    each one's report, as ``run()`` returns it; a simulation that fails stops alone. Raises
+    ValueError for a simulation that cannot run in lockstep (real time, a Python task, a device or
+    a DDS task), naming it; the simulations are then left as they were."""
+    return _vmsim.run_lockstep(list(simulations))
