@@ -7,10 +7,15 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace vmsim {
 namespace {
@@ -45,6 +50,46 @@ TEST(CsvLog, WritesHeaderWithUnitsAndRenamesOnClose) {
   log.close();
   EXPECT_FALSE(fs::exists(path + ".part"));
   EXPECT_EQ(slurp(path), "t [s],roll_rad [rad]\n0,0.10000000000000001\n0.5,nan\n");
+  fs::remove_all(dir);
+}
+
+// The numbers are printf's "%.17g" text (what every earlier log holds, and what a reader expects):
+// special values, subnormals, the extremes and 300000 random values (bit patterns and a uniform range), 48 to
+// a row.
+TEST(CsvLog, NumbersAreTheTextOfPrintfsPercent17g) {
+  const auto dir = temp_dir();
+  const auto path = (dir / "n.csv").string();
+  constexpr size_t kColumns = 48;
+  std::vector<CsvLog::Column> cols;
+  for (size_t i = 0; i < kColumns; ++i) cols.push_back({"c" + std::to_string(i), "1"});
+  std::vector<double> values = {0.0,    -0.0,    std::nan(""), -std::nan(""),          HUGE_VAL,    -HUGE_VAL,
+                                5e-324, -1e-310, 1e-300,       1.7976931348623157e308, 0.1,         1.0 / 3.0,
+                                100.0,  1e16,    1e17,         9.9999999999999995e16,  123456789.0, -2.5e-5};
+  std::mt19937_64 bits(7);
+  std::uniform_real_distribution<double> u(-1e4, 1e4);
+  while (values.size() % kColumns != 0 || values.size() < 300000) {
+    const std::uint64_t b = bits();
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    values.push_back(values.size() % 2 == 0 ? v : u(bits));
+  }
+  CsvLog log;
+  log.open(path, cols);
+  for (size_t r = 0; r < values.size(); r += kColumns) log.write_row(std::span(values).subspan(r, kColumns));
+  log.close();
+  std::string expected;
+  for (size_t i = 0; i < values.size(); ++i) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", values[i]);
+    expected += b;
+    expected += (i + 1) % kColumns == 0 ? "\n" : ",";
+  }
+  const std::string text = slurp(path);
+  const std::string rows = text.substr(text.find('\n') + 1);
+  EXPECT_EQ(rows.size(), expected.size());
+  EXPECT_TRUE(rows == expected)
+      << "first difference at byte "
+      << std::mismatch(rows.begin(), rows.end(), expected.begin(), expected.end()).first - rows.begin();
   fs::remove_all(dir);
 }
 
