@@ -4,7 +4,8 @@ processes on 127.0.0.1, each worker in its own empty working directory with vmsi
 no access to the scenario's folder (the scenario travels as bytes).
 
 Usage: dask_test.py identical|kill|resume --vmsim BIN --source SRC --work DIR
-  identical  a 6-run study (grid of a model parameter x 2 seeds) gives the logs, summaries and
+  identical  a 6-run study (grid of a model parameter x 2 seeds, two runs per `vmsim run` in
+             lockstep, --batch 2) gives the logs, summaries and
              metrics of the same runs done one by one with `vmsim run`, bit for bit; a third
              worker, whose vmsim is of another version, is refused
   kill       one worker is killed (SIGKILL) once its first run has started: the study still
@@ -132,11 +133,15 @@ def results(out):
 
 def test_identical(a, cl):
     out = os.path.join(a.work, "study")
-    r = subprocess.run(study_cmd(a, out, ["--set", "duration_s=2", "--keep-logs"], cl), capture_output=True, text=True)
+    # two runs per `vmsim run` (lockstep lanes), so that the comparison below covers them
+    r = subprocess.run(study_cmd(a, out, ["--set", "duration_s=2", "--keep-logs", "--batch", "2"], cl),
+                       capture_output=True, text=True)
     check("the study exits 0", r.returncode == 0, r.stderr[-800:])
     rs = results(out)
     check("6 results", len(rs) == 6, len(rs))
     check("every run ok", all(x["status"] == "ok" for x in rs), [x.get("diagnosis") for x in rs])
+    check("the runs ran two per vmsim run", sorted(x.get("batch", {}).get("lane", -1) for x in rs) == [0, 0, 0, 1, 1, 1],
+          [x.get("batch") for x in rs])
     check("the runs went to both workers", len({x["worker"] for x in rs}) == 2, {x["worker"] for x in rs})
     check("the worker with another vmsim version was refused, saying so",
           "refused" in r.stderr and "vmsim 0.0.1" in r.stderr and "2 worker(s)" in r.stderr, r.stderr[-600:])
