@@ -142,9 +142,11 @@ int run_lockstep(const RunArgs& args) {
     std::fprintf(stderr, "vmsim run: %s\n", err.c_str());
     return kExitUsage;
   }
-  std::string base_out;
+  std::string base_out, name;
   try {  // the options every lane shares: checked once, and the folder the lanes' folders go in
-    base_out = Simulation::load(args.scenario, default_registry(), args.overrides)->out_dir();
+    const auto base = Simulation::load(args.scenario, default_registry(), args.overrides);
+    base_out = base->out_dir();
+    name = base->name();
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "vmsim run: %s\n", e.what());
     return kExitUsage;
@@ -182,11 +184,8 @@ int run_lockstep(const RunArgs& args) {
     return kExitUsage;
   }
   if (!args.quiet) {
-    std::fprintf(
-        stderr, "vmsim run %s: %zu lanes in lockstep in SIL (virtual time), output in %s/lane<k>\n",
-        std::string((*std::find_if(lanes.begin(), lanes.end(), [](auto* l) { return l != nullptr; }))->name())
-            .c_str(),
-        sets.size(), base_out.c_str());
+    std::fprintf(stderr, "vmsim run %s: %zu lanes in lockstep in SIL (virtual time), output in %s/lane<k>\n",
+                 name.c_str(), sets.size(), base_out.c_str());
     for (const auto& line : batch->describe()) std::fprintf(stderr, "  %s\n", line.c_str());
   }
   RunControl ctl;
