@@ -4,9 +4,9 @@ processes on 127.0.0.1, each worker in its own empty working directory with vmsi
 no access to the scenario's folder (the scenario travels as bytes).
 
 Usage: dask_test.py identical|kill|resume --vmsim BIN --source SRC --work DIR
-  identical  a 6-run study (grid of a model parameter x 2 seeds, two runs per `vmsim run` in
-             lockstep, --batch 2) gives the logs, summaries and
-             metrics of the same runs done one by one with `vmsim run`, bit for bit; a third
+  identical  a 6-run study (grid of a model parameter x 2 seeds) gives the logs, summaries and
+             metrics of the same runs done one by one with `vmsim run`, bit for bit, and so does
+             the same study with two runs per `vmsim run` in lockstep (--batch 2); a third
              worker, whose vmsim is of another version, is refused
   kill       one worker is killed (SIGKILL) once its first run has started: the study still
              completes with all 6 results
@@ -133,15 +133,13 @@ def results(out):
 
 def test_identical(a, cl):
     out = os.path.join(a.work, "study")
-    # two runs per `vmsim run` (lockstep lanes), so that the comparison below covers them
-    r = subprocess.run(study_cmd(a, out, ["--set", "duration_s=2", "--keep-logs", "--batch", "2"], cl),
+    # one run per `vmsim run`: six tasks, which the scheduler spreads over both workers
+    r = subprocess.run(study_cmd(a, out, ["--set", "duration_s=2", "--keep-logs", "--batch", "1"], cl),
                        capture_output=True, text=True)
     check("the study exits 0", r.returncode == 0, r.stderr[-800:])
     rs = results(out)
     check("6 results", len(rs) == 6, len(rs))
     check("every run ok", all(x["status"] == "ok" for x in rs), [x.get("diagnosis") for x in rs])
-    check("the runs ran two per vmsim run", sorted(x.get("batch", {}).get("lane", -1) for x in rs) == [0, 0, 0, 1, 1, 1],
-          [x.get("batch") for x in rs])
     check("the runs went to both workers", len({x["worker"] for x in rs}) == 2, {x["worker"] for x in rs})
     check("the worker with another vmsim version was refused, saying so",
           "refused" in r.stderr and "vmsim 0.0.1" in r.stderr and "2 worker(s)" in r.stderr, r.stderr[-600:])
@@ -167,6 +165,24 @@ def test_identical(a, cl):
         check(f"run {i}: metrics equal to the ones from vmsim run's log, bit for bit",
               x["metrics"]["roll_max"] == roll and x["metrics"]["pitch_final"] == pitch,
               f"{x['metrics']} vs {roll}, {pitch}")
+    # the same study two runs per `vmsim run` (lockstep lanes): the same logs and summaries
+    out2 = os.path.join(a.work, "study_batched")
+    r = subprocess.run(study_cmd(a, out2, ["--set", "duration_s=2", "--keep-logs", "--batch", "2"], cl),
+                       capture_output=True, text=True)
+    rb = {x["hash"]: x for x in results(out2)}
+    check("--batch 2: exit 0, the 6 runs ok, two per vmsim run",
+          r.returncode == 0 and len(rb) == 6 and all(x["status"] == "ok" for x in rb.values())
+          and sorted(x.get("batch", {}).get("lane", -1) for x in rb.values()) == [0, 0, 0, 1, 1, 1],
+          (r.stderr[-500:], [x.get("batch") for x in rb.values()]))
+    for x in rs:
+        y = rb.get(x["hash"], {})
+        logs = [os.path.join(d, "runs", x["hash"], "log.csv") for d in (out, out2)]
+        same = all(os.path.exists(p) for p in logs) and open(logs[0], "rb").read() == open(logs[1], "rb").read()
+        check(f"--batch 2, {' '.join(x['sets'][-2:])}: log.csv, metrics and summary those of the run alone",
+              same and {k: v for k, v in y.get("metrics", {}).items() if k != "wall_time_s"}
+              == {k: v for k, v in x["metrics"].items() if k != "wall_time_s"}
+              and not summaries.differences(x["summary"], y.get("summary", {})),
+              logs)
     masses = sorted({x["point"][0][1] for x in rs})
     check("the model parameter was varied (the roll differs between masses)",
           len({round(x["metrics"]["roll_max"], 12) for x in rs}) == 3, masses)
