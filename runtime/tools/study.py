@@ -439,7 +439,9 @@ def _lane_result(res, out_dir, scenario, bundle, exit_code, diagnosis):
 
 def _lanes_of(p, n):
     """Per lane of a `vmsim run --batch-set` process: (exit code, diagnosis). A lane without a
-    status line did not load (exit 2); its diagnosis is what vmsim said of it, as a run alone says it."""
+    status line did not load (exit 2): its diagnosis is what vmsim said of it, as a run alone says
+    it; when vmsim said nothing of the lane (it crashed, it was killed), the process's exit code and
+    the end of its stderr."""
     status = {}
     for line in p.stdout.splitlines():
         m = re.match(r"lane (\d): status: (\w+)$", line)
@@ -449,6 +451,9 @@ def _lanes_of(p, n):
     for k in range(n):
         said = [line.replace(f"vmsim run: lane {k}: ", "vmsim run: ", 1) for line in p.stderr.splitlines()
                 if line.startswith(f"vmsim run: lane {k}: ")]
+        if status.get(k) is None and not said:
+            out.append((p.returncode or 1, p.stderr.strip()[-2000:] or f"vmsim run exited {p.returncode}"))
+            continue
         code = {None: 2, "failed": 1}.get(status.get(k), 0)
         out.append((code, "\n".join(said)))
     return out

@@ -13,8 +13,10 @@ import argparse
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 import summaries  # noqa: E402
@@ -138,6 +140,31 @@ def main():
           all(os.path.exists(x) for x in part) and read(part[0]) == read(part[1]), part)
     check("the lanes after it still completed: lane 2's log equals its run alone",
           read(os.path.join(out, "lane2", "log.csv")) == read(os.path.join(alone[2][0], "log.csv")))
+
+    # SIGINT stops every lane after the tick: exit 0, each lane stopped by the signal, its log complete.
+    sig_out = os.path.join(a.work, "signal")
+    proc = subprocess.Popen([a.vmsim, "run", sc("validation"), "-q", "--out", sig_out, "--batch-set", "0:seed=1",
+                             "--batch-set", "1:seed=2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    while time.time() < deadline and not all(os.path.exists(os.path.join(sig_out, f"lane{k}", "log.csv.part"))
+                                             for k in range(2)):
+        time.sleep(0.02)
+    time.sleep(0.3)
+    proc.send_signal(signal.SIGINT)
+    so, se = proc.communicate(timeout=120)
+    got = []
+    for k in range(2):
+        try:
+            with open(os.path.join(sig_out, f"lane{k}", "summary.json")) as f:
+                sm = json.load(f)
+            got.append((sm["status"], sm["stop_reason"], sm["ticks"] if sm["sim_time_s"] < 120 else None,
+                        os.path.exists(os.path.join(sig_out, f"lane{k}", "log.csv"))))
+        except OSError as e:
+            got.append(str(e))
+    check("SIGINT: exit 0, both lanes stopped by the signal at the same tick, their logs complete",
+          proc.returncode == 0 and len(got) == 2 and got[0] == got[1] and got[0][:2] == ("stopped", "signal")
+          and got[0][2] is not None and got[0][3]
+          and "lane 0: status: stopped" in so and "lane 1: status: stopped" in so, (proc.returncode, got, se[-300:]))
 
     # Refused, exit 2, nothing run.
     bad = [
