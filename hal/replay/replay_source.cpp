@@ -219,15 +219,18 @@ const SourceStatus& ReplaySource::poll(double now_s, OperatorInputs& out) noexce
   while (cursor_ + 1 < t.size() && t[cursor_ + 1] <= lt + kTimeTolerance_s) ++cursor_;
   const double* a = &log_.values[cursor_ * kCols];
   const double* b = cursor_ + 1 < t.size() ? &log_.values[(cursor_ + 1) * kCols] : a;
-  const double w = (config_.interpolate && b != a) ? (lt - t[cursor_]) / (t[cursor_ + 1] - t[cursor_]) : 0.0;
+  // the time tolerance can put lt a rounding before t[cursor_]: no extrapolation
+  const double w = (config_.interpolate && b != a)
+                       ? std::clamp((lt - t[cursor_]) / (t[cursor_ + 1] - t[cursor_]), 0.0, 1.0)
+                       : 0.0;
   if (a[kColValid] == 0.0) {
     set_neutral(out, channels_);
     out.valid = false;
   } else {
     for (int c = 0; c < kNumChannels; ++c) {
       if (channels_.has(static_cast<Channel>(c))) {
-        // both rows are in the channel's range (checked at load); the time tolerance can put w a
-        // rounding outside [0, 1], and the interpolation a rounding outside the range
+        // both rows are in the channel's range (checked at load); the interpolation can still
+        // land a rounding outside it
         const auto& ch = kOperatorChannels[static_cast<std::size_t>(c)];
         channel_ref(out, static_cast<Channel>(c)) =
             std::clamp(a[c + 1] + w * (b[c + 1] - a[c + 1]), ch.lo, ch.hi);
