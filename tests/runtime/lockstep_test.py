@@ -19,14 +19,10 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import checks  # noqa: E402
 import summaries  # noqa: E402
 
-checks = []
-
-
-def check(name, ok, detail=""):
-    checks.append((name, bool(ok)))
-    print(("ok    " + name) if ok else (f"FAIL  {name}" + (f": {detail}" if detail != "" else "")), flush=True)
+check = checks.Checks()
 
 
 def read(path):
@@ -188,11 +184,7 @@ def main():
           and "lane 0: status: completed" in x.stdout and "lane 2: status: completed" in x.stdout
           and "lane 1: status" not in x.stdout, (x.stdout, x.stderr[-400:]))
 
-    failed = [n for n, ok in checks if not ok]
-    print(f"{len(checks) - len(failed)} of {len(checks)} checks pass")
-    for n in failed:
-        print("FAILED: " + n)
-    return 1 if failed else 0
+    return check.verdict()
 
 
 if __name__ == "__main__":

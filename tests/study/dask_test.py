@@ -28,14 +28,10 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import checks  # noqa: E402
 import summaries  # noqa: E402
 
-checks = []
-
-
-def check(name, ok, detail=""):
-    checks.append((name, bool(ok)))
-    print(("ok    " + name) if ok else (f"FAIL  {name}" + (f": {detail}" if detail != "" else "")), flush=True)
+check = checks.Checks()
 
 
 class Cluster:
@@ -259,9 +255,7 @@ def main():
         {"identical": test_identical, "kill": test_kill, "resume": test_resume}[a.test](a, cl)
     finally:
         cl.close()
-    failed = [n for n, ok in checks if not ok]
-    print(f"{len(checks) - len(failed)} of {len(checks)} checks pass")
-    return 1 if failed else 0
+    return check.verdict()
 
 
 if __name__ == "__main__":

@@ -17,12 +17,10 @@ import shutil
 import subprocess
 import sys
 
-checks = []
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import checks  # noqa: E402
 
-
-def check(name, ok, detail=""):
-    checks.append((name, bool(ok)))
-    print(("ok    " + name) if ok else (f"FAIL  {name}" + (f": {detail}" if detail != "" else "")), flush=True)
+check = checks.Checks()
 
 
 def main():
@@ -201,9 +199,7 @@ def main():
     check("--batch 2 with a scenario that cannot run in lockstep (a DDS task): its runs run one by one",
           r.returncode == 0 and "2 of 2 runs done, 0 failed" in r.stderr, r.stderr[-500:])
 
-    failed = [n for n, ok in checks if not ok]
-    print(f"{len(checks) - len(failed)} of {len(checks)} checks pass")
-    return 1 if failed else 0
+    return check.verdict()
 
 
 if __name__ == "__main__":
