@@ -21,11 +21,8 @@
 #include "runtime/model/model_task.h"
 
 namespace vmsim {
-namespace {
 
-// --- model ------------------------------------------------------------------------------------
-
-const char* kSolverForms =
+const char* const kSolverForms =
     "baked, a method (euler, heun, rk3, rk4, dopri5, rosenbrock, ode1..ode5), or {method, substeps}";
 
 Schema solver_schema() {
@@ -37,6 +34,33 @@ Schema solver_schema() {
       .doc("inner steps per task period (not with baked)");
   return s;
 }
+
+SolverChoice parse_solver(const ConfigNode& s) {
+  SolverChoice solver;
+  auto method_of = [](const ConfigNode& n, SolverChoice& c) {
+    const std::string v = n.as_string();
+    if (v == "baked") {
+      c.baked = true;
+      return;
+    }
+    const auto mm = parse_method(v);
+    if (!mm) n.fail("unknown solver '" + v + "' (" + kSolverForms + ")");
+    c.method = *mm;
+  };
+  if (s.is_scalar()) {
+    method_of(s, solver);
+    return solver;
+  }
+  if (!s.is_map()) s.fail(std::string("expected ") + kSolverForms);
+  method_of(s.at("method"), solver);
+  solver.substeps = static_cast<int>(s.integer("substeps"));
+  if (solver.baked && s.has("substeps")) s.at("substeps").fail("substeps do not apply to the baked solver");
+  return solver;
+}
+
+namespace {
+
+// --- model ------------------------------------------------------------------------------------
 
 Schema model_schema() {
   Schema s("a generated model (`vmsim models` lists them) as a task");
@@ -72,32 +96,13 @@ Schema model_schema() {
 }
 
 SolverChoice read_solver(const ConfigNode& m, const gen::ModelInfo& info) {
-  SolverChoice solver;
   const auto s = m.get("solver");
-  if (!s) return solver;
+  if (!s) return SolverChoice{};
   if (info.kind == gen::ModelKind::kDiscrete) {
     s->fail("model '" + std::string(info.name) + "' is discrete (updated every " +
             std::to_string(info.baked_step_s) + " s); it has no solver to choose");
   }
-  auto method_of = [](const ConfigNode& n, SolverChoice& c) {
-    const std::string v = n.as_string();
-    if (v == "baked") {
-      c.baked = true;
-      return;
-    }
-    const auto mm = parse_method(v);
-    if (!mm) n.fail("unknown solver '" + v + "' (" + kSolverForms + ")");
-    c.method = *mm;
-  };
-  if (s->is_scalar()) {
-    method_of(*s, solver);
-    return solver;
-  }
-  if (!s->is_map()) s->fail(std::string("expected ") + kSolverForms);
-  method_of(s->at("method"), solver);
-  solver.substeps = static_cast<int>(s->integer("substeps"));
-  if (solver.baked && s->has("substeps")) s->at("substeps").fail("substeps do not apply to the baked solver");
-  return solver;
+  return parse_solver(*s);
 }
 
 const gen::ModelInfo& require_model(const ConfigNode& name_node) {

@@ -3,6 +3,7 @@
 # declared in abi/ from the standard; zips are written and read with Debian's libzip.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VMSIM_LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(VMSIM_LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 
 # ---- the FMU binaries: one shared library per model, FMI version and interface set --------------
 # Everything inside an FMU is position-independent and hidden; the version script and the
@@ -93,10 +94,13 @@ foreach(m IN LISTS VMSIM_FMU_MODELS)
 endforeach()
 
 # ---- the library: `vmsim fmu export`, the model description, and the `fmu` task kind -------------
-add_library(vmsim_fmi STATIC model_description.cpp export.cpp extension.cpp)
+add_library(vmsim_fmi STATIC model_description.cpp export.cpp extension.cpp import/description.cpp import/fmu.cpp
+                             import/fmu_task.cpp)
 target_compile_definitions(vmsim_fmi PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vmsim_fmi PUBLIC vmsim_runtime PRIVATE PkgConfig::VMSIM_LIBZIP CLI11::CLI11 vmsim_warnings)
+target_link_libraries(vmsim_fmi PUBLIC vmsim_runtime PRIVATE PkgConfig::VMSIM_LIBZIP PkgConfig::VMSIM_LIBXML2
+                      CLI11::CLI11 ${CMAKE_DL_LIBS} vmsim_warnings)
 vmsim_add_extension(NAME fmi TARGET vmsim_fmi)
+vmsim_add_kinds(TARGET vmsim_fmi HEADER runtime/fmi/import/fmu_task.h FUNCTION vmsim::fmi::register_kinds)
 
 # one target per model: its FMUs (FMI 2.0 and 3.0, both interfaces) in build/<preset>/fmu/
 foreach(m IN LISTS VMSIM_FMU_MODELS)

@@ -77,8 +77,7 @@ const Schema& scenario_schema() {
     k.key("realtime").map(realtime_schema()).doc("real-time options (`vmsim schema realtime`)");
     k.key("model")
         .custom("a model (`vmsim schema model`), or a list of them")
-        .required()
-        .doc("the generated model(s)");
+        .doc("the generated model(s); may be left out when tasks: brings the models (FMUs, Embedded Coder)");
     k.key("operator").custom("a map (`vmsim schema operator`)").doc("operator sources and channels");
     k.key("references").custom("a map (`vmsim schema references`)").doc("scripted references ref.<name>");
     k.key("controller")
@@ -176,12 +175,17 @@ void ScenarioLoader::settings(const ConfigNode& root) {
 void ScenarioLoader::blocks(const ConfigNode& root) {
   // The computing tasks first, then the observers, each in the order of the file (the scheduler
   // sorts by rate; ties keep this order, and so does the bus's order of signals).
-  const ConfigNode m = root.at("model");
-  const BlockKind& model = reg_.require(m, category::kBlock, "model");
-  if (m.is_sequence()) {
-    for (const auto& one : m.items()) build_kind(model, one);
-  } else {
-    build_kind(model, m);
+  if (!root.has("model") && !root.has("tasks"))
+    root.fail(
+        "missing key 'model' (a model (`vmsim schema model`), or a list of them), and no tasks: nothing to "
+        "simulate");
+  if (auto m = root.get("model")) {
+    const BlockKind& model = reg_.require(*m, category::kBlock, "model");
+    if (m->is_sequence()) {
+      for (const auto& one : m->items()) build_kind(model, one);
+    } else {
+      build_kind(model, *m);
+    }
   }
   const auto op = root.get("operator");
   build_kind(reg_.require(root, category::kBlock, "operator"),
