@@ -2,8 +2,17 @@
 # FMUs as scenario tasks (docs/fmi.md). No FMI library is packaged for Debian: the C interface is
 # declared in abi/ from the standard; zips are written and read with Debian's libzip.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(VMSIM_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 pkg_check_modules(VMSIM_LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+
+# The reader of an FMU's modelDescription.xml, in every build (tests/fuzz fuzzes it).
+add_library(vmsim_fmi_description STATIC import/description.cpp)
+target_include_directories(vmsim_fmi_description PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vmsim_fmi_description PUBLIC PkgConfig::VMSIM_LIBXML2 PRIVATE vmsim_warnings)
+if(VMSIM_SANITIZE)
+  return()
+endif()
+
+pkg_check_modules(VMSIM_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 # ---- the FMU binaries: one shared library per model, FMI version and interface set --------------
 # Everything inside an FMU is position-independent and hidden; the version script and the
@@ -94,11 +103,10 @@ foreach(m IN LISTS VMSIM_FMU_MODELS)
 endforeach()
 
 # ---- the library: `vmsim fmu export`, the model description, and the `fmu` task kind -------------
-add_library(vmsim_fmi STATIC model_description.cpp export.cpp extension.cpp import/description.cpp import/fmu.cpp
-                             import/fmu_task.cpp)
+add_library(vmsim_fmi STATIC model_description.cpp export.cpp extension.cpp import/fmu.cpp import/fmu_task.cpp)
 target_compile_definitions(vmsim_fmi PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vmsim_fmi PUBLIC vmsim_runtime PRIVATE PkgConfig::VMSIM_LIBZIP PkgConfig::VMSIM_LIBXML2
-                      CLI11::CLI11 ${CMAKE_DL_LIBS} vmsim_warnings)
+target_link_libraries(vmsim_fmi PUBLIC vmsim_runtime vmsim_fmi_description PRIVATE PkgConfig::VMSIM_LIBZIP CLI11::CLI11
+                      ${CMAKE_DL_LIBS} vmsim_warnings)
 vmsim_add_extension(NAME fmi TARGET vmsim_fmi)
 vmsim_add_kinds(TARGET vmsim_fmi HEADER runtime/fmi/import/fmu_task.h FUNCTION vmsim::fmi::register_kinds)
 
