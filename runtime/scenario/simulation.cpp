@@ -110,7 +110,20 @@ bool Simulation::done() const noexcept {
 void Simulation::start() {
   if (started_) return;
   started_ = true;
-  for (int i = 0; i < sched_->size(); ++i) sched_->task(i).start();
+  int i = 0;
+  try {
+    for (; i < sched_->size(); ++i) sched_->task(i).start();
+  } catch (const std::exception& e) {
+    // Nothing ran: the tasks started so far end, their outputs stay incomplete (.part), and no
+    // summary is written (there is no run to report).
+    for (int k = i - 1; k >= 0; --k) {
+      sched_->task(k).finish();
+      (void)sched_->task(k).close_outputs(false);
+    }
+    ended_ = true;
+    throw std::runtime_error("task '" + std::string(sched_->task(i).name()) +
+                             "' could not start: " + e.what());
+  }
   step_clock_ = std::make_unique<MonotonicClock>();
   loop_ = std::make_unique<Loop>(*sched_, *step_clock_);
 }

@@ -20,35 +20,11 @@ import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from checks import check, fail  # noqa: E402
+import fmi_functions  # noqa: E402
 
-# The functions an FMU exports, as the standard names them (FMI 2.0 sections 2.1, 3.2, 4.2; FMI 3.0
-# section 2.3): 44 for FMI 2.0 with both interfaces, 75 for FMI 3.0.
-FMI2 = ("GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment "
-        "EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean GetString "
-        "SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize "
-        "SerializeFMUstate DeSerializeFMUstate GetDirectionalDerivative "
-        # Model Exchange
-        "EnterEventMode NewDiscreteStates EnterContinuousTimeMode CompletedIntegratorStep SetTime "
-        "SetContinuousStates GetDerivatives GetEventIndicators GetContinuousStates GetNominalsOfContinuousStates "
-        # Co-Simulation
-        "SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus "
-        "GetIntegerStatus GetBooleanStatus GetStringStatus").split()
-_T3 = "Float32 Float64 Int8 UInt8 Int16 UInt16 Int32 UInt32 Int64 UInt64 Boolean String Binary Clock".split()
-FMI3 = ("GetVersion SetDebugLogging InstantiateModelExchange InstantiateCoSimulation "
-        "InstantiateScheduledExecution FreeInstance EnterInitializationMode ExitInitializationMode EnterEventMode "
-        "Terminate Reset GetNumberOfVariableDependencies GetVariableDependencies GetFMUState SetFMUState "
-        "FreeFMUState SerializedFMUStateSize SerializeFMUState DeserializeFMUState GetDirectionalDerivative "
-        "GetAdjointDerivative EnterConfigurationMode ExitConfigurationMode GetIntervalDecimal "
-        "GetIntervalFraction GetShiftDecimal GetShiftFraction SetIntervalDecimal SetIntervalFraction "
-        "SetShiftDecimal SetShiftFraction EvaluateDiscreteStates UpdateDiscreteStates "
-        # Model Exchange
-        "EnterContinuousTimeMode CompletedIntegratorStep SetTime SetContinuousStates "
-        "GetContinuousStateDerivatives GetEventIndicators GetContinuousStates GetNominalsOfContinuousStates "
-        "GetNumberOfEventIndicators GetNumberOfContinuousStates "
-        # Co-Simulation and Scheduled Execution
-        "EnterStepMode GetOutputDerivatives DoStep ActivateModelPartition").split() + \
-    [f"{w}{t}" for w in ("Get", "Set") for t in _T3]
-REQUIRED = {2: {"fmi2" + f for f in FMI2}, 3: {"fmi3" + f for f in FMI3}}
+# The standard's lists (tests/support/fmi_functions.py): an exported model offers both interfaces,
+# 44 functions for FMI 2.0 and 75 for FMI 3.0.
+REQUIRED = {2: fmi_functions.required(2), 3: fmi_functions.required(3)}
 REQUIRED_COUNT = {2: 44, 3: 75}
 
 
@@ -97,9 +73,11 @@ def main():
                             os.path.join(d, "sources", "buildDescription.xml")], capture_output=True, text=True)
         check(p.returncode == 0, f"buildDescription.xml validates against the FMI 3.0 XSD: {p.stderr.strip()}")
 
-    nm = run(["nm", "-D", "--defined-only", os.path.join(d, binary)]).stdout
-    exported = {line.split()[-1] for line in nm.splitlines() if line.split() and line.split()[-2] in "TtWiV"}
-    exported = {s for s in exported if s != "_init" and s != "_fini"}
+    try:
+        symbols = fmi_functions.exported_symbols(os.path.join(d, binary))
+    except RuntimeError as e:
+        fail(str(e))
+    exported = {s for s, kind in symbols.items() if kind in "TtWiV"}
     required = REQUIRED[v]
     check(len(required) == REQUIRED_COUNT[v], f"the standard's list: {len(required)} functions")
     check(exported == required, f"the binary exports exactly the {len(required)} functions of FMI {v}.0"

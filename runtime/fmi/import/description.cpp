@@ -3,6 +3,7 @@
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -151,6 +152,45 @@ void read_range(Node n, Variable& v) {
   if (auto hi = attr(n, "max")) v.max = std::strtod(hi->c_str(), nullptr);
 }
 
+// The range of each enumeration type's item values (FMI 2.0 SimpleType/Enumeration, FMI 3.0
+// EnumerationType).
+std::map<std::string, std::pair<double, double>> enum_ranges(Node root) {
+  std::map<std::string, std::pair<double, double>> ranges;
+  Node defs = child(root, "TypeDefinitions");
+  if (!defs) return ranges;
+  for (Node t : children(defs)) {
+    auto name = attr(t, "name");
+    if (!name) continue;
+    Node items = name_of(t) == "SimpleType"        ? child(t, "Enumeration")
+                 : name_of(t) == "EnumerationType" ? t
+                                                   : nullptr;
+    if (!items) continue;
+    bool any = false;
+    double lo = 0.0, hi = 0.0;
+    for (Node it : children(items, "Item")) {
+      auto v = attr(it, "value");
+      if (!v) continue;
+      const double x = std::strtod(v->c_str(), nullptr);
+      lo = any ? std::min(lo, x) : x;
+      hi = any ? std::max(hi, x) : x;
+      any = true;
+    }
+    if (any) ranges[*name] = {lo, hi};
+  }
+  return ranges;
+}
+
+// Enumerations without min/max of their own take their type's items' range.
+void enum_range(const std::map<std::string, std::pair<double, double>>& ranges, Node typed, Variable& v) {
+  if (!v.enumeration) return;
+  auto dt = attr(typed, "declaredType");
+  if (!dt) return;
+  auto it = ranges.find(*dt);
+  if (it == ranges.end()) return;
+  if (!v.min) v.min = it->second.first;
+  if (!v.max) v.max = it->second.second;
+}
+
 // The unit of each declared type (FMI 2.0 SimpleType/Real, FMI 3.0 Float64Type ...).
 std::map<std::string, std::string> type_units(Node root) {
   std::map<std::string, std::string> units;
@@ -171,6 +211,7 @@ std::map<std::string, std::string> type_units(Node root) {
 
 void read_fmi2(const Reader& rd, Node root, Description& d) {
   const auto units = type_units(root);
+  const auto enums = enum_ranges(root);
   Node vars = child(root, "ModelVariables");
   if (!vars) rd.fail(root, "no <ModelVariables>");
   std::vector<int> derivative_of;  // per variable: 1-based index of its state, 0 if none
@@ -202,6 +243,7 @@ void read_fmi2(const Reader& rd, Node root, Description& d) {
     }
     v.start = attr(t, "start");
     read_range(t, v);
+    enum_range(enums, t, v);
     v.unit = attr(t, "unit").value_or("");
     if (v.unit.empty())
       if (auto dt = attr(t, "declaredType"); dt && units.count(*dt)) v.unit = units.at(*dt);
@@ -228,6 +270,7 @@ void read_fmi2(const Reader& rd, Node root, Description& d) {
 
 void read_fmi3(const Reader& rd, Node root, Description& d) {
   const auto units = type_units(root);
+  const auto enums = enum_ranges(root);
   Node vars = child(root, "ModelVariables");
   if (!vars) rd.fail(root, "no <ModelVariables>");
   static const std::map<std::string, VarType> kTypes{
@@ -263,6 +306,7 @@ void read_fmi3(const Reader& rd, Node root, Description& d) {
       v.start = attr(n, "start");
     }
     read_range(n, v);
+    enum_range(enums, n, v);
     v.unit = attr(n, "unit").value_or("");
     if (v.unit.empty())
       if (auto dt = attr(n, "declaredType"); dt && units.count(*dt)) v.unit = units.at(*dt);

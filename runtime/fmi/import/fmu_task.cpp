@@ -83,6 +83,16 @@ class FmuTask final : public Task {
       if (v.causality == Causality::kOutput && on_bus(v.type)) outputs_.push_back(&v);
     }
     wires_.resize(inputs_.size());
+    lo_.assign(inputs_.size(), 1.0);
+    hi_.assign(inputs_.size(), 0.0);  // lo > hi: no range
+    for (std::size_t i = 0; i < inputs_.size(); ++i) {
+      const Variable& v = *inputs_[i];
+      // integer inputs (enumerations among them) saturate at their declared range
+      if (v.type != VarType::kFloat64 && v.type != VarType::kFloat32 && v.type != VarType::kBoolean) {
+        lo_[i] = v.min.value_or(-std::numeric_limits<double>::infinity());
+        hi_[i] = v.max.value_or(std::numeric_limits<double>::infinity());
+      }
+    }
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
       // an input holds its start value unless something drives it
       if (inputs_[i]->start) wires_[i].held = start_number(*inputs_[i]);
@@ -142,7 +152,9 @@ class FmuTask final : public Task {
     }
   }
 
-  void start() override {
+  /// Instantiates and initialises the FMU (when the scenario is read: a refusal is an error of the
+  /// scenario, and `vmsim validate` finds it).
+  void initialise() {
     in_groups_ = group_by_type(inputs_);
     out_groups_ = group_by_type(outputs_);
     std::size_t most = 1;
@@ -174,7 +186,7 @@ class FmuTask final : public Task {
       z0_.assign(nz_, 0.0);
       z1_.assign(nz_, 0.0);
       rhs_ = std::make_unique<FmuRhs>(*fmu_, static_cast<int>(n));
-      integ_ = std::make_unique<Integrator>(o_.solver.method, static_cast<int>(n));
+      if (n > 0) integ_ = std::make_unique<Integrator>(o_.solver.method, static_cast<int>(n));
       // after initialisation a Model Exchange FMU is in event mode
       if (!event_iteration(0.0, true) && !stopped_)
         throw std::runtime_error(fmu_->path() + ": the initial event iteration failed: " + failure());
@@ -186,7 +198,9 @@ class FmuTask final : public Task {
     const double t = io.t_s();
     for (std::size_t i = 0; i < inputs_.size(); ++i) {
       const Wire& w = wires_[i];
-      in_values_[i] = in_ids_[i] >= 0 ? w.gain * io.read(in_ids_[i]) + w.offset : w.held;
+      double v = in_ids_[i] >= 0 ? w.gain * io.read(in_ids_[i]) + w.offset : w.held;
+      if (lo_[i] <= hi_[i]) v = std::clamp(v, lo_[i], hi_[i]);  // NaN stays NaN (0 once converted)
+      in_values_[i] = v;
     }
     if (!me()) {
       if (!set_inputs() || !get_outputs(io, t)) return io.fail();
@@ -279,7 +293,7 @@ class FmuTask final : public Task {
       if (p == params_.end()) {
         os << v.start.value_or("(no start)") << " (start)";
       } else if (v.type == VarType::kString || v.type == VarType::kBinary) {
-        os << (v.type == VarType::kString ? p->text : v.start.value_or("")) << " (params)";
+        os << p->text << " (params)";
       } else {
         os << p->number << " (params)";
       }
@@ -460,6 +474,7 @@ class FmuTask final : public Task {
   Options o_;
   std::vector<const Variable*> inputs_, outputs_;
   std::vector<Wire> wires_;
+  std::vector<double> lo_, hi_;  // per input: the saturation of integer inputs (lo > hi: none)
   std::vector<ParamValue> params_;
   std::map<std::string, std::string> in_names_;  // input -> the bus signal it reads
   std::vector<SignalId> in_ids_, out_ids_;
@@ -595,6 +610,7 @@ BuiltTask make_fmu_task(const ConfigNode& node, const BuildContext& context) {
         p.text = v.as_string();
       } else if (var->type == VarType::kBinary) {
         p.bytes = parse_hex(v);
+        p.text = v.as_string();
       } else if (var->type == VarType::kBoolean) {
         const std::string t = v.as_string();
         p.number = (t == "true" || t == "True")     ? 1.0
@@ -620,6 +636,11 @@ BuiltTask make_fmu_task(const ConfigNode& node, const BuildContext& context) {
       const Variable* var = desc.find(k);
       task->wire(i, parse_input_source(v, var ? var->unit : ""));
     }
+  }
+  try {
+    task->initialise();
+  } catch (const std::exception& e) {
+    file_node.fail(e.what());
   }
   bt.task = std::move(task);
   return bt;
