@@ -127,7 +127,7 @@ endif()
 # other tests run), nor the viewer, the command-line front ends or the tests.
 if(VMSIM_FUZZ)
   foreach(lib vmsim_core vmsim_runtime vmsim_kinds vmsim_hal_replay vmsim_hal_human vmsim_hal vmsim_hal_kinds
-              vmsim_hal_cli vmsim_ert vmsim_dds vmsim_shared vmsim_control vmsim_fmi_description)
+              vmsim_hal_cli vmsim_ert vmsim_dds vmsim_shared vmsim_control vmsim_fmi_description vmsim_fmi_import)
     if(TARGET ${lib})
       target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
     endif()

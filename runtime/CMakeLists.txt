@@ -175,9 +175,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ert/CMakeLists.txt)
   add_subdirectory(ert)
 endif()
 
-# FMI: models as FMUs, FMUs as scenario tasks (docs/fmi.md). Sanitizer builds have only the model
-# description's reader (for its fuzzer): an FMU is a self-contained shared library (`-z defs`,
-# libstdc++ linked in) for tools without the sanitizers' run-time libraries.
+# FMI: models as FMUs, FMUs as scenario tasks (docs/fmi.md). Sanitizer builds import FMUs but do not
+# export them: an FMU is a self-contained shared library (`-z defs`, libstdc++ linked in) for tools
+# without the sanitizers' run-time libraries.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fmi/CMakeLists.txt)
   add_subdirectory(fmi)
 endif()

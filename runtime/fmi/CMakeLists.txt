@@ -4,15 +4,20 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VMSIM_LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 
-# The reader of an FMU's modelDescription.xml, in every build (tests/fuzz fuzzes it).
+pkg_check_modules(VMSIM_LIBZIP REQUIRED IMPORTED_TARGET libzip)
+
+# ---- import, in every build: the `fmu` task kind and the model description's reader (fuzzed) -----
 add_library(vmsim_fmi_description STATIC import/description.cpp)
 target_include_directories(vmsim_fmi_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vmsim_fmi_description PUBLIC PkgConfig::VMSIM_LIBXML2 PRIVATE vmsim_warnings)
+add_library(vmsim_fmi_import STATIC import/fmu.cpp import/fmu_task.cpp)
+target_link_libraries(vmsim_fmi_import PUBLIC vmsim_runtime vmsim_fmi_description PRIVATE PkgConfig::VMSIM_LIBZIP
+                      ${CMAKE_DL_LIBS} vmsim_warnings)
+vmsim_add_kinds(TARGET vmsim_fmi_import HEADER runtime/fmi/import/fmu_task.h FUNCTION vmsim::fmi::register_kinds)
+# Export only outside the sanitizer builds (runtime/CMakeLists.txt).
 if(VMSIM_SANITIZE)
   return()
 endif()
-
-pkg_check_modules(VMSIM_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 # ---- the FMU binaries: one shared library per model, FMI version and interface set --------------
 # Everything inside an FMU is position-independent and hidden; the version script and the
@@ -102,13 +107,11 @@ foreach(m IN LISTS VMSIM_FMU_MODELS)
           DESTINATION ${_fmu_sources}/generated/${m})
 endforeach()
 
-# ---- the library: `vmsim fmu export`, the model description, and the `fmu` task kind -------------
-add_library(vmsim_fmi STATIC model_description.cpp export.cpp extension.cpp import/fmu.cpp import/fmu_task.cpp)
+# ---- the library: `vmsim fmu export` and the model description it writes -------------------------
+add_library(vmsim_fmi STATIC model_description.cpp export.cpp extension.cpp)
 target_compile_definitions(vmsim_fmi PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VMSIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vmsim_fmi PUBLIC vmsim_runtime vmsim_fmi_description PRIVATE PkgConfig::VMSIM_LIBZIP CLI11::CLI11
-                      ${CMAKE_DL_LIBS} vmsim_warnings)
+target_link_libraries(vmsim_fmi PUBLIC vmsim_runtime PRIVATE PkgConfig::VMSIM_LIBZIP CLI11::CLI11 vmsim_warnings)
 vmsim_add_extension(NAME fmi TARGET vmsim_fmi)
-vmsim_add_kinds(TARGET vmsim_fmi HEADER runtime/fmi/import/fmu_task.h FUNCTION vmsim::fmi::register_kinds)
 
 # one target per model: its FMUs (FMI 2.0 and 3.0, both interfaces) in build/<preset>/fmu/
 foreach(m IN LISTS VMSIM_FMU_MODELS)

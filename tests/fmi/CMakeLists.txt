@@ -1,8 +1,23 @@
-# FMI export (runtime/fmi, docs/fmi.md): every generated model exported as FMI 2.0 and 3.0 FMUs
-# and checked from outside vmsim: the model description against the standard's XSD (xmllint), the
-# binary's exported symbols against the functions the standard requires, and, for the models with
-# a native reference run, the test importer fmu_master.c (C, libxml2, dlopen; none of vmsim's code)
-# stepping the FMU against the native run's log.
+# FMI (runtime/fmi, docs/fmi.md).
+find_program(VMSIM_FMI_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+# The `fmu` task kind on the hand-written test FMUs (test_fmus/, target vmsim_test_fmus): known
+# solutions (a bouncing ball, time events), a reference solution, every variable type, resources,
+# refusals. vmsim and the FMUs are both part of the default build.
+add_subdirectory(test_fmus)  # hand-written FMUs for the `fmu` task kind: VMSIM_TEST_FMU_DIR
+get_property(_test_fmu_dir GLOBAL PROPERTY VMSIM_TEST_FMU_DIR)
+get_property(_test_fmu_files GLOBAL PROPERTY VMSIM_TEST_FMU_FILES)
+add_test(NAME fmi.import
+         COMMAND ${VMSIM_FMI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/import_test.py --vmsim $<TARGET_FILE:vmsim>
+                 --fmus ${_test_fmu_dir} --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/import)
+set_tests_properties(fmi.import PROPERTIES LABELS fmi TIMEOUT 300 REQUIRED_FILES "${_test_fmu_files}"
+                     DEPENDS fmi.test_fmus.xsd)
+
+# Export: every generated model exported as FMI 2.0 and 3.0 FMUs and checked from outside vmsim: the
+# model description against the standard's XSD (xmllint), the binary's exported symbols against the
+# functions the standard requires, and, for the models with a native reference run, the test
+# importer fmu_master.c (C, libxml2, dlopen; none of vmsim's code) stepping the FMU against the
+# native run's log.
 if(NOT TARGET vmsim_fmi)
   return()  # sanitizer builds have no FMI export (runtime/CMakeLists.txt)
 endif()
@@ -12,8 +27,6 @@ pkg_check_modules(VMSIM_TEST_LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 add_executable(fmu_master fmu_master.c)
 target_link_libraries(fmu_master PRIVATE PkgConfig::VMSIM_TEST_LIBXML2 ${CMAKE_DL_LIBS} m)
 
-find_program(VMSIM_FMI_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-add_subdirectory(test_fmus)  # hand-written FMUs for the `fmu` task kind: VMSIM_TEST_FMU_DIR
 get_property(models GLOBAL PROPERTY VMSIM_FMU_MODELS)
 foreach(m IN LISTS models)
   foreach(v 2 3)
@@ -40,14 +53,3 @@ add_test(NAME fmi.roundtrip
          COMMAND ${VMSIM_FMI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/roundtrip_test.py --vmsim $<TARGET_FILE:vmsim>
                  --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/roundtrip)
 set_tests_properties(fmi.roundtrip PROPERTIES LABELS fmi TIMEOUT 300)
-
-# The `fmu` task kind on the hand-written test FMUs (test_fmus/, target vmsim_test_fmus): known
-# solutions (a bouncing ball, time events), a reference solution, every variable type, resources,
-# refusals. vmsim and the FMUs are both part of the default build.
-get_property(_test_fmu_dir GLOBAL PROPERTY VMSIM_TEST_FMU_DIR)
-get_property(_test_fmu_files GLOBAL PROPERTY VMSIM_TEST_FMU_FILES)
-add_test(NAME fmi.import
-         COMMAND ${VMSIM_FMI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/import_test.py --vmsim $<TARGET_FILE:vmsim>
-                 --fmus ${_test_fmu_dir} --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/import)
-set_tests_properties(fmi.import PROPERTIES LABELS fmi TIMEOUT 300 REQUIRED_FILES "${_test_fmu_files}"
-                     DEPENDS fmi.test_fmus.xsd)

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <zip.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -281,7 +282,8 @@ void* symbol(void* lib, const std::string& binary, const char* name, bool requir
 std::string file_uri(const std::string& path) {
   // RFC 8089 with the characters a path may hold percent-encoded
   std::string out = "file://";
-  for (unsigned char c : path) {
+  for (const char ch : path) {
+    const auto c = static_cast<unsigned char>(ch);
     if (std::isalnum(c) || std::strchr("/-._~", c)) {
       out += static_cast<char>(c);
     } else {
@@ -295,12 +297,17 @@ std::string file_uri(const std::string& path) {
 
 // ---- FMI 2.0 ------------------------------------------------------------------------------------
 
-void fmi2_logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status, fmi2String category,
-                 fmi2String message, ...) {
+// printf-style: the FMU's message is the format of the arguments after it
+[[gnu::format(printf, 5, 6)]] void fmi2_logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status,
+                                               fmi2String category, fmi2String message, ...) {
   char text[512];
   va_list ap;
   va_start(ap, message);
-  std::vsnprintf(text, sizeof text, message ? message : "", ap);
+  if (message) {
+    std::vsnprintf(text, sizeof text, message, ap);
+  } else {
+    text[0] = '\0';
+  }
   va_end(ap);
   static_cast<FmuLog*>(env)->add(static_cast<int>(status), category, text);
 }

@@ -42,7 +42,9 @@ foreach(entry IN LISTS _test_fmus)
   list(APPEND _c_targets vmsim_test_fmu_${name})
   set_target_properties(vmsim_test_fmu_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
                         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lib/${name})
-  target_link_options(vmsim_test_fmu_${name} PRIVATE -Wl,-z,defs)  # nothing left for the importer to provide
+  if(NOT VMSIM_SANITIZE)  # a sanitizer's run-time library comes from the importer (vmsim)
+    target_link_options(vmsim_test_fmu_${name} PRIVATE -Wl,-z,defs)  # nothing left for the importer to provide
+  endif()
   target_link_libraries(vmsim_test_fmu_${name} PRIVATE m)
 
   # The FMU's folder, then its zip: entries listed one by one, as the standard lays them out
@@ -89,4 +91,5 @@ set_property(GLOBAL PROPERTY VMSIM_TEST_FMU_FILES ${_fmu_files})
 add_test(NAME fmi.test_fmus.xsd
          COMMAND ${VMSIM_FMI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_fmus_test.py --fmus ${CMAKE_CURRENT_BINARY_DIR}
                  --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/check ${_test_fmus})
-set_tests_properties(fmi.test_fmus.xsd PROPERTIES LABELS fmi TIMEOUT 120 REQUIRED_FILES "${_fmu_files}")
+# label script: Python loads the FMUs itself (ctypes), which a sanitizer build's FMUs do not allow
+set_tests_properties(fmi.test_fmus.xsd PROPERTIES LABELS "fmi;script" TIMEOUT 120 REQUIRED_FILES "${_fmu_files}")
