@@ -56,6 +56,8 @@ using DerivedFn = void (*)(double* p) noexcept;
 using OutputsDxFn = void (*)(double t, const double* x, const double* u, const double* p, const double* dx,
                              double* y) noexcept;
 using StepFn = void (*)(double t, double* x, const double* u, const double* p, double* y) noexcept;
+using JacobianFn = void (*)(double t, const double* x, const double* u, const double* p, double* jx,
+                            double* ju) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -102,6 +104,10 @@ struct ModelInfo {
   OutputsFn outputs_batch4;
   OutputsDxFn outputs_dx_batch4;
   StepFn step_batch4;
+  /// Continuous models: the Jacobians of the derivatives at (t, x, u), generated as sparse
+  /// straight-line code: jx[r * num_states + c] = d dx_r / d x_c and ju[r * num_inputs + k] =
+  /// d dx_r / d u_k, zero where structurally zero (nullptr for discrete models).
+  JacobianFn jacobian;
 };
 
 namespace detail {

@@ -10,7 +10,7 @@ import sympy as sp
 from sympy.printing.cxx import CXX17CodePrinter
 from sympy.printing.precedence import precedence
 
-from . import GENERATOR
+from . import GENERATOR, jacobian
 
 # Butcher tableaus of the fixed-step solvers a model may bake into its step() (Simulink names).
 TABLEAUS = {
@@ -856,7 +856,11 @@ def emit_model(model):
               f"/// One base step of kBakedStep_s with the baked-in {model.solver}: y (unless nullptr) the outputs at",
               "/// (t, x) from the first stage's derivatives, then x advanced in place to t + kBakedStep_s with u",
               "/// held. Non-finite states are left in x for the caller to diagnose.",
-              "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;"]
+              "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;",
+              "/// The Jacobians of derivatives_raw at (t, x, u) (<model>_jacobian.cpp): jx[r * kNumStates + c] =",
+              "/// d dx_r / d x_c, ju[r * kNumInputs + k] = d dx_r / d u_k; zero where structurally zero.",
+              "void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,",
+              "                  double* ju) noexcept;"]
     if batch_cpp is None and not discrete:
         h += ["", f"/// No batched forms (ModelInfo::step_batch4 ... are null): {batch_why}"]
     elif not discrete:
@@ -974,12 +978,15 @@ def emit_model(model):
             "      &outputs_batch4," if batch_cpp is not None else "      nullptr,",
             "      &outputs_dx_batch4," if batch_cpp is not None else "      nullptr,",
             "      &step_batch4," if batch_cpp is not None else "      nullptr,",
+            "      nullptr," if discrete else "      &jacobian_raw,",
             "  };", "  return kInfo;", "}",
             "", f"}}  // namespace {ns}", ""]
 
     files = {}
     if batch_cpp is not None:
         files[f"{model.name}/{model.name}_batch4.cpp"] = "\n".join(batch_cpp)
+    if not discrete:
+        files[f"{model.name}/{model.name}_jacobian.cpp"] = jacobian.source(model, cxx, banner(model), ns)
 
     md = [f"<!-- {GENERATOR}; sources: {', '.join(model.source_files)}. GENERATED FILE: do NOT modify by hand. -->", "",
           f"# Model `{model.name}`", "", model.description, ""]
@@ -1176,6 +1183,8 @@ using DerivedFn = void (*)(double* p) noexcept;
 using OutputsDxFn = void (*)(double t, const double* x, const double* u, const double* p, const double* dx,
                              double* y) noexcept;
 using StepFn = void (*)(double t, double* x, const double* u, const double* p, double* y) noexcept;
+using JacobianFn = void (*)(double t, const double* x, const double* u, const double* p, double* jx,
+                            double* ju) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -1222,6 +1231,10 @@ struct ModelInfo {
   OutputsFn outputs_batch4;
   OutputsDxFn outputs_dx_batch4;
   StepFn step_batch4;
+  /// Continuous models: the Jacobians of the derivatives at (t, x, u), generated as sparse
+  /// straight-line code: jx[r * num_states + c] = d dx_r / d x_c and ju[r * num_inputs + k] =
+  /// d dx_r / d u_k, zero where structurally zero (nullptr for discrete models).
+  JacobianFn jacobian;
 };
 
 namespace detail {
@@ -1416,11 +1429,18 @@ def emit_common(models):
           "target_include_directories(vmsim_generated INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})"]
     for m in models:
         srcs = f"{m.name}/{m.name}.cpp" + (f" {m.name}/{m.name}_batch4.cpp" if getattr(m, "batch_forms", False) else "")
+        if m.kind == "continuous":
+            srcs += f" {m.name}/{m.name}_jacobian.cpp"
         cm += [f"add_library(vmsim_model_{m.name} STATIC {srcs})",
                f"target_include_directories(vmsim_model_{m.name} PUBLIC ${{CMAKE_CURRENT_SOURCE_DIR}})",
                f"set_target_properties(vmsim_model_{m.name} PROPERTIES POSITION_INDEPENDENT_CODE ON)",
                f"target_link_libraries(vmsim_model_{m.name} PRIVATE vmsim_generated_flags)",
                f"target_link_libraries(vmsim_generated INTERFACE vmsim_model_{m.name})"]
+        if m.kind == "continuous":
+            # one basic block of thousands of independent products: GCC's scheduling before
+            # register allocation (vmsim_generated_flags) costs minutes on it and gains nothing
+            cm += [f"set_source_files_properties({m.name}/{m.name}_jacobian.cpp PROPERTIES COMPILE_OPTIONS",
+                   '                            "$<$<CXX_COMPILER_ID:GNU>:-fno-schedule-insns;-fno-sched-pressure>")']
     files["CMakeLists.txt"] = "\n".join(cm) + "\n"
     reg = [banner(None), "#pragma once", ""] + [f'#include "{m.name}/{m.name}.h"' for m in models] + [
         "", "namespace vmsim::gen {", "", "/// Number of generated models linked into vmsim_generated.",

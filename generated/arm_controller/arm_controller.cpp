@@ -849,6 +849,7 @@ const ModelInfo& info() noexcept {
       nullptr,
       nullptr,
       nullptr,
+      nullptr,
   };
   return kInfo;
 }

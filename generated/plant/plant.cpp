@@ -7115,6 +7115,7 @@ const ModelInfo& info() noexcept {
       &outputs_batch4,
       &outputs_dx_batch4,
       &step_batch4,
+      &jacobian_raw,
   };
   return kInfo;
 }

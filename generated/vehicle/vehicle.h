@@ -280,6 +280,10 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
 /// (t, x) from the first stage's derivatives, then x advanced in place to t + kBakedStep_s with u
 /// held. Non-finite states are left in x for the caller to diagnose.
 void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;
+/// The Jacobians of derivatives_raw at (t, x, u) (<model>_jacobian.cpp): jx[r * kNumStates + c] =
+/// d dx_r / d x_c, ju[r * kNumInputs + k] = d dx_r / d u_k; zero where structurally zero.
+void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,
+                  double* ju) noexcept;
 
 /// Batched forms: four independent instances at once, one per vector lane (AVX2; without it
 /// the compiler's scalar code for the same lanes). Each array holds four doubles per element,

@@ -103,7 +103,8 @@ install(FILES ${PROJECT_SOURCE_DIR}/runtime/integrate/integrator.h ${PROJECT_SOU
 install(FILES ${PROJECT_SOURCE_DIR}/generated/vmsim_model.h ${PROJECT_SOURCE_DIR}/generated/vmsim_lanes.h
         DESTINATION ${_fmu_sources}/generated)
 foreach(m IN LISTS VMSIM_FMU_MODELS)
-  install(FILES ${PROJECT_SOURCE_DIR}/generated/${m}/${m}.h ${PROJECT_SOURCE_DIR}/generated/${m}/${m}.cpp
+  file(GLOB _model_sources ${PROJECT_SOURCE_DIR}/generated/${m}/${m}.cpp ${PROJECT_SOURCE_DIR}/generated/${m}/${m}_*.cpp)
+  install(FILES ${PROJECT_SOURCE_DIR}/generated/${m}/${m}.h ${_model_sources}
           DESTINATION ${_fmu_sources}/generated/${m})
 endforeach()
 

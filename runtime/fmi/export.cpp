@@ -76,7 +76,11 @@ std::string sources_cmake(const gen::ModelInfo& m, int version, const std::strin
     << "add_library(" << m.name << " SHARED\n"
     << "  runtime/fmi/fmu/fmi" << version
     << "_api.cpp runtime/fmi/fmu/fmu_core.cpp runtime/integrate/integrator.cpp\n"
-    << "  generated/" << m.name << "/" << m.name << ".cpp fmu_model.cpp)\n"
+    << "  generated/" << m.name << "/" << m.name << ".cpp"
+    << (m.derivatives_batch4 != nullptr ? " generated/" + std::string(m.name) + "/" + m.name + "_batch4.cpp"
+                                        : "")
+    << (m.jacobian != nullptr ? " generated/" + std::string(m.name) + "/" + m.name + "_jacobian.cpp" : "")
+    << " fmu_model.cpp)\n"
     << "set_target_properties(" << m.name << " PROPERTIES PREFIX \"\" CXX_VISIBILITY_PRESET hidden)\n"
     << "target_include_directories(" << m.name
     << " PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/generated)\n"
@@ -127,18 +131,22 @@ struct Zip {
 
 std::vector<std::string> fmu_source_files(const gen::ModelInfo& m, int v) {
   const std::string n = m.name;
-  return {"runtime/fmi/abi/fmi" + std::to_string(v) + ".h",
-          "runtime/fmi/layout.h",
-          "runtime/fmi/fmu/fmu_core.h",
-          "runtime/fmi/fmu/fmu_core.cpp",
-          "runtime/fmi/fmu/fmi" + std::to_string(v) + "_api.cpp",
-          "runtime/fmi/fmu/exports.map",
-          "runtime/integrate/integrator.h",
-          "runtime/integrate/integrator.cpp",
-          "generated/vmsim_model.h",
-          "generated/vmsim_lanes.h",
-          "generated/" + n + "/" + n + ".h",
-          "generated/" + n + "/" + n + ".cpp"};
+  std::vector<std::string> files{"runtime/fmi/abi/fmi" + std::to_string(v) + ".h",
+                                 "runtime/fmi/layout.h",
+                                 "runtime/fmi/fmu/fmu_core.h",
+                                 "runtime/fmi/fmu/fmu_core.cpp",
+                                 "runtime/fmi/fmu/fmi" + std::to_string(v) + "_api.cpp",
+                                 "runtime/fmi/fmu/exports.map",
+                                 "runtime/integrate/integrator.h",
+                                 "runtime/integrate/integrator.cpp",
+                                 "generated/vmsim_model.h",
+                                 "generated/vmsim_lanes.h",
+                                 "generated/" + n + "/" + n + ".h",
+                                 "generated/" + n + "/" + n + ".cpp"};
+  // the model's other sources, which its info() names
+  if (m.derivatives_batch4 != nullptr) files.push_back("generated/" + n + "/" + n + "_batch4.cpp");
+  if (m.jacobian != nullptr) files.push_back("generated/" + n + "/" + n + "_jacobian.cpp");
+  return files;
 }
 
 void export_fmu(const gen::ModelInfo& m, const ExportOptions& o) {

@@ -60,11 +60,12 @@ const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);
 }  // namespace
 
 struct Integrator::Implicit {
-  explicit Implicit(int n) : jac(n, n), w(n, n), lu(n), f0(n), rhs(n), k1(n), k2(n), xp(n) {}
+  explicit Implicit(int n) : jac(n, n), w(n, n), lu(n), f0(n), rhs(n), k1(n), k2(n), xp(n), jrow(n, n) {}
   Eigen::MatrixXd jac;
   Eigen::MatrixXd w;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd f0, rhs, k1, k2, xp;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jrow;  // OdeRhs::jacobian's
 };
 
 std::optional<Method> parse_method(std::string_view s) noexcept {
@@ -201,13 +202,11 @@ void Integrator::step_explicit(OdeRhs& f, double t, double h, double* x, Visit&&
 }
 
 template <typename Visit>
-void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x, Visit&& visit) {
+void Integrator::fd_jacobian(OdeRhs& f, double t, const double* x, Visit&& visit) {
   Implicit& m = *imp_;
   const int n = n_;
   double* xp = m.xp.data();
-  f.derivatives(t, x, m.f0.data());
-  visit(StageView{StageView::Kind::kStage, 0, 2, t, x, m.f0.data()});
-  // finite-difference Jacobian, one column per state
+  // one column per state
   for (int j = 0; j < n; ++j) {
     const double xj = x[j];
     const double eps = 1.4901161193847656e-8 * std::max(std::abs(xj), 1.0);
@@ -216,6 +215,20 @@ void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x, Visit
     f.derivatives(t, xp, tmp_.data());
     visit(StageView{StageView::Kind::kJacobianColumn, j, 2, t, xp, tmp_.data()});
     for (int i = 0; i < n; ++i) m.jac(i, j) = (tmp_[static_cast<size_t>(i)] - m.f0[i]) / eps;
+  }
+}
+
+template <typename Visit>
+void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x, Visit&& visit) {
+  Implicit& m = *imp_;
+  const int n = n_;
+  double* xp = m.xp.data();
+  f.derivatives(t, x, m.f0.data());
+  visit(StageView{StageView::Kind::kStage, 0, 2, t, x, m.f0.data()});
+  if (f.jacobian(t, x, m.jrow.data())) {
+    m.jac = m.jrow;
+  } else {
+    fd_jacobian(f, t, x, visit);
   }
   m.w.noalias() = -kRosGamma * h * m.jac;
   m.w.diagonal().array() += 1.0;

@@ -16,6 +16,14 @@ class OdeRhs {
   virtual ~OdeRhs() = default;
   virtual int size() const noexcept = 0;
   virtual void derivatives(double t, const double* x, double* dx) noexcept = 0;
+  /// The Jacobian d dx / d x at (t, x), row-major (jx[r * size() + c]), for a system that has one
+  /// (a generated model's); false leaves the Rosenbrock method to finite differences. Must not allocate.
+  virtual bool jacobian(double t, const double* x, double* jx) noexcept {
+    (void)t;
+    (void)x;
+    (void)jx;
+    return false;
+  }
 };
 
 /// The fixed-step methods (Simulink's names in brackets).
@@ -25,7 +33,8 @@ enum class Method {
   kRk3,        ///< Bogacki-Shampine, order 3 (ode3)
   kRk4,        ///< classical Runge-Kutta, order 4 (ode4)
   kDopri5,     ///< Dormand-Prince, order 5, fixed step (ode5)
-  kRosenbrock  ///< linearly implicit Rosenbrock method ROS2 (order 2, L-stable), finite-difference Jacobian
+  kRosenbrock  ///< linearly implicit Rosenbrock method ROS2 (order 2, L-stable): the system's Jacobian
+               ///< (OdeRhs::jacobian), else one by finite differences
 };
 
 /// Parses "euler", "heun", "rk3", "rk4", "dopri5", "rosenbrock" and the Simulink names "ode1".."ode5".
@@ -34,14 +43,16 @@ std::optional<Method> parse_method(std::string_view name) noexcept;
 std::string_view method_name(Method m) noexcept;
 /// Classical order of accuracy.
 int method_order(Method m) noexcept;
-/// Derivative evaluations per step (for a system of size n; Rosenbrock adds n for its Jacobian).
+/// Derivative evaluations per step (for a system of size n; Rosenbrock adds n for a finite-difference
+/// Jacobian).
 int method_evaluations(Method m, int n) noexcept;
 
 /// One derivative evaluation inside a step, as Integrator::trace() reports it.
 struct StageView {
   enum class Kind {
     kStage,          ///< an explicit method's stage `index` (0-based) of `count`; Rosenbrock's two stages
-    kJacobianColumn  ///< Rosenbrock: the finite-difference column of state `index`
+    kJacobianColumn  ///< Rosenbrock without the system's Jacobian: the finite-difference column of state
+                     ///< `index`
   };
   Kind kind = Kind::kStage;
   int index = 0;
@@ -76,6 +87,8 @@ class Integrator {
   void step_explicit(OdeRhs& f, double t, double h, double* x, Visit&& visit);
   template <typename Visit>
   void step_rosenbrock(OdeRhs& f, double t, double h, double* x, Visit&& visit);
+  template <typename Visit>
+  void fd_jacobian(OdeRhs& f, double t, const double* x, Visit&& visit);
 
   Method method_;
   int n_;

@@ -67,7 +67,8 @@ ModelInstance::ModelInstance(const gen::ModelInfo& info)
       x_(sz(info.num_states)),
       u_(sz(info.num_inputs)),
       p_(sz(info.num_param_slots)),
-      y_(sz(info.num_outputs)) {
+      y_(sz(info.num_outputs)),
+      ju_(info.jacobian != nullptr ? sz(info.num_states * info.num_inputs) : 0) {
   for (int i = 0; i < info.num_params; ++i) p_[sz(i)] = info.params[i].default_value;
   for (int i = 0; i < info.num_inputs; ++i) u_[sz(i)] = info.default_inputs[i];
   reset();
@@ -95,6 +96,12 @@ void ModelInstance::baked_steps(int n) noexcept {
 
 void ModelInstance::derivatives(double t, const double* x, double* dx) noexcept {
   info_->derivatives(t, x, u_.data(), p_.data(), dx);
+}
+
+bool ModelInstance::jacobian(double t, const double* x, double* jx) noexcept {
+  if (info_->jacobian == nullptr) return false;
+  info_->jacobian(t, x, u_.data(), p_.data(), jx, ju_.data());
+  return true;
 }
 
 int ModelInstance::state_index(std::string_view n) const noexcept {

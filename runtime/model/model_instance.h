@@ -57,6 +57,8 @@ class ModelInstance final : public OdeRhs {
   // OdeRhs: the model's own derivatives with the current inputs and parameters.
   int size() const noexcept override { return info_->num_states; }
   void derivatives(double t, const double* x, double* dx) noexcept override;
+  /// The generated Jacobian d dx / d x (row-major), false for a model without one.
+  bool jacobian(double t, const double* x, double* jx) noexcept override;
 
   /// Index of a signal by name, or -1.
   int state_index(std::string_view name) const noexcept;
@@ -87,6 +89,7 @@ class ModelInstance final : public OdeRhs {
  private:
   const gen::ModelInfo* info_;
   std::vector<double> x_, u_, p_, y_;
+  std::vector<double> ju_;  // d dx / d u, which jacobian() computes alongside
   double t_ = 0.0;
 };
 

@@ -58,6 +58,7 @@ FmuCore::FmuCore(const gen::ModelInfo& m, Interface iface, const char* instance_
   y_.assign(static_cast<std::size_t>(m.num_outputs), 0.0);
   dx_.assign(n, 0.0);
   x_next_.assign(n, 0.0);
+  if (m.jacobian != nullptr) ju_.assign(n * static_cast<std::size_t>(m.num_inputs), 0.0);
   solver_step_s_ = kDefaultSolverStep;
   solver_ = kDefaultSolver;
   refresh();
@@ -123,6 +124,12 @@ void FmuCore::compute_outputs() noexcept {
 
 void FmuCore::derivatives(double t, const double* x, double* dx) noexcept {
   m_->derivatives(t, x, d_.u.data(), d_.p.data(), dx);
+}
+
+bool FmuCore::jacobian(double t, const double* x, double* jx) noexcept {
+  if (m_->jacobian == nullptr) return false;
+  m_->jacobian(t, x, d_.u.data(), d_.p.data(), jx, ju_.data());
+  return true;
 }
 
 // ---------------------------------------------------------------------------- life cycle

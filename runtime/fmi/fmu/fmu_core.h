@@ -109,6 +109,7 @@ class FmuCore final : public OdeRhs {
   // OdeRhs
   int size() const noexcept override { return m_->num_states; }
   void derivatives(double t, const double* x, double* dx) noexcept override;
+  bool jacobian(double t, const double* x, double* jx) noexcept override;  // the generated one, as natively
 
  private:
   struct Data {  // everything a snapshot holds
@@ -141,7 +142,7 @@ class FmuCore final : public OdeRhs {
   char msg_[1024];
   Data d_;
   Mode& mode_ = d_.mode;
-  std::vector<double> y_, dx_, x_next_, x_user_, jac_, jac_y_;
+  std::vector<double> y_, dx_, x_next_, x_user_, ju_;  // ju_: d dx / d u beside jacobian()
   bool outputs_valid_ = false;
   int solver_ = 4;        // 1-based kSolverNames
   double solver_step_s_;  // [s]

@@ -1,0 +1,220 @@
+"""The Jacobians of a continuous model's derivatives, d(dx)/dx and d(dx)/du, as straight-line sparse
+code: forward-mode differentiation of the model's equations, one partial derivative per use.
+
+Every let carries the gradient of its value with respect to the states and inputs it depends on
+(its support: most lets depend on a few of them), so the code computes only the structurally
+non-zero entries. The mechanics' accelerations acc = M^-1 rhs are differentiated as
+d(acc) = M^-1 (d(rhs) - d(M) acc): the mass matrix is factorised once (LDL^T, loops) and solved for
+each state or input that the mass matrix or the right-hand side depends on.
+"""
+
+import re
+
+import sympy as sp
+
+
+def _load_symbols(model):
+    """Symbols that print as the array elements of states, inputs and parameters."""
+    loads = {}
+    for arr, sigs in (("x", model.states), ("u", model.inputs), ("p", model.params)):
+        for i, s in enumerate(sigs):
+            loads[s.symbol] = sp.Symbol(f"{arr}[{i}]", real=True)
+    return loads
+
+
+def _line(code):
+    """C++ of an expression on one line (a conditional prints over several)."""
+    return " ".join(code.split())
+
+
+class _Forward:
+    """Straight-line primal and tangent code of a sequence of named expressions."""
+
+    def __init__(self, model, cxx):
+        self.cxx = cxx
+        self.loads = _load_symbols(model)
+        n, ni = len(model.states), len(model.inputs)
+        # the independent variables: states 0..n-1, then inputs n..n+ni-1
+        self.supp = {}
+        for i, s in enumerate(model.states):
+            self.supp[s.symbol] = {i}
+        for k, s in enumerate(model.inputs):
+            self.supp[s.symbol] = {n + k}
+        self.seed = set(self.supp)  # their gradient is a unit vector, not a variable
+        self.lines = []
+        self.count = 0
+        self.nvars = n + ni
+
+    def grad(self, s, j):
+        if s in self.seed:
+            return None  # 1
+        return f"d_{s.name}_{j}"
+
+    def define(self, name, expr):
+        """`const double name = expr;` and its gradient `d_name_J` for J in its support."""
+        expr = sp.sympify(expr)
+        sym = sp.Symbol(name, real=True)
+        self.lines.append(f"  const double {name} = {_line(self.cxx(expr.xreplace(self.loads)))};")
+        deps = sorted((s for s in expr.free_symbols if self.supp.get(s)), key=lambda s: s.name)
+        support = set()
+        for s in deps:
+            support |= self.supp[s]
+        self.supp[sym] = support
+        if not support:
+            return sym
+        # min and max as branches: their derivative is then one branch's, not a product of steps
+        smooth = expr.rewrite(sp.Piecewise) if expr.has(sp.Min, sp.Max) else expr
+        partials = [sp.diff(smooth, s) for s in deps]
+        reps, reduced = sp.cse([q.xreplace(self.loads) for q in partials],
+                               symbols=sp.numbered_symbols(f"jq{self.count}_"), optimizations=None)
+        self.count += 1
+        for v, e in reps:
+            self.lines.append(f"  const double {v} = {_line(self.cxx(e))};")
+        pnames = []
+        for q in reduced:
+            if q.is_Number or q.is_Symbol:
+                pnames.append(self.cxx(q))
+            else:
+                pn = f"jp{self.count}_{len(pnames)}"
+                self.lines.append(f"  const double {pn} = {_line(self.cxx(q))};")
+                pnames.append(pn)
+        for j in sorted(support):
+            terms = []
+            for s, pn in zip(deps, pnames):
+                if j not in self.supp[s] or pn in ("0", "0.0"):
+                    continue
+                g = self.grad(s, j)
+                terms.append(pn if g is None else f"{pn} * {g}")
+            self.lines.append(f"  const double d_{name}_{j} = {' + '.join(terms) if terms else '0.0'};")
+        return sym
+
+
+def jacobian_body(model, cxx):
+    """The body of jacobian_raw(t, x, u, p, jx, ju): jx[r * n + c] = d(dx_r)/dx_c and
+    ju[r * ni + k] = d(dx_r)/du_k, zero where structurally zero."""
+    n, ni = len(model.states), len(model.inputs)
+    f = _Forward(model, cxx)
+    out = [f"  for (int i = 0; i < {n * n}; ++i) jx[i] = 0.0;"]
+    if ni:
+        out.append(f"  for (int i = 0; i < {n * ni}; ++i) ju[i] = 0.0;")
+    # the lets the derivatives depend on, in their order (outputs' lets are not needed)
+    targets = list(model.ders.values())
+    if model.mech:
+        targets += list(model.mech[0]) + list(model.mech[1])
+    defs = {sym: expr for sym, expr, _, _ in model.lets}
+    needed, todo = set(), [s for e in targets for s in sp.sympify(e).free_symbols]
+    while todo:
+        s = todo.pop()
+        if s in defs and s not in needed:
+            needed.add(s)
+            todo += list(defs[s].free_symbols)
+    for sym, expr, _, _ in model.lets:
+        if sym in needed:
+            f.define(sym.name, expr)
+    idx = {s.symbol: i for i, s in enumerate(model.states)}
+    writes = []
+
+    def put(row, name_sym):
+        for j in sorted(f.supp[name_sym]):
+            g = f"d_{name_sym.name}_{j}"
+            writes.append(f"  jx[{row * n + j}] = {g};" if j < n else f"  ju[{row * ni + j - n}] = {g};")
+
+    if model.mech:
+        M, rhs, mstates = model.mech
+        k = len(mstates)
+        msym = {}
+        for i in range(k):
+            for j in range(i + 1):
+                if M[i, j] != 0:
+                    msym[(i, j)] = f.define(f"jm{i}_{j}", M[i, j])
+        rsym = [f.define(f"jr{i}", rhs[i]) for i in range(k)]
+        lines = f.lines
+        lines.append(f"  // the mass matrix, factorised once: M = L D L^T ({k} x {k}, lower triangle)")
+        lines.append(f"  double m[{k}][{k}] = {{}};")
+        for (i, j), s in msym.items():
+            lines.append(f"  m[{i}][{j}] = {s.name};")
+        lines.append(f"  double acc[{k}] = {{{', '.join(s.name for s in rsym)}}};")
+        lines.append(f"  ldlt_factor<{k}>(m);")
+        lines.append(f"  ldlt_solve<{k}>(m, acc);")
+        cols = set()
+        for s in list(msym.values()) + rsym:
+            cols |= f.supp[s]
+        for j in sorted(cols):
+            lines.append(f"  {{  // d(acc)/d(var {j}) = M^-1 (d(rhs) - d(M) acc)")
+            lines.append(f"    double r[{k}] = {{}};")
+            for i in range(k):
+                terms = []
+                if j in f.supp[rsym[i]]:
+                    terms.append(f"d_{rsym[i].name}_{j}")
+                for l in range(k):
+                    key = (max(i, l), min(i, l))
+                    if key in msym and j in f.supp[msym[key]]:
+                        terms.append(f"- d_{msym[key].name}_{j} * acc[{l}]")
+                if terms:
+                    lines.append(f"    r[{i}] = {' '.join(terms).lstrip('+ ')};")
+            lines.append(f"    ldlt_solve<{k}>(m, r);")
+            for i, s in enumerate(mstates):
+                row = idx[s]
+                tgt = f"jx[{row * n + j}]" if j < n else f"ju[{row * ni + j - n}]"
+                lines.append(f"    {tgt} = r[{i}];")
+            lines.append("  }")
+    for s, e in model.ders.items():
+        put(idx[s], f.define(f"jd_{s.name}", e))
+    return out + f.lines + writes
+
+
+def _prune(lines):
+    """Drops the definitions `const double NAME = ...;` that nothing reads (a product whose partial
+    derivative vanished), until none is left."""
+    ident = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+    define = re.compile(r"^\s*const double ([A-Za-z_][A-Za-z0-9_]*) = (.*);$")
+    while True:
+        uses = {}
+        for line in lines:
+            m = define.match(line)
+            text = m.group(2) if m else line
+            for name in ident.findall(text):
+                uses[name] = uses.get(name, 0) + 1
+        kept = [line for line in lines if not ((m := define.match(line)) and uses.get(m.group(1), 0) == 0)]
+        if len(kept) == len(lines):
+            return kept
+        lines = kept
+
+
+def source(model, cxx, banner, ns):
+    """<model>_jacobian.cpp: jacobian_raw() of the model's header."""
+    n, ni = len(model.states), len(model.inputs)
+    body = _prune(jacobian_body(model, cxx))
+    head = [banner, f'#include "{model.name}/{model.name}.h"', "", "#include <cmath>", "", f"namespace {ns} {{", "",
+            "namespace {", "", LDLT_HELPERS.rstrip(), "", "}  // namespace", "",
+            "void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,",
+            "                  double* ju) noexcept {", "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;"]
+    if ni == 0:
+        head.append("  (void)ju;")
+    return "\n".join(head + body + ["}", "", f"}}  // namespace {ns}", ""])
+
+
+LDLT_HELPERS = """// Dense LDL^T of the lower triangle of a K x K symmetric positive definite matrix, in place
+// (L below the diagonal, D on it), and the solve of L D L^T v = b in place of b.
+template <int K>
+inline void ldlt_factor(double (&m)[K][K]) noexcept {
+  for (int j = 0; j < K; ++j) {
+    double d = m[j][j];
+    for (int c = 0; c < j; ++c) d -= m[j][c] * m[j][c] * m[c][c];
+    m[j][j] = d;
+    for (int i = j + 1; i < K; ++i) {
+      double s = m[i][j];
+      for (int c = 0; c < j; ++c) s -= m[i][c] * m[j][c] * m[c][c];
+      m[i][j] = s / d;
+    }
+  }
+}
+template <int K>
+inline void ldlt_solve(const double (&m)[K][K], double (&b)[K]) noexcept {
+  for (int i = 0; i < K; ++i)
+    for (int c = 0; c < i; ++c) b[i] -= m[i][c] * b[c];
+  for (int i = 0; i < K; ++i) b[i] /= m[i][i];
+  for (int i = K - 1; i >= 0; --i)
+    for (int c = i + 1; c < K; ++c) b[i] -= m[c][i] * b[c];
+}
+"""
