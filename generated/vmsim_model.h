@@ -57,7 +57,7 @@ using OutputsDxFn = void (*)(double t, const double* x, const double* u, const d
                              double* y) noexcept;
 using StepFn = void (*)(double t, double* x, const double* u, const double* p, double* y) noexcept;
 using JacobianFn = void (*)(double t, const double* x, const double* u, const double* p, double* jx,
-                            double* ju) noexcept;
+                            double* ju, double* jyx, double* jyu) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -106,7 +106,9 @@ struct ModelInfo {
   StepFn step_batch4;
   /// Continuous models: the Jacobians of the derivatives at (t, x, u), generated as sparse
   /// straight-line code: jx[r * num_states + c] = d dx_r / d x_c and ju[r * num_inputs + k] =
-  /// d dx_r / d u_k, zero where structurally zero (nullptr for discrete models).
+  /// d dx_r / d u_k; unless jyx is null, the outputs' too: jyx[o * num_states + c] = d y_o / d x_c
+  /// and jyu[o * num_inputs + k] = d y_o / d u_k. Zero where structurally zero (nullptr for
+  /// discrete models).
   JacobianFn jacobian;
 };
 

@@ -858,9 +858,11 @@ def emit_model(model):
               "/// held. Non-finite states are left in x for the caller to diagnose.",
               "void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;",
               "/// The Jacobians of derivatives_raw at (t, x, u) (<model>_jacobian.cpp): jx[r * kNumStates + c] =",
-              "/// d dx_r / d x_c, ju[r * kNumInputs + k] = d dx_r / d u_k; zero where structurally zero.",
+              "/// d dx_r / d x_c, ju[r * kNumInputs + k] = d dx_r / d u_k; unless jyx is null, those of the",
+              "/// outputs too: jyx[o * kNumStates + c] = d y_o / d x_c, jyu[o * kNumInputs + k] = d y_o / d u_k.",
+              "/// Zero where structurally zero.",
               "void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,",
-              "                  double* ju) noexcept;"]
+              "                  double* ju, double* jyx, double* jyu) noexcept;"]
     if batch_cpp is None and not discrete:
         h += ["", f"/// No batched forms (ModelInfo::step_batch4 ... are null): {batch_why}"]
     elif not discrete:
@@ -1184,7 +1186,7 @@ using OutputsDxFn = void (*)(double t, const double* x, const double* u, const d
                              double* y) noexcept;
 using StepFn = void (*)(double t, double* x, const double* u, const double* p, double* y) noexcept;
 using JacobianFn = void (*)(double t, const double* x, const double* u, const double* p, double* jx,
-                            double* ju) noexcept;
+                            double* ju, double* jyx, double* jyu) noexcept;
 
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
@@ -1233,7 +1235,9 @@ struct ModelInfo {
   StepFn step_batch4;
   /// Continuous models: the Jacobians of the derivatives at (t, x, u), generated as sparse
   /// straight-line code: jx[r * num_states + c] = d dx_r / d x_c and ju[r * num_inputs + k] =
-  /// d dx_r / d u_k, zero where structurally zero (nullptr for discrete models).
+  /// d dx_r / d u_k; unless jyx is null, the outputs' too: jyx[o * num_states + c] = d y_o / d x_c
+  /// and jyu[o * num_inputs + k] = d y_o / d u_k. Zero where structurally zero (nullptr for
+  /// discrete models).
   JacobianFn jacobian;
 };
 

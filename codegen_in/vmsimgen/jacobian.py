@@ -1,11 +1,13 @@
-"""The Jacobians of a continuous model's derivatives, d(dx)/dx and d(dx)/du, as straight-line sparse
-code: forward-mode differentiation of the model's equations, one partial derivative per use.
+"""The Jacobians of a continuous model's derivatives, d(dx)/dx and d(dx)/du, and of its outputs,
+d(y)/dx and d(y)/du, as straight-line sparse code: forward-mode differentiation of the model's
+equations, one partial derivative per use.
 
 Every let carries the gradient of its value with respect to the states and inputs it depends on
 (its support: most lets depend on a few of them), so the code computes only the structurally
 non-zero entries. The mechanics' accelerations acc = M^-1 rhs are differentiated as
 d(acc) = M^-1 (d(rhs) - d(M) acc): the mass matrix is factorised once (LDL^T, loops) and solved for
-each state or input that the mass matrix or the right-hand side depends on.
+each state or input that the mass matrix or the right-hand side depends on. An output that uses a
+state derivative (dot(state)) takes that derivative's row of d(dx)/dx and d(dx)/du.
 """
 
 import re
@@ -41,6 +43,7 @@ class _Forward:
         for k, s in enumerate(model.inputs):
             self.supp[s.symbol] = {n + k}
         self.seed = set(self.supp)  # their gradient is a unit vector, not a variable
+        self.alias = {}  # symbol -> function of the column giving its gradient's C++ (a Jacobian entry)
         self.lines = []
         self.count = 0
         self.nvars = n + ni
@@ -48,6 +51,8 @@ class _Forward:
     def grad(self, s, j):
         if s in self.seed:
             return None  # 1
+        if s in self.alias:
+            return self.alias[s](j)
         return f"d_{s.name}_{j}"
 
     def define(self, name, expr):
@@ -90,8 +95,9 @@ class _Forward:
 
 
 def jacobian_body(model, cxx):
-    """The body of jacobian_raw(t, x, u, p, jx, ju): jx[r * n + c] = d(dx_r)/dx_c and
-    ju[r * ni + k] = d(dx_r)/du_k, zero where structurally zero."""
+    """The body of jacobian_raw(t, x, u, p, jx, ju, jyx, jyu): jx[r * n + c] = d(dx_r)/dx_c,
+    ju[r * ni + k] = d(dx_r)/du_k and, unless jyx is null, jyx[o * n + c] = d(y_o)/dx_c and
+    jyu[o * ni + k] = d(y_o)/du_k; zero where structurally zero."""
     n, ni = len(model.states), len(model.inputs)
     f = _Forward(model, cxx)
     out = [f"  for (int i = 0; i < {n * n}; ++i) jx[i] = 0.0;"]
@@ -139,6 +145,7 @@ def jacobian_body(model, cxx):
         cols = set()
         for s in list(msym.values()) + rsym:
             cols |= f.supp[s]
+        f.mech_cols = cols
         for j in sorted(cols):
             lines.append(f"  {{  // d(acc)/d(var {j}) = M^-1 (d(rhs) - d(M) acc)")
             lines.append(f"    double r[{k}] = {{}};")
@@ -160,7 +167,52 @@ def jacobian_body(model, cxx):
             lines.append("  }")
     for s, e in model.ders.items():
         put(idx[s], f.define(f"jd_{s.name}", e))
-    return out + f.lines + writes
+    body = out + f.lines + writes
+    return body + _output_lines(model, f, defs, needed, idx)
+
+
+def _output_lines(model, f, defs, needed, idx):
+    """The outputs' Jacobians, after the derivatives' (an output may use a state derivative), in a
+    block that runs only when they are asked for."""
+    n, ni, no = len(model.states), len(model.inputs), len(model.outputs)
+    f.lines = []
+    f.lines.append("  if (jyx != nullptr) {")
+    f.lines.append(f"    for (int i = 0; i < {no * n}; ++i) jyx[i] = 0.0;")
+    if ni:
+        f.lines.append(f"    for (int i = 0; i < {no * ni}; ++i) jyu[i] = 0.0;")
+
+    def entry(row, j):
+        return f"jx[{row * n + j}]" if j < n else f"ju[{row * ni + j - n}]"
+
+    # a state derivative: its value and its row of the derivatives' Jacobians
+    mrow = {s: i for i, s in enumerate(model.mech[2])} if model.mech else {}
+    for s, dot in model._dot.items():
+        row = idx[s]
+        if s in mrow:
+            f.loads[dot] = sp.Symbol(f"acc[{mrow[s]}]", real=True)
+            f.supp[dot] = set(f.mech_cols)
+        else:
+            jd = sp.Symbol(f"jd_{s.name}", real=True)
+            f.loads[dot] = jd
+            f.supp[dot] = set(f.supp.get(jd, set()))
+        f.alias[dot] = (lambda r: lambda j: entry(r, j))(row)
+    todo = [v for o in model.outputs for v in o.expr.free_symbols]
+    more = set()
+    while todo:
+        v = todo.pop()
+        if v in defs and v not in needed and v not in more:
+            more.add(v)
+            todo += list(defs[v].free_symbols)
+    for sym, expr, _, _ in model.lets:
+        if sym in more:
+            f.define(sym.name, expr)
+    writes = []
+    for r, o in enumerate(model.outputs):
+        y = f.define(f"jy_{o.name}", o.expr)
+        for j in sorted(f.supp[y]):
+            tgt = f"jyx[{r * n + j}]" if j < n else f"jyu[{r * ni + j - n}]"
+            writes.append(f"    {tgt} = d_{y.name}_{j};")
+    return [("  " + line) if line.startswith("  const double") else line for line in f.lines] + writes + ["  }"]
 
 
 def _prune(lines):
@@ -188,9 +240,10 @@ def source(model, cxx, banner, ns):
     head = [banner, f'#include "{model.name}/{model.name}.h"', "", "#include <cmath>", "", f"namespace {ns} {{", "",
             "namespace {", "", LDLT_HELPERS.rstrip(), "", "}  // namespace", "",
             "void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,",
-            "                  double* ju) noexcept {", "  (void)t;", "  (void)x;", "  (void)u;", "  (void)p;"]
+            "                  double* ju, double* jyx, double* jyu) noexcept {", "  (void)t;", "  (void)x;",
+            "  (void)u;", "  (void)p;"]
     if ni == 0:
-        head.append("  (void)ju;")
+        head += ["  (void)ju;", "  (void)jyu;"]
     return "\n".join(head + body + ["}", "", f"}}  // namespace {ns}", ""])
 
 

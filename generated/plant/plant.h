@@ -479,9 +479,11 @@ void outputs_dx_raw(double t, const double* x, const double* u, const double* p,
 /// held. Non-finite states are left in x for the caller to diagnose.
 void step_raw(double t, double* x, const double* u, const double* p, double* y) noexcept;
 /// The Jacobians of derivatives_raw at (t, x, u) (<model>_jacobian.cpp): jx[r * kNumStates + c] =
-/// d dx_r / d x_c, ju[r * kNumInputs + k] = d dx_r / d u_k; zero where structurally zero.
+/// d dx_r / d x_c, ju[r * kNumInputs + k] = d dx_r / d u_k; unless jyx is null, those of the
+/// outputs too: jyx[o * kNumStates + c] = d y_o / d x_c, jyu[o * kNumInputs + k] = d y_o / d u_k.
+/// Zero where structurally zero.
 void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,
-                  double* ju) noexcept;
+                  double* ju, double* jyx, double* jyu) noexcept;
 
 /// Batched forms: four independent instances at once, one per vector lane (AVX2; without it
 /// the compiler's scalar code for the same lanes). Each array holds four doubles per element,

@@ -100,7 +100,7 @@ void ModelInstance::derivatives(double t, const double* x, double* dx) noexcept 
 
 bool ModelInstance::jacobian(double t, const double* x, double* jx) noexcept {
   if (info_->jacobian == nullptr) return false;
-  info_->jacobian(t, x, u_.data(), p_.data(), jx, ju_.data());
+  info_->jacobian(t, x, u_.data(), p_.data(), jx, ju_.data(), nullptr, nullptr);
   return true;
 }
 

@@ -1,9 +1,11 @@
-// The generated Jacobians (ModelInfo::jacobian: d dx / d x and d dx / d u) against Richardson-
-// extrapolated central differences of the generated derivatives, for 200 random states, inputs and
-// parameter sets per continuous model. An entry agrees when its error, times a typical change of
-// its variable, is within 1e-6 of the largest such contribution to its row (a relative error of the
-// row's sensitivity: an entry that cannot change its derivative measurably is not held to digits
-// the differences cannot resolve), and the structurally zero entries are zero in the differences too.
+// The generated Jacobians (ModelInfo::jacobian: d dx / d x, d dx / d u, d y / d x and d y / d u)
+// against Richardson-extrapolated central differences of the generated derivatives and outputs, for
+// 200 random states, inputs and parameter sets per continuous model. An entry agrees when its error,
+// times a typical change of its variable, is within 1e-6 of the largest such contribution to its row
+// (a relative error of the row's sensitivity: an entry that cannot change its row measurably is not
+// held to digits the differences cannot resolve), and the structurally zero entries are zero in the
+// differences too. The few entries whose differences are limited by the function's own rounding
+// are counted and held to their spread (below).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -58,22 +60,28 @@ Point random_point(const ModelInfo& info, std::mt19937_64& rng) {
   return pt;
 }
 
-/// d dx / d v_c by central differences with steps h and h/2, extrapolated (error O(h^4)).
+/// The derivatives, then the outputs, at the point.
+void evaluate(const ModelInfo& info, const Point& pt, double* f) {
+  info.derivatives(0.0, pt.x.data(), pt.u.data(), pt.p.data(), f);
+  info.outputs_fn(0.0, pt.x.data(), pt.u.data(), pt.p.data(), f + info.num_states);
+}
+
+/// d (dx, y) / d v_c by central differences with steps h and h/2, extrapolated (error O(h^4)).
 std::vector<double> richardson(const ModelInfo& info, Point pt, bool input, int c, double h) {
-  const auto n = static_cast<std::size_t>(info.num_states);
-  std::vector<double> fp(n), fm(n), d1(n), d2(n);
+  const auto rows = static_cast<std::size_t>(info.num_states + info.num_outputs);
+  std::vector<double> fp(rows), fm(rows), d1(rows), d2(rows);
   double& v = input ? pt.u[static_cast<std::size_t>(c)] : pt.x[static_cast<std::size_t>(c)];
   const double v0 = v;
   for (int pass = 0; pass < 2; ++pass) {
     const double step = pass == 0 ? h : 0.5 * h;
     v = v0 + step;
-    info.derivatives(0.0, pt.x.data(), pt.u.data(), pt.p.data(), fp.data());
+    evaluate(info, pt, fp.data());
     v = v0 - step;
-    info.derivatives(0.0, pt.x.data(), pt.u.data(), pt.p.data(), fm.data());
+    evaluate(info, pt, fm.data());
     v = v0;
-    for (std::size_t r = 0; r < n; ++r) (pass == 0 ? d1 : d2)[r] = (fp[r] - fm[r]) / (2.0 * step);
+    for (std::size_t r = 0; r < rows; ++r) (pass == 0 ? d1 : d2)[r] = (fp[r] - fm[r]) / (2.0 * step);
   }
-  for (std::size_t r = 0; r < n; ++r) d1[r] = (4.0 * d2[r] - d1[r]) / 3.0;
+  for (std::size_t r = 0; r < rows; ++r) d1[r] = (4.0 * d2[r] - d1[r]) / 3.0;
   return d1;
 }
 
@@ -86,69 +94,114 @@ TEST_P(Jacobian, AgreesWithFiniteDifferencesOn200RandomStates) {
     return;
   }
   ASSERT_NE(info.jacobian, nullptr) << info.name;
-  const int n = info.num_states, nu = info.num_inputs;
+  const int n = info.num_states, nu = info.num_inputs, ny = info.num_outputs;
+  const int rows = n + ny;  // the derivatives, then the outputs
   std::mt19937_64 rng(20261221);
   std::vector<double> jx(static_cast<std::size_t>(n * n)), ju(static_cast<std::size_t>(n * nu));
-  int bad = 0, checked = 0;
+  std::vector<double> jyx(static_cast<std::size_t>(ny * n)), jyu(static_cast<std::size_t>(ny * nu));
+  // the outputs' Jacobians are optional: asking for them leaves the derivatives' unchanged
+  std::vector<double> jx_alone(jx.size()), ju_alone(ju.size());
+  int bad = 0, checked = 0, rounding_limited = 0;
+  std::string limited_report;
   double worst = 0.0;
   std::string report;
   for (int trial = 0; trial < 200; ++trial) {
     const Point pt = random_point(info, rng);
-    info.jacobian(0.0, pt.x.data(), pt.u.data(), pt.p.data(), jx.data(), ju.data());
+    info.jacobian(0.0, pt.x.data(), pt.u.data(), pt.p.data(), jx_alone.data(), ju_alone.data(), nullptr,
+                  nullptr);
+    info.jacobian(0.0, pt.x.data(), pt.u.data(), pt.p.data(), jx.data(), ju.data(), jyx.data(), jyu.data());
+    ASSERT_EQ(jx, jx_alone) << info.name;
+    ASSERT_EQ(ju, ju_alone) << info.name;
+    // entry (r, c) of the stacked Jacobian: derivative rows, then output rows
+    auto entry = [&](int r, int c) {
+      const bool in = c >= n;
+      const auto rr = static_cast<std::size_t>(r < n ? r : r - n);
+      const auto cc = static_cast<std::size_t>(in ? c - n : c);
+      if (r < n)
+        return in ? ju[rr * static_cast<std::size_t>(nu) + cc] : jx[rr * static_cast<std::size_t>(n) + cc];
+      return in ? jyu[rr * static_cast<std::size_t>(nu) + cc] : jyx[rr * static_cast<std::size_t>(n) + cc];
+    };
     // columns: the states, then the inputs; scaled entries J_rc * s_c. Each entry is compared with
-    // the differences of three step sizes and held to the closest: large steps lose the digits of
-    // sharp smoothings (friction's tanh near zero speed), small ones those of rounding.
+    // the differences of five step sizes and held to the closest: large steps lose the digits of
+    // sharp smoothings (the slip denominator's smooth max), small ones those of rounding.
+    constexpr int kSteps = 5;
+    constexpr double kRel[kSteps] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
     const int cols = n + nu;
-    std::vector<double> an(static_cast<std::size_t>(n * cols)), scale(static_cast<std::size_t>(n), 0.0);
-    std::vector<double> err(an.size(), 1e300), fd(an.size(), 0.0);
+    const auto entries = static_cast<std::size_t>(rows * cols);
+    std::vector<double> an(entries), scale(static_cast<std::size_t>(rows), 0.0);
+    std::vector<double> d(entries * kSteps);  // d[k * kSteps + j]: the differences at step j, scaled
     for (int c = 0; c < cols; ++c) {
       const bool input = c >= n;
       const double s = input ? pt.su[static_cast<std::size_t>(c - n)] : pt.sx[static_cast<std::size_t>(c)];
-      for (int r = 0; r < n; ++r) {
+      for (int r = 0; r < rows; ++r) {
         const auto k = static_cast<std::size_t>(r * cols + c);
-        an[k] =
-            (input ? ju[static_cast<std::size_t>(r * nu + c - n)] : jx[static_cast<std::size_t>(r * n + c)]) *
-            s;
+        an[k] = entry(r, c) * s;
         scale[static_cast<std::size_t>(r)] = std::max(scale[static_cast<std::size_t>(r)], std::abs(an[k]));
       }
-      for (const double rel : {1e-3, 1e-4, 1e-5}) {
-        const auto d = richardson(info, pt, input, input ? c - n : c, rel * s);
-        for (int r = 0; r < n; ++r) {
-          const auto k = static_cast<std::size_t>(r * cols + c);
-          const double e = std::abs(an[k] - d[static_cast<std::size_t>(r)] * s);
-          if (e < err[k]) {
-            err[k] = e;
-            fd[k] = d[static_cast<std::size_t>(r)] * s;
-          }
-        }
+      for (int j = 0; j < kSteps; ++j) {
+        const auto dj = richardson(info, pt, input, input ? c - n : c, kRel[j] * s);
+        for (int r = 0; r < rows; ++r)
+          d[static_cast<std::size_t>(r * cols + c) * kSteps + static_cast<std::size_t>(j)] =
+              dj[static_cast<std::size_t>(r)] * s;
       }
     }
-    for (int r = 0; r < n; ++r) {
+    for (int r = 0; r < rows; ++r) {
       for (int c = 0; c < cols; ++c) {
         const auto k = static_cast<std::size_t>(r * cols + c);
-        const double rel = err[k] / std::max(scale[static_cast<std::size_t>(r)], 1e-300);
+        const double tol = 1e-6 * scale[static_cast<std::size_t>(r)];
+        double err = 1e300, fd = 0.0, beyond_spread = 1e300;
+        for (int j = 0; j < kSteps; ++j) {
+          const double dj = d[k * kSteps + static_cast<std::size_t>(j)];
+          if (std::abs(an[k] - dj) < err) err = std::abs(an[k] - dj), fd = dj;
+          if (j + 1 < kSteps)
+            beyond_spread =
+                std::min(beyond_spread, std::abs(an[k] - dj) -
+                                            std::abs(dj - d[k * kSteps + static_cast<std::size_t>(j) + 1]));
+        }
+        const double rel = err / std::max(scale[static_cast<std::size_t>(r)], 1e-300);
         ++checked;
-        worst = std::max(worst, std::isfinite(rel) ? rel : 1e300);
-        if (!(rel <= 1e-6)) {
+        // Where the differences are limited by the rounding of the function itself (a smoothed
+        // relief valve far below its pressure: f = (a + sqrt(a^2 + e^2)) / 2 cancels), two
+        // neighbouring steps disagree by more than the tolerance: the entry then agrees when it is
+        // within that disagreement of one of them. Counted, and held to be rare.
+        const bool noise_limited = !(err <= tol) && beyond_spread <= tol;
+        const char* row_name = r < n ? info.states[r].name : info.outputs[r - n].name;
+        const char* col_name = c < n ? info.states[c].name : info.inputs[c - n].name;
+        if (noise_limited && ++rounding_limited <= 3) {
+          char line[320];
+          std::snprintf(line, sizeof line, "  state %d: d (%s %s) / d %s: %.3g of the row from the nearest\n",
+                        trial, r < n ? "derivative of" : "output", row_name, col_name, rel);
+          limited_report += line;
+        }
+        if (!noise_limited) worst = std::max(worst, std::isfinite(rel) ? rel : 1e300);
+        if (!(err <= tol) && !noise_limited) {
           if (++bad <= 5) {
             char line[320];
             const double sc =
                 c < n ? pt.sx[static_cast<std::size_t>(c)] : pt.su[static_cast<std::size_t>(c - n)];
-            std::snprintf(line, sizeof line,
-                          "  state %d: d %s / d %s: generated %.9g, differences %.9g (%.2g of the row)\n",
-                          trial, info.states[r].name, c < n ? info.states[c].name : info.inputs[c - n].name,
-                          an[k] / sc, fd[k] / sc, rel);
+            std::snprintf(
+                line, sizeof line,
+                "  state %d: d (%s %s) / d %s: generated %.9g, differences %.9g (%.2g of the row)\n", trial,
+                r < n ? "derivative of" : "output", row_name, col_name, an[k] / sc, fd / sc, rel);
             report += line;
           }
         }
       }
     }
   }
+  EXPECT_LE(rounding_limited, checked / 10000)
+      << info.name << ": " << rounding_limited << " entries only within the differences' own spread:\n"
+      << limited_report;
+  if (rounding_limited > 0)
+    std::printf("%s: %d entries agree only within the spread of the differences (rounding-limited), e.g.\n%s",
+                info.name, rounding_limited, limited_report.c_str());
   EXPECT_EQ(bad, 0) << info.name << ": " << bad << " of " << checked << " entries differ (worst " << worst
                     << "):\n"
                     << report;
-  std::printf("%s: %d entries of d dx/dx and d dx/du at 200 states agree; worst %.3g of the row's scale\n",
-              info.name, checked, worst);
+  std::printf(
+      "%s: %d entries of d dx/dx, d dx/du, d y/dx and d y/du at 200 states agree; worst %.3g of the "
+      "row's scale (rounding-limited ones aside)\n",
+      info.name, checked, worst);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, Jacobian, ::testing::Range(0, vmsim::gen::kNumModels),
