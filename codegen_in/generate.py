@@ -24,7 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 
-from vmsimgen import GENERATOR, emit  # noqa: E402
+from vmsimgen import GENERATOR, SYMPY_SERIES, emit  # noqa: E402
 
 
 def model_dirs():
@@ -125,6 +125,13 @@ def main(argv=None):
     ap.add_argument("--list", action="store_true", help="list the models")
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
+
+    import sympy
+    if sympy.__version__.split(".")[:2] != SYMPY_SERIES.split("."):
+        print(f"generate.py: SymPy {sympy.__version__} ({sys.executable}); generated/ is written with Debian's "
+              f"python3-sympy {SYMPY_SERIES}, whose code differs: run /usr/bin/python3 codegen_in/generate.py "
+              "or cmake --build <build dir> --target regenerate", file=sys.stderr)
+        return 2
 
     if args.list:
         for m in build_models(verbose=False):
