@@ -174,7 +174,7 @@ void export_fmu(const gen::ModelInfo& m, const ExportOptions& o) {
   d.fmi_version = v;
   d.interfaces = o.interfaces;
   d.generation_tool = "vmsim " VMSIM_VERSION;
-  d.directional_derivatives = false;
+  d.directional_derivatives = m.jacobian != nullptr;  // the generated Jacobians
   std::vector<std::string> files = fmu_source_files(m, v);
   files.push_back("fmu_model.cpp");
   d.source_files = files;

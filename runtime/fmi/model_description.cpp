@@ -369,11 +369,12 @@ std::string model_description(const gen::ModelInfo& m, const DescriptionOptions&
     if (me)
       o << "  <ModelExchange modelIdentifier=\"" << m.name
         << "\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\""
-        << dd << "\" needsCompletedIntegratorStep=\"false\"/>\n";
+        << dd << "\" providesAdjointDerivatives=\"" << dd << "\" needsCompletedIntegratorStep=\"false\"/>\n";
     if (d.interfaces.co_simulation)
       o << "  <CoSimulation modelIdentifier=\"" << m.name
         << "\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivatives=\""
-        << dd << "\" canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"false\"/>\n";
+        << dd << "\" providesAdjointDerivatives=\"" << dd
+        << "\" canHandleVariableCommunicationStepSize=\"true\" hasEventMode=\"false\"/>\n";
   }
   o << unit_definitions(vars);
   const bool solver = d.interfaces.co_simulation && cont;

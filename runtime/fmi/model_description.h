@@ -30,7 +30,7 @@ struct DescriptionOptions {
   Interfaces interfaces;
   std::string generation_tool = "vmsim";
   std::vector<std::string> source_files;  ///< FMI 2.0: listed in <SourceFiles>, relative to sources/
-  bool directional_derivatives = false;
+  bool directional_derivatives = false;   ///< provides directional (FMI 3.0: and adjoint) derivatives
 };
 
 /// The model description; throws std::invalid_argument naming a unit it cannot read or a name

@@ -5,7 +5,9 @@
  *   - runs Co-Simulation (and, where offered, Model Exchange with its own RK4 or time events),
  *   - compares outputs with a native vmsim run's CSV log (Co-Simulation: bit for bit),
  *   - checks that get/set and serialize/deserialize of the FMU state reproduce the run bit for bit,
- *   - counts allocations inside DoStep / GetDerivatives (must be none),
+ *   - counts allocations inside DoStep / GetDerivatives / GetDirectionalDerivative (must be none),
+ *   - where the FMU provides directional (and adjoint) derivatives: every entry of d(derivatives,
+ *     outputs) / d(states, inputs) against the master's own central differences,
  *   - checks that a bad parameter value comes back as an error through the logger.
  * Usage: fmu_master DIR VERSION(2|3) NATIVE.csv [INPUT=VALUE ...]
  * Prints "N passed, N failed" and exits non-zero on any failure. */
@@ -69,6 +71,7 @@ static Var g_vars[2048];
 static int g_nvars = 0;
 static char g_token[128], g_id[128];
 static int g_has_me = 0, g_has_cs = 0, g_nstates = 0;
+static int g_directional = 0, g_adjoint = 0; /* the capability flags of the interfaces */
 
 static void read_description(const char* dir, int version) {
   char path[4096];
@@ -92,6 +95,13 @@ static void read_description(const char* dir, int version) {
         g_has_me = 1;
       else
         g_has_cs = 1;
+      xmlChar* dd = xmlGetProp(n, (const xmlChar*)(version == 2 ? "providesDirectionalDerivative"
+                                                                : "providesDirectionalDerivatives"));
+      if (dd && !strcmp((char*)dd, "true")) g_directional = 1;
+      xmlFree(dd);
+      xmlChar* ad = xmlGetProp(n, (const xmlChar*)"providesAdjointDerivatives");
+      if (ad && !strcmp((char*)ad, "true")) g_adjoint = 1;
+      xmlFree(ad);
     }
     if (!strcmp((const char*)n->name, "ModelVariables")) {
       for (xmlNodePtr v = n->children; v; v = v->next) {
@@ -462,6 +472,191 @@ static void run_me(int version, double h, int nsteps, const double* ref_out) {
   free_instance(&f);
 }
 
+/* Directional derivatives (Model Exchange): the unknowns are the state derivatives and outputs, the
+ * knowns the states and inputs, all taken from the description (states in its order, which must be
+ * the continuous states' order). Each column J[:, c], asked for with a unit seed, against central
+ * differences extrapolated from steps h and h/2, held to the closest of four step sizes: an entry
+ * agrees when its error times the known's scale max(|v|, 1) is within 1e-6 of the largest such
+ * term of its row. A random seed gives J v; FMI 3.0's adjoint with unit seeds gives J's rows bit for
+ * bit. */
+static int dd_call(Fmu* f, int adjoint, const unsigned* unk, size_t nu, const unsigned* kn, size_t nk,
+                   const double* seed, double* sens) {
+  if (f->version == 2)
+    return F2(GetDirectionalDerivative, Comp, const unsigned*, size_t, const unsigned*, size_t, const double*,
+              double*)(f->c, unk, nu, kn, nk, seed, sens);
+  if (adjoint)
+    return F3(GetAdjointDerivative, Comp, const uint32_t*, size_t, const uint32_t*, size_t, const double*,
+              size_t, double*, size_t)(f->c, unk, nu, kn, nk, seed, nu, sens, nk);
+  return F3(GetDirectionalDerivative, Comp, const uint32_t*, size_t, const uint32_t*, size_t, const double*,
+            size_t, double*, size_t)(f->c, unk, nu, kn, nk, seed, nk, sens, nu);
+}
+
+static void derivative_checks(int version) {
+  const size_t n = (size_t)g_nstates;
+  unsigned unk[2048], kn[1024];
+  size_t nu = 0, nk = 0, ni = 0;
+  for (int i = 0; i < g_nvars; ++i)
+    if (!strncmp(g_vars[i].name, "der(", 4)) unk[nu++] = g_vars[i].vr;
+  check(nu == n, "%zu state derivatives for %zu states", nu, n);
+  for (int i = 0; i < g_nvars; ++i)
+    if (!strcmp(g_vars[i].causality, "output") && g_vars[i].is_real) unk[nu++] = g_vars[i].vr;
+  for (int i = 0; i < g_nvars; ++i)
+    if (!strncmp(g_vars[i].name, "state.", 6)) kn[nk++] = g_vars[i].vr;
+  for (int i = 0; i < g_nvars; ++i)
+    if (!strcmp(g_vars[i].causality, "input") && g_vars[i].is_real) kn[nk + ni++] = g_vars[i].vr;
+  nk += ni;
+
+  Fmu f = instantiate(version, 0, g_token);
+  for (int i = 0; i < g_ninputs; ++i) set_real(&f, g_inputs[i]->vr, g_inputs_v[i]);
+  init(&f);
+  if (version == 2) {
+    EventInfo2 e;
+    F2(NewDiscreteStates, Comp, EventInfo2*)(f.c, &e);
+    F2(EnterContinuousTimeMode, Comp)(f.c);
+  } else {
+    bool a, b, c, d, e;
+    double t;
+    F3(UpdateDiscreteStates, Comp, bool*, bool*, bool*, bool*, bool*, double*)(f.c, &a, &b, &c, &d, &e, &t);
+    F3(EnterContinuousTimeMode, Comp)(f.c);
+  }
+  int (*set_x)(Comp, const double*, size_t) = (int (*)(Comp, const double*, size_t))sym(
+      version == 2 ? "fmi2SetContinuousStates" : "fmi3SetContinuousStates");
+  int (*get_x)(Comp, double*, size_t) = (int (*)(Comp, double*, size_t))sym(
+      version == 2 ? "fmi2GetContinuousStates" : "fmi3GetContinuousStates");
+  int (*get_dx)(Comp, double*, size_t) = (int (*)(Comp, double*, size_t))sym(
+      version == 2 ? "fmi2GetDerivatives" : "fmi3GetContinuousStateDerivatives");
+  double *x = __libc_malloc(n * 8), *xr = __libc_malloc(n * 8), *v = __libc_malloc(nk * 8);
+  get_x(f.c, x, n);
+  get_reals(&f, kn, n, xr);
+  check(memcmp(x, xr, n * 8) == 0, "the description's states are the continuous states, in their order");
+  /* away from the initial equilibrium and from the inputs' defaults (a brake torque of 0 sits on
+   * the kink of its clamp to [0, max]): every known moved by a few percent of its scale */
+  for (size_t i = 0; i < n; ++i) x[i] += 0.03 * (fabs(x[i]) + 1.0) * sin(1.7 * (double)i + 0.3);
+  set_x(f.c, x, n);
+  memcpy(v, x, n * 8);
+  get_reals(&f, kn + n, ni, v + n);
+  for (size_t i = n; i < nk; ++i) {
+    v[i] += 0.03 * (fabs(v[i]) + 1.0) * sin(1.3 * (double)i + 0.7);
+    set_real(&f, kn[i], v[i]);
+  }
+
+  double* jac = __libc_malloc(nu * nk * 8); /* column-major: jac[c * nu + r] */
+  double* seed = __libc_malloc(nk * 8);
+  int failed_calls = 0;
+  long allocs = 0;
+  for (size_t c = 0; c < nk; ++c) {
+    memset(seed, 0, nk * 8);
+    seed[c] = 1.0;
+    long before = g_allocs;
+    if (dd_call(&f, 0, unk, nu, kn, nk, seed, jac + c * nu) != 0) ++failed_calls;
+    allocs += g_allocs - before;
+  }
+  check(failed_calls == 0, "GetDirectionalDerivative answers for each of %zu knowns (%zu unknowns)", nk, nu);
+  check(allocs == 0, "no allocation in %zu GetDirectionalDerivative calls (%ld counted)", nk, allocs);
+
+  /* the master's differences of [derivatives; outputs] in each known */
+  double *fp = __libc_malloc(nu * 8), *fm = __libc_malloc(nu * 8), *d1 = __libc_malloc(nu * 8),
+         *d2 = __libc_malloc(nu * 8), *err = __libc_malloc(nu * nk * 8), *scale = __libc_malloc(nu * 8);
+  for (size_t r = 0; r < nu; ++r) scale[r] = 0.0;
+  for (size_t c = 0; c < nk; ++c) {
+    const double sc = fabs(v[c]) > 1.0 ? fabs(v[c]) : 1.0;
+    for (size_t r = 0; r < nu; ++r) {
+      err[c * nu + r] = 1e300;
+      if (fabs(jac[c * nu + r]) * sc > scale[r]) scale[r] = fabs(jac[c * nu + r]) * sc;
+    }
+    for (int k = 0; k < 4; ++k) {
+      const double hs = sc * (k == 0 ? 1e-3 : k == 1 ? 1e-4 : k == 2 ? 1e-5 : 1e-6);
+      for (int pass = 0; pass < 2; ++pass) {
+        const double step = pass == 0 ? hs : 0.5 * hs;
+        for (int sign = 1; sign >= -1; sign -= 2) {
+          double* out = sign > 0 ? fp : fm;
+          const double val = v[c] + sign * step;
+          if (c < n) {
+            x[c] = val;
+            set_x(f.c, x, n);
+          } else {
+            set_real(&f, kn[c], val);
+          }
+          get_dx(f.c, out, n);
+          get_reals(&f, unk + n, nu - n, out + n);
+          if (c < n) {
+            x[c] = v[c];
+            set_x(f.c, x, n);
+          } else {
+            set_real(&f, kn[c], v[c]);
+          }
+        }
+        for (size_t r = 0; r < nu; ++r) (pass == 0 ? d1 : d2)[r] = (fp[r] - fm[r]) / (2.0 * step);
+      }
+      for (size_t r = 0; r < nu; ++r) {
+        const double e = fabs(jac[c * nu + r] - (4.0 * d2[r] - d1[r]) / 3.0) * sc;
+        if (e < err[c * nu + r]) err[c * nu + r] = e;
+      }
+    }
+  }
+  double worst = 0.0;
+  int bad = 0;
+  for (size_t c = 0; c < nk; ++c)
+    for (size_t r = 0; r < nu; ++r) {
+      const double rel = err[c * nu + r] / (scale[r] > 0.0 ? scale[r] : 1e-300);
+      if (!(rel <= 1e-6)) {
+        if (++bad <= 5)
+          printf("        d %u / d %u: %.9g, differences off by %.3g of the row\n", unk[r], kn[c],
+                 jac[c * nu + r], rel);
+      }
+      if (rel > worst && rel < 1e300) worst = rel;
+    }
+  check(bad == 0,
+        "the directional derivatives agree with the master's differences: %zu x %zu entries, %d off, "
+        "worst %.3g of the row's scale (<= 1e-6)",
+        nu, nk, bad, worst);
+
+  /* a combination of knowns: J v */
+  double* sens = __libc_malloc(nu * 8);
+  for (size_t c = 0; c < nk; ++c) seed[c] = cos(0.37 * (double)c + 0.1);
+  dd_call(&f, 0, unk, nu, kn, nk, seed, sens);
+  double off = 0.0;
+  for (size_t r = 0; r < nu; ++r) {
+    double sum = 0.0, mag = 0.0;
+    for (size_t c = 0; c < nk; ++c) sum += jac[c * nu + r] * seed[c], mag += fabs(jac[c * nu + r] * seed[c]);
+    const double d = fabs(sens[r] - sum) / (mag > 0.0 ? mag : 1.0);
+    if (d > off) off = d;
+  }
+  check(off < 1e-13, "a seed of all %zu knowns gives J times the seed (worst %.3g)", nk, off);
+
+  if (version == 3) {
+    check(g_adjoint, "providesAdjointDerivatives");
+    int differ = 0;
+    double* row = __libc_malloc(nk * 8);
+    double* useed = __libc_malloc(nu * 8);
+    for (size_t r = 0; r < nu; ++r) {
+      memset(useed, 0, nu * 8);
+      useed[r] = 1.0;
+      if (dd_call(&f, 1, unk, nu, kn, nk, useed, row) != 0) ++differ;
+      for (size_t c = 0; c < nk; ++c)
+        if (memcmp(&row[c], &jac[c * nu + r], 8) != 0) ++differ;
+    }
+    check(differ == 0, "GetAdjointDerivative with unit seeds gives J's %zu rows bit for bit (%d differ)", nu,
+          differ);
+    __libc_free(row);
+    __libc_free(useed);
+  }
+
+  /* a parameter is not a known */
+  const Var* p = NULL;
+  for (int i = 0; i < g_nvars && !p; ++i)
+    if (!strcmp(g_vars[i].causality, "parameter") && g_vars[i].is_real) p = &g_vars[i];
+  if (p) {
+    g_logged_errors = 0;
+    const int st = dd_call(&f, 0, unk, 1, &p->vr, 1, seed, sens);
+    check(st == 3 && g_logged_errors == 1, "a parameter as a known is refused through the logger: %s",
+          g_last_log);
+  }
+  free_instance(&f);
+  __libc_free(x), __libc_free(xr), __libc_free(v), __libc_free(jac), __libc_free(seed), __libc_free(fp);
+  __libc_free(fm), __libc_free(d1), __libc_free(d2), __libc_free(err), __libc_free(scale), __libc_free(sens);
+}
+
 /* Model Exchange of a discrete model: time events at its sample hits, outputs latched at each. */
 static void run_me_discrete(int version, double h, int nsteps, const double* ref_out) {
   Fmu f = instantiate(version, 0, g_token);
@@ -584,14 +779,18 @@ int main(int argc, char** argv) {
     __libc_free(out);
   }
   if (g_has_me) {
-    if (g_nstates > 0 && var("der(state.") == NULL && g_nstates == g_nstates) {
+    if (g_nstates > 0) {
       int has_der = 0;
       for (int i = 0; i < g_nvars; ++i)
         if (!strncmp(g_vars[i].name, "der(", 4)) has_der = 1;
-      if (has_der)
+      if (has_der) {
         run_me(version, h, nsteps, ref);
-      else
+        check(g_directional, "the FMU provides directional derivatives");
+        if (g_directional) derivative_checks(version);
+      } else {
+        check(!g_directional, "a discrete model provides no directional derivatives");
         run_me_discrete(version, h, nsteps, ref);
+      }
     }
   }
   printf("%d passed, %d failed\n", g_pass, g_fail);

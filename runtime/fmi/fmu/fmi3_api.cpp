@@ -258,11 +258,17 @@ VMSIM_FMI_EXPORT fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const f
     return st(i.core.directional_derivative(unknowns, nu, knowns, nk, seed, sensitivity));
   });
 }
-VMSIM_FMI_EXPORT fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference[], size_t,
-                                                     const fmi3ValueReference[], size_t, const fmi3Float64[],
-                                                     size_t, fmi3Float64[], size_t) {
+VMSIM_FMI_EXPORT fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference unknowns[],
+                                                     size_t nu, const fmi3ValueReference knowns[], size_t nk,
+                                                     const fmi3Float64 seed[], size_t ns,
+                                                     fmi3Float64 sensitivity[], size_t nsens) {
   return guarded(c, [&](Instance& i) {
-    return st(i.core.error("fmi3GetAdjointDerivative: providesAdjointDerivatives is false"));
+    if (ns != nu || nsens != nk)
+      return st(
+          i.core.error("fmi3GetAdjointDerivative: %zu seeds for %zu unknowns, %zu sensitivities for %zu "
+                       "knowns",
+                       ns, nu, nsens, nk));
+    return st(i.core.directional_derivative(unknowns, nu, knowns, nk, seed, sensitivity, true));
   });
 }
 

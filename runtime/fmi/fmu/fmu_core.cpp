@@ -58,7 +58,13 @@ FmuCore::FmuCore(const gen::ModelInfo& m, Interface iface, const char* instance_
   y_.assign(static_cast<std::size_t>(m.num_outputs), 0.0);
   dx_.assign(n, 0.0);
   x_next_.assign(n, 0.0);
-  if (m.jacobian != nullptr) ju_.assign(n * static_cast<std::size_t>(m.num_inputs), 0.0);
+  if (m.jacobian != nullptr) {
+    const auto ni = static_cast<std::size_t>(m.num_inputs), ny = static_cast<std::size_t>(m.num_outputs);
+    jx_.assign(n * n, 0.0);
+    ju_.assign(n * ni, 0.0);
+    jyx_.assign(ny * n, 0.0);
+    jyu_.assign(ny * ni, 0.0);
+  }
   solver_step_s_ = kDefaultSolverStep;
   solver_ = kDefaultSolver;
   refresh();
@@ -128,7 +134,7 @@ void FmuCore::derivatives(double t, const double* x, double* dx) noexcept {
 
 bool FmuCore::jacobian(double t, const double* x, double* jx) noexcept {
   if (m_->jacobian == nullptr) return false;
-  m_->jacobian(t, x, d_.u.data(), d_.p.data(), jx, ju_.data());
+  m_->jacobian(t, x, d_.u.data(), d_.p.data(), jx, ju_.data(), nullptr, nullptr);
   return true;
 }
 
@@ -494,11 +500,59 @@ Status FmuCore::update_discrete_states(bool* next_time_defined, double* next_tim
 
 // ---------------------------------------------------------------------------- directional derivatives
 
-bool FmuCore::provides_directional_derivatives() const noexcept { return false; }
+bool FmuCore::provides_directional_derivatives() const noexcept { return m_->jacobian != nullptr; }
 
-Status FmuCore::directional_derivative(const std::uint32_t*, std::size_t, const std::uint32_t*, std::size_t,
-                                       const double*, double*) noexcept {
-  return error("GetDirectionalDerivative: model %s provides no directional derivatives", m_->name);
+Status FmuCore::directional_derivative(const std::uint32_t* unknowns, std::size_t nu,
+                                       const std::uint32_t* knowns, std::size_t nk, const double* seed,
+                                       double* sensitivity, bool adjoint) noexcept {
+  const char* fn = adjoint ? "GetAdjointDerivative" : "GetDirectionalDerivative";
+  if (m_->jacobian == nullptr) return error("%s: model %s provides no directional derivatives", fn, m_->name);
+  if (Status s = check_mode(fn, {Mode::kInitialization, Mode::kEvent, Mode::kContinuous, Mode::kStep});
+      s != Status::kOk)
+    return s;
+  const auto n = static_cast<std::uint32_t>(m_->num_states), ni = static_cast<std::uint32_t>(m_->num_inputs),
+             ny = static_cast<std::uint32_t>(m_->num_outputs);
+  // every reference first, so a bad one leaves the sensitivities untouched
+  for (std::size_t i = 0; i < nu; ++i) {
+    const std::uint32_t r = unknowns[i];
+    if (!(r - kVrDerivative < n || r - kVrOutput < ny))
+      return error(
+          "%s: unknown %zu (value reference %u) is neither a state derivative nor an output of model %s", fn,
+          i, r, m_->name);
+  }
+  for (std::size_t k = 0; k < nk; ++k) {
+    const std::uint32_t r = knowns[k];
+    if (!(r - kVrState < n || r - kVrInput < ni))
+      return error("%s: known %zu (value reference %u) is neither a state nor an input of model %s", fn, k, r,
+                   m_->name);
+  }
+  refresh();
+  m_->jacobian(d_.t, d_.x.data(), d_.u.data(), d_.p.data(), jx_.data(), ju_.data(), jyx_.data(), jyu_.data());
+  // entry d unknown / d known of the Jacobians of (dx, y) with respect to (x, u)
+  auto entry = [&](std::uint32_t unknown, std::uint32_t known) {
+    const bool state = known - kVrState < n;
+    const std::size_t c = state ? known - kVrState : known - kVrInput;
+    if (unknown - kVrDerivative < n) {
+      const std::size_t r = unknown - kVrDerivative;
+      return state ? jx_[r * n + c] : ju_[r * ni + c];
+    }
+    const std::size_t r = unknown - kVrOutput;
+    return state ? jyx_[r * n + c] : jyu_[r * ni + c];
+  };
+  if (!adjoint) {  // sensitivity = J seed
+    for (std::size_t i = 0; i < nu; ++i) {
+      double acc = 0.0;
+      for (std::size_t k = 0; k < nk; ++k) acc += entry(unknowns[i], knowns[k]) * seed[k];
+      sensitivity[i] = acc;
+    }
+  } else {  // sensitivity = J^T seed
+    for (std::size_t k = 0; k < nk; ++k) {
+      double acc = 0.0;
+      for (std::size_t i = 0; i < nu; ++i) acc += seed[i] * entry(unknowns[i], knowns[k]);
+      sensitivity[k] = acc;
+    }
+  }
+  return Status::kOk;
 }
 
 // ---------------------------------------------------------------------------- FMU state

@@ -86,11 +86,14 @@ class FmuCore final : public OdeRhs {
   /// updates the states; reports the next sample hit as the next time event.
   Status update_discrete_states(bool* next_time_defined, double* next_time_s) noexcept;
 
-  // ---- directional derivatives: sensitivity = (d unknowns / d knowns) seed, from the generated
-  // Jacobians when the model has them (ModelInfo), else refused.
+  // ---- directional derivatives: sensitivity = (d unknowns / d knowns) seed, or its transpose times
+  // the seed (`adjoint`), at the current time, states and inputs, from the generated Jacobians
+  // (ModelInfo::jacobian) when the model has them, else refused. Unknowns are state derivatives and
+  // outputs, knowns states and inputs; nu seeds and nk sensitivities when adjoint.
   bool provides_directional_derivatives() const noexcept;
   Status directional_derivative(const std::uint32_t* unknowns, std::size_t nu, const std::uint32_t* knowns,
-                                std::size_t nk, const double* seed, double* sensitivity) noexcept;
+                                std::size_t nk, const double* seed, double* sensitivity,
+                                bool adjoint = false) noexcept;
 
   // ---- FMU state: plain data
   struct Snapshot;
@@ -142,7 +145,8 @@ class FmuCore final : public OdeRhs {
   char msg_[1024];
   Data d_;
   Mode& mode_ = d_.mode;
-  std::vector<double> y_, dx_, x_next_, x_user_, ju_;  // ju_: d dx / d u beside jacobian()
+  std::vector<double> y_, dx_, x_next_, x_user_;
+  std::vector<double> jx_, ju_, jyx_, jyu_;  // the generated Jacobians (ju_ also beside jacobian())
   bool outputs_valid_ = false;
   int solver_ = 4;        // 1-based kSolverNames
   double solver_step_s_;  // [s]
