@@ -101,13 +101,24 @@ void print_hist_row(const char* what, const Histogram& h) {
               static_cast<double>(h.max_ns()) / 1e3);
 }
 
+/// A model's derivatives without its generated Jacobian: Rosenbrock then takes finite differences.
+class WithoutJacobian final : public OdeRhs {
+ public:
+  explicit WithoutJacobian(OdeRhs& f) : f_(f) {}
+  int size() const noexcept override { return f_.size(); }
+  void derivatives(double t, const double* x, double* dx) noexcept override { f_.derivatives(t, x, dx); }
+
+ private:
+  OdeRhs& f_;
+};
+
 }  // namespace
 
 int run_bench(const BenchArgs& a) {
   nlohmann::json out;
   // 1. Step cost per model and solver at the 2 kHz plant period.
   std::printf("vmsim bench: step cost per model (median of 5 repetitions, 0.5 ms step)\n");
-  std::printf("  %-16s %-12s %12s %14s\n", "model", "solver", "us/step", "x real time");
+  std::printf("  %-16s %-40s %12s %14s\n", "model", "solver", "us/step", "x real time");
   nlohmann::json steps = nlohmann::json::array();
   const Method methods[] = {Method::kEuler, Method::kHeun,   Method::kRk3,
                             Method::kRk4,   Method::kDopri5, Method::kRosenbrock};
@@ -116,7 +127,7 @@ int run_bench(const BenchArgs& a) {
     ModelInstance m(*info);
     const double h = info->kind == gen::ModelKind::kDiscrete ? info->baked_step_s : 0.0005;
     auto report = [&](const std::string& solver, double us) {
-      std::printf("  %-16s %-12s %12.2f %14.0f\n", info->name, solver.c_str(), us, h * 1e6 / us);
+      std::printf("  %-16s %-40s %12.2f %14.0f\n", info->name, solver.c_str(), us, h * 1e6 / us);
       steps.push_back({{"model", info->name}, {"solver", solver}, {"us_per_step", us}, {"step_s", h}});
     };
     if (info->kind == gen::ModelKind::kDiscrete) {
@@ -145,6 +156,19 @@ int run_bench(const BenchArgs& a) {
                    t += h;
                  },
                  meth == Method::kRosenbrock ? std::max(1, n_calls / 10) : n_calls));
+    }
+    if (info->jacobian != nullptr) {  // against Rosenbrock with finite differences instead
+      Integrator integ(Method::kRosenbrock, m.size());
+      WithoutJacobian fd(m);
+      m.reset();
+      double t = 0;
+      report("rosenbrock (finite-difference Jacobian)", median_us(
+                                                            [&] {
+                                                              m.compute_outputs();
+                                                              integ.step(fd, t, h, m.states().data());
+                                                              t += h;
+                                                            },
+                                                            std::max(1, n_calls / 10)));
     }
     if (info->step_raw != nullptr) {  // what `solver: baked` runs: its outputs from the first stage
       m.reset();

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -227,6 +228,48 @@ void BM_VehicleTaskRk4(benchmark::State& s) { task_bench(s, veh::info(), vehicle
 void BM_PlantTaskBaked(benchmark::State& s) { task_bench(s, pl::info(), plant_state(), true); }
 void BM_PlantTaskRk4(benchmark::State& s) { task_bench(s, pl::info(), plant_state(), false); }
 
+// The generated Jacobian d dx/dx (with d dx/du) against what Rosenbrock takes without it: one
+// forward difference per state, n derivative evaluations.
+template <typename M>
+void jacobian_bench(benchmark::State& state, const vmsim::gen::ModelInfo& info, M m) {
+  const int n = info.num_states;
+  std::vector<double> jx(static_cast<std::size_t>(n * n)), ju(static_cast<std::size_t>(n * info.num_inputs));
+  const auto* x = reinterpret_cast<const double*>(&m.X);
+  const auto* u = reinterpret_cast<const double*>(&m.U);
+  const auto* p = reinterpret_cast<const double*>(&m.P);
+  for (auto _ : state) {
+    info.jacobian(0.0, x, u, p, jx.data(), ju.data(), nullptr, nullptr);
+    benchmark::DoNotOptimize(jx.data());
+    benchmark::ClobberMemory();
+  }
+}
+template <typename M>
+void fd_jacobian_bench(benchmark::State& state, const vmsim::gen::ModelInfo& info, M m) {
+  const auto n = static_cast<std::size_t>(info.num_states);
+  std::vector<double> xp(n), dx(n), jx(n * n);
+  const auto* x = reinterpret_cast<const double*>(&m.X);
+  const auto* u = reinterpret_cast<const double*>(&m.U);
+  const auto* p = reinterpret_cast<const double*>(&m.P);
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < n; ++j) {
+      std::copy(x, x + n, xp.begin());
+      xp[j] += 1.4901161193847656e-8 * std::max(std::abs(x[j]), 1.0);
+      info.derivatives(0.0, xp.data(), u, p, dx.data());
+      for (std::size_t i = 0; i < n; ++i) jx[i * n + j] = dx[i];
+    }
+    benchmark::DoNotOptimize(jx.data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_VehicleJacobian(benchmark::State& s) { jacobian_bench(s, veh::info(), vehicle_state()); }
+void BM_VehicleJacobianFiniteDifferences(benchmark::State& s) {
+  fd_jacobian_bench(s, veh::info(), vehicle_state());
+}
+void BM_PlantJacobian(benchmark::State& s) { jacobian_bench(s, pl::info(), plant_state()); }
+void BM_PlantJacobianFiniteDifferences(benchmark::State& s) {
+  fd_jacobian_bench(s, pl::info(), plant_state());
+}
+
 // The machine is shared: besides mean and median, the fastest repetition is what the code costs
 // when nothing else runs (run with --benchmark_repetitions=N).
 double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
@@ -248,6 +291,10 @@ VMSIM_BENCH(BM_PlantRk4StepScalar4);
 VMSIM_BENCH(BM_PlantRk4StepBatch4);
 VMSIM_BENCH(BM_PlantDerivativesScalar4);
 VMSIM_BENCH(BM_PlantDerivativesBatch4);
+VMSIM_BENCH(BM_VehicleJacobian);
+VMSIM_BENCH(BM_VehicleJacobianFiniteDifferences);
+VMSIM_BENCH(BM_PlantJacobian);
+VMSIM_BENCH(BM_PlantJacobianFiniteDifferences);
 
 }  // namespace
 
