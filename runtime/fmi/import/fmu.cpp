@@ -735,16 +735,31 @@ class Fmu3 final : public Fmu {
 
 }  // namespace
 
+std::string missing_interface(const Description& d, Interface iface) {
+  const std::string& id = iface == Interface::kCoSimulation ? d.cs_identifier : d.me_identifier;
+  if (!id.empty()) return {};
+  const Interface other =
+      iface == Interface::kCoSimulation ? Interface::kModelExchange : Interface::kCoSimulation;
+  return std::string("the FMU has no ") + interface_name(iface) + " interface (it has " +
+         interface_name(other) + ")";
+}
+
 struct FmuLoader {
   static std::unique_ptr<Fmu> open(const std::string& path, Interface iface) {
     Zip z = open_zip(path);
     Description d = parse_description(description_text(path, z.z), path + "/modelDescription.xml");
+    return load(path, z, std::move(d), iface);
+  }
+  static std::unique_ptr<Fmu> open(const std::string& path, Description d, Interface iface) {
+    Zip z = open_zip(path);
+    return load(path, z, std::move(d), iface);
+  }
+
+ private:
+  static std::unique_ptr<Fmu> load(const std::string& path, Zip& z, Description d, Interface iface) {
+    if (const std::string why = missing_interface(d, iface); !why.empty())
+      throw std::runtime_error(path + ": " + why);
     const std::string& id = iface == Interface::kCoSimulation ? d.cs_identifier : d.me_identifier;
-    if (id.empty())
-      throw std::runtime_error(path + ": the FMU has no " + interface_name(iface) + " interface (it has " +
-                               interface_name(iface == Interface::kCoSimulation ? Interface::kModelExchange
-                                                                                : Interface::kCoSimulation) +
-                               ")");
     if (iface == Interface::kCoSimulation ? d.cs_needs_execution_tool : d.me_needs_execution_tool)
       throw std::runtime_error(path +
                                ": the FMU needs an execution tool (needsExecutionTool=\"true\"), which "
@@ -797,6 +812,10 @@ struct FmuLoader {
 
 std::unique_ptr<Fmu> Fmu::open(const std::string& path, Interface iface) {
   return FmuLoader::open(path, iface);
+}
+
+std::unique_ptr<Fmu> Fmu::open(const std::string& path, Description d, Interface iface) {
+  return FmuLoader::open(path, std::move(d), iface);
 }
 
 Description Fmu::read_description(const std::string& path) {

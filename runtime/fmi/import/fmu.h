@@ -14,6 +14,9 @@ namespace vmsim::fmi {
 
 enum class Interface { kCoSimulation, kModelExchange };
 const char* interface_name(Interface i) noexcept;  ///< "Co-Simulation", "Model Exchange"
+/// Why an FMU of this description cannot be run through `iface` ("the FMU has no Model Exchange
+/// interface (it has Co-Simulation)"), or "" when it can.
+std::string missing_interface(const Description& d, Interface iface);
 
 /// What the FMU's logger said last, and how often; written from the FMU's callbacks without
 /// allocating once the instance is set up.
@@ -45,6 +48,8 @@ class Fmu {
   /// binary of `iface` for this platform. Throws std::runtime_error naming the file and the
   /// reason (not a zip, no binary for x86-64 Linux, a missing function, needs an execution tool).
   static std::unique_ptr<Fmu> open(const std::string& path, Interface iface);
+  /// The same with the model description already read from `path` (read_description).
+  static std::unique_ptr<Fmu> open(const std::string& path, Description d, Interface iface);
   /// The model description alone (to choose the interface before loading one).
   static Description read_description(const std::string& path);
   virtual ~Fmu();

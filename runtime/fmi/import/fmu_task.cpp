@@ -547,24 +547,22 @@ BuiltTask make_fmu_task(const ConfigNode& node, const BuildContext& context) {
   const ConfigNode file_node = node.at("file");
   const std::string path = context.path(file_node.as_string());
   std::unique_ptr<Fmu> fmu;
-  Interface iface = Interface::kCoSimulation;
+  Description described;
   try {
-    const Description d = Fmu::read_description(path);
-    if (auto i = node.get("interface")) {
-      iface = i->as_string() == "me" ? Interface::kModelExchange : Interface::kCoSimulation;
-    } else {
-      iface = d.cs_identifier.empty() ? Interface::kModelExchange : Interface::kCoSimulation;
-    }
+    described = Fmu::read_description(path);
   } catch (const std::exception& e) {
     file_node.fail(e.what());
   }
+  // the interface asked for, else the FMU's own (Co-Simulation when it has both)
+  Interface iface = described.cs_identifier.empty() ? Interface::kModelExchange : Interface::kCoSimulation;
+  if (auto i = node.get("interface")) {
+    iface = i->as_string() == "me" ? Interface::kModelExchange : Interface::kCoSimulation;
+    if (const std::string why = missing_interface(described, iface); !why.empty()) i->fail(path + ": " + why);
+  }
   try {
-    fmu = Fmu::open(path, iface);
+    fmu = Fmu::open(path, std::move(described), iface);
   } catch (const std::exception& e) {
-    (node.has("interface") && std::string(e.what()).find(" interface (it has ") != std::string::npos
-         ? node.at("interface")
-         : file_node)
-        .fail(e.what());
+    file_node.fail(e.what());
   }
   const Description& d = fmu->description();
   FmuTask::Options o;
