@@ -206,7 +206,7 @@ class FmuTask final : public Task {
       if (!set_inputs() || !get_outputs(io, t)) return io.fail();
       bool terminate = false;
       if (!fmu_->do_step(t, io.period_s(), terminate)) return io.fail();
-      if (terminate) finish_early(io, t + io.period_s());
+      if (terminate) finish_early(io);
       return;
     }
     // Model Exchange: inputs held over the task's period; outputs at t before integrating
@@ -465,7 +465,7 @@ class FmuTask final : public Task {
            fmu_->event_indicators(z0_.data(), nz_);
   }
 
-  void finish_early(TaskIo& io, double) noexcept {
+  void finish_early(TaskIo& io) noexcept {
     stopped_ = true;
     io.request_stop();
   }
