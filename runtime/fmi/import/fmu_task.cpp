@@ -92,10 +92,8 @@ class FmuTask final : public Task {
         lo_[i] = v.min.value_or(-std::numeric_limits<double>::infinity());
         hi_[i] = v.max.value_or(std::numeric_limits<double>::infinity());
       }
-    }
-    for (std::size_t i = 0; i < inputs_.size(); ++i) {
       // an input holds its start value unless something drives it
-      if (inputs_[i]->start) wires_[i].held = start_number(*inputs_[i]);
+      if (v.start) wires_[i].held = start_number(v);
     }
   }
 
