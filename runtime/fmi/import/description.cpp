@@ -247,7 +247,8 @@ void read_fmi2(const Reader& rd, Node root, Description& d) {
     v.unit = attr(t, "unit").value_or("");
     if (v.unit.empty())
       if (auto dt = attr(t, "declaredType"); dt && units.count(*dt)) v.unit = units.at(*dt);
-    derivative_of.push_back(attr(t, "derivative") ? std::atoi(attr(t, "derivative")->c_str()) : 0);
+    const auto der = attr(t, "derivative");
+    derivative_of.push_back(der ? std::atoi(der->c_str()) : 0);
     d.variables.push_back(std::move(v));
   }
   if (Node ms = child(root, "ModelStructure")) {
