@@ -12,6 +12,9 @@ add_test(NAME fmi.import
                  --fmus ${_test_fmu_dir} --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/import)
 set_tests_properties(fmi.import PROPERTIES LABELS fmi TIMEOUT 300 REQUIRED_FILES "${_test_fmu_files}"
                      DEPENDS fmi.test_fmus.xsd)
+# The real-time path's allocation test (tests/runtime/alloc_test.cpp) runs FMUs as tasks too.
+target_compile_definitions(runtime_alloc_tests PRIVATE VMSIM_TEST_FMU_DIR="${_test_fmu_dir}")
+add_dependencies(runtime_alloc_tests vmsim_test_fmus)
 
 # Export: every generated model exported as FMI 2.0 and 3.0 FMUs and checked from outside vmsim: the
 # model description against the standard's XSD (xmllint), the binary's exported symbols against the

@@ -18,7 +18,8 @@ target_compile_definitions(runtime_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOU
 # Counts heap allocations on the loop thread (operator new/delete replaced, and malloc where no
 # sanitizer owns it): the real-time path must allocate nothing.
 # The same counter measures how loading a scenario grows with its size (scaling_test.cpp).
-vmsim_add_gtest(runtime_alloc_tests SOURCES alloc_test.cpp scaling_test.cpp support.cpp LIBS vmsim_test_alloc LABELS "runtime;threads")
+vmsim_add_gtest(runtime_alloc_tests SOURCES alloc_test.cpp scaling_test.cpp support.cpp LIBS vmsim_test_alloc vmsim_kinds
+                LABELS "runtime;threads")
 target_compile_definitions(runtime_alloc_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The vmsim command line: exit codes, error messages, SIGINT and SIGUSR1 handling.

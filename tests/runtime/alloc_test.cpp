@@ -1,13 +1,15 @@
 // The real-time path allocates nothing: the allocation counter (tests/support/alloc_counter.h)
 // counts on the loop thread only, while whole scenarios run: every solver, scripted and noisy
-// channels, replay, the drive controller, CSV and MAT logs written from the loop (SIL), and the
-// threaded logger in real-time mode.
+// channels, replay, the drive controller, CSV and MAT logs written from the loop (SIL), the
+// threaded logger in real-time mode, and FMUs as tasks (the hand-written test FMUs of tests/fmi:
+// Model Exchange with state and time events, Co-Simulation with every variable type).
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 
 #include "runtime/blocks/builtin.h"
+#include "runtime/cli/library_kinds.h"
 #include "runtime/scenario/simulation.h"
 #include "support.h"
 #include "tests/support/alloc_counter.h"
@@ -110,6 +112,43 @@ TEST(RealTimePath, NoAllocationInTheDemoScenarios) {
   EXPECT_EQ(allocations_in_loop(test::scenario_path("vehicle_demo.yaml"), RunMode::kRealtime, 2.0), 0);
   // the coupled plant with the discrete arm controller, wired by name
   EXPECT_EQ(allocations_in_loop(test::scenario_path("plant_demo.yaml"), RunMode::kRealtime, 0.5), 0);
+}
+
+// VMSIM_TEST_FMU_DIR: the folder of the test FMUs (tests/fmi/CMakeLists.txt defines it here).
+TEST(RealTimePath, NoAllocationInTheLoopWithFmuTasks) {
+  static const bool registered = [] {  // kind: fmu, as the vmsim command has it
+    register_library_kinds(default_registry());
+    return true;
+  }();
+  ASSERT_TRUE(registered);
+  const auto dir = test::temp_dir("alloc_fmu");
+  const std::string fmus = VMSIM_TEST_FMU_DIR;
+  const std::string f = test::write_file(
+      dir / "fmus.yaml",
+      "scenario: alloc_fmu\nduration_s: 1\nbase_rate_hz: 1000\ntasks:\n"
+      "  - {kind: fmu, file: " +
+          fmus +
+          "/bouncing_ball.fmu, name: ball, solver: rk4, rate: 1000}\n"
+          "  - {kind: fmu, file: " +
+          fmus +
+          "/bouncing_ball3.fmu, name: ball3, solver: rosenbrock, rate: 500}\n"
+          "  - {kind: fmu, file: " +
+          fmus +
+          "/van_der_pol3.fmu, name: vdp, solver: dopri5, rate: 100}\n"
+          "  - {kind: fmu, file: " +
+          fmus +
+          "/stair3.fmu, name: stair, rate: {period_s: 0.003}}\n"
+          "  - {kind: fmu, file: " +
+          fmus +
+          "/feedthrough.fmu, name: ft, params: {label: hello},\n"
+          "     inputs: {real_in: ball.h, int_in: 2.6, bool_in: ball.v, enum_in: 2}}\n"
+          "  - {kind: fmu, file: " +
+          fmus +
+          "/feedthrough3.fmu, name: ft3, params: {blob: beef},\n"
+          "     inputs: {Float64_in: ft.real_gain_out, Int64_in: {signal: ft.int_out, gain: 2}}}\n"
+          "outputs: {logs: [{file: log.csv, signals: \"*\"}]}\n");
+  EXPECT_EQ(allocations_in_loop(f, RunMode::kSil, 3.0), 0) << "in SIL";
+  EXPECT_EQ(allocations_in_loop(f, RunMode::kRealtime, 1.0), 0) << "in real time";
 }
 
 }  // namespace
