@@ -4,9 +4,10 @@
 2. its modelDescription.xml validates against the standard's XSD (xmllint, tests/fmi/schema/);
 3. its binary exports exactly the functions of the standard's C interface (44 for FMI 2.0 with
    both interfaces, 75 for FMI 3.0) and nothing else;
-4. where tests/fmi/native_MODEL.yaml exists: the test importer fmu_master steps the FMU against
-   that native vmsim run's log (Co-Simulation bit for bit, state get/set and serialisation, no
-   allocation in DoStep, Model Exchange within 1e-8).
+4. the test importer fmu_master steps the FMU against the native vmsim run of
+   tests/fmi/native_MODEL.yaml (Co-Simulation bit for bit, state get/set and serialisation, no
+   allocation in DoStep, Model Exchange within 1e-8 or, for a discrete model, bit for bit with
+   time events; directional and adjoint derivatives against its own differences).
 """
 
 import argparse
@@ -86,9 +87,8 @@ def main():
 
     native = os.path.join(a.source, "tests", "fmi", f"native_{m}.yaml")
     if not os.path.isfile(native):
-        print(f"ok: no native reference run for {m} (tests/fmi/native_{m}.yaml): the importer's run is not made",
-              flush=True)
-        return
+        fail(f"no native reference run for {m}: write tests/fmi/native_{m}.yaml (held inputs, every output "
+             "logged at the model's rate) so the test importer can compare the FMU with it")
     out = os.path.join(a.work, "native")
     run([a.vmsim, "run", native, "-q", "--out", out])
     with open(native, encoding="utf-8") as f:
