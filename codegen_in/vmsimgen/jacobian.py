@@ -146,9 +146,12 @@ def jacobian_body(model, cxx):
         for s in list(msym.values()) + rsym:
             cols |= f.supp[s]
         f.mech_cols = cols
-        for j in sorted(cols):
-            lines.append(f"  {{  // d(acc)/d(var {j}) = M^-1 (d(rhs) - d(M) acc)")
-            lines.append(f"    double r[{k}] = {{}};")
+        cols = sorted(cols)
+        nc = len(cols)
+        lines.append(f"  // d(acc)/d(var j) = M^-1 (d(rhs) - d(M) acc) for the {nc} states and inputs that M and rhs")
+        lines.append("  // depend on, one column each, solved together")
+        lines.append(f"  double dacc[{k}][{nc}] = {{}};")
+        for q, j in enumerate(cols):
             for i in range(k):
                 terms = []
                 if j in f.supp[rsym[i]]:
@@ -158,13 +161,13 @@ def jacobian_body(model, cxx):
                     if key in msym and j in f.supp[msym[key]]:
                         terms.append(f"- d_{msym[key].name}_{j} * acc[{l}]")
                 if terms:
-                    lines.append(f"    r[{i}] = {' '.join(terms).lstrip('+ ')};")
-            lines.append(f"    ldlt_solve<{k}>(m, r);")
+                    lines.append(f"  dacc[{i}][{q}] = {' '.join(terms).lstrip('+ ')};")
+        lines.append(f"  ldlt_solve_columns<{k}, {nc}>(m, dacc);")
+        for q, j in enumerate(cols):
             for i, s in enumerate(mstates):
                 row = idx[s]
                 tgt = f"jx[{row * n + j}]" if j < n else f"ju[{row * ni + j - n}]"
-                lines.append(f"    {tgt} = r[{i}];")
-            lines.append("  }")
+                lines.append(f"  {tgt} = dacc[{i}][{q}];")
     for s, e in model.ders.items():
         put(idx[s], f.define(f"jd_{s.name}", e))
     body = out + f.lines + writes
@@ -269,5 +272,18 @@ inline void ldlt_solve(const double (&m)[K][K], double (&b)[K]) noexcept {
   for (int i = 0; i < K; ++i) b[i] /= m[i][i];
   for (int i = K - 1; i >= 0; --i)
     for (int c = i + 1; c < K; ++c) b[i] -= m[c][i] * b[c];
+}
+// The same solve for N right-hand sides at once, the columns of b: each column gets the operations
+// of ldlt_solve in the same order (the same result), and the innermost loop runs along a row.
+template <int K, int N>
+inline void ldlt_solve_columns(const double (&m)[K][K], double (&b)[K][N]) noexcept {
+  for (int i = 0; i < K; ++i)
+    for (int c = 0; c < i; ++c)
+      for (int q = 0; q < N; ++q) b[i][q] -= m[i][c] * b[c][q];
+  for (int i = 0; i < K; ++i)
+    for (int q = 0; q < N; ++q) b[i][q] /= m[i][i];
+  for (int i = K - 1; i >= 0; --i)
+    for (int c = i + 1; c < K; ++c)
+      for (int q = 0; q < N; ++q) b[i][q] -= m[c][i] * b[c][q];
 }
 """
