@@ -59,24 +59,27 @@ class _Forward:
         """`const double name = expr;` and its gradient `d_name_J` for J in its support."""
         expr = sp.sympify(expr)
         sym = sp.Symbol(name, real=True)
-        self.lines.append(f"  const double {name} = {_line(self.cxx(expr.xreplace(self.loads)))};")
         deps = sorted((s for s in expr.free_symbols if self.supp.get(s)), key=lambda s: s.name)
         support = set()
         for s in deps:
             support |= self.supp[s]
         self.supp[sym] = support
         if not support:
+            self.lines.append(f"  const double {name} = {_line(self.cxx(expr.xreplace(self.loads)))};")
             return sym
         # min and max as branches: their derivative is then one branch's, not a product of steps
         smooth = expr.rewrite(sp.Piecewise) if expr.has(sp.Min, sp.Max) else expr
         partials = [sp.diff(smooth, s) for s in deps]
-        reps, reduced = sp.cse([q.xreplace(self.loads) for q in partials],
+        # the value and its partial derivatives share their subexpressions (a square root and its
+        # reciprocal, an exponential)
+        reps, reduced = sp.cse([expr.xreplace(self.loads)] + [q.xreplace(self.loads) for q in partials],
                                symbols=sp.numbered_symbols(f"jq{self.count}_"), optimizations=None)
         self.count += 1
         for v, e in reps:
             self.lines.append(f"  const double {v} = {_line(self.cxx(e))};")
+        self.lines.append(f"  const double {name} = {_line(self.cxx(reduced[0]))};")
         pnames = []
-        for q in reduced:
+        for q in reduced[1:]:
             if q.is_Number or q.is_Symbol:
                 pnames.append(self.cxx(q))
             else:
