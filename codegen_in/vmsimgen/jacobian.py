@@ -153,7 +153,9 @@ def jacobian_body(model, cxx):
         nc = len(cols)
         lines.append(f"  // d(acc)/d(var j) = M^-1 (d(rhs) - d(M) acc) for the {nc} states and inputs that M and rhs")
         lines.append("  // depend on, one column each, solved together")
-        lines.append(f"  double dacc[{k}][{nc}] = {{}};")
+        # columns padded to whole vectors of four: GCC's -O2 vectorises only loops without a remainder
+        width = (nc + 3) // 4 * 4
+        lines.append(f"  double dacc[{k}][{width}] = {{}};")
         for q, j in enumerate(cols):
             for i in range(k):
                 terms = []
@@ -165,7 +167,7 @@ def jacobian_body(model, cxx):
                         terms.append(f"- d_{msym[key].name}_{j} * acc[{l}]")
                 if terms:
                     lines.append(f"  dacc[{i}][{q}] = {' '.join(terms).lstrip('+ ')};")
-        lines.append(f"  ldlt_solve_columns<{k}, {nc}>(m, dacc);")
+        lines.append(f"  ldlt_solve_columns<{k}, {width}>(m, dacc);")
         for q, j in enumerate(cols):
             for i, s in enumerate(mstates):
                 row = idx[s]
@@ -276,17 +278,20 @@ inline void ldlt_solve(const double (&m)[K][K], double (&b)[K]) noexcept {
   for (int i = K - 1; i >= 0; --i)
     for (int c = i + 1; c < K; ++c) b[i] -= m[c][i] * b[c];
 }
+// y -= a x over a row of N (distinct rows: vectorised whole when N is a multiple of four).
+template <int N>
+inline void row_minus(double* __restrict y, const double* __restrict x, double a) noexcept {
+  for (int q = 0; q < N; ++q) y[q] -= a * x[q];
+}
 // The same solve for N right-hand sides at once, the columns of b: each column gets the operations
 // of ldlt_solve in the same order (the same result), and the innermost loop runs along a row.
 template <int K, int N>
 inline void ldlt_solve_columns(const double (&m)[K][K], double (&b)[K][N]) noexcept {
   for (int i = 0; i < K; ++i)
-    for (int c = 0; c < i; ++c)
-      for (int q = 0; q < N; ++q) b[i][q] -= m[i][c] * b[c][q];
+    for (int c = 0; c < i; ++c) row_minus<N>(b[i], b[c], m[i][c]);
   for (int i = 0; i < K; ++i)
     for (int q = 0; q < N; ++q) b[i][q] /= m[i][i];
   for (int i = K - 1; i >= 0; --i)
-    for (int c = i + 1; c < K; ++c)
-      for (int q = 0; q < N; ++q) b[i][q] -= m[c][i] * b[c][q];
+    for (int c = i + 1; c < K; ++c) row_minus<N>(b[i], b[c], m[c][i]);
 }
 """

@@ -36,18 +36,21 @@ inline void ldlt_solve(const double (&m)[K][K], double (&b)[K]) noexcept {
   for (int i = K - 1; i >= 0; --i)
     for (int c = i + 1; c < K; ++c) b[i] -= m[c][i] * b[c];
 }
+// y -= a x over a row of N (distinct rows: vectorised whole when N is a multiple of four).
+template <int N>
+inline void row_minus(double* __restrict y, const double* __restrict x, double a) noexcept {
+  for (int q = 0; q < N; ++q) y[q] -= a * x[q];
+}
 // The same solve for N right-hand sides at once, the columns of b: each column gets the operations
 // of ldlt_solve in the same order (the same result), and the innermost loop runs along a row.
 template <int K, int N>
 inline void ldlt_solve_columns(const double (&m)[K][K], double (&b)[K][N]) noexcept {
   for (int i = 0; i < K; ++i)
-    for (int c = 0; c < i; ++c)
-      for (int q = 0; q < N; ++q) b[i][q] -= m[i][c] * b[c][q];
+    for (int c = 0; c < i; ++c) row_minus<N>(b[i], b[c], m[i][c]);
   for (int i = 0; i < K; ++i)
     for (int q = 0; q < N; ++q) b[i][q] /= m[i][i];
   for (int i = K - 1; i >= 0; --i)
-    for (int c = i + 1; c < K; ++c)
-      for (int q = 0; q < N; ++q) b[i][q] -= m[c][i] * b[c][q];
+    for (int c = i + 1; c < K; ++c) row_minus<N>(b[i], b[c], m[c][i]);
 }
 
 }  // namespace
@@ -9528,7 +9531,7 @@ void jacobian_raw(double t, const double* x, const double* u, const double* p, d
   ldlt_solve<14>(m, acc);
   // d(acc)/d(var j) = M^-1 (d(rhs) - d(M) acc) for the 54 states and inputs that M and rhs
   // depend on, one column each, solved together
-  double dacc[14][54] = {};
+  double dacc[14][56] = {};
   dacc[0][0] = d_jr0_2;
   dacc[1][0] = d_jr1_2;
   dacc[2][0] = d_jr2_2;
@@ -9955,7 +9958,7 @@ void jacobian_raw(double t, const double* x, const double* u, const double* p, d
   dacc[11][53] = d_jr11_79;
   dacc[12][53] = d_jr12_79;
   dacc[13][53] = d_jr13_79;
-  ldlt_solve_columns<14, 54>(m, dacc);
+  ldlt_solve_columns<14, 56>(m, dacc);
   jx[380] = dacc[0][0];
   jx[443] = dacc[1][0];
   jx[506] = dacc[2][0];
