@@ -225,12 +225,13 @@ void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x, Visit
   double* xp = m.xp.data();
   f.derivatives(t, x, m.f0.data());
   visit(StageView{StageView::Kind::kStage, 0, 2, t, x, m.f0.data()});
+  // W = I - gamma h J, from the system's (row-major) Jacobian directly, else from differences
   if (f.jacobian(t, x, m.jrow.data())) {
-    m.jac = m.jrow;
+    m.w.noalias() = -kRosGamma * h * m.jrow;
   } else {
     fd_jacobian(f, t, x, visit);
+    m.w.noalias() = -kRosGamma * h * m.jac;
   }
-  m.w.noalias() = -kRosGamma * h * m.jac;
   m.w.diagonal().array() += 1.0;
   m.lu.compute(m.w);
   m.k1.noalias() = m.lu.solve(m.f0);
