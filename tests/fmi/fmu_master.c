@@ -404,6 +404,35 @@ static void state_checks(int version, double h) {
   }
   free_instance(&f);
   free_instance(&g);
+  /* a state that overflows in the step (a speed of 1e300: forces grow with its square) fails
+   * DoStep, naming a state, and the instance stays failed */
+  if (g_nstates > 0) {
+    const Var* x0 = NULL;
+    for (int i = 0; i < g_nvars && !x0; ++i) {
+      const size_t len = strlen(g_vars[i].name);
+      if (!strncmp(g_vars[i].name, "state.", 6) && len > 4 && !strcmp(g_vars[i].name + len - 4, "_mps"))
+        x0 = &g_vars[i];
+    }
+    int has_der = 0;
+    for (int i = 0; i < g_nvars; ++i)
+      if (!strncmp(g_vars[i].name, "der(", 4)) has_der = 1;
+    if (x0 && has_der) {
+      Fmu b = instantiate(version, 1, g_token);
+      set_real(&b, x0->vr, 1e300);
+      init(&b);
+      g_logged_errors = 0;
+      int st = 0;
+      for (int k = 0; k < 10 && st == 0; ++k) st = do_step(&b, k * h, h);
+      check(st >= 3 && g_logged_errors >= 1 && strstr(g_last_log, "DoStep: state ") &&
+                strstr(g_last_log, "turned"),
+            "%s = 1e300 overflows and fails DoStep with an error naming a state: %s", x0->name, g_last_log);
+      double y0;
+      g_logged_errors = 0;
+      check(get_reals(&b, g_out_vr, 1, &y0) >= 3 && g_logged_errors == 1,
+            "the failed instance refuses further calls: %s", g_last_log);
+      free_instance(&b);
+    }
+  }
 }
 
 /* Model Exchange of a continuous model: the master's own classical RK4 at step h from the FMU's

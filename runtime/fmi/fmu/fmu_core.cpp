@@ -12,6 +12,17 @@ namespace vmsim::fmi {
 
 namespace {
 
+/// Whether every x[i] is finite: x - x is 0 for a finite value and NaN otherwise, summed in four
+/// independent chains (the check after each step, kept off the step's critical path).
+bool all_finite(const double* x, int n) noexcept {
+  double a[4] = {0.0, 0.0, 0.0, 0.0};
+  int i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int l = 0; l < 4; ++l) a[l] += x[i + l] - x[i + l];
+  for (; i < n; ++i) a[0] += x[i] - x[i];
+  return (a[0] + a[1]) + (a[2] + a[3]) == 0.0;
+}
+
 const char* mode_name(Mode m) noexcept {
   switch (m) {
     case Mode::kInstantiated:
@@ -400,7 +411,7 @@ Status FmuCore::do_step(double t_s, double h_s) noexcept {
     if (k < 1) k = 1;
     const double h = h_s / static_cast<double>(k);
     for (long long j = 0; j < k; ++j) integrator_->step(*this, t_s + static_cast<double>(j) * h, h, x);
-    for (int i = 0; i < m_->num_states; ++i) {
+    for (int i = all_finite(x, m_->num_states) ? m_->num_states : 0; i < m_->num_states; ++i) {
       if (!std::isfinite(x[i])) {
         d_.mode = Mode::kFailed;
         return error("DoStep: state %s [%s] turned %g in the step from t = %.9g s by %g s (%s)",
