@@ -10,24 +10,14 @@
 #include <limits>
 #include <random>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "all_models.h"
+#include "random_point.h"
 
 namespace {
 
 using vmsim::gen::ModelInfo;
-
-/// A perturbation of the right size for a signal of this unit around `x0`.
-double spread(std::string_view unit, double x0) {
-  if (unit == "rad") return 0.05;
-  if (unit == "rad/s") return 0.5;
-  if (unit == "m") return 0.005;
-  if (unit == "m/s") return 1.0;
-  if (unit == "Pa") return 0.1 * std::abs(x0) + 1e5;
-  return 0.1 * std::abs(x0) + 0.01;
-}
 
 /// Four instances of model `info` near its initial state, each with its own parameters, inputs and
 /// state, in the batched forms' instance-minor layout.
@@ -36,28 +26,17 @@ struct Batch {
   std::vector<double> x4, u4, p4;
   Batch(const ModelInfo& info, std::mt19937_64& rng)
       : n(info.num_states), nu(info.num_inputs), np(info.num_param_slots), ny(info.num_outputs) {
-    std::uniform_real_distribution<double> uni(-1.0, 1.0);
     x4.resize(4 * static_cast<std::size_t>(n));
     u4.resize(4 * static_cast<std::size_t>(nu));
     p4.resize(4 * static_cast<std::size_t>(np));
-    std::vector<double> p(static_cast<std::size_t>(np)), x(static_cast<std::size_t>(n));
     for (int k = 0; k < 4; ++k) {
-      for (int i = 0; i < info.num_params; ++i) {
-        const double d = info.params[i].default_value;
-        const double v = d * (1.0 + 0.02 * uni(rng));
-        p[static_cast<std::size_t>(i)] = info.params[i].admits(v) ? v : d;
-      }
-      info.update_derived(p.data());
-      info.initial_states(p.data(), x.data());
-      for (int i = 0; i < np; ++i) p4[static_cast<std::size_t>(4 * i + k)] = p[static_cast<std::size_t>(i)];
-      for (int i = 0; i < n; ++i) {
-        const double x0 = x[static_cast<std::size_t>(i)];
-        x4[static_cast<std::size_t>(4 * i + k)] = x0 + spread(info.states[i].unit, x0) * uni(rng);
-      }
-      for (int i = 0; i < nu; ++i) {
-        const double u0 = info.default_inputs[i];
-        u4[static_cast<std::size_t>(4 * i + k)] = u0 + spread(info.inputs[i].unit, u0) * uni(rng);
-      }
+      const vmsim::test::RandomPoint pt = vmsim::test::random_point(info, rng);
+      const auto lane_k = [k](std::vector<double>& a4, const std::vector<double>& a) {
+        for (std::size_t i = 0; i < a.size(); ++i) a4[4 * i + static_cast<std::size_t>(k)] = a[i];
+      };
+      lane_k(p4, pt.p);
+      lane_k(x4, pt.x);
+      lane_k(u4, pt.u);
     }
   }
   /// Instance k's elements of an instance-minor array.
