@@ -309,6 +309,35 @@ static int deserialize(Fmu* f, const unsigned char* b, size_t n, void** s) {
                          : F3(DeserializeFMUState, Comp, const unsigned char*, size_t, void**)(f->c, b, n, s);
 }
 
+/* Model Exchange: the state functions, and the way from initialisation into continuous time */
+typedef struct {
+  int (*set_x)(Comp, const double*, size_t);
+  int (*get_x)(Comp, double*, size_t);
+  int (*get_dx)(Comp, double*, size_t);
+} MeFns;
+static MeFns me_fns(int version) {
+  MeFns m;
+  m.set_x = (int (*)(Comp, const double*, size_t))sym(version == 2 ? "fmi2SetContinuousStates"
+                                                                   : "fmi3SetContinuousStates");
+  m.get_x = (int (*)(Comp, double*, size_t))sym(version == 2 ? "fmi2GetContinuousStates"
+                                                             : "fmi3GetContinuousStates");
+  m.get_dx = (int (*)(Comp, double*, size_t))sym(version == 2 ? "fmi2GetDerivatives"
+                                                              : "fmi3GetContinuousStateDerivatives");
+  return m;
+}
+static void enter_continuous(Fmu* f) {
+  if (f->version == 2) {
+    EventInfo2 e;
+    F2(NewDiscreteStates, Comp, EventInfo2*)(f->c, &e);
+    F2(EnterContinuousTimeMode, Comp)(f->c);
+  } else {
+    bool a, b, c, d, e;
+    double t;
+    F3(UpdateDiscreteStates, Comp, bool*, bool*, bool*, bool*, bool*, double*)(f->c, &a, &b, &c, &d, &e, &t);
+    F3(EnterContinuousTimeMode, Comp)(f->c);
+  }
+}
+
 /* the outputs compared with the native log: every output that is a column there */
 static unsigned g_out_vr[1024];
 static int g_out_col[1024];
@@ -444,32 +473,18 @@ static void run_me(int version, double h, int nsteps, const double* ref_out) {
   check(init(&f) == 0, "initialisation (Model Exchange)");
   size_t n = (size_t)g_nstates;
   int (*set_time)(Comp, double) = (int (*)(Comp, double))sym(version == 2 ? "fmi2SetTime" : "fmi3SetTime");
-  int (*set_x)(Comp, const double*, size_t) = (int (*)(Comp, const double*, size_t))sym(
-      version == 2 ? "fmi2SetContinuousStates" : "fmi3SetContinuousStates");
-  int (*get_x)(Comp, double*, size_t) = (int (*)(Comp, double*, size_t))sym(
-      version == 2 ? "fmi2GetContinuousStates" : "fmi3GetContinuousStates");
-  int (*get_dx)(Comp, double*, size_t) = (int (*)(Comp, double*, size_t))sym(
-      version == 2 ? "fmi2GetDerivatives" : "fmi3GetContinuousStateDerivatives");
-  if (version == 2) {
-    EventInfo2 e;
-    F2(NewDiscreteStates, Comp, EventInfo2*)(f.c, &e);
-    F2(EnterContinuousTimeMode, Comp)(f.c);
-  } else {
-    bool a, b, c, d, e;
-    double t;
-    F3(UpdateDiscreteStates, Comp, bool*, bool*, bool*, bool*, bool*, double*)(f.c, &a, &b, &c, &d, &e, &t);
-    F3(EnterContinuousTimeMode, Comp)(f.c);
-  }
+  const MeFns me = me_fns(version);
+  enter_continuous(&f);
   double *x = __libc_malloc(n * 8), *k1 = __libc_malloc(n * 8), *k2 = __libc_malloc(n * 8),
          *k3 = __libc_malloc(n * 8), *k4 = __libc_malloc(n * 8), *xs = __libc_malloc(n * 8);
-  get_x(f.c, x, n);
+  me.get_x(f.c, x, n);
   double worst = 0.0;
   long allocs = 0;
   double y[1024];
   for (int k = 0; k < nsteps; ++k) {
     const double t = k * h;
     set_time(f.c, t);
-    set_x(f.c, x, n);
+    me.set_x(f.c, x, n);
     for (int i = 0; i < g_ninputs; ++i) set_real(&f, g_inputs[i]->vr, g_inputs_v[i]);
     get_reals(&f, g_out_vr, (size_t)g_nout, y);
     for (int o = 0; o < g_nout; ++o) {
@@ -478,18 +493,18 @@ static void run_me(int version, double h, int nsteps, const double* ref_out) {
       if (d > worst) worst = d;
     }
     long before = g_allocs;
-    get_dx(f.c, k1, n);
+    me.get_dx(f.c, k1, n);
     for (size_t i = 0; i < n; ++i) xs[i] = x[i] + 0.5 * h * k1[i];
     set_time(f.c, t + 0.5 * h);
-    set_x(f.c, xs, n);
-    get_dx(f.c, k2, n);
+    me.set_x(f.c, xs, n);
+    me.get_dx(f.c, k2, n);
     for (size_t i = 0; i < n; ++i) xs[i] = x[i] + 0.5 * h * k2[i];
-    set_x(f.c, xs, n);
-    get_dx(f.c, k3, n);
+    me.set_x(f.c, xs, n);
+    me.get_dx(f.c, k3, n);
     for (size_t i = 0; i < n; ++i) xs[i] = x[i] + h * k3[i];
     set_time(f.c, t + h);
-    set_x(f.c, xs, n);
-    get_dx(f.c, k4, n);
+    me.set_x(f.c, xs, n);
+    me.get_dx(f.c, k4, n);
     allocs += g_allocs - before;
     for (size_t i = 0; i < n; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
   }
@@ -538,30 +553,16 @@ static void derivative_checks(int version) {
   Fmu f = instantiate(version, 0, g_token);
   for (int i = 0; i < g_ninputs; ++i) set_real(&f, g_inputs[i]->vr, g_inputs_v[i]);
   init(&f);
-  if (version == 2) {
-    EventInfo2 e;
-    F2(NewDiscreteStates, Comp, EventInfo2*)(f.c, &e);
-    F2(EnterContinuousTimeMode, Comp)(f.c);
-  } else {
-    bool a, b, c, d, e;
-    double t;
-    F3(UpdateDiscreteStates, Comp, bool*, bool*, bool*, bool*, bool*, double*)(f.c, &a, &b, &c, &d, &e, &t);
-    F3(EnterContinuousTimeMode, Comp)(f.c);
-  }
-  int (*set_x)(Comp, const double*, size_t) = (int (*)(Comp, const double*, size_t))sym(
-      version == 2 ? "fmi2SetContinuousStates" : "fmi3SetContinuousStates");
-  int (*get_x)(Comp, double*, size_t) = (int (*)(Comp, double*, size_t))sym(
-      version == 2 ? "fmi2GetContinuousStates" : "fmi3GetContinuousStates");
-  int (*get_dx)(Comp, double*, size_t) = (int (*)(Comp, double*, size_t))sym(
-      version == 2 ? "fmi2GetDerivatives" : "fmi3GetContinuousStateDerivatives");
+  enter_continuous(&f);
+  const MeFns me = me_fns(version);
   double *x = __libc_malloc(n * 8), *xr = __libc_malloc(n * 8), *v = __libc_malloc(nk * 8);
-  get_x(f.c, x, n);
+  me.get_x(f.c, x, n);
   get_reals(&f, kn, n, xr);
   check(memcmp(x, xr, n * 8) == 0, "the description's states are the continuous states, in their order");
   /* away from the initial equilibrium and from the inputs' defaults (a brake torque of 0 sits on
    * the kink of its clamp to [0, max]): every known moved by a few percent of its scale */
   for (size_t i = 0; i < n; ++i) x[i] += 0.03 * (fabs(x[i]) + 1.0) * sin(1.7 * (double)i + 0.3);
-  set_x(f.c, x, n);
+  me.set_x(f.c, x, n);
   memcpy(v, x, n * 8);
   get_reals(&f, kn + n, ni, v + n);
   for (size_t i = n; i < nk; ++i) {
@@ -602,15 +603,15 @@ static void derivative_checks(int version) {
           const double val = v[c] + sign * step;
           if (c < n) {
             x[c] = val;
-            set_x(f.c, x, n);
+            me.set_x(f.c, x, n);
           } else {
             set_real(&f, kn[c], val);
           }
-          get_dx(f.c, out, n);
+          me.get_dx(f.c, out, n);
           get_reals(&f, unk + n, nu - n, out + n);
           if (c < n) {
             x[c] = v[c];
-            set_x(f.c, x, n);
+            me.set_x(f.c, x, n);
           } else {
             set_real(&f, kn[c], v[c]);
           }
