@@ -285,7 +285,10 @@ def test_crash(env):
     stamps = [s["stamp"] for s in env.lines("survivor")]
     restart = [i for i in range(1, len(stamps)) if stamps[i] < stamps[i - 1]]
     check(len(restart) == 1, "one restart seen in the stamps")
-    check(len(stamps) - restart[0] >= 0.99 * 300, "the second run received (%d samples)" % (len(stamps) - restart[0]))
+    # the same history of 10 as above: an instrumented reader may lose the oldest at times
+    got = len(stamps) - restart[0]
+    check(got >= (1.0 - allowed) * 300, "the second run received %d of 300 samples (at most %.0f %% missing)"
+          % (got, 100 * allowed))
 
 
 def main():
