@@ -60,12 +60,12 @@ const double kRosGamma = 1.0 + 1.0 / std::sqrt(2.0);
 }  // namespace
 
 struct Integrator::Implicit {
-  explicit Implicit(int n) : jac(n, n), w(n, n), lu(n), f0(n), rhs(n), k1(n), k2(n), xp(n), jrow(n, n) {}
-  Eigen::MatrixXd jac;
+  explicit Implicit(int n) : jac(n, n), w(n, n), lu(n), f0(n), rhs(n), k1(n), k2(n), xp(n) {}
+  // row-major, as OdeRhs::jacobian writes it; the finite differences fill it too
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac;
   Eigen::MatrixXd w;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::VectorXd f0, rhs, k1, k2, xp;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jrow;  // OdeRhs::jacobian's
 };
 
 std::optional<Method> parse_method(std::string_view s) noexcept {
@@ -114,8 +114,9 @@ int method_order(Method m) noexcept {
   return 0;
 }
 
-int method_evaluations(Method m, int n) noexcept {
-  return m == Method::kRosenbrock ? 2 + n : tableau(m).stages;
+int method_evaluations(Method m, int n, bool system_jacobian) noexcept {
+  if (m != Method::kRosenbrock) return tableau(m).stages;
+  return system_jacobian ? 2 : 2 + n;
 }
 
 Integrator::Integrator(Method method, int size) : method_(method), n_(size) {
@@ -226,12 +227,8 @@ void Integrator::step_rosenbrock(OdeRhs& f, double t, double h, double* x, Visit
   f.derivatives(t, x, m.f0.data());
   visit(StageView{StageView::Kind::kStage, 0, 2, t, x, m.f0.data()});
   // W = I - gamma h J, from the system's (row-major) Jacobian directly, else from differences
-  if (f.jacobian(t, x, m.jrow.data())) {
-    m.w.noalias() = -kRosGamma * h * m.jrow;
-  } else {
-    fd_jacobian(f, t, x, visit);
-    m.w.noalias() = -kRosGamma * h * m.jac;
-  }
+  if (!f.jacobian(t, x, m.jac.data())) fd_jacobian(f, t, x, visit);
+  m.w.noalias() = -kRosGamma * h * m.jac;
   m.w.diagonal().array() += 1.0;
   m.lu.compute(m.w);
   m.k1.noalias() = m.lu.solve(m.f0);

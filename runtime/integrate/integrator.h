@@ -43,9 +43,9 @@ std::optional<Method> parse_method(std::string_view name) noexcept;
 std::string_view method_name(Method m) noexcept;
 /// Classical order of accuracy.
 int method_order(Method m) noexcept;
-/// Derivative evaluations per step (for a system of size n; Rosenbrock adds n for a finite-difference
-/// Jacobian).
-int method_evaluations(Method m, int n) noexcept;
+/// Derivative evaluations per step for a system of size n: Rosenbrock's two, and n more for its
+/// finite-difference Jacobian unless the system has its own (`system_jacobian`, OdeRhs::jacobian).
+int method_evaluations(Method m, int n, bool system_jacobian) noexcept;
 
 /// One derivative evaluation inside a step, as Integrator::trace() reports it.
 struct StageView {

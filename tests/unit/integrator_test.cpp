@@ -135,7 +135,42 @@ TEST_P(IntegratorSuite, EvaluationsPerStep) {
   Integrator in(m, 3);
   std::vector<double> x{1, 2, 3};
   in.step(f, 0.0, 0.01, x.data());
-  EXPECT_EQ(f.evaluations, method_evaluations(m, 3));
+  EXPECT_EQ(f.evaluations, method_evaluations(m, 3, false));
+}
+
+// With the system's own Jacobian, Rosenbrock evaluates the derivatives only for its two stages, and
+// the step is the one it takes with the finite differences to within their error.
+TEST_P(IntegratorSuite, EvaluationsPerStepWithTheSystemsJacobian) {
+  const Method m = GetParam();
+  class Linear final : public OdeRhs {
+   public:
+    int size() const noexcept override { return 3; }
+    void derivatives(double, const double* x, double* dx) noexcept override {
+      ++evaluations;
+      dx[0] = -x[0] + 0.5 * x[1];
+      dx[1] = -2.0 * x[1];
+      dx[2] = x[0] - 3.0 * x[2];
+    }
+    bool jacobian(double, const double*, double* jx) noexcept override {
+      ++jacobians;
+      const double j[9] = {-1.0, 0.5, 0.0, 0.0, -2.0, 0.0, 1.0, 0.0, -3.0};  // row-major
+      for (int i = 0; i < 9; ++i) jx[i] = j[i];
+      return true;
+    }
+    long evaluations = 0, jacobians = 0;
+  } f;
+  FnRhs g(3, [](double, const double* x, double* dx) {
+    dx[0] = -x[0] + 0.5 * x[1];
+    dx[1] = -2.0 * x[1];
+    dx[2] = x[0] - 3.0 * x[2];
+  });
+  Integrator a(m, 3), b(m, 3);
+  std::vector<double> x{1, 2, 3}, y = x;
+  a.step(f, 0.0, 0.1, x.data());
+  b.step(g, 0.0, 0.1, y.data());
+  EXPECT_EQ(f.evaluations, method_evaluations(m, 3, true));
+  EXPECT_EQ(f.jacobians, m == Method::kRosenbrock ? 1 : 0);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(x[static_cast<size_t>(i)], y[static_cast<size_t>(i)], 1e-7) << i;
 }
 
 // trace() is step() with every derivative evaluation reported: the same result bit for bit, and
