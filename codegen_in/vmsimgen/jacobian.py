@@ -97,6 +97,12 @@ class _Forward:
         return sym
 
 
+def _entry(x_name, u_name, row, j, n, ni):
+    """The element of d(row)/d(variable j) in jacobian_raw's arrays: variables 0..n-1 are the states
+    (x_name[row * n + j]), the rest the inputs (u_name[row * ni + j - n])."""
+    return f"{x_name}[{row * n + j}]" if j < n else f"{u_name}[{row * ni + j - n}]"
+
+
 def jacobian_body(model, cxx):
     """The body of jacobian_raw(t, x, u, p, jx, ju, jyx, jyu): jx[r * n + c] = d(dx_r)/dx_c,
     ju[r * ni + k] = d(dx_r)/du_k and, unless jyx is null, jyx[o * n + c] = d(y_o)/dx_c and
@@ -126,7 +132,7 @@ def jacobian_body(model, cxx):
     def put(row, name_sym):
         for j in sorted(f.supp[name_sym]):
             g = f"d_{name_sym.name}_{j}"
-            writes.append(f"  jx[{row * n + j}] = {g};" if j < n else f"  ju[{row * ni + j - n}] = {g};")
+            writes.append(f"  {_entry('jx', 'ju', row, j, n, ni)} = {g};")
 
     if model.mech:
         M, rhs, mstates = model.mech
@@ -171,8 +177,7 @@ def jacobian_body(model, cxx):
         for q, j in enumerate(cols):
             for i, s in enumerate(mstates):
                 row = idx[s]
-                tgt = f"jx[{row * n + j}]" if j < n else f"ju[{row * ni + j - n}]"
-                lines.append(f"  {tgt} = dacc[{i}][{q}];")
+                lines.append(f"  {_entry('jx', 'ju', row, j, n, ni)} = dacc[{i}][{q}];")
     for s, e in model.ders.items():
         put(idx[s], f.define(f"jd_{s.name}", e))
     body = out + f.lines + writes
@@ -189,9 +194,6 @@ def _output_lines(model, f, defs, needed, idx):
     if ni:
         f.lines.append(f"    for (int i = 0; i < {no * ni}; ++i) jyu[i] = 0.0;")
 
-    def entry(row, j):
-        return f"jx[{row * n + j}]" if j < n else f"ju[{row * ni + j - n}]"
-
     # a state derivative: its value and its row of the derivatives' Jacobians
     mrow = {s: i for i, s in enumerate(model.mech[2])} if model.mech else {}
     for s, dot in model._dot.items():
@@ -203,7 +205,7 @@ def _output_lines(model, f, defs, needed, idx):
             jd = sp.Symbol(f"jd_{s.name}", real=True)
             f.loads[dot] = jd
             f.supp[dot] = set(f.supp.get(jd, set()))
-        f.alias[dot] = (lambda r: lambda j: entry(r, j))(row)
+        f.alias[dot] = (lambda r: lambda j: _entry("jx", "ju", r, j, n, ni))(row)
     todo = [v for o in model.outputs for v in o.expr.free_symbols]
     more = set()
     while todo:
@@ -218,8 +220,7 @@ def _output_lines(model, f, defs, needed, idx):
     for r, o in enumerate(model.outputs):
         y = f.define(f"jy_{o.name}", o.expr)
         for j in sorted(f.supp[y]):
-            tgt = f"jyx[{r * n + j}]" if j < n else f"jyu[{r * ni + j - n}]"
-            writes.append(f"    {tgt} = d_{y.name}_{j};")
+            writes.append(f"    {_entry('jyx', 'jyu', r, j, n, ni)} = d_{y.name}_{j};")
     return [("  " + line) if line.startswith("  const double") else line for line in f.lines] + writes + ["  }"]
 
 

@@ -6,6 +6,8 @@
 // batched forms (one call, one instance per vector lane) against four scalar calls.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Dense>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -270,6 +272,41 @@ void BM_PlantJacobianFiniteDifferences(benchmark::State& s) {
   fd_jacobian_bench(s, pl::info(), plant_state());
 }
 
+// What a Rosenbrock step of the plant spends besides its Jacobian: the LU of W = I - gamma h J
+// (63 x 63) as the runtime computes it (Eigen's dense PartialPivLU), against Eigen's SparseLU of
+// the same matrix, its pattern analysed once outside the loop as a solver would.
+Eigen::MatrixXd plant_w() {
+  const auto& info = pl::info();
+  const int n = info.num_states;
+  pl::Model m = plant_state();
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> j(n, n);
+  std::vector<double> ju(static_cast<std::size_t>(n * info.num_inputs));
+  info.jacobian(0.0, reinterpret_cast<const double*>(&m.X), reinterpret_cast<const double*>(&m.U),
+                reinterpret_cast<const double*>(&m.P), j.data(), ju.data(), nullptr, nullptr);
+  const double gamma = 1.0 + 1.0 / std::sqrt(2.0), h_s = 0.5e-3;
+  Eigen::MatrixXd w = -gamma * h_s * j;
+  w.diagonal().array() += 1.0;
+  return w;
+}
+void BM_PlantRosenbrockDenseLu(benchmark::State& state) {
+  const Eigen::MatrixXd w = plant_w();
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(w.rows());
+  for (auto _ : state) {
+    lu.compute(w);
+    benchmark::DoNotOptimize(lu.matrixLU().data());
+  }
+}
+void BM_PlantRosenbrockSparseLu(benchmark::State& state) {
+  const Eigen::SparseMatrix<double> w = plant_w().sparseView();
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.analyzePattern(w);
+  for (auto _ : state) {
+    lu.factorize(w);
+    benchmark::DoNotOptimize(lu.info());
+  }
+  state.counters["nonzeros"] = static_cast<double>(w.nonZeros());
+}
+
 // The machine is shared: besides mean and median, the fastest repetition is what the code costs
 // when nothing else runs (run with --benchmark_repetitions=N).
 double fastest(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
@@ -295,6 +332,8 @@ VMSIM_BENCH(BM_VehicleJacobian);
 VMSIM_BENCH(BM_VehicleJacobianFiniteDifferences);
 VMSIM_BENCH(BM_PlantJacobian);
 VMSIM_BENCH(BM_PlantJacobianFiniteDifferences);
+VMSIM_BENCH(BM_PlantRosenbrockDenseLu);
+VMSIM_BENCH(BM_PlantRosenbrockSparseLu);
 
 }  // namespace
 
