@@ -3,7 +3,8 @@
 // and one tick of the model as a scheduler task (ModelTask) with `solver: baked` (the generated
 // step_raw, its first stage shared with the outputs) against the runtime's RK4 (outputs, then
 // four stages): the cost of a plant tick in a scenario. And four plant instances stepped by the
-// batched forms (one call, one instance per vector lane) against four scalar calls.
+// batched forms (one call, one instance per vector lane) against four scalar calls. The generated
+// Jacobians against finite differences, and the LU of a Rosenbrock step, dense and sparse.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
