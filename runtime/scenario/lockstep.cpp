@@ -91,6 +91,7 @@ LockstepRun::LockstepRun(std::vector<Simulation*> lanes) : lanes_(std::move(lane
       }
       Group g;
       g.task = names[n];
+      g.solver = c[0].task->solver_name();
       std::vector<ModelTask*> tasks;
       for (const Member& m : c) {
         g.lanes.push_back(m.lane);
@@ -107,11 +108,8 @@ LockstepRun::~LockstepRun() = default;
 
 std::vector<std::string> LockstepRun::describe() const {
   std::vector<std::string> out;
-  for (const Group& g : groups_) {
-    const auto& t = lanes_[static_cast<size_t>(g.lanes[0])]->scheduler();
-    const auto* m = dynamic_cast<const ModelTask*>(&t.task(t.find(g.task)));
-    out.push_back(g.task + ": " + lane_list(g.lanes) + " batched (" + m->solver_name() + ")");
-  }
+  for (const Group& g : groups_)
+    out.push_back(g.task + ": " + lane_list(g.lanes) + " batched (" + g.solver + ")");
   out.insert(out.end(), alone_.begin(), alone_.end());
   return out;
 }

@@ -60,6 +60,7 @@ class LockstepRun {
   void stop_lane(size_t lane) noexcept;
   struct Group {
     std::string task;
+    std::string solver;      // its solver's name, the same in every lane (BatchGroup::compatible)
     std::vector<int> lanes;  // the lanes it batches, in lane order; its lane i is lanes[i]
     std::unique_ptr<BatchGroup> batch;
   };
