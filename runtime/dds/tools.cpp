@@ -550,11 +550,19 @@ int bench(const BenchOptions& o, std::FILE* out) {
         out,
         "{\"samples\":%zu,\"lost\":%ld,\"rtt_p50_us\":%.1f,\"rtt_p99_us\":%.1f,\"rtt_max_us\":%.1f,"
         "\"one_way_p50_us\":%.1f,\"one_way_p99_us\":%.1f,\"rtt_p50_1s_us\":%.1f,\"rtt_p99_1s_us\":%.1f,"
-        "\"seconds\":%zu}\n",
+        "\"seconds\":%zu",
         rtt_us.size(), o.samples - static_cast<long>(rtt_us.size()), percentile(rtt_us, 0.5),
         percentile(rtt_us, 0.99), percentile(rtt_us, 1.0), 0.5 * percentile(rtt_us, 0.5),
         0.5 * percentile(rtt_us, 0.99), percentile(p50_per_s, 0.5), percentile(p99_per_s, 0.5),
         p50_per_s.size());
+    // each second's percentiles too, for pooling the seconds of several runs
+    for (const auto& [key, v] :
+         {std::pair{"rtt_p50_per_s_us", &p50_per_s}, std::pair{"rtt_p99_per_s_us", &p99_per_s}}) {
+      std::fprintf(out, ",\"%s\":[", key);
+      for (std::size_t k = 0; k < v->size(); ++k) std::fprintf(out, "%s%.1f", k ? "," : "", (*v)[k]);
+      std::fprintf(out, "]");
+    }
+    std::fprintf(out, "}\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vmsim bench: %s\n", e.what());
     return 2;

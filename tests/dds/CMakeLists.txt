@@ -1,6 +1,7 @@
 # DDS tests (issue 7). In-process: geometry, command checks, staleness, the real-time path (no
 # allocation, no blocking, loop statistics unchanged), QoS and ROS names. With real processes on
-# loopback: delivery >= 99 %, command round trip, staleness fallback, crash and restart.
+# loopback: delivery >= 99 %, command round trip, staleness fallback, crash and restart, the
+# round-trip bench.
 # Each test has its own DDS domain ids, from tests/support/dds_domains.cmake.
 vmsim_add_gtest(dds_tests SOURCES dds_test.cpp LIBS vmsim_dds_cli vmsim_test_alloc LABELS "dds;threads")
 target_compile_definitions(dds_tests PRIVATE VMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -18,7 +19,7 @@ if(VMSIM_SANITIZE MATCHES "thread")
   set(_dds_time_scale 3)
   set(_dds_serial ON)
 endif()
-foreach(name stream commands crash)
+foreach(name stream commands crash bench)
   string(TOUPPER ${name} upper)
   set(domain ${VMSIM_TEST_DOMAIN_PROCESS_${upper}})
   set(domain_step ${VMSIM_TEST_DOMAIN_PROCESS_${upper}_STEP})

@@ -9,6 +9,8 @@
             stops, the fallback takes over within the deadline (staleness)
   crash     the simulator survives a subscriber's crash (SIGKILL) and restart; a subscriber survives
             the simulator's crash and receives the next run
+  bench     vmsim-dds bench ping and pong in two processes: every round trip answered, the JSON
+            report's figures consistent (each second's percentiles, the whole run's, one way = half)
 
 No timing is asserted in wall-clock terms: counts and simulated-time stamps only. With
 --time-scale K (the ThreadSanitizer build, whose processes are several times slower) the same
@@ -291,9 +293,33 @@ def test_crash(env):
           % (got, 100 * allowed))
 
 
+def test_bench(env):
+    rate = 100.0 / env.k  # Hz; three whole seconds of round trips in this build's time scale
+    n = int(round(3 * rate))
+    pong = start([env.a.tool, "bench", "pong"] + env.dom, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    ping = start([env.a.tool, "bench", "ping"] + env.dom + ["--samples", str(n), "--rate", "%g" % rate],
+                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    rc, out = finish(ping, "vmsim-dds bench ping")
+    if rc != 0:
+        print(ping.stderr.read(), flush=True)
+    check(rc == 0, "bench ping exited normally (rc %d)" % rc)
+    rc_pong, _ = finish(pong, "vmsim-dds bench pong")  # it ends 3 s after the last ping
+    check(rc_pong == 0, "bench pong exited normally (rc %d)" % rc_pong)
+    r = json.loads(out)
+    print("bench: %s" % out.strip())
+    check(r["samples"] == n and r["lost"] == 0, "every one of %d pings answered (%d, %d lost)" % (n, r["samples"], r["lost"]))
+    check(r["seconds"] == 3 and len(r["rtt_p50_per_s_us"]) == 3 and len(r["rtt_p99_per_s_us"]) == 3,
+          "a p50 and a p99 for each of the 3 seconds")
+    check(all(0 < a <= b for a, b in zip(r["rtt_p50_per_s_us"], r["rtt_p99_per_s_us"])),
+          "each second's p50 is positive and at most its p99")
+    check(0 < r["rtt_p50_us"] <= r["rtt_p99_us"] <= r["rtt_max_us"], "the whole run's p50 <= p99 <= max")
+    check(sorted(r["rtt_p50_per_s_us"])[1] == r["rtt_p50_1s_us"], "the median second's p50 is reported")
+    check(abs(2 * r["one_way_p50_us"] - r["rtt_p50_us"]) <= 0.16, "one way is half the round trip")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("test", choices=["stream", "commands", "crash"])
+    ap.add_argument("test", choices=["stream", "commands", "crash", "bench"])
     ap.add_argument("--vmsim", required=True)
     ap.add_argument("--tool", required=True)
     ap.add_argument("--domain", type=int, required=True, help="the first of this test's domains")
@@ -310,7 +336,7 @@ def main():
     a.domain = run_domain(a.domain, a.domain_step, a.domain_count)
     print("DDS domain %d" % a.domain, flush=True)
     env = Env(a)
-    {"stream": test_stream, "commands": test_commands, "crash": test_crash}[a.test](env)
+    {"stream": test_stream, "commands": test_commands, "crash": test_crash, "bench": test_bench}[a.test](env)
     print("PASS " + a.test)
 
 

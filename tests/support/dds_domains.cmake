@@ -14,6 +14,7 @@ set(VMSIM_TEST_DDS_DOMAINS
   process_stream  70  6  13  # dds.process.stream
   process_commands 71 6  13  # dds.process.commands
   process_crash   72  6  13  # dds.process.crash
+  process_bench   73  6  13  # dds.process.bench
   automation      74  1  1   # dds_tests: an external automation on plant_dds.yaml
   publisher       75  1  1   # dds_tests: the publisher's configuration
   playback        64  1  1   # dds.record.play: vmsim play to vmsim echo
