@@ -72,16 +72,20 @@ StopReason from_tick(Scheduler::TickResult r) noexcept {
 }  // namespace
 
 RunOutcome Loop::run_sil(std::uint64_t ticks) noexcept {
+  // Ticks back to back: one clock read per tick, each tick timed from the end of the one before
+  // (the loop's own bookkeeping between them, a few ns, is counted to the next).
   const std::int64_t start = clock_.now_ns();
+  std::int64_t t0 = start;
   for (std::uint64_t k = 0; k < ticks; ++k) {
-    if (stop_requested()) return outcome(StopReason::kSignal, sched_, clock_.now_ns() - start);
-    const std::int64_t t0 = clock_.now_ns();
+    if (stop_requested()) return outcome(StopReason::kSignal, sched_, t0 - start);
     const auto r = sched_.tick(clock_);
-    stats_.tick_exec.record(clock_.now_ns() - t0);
+    const std::int64_t end = clock_.now_ns();
+    stats_.tick_exec.record(end - t0);
+    t0 = end;
     after_tick();
-    if (r != Scheduler::TickResult::kOk) return outcome(from_tick(r), sched_, clock_.now_ns() - start);
+    if (r != Scheduler::TickResult::kOk) return outcome(from_tick(r), sched_, end - start);
   }
-  return outcome(StopReason::kCompleted, sched_, clock_.now_ns() - start);
+  return outcome(StopReason::kCompleted, sched_, t0 - start);
 }
 
 RunOutcome Loop::run_realtime(std::uint64_t ticks, const RealtimeOptions& opt) noexcept {

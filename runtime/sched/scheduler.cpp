@@ -66,14 +66,18 @@ void Scheduler::connect() {
   connected_ = true;
 }
 
-bool Scheduler::run(size_t i, Clock& clock) noexcept {
+bool Scheduler::run(size_t i, Clock& clock, std::int64_t& t_ns) noexcept {
   Entry& e = entries_[i];
   if (tick_ % static_cast<std::uint64_t>(e.spec.divisor) != 0) return true;
   io_.period_s_ = e.spec.divisor / base_rate_hz_;
   io_.failed_ = false;
-  const std::int64_t t0 = clock.now_ns();
+  if (t_ns < 0) t_ns = clock.now_ns();
   e.task->step(io_);
-  const std::int64_t dt = clock.now_ns() - t0;
+  // one clock read per task: its end is the next task's start (the bookkeeping between them, a
+  // few ns, is counted to the next)
+  const std::int64_t end_ns = clock.now_ns();
+  const std::int64_t dt = end_ns - t_ns;
+  t_ns = end_ns;
   TaskStats& s = stats_[i];
   ++s.runs;
   s.exec.record(dt);
@@ -88,9 +92,11 @@ Scheduler::TickResult Scheduler::tick(Clock& clock) noexcept {
   failed_ = -1;
   const size_t n = entries_.size();
   size_t i = 0;
-  for (; i < n && !entries_[i].task->observer(); ++i) run(i, clock);
+  std::int64_t t_ns = -1;  // read when the first due task starts
+  for (; i < n && !entries_[i].task->observer(); ++i) run(i, clock, t_ns);
   bus_.latch();
-  for (; i < n; ++i) run(i, clock);
+  t_ns = -1;  // the latch is nobody's time
+  for (; i < n; ++i) run(i, clock, t_ns);
   ++tick_;
   if (failed_ >= 0) return TickResult::kFailed;
   return io_.stop_ ? TickResult::kStopRequested : TickResult::kOk;

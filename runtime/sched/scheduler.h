@@ -92,7 +92,8 @@ class Scheduler {
     std::int64_t budget_ns;
     std::size_t added;  // position in the order of add()
   };
-  bool run(size_t i, Clock& clock) noexcept;
+  /// Task i if it is due; t_ns: when it starts (< 0: read the clock), set to when it ended.
+  bool run(size_t i, Clock& clock, std::int64_t& t_ns) noexcept;
 
   double base_rate_hz_;
   SignalBus bus_;
