@@ -124,10 +124,12 @@ endif()
 
 # Coverage instrumentation for the fuzzers: the libraries whose code parses or checks input. Not
 # the generated models (straight-line numerics that no input steers, and the costliest code the
-# other tests run), nor the viewer, the command-line front ends or the tests.
+# other tests run), nor the viewer's program (its configuration reader in vmsim_viewer_core is), the
+# command-line front ends or the tests.
 if(VMSIM_FUZZ)
   foreach(lib vmsim_core vmsim_runtime vmsim_kinds vmsim_hal_replay vmsim_hal_human vmsim_hal vmsim_hal_kinds
-              vmsim_hal_cli vmsim_ert vmsim_dds vmsim_shared vmsim_control vmsim_fmi_description vmsim_fmi_import)
+              vmsim_hal_cli vmsim_ert vmsim_dds vmsim_shared vmsim_control vmsim_fmi_description vmsim_fmi_import
+              vmsim_viewer_core)
     if(TARGET ${lib})
       target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
     endif()

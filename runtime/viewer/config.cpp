@@ -62,8 +62,9 @@ std::string automation_mode_text(const SceneSpec& scene, bool present, double va
   return buf;
 }
 
-ViewerConfig load_config(const std::string& path) {
-  const ConfigNode root = ConfigNode::parse_file(path);
+namespace {
+
+ViewerConfig from_node(const ConfigNode& root) {
   ViewerConfig c = default_config();
   c.window_s = root.number("window_s", 1.0, 600.0, "s", c.window_s);
   c.history_s = root.number("history_s", c.window_s, 3600.0, "s", std::max(c.history_s, c.window_s));
@@ -118,6 +119,14 @@ ViewerConfig load_config(const std::string& path) {
   }
   root.done();
   return c;
+}
+
+}  // namespace
+
+ViewerConfig load_config(const std::string& path) { return from_node(ConfigNode::parse_file(path)); }
+
+ViewerConfig parse_config(const std::string& text, const std::string& name) {
+  return from_node(ConfigNode::parse_string(text, name));
 }
 
 }  // namespace vmsim::viewer

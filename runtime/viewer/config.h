@@ -60,5 +60,7 @@ std::string automation_mode_text(const SceneSpec& scene, bool present, double va
 ViewerConfig default_config();
 /// Reads a YAML file (keys as in docs/viewer.md); errors name file, line and key.
 ViewerConfig load_config(const std::string& path);
+/// The same from YAML text; `name` stands for the file in errors.
+ViewerConfig parse_config(const std::string& text, const std::string& name);
 
 }  // namespace vmsim::viewer

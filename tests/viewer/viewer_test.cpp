@@ -196,6 +196,21 @@ TEST_F(ConfigFile, UnknownKeyNamesFileLineAndKey) {
   }
 }
 
+TEST(ConfigText, ReadsAsTheFileDoesAndErrorsNameTheGivenName) {
+  const ViewerConfig c = parse_config("window_s: 10\nscene: {tool_ref_x: my.ref_x}\n", "mine.yaml");
+  EXPECT_EQ(c.window_s, 10.0);
+  EXPECT_EQ(c.scene.tool_ref_x, "my.ref_x");
+  EXPECT_EQ(c.plots.size(), default_config().plots.size());
+  try {
+    parse_config("history_s: 30\nwindow_s: 0.5\n", "mine.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("mine.yaml:2:"), std::string::npos) << what;
+    EXPECT_NE(what.find("window_s"), std::string::npos) << what;
+  }
+}
+
 TEST(DefaultConfig, HasTheIssuesPanels) {
   const ViewerConfig c = default_config();
   ASSERT_EQ(c.plots.size(), 5u);

@@ -1,0 +1,2 @@
+window_s: 5
+history_s: 5
