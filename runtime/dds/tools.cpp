@@ -545,7 +545,9 @@ int bench(const BenchOptions& o, std::FILE* out) {
       next += period;
       std::this_thread::sleep_until(next);
     }
-    close_window();
+    // whole seconds only (a last partial one would be a few samples' percentiles), unless the run
+    // was shorter than one
+    if (p50_per_s.empty()) close_window();
     std::fprintf(
         out,
         "{\"samples\":%zu,\"lost\":%ld,\"rtt_p50_us\":%.1f,\"rtt_p99_us\":%.1f,\"rtt_max_us\":%.1f,"

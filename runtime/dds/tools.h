@@ -52,9 +52,10 @@ struct BenchOptions {
 };
 /// Round-trip latency of a JointState sample (the size vmsim publishes) ping -> pong -> ping, as
 /// ddsperf's ping/pong measures it; ping prints p50/p99/max of the round trip and of its half
-/// over the whole run, and the round trip's p50/p99 as ddsperf reports them: each second's
-/// (`rtt_p50_per_s_us`, `rtt_p99_per_s_us`), and their median over the seconds (ddsperf prints half
-/// the round trip as its latency). Pong ends 3 s after the last ping.
+/// over the whole run, and the round trip's p50/p99 as ddsperf reports them: each whole second's
+/// (`rtt_p50_per_s_us`, `rtt_p99_per_s_us`: `rate` round trips each; a run shorter than a second
+/// counts as one), and their median over the seconds (ddsperf prints half the round trip as its
+/// latency). Pong ends 3 s after the last ping.
 int bench(const BenchOptions& options, std::FILE* out);
 
 struct PlayOptions {

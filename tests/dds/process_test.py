@@ -10,7 +10,8 @@
   crash     the simulator survives a subscriber's crash (SIGKILL) and restart; a subscriber survives
             the simulator's crash and receives the next run
   bench     vmsim-dds bench ping and pong in two processes: every round trip answered, the JSON
-            report's figures consistent (each second's percentiles, the whole run's, one way = half)
+            report's figures consistent (each whole second's percentiles, the whole run's, one way =
+            half)
 
 No timing is asserted in wall-clock terms: counts and simulated-time stamps only. With
 --time-scale K (the ThreadSanitizer build, whose processes are several times slower) the same
@@ -294,10 +295,10 @@ def test_crash(env):
 
 
 def test_bench(env):
-    rate = 100.0 / env.k  # Hz; three whole seconds of round trips in this build's time scale
-    n = int(round(3 * rate))
+    rate = max(1, round(100 / env.k))  # [Hz] in this build's time scale
+    n = 3 * rate + rate // 2  # three whole seconds of round trips, and half of one that is left out
     pong = start([env.a.tool, "bench", "pong"] + env.dom, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    ping = start([env.a.tool, "bench", "ping"] + env.dom + ["--samples", str(n), "--rate", "%g" % rate],
+    ping = start([env.a.tool, "bench", "ping"] + env.dom + ["--samples", str(n), "--rate", str(rate)],
                  stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     rc, out = finish(ping, "vmsim-dds bench ping")
     if rc != 0:
@@ -309,7 +310,8 @@ def test_bench(env):
     print("bench: %s" % out.strip())
     check(r["samples"] == n and r["lost"] == 0, "every one of %d pings answered (%d, %d lost)" % (n, r["samples"], r["lost"]))
     check(r["seconds"] == 3 and len(r["rtt_p50_per_s_us"]) == 3 and len(r["rtt_p99_per_s_us"]) == 3,
-          "a p50 and a p99 for each of the 3 seconds")
+          "a p50 and a p99 for each of the 3 whole seconds (%d, %d, seconds %d)"
+          % (len(r["rtt_p50_per_s_us"]), len(r["rtt_p99_per_s_us"]), r["seconds"]))
     check(all(0 < a <= b for a, b in zip(r["rtt_p50_per_s_us"], r["rtt_p99_per_s_us"])),
           "each second's p50 is positive and at most its p99")
     check(0 < r["rtt_p50_us"] <= r["rtt_p99_us"] <= r["rtt_max_us"], "the whole run's p50 <= p99 <= max")
