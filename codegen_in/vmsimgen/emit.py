@@ -862,7 +862,9 @@ def emit_model(model):
               "/// outputs too: jyx[o * kNumStates + c] = d y_o / d x_c, jyu[o * kNumInputs + k] = d y_o / d u_k.",
               "/// Zero where structurally zero.",
               "void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,",
-              "                  double* ju, double* jyx, double* jyu) noexcept;"]
+              "                  double* ju, double* jyx, double* jyu) noexcept;",
+              "/// The entries jacobian_raw() writes, row by row (<model>_jacobian.cpp).",
+              "extern const JacobianPattern kJacobianPattern;"]
     if batch_cpp is None and not discrete:
         h += ["", f"/// No batched forms (ModelInfo::step_batch4 ... are null): {batch_why}"]
     elif not discrete:
@@ -981,6 +983,7 @@ def emit_model(model):
             "      &outputs_dx_batch4," if batch_cpp is not None else "      nullptr,",
             "      &step_batch4," if batch_cpp is not None else "      nullptr,",
             "      nullptr," if discrete else "      &jacobian_raw,",
+            "      nullptr," if discrete else "      &kJacobianPattern,",
             "  };", "  return kInfo;", "}",
             "", f"}}  // namespace {ns}", ""]
 
@@ -1188,6 +1191,19 @@ using StepFn = void (*)(double t, double* x, const double* u, const double* p, d
 using JacobianFn = void (*)(double t, const double* x, const double* u, const double* p, double* jx,
                             double* ju, double* jyx, double* jyu) noexcept;
 
+/// The structurally non-zero entries of a continuous model's Jacobians (the entries its JacobianFn
+/// writes; all others are zero at every point), in compressed rows. Column c < num_states is state
+/// c, column num_states + k is input k. Row r of d dx / d(x, u) has the columns
+/// dx_columns[dx_begin[r]] .. dx_columns[dx_begin[r + 1] - 1], ascending; likewise row o of
+/// d y / d(x, u) with y_begin and y_columns.
+struct JacobianPattern {
+  const int* dx_begin;  ///< num_states + 1 offsets into dx_columns
+  const int* dx_columns;
+  const int* y_begin;   ///< num_outputs + 1 offsets into y_columns
+  const int* y_columns;
+  bool time_dependent;  ///< some derivative or output reads the time t
+};
+
 /// Continuous models have derivatives (integrated by the runtime or their baked-in step);
 /// discrete models have an update at their sample time (baked_step_s).
 enum class ModelKind { kContinuous, kDiscrete };
@@ -1239,6 +1255,9 @@ struct ModelInfo {
   /// and jyu[o * num_inputs + k] = d y_o / d u_k. Zero where structurally zero (nullptr for
   /// discrete models).
   JacobianFn jacobian;
+  /// Continuous models: where jacobian writes, the dependencies of each derivative and output on
+  /// the states and inputs (nullptr for discrete models).
+  const JacobianPattern* jacobian_pattern;
 };
 
 namespace detail {

@@ -242,10 +242,64 @@ def _prune(lines):
         lines = kept
 
 
+_WRITE = re.compile(r"^\s*(jx|ju|jyx|jyu)\[(\d+)\] = ")
+
+
+def pattern(model, body):
+    """The entries the body writes, as (the rows of d dx/d(x, u), the rows of d y/d(x, u)): each row
+    a sorted list of columns, states 0..n-1 then inputs n..n+ni-1; and whether any derivative or
+    output reads the time (conservatively: any let does)."""
+    n, ni = len(model.states), len(model.inputs)
+    dx = [set() for _ in model.states]
+    y = [set() for _ in model.outputs]
+    for line in body:
+        m = _WRITE.match(line)
+        if not m:
+            continue
+        arr, i = m.group(1), int(m.group(2))
+        rows, width, first = {"jx": (dx, n, 0), "ju": (dx, ni, n), "jyx": (y, n, 0), "jyu": (y, ni, n)}[arr]
+        rows[i // width].add(first + i % width)
+    t = sp.Symbol("t", real=True)
+    exprs = list(model.ders.values()) + [o.expr for o in model.outputs] + [e for _, e, _, _ in model.lets]
+    if model.mech:
+        exprs += list(model.mech[0]) + list(model.mech[1])
+    time_dependent = any(t in sp.sympify(e).free_symbols for e in exprs)
+    return [sorted(r) for r in dx], [sorted(r) for r in y], time_dependent
+
+
+def _compressed(name, rows):
+    """C++ arrays NAME_begin and NAME_columns of compressed rows."""
+    begin, cols = [0], []
+    for r in rows:
+        cols += r
+        begin.append(len(cols))
+
+    def wrap(decl, values):
+        out, line = [], f"{decl} = {{"
+        for v in values:
+            item = f"{v}, "
+            if len(line) + len(item) > 110:
+                out.append(line.rstrip())
+                line = "    "
+            line += item
+        out.append(line.rstrip().rstrip(",") + "};")
+        return out
+
+    return wrap(f"constexpr int k{name}Begin[{len(begin)}]", begin) + \
+        wrap(f"constexpr int k{name}Columns[{max(len(cols), 1)}]", cols or [0])
+
+
 def source(model, cxx, banner, ns):
-    """<model>_jacobian.cpp: jacobian_raw() of the model's header."""
+    """<model>_jacobian.cpp: jacobian_raw() of the model's header, and the pattern of its entries."""
     n, ni = len(model.states), len(model.inputs)
     body = _prune(jacobian_body(model, cxx))
+    dx_rows, y_rows, time_dependent = pattern(model, body)
+    tail = ["", "namespace {", "",
+            "// The entries jacobian_raw() writes, row by row: columns 0 .. kNumStates - 1 are the states,",
+            "// then the inputs.", ""] + _compressed("Dx", dx_rows) + _compressed("Y", y_rows) + \
+        ["", "}  // namespace", "",
+         "const JacobianPattern kJacobianPattern{kDxBegin, kDxColumns, kYBegin, kYColumns, "
+         f"{'true' if time_dependent else 'false'}}};"]
     head = [banner, f'#include "{model.name}/{model.name}.h"', "", "#include <cmath>", "", f"namespace {ns} {{", "",
             "namespace {", "", LDLT_HELPERS.rstrip(), "", "}  // namespace", "",
             "void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,",
@@ -253,7 +307,7 @@ def source(model, cxx, banner, ns):
             "  (void)u;", "  (void)p;"]
     if ni == 0:
         head += ["  (void)ju;", "  (void)jyu;"]
-    return "\n".join(head + body + ["}", "", f"}}  // namespace {ns}", ""])
+    return "\n".join(head + body + ["}"] + tail + ["", f"}}  // namespace {ns}", ""])
 
 
 LDLT_HELPERS = """// Dense LDL^T of the lower triangle of a K x K symmetric positive definite matrix, in place

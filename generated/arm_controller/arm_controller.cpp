@@ -850,6 +850,7 @@ const ModelInfo& info() noexcept {
       nullptr,
       nullptr,
       nullptr,
+      nullptr,
   };
   return kInfo;
 }

@@ -7116,6 +7116,7 @@ const ModelInfo& info() noexcept {
       &outputs_dx_batch4,
       &step_batch4,
       &jacobian_raw,
+      &kJacobianPattern,
   };
   return kInfo;
 }

@@ -484,6 +484,8 @@ void step_raw(double t, double* x, const double* u, const double* p, double* y) 
 /// Zero where structurally zero.
 void jacobian_raw(double t, const double* x, const double* u, const double* p, double* jx,
                   double* ju, double* jyx, double* jyu) noexcept;
+/// The entries jacobian_raw() writes, row by row (<model>_jacobian.cpp).
+extern const JacobianPattern kJacobianPattern;
 
 /// Batched forms: four independent instances at once, one per vector lane (AVX2; without it
 /// the compiler's scalar code for the same lanes). Each array holds four doubles per element,

@@ -1,5 +1,6 @@
 #include "runtime/fmi/model_description.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -451,15 +452,43 @@ std::string model_description(const gen::ModelInfo& m, const DescriptionOptions&
         (me && (vars[i].role == Var::kDerivative || vars[i].role == Var::kState)))
       init.push_back(i);
   }
+  // What each output and derivative depends on among the knowns (the states, the inputs and the
+  // time): the generated Jacobian's pattern, as 1-based positions (FMI 2.0) or value references
+  // (FMI 3.0), ascending. Without a pattern (discrete models) the attribute is left out: "depends
+  // on every known".
+  const gen::JacobianPattern* pat = m.jacobian_pattern;
+  std::vector<size_t> known;  // the pattern's column -> position in vars: the states, then the inputs
+  for (size_t i = 0; i < vars.size(); ++i)
+    if (vars[i].role == Var::kState) known.push_back(i);
+  for (size_t i = 0; i < vars.size(); ++i)
+    if (vars[i].causality == "input") known.push_back(i);
+  size_t time_at = 0;  // the independent variable
+  for (size_t i = 0; i < vars.size(); ++i)
+    if (vars[i].causality == "independent") time_at = i;
+  auto deps = [&](const int* begin, const int* columns, size_t row) {
+    std::vector<std::uint32_t> ids;
+    auto id = [&](size_t i) { return d.fmi_version == 2 ? static_cast<std::uint32_t>(i + 1) : vars[i].vr; };
+    if (pat->time_dependent) ids.push_back(id(time_at));
+    for (int k = begin[row]; k < begin[row + 1]; ++k)
+      ids.push_back(id(known[static_cast<size_t>(columns[k])]));
+    std::sort(ids.begin(), ids.end());
+    std::string s = " dependencies=\"";
+    for (size_t k = 0; k < ids.size(); ++k) s += (k > 0 ? " " : "") + std::to_string(ids[k]);
+    return s + '"';
+  };
+  auto out_deps = [&](size_t n) { return pat ? deps(pat->y_begin, pat->y_columns, n) : std::string(); };
+  auto der_deps = [&](size_t n) { return pat ? deps(pat->dx_begin, pat->dx_columns, n) : std::string(); };
   if (d.fmi_version == 2) {
     if (!outs.empty()) {
       o << "    <Outputs>\n";
-      for (size_t i : outs) o << "      <Unknown " << ref(i) << "/>\n";
+      for (size_t n = 0; n < outs.size(); ++n)
+        o << "      <Unknown " << ref(outs[n]) << out_deps(n) << "/>\n";
       o << "    </Outputs>\n";
     }
     if (!ders.empty()) {
       o << "    <Derivatives>\n";
-      for (size_t i : ders) o << "      <Unknown " << ref(i) << "/>\n";
+      for (size_t n = 0; n < ders.size(); ++n)
+        o << "      <Unknown " << ref(ders[n]) << der_deps(n) << "/>\n";
       o << "    </Derivatives>\n";
     }
     if (!init.empty()) {
@@ -468,8 +497,9 @@ std::string model_description(const gen::ModelInfo& m, const DescriptionOptions&
       o << "    </InitialUnknowns>\n";
     }
   } else {
-    for (size_t i : outs) o << "    <Output " << ref(i) << "/>\n";
-    for (size_t i : ders) o << "    <ContinuousStateDerivative " << ref(i) << "/>\n";
+    for (size_t n = 0; n < outs.size(); ++n) o << "    <Output " << ref(outs[n]) << out_deps(n) << "/>\n";
+    for (size_t n = 0; n < ders.size(); ++n)
+      o << "    <ContinuousStateDerivative " << ref(ders[n]) << der_deps(n) << "/>\n";
     for (size_t i : init) o << "    <InitialUnknown " << ref(i) << "/>\n";
   }
   o << "  </ModelStructure>\n";

@@ -66,12 +66,58 @@ typedef struct {
   int is_real;
   double start;
   int has_start;
+  int has_deps; /* ModelStructure gives its dependencies (value references in deps) */
+  int ndeps;
+  unsigned deps[128];
 } Var;
 static Var g_vars[2048];
 static int g_nvars = 0;
 static char g_token[128], g_id[128];
 static int g_has_me = 0, g_has_cs = 0, g_nstates = 0;
 static int g_directional = 0, g_adjoint = 0; /* the capability flags of the interfaces */
+
+/* The dependencies of the outputs and state derivatives (FMI 2.0: <Outputs> and <Derivatives>
+ * <Unknown index dependencies>, 1-based positions; FMI 3.0: <Output> and
+ * <ContinuousStateDerivative valueReference dependencies>), kept as value references on the
+ * unknown's variable. */
+static void read_dependency(xmlNodePtr u, int version) {
+  xmlChar* who = xmlGetProp(u, (const xmlChar*)(version == 2 ? "index" : "valueReference"));
+  xmlChar* deps = xmlGetProp(u, (const xmlChar*)"dependencies");
+  Var* x = NULL;
+  if (who) {
+    const unsigned long id = strtoul((char*)who, NULL, 10);
+    for (int i = 0; i < g_nvars && !x; ++i)
+      if (version == 2 ? (unsigned long)i + 1 == id : (g_vars[i].vr == id && g_vars[i].is_real))
+        x = &g_vars[i];
+  }
+  if (x && deps) {
+    x->has_deps = 1;
+    for (char *p = (char*)deps, *end; *p; p = end) {
+      const unsigned long d = strtoul(p, &end, 10);
+      if (end == p) break;
+      if (x->ndeps == (int)(sizeof x->deps / sizeof x->deps[0])) {
+        fprintf(stderr, "%s: more dependencies than this test holds\n", x->name);
+        exit(2);
+      }
+      x->deps[x->ndeps++] =
+          version == 2 ? (d >= 1 && d <= (unsigned long)g_nvars ? g_vars[d - 1].vr : ~0u) : (unsigned)d;
+    }
+  }
+  xmlFree(who);
+  xmlFree(deps);
+}
+static void read_dependencies(xmlNodePtr ms, int version) {
+  for (xmlNodePtr n = ms->children; n; n = n->next) {
+    if (n->type != XML_ELEMENT_NODE) continue;
+    const char* name = (const char*)n->name;
+    if (version == 2 && (!strcmp(name, "Outputs") || !strcmp(name, "Derivatives"))) {
+      for (xmlNodePtr u = n->children; u; u = u->next)
+        if (u->type == XML_ELEMENT_NODE) read_dependency(u, version);
+    } else if (version == 3 && (!strcmp(name, "Output") || !strcmp(name, "ContinuousStateDerivative"))) {
+      read_dependency(n, version);
+    }
+  }
+}
 
 static void read_description(const char* dir, int version) {
   char path[4096];
@@ -137,6 +183,7 @@ static void read_description(const char* dir, int version) {
         if (!strncmp(x->name, "state.", 6)) ++g_nstates;
       }
     }
+    if (!strcmp((const char*)n->name, "ModelStructure")) read_dependencies(n, version);
   }
   xmlFreeDoc(doc);
 }
@@ -670,6 +717,49 @@ static void derivative_checks(int version) {
           differ);
     __libc_free(row);
     __libc_free(useed);
+  }
+
+  /* the description's dependencies: only states, inputs and the time, and every entry of J outside
+   * them exactly zero */
+  {
+    unsigned time_vr = ~0u;
+    for (int i = 0; i < g_nvars; ++i)
+      if (!strcmp(g_vars[i].causality, "independent")) time_vr = g_vars[i].vr;
+    int undeclared = 0, not_known = 0, outside = 0;
+    long listed = 0;
+    for (size_t r = 0; r < nu; ++r) {
+      const Var* u = NULL;
+      for (int i = 0; i < g_nvars && !u; ++i)
+        if (g_vars[i].vr == unk[r] && g_vars[i].is_real) u = &g_vars[i];
+      if (!u || !u->has_deps) {
+        ++undeclared;
+        continue;
+      }
+      for (int k = 0; k < u->ndeps; ++k) {
+        int known = u->deps[k] == time_vr;
+        for (size_t c = 0; c < nk && !known; ++c) known = u->deps[k] == kn[c];
+        if (!known) ++not_known;
+      }
+      for (size_t c = 0; c < nk; ++c) {
+        int in = 0;
+        for (int k = 0; k < u->ndeps && !in; ++k) in = u->deps[k] == kn[c];
+        if (in) {
+          ++listed;
+        } else if (jac[c * nu + r] != 0.0) {
+          if (++outside <= 5)
+            printf("        d %s / d %u = %.9g, but %u is not among its dependencies\n", u->name, kn[c],
+                   jac[c * nu + r], kn[c]);
+        }
+      }
+    }
+    check(undeclared == 0,
+          "every one of the %zu state derivatives and outputs declares its dependencies (%d do not)", nu,
+          undeclared);
+    check(not_known == 0, "the dependencies name only states, inputs and the time (%d others)", not_known);
+    check(outside == 0 && listed > 0,
+          "J is zero outside the declared dependencies (%ld of %zu x %zu entries declared, %d non-zero "
+          "outside)",
+          listed, nu, nk, outside);
   }
 
   /* a parameter is not a known */

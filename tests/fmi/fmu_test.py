@@ -7,7 +7,8 @@
 4. the test importer fmu_master steps the FMU against the native vmsim run of
    tests/fmi/native_MODEL.yaml (Co-Simulation bit for bit, state get/set and serialisation, no
    allocation in DoStep, Model Exchange within 1e-8 or, for a discrete model, bit for bit with
-   time events; directional and adjoint derivatives against its own differences).
+   time events; directional and adjoint derivatives against its own differences, and zero outside
+   the dependencies the description declares).
 """
 
 import argparse

@@ -168,6 +168,73 @@ TEST_P(Jacobian, AgreesWithFiniteDifferencesOn200RandomStates) {
       info.name, checked, worst);
 }
 
+// ModelInfo::jacobian_pattern (what the FMUs declare as dependencies) is where the Jacobian writes:
+// well-formed compressed rows, and at 50 random points every entry outside it exactly zero (the
+// arrays filled with NaN before each call).
+TEST_P(Jacobian, PatternIsWhereItWrites) {
+  const ModelInfo& info = vmsim::gen::model_info(GetParam());
+  if (info.kind != vmsim::gen::ModelKind::kContinuous) {
+    EXPECT_EQ(info.jacobian_pattern, nullptr) << info.name;
+    return;
+  }
+  ASSERT_NE(info.jacobian_pattern, nullptr) << info.name;
+  const vmsim::gen::JacobianPattern& pat = *info.jacobian_pattern;
+  const int n = info.num_states, nu = info.num_inputs, ny = info.num_outputs, cols = n + nu;
+  // in[r * cols + c]: (r, c) in the pattern, derivative rows then output rows
+  std::vector<char> in(static_cast<std::size_t>((n + ny) * cols), 0);
+  int entries = 0;
+  for (int block = 0; block < 2; ++block) {
+    const int* begin = block == 0 ? pat.dx_begin : pat.y_begin;
+    const int* columns = block == 0 ? pat.dx_columns : pat.y_columns;
+    const int rows = block == 0 ? n : ny;
+    ASSERT_EQ(begin[0], 0) << info.name;
+    for (int r = 0; r < rows; ++r) {
+      ASSERT_LE(begin[r], begin[r + 1]) << info.name << " row " << r;
+      for (int k = begin[r]; k < begin[r + 1]; ++k) {
+        ASSERT_GE(columns[k], 0) << info.name;
+        ASSERT_LT(columns[k], cols) << info.name;
+        if (k > begin[r]) {
+          ASSERT_LT(columns[k - 1], columns[k]) << info.name << ": row " << r << " not ascending";
+        }
+        in[static_cast<std::size_t>((block * n + r) * cols + columns[k])] = 1;
+        ++entries;
+      }
+    }
+  }
+  std::mt19937_64 rng(20261222);
+  const double nan = std::nan("");
+  std::vector<double> jx(static_cast<std::size_t>(n * n)), ju(static_cast<std::size_t>(n * nu));
+  std::vector<double> jyx(static_cast<std::size_t>(ny * n)), jyu(static_cast<std::size_t>(ny * nu));
+  int outside = 0, never = entries;
+  std::vector<char> seen(in.size(), 0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Point pt = random_point(info, rng);
+    for (auto* v : {&jx, &ju, &jyx, &jyu}) std::fill(v->begin(), v->end(), nan);
+    info.jacobian(0.0, pt.x.data(), pt.u.data(), pt.p.data(), jx.data(), ju.data(), jyx.data(), jyu.data());
+    for (int r = 0; r < n + ny; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        const bool y = r >= n, input = c >= n;
+        const auto rr = static_cast<std::size_t>(y ? r - n : r),
+                   cc = static_cast<std::size_t>(input ? c - n : c);
+        const auto& a = y ? (input ? jyu : jyx) : (input ? ju : jx);
+        const double v = a[rr * static_cast<std::size_t>(input ? nu : n) + cc];
+        const auto k = static_cast<std::size_t>(r * cols + c);
+        if (!in[k] && v != 0.0) {
+          if (++outside <= 5)
+            ADD_FAILURE() << info.name << ": entry (" << r << ", " << c << ") = " << v
+                          << " outside the pattern";
+        } else if (in[k] && v != 0.0 && !seen[k]) {
+          seen[k] = 1;
+          --never;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(outside, 0) << info.name;
+  std::printf("%s: the pattern holds %d entries (of %d); %d of them were zero at all 50 points\n", info.name,
+              entries, (n + ny) * cols, never);
+}
+
 INSTANTIATE_TEST_SUITE_P(Models, Jacobian, ::testing::Range(0, vmsim::gen::kNumModels),
                          [](const ::testing::TestParamInfo<int>& p) {
                            return std::string(vmsim::gen::model_info(p.param).name);
