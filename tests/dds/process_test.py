@@ -297,14 +297,20 @@ def test_crash(env):
 def test_bench(env):
     rate = max(1, round(100 / env.k))  # [Hz] in this build's time scale
     n = 3 * rate + rate // 2  # three whole seconds of round trips, and half of one that is left out
-    pong = start([env.a.tool, "bench", "pong"] + env.dom, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    ping = start([env.a.tool, "bench", "ping"] + env.dom + ["--samples", str(n), "--rate", str(rate)],
-                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    rc, out = finish(ping, "vmsim-dds bench ping")
+    pong_err = open(os.path.join(env.work, "bench_pong.err"), "w")
+    pong = start([env.a.tool, "bench", "pong"] + env.dom, stdout=subprocess.DEVNULL, stderr=pong_err)
+    err_path = os.path.join(env.work, "bench_ping.err")
+    with open(err_path, "w") as err:
+        ping = start([env.a.tool, "bench", "ping"] + env.dom + ["--samples", str(n), "--rate", str(rate)],
+                     stdout=subprocess.PIPE, stderr=err, text=True)
+        rc, out = finish(ping, "vmsim-dds bench ping")
     if rc != 0:
-        print(ping.stderr.read(), flush=True)
+        print(open(err_path).read(), flush=True)
     check(rc == 0, "bench ping exited normally (rc %d)" % rc)
     rc_pong, _ = finish(pong, "vmsim-dds bench pong")  # it ends 3 s after the last ping
+    pong_err.close()
+    if rc_pong != 0:
+        print(open(pong_err.name).read(), flush=True)
     check(rc_pong == 0, "bench pong exited normally (rc %d)" % rc_pong)
     r = json.loads(out)
     print("bench: %s" % out.strip())

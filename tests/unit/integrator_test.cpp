@@ -142,14 +142,17 @@ TEST_P(IntegratorSuite, EvaluationsPerStep) {
 // the step is the one it takes with the finite differences to within their error.
 TEST_P(IntegratorSuite, EvaluationsPerStepWithTheSystemsJacobian) {
   const Method m = GetParam();
+  static constexpr auto linear = [](double, const double* x, double* dx) {
+    dx[0] = -x[0] + 0.5 * x[1];
+    dx[1] = -2.0 * x[1];
+    dx[2] = x[0] - 3.0 * x[2];
+  };
   class Linear final : public OdeRhs {
    public:
     int size() const noexcept override { return 3; }
-    void derivatives(double, const double* x, double* dx) noexcept override {
+    void derivatives(double t, const double* x, double* dx) noexcept override {
       ++evaluations;
-      dx[0] = -x[0] + 0.5 * x[1];
-      dx[1] = -2.0 * x[1];
-      dx[2] = x[0] - 3.0 * x[2];
+      linear(t, x, dx);
     }
     bool jacobian(double, const double*, double* jx) noexcept override {
       ++jacobians;
@@ -159,11 +162,7 @@ TEST_P(IntegratorSuite, EvaluationsPerStepWithTheSystemsJacobian) {
     }
     long evaluations = 0, jacobians = 0;
   } f;
-  FnRhs g(3, [](double, const double* x, double* dx) {
-    dx[0] = -x[0] + 0.5 * x[1];
-    dx[1] = -2.0 * x[1];
-    dx[2] = x[0] - 3.0 * x[2];
-  });
+  FnRhs g(3, linear);  // the same system, its Jacobian by finite differences
   Integrator a(m, 3), b(m, 3);
   std::vector<double> x{1, 2, 3}, y = x;
   a.step(f, 0.0, 0.1, x.data());
